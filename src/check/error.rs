@@ -1,0 +1,461 @@
+//! The checker's problems as a rich enum, translated to [`Diagnostic`]s in one place.
+
+use crate::diag::{Code, Diagnostic};
+use crate::source::Span;
+
+/// The kinds of names an unknown-name error can be about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NameKind {
+    Variable,
+    Term,
+    Behaviour,
+    Shape,
+    Operator,
+    Function,
+    Unit,
+    Profile,
+}
+
+impl NameKind {
+    fn code(self) -> Code {
+        match self {
+            NameKind::Variable => Code::UnknownVariable,
+            NameKind::Term => Code::UnknownTerm,
+            NameKind::Behaviour => Code::UnknownBehaviour,
+            NameKind::Shape => Code::UnknownShape,
+            NameKind::Operator | NameKind::Function => Code::UnknownOperator,
+            NameKind::Unit => Code::UnknownUnit,
+            NameKind::Profile => Code::UnknownProfile,
+        }
+    }
+
+    fn noun(self) -> &'static str {
+        match self {
+            NameKind::Variable => "variable",
+            NameKind::Term => "term",
+            NameKind::Behaviour => "behaviour",
+            NameKind::Shape => "membership function",
+            NameKind::Operator => "operator",
+            NameKind::Function => "function",
+            NameKind::Unit => "unit",
+            NameKind::Profile => "profile",
+        }
+    }
+}
+
+/// A problem the checker found.
+#[derive(Debug, Clone)]
+pub enum Error {
+    Unknown {
+        kind: NameKind,
+        name: String,
+        span: Span,
+        /// Names that would have been accepted, for the did-you-mean.
+        candidates: Vec<String>,
+        /// Extra words for the message: "of variable `distance`".
+        context: Option<String>,
+    },
+    Redefinition {
+        what: &'static str,
+        name: String,
+        previous: Span,
+        current: Span,
+    },
+    ParameterCount {
+        shape: String,
+        expected: String,
+        found: usize,
+        span: Span,
+    },
+    ParameterOrder {
+        shape: String,
+        detail: String,
+        span: Span,
+    },
+    BadUniverse {
+        lo: f64,
+        hi: f64,
+        span: Span,
+    },
+    UnitMismatch {
+        message: String,
+        span: Span,
+        label: String,
+        other: Option<(Span, String)>,
+    },
+    InvalidValue {
+        message: String,
+        span: Span,
+        label: String,
+    },
+    WrongRole {
+        message: String,
+        span: Span,
+        label: String,
+        help: Option<String>,
+    },
+    MissingTerm {
+        message: String,
+        span: Span,
+    },
+    Misplaced {
+        item: &'static str,
+        kind: &'static str,
+        span: Span,
+        help: String,
+    },
+    WrongFileKind {
+        path: String,
+        expected: &'static str,
+        found: &'static str,
+        span: Span,
+    },
+    TableIncomplete {
+        span: Span,
+        missing: Vec<String>,
+        total: usize,
+    },
+    TableContradiction {
+        combination: String,
+        first: Span,
+        second: Span,
+    },
+    TableArity {
+        expected: (usize, usize),
+        found: (usize, usize),
+        span: Span,
+    },
+    MissingFile {
+        path: String,
+        reason: String,
+        span: Span,
+    },
+    UseCycle {
+        chain: Vec<String>,
+        span: Span,
+    },
+    BehaviourName {
+        expected: String,
+        found: String,
+        span: Span,
+    },
+    UnusedTerm {
+        var: String,
+        term: String,
+        span: Span,
+    },
+    UnusedVariable {
+        name: String,
+        what: &'static str,
+        span: Span,
+    },
+    OutsideUniverse {
+        param: &'static str,
+        value: f64,
+        lo: f64,
+        hi: f64,
+        span: Span,
+    },
+    Uncovered {
+        var: String,
+        gaps: Vec<(f64, f64)>,
+        span: Span,
+    },
+    RepeatedRule {
+        first: Span,
+        second: Span,
+    },
+    UnusedBehaviour {
+        name: String,
+        span: Span,
+    },
+}
+
+/// A number as messages print it: short, exact for the values people write.
+pub fn num(v: f64) -> String {
+    if v.is_nan() {
+        "nan".into()
+    } else if v.is_infinite() {
+        if v > 0.0 { "inf" } else { "-inf" }.into()
+    } else {
+        format!("{v}")
+    }
+}
+
+fn quoted_list(names: &[String]) -> String {
+    let q: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    q.join(", ")
+}
+
+impl From<Error> for Diagnostic {
+    fn from(e: Error) -> Diagnostic {
+        match e {
+            Error::Unknown {
+                kind,
+                name,
+                span,
+                candidates,
+                context,
+            } => {
+                let ctx = context.map(|c| format!(" {c}")).unwrap_or_default();
+                let mut d = Diagnostic::new(
+                    kind.code(),
+                    span,
+                    format!("unknown {} `{name}`{ctx}", kind.noun()),
+                )
+                .with_label(format!("no {} of this name", kind.noun()));
+                if let Some(best) = super::suggest::best(&name, &candidates) {
+                    d = d.with_help(format!("did you mean `{best}`?"));
+                }
+                if !candidates.is_empty() && candidates.len() <= 24 {
+                    let plural = if candidates.len() == 1 { "" } else { "s" };
+                    d = d.with_note(format!(
+                        "the known {}{plural}: {}",
+                        kind.noun(),
+                        quoted_list(&candidates)
+                    ));
+                }
+                d
+            }
+            Error::Redefinition {
+                what,
+                name,
+                previous,
+                current,
+            } => Diagnostic::new(
+                Code::Duplicate,
+                current,
+                format!("{what} `{name}` is defined twice"),
+            )
+            .with_label("defined again here")
+            .with_secondary(previous, "first defined here")
+            .with_help(format!("rename or remove one of the two {what}s")),
+            Error::ParameterCount {
+                shape,
+                expected,
+                found,
+                span,
+            } => Diagnostic::new(
+                Code::ParameterCount,
+                span,
+                format!(
+                    "`{shape}` takes {expected}, but {found} {} given",
+                    if found == 1 { "was" } else { "were" }
+                ),
+            )
+            .with_label(format!("{found} given"))
+            .with_note("a term's height is written after the call: `triangle(0, 1, 2) height 0.5`"),
+            Error::ParameterOrder {
+                shape,
+                detail,
+                span,
+            } => Diagnostic::new(
+                Code::ParameterOrder,
+                span,
+                format!("the parameters of `{shape}` are out of order"),
+            )
+            .with_label(detail)
+            .with_help("write the positions from left to right"),
+            Error::BadUniverse { lo, hi, span } => {
+                let what = if lo.is_finite() && hi.is_finite() {
+                    if lo == hi {
+                        "empty"
+                    } else {
+                        "reversed"
+                    }
+                } else {
+                    "not finite"
+                };
+                let mut d = Diagnostic::new(
+                    Code::BadUniverse,
+                    span,
+                    format!("the universe `{} .. {}` is {what}", num(lo), num(hi)),
+                )
+                .with_label("the low bound must be below the high bound");
+                if what == "reversed" {
+                    d = d.with_help(format!("write `{} .. {}`", num(hi), num(lo)));
+                }
+                d
+            }
+            Error::UnitMismatch {
+                message,
+                span,
+                label,
+                other,
+            } => {
+                let mut d = Diagnostic::new(Code::UnitMismatch, span, message).with_label(label);
+                if let Some((s, m)) = other {
+                    d = d.with_secondary(s, m);
+                }
+                d
+            }
+            Error::InvalidValue {
+                message,
+                span,
+                label,
+            } => Diagnostic::new(Code::InvalidValue, span, message).with_label(label),
+            Error::WrongRole {
+                message,
+                span,
+                label,
+                help,
+            } => {
+                let mut d = Diagnostic::new(Code::WrongRole, span, message).with_label(label);
+                if let Some(h) = help {
+                    d = d.with_help(h);
+                }
+                d
+            }
+            Error::MissingTerm { message, span } => {
+                Diagnostic::new(Code::MissingTerm, span, message).with_label("here")
+            }
+            Error::Misplaced {
+                item,
+                kind,
+                span,
+                help,
+            } => Diagnostic::new(
+                Code::MisplacedItem,
+                span,
+                format!("a {kind} cannot hold {item}"),
+            )
+            .with_label("not allowed here")
+            .with_help(help),
+            Error::WrongFileKind {
+                path,
+                expected,
+                found,
+                span,
+            } => Diagnostic::new(
+                Code::WrongFileKind,
+                span,
+                format!("\"{path}\" is a {found}, but a {expected} is needed here"),
+            )
+            .with_label(format!("expected a {expected}")),
+            Error::TableIncomplete {
+                span,
+                missing,
+                total,
+            } => {
+                let more = if total > missing.len() {
+                    format!(" and {} more", total - missing.len())
+                } else {
+                    String::new()
+                };
+                Diagnostic::new(
+                    Code::TableIncomplete,
+                    span,
+                    format!(
+                        "this table has no row for {total} combination{}",
+                        if total == 1 { "" } else { "s" }
+                    ),
+                )
+                .with_label("incomplete table")
+                .with_note(format!("missing: {}{more}", missing.join("; ")))
+                .with_help("add the missing rows, or cover them with `*` cells")
+            }
+            Error::TableContradiction {
+                combination,
+                first,
+                second,
+            } => Diagnostic::new(
+                Code::TableContradiction,
+                second,
+                format!("two rows give different outputs for {combination}"),
+            )
+            .with_label("this row")
+            .with_secondary(first, "contradicts this row"),
+            Error::TableArity {
+                expected,
+                found,
+                span,
+            } => Diagnostic::new(
+                Code::TableArity,
+                span,
+                format!(
+                    "this row has {} input and {} output cells, the table header {} and {}",
+                    found.0, found.1, expected.0, expected.1
+                ),
+            )
+            .with_label("wrong number of cells")
+            .with_help("give one cell per variable of the header; `*` stands for any term"),
+            Error::MissingFile { path, reason, span } => Diagnostic::new(
+                Code::MissingFile,
+                span,
+                format!("cannot read \"{path}\": {reason}"),
+            )
+            .with_label("named here")
+            .with_note("paths are relative to the file that names them"),
+            Error::UseCycle { chain, span } => Diagnostic::new(
+                Code::UseCycle,
+                span,
+                "these modules use each other in a cycle",
+            )
+            .with_label("this `use` closes the cycle")
+            .with_note(format!("cycle: {}", chain.join(" -> "))),
+            Error::BehaviourName {
+                expected,
+                found,
+                span,
+            } => Diagnostic::new(
+                Code::BehaviourName,
+                span,
+                format!("this file is behaviour `{found}`, not `{expected}`"),
+            )
+            .with_label(format!("expected `behaviour {expected}` in this file")),
+            Error::UnusedTerm { var, term, span } => Diagnostic::new(
+                Code::UnusedTerm,
+                span,
+                format!("term `{term}` of `{var}` is never used"),
+            )
+            .with_label("no rule uses it"),
+            Error::UnusedVariable { name, what, span } => Diagnostic::new(
+                Code::UnusedVariable,
+                span,
+                format!("{what} `{name}` is never used"),
+            )
+            .with_label("no rule uses it"),
+            Error::OutsideUniverse {
+                param,
+                value,
+                lo,
+                hi,
+                span,
+            } => Diagnostic::new(
+                Code::OutsideUniverse,
+                span,
+                format!(
+                    "parameter `{param}` = {} lies outside the universe {} .. {}",
+                    num(value),
+                    num(lo),
+                    num(hi)
+                ),
+            )
+            .with_label("outside the universe"),
+            Error::Uncovered { var, gaps, span } => {
+                let list: Vec<String> = gaps
+                    .iter()
+                    .map(|(a, b)| format!("({}, {})", num(*a), num(*b)))
+                    .collect();
+                Diagnostic::new(
+                    Code::Uncovered,
+                    span,
+                    format!("no term of `{var}` covers {}", list.join(", ")),
+                )
+                .with_label("a value there fires no rule")
+                .with_help("widen the neighbouring terms so that they overlap")
+            }
+            Error::RepeatedRule { first, second } => {
+                Diagnostic::new(Code::RepeatedRule, second, "this rule is given twice")
+                    .with_label("repeated here")
+                    .with_secondary(first, "first given here")
+            }
+            Error::UnusedBehaviour { name, span } => Diagnostic::new(
+                Code::UnusedBehaviour,
+                span,
+                format!("behaviour `{name}` is named by no context"),
+            )
+            .with_label("never chosen"),
+        }
+    }
+}

@@ -1,0 +1,726 @@
+//! Variables: universes, units, terms and output options.
+
+use super::consts;
+use super::error::{Error, NameKind};
+use super::{Binding, FileChecker};
+use crate::model::*;
+use crate::signals;
+use crate::source::Span;
+use crate::syntax::ast;
+use crate::units::Unit;
+
+impl<'s> FileChecker<'s, '_> {
+    pub(super) fn variable(&mut self, decl: &'s ast::VarDecl) {
+        let (lo, hi) = self.universe(&decl.universe);
+        let unit = decl.unit.as_ref().and_then(|u| self.unit(u));
+        if let Some(m) = decl.memory {
+            if self.file.kind != ast::FileKind::Behaviour {
+                self.misplaced(
+                    "a `memory` output",
+                    m,
+                    "memory outputs are fed back to a behaviour by the simulator",
+                );
+            }
+        }
+        let mut terms: Vec<Term> = Vec::new();
+        let mut pending = Vec::new();
+        let mut broken = false;
+        for t in &decl.terms {
+            if let Some(prev) = terms.iter().find(|p| p.name == t.name.name) {
+                let previous = prev.span;
+                self.error(Error::Redefinition {
+                    what: "term",
+                    name: t.name.name.clone(),
+                    previous,
+                    current: t.name.span,
+                });
+                continue;
+            }
+            match self.term(t, lo, hi) {
+                Some((term, extra)) => {
+                    pending.push((TermId(terms.len() as u32), extra));
+                    terms.push(term);
+                }
+                None => {
+                    // Keep the name, so rules that use it are not reported as well; the
+                    // file has an error, so this placeholder never reaches a Model.
+                    broken = true;
+                    terms.push(Term {
+                        name: t.name.name.clone(),
+                        shape: ShapeKind::Constant,
+                        params: vec![0.0],
+                        formula: None,
+                        height: 0.0,
+                        span: t.name.span,
+                    });
+                }
+            }
+        }
+        let opts = self.var_options(decl, &terms);
+        for name in &decl.names {
+            if broken {
+                self.broken_vars.insert(name.name.clone());
+            }
+            let var = Variable {
+                name: name.name.clone(),
+                lo,
+                hi,
+                unit,
+                terms: terms.clone(),
+                enabled: opts.enabled,
+                lock_range: opts.lock_range,
+                span: name.span,
+                local: true,
+            };
+            let r = match decl.role {
+                ast::VarRole::Input => self.add_input(var).map(VarRef::Input),
+                ast::VarRole::Output => self
+                    .add_output(OutputVariable {
+                        var,
+                        aggregation: opts.aggregation,
+                        defuzzifier: opts.defuzzifier,
+                        default: opts.default,
+                        lock_previous: opts.lock_previous,
+                        memory: decl.memory.is_some(),
+                    })
+                    .map(VarRef::Output),
+            };
+            let Some(r) = r else { continue };
+            for (id, extra) in &pending {
+                match extra {
+                    Pending::None => {}
+                    Pending::Formula(e) => self.pending_formulas.push((r, *id, e)),
+                    Pending::Linear(span, n) => self.pending_linear.push((r, *span, *n)),
+                }
+            }
+        }
+    }
+
+    fn universe(&mut self, u: &ast::Universe) -> (f64, f64) {
+        let lo = consts::eval(&u.lo, "a universe bound");
+        let hi = consts::eval(&u.hi, "a universe bound");
+        match (lo, hi) {
+            (Ok(lo), Ok(hi)) => {
+                if !(lo < hi) || !lo.is_finite() || !hi.is_finite() {
+                    self.error(Error::BadUniverse {
+                        lo,
+                        hi,
+                        span: u.span,
+                    });
+                }
+                (lo, hi)
+            }
+            (lo, hi) => {
+                for e in [lo.err(), hi.err()].into_iter().flatten() {
+                    self.error(e);
+                }
+                (0.0, 1.0)
+            }
+        }
+    }
+
+    fn unit(&mut self, u: &ast::Ident) -> Option<Unit> {
+        let found = Unit::from_symbol(&u.name);
+        if found.is_none() {
+            self.error(Error::Unknown {
+                kind: NameKind::Unit,
+                name: u.name.clone(),
+                span: u.span,
+                candidates: Unit::ALL.iter().map(|u| u.symbol().to_string()).collect(),
+                context: None,
+            });
+        }
+        found
+    }
+
+    fn term<'e>(&mut self, t: &'e ast::TermDef, lo: f64, hi: f64) -> Option<(Term, Pending<'e>)> {
+        let Some(shape) = ShapeKind::from_name(&t.shape.name) else {
+            self.error(Error::Unknown {
+                kind: NameKind::Shape,
+                name: t.shape.name.clone(),
+                span: t.shape.span,
+                candidates: ShapeKind::ALL
+                    .iter()
+                    .map(|k| k.name().to_string())
+                    .collect(),
+                context: None,
+            });
+            return None;
+        };
+        let height = match &t.height {
+            None => 1.0,
+            Some(h) => match consts::eval(h, "a height") {
+                Ok(v) if v.is_finite() && v >= 0.0 => v,
+                Ok(v) => {
+                    self.error(Error::InvalidValue {
+                        message: format!(
+                            "a height must be a finite number of at least 0, not {}",
+                            super::error::num(v)
+                        ),
+                        span: h.span,
+                        label: "invalid height".into(),
+                    });
+                    1.0
+                }
+                Err(e) => {
+                    self.error(e);
+                    1.0
+                }
+            },
+        };
+        let mut pending = Pending::None;
+        let mut formula = None;
+        let params = match shape.params() {
+            Params::Fixed(names) => {
+                if t.args.len() != names.len() {
+                    self.error(Error::ParameterCount {
+                        shape: shape.name().into(),
+                        expected: format!(
+                            "{} parameter{} ({})",
+                            names.len(),
+                            if names.len() == 1 { "" } else { "s" },
+                            names.join(", ")
+                        ),
+                        found: t.args.len(),
+                        span: t.args_span,
+                    });
+                    return None;
+                }
+                self.numbers(&t.args)?
+            }
+            Params::Coefficients => {
+                let p = self.numbers(&t.args)?;
+                pending = Pending::Linear(t.args_span, p.len());
+                p
+            }
+            Params::Points => {
+                let mut p = Vec::new();
+                let mut ok = true;
+                for a in &t.args {
+                    match a {
+                        ast::ShapeArg::Point(x, y, _) => {
+                            for e in [x, y] {
+                                match consts::eval(e, "a point coordinate") {
+                                    Ok(v) => p.push(v),
+                                    Err(err) => {
+                                        self.error(err);
+                                        ok = false;
+                                    }
+                                }
+                            }
+                        }
+                        ast::ShapeArg::Expr(e) => {
+                            self.error(Error::InvalidValue {
+                                message: "a `discrete` term takes points `(x, y)`".into(),
+                                span: e.span,
+                                label: "expected a point such as `(0.5, 1)`".into(),
+                            });
+                            ok = false;
+                        }
+                    }
+                }
+                if !ok {
+                    return None;
+                }
+                if p.len() < 4 {
+                    self.error(Error::ParameterCount {
+                        shape: "discrete".into(),
+                        expected: "at least two points `(x, y)`".into(),
+                        found: p.len() / 2,
+                        span: t.args_span,
+                    });
+                    return None;
+                }
+                p
+            }
+            Params::Formula => {
+                match t.args.as_slice() {
+                    [ast::ShapeArg::Expr(e)] => pending = Pending::Formula(e),
+                    _ => {
+                        self.error(Error::ParameterCount {
+                            shape: "function".into(),
+                            expected: "one formula in `x` and variable names".into(),
+                            found: t.args.len(),
+                            span: t.args_span,
+                        });
+                        return None;
+                    }
+                }
+                formula = Some(Formula::Number(f64::NAN));
+                Vec::new()
+            }
+        };
+        if !self.parameter_order(shape, &params, t) {
+            return None;
+        }
+        self.outside_universe(shape, &params, t, lo, hi);
+        Some((
+            Term {
+                name: t.name.name.clone(),
+                shape,
+                params,
+                formula,
+                height,
+                span: t.name.span,
+            },
+            pending,
+        ))
+    }
+
+    /// Every argument as a constant number; `None` after reporting the bad ones.
+    fn numbers(&mut self, args: &[ast::ShapeArg]) -> Option<Vec<f64>> {
+        let mut out = Vec::new();
+        let mut ok = true;
+        for a in args {
+            match a {
+                ast::ShapeArg::Expr(e) => match consts::eval(e, "a parameter") {
+                    Ok(v) if v.is_nan() => {
+                        self.error(Error::InvalidValue {
+                            message: "a parameter must be a number, not nan".into(),
+                            span: e.span,
+                            label: "nan".into(),
+                        });
+                        ok = false;
+                    }
+                    Ok(v) => out.push(v),
+                    Err(err) => {
+                        self.error(err);
+                        ok = false;
+                    }
+                },
+                ast::ShapeArg::Point(_, _, span) => {
+                    self.error(Error::InvalidValue {
+                        message: "only a `discrete` term takes points".into(),
+                        span: *span,
+                        label: "expected a number".into(),
+                    });
+                    ok = false;
+                }
+            }
+        }
+        ok.then_some(out)
+    }
+
+    /// Checks the order the shape needs; false after reporting.
+    fn parameter_order(&mut self, shape: ShapeKind, p: &[f64], t: &ast::TermDef) -> bool {
+        let ordered: &[usize] = match shape {
+            ShapeKind::Triangle => &[0, 1, 2],
+            ShapeKind::Trapezoid | ShapeKind::PiShape => &[0, 1, 2, 3],
+            ShapeKind::Rectangle => &[0, 1],
+            _ => &[],
+        };
+        let names = match shape.params() {
+            Params::Fixed(n) => n,
+            _ => &[][..],
+        };
+        for w in ordered.windows(2) {
+            let (i, j) = (w[0], w[1]);
+            if p[i] > p[j] {
+                let span = t.args.get(j).map(|a| a.span()).unwrap_or(t.args_span);
+                self.error(Error::ParameterOrder {
+                    shape: shape.name().into(),
+                    detail: format!(
+                        "`{}` = {} is less than `{}` = {}",
+                        names[j],
+                        super::error::num(p[j]),
+                        names[i],
+                        super::error::num(p[i])
+                    ),
+                    span,
+                });
+                return false;
+            }
+        }
+        if shape == ShapeKind::Discrete {
+            for k in 1..p.len() / 2 {
+                if p[2 * k] < p[2 * k - 2] {
+                    self.error(Error::ParameterOrder {
+                        shape: "discrete".into(),
+                        detail: format!(
+                            "x = {} comes after x = {}",
+                            super::error::num(p[2 * k]),
+                            super::error::num(p[2 * k - 2])
+                        ),
+                        span: t.args[k].span(),
+                    });
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    fn outside_universe(
+        &mut self,
+        shape: ShapeKind,
+        p: &[f64],
+        t: &ast::TermDef,
+        lo: f64,
+        hi: f64,
+    ) {
+        let names = match shape.params() {
+            Params::Fixed(n) => n,
+            _ => &[][..],
+        };
+        let tolerance = 1e-9 * (hi - lo).abs().max(1.0);
+        for &i in shape.positions() {
+            let v = p[i];
+            if v < lo - tolerance || v > hi + tolerance {
+                self.error(Error::OutsideUniverse {
+                    param: names[i],
+                    value: v,
+                    lo,
+                    hi,
+                    span: t.args[i].span(),
+                });
+            }
+        }
+        if shape == ShapeKind::Discrete {
+            for k in 0..p.len() / 2 {
+                let x = p[2 * k];
+                if x < lo - tolerance || x > hi + tolerance {
+                    self.error(Error::OutsideUniverse {
+                        param: "x",
+                        value: x,
+                        lo,
+                        hi,
+                        span: t.args[k].span(),
+                    });
+                }
+            }
+        }
+    }
+
+    fn var_options(&mut self, decl: &ast::VarDecl, terms: &[Term]) -> VarOptions {
+        let weighted_terms = !terms.is_empty()
+            && terms.iter().all(|t| {
+                matches!(
+                    t.shape,
+                    ShapeKind::Constant | ShapeKind::Linear | ShapeKind::Function
+                )
+            });
+        let mut o = VarOptions {
+            enabled: true,
+            lock_range: false,
+            aggregation: Some(SNorm::Maximum),
+            defuzzifier: Some(if weighted_terms {
+                Defuzzifier::WeightedAverage {
+                    kind: WeightedKind::Automatic,
+                }
+            } else {
+                Defuzzifier::Centroid { resolution: None }
+            }),
+            default: f64::NAN,
+            lock_previous: false,
+        };
+        let mut seen: Vec<(&'static str, Span)> = Vec::new();
+        let output = decl.role == ast::VarRole::Output;
+        for opt in &decl.options {
+            let (key, span) = match opt {
+                ast::VarOption::Aggregate(n) => ("aggregate", n.span),
+                ast::VarOption::Defuzzify { span, .. } => ("defuzzify", *span),
+                ast::VarOption::Default(e) => ("default", e.span),
+                ast::VarOption::LockPrevious(s) => ("lock previous", *s),
+                ast::VarOption::LockRange(s) => ("lock range", *s),
+                ast::VarOption::Enabled(_, s) => ("enabled", *s),
+            };
+            if let Some((_, prev)) = seen.iter().find(|(k, _)| *k == key) {
+                let previous = *prev;
+                self.error(Error::Redefinition {
+                    what: "option",
+                    name: key.into(),
+                    previous,
+                    current: span,
+                });
+                continue;
+            }
+            seen.push((key, span));
+            let output_only = matches!(
+                opt,
+                ast::VarOption::Aggregate(_)
+                    | ast::VarOption::Defuzzify { .. }
+                    | ast::VarOption::Default(_)
+                    | ast::VarOption::LockPrevious(_)
+            );
+            if output_only && !output {
+                self.error(Error::Misplaced {
+                    item: "an output option",
+                    kind: "input",
+                    span,
+                    help: format!("`{key}` applies to outputs only"),
+                });
+                continue;
+            }
+            match opt {
+                ast::VarOption::Aggregate(n) => o.aggregation = self.snorm(n),
+                ast::VarOption::Defuzzify { name, args, span } => {
+                    o.defuzzifier = self.defuzzifier(name, args, *span)
+                }
+                ast::VarOption::Default(e) => match consts::eval(e, "a default value") {
+                    Ok(v) => o.default = v,
+                    Err(err) => self.error(err),
+                },
+                ast::VarOption::LockPrevious(_) => o.lock_previous = true,
+                ast::VarOption::LockRange(_) => o.lock_range = true,
+                ast::VarOption::Enabled(on, _) => o.enabled = *on,
+            }
+        }
+        o
+    }
+
+    /// An s-norm by name; `none` is `None`, as fuzzylite's.
+    pub(super) fn snorm(&mut self, n: &ast::Ident) -> Option<SNorm> {
+        if n.name == "none" {
+            return None;
+        }
+        let found = SNorm::ALL.iter().find(|e| e.0 == n.name).map(|e| e.2);
+        if found.is_none() {
+            self.unknown_operator(n, SNorm::ALL.iter().map(|e| e.0), "s-norm");
+        }
+        found
+    }
+
+    pub(super) fn tnorm(&mut self, n: &ast::Ident) -> Option<TNorm> {
+        if n.name == "none" {
+            return None;
+        }
+        let found = TNorm::ALL.iter().find(|e| e.0 == n.name).map(|e| e.2);
+        if found.is_none() {
+            self.unknown_operator(n, TNorm::ALL.iter().map(|e| e.0), "t-norm");
+        }
+        found
+    }
+
+    pub(super) fn unknown_operator<'n>(
+        &mut self,
+        n: &ast::Ident,
+        names: impl Iterator<Item = &'n str>,
+        what: &str,
+    ) {
+        self.error(Error::Unknown {
+            kind: NameKind::Operator,
+            name: n.name.clone(),
+            span: n.span,
+            candidates: names.map(String::from).collect(),
+            context: Some(format!("(expected {what})")),
+        });
+    }
+
+    fn defuzzifier(
+        &mut self,
+        name: &ast::Ident,
+        args: &[ast::Expr],
+        span: Span,
+    ) -> Option<Defuzzifier> {
+        if name.name == "none" {
+            return None;
+        }
+        if !Defuzzifier::NAMES.iter().any(|(n, _)| *n == name.name) {
+            self.unknown_operator(
+                name,
+                Defuzzifier::NAMES.iter().map(|(n, _)| *n),
+                "a defuzzifier",
+            );
+            return None;
+        }
+        let weighted = name.name.starts_with("weighted_");
+        if args.len() > 1 {
+            self.error(Error::ParameterCount {
+                shape: name.name.clone(),
+                expected: if weighted {
+                    "at most one argument (automatic, takagi_sugeno or tsukamoto)".into()
+                } else {
+                    "at most one argument (the resolution)".into()
+                },
+                found: args.len(),
+                span,
+            });
+            return None;
+        }
+        let mut resolution = None;
+        let mut kind = WeightedKind::Automatic;
+        if let Some(a) = args.first() {
+            if weighted {
+                let n = match &a.kind {
+                    ast::ExprKind::Name(n) => n.as_str(),
+                    _ => "",
+                };
+                match WeightedKind::ALL.iter().find(|e| e.0 == n) {
+                    Some(e) => kind = e.2,
+                    None => {
+                        self.error(Error::Unknown {
+                            kind: NameKind::Operator,
+                            name: if n.is_empty() {
+                                "(a number)".into()
+                            } else {
+                                n.into()
+                            },
+                            span: a.span,
+                            candidates: WeightedKind::ALL.iter().map(|e| e.0.to_string()).collect(),
+                            context: Some("(expected a weighted defuzzifier's kind)".into()),
+                        });
+                        return None;
+                    }
+                }
+            } else {
+                match consts::eval(a, "a resolution") {
+                    Ok(v) if v >= 1.0 && v.fract() == 0.0 && v <= u32::MAX as f64 => {
+                        resolution = Some(v as u32)
+                    }
+                    Ok(v) => {
+                        self.error(Error::InvalidValue {
+                            message: format!(
+                                "a resolution must be a whole number of at least 1, not {}",
+                                super::error::num(v)
+                            ),
+                            span: a.span,
+                            label: "invalid resolution".into(),
+                        });
+                        return None;
+                    }
+                    Err(e) => {
+                        self.error(e);
+                        return None;
+                    }
+                }
+            }
+        }
+        Defuzzifier::from_name(&name.name, resolution, kind)
+    }
+
+    /// Resolves formulas and checks `linear` arity once every variable is known, and
+    /// the units of signal-bound inputs.
+    pub(super) fn resolve_pending(&mut self) {
+        let n_inputs = self.inputs.len();
+        for (r, span, n) in std::mem::take(&mut self.pending_linear) {
+            if n != n_inputs + 1 {
+                let name = self.var(r).name.clone();
+                self.error(Error::ParameterCount {
+                    shape: "linear".into(),
+                    expected: format!(
+                        "{} coefficients (one per input, then a constant) in `{name}`",
+                        n_inputs + 1
+                    ),
+                    found: n,
+                    span,
+                });
+            }
+        }
+        for (r, id, e) in std::mem::take(&mut self.pending_formulas) {
+            let names = self.var_names();
+            let mut used = Vec::new();
+            let result = consts::formula(
+                e,
+                &mut |n| {
+                    let found = self.lookup_var(n);
+                    if let Some(v) = found {
+                        used.push(v);
+                    }
+                    found
+                },
+                &|| names.clone(),
+            );
+            match result {
+                Ok(f) => {
+                    self.used_vars.extend(used);
+                    match r {
+                        VarRef::Input(i) => {
+                            self.inputs[i.0 as usize].terms[id.0 as usize].formula = Some(f)
+                        }
+                        VarRef::Output(o) => {
+                            self.outputs[o.0 as usize].var.terms[id.0 as usize].formula = Some(f)
+                        }
+                    }
+                }
+                Err(err) => self.error(err),
+            }
+        }
+        if matches!(
+            self.file.kind,
+            ast::FileKind::Behaviour | ast::FileKind::Supervisor
+        ) {
+            self.signal_units();
+        }
+    }
+
+    /// Inputs named after robot signals must measure what the signal measures.
+    fn signal_units(&mut self) {
+        let mut errors = Vec::new();
+        for v in self.inputs.iter().filter(|v| v.local) {
+            let (expected, other) = if let Some(u) = signals::signal_unit(&v.name) {
+                (u, None)
+            } else if let Some(out) = v.name.strip_prefix(signals::PREV_PREFIX) {
+                match self.names.get(out) {
+                    Some((Binding::Var(VarRef::Output(o)), _)) => {
+                        let o = &self.outputs[o.0 as usize].var;
+                        match o.unit {
+                            Some(u) => (
+                                u,
+                                Some((o.span, format!("`{}` is in {}", o.name, u.symbol()))),
+                            ),
+                            None => continue,
+                        }
+                    }
+                    _ => {
+                        if self.file.kind == ast::FileKind::Behaviour {
+                            let mut candidates: Vec<String> =
+                                self.outputs.iter().map(|o| o.var.name.clone()).collect();
+                            candidates.sort();
+                            errors.push(Error::Unknown {
+                                kind: NameKind::Variable,
+                                name: out.to_string(),
+                                span: v.span,
+                                candidates,
+                                context: Some(format!(
+                                    "(`{}` is the previous value of an output of this behaviour)",
+                                    v.name
+                                )),
+                            });
+                        }
+                        continue;
+                    }
+                }
+            } else {
+                continue;
+            };
+            let Some(unit) = v.unit else { continue };
+            if unit.dimension() != expected.dimension() {
+                errors.push(Error::UnitMismatch {
+                    message: format!(
+                        "`{}` is {}, but this variable is in {} ({})",
+                        v.name,
+                        expected.dimension().name(),
+                        unit.symbol(),
+                        unit.dimension().name()
+                    ),
+                    span: v.span,
+                    label: format!(
+                        "expected a unit of {}, such as {}",
+                        expected.dimension().name(),
+                        expected.symbol()
+                    ),
+                    other,
+                });
+            }
+        }
+        for e in errors {
+            self.error(e);
+        }
+    }
+}
+
+/// Work left for after every variable is known.
+enum Pending<'e> {
+    None,
+    Formula(&'e ast::Expr),
+    Linear(Span, usize),
+}
+
+struct VarOptions {
+    enabled: bool,
+    lock_range: bool,
+    aggregation: Option<SNorm>,
+    defuzzifier: Option<Defuzzifier>,
+    default: f64,
+    lock_previous: bool,
+}

@@ -1,0 +1,55 @@
+//! `fzc check FILE…`
+
+use super::{out, FsLoader};
+use crate::check::check_file;
+use crate::diag::{self, Severity};
+
+pub(super) fn run(files: &[String], deny_warnings: bool, json: bool, color: bool) -> u8 {
+    let mut loader = FsLoader::default();
+    let mut io_failed = false;
+    let (mut errors, mut warnings) = (0usize, 0usize);
+    for path in files {
+        let checked = match check_file(path, &mut loader) {
+            Ok(c) => c,
+            Err(reason) => {
+                eprintln!("error: cannot read \"{path}\": {reason}");
+                io_failed = true;
+                continue;
+            }
+        };
+        for d in &checked.diagnostics {
+            match d.severity {
+                Severity::Error => errors += 1,
+                Severity::Warning => warnings += 1,
+            }
+        }
+        if json {
+            let mut text = String::new();
+            for d in &checked.diagnostics {
+                text.push_str(&diag::to_json(d, &checked.sources).to_string());
+                text.push('\n');
+            }
+            out(&text);
+        } else {
+            eprint!(
+                "{}",
+                diag::render(&checked.diagnostics, &checked.sources, color)
+            );
+        }
+    }
+    if !json && (errors > 0 || warnings > 0) {
+        let plural = |n: usize, w: &str| format!("{n} {w}{}", if n == 1 { "" } else { "s" });
+        eprintln!(
+            "fzc: {}, {}",
+            plural(errors, "error"),
+            plural(warnings, "warning")
+        );
+    }
+    if io_failed {
+        2
+    } else if errors > 0 || (deny_warnings && warnings > 0) {
+        1
+    } else {
+        0
+    }
+}

@@ -1,0 +1,161 @@
+//! The `fzc` command line: the only part of the crate that reads files, writes files,
+//! prints, or reads the clock.
+//!
+//! Exit codes, every command: 0 done; 1 the input has errors or the job failed; 2 usage
+//! or IO. IO wins over errors.
+#![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
+
+mod check;
+
+use std::io::{IsTerminal, Read, Write};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+use crate::check::Loader;
+
+/// fzc: the fuzzy-rule compiler for behaviour-based robot control.
+#[derive(Parser, Debug)]
+#[command(name = "fzc", version, about, long_about = None)]
+struct Cli {
+    /// When to colour diagnostics (NO_COLOR turns `auto` off).
+    #[arg(long, value_enum, default_value_t = Color::Auto, global = true)]
+    color: Color,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum Color {
+    Auto,
+    Always,
+    Never,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum MessageFormat {
+    Human,
+    Json,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Check .fz files (and the modules and behaviours they name) for errors and warnings.
+    Check {
+        /// Files to check; `-` reads standard input.
+        #[arg(required = true)]
+        files: Vec<String>,
+        /// Count warnings as errors for the exit code.
+        #[arg(long)]
+        deny_warnings: bool,
+        /// `json`: one diagnostic object per line on standard output.
+        #[arg(long, value_enum, default_value_t = MessageFormat::Human)]
+        message_format: MessageFormat,
+    },
+    /// Explain a diagnostic code, such as E011, with an example.
+    Explain {
+        /// The code, such as E011 or W001.
+        code: String,
+    },
+}
+
+/// Runs the command line; the binary's `main` is only this.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
+    };
+    let color = use_color(cli.color);
+    let code = match cli.command {
+        Command::Check {
+            files,
+            deny_warnings,
+            message_format,
+        } => check::run(
+            &files,
+            deny_warnings,
+            message_format == MessageFormat::Json,
+            color,
+        ),
+        Command::Explain { code } => explain(&code),
+    };
+    ExitCode::from(code)
+}
+
+fn use_color(choice: Color) -> bool {
+    match choice {
+        Color::Always => true,
+        Color::Never => false,
+        Color::Auto => {
+            std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+                && std::io::stderr().is_terminal()
+        }
+    }
+}
+
+fn explain(code: &str) -> u8 {
+    match crate::codes::Code::parse(code) {
+        Some(c) => {
+            println!(
+                "{} ({}): {}\n\n{}",
+                c.as_str(),
+                c.severity().as_str(),
+                c.title(),
+                c.explanation()
+            );
+            0
+        }
+        None => {
+            eprintln!("error: `{code}` is not a diagnostic code; codes look like E011 or W001");
+            2
+        }
+    }
+}
+
+/// Reads files from disk; `-` is standard input, read once.
+#[derive(Default)]
+struct FsLoader {
+    stdin: Option<Vec<u8>>,
+}
+
+impl Loader for FsLoader {
+    fn read(&mut self, path: &str) -> Result<Vec<u8>, String> {
+        if path == "-" {
+            if let Some(b) = &self.stdin {
+                return Ok(b.clone());
+            }
+            let mut buf = Vec::new();
+            std::io::stdin()
+                .read_to_end(&mut buf)
+                .map_err(|e| e.to_string())?;
+            self.stdin = Some(buf.clone());
+            return Ok(buf);
+        }
+        std::fs::read(path).map_err(|e| io_reason(&e))
+    }
+}
+
+/// An IO error in words, without the OS error number.
+fn io_reason(e: &std::io::Error) -> String {
+    match e.kind() {
+        std::io::ErrorKind::NotFound => "no such file".into(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".into(),
+        std::io::ErrorKind::IsADirectory => "it is a directory".into(),
+        _ => {
+            let s = e.to_string();
+            match s.find(" (os error") {
+                Some(i) => s[..i].to_string(),
+                None => s,
+            }
+        }
+    }
+}
+
+/// Writes to standard output, ignoring a closed pipe.
+fn out(text: &str) {
+    let mut stdout = std::io::stdout().lock();
+    let _ = stdout.write_all(text.as_bytes());
+}

@@ -1,0 +1,485 @@
+//! The stable codes of diagnostics, each with a title and a long explanation that
+//! `fzc explain CODE` prints and the language reference lists.
+//!
+//! Every code has a fixture under `tests/data/check/err/` whose name starts with it.
+
+/// A diagnostic kind. The code string never changes once published.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Code {
+    Syntax,
+    InvalidUtf8,
+    TooDeep,
+    TooLarge,
+    WrongFileKind,
+    MisplacedItem,
+    UnknownVariable,
+    UnknownTerm,
+    UnknownBehaviour,
+    UnknownShape,
+    UnknownOperator,
+    UnknownUnit,
+    UnknownProfile,
+    Duplicate,
+    ParameterCount,
+    ParameterOrder,
+    BadUniverse,
+    UnitMismatch,
+    InvalidValue,
+    WrongRole,
+    MissingTerm,
+    TableIncomplete,
+    TableContradiction,
+    TableArity,
+    MissingFile,
+    UseCycle,
+    BehaviourName,
+    UnusedTerm,
+    UnusedVariable,
+    OutsideUniverse,
+    Uncovered,
+    RepeatedRule,
+    UnusedBehaviour,
+}
+
+use crate::diag::Severity;
+
+impl Code {
+    /// Every code, in order.
+    pub const ALL: &'static [Code] = &[
+        Code::Syntax,
+        Code::InvalidUtf8,
+        Code::TooDeep,
+        Code::TooLarge,
+        Code::WrongFileKind,
+        Code::MisplacedItem,
+        Code::UnknownVariable,
+        Code::UnknownTerm,
+        Code::UnknownBehaviour,
+        Code::UnknownShape,
+        Code::UnknownOperator,
+        Code::UnknownUnit,
+        Code::UnknownProfile,
+        Code::Duplicate,
+        Code::ParameterCount,
+        Code::ParameterOrder,
+        Code::BadUniverse,
+        Code::UnitMismatch,
+        Code::InvalidValue,
+        Code::WrongRole,
+        Code::MissingTerm,
+        Code::TableIncomplete,
+        Code::TableContradiction,
+        Code::TableArity,
+        Code::MissingFile,
+        Code::UseCycle,
+        Code::BehaviourName,
+        Code::UnusedTerm,
+        Code::UnusedVariable,
+        Code::OutsideUniverse,
+        Code::Uncovered,
+        Code::RepeatedRule,
+        Code::UnusedBehaviour,
+    ];
+
+    pub fn as_str(self) -> &'static str {
+        self.info().0
+    }
+
+    pub fn severity(self) -> Severity {
+        if self.as_str().starts_with('W') {
+            Severity::Warning
+        } else {
+            Severity::Error
+        }
+    }
+
+    /// The one-line title.
+    pub fn title(self) -> &'static str {
+        self.info().1
+    }
+
+    /// The long explanation with an example that triggers the diagnostic and the fix.
+    pub fn explanation(self) -> &'static str {
+        self.info().2
+    }
+
+    /// The code for a string such as `E011` or `e011`.
+    pub fn parse(s: &str) -> Option<Code> {
+        Code::ALL
+            .iter()
+            .copied()
+            .find(|c| c.as_str().eq_ignore_ascii_case(s.trim()))
+    }
+
+    fn info(self) -> (&'static str, &'static str, &'static str) {
+        match self {
+            Code::Syntax => ("E001", "syntax error", E001),
+            Code::InvalidUtf8 => ("E002", "the file is not valid UTF-8", E002),
+            Code::TooDeep => ("E003", "nesting too deep", E003),
+            Code::TooLarge => ("E004", "file too large", E004),
+            Code::WrongFileKind => ("E005", "a file of the wrong kind", E005),
+            Code::MisplacedItem => ("E006", "an item this kind of file cannot hold", E006),
+            Code::UnknownVariable => ("E010", "unknown variable", E010),
+            Code::UnknownTerm => ("E011", "unknown term", E011),
+            Code::UnknownBehaviour => ("E012", "unknown behaviour", E012),
+            Code::UnknownShape => ("E013", "unknown membership function", E013),
+            Code::UnknownOperator => ("E014", "unknown operator or defuzzifier", E014),
+            Code::UnknownUnit => ("E015", "unknown unit", E015),
+            Code::UnknownProfile => ("E016", "unknown profile", E016),
+            Code::Duplicate => ("E020", "defined twice", E020),
+            Code::ParameterCount => ("E021", "wrong number of parameters", E021),
+            Code::ParameterOrder => ("E022", "parameters out of order", E022),
+            Code::BadUniverse => ("E023", "empty or reversed universe", E023),
+            Code::UnitMismatch => ("E024", "unit mismatch", E024),
+            Code::InvalidValue => ("E025", "invalid value", E025),
+            Code::WrongRole => ("E026", "a name used in the wrong place", E026),
+            Code::MissingTerm => ("E027", "a proposition without a term", E027),
+            Code::TableIncomplete => ("E030", "table leaves combinations out", E030),
+            Code::TableContradiction => ("E031", "table contradicts itself", E031),
+            Code::TableArity => ("E032", "table row of the wrong length", E032),
+            Code::MissingFile => ("E040", "missing file", E040),
+            Code::UseCycle => ("E041", "`use` cycle", E041),
+            Code::BehaviourName => ("E042", "behaviour name does not match its file", E042),
+            Code::UnusedTerm => ("W001", "unused term", W001),
+            Code::UnusedVariable => ("W002", "unused variable", W002),
+            Code::OutsideUniverse => ("W003", "parameter outside the universe", W003),
+            Code::Uncovered => ("W004", "part of a universe no term covers", W004),
+            Code::RepeatedRule => ("W005", "rule given twice", W005),
+            Code::UnusedBehaviour => ("W006", "behaviour no context names", W006),
+        }
+    }
+}
+
+const E001: &str = r#"The text does not follow the grammar of .fz files. The message says what was
+expected at that point, in words; when a brace or parenthesis was left open, a
+second label points at it.
+
+Example:
+
+    behaviour demo
+    input distance: 0 .. 5 m {
+        near = triangle(0, 0, 0.3)
+    // the closing `}` is missing
+
+Fix: write what the message asks for; here, close the input's braces."#;
+
+const E002: &str = r#"A .fz file must be UTF-8 text. The label points at the first byte that is not.
+
+Example: a file saved as Latin-1 containing `input d: 0 .. 5 m { près = ... }`.
+
+Fix: save the file as UTF-8; names themselves are ASCII letters, digits and `_`."#;
+
+const E003: &str = r#"Parentheses nest deeper than 64 levels. fzc refuses such input rather than risk
+exhausting the stack; no hand-written rule needs it.
+
+Example:
+
+    if ((((((((((((((((((((((((((((((((((( ... a is b ... ))))))))) then ...
+
+Fix: simplify the expression; `and` and `or` chains need no parentheses."#;
+
+const E004: &str = r#"The file is larger than 16 MiB, the most fzc reads as one .fz file.
+
+Fix: split the system into modules (`use "part.fz"`), or generate rules as tables."#;
+
+const E005: &str = r#"A file named by `use` must be a `module`, and a file named in a supervisor's
+`behaviours` block must be a `behaviour`.
+
+Example:
+
+    supervisor navigation
+    use "goal.fz"          // goal.fz is a behaviour, not a module
+
+Fix: move the shared variables into a `module` file and `use` that."#;
+
+const E006: &str = r#"The item cannot appear in this kind of file: `behaviours` and `contexts`
+belong to supervisors, `rules` to behaviours and engines, `memory` outputs to
+behaviours, and a module holds only variables.
+
+Example:
+
+    module sensors
+    rules { if FL is near then steering is L }
+
+Fix: move the item into a file of the right kind."#;
+
+const E010: &str = r#"A rule, table or formula names a variable that is not defined in this file or
+in a module it uses. The message suggests the closest name.
+
+Example:
+
+    input distance: 0 .. 5 m { near = triangle(0, 0, 0.3)  far = ramp(0.2, 5) }
+    output velocity: 0 .. 0.5 m/s { Z = triangle(0, 0, 0.1)  P = ramp(0.1, 0.5) }
+    rules { if distanse is near then velocity is Z }
+
+Fix: correct the name, or define the variable (or `use` the module that does)."#;
+
+const E011: &str = r#"A proposition or table cell names a term its variable does not have. The
+message lists the variable's terms and suggests the closest.
+
+Example:
+
+    input distance: 0 .. 5 m { near = triangle(0, 0, 0.3)  far = ramp(0.2, 5) }
+    ...
+    rules { if distance is close then velocity is Z }
+
+Fix: use one of the variable's terms, or add the term to the variable."#;
+
+const E012: &str = r#"A context of a supervisor names a behaviour that its `behaviours` block does
+not list.
+
+Example:
+
+    behaviours { goal_reaching = "goal.fz" }
+    contexts { if FL is far then goal_reachin }
+
+Fix: correct the name or add the behaviour to the `behaviours` block."#;
+
+const E013: &str = r#"A term uses a membership function fzc does not know. The shapes are
+fuzzylite 6.0's, in snake_case: triangle, trapezoid, rectangle, ramp, discrete,
+gaussian, gaussian_product, bell, pi_shape, s_shape, z_shape, sigmoid,
+sigmoid_difference, sigmoid_product, cosine, concave, spike, binary, constant,
+linear, function.
+
+Example:
+
+    near = triangel(0, 0, 0.3)
+
+Fix: use one of the shapes above (here `triangle`)."#;
+
+const E014: &str = r#"A rule block, output or formula names an operator fzc does not know.
+t-norms: minimum, algebraic_product, bounded_difference, drastic_product,
+einstein_product, hamacher_product, nilpotent_minimum.
+s-norms: maximum, algebraic_sum, bounded_sum, drastic_sum, einstein_sum,
+hamacher_sum, nilpotent_maximum, normalized_sum, unbounded_sum.
+activation: general, first(n, θ), last(n, θ), highest(n), lowest(n), proportional,
+threshold(op, θ).
+defuzzifiers: centroid, bisector, mean_of_maximum, smallest_of_maximum,
+largest_of_maximum (each with an optional resolution), weighted_average,
+weighted_sum.
+formula functions: abs, sqrt, exp, log, log10, sin, cos, tan, asin, acos, atan,
+atan2, sinh, cosh, tanh, floor, ceil, round, min, max, pow, fmod.
+
+Example:
+
+    rules { conjunction min  ... }
+
+Fix: write the full name (`minimum`)."#;
+
+const E015: &str = r#"A variable's unit is not one fzc knows: m, cm, mm (length), deg, rad (angle),
+m/s, mm/s (speed), deg/s, rad/s (turn rate), s (time), or no unit at all.
+
+Example:
+
+    input distance: 0 .. 5 meters { ... }
+
+Fix: write `m`."#;
+
+const E016: &str = r#"`profile` names numeric semantics fzc does not have. Profiles: `exact` (the
+default: centroid and bisector without a resolution are computed exactly) and
+`fuzzylite6` (fuzzylite 6.0's numbers, sampled defuzzifiers at resolution 100).
+
+Example:
+
+    profile fuzzylite
+
+Fix: write `profile fuzzylite6`."#;
+
+const E020: &str = r#"A variable, term, behaviour or rule block is defined twice. Both places are
+shown.
+
+Example:
+
+    input distance: 0 .. 5 m {
+        near = triangle(0, 0, 0.3)
+        near = triangle(0, 0.1, 0.4)
+    }
+
+Fix: rename or remove one of them."#;
+
+const E021: &str = r#"A membership function got the wrong number of parameters. The message gives
+the parameters it takes, in fuzzylite's order.
+
+Example:
+
+    near = triangle(0, 0.3)      // triangle takes (a, b, c)
+
+Fix: give every parameter; a height is written after the call: `height 0.8`."#;
+
+const E022: &str = r#"The parameters of a membership function must be in order where the shape needs
+it: triangle a ≤ b ≤ c, trapezoid and pi_shape a ≤ b ≤ c ≤ d, rectangle
+start ≤ end, discrete points by increasing x.
+
+Example:
+
+    small = triangle(1.5, 0.5, 0.1)
+
+Fix: write the parameters from left to right: `triangle(0.1, 0.5, 1.5)`."#;
+
+const E023: &str = r#"A variable's universe `lo .. hi` must have lo < hi, both finite.
+
+Example:
+
+    input distance: 5 .. 0 m { ... }
+
+Fix: write the bounds from low to high: `0 .. 5 m`."#;
+
+const E024: &str = r#"A value crosses between two places whose units measure different things: a
+robot signal bound to a variable of another dimension (`distance` is a length,
+`theta_error` an angle, the sensor groups FL FR LU RU LD RD lengths), or a
+memory input `prev_X` whose unit differs in dimension from output X's.
+
+Example:
+
+    behaviour demo
+    input distance: 0 .. 5 deg { ... }
+
+Fix: give the variable a unit of the signal's dimension (m, cm or mm here);
+values are converted between units of one dimension."#;
+
+const E025: &str = r#"A value is not what its place accepts: a parameter that is not a constant
+number, a weight or height outside [0, 1], a resolution that is not a whole number
+of at least 1, a universe bound or default that is not a number.
+
+Example:
+
+    if distance is near then velocity is Z with 1.5
+
+Fix: give a number in the accepted range (here a weight in [0, 1])."#;
+
+const E026: &str = r#"A name is used where its kind does not fit: a consequent that is an input (only
+outputs take consequents), a context whose consequent is not a behaviour, or a
+proposition about a behaviour.
+
+Example:
+
+    input distance: 0 .. 5 m { ... }
+    rules { if distance is near then distance is far }
+
+Fix: make the consequent an output variable."#;
+
+const E027: &str = r#"A proposition `VAR is HEDGE* TERM` needs a term unless its last hedge is
+`any`; after `any` no term may follow.
+
+Example:
+
+    if distance is very then velocity is Z
+
+Fix: name the term: `distance is very near`."#;
+
+const E030: &str = r#"A table leaves combinations of its input terms without a row. In those
+situations no rule of the table fires. The message lists the missing
+combinations (the first ones, and how many more).
+
+Example:
+
+    table distance, theta_error => steering, velocity {
+        near Z => F Z
+        // near N, near SN, ... have no row
+    }
+
+Fix: add the missing rows, or cover them with `*` cells."#;
+
+const E031: &str = r#"Two rows of a table cover the same combination of input terms with different
+outputs. Both rows are shown.
+
+Example:
+
+    small Z => F P
+    small Z => L Z
+
+Fix: decide which output is right and remove the other row, or split a `*` cell."#;
+
+const E032: &str = r#"A table row must have one cell per input and one per output of its header.
+
+Example:
+
+    table distance, theta_error => steering, velocity {
+        small Z => F       // velocity is missing
+    }
+
+Fix: give every cell; `*` stands for any term of an input."#;
+
+const E040: &str = r#"A file named by `use` or in a `behaviours` block does not exist or cannot be
+read. Paths are relative to the file that names them.
+
+Example:
+
+    use "sensor.fz"
+
+Fix: correct the path (here perhaps "sensors.fz")."#;
+
+const E041: &str = r#"Modules use each other in a cycle. The chain is listed in the notes.
+
+Example: a.fz says `use "b.fz"` and b.fz says `use "a.fz"`.
+
+Fix: move what both need into a third module that uses neither."#;
+
+const E042: &str = r#"A supervisor's `behaviours` entry maps a name to a file whose header names a
+different behaviour.
+
+Example:
+
+    behaviours { goal_reaching = "avoid.fz" }   // avoid.fz: behaviour obstacle_avoidance
+
+Fix: point the name at the right file, or rename one of them."#;
+
+const W001: &str = r#"A term of a variable defined in this file is used by no rule, table cell or
+formula.
+
+Example:
+
+    input distance: 0 .. 5 m { near = ...  far = ...  huge = ... }   // no rule says `huge`
+
+Fix: use the term in a rule, or remove it. Items a module exports are never
+reported."#;
+
+const W002: &str = r#"A variable defined in this file appears in no rule: an input no antecedent
+reads, or an output no consequent sets.
+
+Example:
+
+    input battery: 0 .. 100 { low = ramp(30, 0)  ok = ramp(20, 100) }   // no rule reads it
+
+Fix: use it in a rule or remove it."#;
+
+const W003: &str = r#"A membership parameter lies outside its variable's universe. fuzzylite files
+do this on purpose for shoulder terms, so it is only a warning.
+
+Example:
+
+    input distance: 0 .. 5 m { far = trapezoid(2, 4, 5, 6) }
+
+Fix: clamp the parameter to the universe if the shoulder is not intended."#;
+
+const W004: &str = r#"Part of an input's universe has membership 0 in every term: a value there
+fires no rule.
+
+Example:
+
+    input distance: 0 .. 5 m {
+        near = triangle(0, 0, 1)
+        far  = triangle(2, 5, 5)      // (1, 2) is covered by neither
+    }
+
+Fix: widen the neighbouring terms so that they overlap."#;
+
+const W005: &str = r#"The same rule, or the same table combination with the same outputs, is given
+twice. The second changes nothing but the time to evaluate.
+
+Example:
+
+    small Z => F P
+    small Z => F P
+
+Fix: remove one."#;
+
+const W006: &str = r#"A behaviour listed in a supervisor's `behaviours` block is named by no context,
+so the supervisor never prefers it.
+
+Example:
+
+    behaviours { goal_reaching = "goal.fz"  emergency = "emergency.fz" }
+    contexts { if FL is far then goal_reaching }
+
+Fix: add a context for it, or remove it from the block."#;

@@ -1,0 +1,16 @@
+//! fzc: a fuzzy-rule language for behaviour-based robot control, its compiler and the
+//! runtime around it.
+//!
+//! The pipeline: `.fz` text → [`syntax`] (AST) → [`check`] (Model) → plan → eval. Only
+//! the command line (`cli`) reads files, writes files, prints or reads the clock.
+
+pub mod check;
+pub mod cli;
+pub mod codes;
+pub mod diag;
+pub mod interop;
+pub mod model;
+pub mod signals;
+pub mod source;
+pub mod syntax;
+pub mod units;

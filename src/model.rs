@@ -1,0 +1,777 @@
+//! The checked Model: every name resolved to a typed index, every value a number, every
+//! default filled in. The planner lowers it; nothing in it refers back to text except
+//! spans for listings and traces.
+
+use serde::Serialize;
+
+use crate::source::Span;
+pub use crate::syntax::ast::{BinOp, FileKind, Hedge};
+use crate::units::Unit;
+
+/// An input variable's index in [`Model::inputs`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct InputId(pub u32);
+
+/// An output variable's index in [`Model::outputs`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct OutputId(pub u32);
+
+/// A term's index in its variable's `terms`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct TermId(pub u32);
+
+/// A behaviour's index in [`Model::behaviours`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct BehaviourId(pub u32);
+
+/// A variable a proposition reads: an input, or (as fuzzylite allows) an output's value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub enum VarRef {
+    Input(InputId),
+    Output(OutputId),
+}
+
+/// Numeric semantics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Profile {
+    /// Exact centroid and bisector where no resolution is given.
+    #[default]
+    Exact,
+    /// fuzzylite 6.0's numbers: tolerant comparisons, sampled defuzzifiers.
+    Fuzzylite6,
+}
+
+impl Profile {
+    pub const ALL: &'static [(&'static str, Profile)] = &[
+        ("exact", Profile::Exact),
+        ("fuzzylite6", Profile::Fuzzylite6),
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Profile::Exact => "exact",
+            Profile::Fuzzylite6 => "fuzzylite6",
+        }
+    }
+}
+
+/// A checked file: a behaviour, supervisor, module or engine.
+#[derive(Debug, Clone, Serialize)]
+pub struct Model {
+    pub kind: FileKind,
+    pub name: String,
+    /// The path the file was read from.
+    pub path: String,
+    pub profile: Profile,
+    pub inputs: Vec<Variable>,
+    pub outputs: Vec<OutputVariable>,
+    pub blocks: Vec<RuleBlock>,
+    /// A supervisor's behaviours, each checked.
+    pub behaviours: Vec<Behaviour>,
+    /// A supervisor's contexts: rules whose conclusions name behaviours.
+    pub contexts: Option<RuleBlock>,
+}
+
+impl Model {
+    pub fn input(&self, id: InputId) -> &Variable {
+        &self.inputs[id.0 as usize]
+    }
+
+    pub fn output(&self, id: OutputId) -> &OutputVariable {
+        &self.outputs[id.0 as usize]
+    }
+
+    pub fn var(&self, r: VarRef) -> &Variable {
+        match r {
+            VarRef::Input(i) => self.input(i),
+            VarRef::Output(o) => &self.output(o).var,
+        }
+    }
+
+    pub fn input_named(&self, name: &str) -> Option<InputId> {
+        self.inputs
+            .iter()
+            .position(|v| v.name == name)
+            .map(|i| InputId(i as u32))
+    }
+
+    pub fn output_named(&self, name: &str) -> Option<OutputId> {
+        self.outputs
+            .iter()
+            .position(|v| v.var.name == name)
+            .map(|i| OutputId(i as u32))
+    }
+
+    /// The number of rules in all blocks.
+    pub fn rule_count(&self) -> usize {
+        self.blocks.iter().map(|b| b.rules.len()).sum()
+    }
+}
+
+/// A variable's universe, unit and terms.
+#[derive(Debug, Clone, Serialize)]
+pub struct Variable {
+    pub name: String,
+    pub lo: f64,
+    pub hi: f64,
+    pub unit: Option<Unit>,
+    pub terms: Vec<Term>,
+    pub enabled: bool,
+    /// Clamp values to the universe (`lock range`).
+    pub lock_range: bool,
+    /// Where the name was written; in a module for imported variables.
+    pub span: Span,
+    /// Defined in the checked file itself, not imported from a module.
+    pub local: bool,
+}
+
+impl Variable {
+    pub fn term_named(&self, name: &str) -> Option<TermId> {
+        self.terms
+            .iter()
+            .position(|t| t.name == name)
+            .map(|i| TermId(i as u32))
+    }
+
+    pub fn term(&self, id: TermId) -> &Term {
+        &self.terms[id.0 as usize]
+    }
+}
+
+/// An output: a variable and how its aggregate becomes a number.
+#[derive(Debug, Clone, Serialize)]
+pub struct OutputVariable {
+    pub var: Variable,
+    /// `None` is fuzzylite's `aggregation: none`.
+    pub aggregation: Option<SNorm>,
+    pub defuzzifier: Option<Defuzzifier>,
+    /// The value when no rule fires (NaN unless set).
+    pub default: f64,
+    pub lock_previous: bool,
+    /// Fed back to the behaviour as `prev_<name>`, not sent to the robot.
+    pub memory: bool,
+}
+
+/// `near = trapezoid(0, 0, 0.1, 0.3)`
+#[derive(Debug, Clone, Serialize)]
+pub struct Term {
+    pub name: String,
+    pub shape: ShapeKind,
+    /// Parameters in fuzzylite's order; the points of a `discrete` term as x0 y0 x1 y1 …
+    pub params: Vec<f64>,
+    pub formula: Option<Formula>,
+    pub height: f64,
+    pub span: Span,
+}
+
+/// A `function` term's formula, names resolved.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum Formula {
+    Number(f64),
+    /// `x`: the value the membership is asked for.
+    X,
+    Var(VarRef),
+    Neg(Box<Formula>),
+    Binary(BinOp, Box<Formula>, Box<Formula>),
+    Call(Func, Vec<Formula>),
+}
+
+/// The functions a formula may call.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Func {
+    Abs,
+    Sqrt,
+    Exp,
+    Log,
+    Log10,
+    Sin,
+    Cos,
+    Tan,
+    Asin,
+    Acos,
+    Atan,
+    Atan2,
+    Sinh,
+    Cosh,
+    Tanh,
+    Floor,
+    Ceil,
+    Round,
+    Min,
+    Max,
+    Pow,
+    Fmod,
+}
+
+impl Func {
+    pub const ALL: &'static [(&'static str, Func, usize)] = &[
+        ("abs", Func::Abs, 1),
+        ("sqrt", Func::Sqrt, 1),
+        ("exp", Func::Exp, 1),
+        ("log", Func::Log, 1),
+        ("log10", Func::Log10, 1),
+        ("sin", Func::Sin, 1),
+        ("cos", Func::Cos, 1),
+        ("tan", Func::Tan, 1),
+        ("asin", Func::Asin, 1),
+        ("acos", Func::Acos, 1),
+        ("atan", Func::Atan, 1),
+        ("atan2", Func::Atan2, 2),
+        ("sinh", Func::Sinh, 1),
+        ("cosh", Func::Cosh, 1),
+        ("tanh", Func::Tanh, 1),
+        ("floor", Func::Floor, 1),
+        ("ceil", Func::Ceil, 1),
+        ("round", Func::Round, 1),
+        ("min", Func::Min, 2),
+        ("max", Func::Max, 2),
+        ("pow", Func::Pow, 2),
+        ("fmod", Func::Fmod, 2),
+    ];
+
+    pub fn name(self) -> &'static str {
+        Func::ALL
+            .iter()
+            .find(|(_, f, _)| *f == self)
+            .map(|(n, _, _)| *n)
+            .unwrap_or("?")
+    }
+
+    pub fn apply(self, a: f64, b: f64) -> f64 {
+        match self {
+            Func::Abs => a.abs(),
+            Func::Sqrt => a.sqrt(),
+            Func::Exp => a.exp(),
+            Func::Log => a.ln(),
+            Func::Log10 => a.log10(),
+            Func::Sin => a.sin(),
+            Func::Cos => a.cos(),
+            Func::Tan => a.tan(),
+            Func::Asin => a.asin(),
+            Func::Acos => a.acos(),
+            Func::Atan => a.atan(),
+            Func::Atan2 => a.atan2(b),
+            Func::Sinh => a.sinh(),
+            Func::Cosh => a.cosh(),
+            Func::Tanh => a.tanh(),
+            Func::Floor => a.floor(),
+            Func::Ceil => a.ceil(),
+            Func::Round => a.round(),
+            Func::Min => a.min(b),
+            Func::Max => a.max(b),
+            Func::Pow => a.powf(b),
+            Func::Fmod => a % b,
+        }
+    }
+}
+
+/// Applies a binary arithmetic operator.
+pub fn apply_binop(op: BinOp, a: f64, b: f64) -> f64 {
+    match op {
+        BinOp::Add => a + b,
+        BinOp::Sub => a - b,
+        BinOp::Mul => a * b,
+        BinOp::Div => a / b,
+        BinOp::Rem => a % b,
+        BinOp::Pow => a.powf(b),
+    }
+}
+
+/// The membership-function shapes of fuzzylite 6.0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShapeKind {
+    Triangle,
+    Trapezoid,
+    Rectangle,
+    Ramp,
+    Discrete,
+    Gaussian,
+    GaussianProduct,
+    Bell,
+    PiShape,
+    SShape,
+    ZShape,
+    Sigmoid,
+    SigmoidDifference,
+    SigmoidProduct,
+    Cosine,
+    Concave,
+    Spike,
+    Binary,
+    Constant,
+    Linear,
+    Function,
+}
+
+/// How a shape's parameters are given.
+pub enum Params {
+    /// A fixed list, named in fuzzylite's order.
+    Fixed(&'static [&'static str]),
+    /// `discrete((x, y), ...)`: two or more points.
+    Points,
+    /// `linear(c1, ..., cn, k)`: one coefficient per input, then a constant.
+    Coefficients,
+    /// `function(formula)`
+    Formula,
+}
+
+impl ShapeKind {
+    pub const ALL: &'static [ShapeKind] = &[
+        ShapeKind::Triangle,
+        ShapeKind::Trapezoid,
+        ShapeKind::Rectangle,
+        ShapeKind::Ramp,
+        ShapeKind::Discrete,
+        ShapeKind::Gaussian,
+        ShapeKind::GaussianProduct,
+        ShapeKind::Bell,
+        ShapeKind::PiShape,
+        ShapeKind::SShape,
+        ShapeKind::ZShape,
+        ShapeKind::Sigmoid,
+        ShapeKind::SigmoidDifference,
+        ShapeKind::SigmoidProduct,
+        ShapeKind::Cosine,
+        ShapeKind::Concave,
+        ShapeKind::Spike,
+        ShapeKind::Binary,
+        ShapeKind::Constant,
+        ShapeKind::Linear,
+        ShapeKind::Function,
+    ];
+
+    /// The `.fz` name.
+    pub fn name(self) -> &'static str {
+        self.info().0
+    }
+
+    /// fuzzylite's class name, as FLL writes it.
+    pub fn fll_name(self) -> &'static str {
+        self.info().1
+    }
+
+    pub fn params(self) -> Params {
+        self.info().2
+    }
+
+    /// Indices of parameters that are positions on the universe (checked against it).
+    pub fn positions(self) -> &'static [usize] {
+        self.info().3
+    }
+
+    pub fn from_name(name: &str) -> Option<ShapeKind> {
+        ShapeKind::ALL.iter().copied().find(|k| k.name() == name)
+    }
+
+    pub fn from_fll_name(name: &str) -> Option<ShapeKind> {
+        ShapeKind::ALL
+            .iter()
+            .copied()
+            .find(|k| k.fll_name() == name)
+    }
+
+    fn info(self) -> (&'static str, &'static str, Params, &'static [usize]) {
+        use Params::*;
+        match self {
+            ShapeKind::Triangle => ("triangle", "Triangle", Fixed(&["a", "b", "c"]), &[0, 1, 2]),
+            ShapeKind::Trapezoid => (
+                "trapezoid",
+                "Trapezoid",
+                Fixed(&["a", "b", "c", "d"]),
+                &[0, 1, 2, 3],
+            ),
+            ShapeKind::Rectangle => ("rectangle", "Rectangle", Fixed(&["start", "end"]), &[0, 1]),
+            ShapeKind::Ramp => ("ramp", "Ramp", Fixed(&["start", "end"]), &[0, 1]),
+            ShapeKind::Discrete => ("discrete", "Discrete", Points, &[]),
+            ShapeKind::Gaussian => (
+                "gaussian",
+                "Gaussian",
+                Fixed(&["mean", "standard_deviation"]),
+                &[0],
+            ),
+            ShapeKind::GaussianProduct => (
+                "gaussian_product",
+                "GaussianProduct",
+                Fixed(&[
+                    "mean_a",
+                    "standard_deviation_a",
+                    "mean_b",
+                    "standard_deviation_b",
+                ]),
+                &[0, 2],
+            ),
+            ShapeKind::Bell => ("bell", "Bell", Fixed(&["center", "width", "slope"]), &[0]),
+            ShapeKind::PiShape => (
+                "pi_shape",
+                "PiShape",
+                Fixed(&["bottom_left", "top_left", "top_right", "bottom_right"]),
+                &[0, 1, 2, 3],
+            ),
+            ShapeKind::SShape => ("s_shape", "SShape", Fixed(&["start", "end"]), &[0, 1]),
+            ShapeKind::ZShape => ("z_shape", "ZShape", Fixed(&["start", "end"]), &[0, 1]),
+            ShapeKind::Sigmoid => ("sigmoid", "Sigmoid", Fixed(&["inflection", "slope"]), &[0]),
+            ShapeKind::SigmoidDifference => (
+                "sigmoid_difference",
+                "SigmoidDifference",
+                Fixed(&["left", "rising", "falling", "right"]),
+                &[0, 3],
+            ),
+            ShapeKind::SigmoidProduct => (
+                "sigmoid_product",
+                "SigmoidProduct",
+                Fixed(&["left", "rising", "falling", "right"]),
+                &[0, 3],
+            ),
+            ShapeKind::Cosine => ("cosine", "Cosine", Fixed(&["center", "width"]), &[0]),
+            ShapeKind::Concave => ("concave", "Concave", Fixed(&["inflection", "end"]), &[0, 1]),
+            ShapeKind::Spike => ("spike", "Spike", Fixed(&["center", "width"]), &[0]),
+            ShapeKind::Binary => ("binary", "Binary", Fixed(&["start", "direction"]), &[0]),
+            ShapeKind::Constant => ("constant", "Constant", Fixed(&["value"]), &[]),
+            ShapeKind::Linear => ("linear", "Linear", Coefficients, &[]),
+            ShapeKind::Function => ("function", "Function", Formula, &[]),
+        }
+    }
+}
+
+/// Triangular norms (conjunction, implication).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TNorm {
+    Minimum,
+    AlgebraicProduct,
+    BoundedDifference,
+    DrasticProduct,
+    EinsteinProduct,
+    HamacherProduct,
+    NilpotentMinimum,
+}
+
+impl TNorm {
+    pub const ALL: &'static [(&'static str, &'static str, TNorm)] = &[
+        ("minimum", "Minimum", TNorm::Minimum),
+        (
+            "algebraic_product",
+            "AlgebraicProduct",
+            TNorm::AlgebraicProduct,
+        ),
+        (
+            "bounded_difference",
+            "BoundedDifference",
+            TNorm::BoundedDifference,
+        ),
+        ("drastic_product", "DrasticProduct", TNorm::DrasticProduct),
+        (
+            "einstein_product",
+            "EinsteinProduct",
+            TNorm::EinsteinProduct,
+        ),
+        (
+            "hamacher_product",
+            "HamacherProduct",
+            TNorm::HamacherProduct,
+        ),
+        (
+            "nilpotent_minimum",
+            "NilpotentMinimum",
+            TNorm::NilpotentMinimum,
+        ),
+    ];
+
+    pub fn name(self) -> &'static str {
+        TNorm::ALL
+            .iter()
+            .find(|e| e.2 == self)
+            .map(|e| e.0)
+            .unwrap_or("?")
+    }
+
+    pub fn fll_name(self) -> &'static str {
+        TNorm::ALL
+            .iter()
+            .find(|e| e.2 == self)
+            .map(|e| e.1)
+            .unwrap_or("?")
+    }
+}
+
+/// Triangular conorms (disjunction, aggregation).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SNorm {
+    Maximum,
+    AlgebraicSum,
+    BoundedSum,
+    DrasticSum,
+    EinsteinSum,
+    HamacherSum,
+    NilpotentMaximum,
+    NormalizedSum,
+    UnboundedSum,
+}
+
+impl SNorm {
+    pub const ALL: &'static [(&'static str, &'static str, SNorm)] = &[
+        ("maximum", "Maximum", SNorm::Maximum),
+        ("algebraic_sum", "AlgebraicSum", SNorm::AlgebraicSum),
+        ("bounded_sum", "BoundedSum", SNorm::BoundedSum),
+        ("drastic_sum", "DrasticSum", SNorm::DrasticSum),
+        ("einstein_sum", "EinsteinSum", SNorm::EinsteinSum),
+        ("hamacher_sum", "HamacherSum", SNorm::HamacherSum),
+        (
+            "nilpotent_maximum",
+            "NilpotentMaximum",
+            SNorm::NilpotentMaximum,
+        ),
+        ("normalized_sum", "NormalizedSum", SNorm::NormalizedSum),
+        ("unbounded_sum", "UnboundedSum", SNorm::UnboundedSum),
+    ];
+
+    pub fn name(self) -> &'static str {
+        SNorm::ALL
+            .iter()
+            .find(|e| e.2 == self)
+            .map(|e| e.0)
+            .unwrap_or("?")
+    }
+
+    pub fn fll_name(self) -> &'static str {
+        SNorm::ALL
+            .iter()
+            .find(|e| e.2 == self)
+            .map(|e| e.1)
+            .unwrap_or("?")
+    }
+}
+
+/// Comparison of a threshold activation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+pub enum Comparison {
+    Lt,
+    Le,
+    Eq,
+    Ne,
+    Ge,
+    Gt,
+}
+
+impl Comparison {
+    pub const ALL: &'static [(&'static str, Comparison)] = &[
+        ("<", Comparison::Lt),
+        ("<=", Comparison::Le),
+        ("==", Comparison::Eq),
+        ("!=", Comparison::Ne),
+        (">=", Comparison::Ge),
+        (">", Comparison::Gt),
+    ];
+
+    pub fn symbol(self) -> &'static str {
+        Comparison::ALL
+            .iter()
+            .find(|e| e.1 == self)
+            .map(|e| e.0)
+            .unwrap_or("?")
+    }
+}
+
+/// How a rule block activates its rules.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Activation {
+    /// Every rule with a non-zero activation degree.
+    General,
+    /// The first `n` rules in order whose degree is at least `threshold`.
+    First { n: u32, threshold: f64 },
+    /// The last `n` rules in order whose degree is at least `threshold`.
+    Last { n: u32, threshold: f64 },
+    /// The `n` rules of highest degree.
+    Highest { n: u32 },
+    /// The `n` rules of lowest non-zero degree.
+    Lowest { n: u32 },
+    /// Degrees divided by their sum.
+    Proportional,
+    /// Rules whose degree compares so with `threshold`.
+    Threshold {
+        comparison: Comparison,
+        threshold: f64,
+    },
+}
+
+impl Activation {
+    pub const NAMES: &'static [&'static str] = &[
+        "general",
+        "first",
+        "last",
+        "highest",
+        "lowest",
+        "proportional",
+        "threshold",
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Activation::General => "general",
+            Activation::First { .. } => "first",
+            Activation::Last { .. } => "last",
+            Activation::Highest { .. } => "highest",
+            Activation::Lowest { .. } => "lowest",
+            Activation::Proportional => "proportional",
+            Activation::Threshold { .. } => "threshold",
+        }
+    }
+}
+
+/// The kind of a weighted defuzzifier.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WeightedKind {
+    Automatic,
+    TakagiSugeno,
+    Tsukamoto,
+}
+
+impl WeightedKind {
+    pub const ALL: &'static [(&'static str, &'static str, WeightedKind)] = &[
+        ("automatic", "Automatic", WeightedKind::Automatic),
+        ("takagi_sugeno", "TakagiSugeno", WeightedKind::TakagiSugeno),
+        ("tsukamoto", "Tsukamoto", WeightedKind::Tsukamoto),
+    ];
+}
+
+/// How an output's aggregate becomes a number.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Defuzzifier {
+    /// `resolution: None` is exact under the default profile, 100 under fuzzylite6.
+    Centroid {
+        resolution: Option<u32>,
+    },
+    Bisector {
+        resolution: Option<u32>,
+    },
+    MeanOfMaximum {
+        resolution: Option<u32>,
+    },
+    SmallestOfMaximum {
+        resolution: Option<u32>,
+    },
+    LargestOfMaximum {
+        resolution: Option<u32>,
+    },
+    WeightedAverage {
+        kind: WeightedKind,
+    },
+    WeightedSum {
+        kind: WeightedKind,
+    },
+}
+
+impl Defuzzifier {
+    pub const NAMES: &'static [(&'static str, &'static str)] = &[
+        ("centroid", "Centroid"),
+        ("bisector", "Bisector"),
+        ("mean_of_maximum", "MeanOfMaximum"),
+        ("smallest_of_maximum", "SmallestOfMaximum"),
+        ("largest_of_maximum", "LargestOfMaximum"),
+        ("weighted_average", "WeightedAverage"),
+        ("weighted_sum", "WeightedSum"),
+    ];
+
+    /// The integral defuzzifier `name` with `resolution`, or a weighted one of `kind`.
+    pub fn from_name(name: &str, resolution: Option<u32>, kind: WeightedKind) -> Option<Self> {
+        Some(match name {
+            "centroid" => Defuzzifier::Centroid { resolution },
+            "bisector" => Defuzzifier::Bisector { resolution },
+            "mean_of_maximum" => Defuzzifier::MeanOfMaximum { resolution },
+            "smallest_of_maximum" => Defuzzifier::SmallestOfMaximum { resolution },
+            "largest_of_maximum" => Defuzzifier::LargestOfMaximum { resolution },
+            "weighted_average" => Defuzzifier::WeightedAverage { kind },
+            "weighted_sum" => Defuzzifier::WeightedSum { kind },
+            _ => return None,
+        })
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Defuzzifier::Centroid { .. } => "centroid",
+            Defuzzifier::Bisector { .. } => "bisector",
+            Defuzzifier::MeanOfMaximum { .. } => "mean_of_maximum",
+            Defuzzifier::SmallestOfMaximum { .. } => "smallest_of_maximum",
+            Defuzzifier::LargestOfMaximum { .. } => "largest_of_maximum",
+            Defuzzifier::WeightedAverage { .. } => "weighted_average",
+            Defuzzifier::WeightedSum { .. } => "weighted_sum",
+        }
+    }
+
+    /// Whether it integrates over the universe (as opposed to weighting terms).
+    pub fn is_integral(self) -> bool {
+        !matches!(
+            self,
+            Defuzzifier::WeightedAverage { .. } | Defuzzifier::WeightedSum { .. }
+        )
+    }
+}
+
+/// A rule block with its operators resolved.
+#[derive(Debug, Clone, Serialize)]
+pub struct RuleBlock {
+    pub name: Option<String>,
+    pub enabled: bool,
+    /// `None` is fuzzylite's `none`: the block may not use `and`.
+    pub conjunction: Option<TNorm>,
+    pub disjunction: Option<SNorm>,
+    pub implication: Option<TNorm>,
+    pub activation: Activation,
+    pub rules: Vec<Rule>,
+    pub span: Span,
+}
+
+/// `if CONDITION then CONCLUSIONS with WEIGHT`
+#[derive(Debug, Clone, Serialize)]
+pub struct Rule {
+    pub condition: Condition,
+    pub conclusions: Vec<Conclusion>,
+    pub weight: f64,
+    pub span: Span,
+}
+
+/// A rule's condition, names resolved.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum Condition {
+    /// `VAR is HEDGE* TERM`; `term` is `None` after `any`.
+    Prop {
+        var: VarRef,
+        hedges: Vec<Hedge>,
+        term: Option<TermId>,
+    },
+    Not(Box<Condition>),
+    And(Box<Condition>, Box<Condition>),
+    Or(Box<Condition>, Box<Condition>),
+    /// A table row of `*` cells only: always 1.
+    Always,
+}
+
+/// What a rule concludes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum Conclusion {
+    /// `steering is very F`
+    Term {
+        output: OutputId,
+        hedges: Vec<Hedge>,
+        term: TermId,
+    },
+    /// A context's behaviour: `then goal_reaching`.
+    Behaviour(BehaviourId),
+}
+
+/// A supervisor's behaviour, its file checked.
+#[derive(Debug, Clone, Serialize)]
+pub struct Behaviour {
+    pub name: String,
+    /// The path as resolved against the supervisor's own.
+    pub path: String,
+    pub model: Box<Model>,
+    pub span: Span,
+}

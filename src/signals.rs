@@ -1,0 +1,24 @@
+//! The robot signals a behaviour's or supervisor's inputs bind to, by name (the command
+//! line contract): what each measures and the unit the simulator provides it in.
+
+use crate::units::Unit;
+
+/// Signals other than `prev_<output>`, with the unit the robot reports them in.
+pub const SIGNALS: &[(&str, Unit)] = &[
+    ("distance", Unit::M),
+    ("theta_error", Unit::Deg),
+    ("FL", Unit::M),
+    ("FR", Unit::M),
+    ("LU", Unit::M),
+    ("RU", Unit::M),
+    ("LD", Unit::M),
+    ("RD", Unit::M),
+];
+
+/// The prefix of memory signals: `prev_steering` is the previous step's `steering`.
+pub const PREV_PREFIX: &str = "prev_";
+
+/// The unit the simulator provides signal `name` in, if it is a fixed signal.
+pub fn signal_unit(name: &str) -> Option<Unit> {
+    SIGNALS.iter().find(|(n, _)| *n == name).map(|(_, u)| *u)
+}
