@@ -169,14 +169,17 @@ Example: a file saved as Latin-1 containing `input d: 0 .. 5 m { près = ... }`.
 
 Fix: save the file as UTF-8; names themselves are ASCII letters, digits and `_`."#;
 
-const E003: &str = r#"Parentheses nest deeper than 64 levels. fzc refuses such input rather than risk
-exhausting the stack; no hand-written rule needs it.
+const E003: &str = r#"Parentheses, braces and prefix operators (`not`, a sign, `^`) nest deeper than
+64 levels, or a condition joins more than 256 propositions with `and` and `or`.
+fzc refuses such input rather than risk exhausting the stack; no hand-written
+rule needs it.
 
 Example:
 
     if ((((((((((((((((((((((((((((((((((( ... a is b ... ))))))))) then ...
 
-Fix: simplify the expression; `and` and `or` chains need no parentheses."#;
+Fix: simplify the expression, or split the rule; a table states many situations
+without long conditions."#;
 
 const E004: &str = r#"The file is larger than 16 MiB, the most fzc reads as one .fz file.
 
@@ -338,8 +341,12 @@ Fix: give the variable a unit of the signal's dimension (m, cm or mm here);
 values are converted between units of one dimension."#;
 
 const E025: &str = r#"A value is not what its place accepts: a parameter that is not a constant
-number, a weight or height outside [0, 1], a resolution that is not a whole number
-of at least 1, a universe bound or default that is not a number.
+number, a width or deviation of 0, a weight or height outside [0, 1], a height on
+a constant, linear or function term, a resolution that is not a whole number of
+at least 1, a universe bound or default that is not a number, a `threshold`
+activation without its comparison. Operators a conclusion needs count too: an
+output that rules conclude needs a defuzzifier, an integrating defuzzifier needs
+an aggregation, and a rule block concluding such an output needs an implication.
 
 Example:
 
@@ -464,8 +471,9 @@ Example:
 
 Fix: widen the neighbouring terms so that they overlap."#;
 
-const W005: &str = r#"The same rule, or the same table combination with the same outputs, is given
-twice. The second changes nothing but the time to evaluate.
+const W005: &str = r#"The same rule, or the same table row, is given twice. Under maximum
+aggregation the second changes nothing; under other aggregations and weighted
+defuzzifiers it counts the conclusion twice. Either way it is rarely meant.
 
 Example:
 

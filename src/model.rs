@@ -267,6 +267,18 @@ impl Func {
     }
 }
 
+/// A number as messages and listings print it: the shortest text that reads back as the
+/// same `f64`, with `nan`, `inf` and `-inf`.
+pub fn format_number(v: f64) -> String {
+    if v.is_nan() {
+        "nan".into()
+    } else if v.is_infinite() {
+        if v > 0.0 { "inf" } else { "-inf" }.into()
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Applies a binary arithmetic operator.
 pub fn apply_binop(op: BinOp, a: f64, b: f64) -> f64 {
     match op {

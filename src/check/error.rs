@@ -62,6 +62,8 @@ pub enum Error {
         current: Span,
     },
     ParameterCount {
+        /// Whether to remind that a height is written after the call.
+        height_note: bool,
         shape: String,
         expected: String,
         found: usize,
@@ -133,6 +135,8 @@ pub enum Error {
     UseCycle {
         chain: Vec<String>,
         span: Span,
+        /// The other `use`s of the cycle.
+        earlier: Vec<Span>,
     },
     BehaviourName {
         expected: String,
@@ -162,6 +166,8 @@ pub enum Error {
         span: Span,
     },
     RepeatedRule {
+        /// `rule` or `row`.
+        what: &'static str,
         first: Span,
         second: Span,
     },
@@ -171,14 +177,14 @@ pub enum Error {
     },
 }
 
-/// A number as messages print it: short, exact for the values people write.
-pub fn num(v: f64) -> String {
-    if v.is_nan() {
-        "nan".into()
-    } else if v.is_infinite() {
-        if v > 0.0 { "inf" } else { "-inf" }.into()
+pub use crate::model::format_number as num;
+
+/// `a` or `an` before a word.
+fn article(word: &str) -> &'static str {
+    if word.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
     } else {
-        format!("{v}")
+        "a"
     }
 }
 
@@ -229,22 +235,33 @@ impl From<Error> for Diagnostic {
             )
             .with_label("defined again here")
             .with_secondary(previous, "first defined here")
-            .with_help(format!("rename or remove one of the two {what}s")),
+            .with_help(format!(
+                "rename or remove one of the two, so that one {what} remains"
+            )),
             Error::ParameterCount {
+                height_note,
                 shape,
                 expected,
                 found,
                 span,
-            } => Diagnostic::new(
-                Code::ParameterCount,
-                span,
-                format!(
-                    "`{shape}` takes {expected}, but {found} {} given",
-                    if found == 1 { "was" } else { "were" }
-                ),
-            )
-            .with_label(format!("{found} given"))
-            .with_note("a term's height is written after the call: `triangle(0, 1, 2) height 0.5`"),
+            } => {
+                let d = Diagnostic::new(
+                    Code::ParameterCount,
+                    span,
+                    format!(
+                        "`{shape}` takes {expected}, but {found} {} given",
+                        if found == 1 { "was" } else { "were" }
+                    ),
+                )
+                .with_label(format!("{found} given"));
+                if height_note {
+                    d.with_note(
+                        "a term's height is written after the call: `triangle(0, 1, 2) height 0.5`",
+                    )
+                } else {
+                    d
+                }
+            }
             Error::ParameterOrder {
                 shape,
                 detail,
@@ -271,7 +288,11 @@ impl From<Error> for Diagnostic {
                     span,
                     format!("the universe `{} .. {}` is {what}", num(lo), num(hi)),
                 )
-                .with_label("the low bound must be below the high bound");
+                .with_label(if what == "not finite" {
+                    "both bounds must be finite numbers"
+                } else {
+                    "the low bound must be below the high bound"
+                });
                 if what == "reversed" {
                     d = d.with_help(format!("write `{} .. {}`", num(hi), num(lo)));
                 }
@@ -317,7 +338,7 @@ impl From<Error> for Diagnostic {
             } => Diagnostic::new(
                 Code::MisplacedItem,
                 span,
-                format!("a {kind} cannot hold {item}"),
+                format!("{} {kind} cannot hold {item}", article(kind)),
             )
             .with_label("not allowed here")
             .with_help(help),
@@ -329,9 +350,13 @@ impl From<Error> for Diagnostic {
             } => Diagnostic::new(
                 Code::WrongFileKind,
                 span,
-                format!("\"{path}\" is a {found}, but a {expected} is needed here"),
+                format!(
+                    "\"{path}\" is {} {found}, but {} {expected} is needed here",
+                    article(found),
+                    article(expected)
+                ),
             )
-            .with_label(format!("expected a {expected}")),
+            .with_label(format!("expected {} {expected}", article(expected))),
             Error::TableIncomplete {
                 span,
                 missing,
@@ -361,7 +386,7 @@ impl From<Error> for Diagnostic {
             } => Diagnostic::new(
                 Code::TableContradiction,
                 second,
-                format!("two rows give different outputs for {combination}"),
+                format!("two rows give different outputs for `{combination}`"),
             )
             .with_label("this row")
             .with_secondary(first, "contradicts this row"),
@@ -386,13 +411,27 @@ impl From<Error> for Diagnostic {
             )
             .with_label("named here")
             .with_note("paths are relative to the file that names them"),
-            Error::UseCycle { chain, span } => Diagnostic::new(
-                Code::UseCycle,
+            Error::UseCycle {
+                chain,
                 span,
-                "these modules use each other in a cycle",
-            )
-            .with_label("this `use` closes the cycle")
-            .with_note(format!("cycle: {}", chain.join(" -> "))),
+                earlier,
+            } => {
+                let mut d = Diagnostic::new(
+                    Code::UseCycle,
+                    span,
+                    if chain.len() <= 2 {
+                        "this module uses itself"
+                    } else {
+                        "these modules use each other in a cycle"
+                    },
+                )
+                .with_label("this `use` closes the cycle")
+                .with_note(format!("cycle: {}", chain.join(" -> ")));
+                for e in earlier {
+                    d = d.with_secondary(e, "part of the cycle");
+                }
+                d
+            }
             Error::BehaviourName {
                 expected,
                 found,
@@ -409,12 +448,17 @@ impl From<Error> for Diagnostic {
                 format!("term `{term}` of `{var}` is never used"),
             )
             .with_label("no rule uses it"),
-            Error::UnusedVariable { name, what, span } => Diagnostic::new(
-                Code::UnusedVariable,
-                span,
-                format!("{what} `{name}` is never used"),
-            )
-            .with_label("no rule uses it"),
+            Error::UnusedVariable { name, what, span } => {
+                let (message, label) = if what == "output" {
+                    (
+                        format!("output `{name}` is never set"),
+                        "no rule concludes it",
+                    )
+                } else {
+                    (format!("{what} `{name}` is never used"), "no rule reads it")
+                };
+                Diagnostic::new(Code::UnusedVariable, span, message).with_label(label)
+            }
             Error::OutsideUniverse {
                 param,
                 value,
@@ -445,11 +489,17 @@ impl From<Error> for Diagnostic {
                 .with_label("a value there fires no rule")
                 .with_help("widen the neighbouring terms so that they overlap")
             }
-            Error::RepeatedRule { first, second } => {
-                Diagnostic::new(Code::RepeatedRule, second, "this rule is given twice")
-                    .with_label("repeated here")
-                    .with_secondary(first, "first given here")
-            }
+            Error::RepeatedRule {
+                what,
+                first,
+                second,
+            } => Diagnostic::new(
+                Code::RepeatedRule,
+                second,
+                format!("this {what} is given twice"),
+            )
+            .with_label("repeated here")
+            .with_secondary(first, "first given here"),
             Error::UnusedBehaviour { name, span } => Diagnostic::new(
                 Code::UnusedBehaviour,
                 span,

@@ -81,6 +81,7 @@ pub fn check_file(path: &str, loader: &mut dyn Loader) -> Result<Checked, String
         diags: Vec::new(),
         cache: HashMap::new(),
         stack: Vec::new(),
+        entered_at: Vec::new(),
     };
     let model = session.check_bytes(path, bytes);
     let root = FileId(0);
@@ -91,6 +92,8 @@ pub fn check_file(path: &str, loader: &mut dyn Loader) -> Result<Checked, String
         d.severity == Severity::Error || d.primary_span().is_none_or(|s| s.file == root)
     });
     diag::sort(&mut diagnostics);
+    // A module's problem is found again by each file that uses it: report it once.
+    diagnostics.dedup();
     let has_errors = diagnostics.iter().any(|d| d.is_error());
     Ok(Checked {
         model: if has_errors { None } else { model },
@@ -121,6 +124,22 @@ impl Loader for RootLoader<'_> {
             Ok(self.text.to_vec())
         } else {
             self.rest.read(path)
+        }
+    }
+}
+
+/// An IO error in words, without the operating system's error number.
+pub fn io_reason(e: &std::io::Error) -> String {
+    match e.kind() {
+        std::io::ErrorKind::NotFound => "no such file".into(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".into(),
+        std::io::ErrorKind::IsADirectory => "it is a directory".into(),
+        _ => {
+            let s = e.to_string();
+            match s.find(" (os error") {
+                Some(i) => s[..i].to_string(),
+                None => s,
+            }
         }
     }
 }
@@ -167,6 +186,8 @@ struct Session<'a> {
     cache: HashMap<String, Option<Rc<Model>>>,
     /// The files being checked, outermost first, for cycle detection.
     stack: Vec<String>,
+    /// Where each file on the stack after the first was named.
+    entered_at: Vec<Span>,
 }
 
 impl Session<'_> {
@@ -180,14 +201,25 @@ impl Session<'_> {
         if let Some(i) = self.stack.iter().position(|p| *p == key) {
             let mut chain = self.stack[i..].to_vec();
             chain.push(key);
-            self.error(Error::UseCycle { chain, span: at });
+            // The `use`s that led from the first file of the cycle to this one.
+            let earlier = self.entered_at[i..].to_vec();
+            self.error(Error::UseCycle {
+                chain,
+                span: at,
+                earlier,
+            });
             return None;
         }
         if let Some(done) = self.cache.get(&key) {
             return done.clone();
         }
         let model = match self.loader.read(path) {
-            Ok(bytes) => self.check_bytes(path, bytes).map(Rc::new),
+            Ok(bytes) => {
+                self.entered_at.push(at);
+                let m = self.check_bytes(path, bytes).map(Rc::new);
+                self.entered_at.pop();
+                m
+            }
             Err(reason) => {
                 self.error(Error::MissingFile {
                     path: path.to_string(),
@@ -262,6 +294,13 @@ struct FileChecker<'s, 'a> {
     used_terms: HashSet<(VarRef, TermId)>,
     used_vars: HashSet<VarRef>,
     used_behaviours: HashSet<BehaviourId>,
+    /// Outputs some conclusion sets (reading one in a condition does not count).
+    set_outputs: HashSet<OutputId>,
+    /// Behaviours whose entry failed: contexts naming them are not reported again.
+    failed_behaviours: HashSet<String>,
+    /// Errors reported while checking this file, so that warnings about unused items,
+    /// which such errors often cause, are left out.
+    errors: usize,
     /// Formulas of `function` terms, resolved once every variable is known.
     pending_formulas: Vec<(VarRef, TermId, &'s ast::Expr)>,
     /// `linear` terms, whose coefficient count depends on the number of inputs.
@@ -286,6 +325,9 @@ impl<'s, 'a> FileChecker<'s, 'a> {
             used_terms: HashSet::new(),
             used_vars: HashSet::new(),
             used_behaviours: HashSet::new(),
+            set_outputs: HashSet::new(),
+            failed_behaviours: HashSet::new(),
+            errors: 0,
             pending_formulas: Vec::new(),
             pending_linear: Vec::new(),
             broken_vars: HashSet::new(),
@@ -293,7 +335,11 @@ impl<'s, 'a> FileChecker<'s, 'a> {
     }
 
     fn error(&mut self, e: Error) {
-        self.session.error(e);
+        let d: Diagnostic = e.into();
+        if d.is_error() {
+            self.errors += 1;
+        }
+        self.session.diags.push(d);
     }
 
     fn kind_name(&self) -> &'static str {
@@ -338,9 +384,13 @@ impl<'s, 'a> FileChecker<'s, 'a> {
         for item in &file.items {
             if let ast::Item::Behaviours(b) = item {
                 if self.file.kind != ast::FileKind::Supervisor {
+                    let keyword = Span {
+                        end: b.span.start + "behaviours".len() as u32,
+                        ..b.span
+                    };
                     self.misplaced(
                         "a `behaviours` block",
-                        b.span,
+                        keyword,
                         "only a supervisor names behaviours",
                     );
                     continue;
@@ -401,9 +451,8 @@ impl<'s, 'a> FileChecker<'s, 'a> {
             }
         }
         self.duplicate_block_names();
-        if self.file.kind != ast::FileKind::Module {
-            self.report_unused();
-        }
+        self.operators_needed();
+        self.report_unused();
         Model {
             kind: file.kind,
             name: file.name.name.clone(),
@@ -540,6 +589,8 @@ impl<'s, 'a> FileChecker<'s, 'a> {
     fn behaviours_block(&mut self, block: &ast::BehavioursBlock) {
         for entry in &block.entries {
             let path = resolve_path(&self.path, &entry.path);
+            // Until it checks, the name stands for a failed behaviour.
+            self.failed_behaviours.insert(entry.name.name.clone());
             let Some(model) = self.session.check_named(&path, entry.path_span) else {
                 continue;
             };
@@ -560,6 +611,7 @@ impl<'s, 'a> FileChecker<'s, 'a> {
                 });
                 continue;
             }
+            self.failed_behaviours.remove(&entry.name.name);
             let id = BehaviourId(self.behaviours.len() as u32);
             if self.bind(
                 &entry.name.name,

@@ -9,6 +9,14 @@ use crate::model::*;
 use crate::source::Span;
 use crate::syntax::ast;
 
+/// A table row that checked: per input, `None` for `*` or the cell's hedges and term;
+/// then its conclusions.
+type CheckedRow<'t> = (
+    &'t ast::TableRow,
+    Vec<Option<(Vec<Hedge>, TermId)>>,
+    Vec<Conclusion>,
+);
+
 /// The largest number of input combinations a table's completeness check enumerates.
 const MAX_TABLE_COMBINATIONS: usize = 1 << 24;
 
@@ -52,9 +60,21 @@ impl FileChecker<'_, '_> {
             }
             seen.push((key, span));
             match opt {
-                ast::BlockOption::Conjunction(n) => out.conjunction = self.tnorm(n),
-                ast::BlockOption::Disjunction(n) => out.disjunction = self.snorm(n),
-                ast::BlockOption::Implication(n) => out.implication = self.tnorm(n),
+                ast::BlockOption::Conjunction(n) => {
+                    if let Ok(v) = self.tnorm(n) {
+                        out.conjunction = v;
+                    }
+                }
+                ast::BlockOption::Disjunction(n) => {
+                    if let Ok(v) = self.snorm(n) {
+                        out.disjunction = v;
+                    }
+                }
+                ast::BlockOption::Implication(n) => {
+                    if let Ok(v) = self.tnorm(n) {
+                        out.implication = v;
+                    }
+                }
                 ast::BlockOption::Activation { name, args, span } => {
                     if let Some(a) = self.activation(name, args, *span) {
                         out.activation = a;
@@ -73,6 +93,7 @@ impl FileChecker<'_, '_> {
                             Some(first) => {
                                 let first = *first;
                                 self.error(Error::RepeatedRule {
+                                    what: "rule",
                                     first,
                                     second: r.span,
                                 });
@@ -130,6 +151,7 @@ impl FileChecker<'_, '_> {
                 _ => "at most two arguments (the number of rules and a threshold)".to_string(),
             };
             self.error(Error::ParameterCount {
+                height_note: false,
                 shape: name.name.clone(),
                 expected,
                 found: args.len(),
@@ -172,7 +194,7 @@ impl FileChecker<'_, '_> {
                 Some((v, s)) => {
                     this.error(Error::InvalidValue {
                         message: format!(
-                            "the number of rules must be a whole number, not {}",
+                            "the number of rules must be a whole number of at least 0, not {}",
                             super::error::num(*v)
                         ),
                         span: *s,
@@ -199,6 +221,16 @@ impl FileChecker<'_, '_> {
                 }
             }
         };
+        if name.name == "threshold" && comparison.is_none() && numbers.len() > 1 {
+            self.error(Error::InvalidValue {
+                message:
+                    "`threshold` takes a comparison and a threshold, such as `threshold(>=, 0.5)`"
+                        .into(),
+                span: numbers[0].1,
+                label: "expected a comparison such as `>=`".into(),
+            });
+            return None;
+        }
         Some(match name.name.as_str() {
             "general" => Activation::General,
             "proportional" => Activation::Proportional,
@@ -437,6 +469,7 @@ impl FileChecker<'_, '_> {
                     });
                     None
                 }
+                None if self.failed_behaviours.contains(&c.target.name) => None,
                 None => {
                     let candidates = self.behaviours.iter().map(|b| b.name.clone()).collect();
                     self.error(Error::Unknown {
@@ -461,6 +494,7 @@ impl FileChecker<'_, '_> {
         let hedges = self.hedges(&c.hedges, Some(term_name), c.span)?;
         let term = self.resolve_term(VarRef::Output(output), term_name)?;
         self.used_vars.insert(VarRef::Output(output));
+        self.set_outputs.insert(output);
         self.used_terms.insert((VarRef::Output(output), term));
         Some(Conclusion::Term {
             output,
@@ -498,6 +532,7 @@ impl FileChecker<'_, '_> {
             match self.resolve_output(name) {
                 Some(o) => {
                     self.used_vars.insert(VarRef::Output(o));
+                    self.set_outputs.insert(o);
                     outputs.push(o);
                 }
                 None => header_ok = false,
@@ -513,11 +548,7 @@ impl FileChecker<'_, '_> {
             header_ok = false;
         }
         // Each valid row: per input, `None` for `*` or the cell's hedges and term.
-        let mut rows: Vec<(
-            &ast::TableRow,
-            Vec<Option<(Vec<Hedge>, TermId)>>,
-            Vec<Conclusion>,
-        )> = Vec::new();
+        let mut rows: Vec<CheckedRow> = Vec::new();
         let mut all_rows_ok = true;
         for row in &t.rows {
             if row.inputs.len() != t.inputs.len() || row.outputs.len() != t.outputs.len() {
@@ -600,16 +631,7 @@ impl FileChecker<'_, '_> {
     }
 
     /// Lists combinations no row covers, and rows that cover one combination differently.
-    fn table_coverage(
-        &mut self,
-        t: &ast::Table,
-        inputs: &[VarRef],
-        rows: &[(
-            &ast::TableRow,
-            Vec<Option<(Vec<Hedge>, TermId)>>,
-            Vec<Conclusion>,
-        )],
-    ) {
+    fn table_coverage(&mut self, t: &ast::Table, inputs: &[VarRef], rows: &[CheckedRow]) {
         let sizes: Vec<usize> = inputs.iter().map(|v| self.var(*v).terms.len()).collect();
         let total = sizes.iter().try_fold(1usize, |acc, s| acc.checked_mul(*s));
         let Some(total) = total.filter(|t| *t <= MAX_TABLE_COMBINATIONS) else {
@@ -622,50 +644,62 @@ impl FileChecker<'_, '_> {
         let mut first_row = vec![NONE; total];
         let mut reported: HashSet<(u32, u32)> = HashSet::new();
         let mut problems = Vec::new();
-        let mut combo = vec![0usize; sizes.len()];
         for (ri, (row, cells, conclusions)) in rows.iter().enumerate() {
-            // Odometer over the row's cells: a fixed term, or every term for `*`.
-            let fixed: Vec<Option<usize>> = cells
+            // The terms each cell covers: all for `*`; for a cell under an odd number of
+            // `not`s, every term but its own; otherwise its own.
+            let choices: Vec<Vec<usize>> = cells
                 .iter()
-                .map(|c| c.as_ref().map(|(_, t)| t.0 as usize))
+                .zip(&sizes)
+                .map(|(c, &n)| match c {
+                    None => (0..n).collect(),
+                    Some((h, t)) if h.iter().filter(|h| **h == Hedge::Not).count() % 2 == 1 => {
+                        (0..n).filter(|k| *k != t.0 as usize).collect()
+                    }
+                    Some((_, t)) => vec![t.0 as usize],
+                })
                 .collect();
-            for (k, f) in fixed.iter().enumerate() {
-                combo[k] = f.unwrap_or(0);
+            if choices.iter().any(|c| c.is_empty()) {
+                continue;
             }
-            let free: Vec<usize> = (0..fixed.len()).filter(|k| fixed[*k].is_none()).collect();
+            let mut pick = vec![0usize; sizes.len()];
             loop {
-                let index = combo
+                let index = pick
                     .iter()
+                    .zip(&choices)
                     .zip(&sizes)
-                    .fold(0usize, |acc, (c, s)| acc * s + c);
+                    .fold(0usize, |acc, ((p, c), s)| acc * s + c[*p]);
                 let prev = first_row[index];
                 if prev == NONE {
                     first_row[index] = ri as u32;
                 } else if reported.insert((prev, ri as u32)) {
                     let (prow, pcells, pconc) = &rows[prev as usize];
-                    let same = pconc == conclusions && same_hedges(pcells, cells);
-                    problems.push(if same {
-                        Error::RepeatedRule {
-                            first: prow.span,
-                            second: row.span,
-                        }
-                    } else {
-                        Error::TableContradiction {
+                    if pconc != conclusions {
+                        let combo: Vec<usize> =
+                            pick.iter().zip(&choices).map(|(p, c)| c[*p]).collect();
+                        problems.push(Error::TableContradiction {
                             combination: self.combination_text(inputs, &combo),
                             first: prow.span,
                             second: row.span,
-                        }
-                    });
+                        });
+                    } else if pcells == cells {
+                        problems.push(Error::RepeatedRule {
+                            what: "row",
+                            first: prow.span,
+                            second: row.span,
+                        });
+                    }
                 }
-                // Advance the odometer over the `*` positions only.
+                // Advance the odometer.
+                let mut k = pick.len();
                 let mut advanced = false;
-                for &k in free.iter().rev() {
-                    combo[k] += 1;
-                    if combo[k] < sizes[k] {
+                while k > 0 {
+                    k -= 1;
+                    pick[k] += 1;
+                    if pick[k] < choices[k].len() {
                         advanced = true;
                         break;
                     }
-                    combo[k] = 0;
+                    pick[k] = 0;
                 }
                 if !advanced {
                     break;
@@ -708,11 +742,64 @@ impl FileChecker<'_, '_> {
     }
 }
 
-fn same_hedges(a: &[Option<(Vec<Hedge>, TermId)>], b: &[Option<(Vec<Hedge>, TermId)>]) -> bool {
-    a.iter().zip(b).all(|(x, y)| match (x, y) {
-        (Some((h1, _)), Some((h2, _))) => h1 == h2,
-        _ => true,
-    })
+impl FileChecker<'_, '_> {
+    /// Operators an output's defuzzification needs: fuzzylite stops with an error at the
+    /// first evaluation without them; here the file does not check.
+    pub(super) fn operators_needed(&mut self) {
+        let mut problems = Vec::new();
+        for (o, out) in self.outputs.iter().enumerate() {
+            if !self.set_outputs.contains(&OutputId(o as u32)) {
+                continue;
+            }
+            match out.defuzzifier {
+                None => problems.push(Error::InvalidValue {
+                    message: format!("rules conclude `{}`, but it has `defuzzify none`", out.var.name),
+                    span: out.var.span,
+                    label: "needs a defuzzifier".into(),
+                }),
+                Some(d) if d.is_integral() && out.aggregation.is_none() => problems.push(Error::InvalidValue {
+                    message: format!(
+                        "`{}` integrates its fuzzy set ({}), which needs an aggregation, not `aggregate none`",
+                        out.var.name,
+                        d.name()
+                    ),
+                    span: out.var.span,
+                    label: "needs an aggregation such as `maximum`".into(),
+                }),
+                _ => {}
+            }
+        }
+        for b in &self.blocks {
+            if b.implication.is_some() {
+                continue;
+            }
+            let integral = b
+                .rules
+                .iter()
+                .flat_map(|r| &r.conclusions)
+                .find_map(|c| match c {
+                    Conclusion::Term { output, .. } => {
+                        let out = &self.outputs[output.0 as usize];
+                        out.defuzzifier
+                            .filter(|d| d.is_integral())
+                            .map(|_| out.var.name.clone())
+                    }
+                    Conclusion::Behaviour(_) => None,
+                });
+            if let Some(name) = integral {
+                problems.push(Error::InvalidValue {
+                    message: format!(
+                        "this rule block has `implication none`, but concludes `{name}`, whose defuzzifier integrates"
+                    ),
+                    span: b.span,
+                    label: "needs an implication such as `minimum`".into(),
+                });
+            }
+        }
+        for p in problems {
+            self.error(p);
+        }
+    }
 }
 
 /// The condition of a table row: its non-`*` cells joined by `and`.

@@ -9,22 +9,45 @@ pub fn best<'a>(name: &str, candidates: &'a [String]) -> Option<&'a str> {
         .filter(|(d, c)| *d <= limit && c.as_str() != name)
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c.as_str())
+        .or_else(|| {
+            // An abbreviation: `min` for `minimum`.
+            (name.len() >= 3)
+                .then(|| {
+                    candidates
+                        .iter()
+                        .filter(|c| c.starts_with(name) && c.as_str() != name)
+                        .min_by_key(|c| c.len())
+                })
+                .flatten()
+                .map(|c| c.as_str())
+        })
 }
 
-/// Levenshtein distance over characters.
+/// Edit distance over characters, a swap of neighbours counting as one edit.
 fn distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    let mut cur = vec![0; b.len() + 1];
-    for (i, ca) in a.chars().enumerate() {
-        cur[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let cost = usize::from(ca != *cb);
-            cur[j + 1] = (prev[j] + cost).min(prev[j + 1] + 1).min(cur[j] + 1);
-        }
-        std::mem::swap(&mut prev, &mut cur);
+    let w = b.len() + 1;
+    let mut d = vec![0usize; (a.len() + 1) * w];
+    for i in 0..=a.len() {
+        d[i * w] = i;
     }
-    prev[b.len()]
+    for (j, cell) in d.iter_mut().enumerate().take(w) {
+        *cell = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut best = (d[(i - 1) * w + j] + 1)
+                .min(d[i * w + j - 1] + 1)
+                .min(d[(i - 1) * w + j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                best = best.min(d[(i - 2) * w + j - 2] + 1);
+            }
+            d[i * w + j] = best;
+        }
+    }
+    d[a.len() * w + b.len()]
 }
 
 #[cfg(test)]

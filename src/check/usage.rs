@@ -5,7 +5,11 @@ use super::FileChecker;
 use crate::model::*;
 
 impl FileChecker<'_, '_> {
+    /// Unused items (in a file without errors, which would make them unused) and
+    /// uncovered universes; a module reports only the latter, since what it defines is
+    /// for others to use.
     pub(super) fn report_unused(&mut self) {
+        let unused = self.errors == 0 && self.file.kind != crate::syntax::ast::FileKind::Module;
         let mut problems = Vec::new();
         let refs = (0..self.inputs.len())
             .map(|i| VarRef::Input(InputId(i as u32)))
@@ -25,7 +29,14 @@ impl FileChecker<'_, '_> {
                     });
                 }
             }
-            if !self.used_vars.contains(&r) {
+            if !unused {
+                continue;
+            }
+            let used = match r {
+                VarRef::Input(_) => self.used_vars.contains(&r),
+                VarRef::Output(o) => self.set_outputs.contains(&o),
+            };
+            if !used {
                 problems.push(Error::UnusedVariable {
                     name: v.name.clone(),
                     what: if matches!(r, VarRef::Input(_)) {
@@ -48,7 +59,7 @@ impl FileChecker<'_, '_> {
             }
         }
         for (i, b) in self.behaviours.iter().enumerate() {
-            if !self.used_behaviours.contains(&BehaviourId(i as u32)) {
+            if unused && !self.used_behaviours.contains(&BehaviourId(i as u32)) {
                 problems.push(Error::UnusedBehaviour {
                     name: b.name.clone(),
                     span: b.span,
@@ -73,14 +84,16 @@ fn support(t: &Term) -> Option<(f64, f64)> {
             Some((p[0], p[p.len() - 1]))
         }
         ShapeKind::Rectangle => Some((p[0], p[1])),
-        ShapeKind::Ramp | ShapeKind::SShape => {
-            if p[0] <= p[1] {
+        ShapeKind::Ramp if p[0] == p[1] => None,
+        ShapeKind::Ramp => {
+            if p[0] < p[1] {
                 Some((p[0], f64::INFINITY))
             } else {
                 Some((f64::NEG_INFINITY, p[0]))
             }
         }
-        ShapeKind::ZShape => Some((f64::NEG_INFINITY, p[1])),
+        ShapeKind::SShape => Some((p[0], f64::INFINITY)),
+        ShapeKind::ZShape => Some((f64::NEG_INFINITY, p[0].max(p[1]))),
         ShapeKind::Cosine => Some((p[0] - p[1] / 2.0, p[0] + p[1] / 2.0)),
         ShapeKind::Binary => {
             if p[1] >= p[0] {

@@ -11,7 +11,7 @@ use crate::units::Unit;
 
 impl<'s> FileChecker<'s, '_> {
     pub(super) fn variable(&mut self, decl: &'s ast::VarDecl) {
-        let (lo, hi) = self.universe(&decl.universe);
+        let (lo, hi, universe_ok) = self.universe(&decl.universe);
         let unit = decl.unit.as_ref().and_then(|u| self.unit(u));
         if let Some(m) = decl.memory {
             if self.file.kind != ast::FileKind::Behaviour {
@@ -36,7 +36,7 @@ impl<'s> FileChecker<'s, '_> {
                 });
                 continue;
             }
-            match self.term(t, lo, hi) {
+            match self.term(t, lo, hi, universe_ok) {
                 Some((term, extra)) => {
                     pending.push((TermId(terms.len() as u32), extra));
                     terms.push(term);
@@ -96,25 +96,27 @@ impl<'s> FileChecker<'s, '_> {
         }
     }
 
-    fn universe(&mut self, u: &ast::Universe) -> (f64, f64) {
+    /// The bounds, and whether they make a universe.
+    fn universe(&mut self, u: &ast::Universe) -> (f64, f64, bool) {
         let lo = consts::eval(&u.lo, "a universe bound");
         let hi = consts::eval(&u.hi, "a universe bound");
         match (lo, hi) {
             (Ok(lo), Ok(hi)) => {
-                if !(lo < hi) || !lo.is_finite() || !hi.is_finite() {
+                let ok = lo < hi && lo.is_finite() && hi.is_finite();
+                if !ok {
                     self.error(Error::BadUniverse {
                         lo,
                         hi,
                         span: u.span,
                     });
                 }
-                (lo, hi)
+                (lo, hi, ok)
             }
             (lo, hi) => {
                 for e in [lo.err(), hi.err()].into_iter().flatten() {
                     self.error(e);
                 }
-                (0.0, 1.0)
+                (0.0, 1.0, false)
             }
         }
     }
@@ -133,7 +135,13 @@ impl<'s> FileChecker<'s, '_> {
         found
     }
 
-    fn term<'e>(&mut self, t: &'e ast::TermDef, lo: f64, hi: f64) -> Option<(Term, Pending<'e>)> {
+    fn term<'e>(
+        &mut self,
+        t: &'e ast::TermDef,
+        lo: f64,
+        hi: f64,
+        universe_ok: bool,
+    ) -> Option<(Term, Pending<'e>)> {
         let Some(shape) = ShapeKind::from_name(&t.shape.name) else {
             self.error(Error::Unknown {
                 kind: NameKind::Shape,
@@ -149,12 +157,28 @@ impl<'s> FileChecker<'s, '_> {
         };
         let height = match &t.height {
             None => 1.0,
+            Some(h)
+                if matches!(
+                    shape,
+                    ShapeKind::Constant | ShapeKind::Linear | ShapeKind::Function
+                ) =>
+            {
+                self.error(Error::InvalidValue {
+                    message: format!(
+                        "a `{}` term has no height: its value is not a membership",
+                        shape.name()
+                    ),
+                    span: h.span,
+                    label: "remove this height".into(),
+                });
+                1.0
+            }
             Some(h) => match consts::eval(h, "a height") {
-                Ok(v) if v.is_finite() && v >= 0.0 => v,
+                Ok(v) if (0.0..=1.0).contains(&v) => v,
                 Ok(v) => {
                     self.error(Error::InvalidValue {
                         message: format!(
-                            "a height must be a finite number of at least 0, not {}",
+                            "a height must lie in [0, 1], not {}",
                             super::error::num(v)
                         ),
                         span: h.span,
@@ -174,6 +198,7 @@ impl<'s> FileChecker<'s, '_> {
             Params::Fixed(names) => {
                 if t.args.len() != names.len() {
                     self.error(Error::ParameterCount {
+                        height_note: true,
                         shape: shape.name().into(),
                         expected: format!(
                             "{} parameter{} ({})",
@@ -224,6 +249,7 @@ impl<'s> FileChecker<'s, '_> {
                 }
                 if p.len() < 4 {
                     self.error(Error::ParameterCount {
+                        height_note: false,
                         shape: "discrete".into(),
                         expected: "at least two points `(x, y)`".into(),
                         found: p.len() / 2,
@@ -238,6 +264,7 @@ impl<'s> FileChecker<'s, '_> {
                     [ast::ShapeArg::Expr(e)] => pending = Pending::Formula(e),
                     _ => {
                         self.error(Error::ParameterCount {
+                            height_note: false,
                             shape: "function".into(),
                             expected: "one formula in `x` and variable names".into(),
                             found: t.args.len(),
@@ -250,10 +277,12 @@ impl<'s> FileChecker<'s, '_> {
                 Vec::new()
             }
         };
-        if !self.parameter_order(shape, &params, t) {
+        if !self.parameter_order(shape, &params, t) || !self.widths(shape, &params, t) {
             return None;
         }
-        self.outside_universe(shape, &params, t, lo, hi);
+        if universe_ok {
+            self.outside_universe(shape, &params, t, lo, hi);
+        }
         Some((
             Term {
                 name: t.name.name.clone(),
@@ -345,6 +374,35 @@ impl<'s> FileChecker<'s, '_> {
                     });
                     return false;
                 }
+            }
+        }
+        true
+    }
+
+    /// Widths and deviations a shape divides by must not be zero.
+    fn widths(&mut self, shape: ShapeKind, p: &[f64], t: &ast::TermDef) -> bool {
+        let divisors: &[usize] = match shape {
+            ShapeKind::Gaussian | ShapeKind::Bell | ShapeKind::Cosine | ShapeKind::Spike => &[1],
+            ShapeKind::GaussianProduct => &[1, 3],
+            _ => &[],
+        };
+        let names = match shape.params() {
+            Params::Fixed(n) => n,
+            _ => &[][..],
+        };
+        for &i in divisors {
+            if p[i] == 0.0 || !p[i].is_finite() {
+                self.error(Error::InvalidValue {
+                    message: format!(
+                        "`{}` of `{}` must be a finite number other than 0, not {}",
+                        names[i],
+                        shape.name(),
+                        super::error::num(p[i])
+                    ),
+                    span: t.args[i].span(),
+                    label: "the membership would be undefined".into(),
+                });
+                return false;
             }
         }
         true
@@ -452,9 +510,15 @@ impl<'s> FileChecker<'s, '_> {
                 continue;
             }
             match opt {
-                ast::VarOption::Aggregate(n) => o.aggregation = self.snorm(n),
+                ast::VarOption::Aggregate(n) => {
+                    if let Ok(v) = self.snorm(n) {
+                        o.aggregation = v;
+                    }
+                }
                 ast::VarOption::Defuzzify { name, args, span } => {
-                    o.defuzzifier = self.defuzzifier(name, args, *span)
+                    if let Ok(d) = self.defuzzifier(name, args, *span) {
+                        o.defuzzifier = d;
+                    }
                 }
                 ast::VarOption::Default(e) => match consts::eval(e, "a default value") {
                     Ok(v) => o.default = v,
@@ -469,26 +533,26 @@ impl<'s> FileChecker<'s, '_> {
     }
 
     /// An s-norm by name; `none` is `None`, as fuzzylite's.
-    pub(super) fn snorm(&mut self, n: &ast::Ident) -> Option<SNorm> {
+    pub(super) fn snorm(&mut self, n: &ast::Ident) -> Result<Option<SNorm>, ()> {
         if n.name == "none" {
-            return None;
+            return Ok(None);
         }
         let found = SNorm::ALL.iter().find(|e| e.0 == n.name).map(|e| e.2);
         if found.is_none() {
-            self.unknown_operator(n, SNorm::ALL.iter().map(|e| e.0), "s-norm");
+            self.unknown_operator(n, SNorm::ALL.iter().map(|e| e.0), "an s-norm");
         }
-        found
+        found.map(Some).ok_or(())
     }
 
-    pub(super) fn tnorm(&mut self, n: &ast::Ident) -> Option<TNorm> {
+    pub(super) fn tnorm(&mut self, n: &ast::Ident) -> Result<Option<TNorm>, ()> {
         if n.name == "none" {
-            return None;
+            return Ok(None);
         }
         let found = TNorm::ALL.iter().find(|e| e.0 == n.name).map(|e| e.2);
         if found.is_none() {
-            self.unknown_operator(n, TNorm::ALL.iter().map(|e| e.0), "t-norm");
+            self.unknown_operator(n, TNorm::ALL.iter().map(|e| e.0), "a t-norm");
         }
-        found
+        found.map(Some).ok_or(())
     }
 
     pub(super) fn unknown_operator<'n>(
@@ -511,9 +575,9 @@ impl<'s> FileChecker<'s, '_> {
         name: &ast::Ident,
         args: &[ast::Expr],
         span: Span,
-    ) -> Option<Defuzzifier> {
+    ) -> Result<Option<Defuzzifier>, ()> {
         if name.name == "none" {
-            return None;
+            return Ok(None);
         }
         if !Defuzzifier::NAMES.iter().any(|(n, _)| *n == name.name) {
             self.unknown_operator(
@@ -521,11 +585,12 @@ impl<'s> FileChecker<'s, '_> {
                 Defuzzifier::NAMES.iter().map(|(n, _)| *n),
                 "a defuzzifier",
             );
-            return None;
+            return Err(());
         }
         let weighted = name.name.starts_with("weighted_");
         if args.len() > 1 {
             self.error(Error::ParameterCount {
+                height_note: false,
                 shape: name.name.clone(),
                 expected: if weighted {
                     "at most one argument (automatic, takagi_sugeno or tsukamoto)".into()
@@ -535,7 +600,7 @@ impl<'s> FileChecker<'s, '_> {
                 found: args.len(),
                 span,
             });
-            return None;
+            return Err(());
         }
         let mut resolution = None;
         let mut kind = WeightedKind::Automatic;
@@ -559,7 +624,7 @@ impl<'s> FileChecker<'s, '_> {
                             candidates: WeightedKind::ALL.iter().map(|e| e.0.to_string()).collect(),
                             context: Some("(expected a weighted defuzzifier's kind)".into()),
                         });
-                        return None;
+                        return Err(());
                     }
                 }
             } else {
@@ -576,16 +641,16 @@ impl<'s> FileChecker<'s, '_> {
                             span: a.span,
                             label: "invalid resolution".into(),
                         });
-                        return None;
+                        return Err(());
                     }
                     Err(e) => {
                         self.error(e);
-                        return None;
+                        return Err(());
                     }
                 }
             }
         }
-        Defuzzifier::from_name(&name.name, resolution, kind)
+        Ok(Defuzzifier::from_name(&name.name, resolution, kind))
     }
 
     /// Resolves formulas and checks `linear` arity once every variable is known, and
@@ -596,6 +661,7 @@ impl<'s> FileChecker<'s, '_> {
             if n != n_inputs + 1 {
                 let name = self.var(r).name.clone();
                 self.error(Error::ParameterCount {
+                    height_note: false,
                     shape: "linear".into(),
                     expected: format!(
                         "{} coefficients (one per input, then a constant) in `{name}`",
@@ -646,7 +712,7 @@ impl<'s> FileChecker<'s, '_> {
     /// Inputs named after robot signals must measure what the signal measures.
     fn signal_units(&mut self) {
         let mut errors = Vec::new();
-        for v in self.inputs.iter().filter(|v| v.local) {
+        for v in &self.inputs {
             let (expected, other) = if let Some(u) = signals::signal_unit(&v.name) {
                 (u, None)
             } else if let Some(out) = v.name.strip_prefix(signals::PREV_PREFIX) {

@@ -134,23 +134,7 @@ impl Loader for FsLoader {
             self.stdin = Some(buf.clone());
             return Ok(buf);
         }
-        std::fs::read(path).map_err(|e| io_reason(&e))
-    }
-}
-
-/// An IO error in words, without the OS error number.
-fn io_reason(e: &std::io::Error) -> String {
-    match e.kind() {
-        std::io::ErrorKind::NotFound => "no such file".into(),
-        std::io::ErrorKind::PermissionDenied => "permission denied".into(),
-        std::io::ErrorKind::IsADirectory => "it is a directory".into(),
-        _ => {
-            let s = e.to_string();
-            match s.find(" (os error") {
-                Some(i) => s[..i].to_string(),
-                None => s,
-            }
-        }
+        std::fs::read(path).map_err(|e| crate::check::io_reason(&e))
     }
 }
 

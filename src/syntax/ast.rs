@@ -56,7 +56,7 @@ pub enum Item {
     /// `use "sensors.fz"`
     Use(UseItem),
     /// `input distance: 0 .. 5 m { ... }` or `output ...`
-    Variable(VarDecl),
+    Variable(Box<VarDecl>),
     /// `rules NAME? { ... }`
     Rules(RuleBlock),
     /// `behaviours { goal_reaching = "goal.fz" }`

@@ -6,7 +6,7 @@
 use pest::iterators::{Pair, Pairs};
 
 use super::ast::*;
-use super::Rule;
+use super::{content_end, Rule};
 use crate::source::{FileId, Span};
 
 struct Lower {
@@ -24,9 +24,10 @@ fn only(pair: Pair<'_, Rule>) -> Pair<'_, Rule> {
 }
 
 impl Lower {
+    /// The pair's span without the white space and comments pest lets it end with.
     fn span(&self, pair: &Pair<'_, Rule>) -> Span {
         let s = pair.as_span();
-        Span::new(self.file, s.start(), s.end())
+        Span::new(self.file, s.start(), s.start() + content_end(s.as_str()))
     }
 
     fn file(&self, pair: Pair<'_, Rule>) -> File {
@@ -65,8 +66,8 @@ impl Lower {
                 Item::Profile(self.ident(pair.into_inner().nth(1).expect("name")))
             }
             Rule::use_item => Item::Use(self.use_item(pair)),
-            Rule::input_decl => Item::Variable(self.var_decl(pair, VarRole::Input)),
-            Rule::output_decl => Item::Variable(self.var_decl(pair, VarRole::Output)),
+            Rule::input_decl => Item::Variable(Box::new(self.var_decl(pair, VarRole::Input))),
+            Rule::output_decl => Item::Variable(Box::new(self.var_decl(pair, VarRole::Output))),
             Rule::rules_block => Item::Rules(self.rule_block(pair)),
             Rule::contexts_block => Item::Contexts(self.rule_block(pair)),
             Rule::behaviours_block => Item::Behaviours(self.behaviours_block(pair)),
@@ -505,7 +506,11 @@ impl Lower {
                 }
                 Rule::row_weight => {
                     last_end = self.span(&p).end;
-                    weight = Some(self.weight(p));
+                    let n = p
+                        .into_inner()
+                        .find(|q| q.as_rule() == Rule::number)
+                        .expect("weight");
+                    weight = Some(self.atom(n));
                 }
                 _ => {}
             }

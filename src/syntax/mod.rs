@@ -5,6 +5,7 @@
 //! [`ast::File`] and [`Diagnostic`].
 
 pub mod ast;
+mod limits;
 mod lower;
 mod names;
 
@@ -19,6 +20,9 @@ struct FzParser;
 
 /// The deepest nesting of parentheses and braces a file may have.
 pub const MAX_DEPTH: usize = 64;
+
+/// The most `and`/`or` operators one condition may have.
+pub const MAX_CONDITION_OPERATORS: usize = 256;
 
 /// The largest .fz file fzc reads, in bytes.
 pub const MAX_FILE_SIZE: usize = 16 * 1024 * 1024;
@@ -36,7 +40,7 @@ pub fn parse(file: FileId, text: &str) -> Result<ast::File, Diagnostic> {
             ),
         ));
     }
-    check_depth(file, text)?;
+    limits::check(file, text)?;
     let pairs = FzParser::parse(Rule::file, text).map_err(|e| syntax_error(file, text, e))?;
     let file_pair = pairs.into_iter().next().expect("the file rule matched");
     Ok(lower::lower_file(file, file_pair))
@@ -95,28 +99,6 @@ fn scan_delimiters(text: &str, until: usize, mut f: impl FnMut(&[Open]) -> bool)
     stack
 }
 
-/// Refuses nesting deeper than [`MAX_DEPTH`] before pest's recursion could overflow.
-fn check_depth(file: FileId, text: &str) -> Result<(), Diagnostic> {
-    let mut too_deep = None;
-    scan_delimiters(text, text.len(), |stack| {
-        if stack.len() > MAX_DEPTH {
-            too_deep = Some(stack[stack.len() - 1].at);
-            false
-        } else {
-            true
-        }
-    });
-    match too_deep {
-        Some(at) => Err(Diagnostic::new(
-            Code::TooDeep,
-            Span::new(file, at, at + 1),
-            format!("parentheses and braces nest deeper than {MAX_DEPTH} levels"),
-        )
-        .with_label(format!("level {} opens here", MAX_DEPTH + 1))),
-        None => Ok(()),
-    }
-}
-
 fn syntax_error(file: FileId, text: &str, e: pest::error::Error<Rule>) -> Diagnostic {
     let pos = match e.location {
         pest::error::InputLocation::Pos(p) => p,
@@ -146,18 +128,26 @@ fn syntax_error(file: FileId, text: &str, e: pest::error::Error<Rule>) -> Diagno
     } else {
         format!("expected {}, found {found}", names::join_or(&expected))
     };
-    // When the unexpected token starts a later line, what is missing belongs at the end
-    // of the line before it, as rustc points.
-    let before = text[..pos].trim_end_matches([' ', '\t', '\r', '\n']);
-    let (at, len, label) = if text[before.len()..pos].contains('\n') && !before.is_empty() {
-        let end = before.len();
-        let prev = before.chars().next_back().map(char::len_utf8).unwrap_or(0);
-        let label = if !expected.is_empty() && expected.len() <= 3 {
+    // When the unexpected token starts a later line and what was expected continues
+    // the text before it, the label goes at the end of that text, as rustc points.
+    let before_end = content_end(&text[..pos]);
+    let continuation = !expected.is_empty()
+        && !expected.iter().any(|n| {
+            n.contains("end of file") || ITEM_KEYWORDS.iter().any(|k| *n == format!("`{k}`"))
+        });
+    let (at, len, label) = if continuation && before_end > 0 && text[before_end..pos].contains('\n')
+    {
+        let prev = text[..before_end]
+            .chars()
+            .next_back()
+            .map(char::len_utf8)
+            .unwrap_or(0);
+        let label = if expected.len() <= 3 {
             format!("expected {} after this", names::join_or(&expected))
         } else {
             "the text before this is not complete".to_string()
         };
-        (end - prev, prev, label)
+        (before_end - prev, prev, label)
     } else {
         let label = match expected.first() {
             Some(first) if expected.len() == 1 => format!("expected {first} here"),
@@ -167,29 +157,77 @@ fn syntax_error(file: FileId, text: &str, e: pest::error::Error<Rule>) -> Diagno
     };
     let mut d =
         Diagnostic::new(Code::Syntax, Span::new(file, at, at + len), message).with_label(label);
+    // An item keyword found, or just passed, inside braces: a `}` is missing before it.
+    let previous_word = last_word(&text[..before_end]);
+    let item_word = ITEM_KEYWORDS
+        .iter()
+        .find(|k| found == format!("`{k}`") || previous_word == **k)
+        .copied();
     let open = scan_delimiters(text, pos, |_| true);
     if let Some(o) = open.last() {
         let closing = if o.ch == '{' { '}' } else { ')' };
-        let starts_item = ITEM_KEYWORDS.iter().any(|k| found == format!("`{k}`"));
-        if expected
+        let closer_expected = expected
             .iter()
             .any(|n| n.contains(closing) || n.contains("end of file"))
-            || found == "end of file"
-            || starts_item
-        {
+            || found == "end of file";
+        let item_inside = item_word.is_some() && o.ch == '{';
+        if closer_expected || item_inside {
             d = d.with_secondary(
                 Span::new(file, o.at, o.at + 1),
                 format!("this `{}` is not closed", o.ch),
             );
-            if starts_item {
-                d = d.with_help(format!(
-                    "close this `{}` with `{closing}` before {found}",
-                    o.ch
-                ));
-            }
+        }
+        if let (true, Some(k)) = (item_inside, item_word) {
+            d = d.with_help(format!("close this `{{` with `}}` before `{k}`"));
         }
     }
     d
+}
+
+/// The length of `text` up to the end of its last character outside comments and white
+/// space.
+pub(crate) fn content_end(text: &str) -> usize {
+    let b = text.as_bytes();
+    let (mut i, mut end) = (0, 0);
+    while i < b.len() {
+        if b[i] == b'/' && b.get(i + 1) == Some(&b'/') {
+            while i < b.len() && b[i] != b'\n' {
+                i += 1;
+            }
+        } else if b[i] == b'/' && b.get(i + 1) == Some(&b'*') {
+            i += 2;
+            while i < b.len() && !(b[i] == b'*' && b.get(i + 1) == Some(&b'/')) {
+                i += 1;
+            }
+            i += 2;
+        } else if b[i] == b'"' {
+            i += 1;
+            while i < b.len() && b[i] != b'"' && b[i] != b'\n' {
+                i += 1;
+            }
+            i += 1;
+            end = i.min(b.len());
+        } else {
+            if !b[i].is_ascii_whitespace() {
+                end = i + 1;
+            }
+            i += 1;
+        }
+    }
+    // A multi-byte character ends where its last byte is.
+    while end < b.len() && !text.is_char_boundary(end) {
+        end += 1;
+    }
+    end.min(b.len())
+}
+
+/// The identifier that `text` ends with, if any.
+fn last_word(text: &str) -> &str {
+    let start = text
+        .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .map(|i| i + 1)
+        .unwrap_or(0);
+    &text[start..]
 }
 
 /// Words that begin a top-level item: finding one inside braces means a `}` is missing.
@@ -217,7 +255,8 @@ fn found_at(text: &str, pos: usize) -> (String, usize) {
         return (format!("`{}`", &rest[..len]), len);
     }
     if c == '\n' || c == '\r' {
-        return ("end of line".to_string(), c.len_utf8());
+        // A zero-length label: a newline has no width to underline.
+        return ("end of line".to_string(), 0);
     }
     (format!("`{c}`"), c.len_utf8())
 }

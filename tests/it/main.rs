@@ -1,1 +1,9 @@
+//! The integration tests, one binary so the suite links once.
+#![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
+mod cli;
+mod docs;
+mod fixtures;
+mod mutate;
+mod rules;
+mod support;

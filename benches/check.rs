@@ -1,0 +1,39 @@
+//! Parse + check time against rule count: generated complete tables of k inputs × 5
+//! terms (25 to 15,625 rules). The times should grow linearly with the rule count.
+#![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+
+use fzc::check::{check_text, MemoryLoader};
+
+fn check_tables(c: &mut Criterion) {
+    let mut group = c.benchmark_group("check_table");
+    group.sample_size(10);
+    for k in 2..=6usize {
+        let text = fzc::synth::table_engine(k, 5);
+        let rules = 5u64.pow(k as u32);
+        group.throughput(Throughput::Elements(rules));
+        group.bench_with_input(BenchmarkId::from_parameter(rules), &text, |b, text| {
+            b.iter(|| {
+                let c = check_text("table.fz", text, &mut MemoryLoader::new());
+                assert!(c.model.is_some());
+                c
+            })
+        });
+    }
+    group.finish();
+}
+
+fn check_shipped(c: &mut Criterion) {
+    let goal = include_str!("../rules/goal.fz");
+    let motion = include_str!("../rules/motion.fz");
+    c.bench_function("check_goal_fz", |b| {
+        b.iter(|| {
+            let mut loader = MemoryLoader::new().with("rules/motion.fz", motion);
+            check_text("rules/goal.fz", goal, &mut loader)
+        })
+    });
+}
+
+criterion_group!(benches, check_tables, check_shipped);
+criterion_main!(benches);

@@ -1,0 +1,482 @@
+//! Integral defuzzifiers over an output's aggregated fuzzy set: fuzzylite's sampled
+//! algorithms, and exact centroid and bisector.
+//!
+//! Exact integration splits the universe at every breakpoint of the activated terms
+//! (their parameters, and where a term meets its clipping degree). Where every entry is
+//! piecewise linear, implied by minimum or product and aggregated by maximum, the set is
+//! the upper envelope of lines on each piece, integrated in closed form; otherwise each
+//! piece is integrated by adaptive Gauss–Kronrod quadrature.
+
+use super::terms::{self, Tol};
+use super::Activated;
+use crate::model::{Defuzzifier, SNorm, ShapeKind, TNorm};
+use crate::plan::Plan;
+
+/// Preallocated room for breakpoints, so that defuzzifying allocates nothing.
+#[derive(Debug, Clone, Default)]
+pub struct Scratch {
+    points: Vec<f64>,
+}
+
+impl Scratch {
+    pub fn new(max_entries: usize, max_params: usize) -> Scratch {
+        Scratch {
+            points: Vec::with_capacity(2 + max_entries * (3 * max_params + 2)),
+        }
+    }
+}
+
+/// An output's aggregated fuzzy set for one evaluation.
+pub struct FuzzySet<'a> {
+    pub plan: &'a Plan,
+    pub entries: &'a [Activated],
+    pub aggregation: Option<SNorm>,
+    pub tol: Tol,
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// Relative accuracy of exact quadrature where no closed form applies.
+const QUADRATURE_TOLERANCE: f64 = 1e-13;
+const MAX_QUADRATURE_DEPTH: u32 = 40;
+
+impl FuzzySet<'_> {
+    /// The entry's implied membership at `x`: implication(μ_term(x), degree).
+    fn implied(&self, a: &Activated, x: f64) -> f64 {
+        let t = &self.plan.terms[a.term as usize];
+        let m = terms::membership(
+            t.shape,
+            self.plan.term_params(a.term),
+            t.height,
+            x,
+            self.tol,
+        );
+        if m.is_nan() {
+            return f64::NAN;
+        }
+        terms::tnorm(
+            a.implication.unwrap_or(TNorm::Minimum),
+            m,
+            a.degree,
+            self.tol,
+        )
+    }
+
+    /// The aggregated membership at `x`.
+    pub fn membership(&self, x: f64) -> f64 {
+        if x.is_nan() {
+            return f64::NAN;
+        }
+        let s = self.aggregation.unwrap_or(SNorm::Maximum);
+        let mut mu = 0.0;
+        for a in self.entries {
+            mu = terms::snorm(s, mu, self.implied(a, x), self.tol);
+        }
+        mu
+    }
+
+    pub fn defuzzify(&self, d: Defuzzifier, scratch: &mut Scratch) -> f64 {
+        if !(self.lo + self.hi).is_finite() {
+            return f64::NAN;
+        }
+        match d {
+            Defuzzifier::Centroid {
+                resolution: Some(n),
+            } => self.sampled_centroid(n),
+            Defuzzifier::Centroid { resolution: None } => self.exact_centroid(scratch),
+            Defuzzifier::Bisector {
+                resolution: Some(n),
+            } => self.sampled_bisector(n),
+            Defuzzifier::Bisector { resolution: None } => self.exact_bisector(scratch),
+            Defuzzifier::MeanOfMaximum { resolution } => {
+                self.mean_of_maximum(resolution.unwrap_or(100))
+            }
+            Defuzzifier::SmallestOfMaximum { resolution } => {
+                self.smallest_of_maximum(resolution.unwrap_or(100))
+            }
+            Defuzzifier::LargestOfMaximum { resolution } => {
+                self.largest_of_maximum(resolution.unwrap_or(100))
+            }
+            Defuzzifier::WeightedAverage { .. } | Defuzzifier::WeightedSum { .. } => f64::NAN,
+        }
+    }
+
+    fn dx(&self, n: u32) -> f64 {
+        (self.hi - self.lo) / n as f64
+    }
+
+    fn sample(&self, i: u32, dx: f64) -> f64 {
+        self.lo + (i as f64 + 0.5) * dx
+    }
+
+    fn sampled_centroid(&self, n: u32) -> f64 {
+        let dx = self.dx(n);
+        let (mut area, mut xc) = (0.0, 0.0);
+        for i in 0..n {
+            let x = self.sample(i, dx);
+            let y = self.membership(x);
+            xc += y * x;
+            area += y;
+        }
+        xc / area
+    }
+
+    fn sampled_bisector(&self, n: u32) -> f64 {
+        let dx = self.dx(n);
+        let (mut left, mut right) = (0u32, 0u32);
+        let (mut la, mut ra) = (0.0, 0.0);
+        let (mut xl, mut xr) = (self.lo, self.hi);
+        for _ in 0..n {
+            if self.tol.le(la, ra) {
+                xl = self.lo + (left as f64 + 0.5) * dx;
+                la += self.membership(xl);
+                left += 1;
+            } else {
+                xr = self.hi - (right as f64 + 0.5) * dx;
+                ra += self.membership(xr);
+                right += 1;
+            }
+        }
+        (la * xr + ra * xl) / (la + ra)
+    }
+
+    fn smallest_of_maximum(&self, n: u32) -> f64 {
+        let dx = self.dx(n);
+        let (mut ymax, mut xs) = (-1.0, self.lo);
+        for i in 0..n {
+            let x = self.sample(i, dx);
+            let y = self.membership(x);
+            if self.tol.gt(y, ymax) {
+                xs = x;
+                ymax = y;
+            }
+        }
+        xs
+    }
+
+    fn largest_of_maximum(&self, n: u32) -> f64 {
+        let dx = self.dx(n);
+        let (mut ymax, mut xl) = (-1.0, self.hi);
+        for i in 0..n {
+            let x = self.sample(i, dx);
+            let y = self.membership(x);
+            if self.tol.ge(y, ymax) {
+                ymax = y;
+                xl = x;
+            }
+        }
+        xl
+    }
+
+    fn mean_of_maximum(&self, n: u32) -> f64 {
+        let dx = self.dx(n);
+        let (mut ymax, mut xs, mut xl, mut same) = (-1.0, self.lo, self.hi, false);
+        for i in 0..n {
+            let x = self.sample(i, dx);
+            let y = self.membership(x);
+            if self.tol.gt(y, ymax) {
+                ymax = y;
+                xs = x;
+                xl = x;
+                same = true;
+            } else if same && self.tol.eq(y, ymax) {
+                xl = x;
+            } else if self.tol.lt(y, ymax) {
+                same = false;
+            }
+        }
+        0.5 * (xl + xs)
+    }
+
+    /// Whether the set is an envelope of lines between breakpoints.
+    fn piecewise_linear(&self) -> bool {
+        let linear_agg = self.entries.len() == 1 || self.aggregation == Some(SNorm::Maximum);
+        linear_agg
+            && self.entries.iter().all(|a| {
+                let shape = self.plan.terms[a.term as usize].shape;
+                terms::is_piecewise_linear(shape)
+                    && matches!(
+                        a.implication,
+                        Some(TNorm::Minimum) | Some(TNorm::AlgebraicProduct) | None
+                    )
+            })
+    }
+
+    /// Sorted breakpoints of the set within the universe.
+    fn breakpoints(&self, scratch: &mut Scratch) {
+        let pts = &mut scratch.points;
+        pts.clear();
+        pts.push(self.lo);
+        pts.push(self.hi);
+        for a in self.entries {
+            let t = &self.plan.terms[a.term as usize];
+            let p = self.plan.term_params(a.term);
+            let xs: &mut dyn FnMut(f64) = &mut |x: f64| {
+                if x > self.lo && x < self.hi {
+                    pts.push(x);
+                }
+            };
+            match t.shape {
+                ShapeKind::Discrete => p.chunks(2).for_each(|c| xs(c[0])),
+                _ => p.iter().for_each(|&x| xs(x)),
+            }
+            // Where a linear piece meets the clipping degree, minimum implication bends.
+            if terms::is_piecewise_linear(t.shape)
+                && matches!(a.implication, Some(TNorm::Minimum) | None)
+            {
+                let level = a.degree / t.height;
+                let mut cross = |x0: f64, y0: f64, x1: f64, y1: f64| {
+                    if (y0 - level) * (y1 - level) < 0.0 && x1 > x0 {
+                        xs(x0 + (level - y0) * (x1 - x0) / (y1 - y0));
+                    }
+                };
+                match t.shape {
+                    ShapeKind::Triangle => {
+                        cross(p[0], 0.0, p[1], 1.0);
+                        cross(p[1], 1.0, p[2], 0.0);
+                    }
+                    ShapeKind::Trapezoid => {
+                        cross(p[0], 0.0, p[1], 1.0);
+                        cross(p[2], 1.0, p[3], 0.0);
+                    }
+                    ShapeKind::Ramp => {
+                        if p[0] < p[1] {
+                            cross(p[0], 0.0, p[1], 1.0)
+                        } else {
+                            cross(p[1], 1.0, p[0], 0.0)
+                        }
+                    }
+                    ShapeKind::Discrete => {
+                        for i in 0..(p.len() / 2).saturating_sub(1) {
+                            cross(p[2 * i], p[2 * i + 1], p[2 * i + 2], p[2 * i + 3]);
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        pts.sort_unstable_by(f64::total_cmp);
+        pts.dedup();
+    }
+
+    /// Calls `f(a, b, ya, yb)` for each linear piece of the set, in order.
+    fn linear_pieces(&self, scratch: &mut Scratch, mut f: impl FnMut(f64, f64, f64, f64) -> bool) {
+        self.breakpoints(scratch);
+        for w in scratch.points.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if b <= a || b.is_nan() || a.is_nan() {
+                continue;
+            }
+            // Each entry is linear on (a, b): read it at two inner points, extend to the
+            // ends (which also steps over a jump at an end).
+            let (p, q) = (a + 0.25 * (b - a), a + 0.75 * (b - a));
+            let line = |e: &Activated| {
+                let (yp, yq) = (self.implied(e, p), self.implied(e, q));
+                let slope = (yq - yp) / (q - p);
+                (yp - slope * (p - a), yp + slope * (b - p))
+            };
+            // Walk the upper envelope from a to b, one line at a time, starting with the
+            // highest at a (the steeper of a tie).
+            let mut x = a;
+            let mut current: Option<(f64, f64, usize)> = None;
+            for (k, e) in self.entries.iter().enumerate() {
+                let (ya, yb) = line(e);
+                let better = match current {
+                    None => true,
+                    Some((ba, bb, _)) => ya > ba || (ya == ba && yb > bb),
+                };
+                if better {
+                    current = Some((ya, yb, k));
+                }
+            }
+            let Some(mut best) = current else { continue };
+            let at = |(ya, yb): (f64, f64), x: f64| ya + (yb - ya) * (x - a) / (b - a);
+            loop {
+                let (ba, bb, bk) = best;
+                // The nearest point after x where another line rises above the current.
+                let mut next = b;
+                let mut next_line: Option<(f64, f64, usize)> = None;
+                let eps = 1e-12 * (b - a);
+                for (k, e) in self.entries.iter().enumerate() {
+                    if k == bk {
+                        continue;
+                    }
+                    let (ya, yb) = line(e);
+                    let (da, db) = (ya - ba, yb - bb);
+                    if db > da && db > 0.0 {
+                        let t = a + (0.0 - da) / (db - da) * (b - a);
+                        if t <= x {
+                            continue;
+                        }
+                        let steeper = next_line.is_some_and(|(_, nb, _)| yb > nb);
+                        if t < next - eps || (t <= next + eps && steeper) {
+                            next = t.min(next);
+                            next_line = Some((ya, yb, k));
+                        }
+                    }
+                }
+                let (y0, y1) = (at((ba, bb), x), at((ba, bb), next));
+                if !f(x, next, y0.max(0.0), y1.max(0.0)) {
+                    return;
+                }
+                match next_line {
+                    Some(l) if next < b => {
+                        x = next;
+                        best = l;
+                    }
+                    _ => break,
+                }
+            }
+        }
+    }
+
+    /// ∫ μ and ∫ x μ over the universe, exactly.
+    fn moments(&self, scratch: &mut Scratch) -> (f64, f64) {
+        let (mut area, mut first) = (0.0, 0.0);
+        if self.piecewise_linear() {
+            self.linear_pieces(scratch, |a, b, ya, yb| {
+                area += 0.5 * (b - a) * (ya + yb);
+                first += (b - a) / 6.0 * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb));
+                true
+            });
+        } else {
+            self.breakpoints(scratch);
+            for w in scratch.points.windows(2) {
+                let (m0, m1) = self.quadrature(w[0], w[1]);
+                area += m0;
+                first += m1;
+            }
+        }
+        (area, first)
+    }
+
+    fn exact_centroid(&self, scratch: &mut Scratch) -> f64 {
+        let (area, first) = self.moments(scratch);
+        first / area
+    }
+
+    fn exact_bisector(&self, scratch: &mut Scratch) -> f64 {
+        let (area, _) = self.moments(scratch);
+        if area.is_nan() || area <= 0.0 {
+            return f64::NAN;
+        }
+        let half = 0.5 * area;
+        let mut acc = 0.0;
+        let mut result = f64::NAN;
+        if self.piecewise_linear() {
+            self.linear_pieces(scratch, |a, b, ya, yb| {
+                let piece = 0.5 * (b - a) * (ya + yb);
+                if acc + piece < half {
+                    acc += piece;
+                    return true;
+                }
+                // Solve ya t + s t²/2 = r for t in [0, b - a], with s the slope.
+                let r = half - acc;
+                let s = (yb - ya) / (b - a);
+                let t = if s.abs() < 1e-300 {
+                    r / ya
+                } else {
+                    let disc = (ya * ya + 2.0 * s * r).max(0.0);
+                    // The stable root of s t² / 2 + ya t - r = 0.
+                    2.0 * r / (ya + disc.sqrt())
+                };
+                result = a + t.clamp(0.0, b - a);
+                false
+            });
+        } else {
+            self.breakpoints(scratch);
+            let n = scratch.points.len();
+            for i in 0..n.saturating_sub(1) {
+                let (a, b) = (scratch.points[i], scratch.points[i + 1]);
+                let (piece, _) = self.quadrature(a, b);
+                if acc + piece < half {
+                    acc += piece;
+                    continue;
+                }
+                let (mut lo, mut hi) = (a, b);
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if mid <= lo || mid >= hi {
+                        break;
+                    }
+                    if acc + self.quadrature(a, mid).0 < half {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                result = 0.5 * (lo + hi);
+                break;
+            }
+        }
+        result
+    }
+
+    /// ∫ μ and ∫ x μ over [a, b], adaptive Gauss–Kronrod (7, 15).
+    fn quadrature(&self, a: f64, b: f64) -> (f64, f64) {
+        self.gk_adaptive(a, b, MAX_QUADRATURE_DEPTH)
+    }
+
+    fn gk_adaptive(&self, a: f64, b: f64, depth: u32) -> (f64, f64) {
+        let (k0, k1, g0, g1) = self.gk15(a, b);
+        let scale = (k0.abs() + (b - a).abs() * 1e-300).max(1e-300);
+        let err = (k0 - g0)
+            .abs()
+            .max((k1 - g1).abs() / (a.abs().max(b.abs()).max(1.0)));
+        if depth == 0 || err <= QUADRATURE_TOLERANCE * scale.max(1e-12 * (b - a).abs()) {
+            return (k0, k1);
+        }
+        let m = 0.5 * (a + b);
+        let (l0, l1) = self.gk_adaptive(a, m, depth - 1);
+        let (r0, r1) = self.gk_adaptive(m, b, depth - 1);
+        (l0 + r0, l1 + r1)
+    }
+
+    #[allow(clippy::excessive_precision)]
+    fn gk15(&self, a: f64, b: f64) -> (f64, f64, f64, f64) {
+        const XK: [f64; 8] = [
+            0.991455371120812639206854697526329,
+            0.949107912342758524526189684047851,
+            0.864864423359769072789712788640926,
+            0.741531185599394439863864773280788,
+            0.586087235467691130294144845693013,
+            0.405845151377397166906606412076961,
+            0.207784955007898467600689403773245,
+            0.000000000000000000000000000000000,
+        ];
+        const WK: [f64; 8] = [
+            0.022935322010529224963732008058970,
+            0.063092092629978553290700663189204,
+            0.104790010322250183839876322541518,
+            0.140653259715525918745189590510238,
+            0.169004726639267902826583426598550,
+            0.190350578064785409913256402421014,
+            0.204432940075298892414161999234649,
+            0.209482141084727828012999174891714,
+        ];
+        const WG: [f64; 4] = [
+            0.129484966168869693270611432679082,
+            0.279705391489276667901467771423780,
+            0.381830050505118944950369775488975,
+            0.417959183673469387755102040816327,
+        ];
+        let c = 0.5 * (a + b);
+        let h = 0.5 * (b - a);
+        let (mut k0, mut k1, mut g0, mut g1) = (0.0, 0.0, 0.0, 0.0);
+        for (i, (&x, &w)) in XK.iter().zip(&WK).enumerate() {
+            let pts: [f64; 2] = [c - h * x, c + h * x];
+            let n = if x == 0.0 { 1 } else { 2 };
+            for &p in &pts[..n] {
+                let y = self.membership(p);
+                k0 += w * y;
+                k1 += w * y * p;
+                if i % 2 == 1 {
+                    let wg = WG[i / 2];
+                    g0 += wg * y;
+                    g1 += wg * y * p;
+                }
+            }
+        }
+        (k0 * h, k1 * h, g0 * h, g1 * h)
+    }
+}

@@ -1,0 +1,532 @@
+//! Runs a plan. An [`Evaluator`] allocates its scratch once; evaluating an input vector
+//! then allocates nothing.
+//!
+//! Architecture Invariant: `Evaluator::eval` performs no heap allocation (a test with a
+//! counting allocator holds it to that).
+//!
+//! State persists from one evaluation to the next as in fuzzylite: each output keeps its
+//! value and its last finite value (for `lock previous`), and output values feed
+//! propositions and formulas that read them.
+
+mod defuzz;
+pub mod terms;
+
+use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm};
+use crate::plan::{FormulaOp, Op, Plan, Target};
+use terms::Tol;
+
+/// fuzzylite's tolerance for comparisons, used under the `fuzzylite6` profile.
+pub const FUZZYLITE_TOLERANCE: f64 = 1e-6;
+
+/// One conclusion added to an output's fuzzy set: its term, degree and implication.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Activated {
+    pub term: u32,
+    pub degree: f64,
+    pub implication: Option<TNorm>,
+}
+
+/// The evaluation state of one plan.
+#[derive(Debug, Clone)]
+pub struct Evaluator<'p> {
+    plan: &'p Plan,
+    tol: Tol,
+    exact: bool,
+    inputs: Vec<f64>,
+    values: Vec<f64>,
+    previous: Vec<f64>,
+    slots: Vec<f64>,
+    /// Each rule's activation degree in this evaluation.
+    degrees: Vec<f64>,
+    triggered: Vec<bool>,
+    /// Each output's conclusions so far, in trigger order.
+    activated: Vec<Vec<Activated>>,
+    /// Each behaviour's strength: the maximum degree of the contexts naming it.
+    strengths: Vec<f64>,
+    heap: Vec<u32>,
+    stack: Vec<f64>,
+    scratch: defuzz::Scratch,
+}
+
+impl<'p> Evaluator<'p> {
+    pub fn new(plan: &'p Plan) -> Evaluator<'p> {
+        let mut per_output = vec![0usize; plan.outputs.len()];
+        for c in &plan.conclusions {
+            if let Target::Output(o) = c.target {
+                per_output[o as usize] += 1;
+            }
+        }
+        let max_formula = plan.formulas.iter().map(|f| f.len()).max().unwrap_or(0);
+        let max_params = plan
+            .outputs
+            .iter()
+            .flat_map(|o| o.var.terms.clone())
+            .map(|t| plan.terms[t as usize].params.len())
+            .max()
+            .unwrap_or(0);
+        let max_entries = per_output.iter().copied().max().unwrap_or(0);
+        let fuzzylite = plan.profile == Profile::Fuzzylite6;
+        Evaluator {
+            plan,
+            tol: Tol(if fuzzylite { FUZZYLITE_TOLERANCE } else { 0.0 }),
+            exact: !fuzzylite,
+            inputs: vec![f64::NAN; plan.inputs.len()],
+            values: vec![f64::NAN; plan.outputs.len()],
+            previous: vec![f64::NAN; plan.outputs.len()],
+            slots: vec![0.0; plan.slots as usize],
+            degrees: vec![0.0; plan.rules.len()],
+            triggered: vec![false; plan.rules.len()],
+            activated: per_output.iter().map(|n| Vec::with_capacity(*n)).collect(),
+            strengths: vec![0.0; plan.behaviours.len()],
+            heap: Vec::with_capacity(plan.rules.len()),
+            stack: Vec::with_capacity(max_formula),
+            scratch: defuzz::Scratch::new(max_entries, max_params),
+        }
+    }
+
+    pub fn plan(&self) -> &'p Plan {
+        self.plan
+    }
+
+    /// Forgets the state kept between evaluations, as a new evaluator.
+    pub fn reset(&mut self) {
+        self.values.fill(f64::NAN);
+        self.previous.fill(f64::NAN);
+        self.inputs.fill(f64::NAN);
+        for a in &mut self.activated {
+            a.clear();
+        }
+    }
+
+    /// Evaluates one input vector (in the plan's input order, in each variable's unit);
+    /// returns the output values.
+    pub fn eval(&mut self, inputs: &[f64]) -> &[f64] {
+        for (i, v) in self.plan.inputs.iter().enumerate() {
+            let x = inputs.get(i).copied().unwrap_or(f64::NAN);
+            self.inputs[i] = if v.lock_range {
+                bound(x, v.lo, v.hi)
+            } else {
+                x
+            };
+        }
+        for a in &mut self.activated {
+            a.clear();
+        }
+        self.strengths.fill(0.0);
+        for op in &self.plan.prelude {
+            let v = self.op(op);
+            self.slots[op.out() as usize] = v;
+        }
+        for b in 0..self.plan.blocks.len() {
+            if self.plan.blocks[b].enabled {
+                self.activate(b);
+            }
+        }
+        for o in 0..self.plan.outputs.len() {
+            self.defuzzify(o);
+        }
+        &self.values
+    }
+
+    /// Evaluates many rows (`inputs.len()` values each) in order on this one state,
+    /// writing `outputs.len()` values per row.
+    pub fn eval_batch(&mut self, rows: &[f64], out: &mut [f64]) {
+        let (n_in, n_out) = (self.plan.inputs.len().max(1), self.plan.outputs.len());
+        for (row, dst) in rows.chunks(n_in).zip(out.chunks_mut(n_out.max(1))) {
+            let values = self.eval(row);
+            dst[..n_out].copy_from_slice(values);
+        }
+    }
+
+    /// The output values of the last evaluation.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// The behaviours' strengths of the last evaluation (a supervisor's contexts).
+    pub fn strengths(&self) -> &[f64] {
+        &self.strengths
+    }
+
+    /// Each rule's activation degree in the last evaluation.
+    pub fn degrees(&self) -> &[f64] {
+        &self.degrees
+    }
+
+    /// The conclusions added to output `o` in the last evaluation.
+    pub fn activated(&self, o: usize) -> &[Activated] {
+        &self.activated[o]
+    }
+
+    fn op(&mut self, op: &Op) -> f64 {
+        let s = &self.slots;
+        match *op {
+            Op::Fuzzify { input, term, .. } => {
+                self.term_membership(term, self.inputs[input as usize])
+            }
+            Op::OutputDegree { output, term, .. } => {
+                let agg = self.plan.outputs[output as usize].aggregation;
+                let mut r = 0.0;
+                for a in &self.activated[output as usize] {
+                    if a.term == term {
+                        r = match agg {
+                            Some(n) => terms::snorm(n, r, a.degree, self.tol),
+                            None => r + a.degree,
+                        };
+                    }
+                }
+                r
+            }
+            Op::Const { value, .. } => value,
+            Op::Hedge { hedge, arg, .. } => terms::hedge(hedge, s[arg as usize], self.tol),
+            Op::Complement { arg, .. } => 1.0 - s[arg as usize],
+            Op::And { norm, a, b, .. } => {
+                terms::tnorm(norm, s[a as usize], s[b as usize], self.tol)
+            }
+            Op::Or { norm, a, b, .. } => terms::snorm(norm, s[a as usize], s[b as usize], self.tol),
+        }
+    }
+
+    /// The membership of `x` in term `t`, with `linear`, `constant` and `function` terms
+    /// computed from the current variable values.
+    fn term_membership(&mut self, t: u32, x: f64) -> f64 {
+        let term = &self.plan.terms[t as usize];
+        let p = self.plan.term_params(t);
+        match term.shape {
+            ShapeKind::Linear => {
+                let n = self.inputs.len();
+                let mut r = 0.0;
+                for (c, v) in p.iter().zip(&self.inputs).take(n) {
+                    r += c * v;
+                }
+                if p.len() > n {
+                    r += p[p.len() - 1];
+                }
+                r
+            }
+            ShapeKind::Function => match term.formula {
+                Some(f) => self.formula(f, x),
+                None => f64::NAN,
+            },
+            shape => terms::membership(shape, p, term.height, x, self.tol),
+        }
+    }
+
+    fn formula(&mut self, f: u32, x: f64) -> f64 {
+        self.stack.clear();
+        for op in &self.plan.formulas[f as usize] {
+            let v = match *op {
+                FormulaOp::Number(v) => v,
+                FormulaOp::X => x,
+                FormulaOp::Input(i) => self.inputs[i as usize],
+                FormulaOp::Output(o) => self.values[o as usize],
+                FormulaOp::Neg => -self.stack.pop().unwrap_or(f64::NAN),
+                FormulaOp::Binary(b) => {
+                    let r = self.stack.pop().unwrap_or(f64::NAN);
+                    let l = self.stack.pop().unwrap_or(f64::NAN);
+                    crate::model::apply_binop(b, l, r)
+                }
+                FormulaOp::Call1(func) => func.apply(self.stack.pop().unwrap_or(f64::NAN), 0.0),
+                FormulaOp::Call2(func) => {
+                    let r = self.stack.pop().unwrap_or(f64::NAN);
+                    let l = self.stack.pop().unwrap_or(f64::NAN);
+                    func.apply(l, r)
+                }
+            };
+            self.stack.push(v);
+        }
+        self.stack.pop().unwrap_or(f64::NAN)
+    }
+
+    /// A rule's activation degree: its weight times its condition.
+    fn rule_degree(&mut self, r: usize) -> f64 {
+        let rule = &self.plan.rules[r];
+        for i in rule.ops.clone() {
+            let op = &self.plan.ops[i as usize];
+            let v = self.op(op);
+            self.slots[op.out() as usize] = v;
+        }
+        let d = rule.weight * self.slots[rule.condition as usize];
+        self.degrees[r] = d;
+        d
+    }
+
+    /// Adds a fired rule's conclusions; a degree below the trigger threshold adds none.
+    fn trigger(&mut self, r: usize, degree: f64) {
+        if !self.tol.gt(degree, 0.0) {
+            return;
+        }
+        self.triggered[r] = true;
+        let rule = &self.plan.rules[r];
+        let implication = self.plan.blocks[rule.block as usize].implication;
+        let mut running = degree;
+        for c in
+            &self.plan.conclusions[rule.conclusions.start as usize..rule.conclusions.end as usize]
+        {
+            let hedges = &self.plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
+            match c.target {
+                Target::Output(o) => {
+                    if !self.plan.outputs[o as usize].var.enabled {
+                        continue;
+                    }
+                    // fuzzylite 6.0 lets a conclusion's hedges change the degree the
+                    // following conclusions of the rule receive; `exact` does not.
+                    let mut d = if self.exact { degree } else { running };
+                    for h in hedges.iter().rev() {
+                        d = terms::hedge(*h, d, self.tol);
+                    }
+                    running = d;
+                    self.activated[o as usize].push(Activated {
+                        term: c.term,
+                        degree: d,
+                        implication,
+                    });
+                }
+                Target::Behaviour(b) => {
+                    let s = &mut self.strengths[b as usize];
+                    *s = terms::fmax(*s, degree);
+                }
+            }
+        }
+    }
+
+    fn activate(&mut self, b: usize) {
+        let block = &self.plan.blocks[b];
+        let rules = block.rules.start as usize..block.rules.end as usize;
+        for r in rules.clone() {
+            self.degrees[r] = 0.0;
+            self.triggered[r] = false;
+        }
+        let t = self.tol;
+        match block.activation {
+            Activation::General => {
+                for r in rules {
+                    let d = self.rule_degree(r);
+                    self.trigger(r, d);
+                }
+            }
+            Activation::First { n, threshold } | Activation::Last { n, threshold } => {
+                let first = matches!(block.activation, Activation::First { .. });
+                let mut fired = 0u32;
+                for k in 0..rules.len() {
+                    let r = if first {
+                        rules.start + k
+                    } else {
+                        rules.end - 1 - k
+                    };
+                    let d = self.rule_degree(r);
+                    if fired < n && t.gt(d, 0.0) && t.ge(d, threshold) {
+                        self.trigger(r, d);
+                        fired += 1;
+                    }
+                }
+            }
+            Activation::Highest { n } | Activation::Lowest { n } => {
+                let highest = matches!(block.activation, Activation::Highest { .. });
+                self.heap.clear();
+                for r in rules {
+                    let d = self.rule_degree(r);
+                    if t.gt(d, 0.0) {
+                        heap_push(&mut self.heap, r as u32, &self.degrees, highest);
+                    }
+                }
+                for _ in 0..n {
+                    let Some(r) = heap_pop(&mut self.heap, &self.degrees, highest) else {
+                        break;
+                    };
+                    let d = self.degrees[r as usize];
+                    self.trigger(r as usize, d);
+                }
+            }
+            Activation::Proportional => {
+                let mut sum = 0.0;
+                for r in rules.clone() {
+                    sum += self.rule_degree(r);
+                }
+                for r in rules {
+                    let d = self.degrees[r] / sum;
+                    self.degrees[r] = d;
+                    self.trigger(r, d);
+                }
+            }
+            Activation::Threshold {
+                comparison,
+                threshold,
+            } => {
+                for r in rules {
+                    let d = self.rule_degree(r);
+                    let pass = match comparison {
+                        Comparison::Lt => t.lt(d, threshold),
+                        Comparison::Le => t.le(d, threshold),
+                        Comparison::Eq => t.eq(d, threshold),
+                        Comparison::Ne => !t.eq(d, threshold),
+                        Comparison::Ge => t.ge(d, threshold),
+                        Comparison::Gt => t.gt(d, threshold),
+                    };
+                    if pass {
+                        self.trigger(r, d);
+                    }
+                }
+            }
+        }
+    }
+
+    fn defuzzify(&mut self, o: usize) {
+        let out = &self.plan.outputs[o];
+        if !out.var.enabled {
+            return;
+        }
+        let value = self.values[o];
+        if value.is_finite() {
+            self.previous[o] = value;
+        }
+        let result = if self.activated[o].is_empty() {
+            None
+        } else {
+            out.defuzzifier.map(|d| self.defuzzify_with(o, d))
+        };
+        let result = match result {
+            Some(v) => v,
+            None if out.lock_previous && !self.previous[o].is_nan() => self.previous[o],
+            None => out.default,
+        };
+        self.values[o] = if out.var.lock_range {
+            bound(result, out.var.lo, out.var.hi)
+        } else {
+            result
+        };
+    }
+
+    fn defuzzify_with(&mut self, o: usize, d: Defuzzifier) -> f64 {
+        let (lo, hi) = (self.plan.outputs[o].var.lo, self.plan.outputs[o].var.hi);
+        match d {
+            Defuzzifier::WeightedAverage { kind } | Defuzzifier::WeightedSum { kind } => {
+                let mut sum = 0.0;
+                let mut wsum = 0.0;
+                for k in 0..self.activated[o].len() {
+                    let a = self.activated[o][k];
+                    let w = a.degree;
+                    let term = &self.plan.terms[a.term as usize];
+                    let z = match (kind, term.shape) {
+                        (_, ShapeKind::Linear | ShapeKind::Function | ShapeKind::Constant) => {
+                            self.term_membership(a.term, w)
+                        }
+                        (crate::model::WeightedKind::TakagiSugeno, _) => {
+                            self.term_membership(a.term, w)
+                        }
+                        _ => {
+                            let p = self.plan.term_params(a.term);
+                            terms::tsukamoto(term.shape, p, term.height, w, lo, hi, self.tol)
+                        }
+                    };
+                    sum += w * z;
+                    wsum += w;
+                }
+                if matches!(d, Defuzzifier::WeightedAverage { .. }) {
+                    sum / wsum
+                } else {
+                    sum
+                }
+            }
+            _ => {
+                let agg = self.plan.outputs[o].aggregation;
+                let mut scratch = std::mem::take(&mut self.scratch);
+                let v = {
+                    let set = defuzz::FuzzySet {
+                        plan: self.plan,
+                        entries: &self.activated[o],
+                        aggregation: agg,
+                        tol: self.tol,
+                        lo,
+                        hi,
+                    };
+                    set.defuzzify(d, &mut scratch)
+                };
+                self.scratch = scratch;
+                v
+            }
+        }
+    }
+}
+
+#[inline]
+fn bound(x: f64, lo: f64, hi: f64) -> f64 {
+    if x > hi {
+        hi
+    } else if x < lo {
+        lo
+    } else {
+        x
+    }
+}
+
+/// libstdc++'s `priority_queue` push, so that ties pop in fuzzylite's order.
+fn heap_push(h: &mut Vec<u32>, v: u32, deg: &[f64], highest: bool) {
+    let less = |a: u32, b: u32| {
+        if highest {
+            deg[a as usize] < deg[b as usize]
+        } else {
+            deg[a as usize] > deg[b as usize]
+        }
+    };
+    h.push(v);
+    let mut hole = h.len() - 1;
+    while hole > 0 {
+        let parent = (hole - 1) / 2;
+        if less(h[parent], v) {
+            h[hole] = h[parent];
+            hole = parent;
+        } else {
+            break;
+        }
+    }
+    h[hole] = v;
+}
+
+/// libstdc++'s `priority_queue` pop.
+fn heap_pop(h: &mut Vec<u32>, deg: &[f64], highest: bool) -> Option<u32> {
+    let less = |a: u32, b: u32| {
+        if highest {
+            deg[a as usize] < deg[b as usize]
+        } else {
+            deg[a as usize] > deg[b as usize]
+        }
+    };
+    let n = h.len();
+    if n == 0 {
+        return None;
+    }
+    let top = h[0];
+    if n > 1 {
+        let v = h[n - 1];
+        h[n - 1] = h[0];
+        let len = n - 1;
+        let mut hole = 0usize;
+        let mut child = 0usize;
+        while len > 0 && child < (len - 1) / 2 {
+            child = 2 * (child + 1);
+            if less(h[child], h[child - 1]) {
+                child -= 1;
+            }
+            h[hole] = h[child];
+            hole = child;
+        }
+        if len % 2 == 0 && len >= 2 && child == (len - 2) / 2 {
+            child = 2 * (child + 1);
+            h[hole] = h[child - 1];
+            hole = child - 1;
+        }
+        while hole > 0 {
+            let parent = (hole - 1) / 2;
+            if less(h[parent], v) {
+                h[hole] = h[parent];
+                hole = parent;
+            } else {
+                break;
+            }
+        }
+        h[hole] = v;
+    }
+    h.pop();
+    Some(top)
+}

@@ -1,0 +1,137 @@
+//! FLD, fuzzylite's data format: whitespace-separated numbers, one row per line, an
+//! optional header of names on the first line, `#` comments.
+
+/// A parsed FLD table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    /// The names of the first line, when it was a header.
+    pub header: Option<Vec<String>>,
+    /// Each row's values with its 1-based line number.
+    pub rows: Vec<(usize, Vec<f64>)>,
+}
+
+/// A problem in an FLD text: 1-based line and column, and what was expected.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Error {
+    pub line: usize,
+    pub column: usize,
+    pub message: String,
+}
+
+/// Parses a number as FLD writes it: decimal, `nan`, `inf`, `-inf`.
+pub fn parse_number(s: &str) -> Option<f64> {
+    match s {
+        "nan" | "NaN" => Some(f64::NAN),
+        "inf" | "+inf" => Some(f64::INFINITY),
+        "-inf" => Some(f64::NEG_INFINITY),
+        _ if s
+            .chars()
+            .all(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E')) =>
+        {
+            s.parse().ok()
+        }
+        _ => None,
+    }
+}
+
+pub fn parse(text: &str) -> Result<Table, Error> {
+    let mut header = None;
+    let mut rows = Vec::new();
+    let mut first = true;
+    for (i, raw) in text.lines().enumerate() {
+        let trimmed = raw.trim();
+        if trimmed.is_empty() || trimmed.starts_with('#') {
+            continue;
+        }
+        let tokens: Vec<(usize, &str)> = tokens(raw)
+            .into_iter()
+            .take_while(|(_, t)| !t.starts_with('#'))
+            .collect();
+        let parsed: Vec<Option<f64>> = tokens.iter().map(|(_, t)| parse_number(t)).collect();
+        if first && parsed.iter().any(|v| v.is_none()) {
+            header = Some(tokens.iter().map(|(_, t)| t.to_string()).collect());
+            first = false;
+            continue;
+        }
+        first = false;
+        let mut values = Vec::with_capacity(parsed.len());
+        for ((col, tok), v) in tokens.iter().zip(parsed) {
+            match v {
+                Some(v) => values.push(v),
+                None => {
+                    return Err(Error {
+                        line: i + 1,
+                        column: col + 1,
+                        message: format!("expected a number, found `{tok}`"),
+                    })
+                }
+            }
+        }
+        rows.push((i + 1, values));
+    }
+    Ok(Table { header, rows })
+}
+
+/// Whitespace-separated tokens with their 0-based character columns.
+fn tokens(line: &str) -> Vec<(usize, &str)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    let mut start_col = 0;
+    for (col, (i, c)) in line.char_indices().enumerate() {
+        if c.is_whitespace() {
+            if let Some(s) = start.take() {
+                out.push((start_col, &line[s..i]));
+            }
+        } else if start.is_none() {
+            start = Some(i);
+            start_col = col;
+        }
+    }
+    if let Some(s) = start {
+        out.push((start_col, &line[s..]));
+    }
+    out
+}
+
+/// A value with `decimals` digits after the point, as fuzzylite prints it: `nan`, `inf`,
+/// `-inf`, and no negative zero.
+pub fn format_value(v: f64, decimals: usize) -> String {
+    if v.is_nan() {
+        return "nan".into();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "inf" } else { "-inf" }.into();
+    }
+    let s = format!("{v:.decimals$}");
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn header_is_optional_and_comments_are_skipped() {
+        let t = parse("# data\na b\n0.5 nan\n# note\n1 -inf # end\n").unwrap();
+        assert_eq!(t.header, Some(vec!["a".into(), "b".into()]));
+        assert_eq!(t.rows.len(), 2);
+        assert_eq!(t.rows[1].0, 5);
+        assert!(t.rows[0].1[1].is_nan());
+        let t = parse("0 1\n2 3\n").unwrap();
+        assert_eq!(t.header, None);
+        let e = parse("0 1\n2 x\n").unwrap_err();
+        assert_eq!((e.line, e.column), (2, 3));
+    }
+
+    #[test]
+    fn values_print_as_fuzzylite_prints_them() {
+        assert_eq!(format_value(-0.0004, 3), "0.000");
+        assert_eq!(format_value(0.5, 3), "0.500");
+        assert_eq!(format_value(f64::NEG_INFINITY, 3), "-inf");
+        assert_eq!(format_value(f64::NAN, 9), "nan");
+    }
+}

@@ -1,0 +1,231 @@
+//! The stable numbered listing of a plan, each line with its source location: what the
+//! plan snapshots hold.
+
+use std::fmt::{self, Display, Write};
+
+use super::*;
+
+/// The column where `# file:line` comments start.
+const COMMENT_COLUMN: usize = 64;
+
+use crate::model::format_number as num;
+
+fn with_comment(f: &mut fmt::Formatter<'_>, line: &str, location: &str) -> fmt::Result {
+    let pad = COMMENT_COLUMN.saturating_sub(line.chars().count()).max(1);
+    writeln!(f, "{line}{:pad$}# {location}", "")
+}
+
+impl Plan {
+    fn term_text(&self, t: u32) -> String {
+        let term = &self.terms[t as usize];
+        let p = self.term_params(t);
+        let args = match term.shape {
+            ShapeKind::Discrete => p
+                .chunks(2)
+                .map(|c| format!("({}, {})", num(c[0]), num(c[1])))
+                .collect::<Vec<_>>()
+                .join(", "),
+            ShapeKind::Function => match term.formula {
+                Some(f) => format!("f{f}"),
+                None => String::new(),
+            },
+            _ => p.iter().map(|v| num(*v)).collect::<Vec<_>>().join(", "),
+        };
+        let mut s = format!("{}({args})", term.shape.name());
+        if term.height != 1.0 {
+            let _ = write!(s, " height {}", num(term.height));
+        }
+        s
+    }
+
+    fn var_line(&self, role: &str, i: usize, v: &PlanVar) -> String {
+        let mut s = format!("{role} {i} {}: {} .. {}", v.name, num(v.lo), num(v.hi));
+        if let Some(u) = v.unit {
+            let _ = write!(s, " {}", u.symbol());
+        }
+        if !v.enabled {
+            s.push_str(", disabled");
+        }
+        if v.lock_range {
+            s.push_str(", lock range");
+        }
+        s
+    }
+
+    fn short_term(&self, t: u32) -> &str {
+        &self.terms[t as usize].name
+    }
+
+    fn op_text(&self, op: &Op) -> String {
+        match *op {
+            Op::Fuzzify { term, out, .. } => format!("s{out} = {}", self.short_term(term)),
+            Op::OutputDegree { term, out, .. } => {
+                format!("s{out} = degree {}", self.short_term(term))
+            }
+            Op::Const { value, out } => format!("s{out} = {}", num(value)),
+            Op::Hedge { hedge, arg, out } => format!("s{out} = {} s{arg}", hedge.keyword()),
+            Op::Complement { arg, out } => format!("s{out} = 1 - s{arg}"),
+            Op::And { norm, a, b, out } => format!("s{out} = {}(s{a}, s{b})", norm.name()),
+            Op::Or { norm, a, b, out } => format!("s{out} = {}(s{a}, s{b})", norm.name()),
+        }
+    }
+
+    fn conclusion_text(&self, c: &PlanConclusion) -> String {
+        let hedges: String = self.hedges[c.hedges.start as usize..c.hedges.end as usize]
+            .iter()
+            .map(|h| format!("{} ", h.keyword()))
+            .collect();
+        match c.target {
+            Target::Output(_) => format!("{hedges}{}", self.short_term(c.term)),
+            Target::Behaviour(b) => self.behaviours[b as usize].clone(),
+        }
+    }
+}
+
+fn defuzzifier_text(d: Option<Defuzzifier>) -> String {
+    let Some(d) = d else { return "none".into() };
+    match d {
+        Defuzzifier::Centroid { resolution }
+        | Defuzzifier::Bisector { resolution }
+        | Defuzzifier::MeanOfMaximum { resolution }
+        | Defuzzifier::SmallestOfMaximum { resolution }
+        | Defuzzifier::LargestOfMaximum { resolution } => match resolution {
+            Some(r) => format!("{}({r})", d.name()),
+            None => format!("{} exact", d.name()),
+        },
+        Defuzzifier::WeightedAverage { kind } | Defuzzifier::WeightedSum { kind } => {
+            let k = WeightedKind::ALL
+                .iter()
+                .find(|e| e.2 == kind)
+                .map(|e| e.0)
+                .unwrap_or("?");
+            format!("{}({k})", d.name())
+        }
+    }
+}
+
+fn activation_text(a: Activation) -> String {
+    match a {
+        Activation::General | Activation::Proportional => a.name().into(),
+        Activation::First { n, threshold } | Activation::Last { n, threshold } => {
+            format!("{}({n}, {})", a.name(), num(threshold))
+        }
+        Activation::Highest { n } | Activation::Lowest { n } => format!("{}({n})", a.name()),
+        Activation::Threshold {
+            comparison,
+            threshold,
+        } => {
+            format!("threshold({}, {})", comparison.symbol(), num(threshold))
+        }
+    }
+}
+
+impl Display for Plan {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "plan {}: {}, profile {}, {} slots",
+            self.name,
+            self.kind.keyword(),
+            self.profile.name(),
+            self.slots
+        )?;
+        let terms = |f: &mut fmt::Formatter<'_>, v: &PlanVar| -> fmt::Result {
+            for t in v.terms.clone() {
+                let line = format!("  term {t} {} = {}", self.short_term(t), self.term_text(t));
+                with_comment(
+                    f,
+                    &line,
+                    &self.locations[self.terms[t as usize].location as usize],
+                )?;
+            }
+            Ok(())
+        };
+        for (i, v) in self.inputs.iter().enumerate() {
+            with_comment(
+                f,
+                &self.var_line("input", i, v),
+                &self.locations[v.location as usize],
+            )?;
+            terms(f, v)?;
+        }
+        for (i, o) in self.outputs.iter().enumerate() {
+            let mut line =
+                self.var_line(if o.memory { "memory output" } else { "output" }, i, &o.var);
+            let agg = o.aggregation.map(|a| a.name()).unwrap_or("none");
+            let _ = write!(
+                line,
+                ", {}, aggregate {agg}",
+                defuzzifier_text(o.defuzzifier)
+            );
+            if !o.default.is_nan() {
+                let _ = write!(line, ", default {}", num(o.default));
+            }
+            if o.lock_previous {
+                line.push_str(", lock previous");
+            }
+            with_comment(f, &line, &self.locations[o.var.location as usize])?;
+            terms(f, &o.var)?;
+        }
+        for (i, b) in self.behaviours.iter().enumerate() {
+            writeln!(f, "behaviour {i} {b}")?;
+        }
+        for (i, code) in self.formulas.iter().enumerate() {
+            writeln!(f, "formula f{i}: {}", formula_text(self, code))?;
+        }
+        writeln!(f, "prelude")?;
+        for (i, op) in self.prelude.iter().enumerate() {
+            writeln!(f, "  p{i:03} {}", self.op_text(op))?;
+        }
+        for (bi, b) in self.blocks.iter().enumerate() {
+            let mut line = format!("block {bi}");
+            if let Some(n) = &b.name {
+                let _ = write!(line, " {n}");
+            }
+            let imp = b.implication.map(|t| t.name()).unwrap_or("none");
+            let _ = write!(
+                line,
+                ": activation {}, implication {imp}",
+                activation_text(b.activation)
+            );
+            if !b.enabled {
+                line.push_str(", disabled");
+            }
+            with_comment(f, &line, &self.locations[b.location as usize])?;
+            for ri in b.rules.clone() {
+                let r = &self.rules[ri as usize];
+                for oi in r.ops.clone() {
+                    writeln!(f, "  {oi:04} {}", self.op_text(&self.ops[oi as usize]))?;
+                }
+                let concl: Vec<String> = self.conclusions
+                    [r.conclusions.start as usize..r.conclusions.end as usize]
+                    .iter()
+                    .map(|c| self.conclusion_text(c))
+                    .collect();
+                let line = format!(
+                    "  rule {ri}: s{} w={} -> {}",
+                    r.condition,
+                    num(r.weight),
+                    concl.join(", ")
+                );
+                with_comment(f, &line, &self.locations[r.location as usize])?;
+            }
+        }
+        Ok(())
+    }
+}
+
+fn formula_text(plan: &Plan, code: &[FormulaOp]) -> String {
+    code.iter()
+        .map(|op| match op {
+            FormulaOp::Number(v) => num(*v),
+            FormulaOp::X => "x".into(),
+            FormulaOp::Input(i) => plan.inputs[*i as usize].name.clone(),
+            FormulaOp::Output(o) => plan.outputs[*o as usize].var.name.clone(),
+            FormulaOp::Neg => "neg".into(),
+            FormulaOp::Binary(b) => b.symbol().into(),
+            FormulaOp::Call1(func) | FormulaOp::Call2(func) => func.name().into(),
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}

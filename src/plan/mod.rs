@@ -1,0 +1,645 @@
+//! Model to Plan: flat arrays of ops over numbered slots, parameters in one contiguous
+//! array, names and source lines in side tables.
+//!
+//! Architecture Invariant: an op reads only slots written by ops before it, and no op
+//! holds a pointer, a string or a trait object. [`Plan::validate`] checks the first;
+//! lowering runs it in debug builds and the tests run it on every plan.
+
+mod listing;
+
+use std::collections::HashMap;
+use std::ops::Range;
+
+use serde::Serialize;
+
+use crate::model::*;
+use crate::source::SourceMap;
+use crate::units::Unit;
+
+/// A slot index: one `f64` of the evaluator's scratch.
+pub type Slot = u32;
+
+/// A compiled fuzzy system.
+#[derive(Debug, Clone, Serialize)]
+pub struct Plan {
+    pub name: String,
+    pub kind: FileKind,
+    pub profile: Profile,
+    pub inputs: Vec<PlanVar>,
+    pub outputs: Vec<PlanOutput>,
+    /// A supervisor's behaviours: its contexts conclude these.
+    pub behaviours: Vec<String>,
+    /// Every term of every variable; a variable's `terms` range indexes here.
+    pub terms: Vec<PlanTerm>,
+    /// Term parameters, contiguous; a term's `params` range indexes here.
+    pub params: Vec<f64>,
+    /// `function` formulas in postfix form.
+    pub formulas: Vec<Vec<FormulaOp>>,
+    /// Memberships of inputs: computed once per evaluation, before any rule.
+    pub prelude: Vec<Op>,
+    /// The ops of every rule, in order; a rule's `ops` range indexes here.
+    pub ops: Vec<Op>,
+    pub rules: Vec<PlanRule>,
+    pub conclusions: Vec<PlanConclusion>,
+    /// Hedges of conclusions; a conclusion's `hedges` range indexes here.
+    pub hedges: Vec<Hedge>,
+    pub blocks: Vec<PlanBlock>,
+    /// How many slots the evaluator needs.
+    pub slots: u32,
+    /// The side table of source locations: `file:line` of each term and rule.
+    pub locations: Vec<String>,
+}
+
+/// A variable's universe and options.
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanVar {
+    pub name: String,
+    pub lo: f64,
+    pub hi: f64,
+    pub unit: Option<Unit>,
+    pub enabled: bool,
+    pub lock_range: bool,
+    pub terms: Range<u32>,
+    /// Index into [`Plan::locations`].
+    pub location: u32,
+}
+
+/// An output and how it becomes a number.
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanOutput {
+    pub var: PlanVar,
+    pub aggregation: Option<SNorm>,
+    pub defuzzifier: Option<Defuzzifier>,
+    pub default: f64,
+    pub lock_previous: bool,
+    pub memory: bool,
+}
+
+/// A membership function with its parameters.
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanTerm {
+    /// `variable.term`, for listings and traces.
+    pub name: String,
+    pub shape: ShapeKind,
+    pub params: Range<u32>,
+    pub height: f64,
+    /// Index into [`Plan::formulas`] for a `function` term.
+    pub formula: Option<u32>,
+    pub location: u32,
+}
+
+/// One step of a `function` formula, evaluated on a small stack.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub enum FormulaOp {
+    Number(f64),
+    X,
+    Input(u32),
+    Output(u32),
+    Neg,
+    Binary(BinOp),
+    Call1(Func),
+    Call2(Func),
+}
+
+/// An operation writing one slot.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub enum Op {
+    /// `out = μ_term(input)`: `distance is near`.
+    Fuzzify { input: u32, term: u32, out: Slot },
+    /// `out` = how far `term` of an output is activated so far: `power is LOW`.
+    OutputDegree { output: u32, term: u32, out: Slot },
+    /// `out = value`: 1 for `x is any` or a row of `*` cells; 0 for a disabled variable.
+    Const { value: f64, out: Slot },
+    /// `out = hedge(arg)`: `very near`.
+    Hedge { hedge: Hedge, arg: Slot, out: Slot },
+    /// `out = 1 - arg`: `not (a or b)`.
+    Complement { arg: Slot, out: Slot },
+    /// `out = T(a, b)`: `a and b`.
+    And {
+        norm: TNorm,
+        a: Slot,
+        b: Slot,
+        out: Slot,
+    },
+    /// `out = S(a, b)`: `a or b`.
+    Or {
+        norm: SNorm,
+        a: Slot,
+        b: Slot,
+        out: Slot,
+    },
+}
+
+impl Op {
+    pub fn out(&self) -> Slot {
+        match *self {
+            Op::Fuzzify { out, .. }
+            | Op::OutputDegree { out, .. }
+            | Op::Const { out, .. }
+            | Op::Hedge { out, .. }
+            | Op::Complement { out, .. }
+            | Op::And { out, .. }
+            | Op::Or { out, .. } => out,
+        }
+    }
+
+    fn reads(&self) -> [Option<Slot>; 2] {
+        match *self {
+            Op::Hedge { arg, .. } | Op::Complement { arg, .. } => [Some(arg), None],
+            Op::And { a, b, .. } | Op::Or { a, b, .. } => [Some(a), Some(b)],
+            _ => [None, None],
+        }
+    }
+}
+
+/// A rule: the ops computing its condition, and what it concludes.
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanRule {
+    pub block: u32,
+    pub ops: Range<u32>,
+    /// The slot holding the condition's value once `ops` ran.
+    pub condition: Slot,
+    pub weight: f64,
+    pub conclusions: Range<u32>,
+    pub location: u32,
+}
+
+/// What a conclusion sets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Target {
+    Output(u32),
+    Behaviour(u32),
+}
+
+/// `steering is very F`: a target, a term (for outputs) and hedges.
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanConclusion {
+    pub target: Target,
+    /// The term, global index into [`Plan::terms`]; unused for a behaviour.
+    pub term: u32,
+    pub hedges: Range<u32>,
+}
+
+/// A rule block's rules and how they are activated.
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanBlock {
+    pub name: Option<String>,
+    pub enabled: bool,
+    pub rules: Range<u32>,
+    pub activation: Activation,
+    pub implication: Option<TNorm>,
+    pub location: u32,
+}
+
+impl Plan {
+    /// Lowers a checked Model. Source locations come from `sources`.
+    pub fn lower(model: &Model, sources: &SourceMap) -> Plan {
+        let mut l = Lowering {
+            plan: Plan {
+                name: model.name.clone(),
+                kind: model.kind,
+                profile: model.profile,
+                inputs: Vec::new(),
+                outputs: Vec::new(),
+                behaviours: model.behaviours.iter().map(|b| b.name.clone()).collect(),
+                terms: Vec::new(),
+                params: Vec::new(),
+                formulas: Vec::new(),
+                prelude: Vec::new(),
+                ops: Vec::new(),
+                rules: Vec::new(),
+                conclusions: Vec::new(),
+                hedges: Vec::new(),
+                blocks: Vec::new(),
+                slots: 0,
+                locations: Vec::new(),
+            },
+            sources,
+            fuzzified: HashMap::new(),
+            input_terms: Vec::new(),
+            output_terms: Vec::new(),
+        };
+        for v in &model.inputs {
+            let var = l.var(v);
+            l.input_terms.push(var.terms.start);
+            l.plan.inputs.push(var);
+        }
+        for o in &model.outputs {
+            let var = l.var(&o.var);
+            l.output_terms.push(var.terms.start);
+            let defuzzifier = o.defuzzifier.map(|d| resolve_resolution(d, model.profile));
+            l.plan.outputs.push(PlanOutput {
+                var,
+                aggregation: o.aggregation,
+                defuzzifier,
+                default: o.default,
+                lock_previous: o.lock_previous,
+                memory: o.memory,
+            });
+        }
+        l.formulas(model);
+        for b in &model.blocks {
+            l.block(b);
+        }
+        if let Some(c) = &model.contexts {
+            l.block(c);
+        }
+        let plan = l.plan;
+        debug_assert_eq!(plan.validate(), Ok(()));
+        plan
+    }
+
+    /// Checks that every op reads only slots written before it, and that every index is
+    /// in range.
+    pub fn validate(&self) -> Result<(), String> {
+        let mut written = vec![false; self.slots as usize];
+        let check_op = |op: &Op, written: &mut Vec<bool>, at: &str| -> Result<(), String> {
+            for r in op.reads().into_iter().flatten() {
+                if !written.get(r as usize).copied().unwrap_or(false) {
+                    return Err(format!("{at}: reads s{r} before it is written"));
+                }
+            }
+            let out = op.out() as usize;
+            if out >= written.len() {
+                return Err(format!(
+                    "{at}: writes s{out} past the {} slots",
+                    written.len()
+                ));
+            }
+            match *op {
+                Op::Fuzzify { input, term, .. } => {
+                    let v = self
+                        .inputs
+                        .get(input as usize)
+                        .ok_or(format!("{at}: no input {input}"))?;
+                    if !v.terms.contains(&term) {
+                        return Err(format!("{at}: term {term} is not a term of input {input}"));
+                    }
+                }
+                Op::OutputDegree { output, term, .. } => {
+                    let v = self
+                        .outputs
+                        .get(output as usize)
+                        .ok_or(format!("{at}: no output {output}"))?;
+                    if !v.var.terms.contains(&term) {
+                        return Err(format!(
+                            "{at}: term {term} is not a term of output {output}"
+                        ));
+                    }
+                }
+                _ => {}
+            }
+            written[out] = true;
+            Ok(())
+        };
+        for (i, op) in self.prelude.iter().enumerate() {
+            check_op(op, &mut written, &format!("prelude op {i}"))?;
+        }
+        let mut next_op = 0u32;
+        for (ri, r) in self.rules.iter().enumerate() {
+            if r.ops.start != next_op || r.ops.end > self.ops.len() as u32 {
+                return Err(format!("rule {ri}: ops {:?} are not in order", r.ops));
+            }
+            next_op = r.ops.end;
+            for i in r.ops.clone() {
+                check_op(&self.ops[i as usize], &mut written, &format!("op {i}"))?;
+            }
+            if !written.get(r.condition as usize).copied().unwrap_or(false) {
+                return Err(format!(
+                    "rule {ri}: condition s{} is never written",
+                    r.condition
+                ));
+            }
+            for c in &self.conclusions[r.conclusions.start as usize..r.conclusions.end as usize] {
+                let ok = match c.target {
+                    Target::Output(o) => self
+                        .outputs
+                        .get(o as usize)
+                        .is_some_and(|v| v.var.terms.contains(&c.term)),
+                    Target::Behaviour(b) => (b as usize) < self.behaviours.len(),
+                };
+                if !ok || c.hedges.end as usize > self.hedges.len() {
+                    return Err(format!("rule {ri}: a conclusion is out of range"));
+                }
+            }
+        }
+        if next_op != self.ops.len() as u32 {
+            return Err("ops not owned by any rule".into());
+        }
+        for t in &self.terms {
+            if t.params.end as usize > self.params.len() {
+                return Err(format!("term {}: parameters out of range", t.name));
+            }
+            if let Some(f) = t.formula {
+                if f as usize >= self.formulas.len() {
+                    return Err(format!("term {}: no formula {f}", t.name));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub fn input_named(&self, name: &str) -> Option<usize> {
+        self.inputs.iter().position(|v| v.name == name)
+    }
+
+    pub fn output_named(&self, name: &str) -> Option<usize> {
+        self.outputs.iter().position(|v| v.var.name == name)
+    }
+
+    pub fn term_params(&self, term: u32) -> &[f64] {
+        let t = &self.terms[term as usize];
+        &self.params[t.params.start as usize..t.params.end as usize]
+    }
+}
+
+/// Under `fuzzylite6`, an integral defuzzifier without a resolution samples 100 points, as
+/// fuzzylite does; the maxima defuzzifiers do so under both profiles. Under `exact`,
+/// centroid and bisector without a resolution stay exact (`None`).
+fn resolve_resolution(d: Defuzzifier, profile: Profile) -> Defuzzifier {
+    const FUZZYLITE_RESOLUTION: u32 = 100;
+    let fill = |r: Option<u32>| r.or(Some(FUZZYLITE_RESOLUTION));
+    match (d, profile) {
+        (Defuzzifier::Centroid { resolution }, Profile::Fuzzylite6) => Defuzzifier::Centroid {
+            resolution: fill(resolution),
+        },
+        (Defuzzifier::Bisector { resolution }, Profile::Fuzzylite6) => Defuzzifier::Bisector {
+            resolution: fill(resolution),
+        },
+        (Defuzzifier::MeanOfMaximum { resolution }, _) => Defuzzifier::MeanOfMaximum {
+            resolution: fill(resolution),
+        },
+        (Defuzzifier::SmallestOfMaximum { resolution }, _) => Defuzzifier::SmallestOfMaximum {
+            resolution: fill(resolution),
+        },
+        (Defuzzifier::LargestOfMaximum { resolution }, _) => Defuzzifier::LargestOfMaximum {
+            resolution: fill(resolution),
+        },
+        (d, _) => d,
+    }
+}
+
+struct Lowering<'a> {
+    plan: Plan,
+    sources: &'a SourceMap,
+    /// Slots already holding an input's membership of a term.
+    fuzzified: HashMap<(u32, u32), Slot>,
+    /// The global index of each variable's first term.
+    input_terms: Vec<u32>,
+    output_terms: Vec<u32>,
+}
+
+impl Lowering<'_> {
+    fn location(&mut self, span: crate::source::Span) -> u32 {
+        self.plan.locations.push(self.sources.short_location(span));
+        self.plan.locations.len() as u32 - 1
+    }
+
+    fn slot(&mut self) -> Slot {
+        self.plan.slots += 1;
+        self.plan.slots - 1
+    }
+
+    fn var(&mut self, v: &Variable) -> PlanVar {
+        let start = self.plan.terms.len() as u32;
+        for t in &v.terms {
+            let p0 = self.plan.params.len() as u32;
+            self.plan.params.extend_from_slice(&t.params);
+            let location = self.location(t.span);
+            self.plan.terms.push(PlanTerm {
+                name: format!("{}.{}", v.name, t.name),
+                shape: t.shape,
+                params: p0..self.plan.params.len() as u32,
+                height: t.height,
+                formula: None,
+                location,
+            });
+        }
+        let location = self.location(v.span);
+        PlanVar {
+            name: v.name.clone(),
+            lo: v.lo,
+            hi: v.hi,
+            unit: v.unit,
+            enabled: v.enabled,
+            lock_range: v.lock_range,
+            terms: start..self.plan.terms.len() as u32,
+            location,
+        }
+    }
+
+    fn formulas(&mut self, model: &Model) {
+        let vars = model
+            .inputs
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v, self.input_terms[i]))
+            .chain(
+                model
+                    .outputs
+                    .iter()
+                    .enumerate()
+                    .map(|(o, v)| (&v.var, self.output_terms[o])),
+            )
+            .collect::<Vec<_>>();
+        for (v, first) in vars {
+            for (k, t) in v.terms.iter().enumerate() {
+                if let Some(f) = &t.formula {
+                    let mut code = Vec::new();
+                    postfix(f, &mut code);
+                    self.plan.formulas.push(code);
+                    self.plan.terms[first as usize + k].formula =
+                        Some(self.plan.formulas.len() as u32 - 1);
+                }
+            }
+        }
+    }
+
+    fn global_term(&self, var: VarRef, term: TermId) -> u32 {
+        match var {
+            VarRef::Input(i) => self.input_terms[i.0 as usize] + term.0,
+            VarRef::Output(o) => self.output_terms[o.0 as usize] + term.0,
+        }
+    }
+
+    fn block(&mut self, b: &RuleBlock) {
+        let index = self.plan.blocks.len() as u32;
+        let first_rule = self.plan.rules.len() as u32;
+        for r in &b.rules {
+            let ops_start = self.plan.ops.len() as u32;
+            let condition = self.condition(&r.condition, b);
+            let c0 = self.plan.conclusions.len() as u32;
+            for c in &r.conclusions {
+                let h0 = self.plan.hedges.len() as u32;
+                let (target, term) = match c {
+                    Conclusion::Term {
+                        output,
+                        hedges,
+                        term,
+                    } => {
+                        self.plan.hedges.extend_from_slice(hedges);
+                        (
+                            Target::Output(output.0),
+                            self.global_term(VarRef::Output(*output), *term),
+                        )
+                    }
+                    Conclusion::Behaviour(bid) => (Target::Behaviour(bid.0), 0),
+                };
+                self.plan.conclusions.push(PlanConclusion {
+                    target,
+                    term,
+                    hedges: h0..self.plan.hedges.len() as u32,
+                });
+            }
+            let location = self.location(r.span);
+            self.plan.rules.push(PlanRule {
+                block: index,
+                ops: ops_start..self.plan.ops.len() as u32,
+                condition,
+                weight: r.weight,
+                conclusions: c0..self.plan.conclusions.len() as u32,
+                location,
+            });
+        }
+        let location = self.location(b.span);
+        self.plan.blocks.push(PlanBlock {
+            name: b.name.clone(),
+            enabled: b.enabled,
+            rules: first_rule..self.plan.rules.len() as u32,
+            activation: b.activation,
+            implication: b.implication,
+            location,
+        });
+    }
+
+    /// Emits the ops of a condition; returns the slot holding its value.
+    fn condition(&mut self, c: &Condition, b: &RuleBlock) -> Slot {
+        match c {
+            Condition::Prop { var, hedges, term } => {
+                let enabled = match var {
+                    VarRef::Input(i) => self.plan.inputs[i.0 as usize].enabled,
+                    VarRef::Output(o) => self.plan.outputs[o.0 as usize].var.enabled,
+                };
+                if !enabled {
+                    // A disabled variable's proposition is 0, hedges and all (fuzzylite).
+                    let out = self.slot();
+                    self.plan.ops.push(Op::Const { value: 0.0, out });
+                    return out;
+                }
+                let mut slot = match (var, term) {
+                    (_, None) => {
+                        let out = self.slot();
+                        self.plan.ops.push(Op::Const { value: 1.0, out });
+                        out
+                    }
+                    (VarRef::Input(i), Some(t)) => {
+                        let term = self.global_term(*var, *t);
+                        match self.fuzzified.get(&(i.0, term)) {
+                            Some(s) => *s,
+                            None => {
+                                let out = self.slot();
+                                self.plan.prelude.push(Op::Fuzzify {
+                                    input: i.0,
+                                    term,
+                                    out,
+                                });
+                                self.fuzzified.insert((i.0, term), out);
+                                out
+                            }
+                        }
+                    }
+                    (VarRef::Output(o), Some(t)) => {
+                        let term = self.global_term(*var, *t);
+                        let out = self.slot();
+                        self.plan.ops.push(Op::OutputDegree {
+                            output: o.0,
+                            term,
+                            out,
+                        });
+                        out
+                    }
+                };
+                // `any` is written last and applies first; hedges apply right to left.
+                for h in hedges.iter().rev() {
+                    if *h == Hedge::Any && term.is_none() {
+                        continue;
+                    }
+                    let out = self.slot();
+                    self.plan.ops.push(Op::Hedge {
+                        hedge: *h,
+                        arg: slot,
+                        out,
+                    });
+                    slot = out;
+                }
+                slot
+            }
+            Condition::Not(inner) => {
+                let arg = self.condition(inner, b);
+                let out = self.slot();
+                self.plan.ops.push(Op::Complement { arg, out });
+                out
+            }
+            Condition::And(x, y) => {
+                let a = self.condition(x, b);
+                let bb = self.condition(y, b);
+                let out = self.slot();
+                // The checker refuses `and` under `conjunction none`.
+                let norm = b.conjunction.unwrap_or(TNorm::Minimum);
+                self.plan.ops.push(Op::And {
+                    norm,
+                    a,
+                    b: bb,
+                    out,
+                });
+                out
+            }
+            Condition::Or(x, y) => {
+                let a = self.condition(x, b);
+                let bb = self.condition(y, b);
+                let out = self.slot();
+                let norm = b.disjunction.unwrap_or(SNorm::Maximum);
+                self.plan.ops.push(Op::Or {
+                    norm,
+                    a,
+                    b: bb,
+                    out,
+                });
+                out
+            }
+            Condition::Always => {
+                let out = self.slot();
+                self.plan.ops.push(Op::Const { value: 1.0, out });
+                out
+            }
+        }
+    }
+}
+
+fn postfix(f: &Formula, code: &mut Vec<FormulaOp>) {
+    match f {
+        Formula::Number(v) => code.push(FormulaOp::Number(*v)),
+        Formula::X => code.push(FormulaOp::X),
+        Formula::Var(VarRef::Input(i)) => code.push(FormulaOp::Input(i.0)),
+        Formula::Var(VarRef::Output(o)) => code.push(FormulaOp::Output(o.0)),
+        Formula::Neg(a) => {
+            postfix(a, code);
+            code.push(FormulaOp::Neg);
+        }
+        Formula::Binary(op, a, b) => {
+            postfix(a, code);
+            postfix(b, code);
+            code.push(FormulaOp::Binary(*op));
+        }
+        Formula::Call(func, args) => {
+            for a in args {
+                postfix(a, code);
+            }
+            code.push(if args.len() == 2 {
+                FormulaOp::Call2(*func)
+            } else {
+                FormulaOp::Call1(*func)
+            });
+        }
+    }
+}

@@ -1,0 +1,122 @@
+//! The command line's contract: exit codes, output streams and formats.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+use crate::support::root;
+
+fn fzc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fzc"))
+        .args(args)
+        .current_dir(root())
+        .env_remove("NO_COLOR")
+        .output()
+        .expect("fzc runs")
+}
+
+fn fzc_stdin(args: &[&str], input: &[u8]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fzc"))
+        .args(args)
+        .current_dir(root())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("fzc runs");
+    child.stdin.take().unwrap().write_all(input).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+fn code(o: &Output) -> i32 {
+    o.status.code().expect("fzc exits, not killed")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+const BAD: &str = "tests/data/check/err/E011_unknown_term.fz";
+const WARN: &str = "tests/data/check/err/W001_unused_term.fz";
+
+#[test]
+fn check_exit_codes() {
+    assert_eq!(
+        code(&fzc(&["check", "rules/goal.fz", "rules/supervisor.fz"])),
+        0
+    );
+    let bad = fzc(&["check", BAD]);
+    assert_eq!(code(&bad), 1);
+    assert!(stderr(&bad).contains("error[E011]"), "{}", stderr(&bad));
+    assert!(bad.stdout.is_empty(), "diagnostics go to stderr");
+    // A missing file is IO: 2, and it wins over errors in other files.
+    assert_eq!(code(&fzc(&["check", "no/such/file.fz"])), 2);
+    assert_eq!(code(&fzc(&["check", BAD, "no/such/file.fz"])), 2);
+    // Warnings alone pass, unless denied.
+    assert_eq!(code(&fzc(&["check", WARN])), 0);
+    assert_eq!(code(&fzc(&["check", "--deny-warnings", WARN])), 1);
+    // Usage errors are 2.
+    assert_eq!(code(&fzc(&["check"])), 2);
+    assert_eq!(code(&fzc(&["frobnicate"])), 2);
+}
+
+#[test]
+fn check_json_is_one_object_per_line() {
+    let o = fzc(&["check", "--message-format", "json", BAD]);
+    assert_eq!(code(&o), 1);
+    let text = String::from_utf8(o.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(!lines.is_empty());
+    for line in lines {
+        let v: serde_json::Value = serde_json::from_str(line).expect("each line is JSON");
+        for key in [
+            "severity", "code", "message", "file", "line", "column", "labels",
+        ] {
+            assert!(v.get(key).is_some(), "missing {key} in {line}");
+        }
+        assert_eq!(v["file"], BAD);
+        assert!(v["line"].as_u64().unwrap() >= 1 && v["column"].as_u64().unwrap() >= 1);
+        for l in v["labels"].as_array().unwrap() {
+            for key in ["file", "line", "column", "message"] {
+                assert!(l.get(key).is_some(), "label lacks {key}: {line}");
+            }
+        }
+    }
+}
+
+#[test]
+fn check_reads_stdin() {
+    let text = std::fs::read(root().join(BAD)).unwrap();
+    let o = fzc_stdin(&["check", "--color", "never", "-"], &text);
+    assert_eq!(code(&o), 1);
+    assert!(stderr(&o).contains("error[E011]"));
+    let goal = std::fs::read(root().join("rules/goal.fz")).unwrap();
+    // The file names "motion.fz", which is not beside standard input: E040, located.
+    let o = fzc_stdin(&["check", "--color", "never", "-"], &goal);
+    assert_eq!(code(&o), 1);
+    assert!(stderr(&o).contains("error[E040]"), "{}", stderr(&o));
+}
+
+#[test]
+fn colour_follows_the_flag_and_no_color() {
+    let always = fzc(&["check", "--color", "always", BAD]);
+    assert!(stderr(&always).contains('\u{1b}'), "--color always colours");
+    let never = fzc(&["check", "--color", "never", BAD]);
+    assert!(!stderr(&never).contains('\u{1b}'));
+    // Not a terminal: `auto` does not colour.
+    let auto = fzc(&["check", BAD]);
+    assert!(!stderr(&auto).contains('\u{1b}'));
+}
+
+#[test]
+fn explain_prints_every_code() {
+    for c in fzc::codes::Code::ALL {
+        let o = fzc(&["explain", c.as_str()]);
+        assert_eq!(code(&o), 0);
+        let out = String::from_utf8(o.stdout).unwrap();
+        assert!(
+            out.starts_with(c.as_str()) && out.contains(c.title()),
+            "{out}"
+        );
+    }
+    assert_eq!(code(&fzc(&["explain", "E999"])), 2);
+}

@@ -1,0 +1,93 @@
+//! The language reference lists every diagnostic code, generated from `src/codes.rs`, so
+//! the two cannot drift. `FZC_UPDATE_DOCS=1 cargo test` rewrites the section.
+
+use fzc::codes::Code;
+
+use crate::support::root;
+
+const START: &str = "<!-- diagnostics:start -->";
+const END: &str = "<!-- diagnostics:end -->";
+
+fn section() -> String {
+    let mut s = String::from("\n");
+    for c in Code::ALL {
+        s.push_str(&format!(
+            "### {}: {} ({})\n\n{}\n\n",
+            c.as_str(),
+            c.title(),
+            c.severity().as_str(),
+            c.explanation()
+        ));
+    }
+    s
+}
+
+#[test]
+fn the_reference_lists_every_diagnostic() {
+    let path = root().join("docs/language.md");
+    let text = std::fs::read_to_string(&path).expect("docs/language.md exists");
+    let (Some(a), Some(b)) = (text.find(START), text.find(END)) else {
+        panic!("docs/language.md lacks the markers {START} and {END}");
+    };
+    let current = &text[a + START.len()..b];
+    let wanted = section();
+    if current != wanted {
+        if std::env::var_os("FZC_UPDATE_DOCS").is_some() {
+            let updated = format!(
+                "{}{START}{wanted}{END}{}",
+                &text[..a],
+                &text[b + END.len()..]
+            );
+            std::fs::write(&path, updated).unwrap();
+        } else {
+            panic!("the diagnostics section of docs/language.md is out of date: run `FZC_UPDATE_DOCS=1 cargo test`");
+        }
+    }
+}
+
+#[test]
+fn the_readme_links_the_reference() {
+    let readme = std::fs::read_to_string(root().join("README.md")).expect("README.md exists");
+    assert!(readme.contains("docs/language.md"));
+}
+
+/// Every example in the reference that is a whole file (it starts with a file header)
+/// checks without an error (an excerpt may leave items unused).
+#[test]
+fn whole_file_examples_in_the_reference_check_clean() {
+    let text = std::fs::read_to_string(root().join("docs/language.md")).unwrap();
+    let mut checked = 0;
+    let mut rest = text.as_str();
+    while let Some(start) = rest.find("```fz\n") {
+        let body = &rest[start + 6..];
+        let end = body.find("```").expect("a closed code block");
+        let block = &body[..end];
+        rest = &body[end + 3..];
+        let first = block
+            .lines()
+            .map(str::trim)
+            .find(|l| !l.is_empty() && !l.starts_with("//"))
+            .unwrap_or("");
+        let header = [
+            "behaviour ",
+            "behavior ",
+            "supervisor ",
+            "module ",
+            "engine ",
+        ];
+        if !header.iter().any(|h| first.starts_with(h)) || block.contains("use \"") {
+            continue;
+        }
+        let c = fzc::check::check_text("example.fz", block, &mut fzc::check::MemoryLoader::new());
+        assert!(
+            !c.has_errors(),
+            "this example of docs/language.md has errors:\n{block}\n{}",
+            crate::support::rendered(&c)
+        );
+        checked += 1;
+    }
+    assert!(
+        checked >= 3,
+        "expected whole-file examples in the reference, found {checked}"
+    );
+}

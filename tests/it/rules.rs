@@ -1,0 +1,117 @@
+//! The shipped rules: clean, and goal.fz is exactly Table 1 of the paper.
+
+use fzc::model::{Conclusion, Condition, VarRef};
+
+use crate::support::{check, fz_files, rendered};
+
+#[test]
+fn every_shipped_rule_file_is_clean() {
+    let files = fz_files("rules");
+    for expected in [
+        "sensors",
+        "motion",
+        "goal",
+        "avoid",
+        "wall",
+        "emergency",
+        "supervisor",
+    ] {
+        assert!(
+            files.contains(&format!("rules/{expected}.fz")),
+            "rules/{expected}.fz is missing"
+        );
+    }
+    for f in files {
+        let c = check(&f);
+        assert!(c.diagnostics.is_empty(), "{f}:\n{}", rendered(&c));
+    }
+}
+
+/// Table 1: (distance, θ-error) => (steering, velocity), all 15 rows.
+const TABLE_1: &[(&str, &str, &str, &str)] = &[
+    ("small", "Z", "F", "P"),
+    ("small", "SN", "RF", "SP"),
+    ("small", "N", "R", "SP"),
+    ("small", "SP", "FL", "SP"),
+    ("small", "P", "L", "SP"),
+    ("big", "Z", "F", "P"),
+    ("big", "SN", "RF", "SP"),
+    ("big", "N", "R", "SP"),
+    ("big", "SP", "FL", "SP"),
+    ("big", "P", "L", "SP"),
+    ("near", "Z", "F", "Z"),
+    ("near", "SN", "RF", "Z"),
+    ("near", "N", "R", "Z"),
+    ("near", "SP", "FL", "Z"),
+    ("near", "P", "L", "Z"),
+];
+
+#[test]
+fn goal_reaching_is_table_1() {
+    let c = check("rules/goal.fz");
+    let m = c.model.expect("goal.fz checks");
+    assert_eq!(m.name, "goal_reaching");
+    let names: Vec<&str> = m.inputs.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names, ["distance", "theta_error"]);
+    let outs: Vec<&str> = m.outputs.iter().map(|o| o.var.name.as_str()).collect();
+    assert_eq!(outs, ["steering", "velocity"]);
+    let mut found = Vec::new();
+    for rule in m.blocks.iter().flat_map(|b| &b.rules) {
+        let Condition::And(a, b) = &rule.condition else {
+            panic!("a Table 1 rule tests two inputs: {:?}", rule.condition)
+        };
+        let term = |c: &Condition| match c {
+            Condition::Prop {
+                var: VarRef::Input(i),
+                hedges,
+                term: Some(t),
+            } if hedges.is_empty() => m.input(*i).term(*t).name.clone(),
+            other => panic!("unexpected proposition {other:?}"),
+        };
+        let out = |k: usize| match &rule.conclusions[k] {
+            Conclusion::Term {
+                output,
+                term,
+                hedges,
+            } if hedges.is_empty() => m.output(*output).var.term(*term).name.clone(),
+            other => panic!("unexpected conclusion {other:?}"),
+        };
+        assert_eq!(rule.weight, 1.0);
+        found.push((term(a), term(b), out(0), out(1)));
+    }
+    let expected: Vec<(String, String, String, String)> = TABLE_1
+        .iter()
+        .map(|(a, b, c, d)| (a.to_string(), b.to_string(), c.to_string(), d.to_string()))
+        .collect();
+    assert_eq!(found, expected);
+}
+
+#[test]
+fn the_supervisor_names_the_four_behaviours() {
+    let c = check("rules/supervisor.fz");
+    let m = c.model.expect("supervisor.fz checks");
+    let names: Vec<(&str, &str)> = m
+        .behaviours
+        .iter()
+        .map(|b| (b.name.as_str(), b.path.rsplit('/').next().unwrap()))
+        .collect();
+    assert_eq!(
+        names,
+        [
+            ("goal_reaching", "goal.fz"),
+            ("obstacle_avoidance", "avoid.fz"),
+            ("wall_following", "wall.fz"),
+            ("emergency", "emergency.fz")
+        ]
+    );
+    for b in &m.behaviours {
+        assert_eq!(b.model.name, b.name);
+        for out in ["steering", "velocity"] {
+            assert!(
+                b.model.output_named(out).is_some(),
+                "{} lacks {out}",
+                b.name
+            );
+        }
+    }
+}

@@ -1,0 +1,47 @@
+//! Helpers shared by the integration tests.
+
+use std::path::{Path, PathBuf};
+
+use fzc::check::{check_file, Checked, Loader};
+
+/// Reads files from disk, as the command line does.
+pub struct DiskLoader;
+
+impl Loader for DiskLoader {
+    fn read(&mut self, path: &str) -> Result<Vec<u8>, String> {
+        std::fs::read(path).map_err(|e| fzc::check::io_reason(&e))
+    }
+}
+
+/// The crate's root directory.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// `path` relative to the crate root, with `/` separators, for stable snapshots.
+pub fn relative(path: &Path) -> String {
+    let rel = path.strip_prefix(root()).unwrap_or(path);
+    rel.to_string_lossy().replace('\\', "/")
+}
+
+/// Checks a file by its path relative to the crate root (the tests' working directory).
+pub fn check(rel: &str) -> Checked {
+    check_file(rel, &mut DiskLoader).unwrap_or_else(|e| panic!("cannot read {rel}: {e}"))
+}
+
+/// The rendered diagnostics, without colour.
+pub fn rendered(c: &Checked) -> String {
+    fzc::diag::render(&c.diagnostics, &c.sources, false)
+}
+
+/// Every `.fz` file directly in `dir` (relative to the crate root), sorted.
+pub fn fz_files(dir: &str) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(root().join(dir))
+        .unwrap_or_else(|e| panic!("{dir}: {e}"))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "fz"))
+        .map(|p| relative(&p))
+        .collect();
+    v.sort();
+    v
+}
