@@ -7,6 +7,7 @@
 pub mod check;
 pub mod cli;
 pub mod codes;
+mod compile;
 pub mod diag;
 pub mod eval;
 pub mod fld;
@@ -18,3 +19,5 @@ pub mod source;
 pub mod syntax;
 pub mod synth;
 pub mod units;
+
+pub use compile::{compile, Compiled, Failure};

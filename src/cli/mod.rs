@@ -6,6 +6,8 @@
 #![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
 mod check;
+mod eval;
+mod plan;
 
 use std::io::{IsTerminal, Read, Write};
 use std::process::ExitCode;
@@ -38,6 +40,12 @@ enum MessageFormat {
     Json,
 }
 
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum PlanFormat {
+    Text,
+    Json,
+}
+
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Check .fz files (and the modules and behaviours they name) for errors and warnings.
@@ -51,6 +59,31 @@ enum Command {
         /// `json`: one diagnostic object per line on standard output.
         #[arg(long, value_enum, default_value_t = MessageFormat::Human)]
         message_format: MessageFormat,
+    },
+    /// Print the evaluation plan of a file: a numbered listing, or JSON.
+    Plan {
+        file: String,
+        #[arg(long, value_enum, default_value_t = PlanFormat::Text)]
+        format: PlanFormat,
+    },
+    /// Evaluate a file on inputs; prints FLD (a header, then one row per input row).
+    Eval {
+        file: String,
+        /// An input value, NAME=VALUE in the variable's unit; repeat for each input.
+        #[arg(long = "input", value_name = "NAME=VALUE")]
+        inputs: Vec<String>,
+        /// Rows of inputs in FLD (optional header of names; `-` is standard input).
+        #[arg(long, value_name = "IN.fld")]
+        data: Option<String>,
+        /// Digits after the decimal point.
+        #[arg(long, default_value_t = 9)]
+        decimals: usize,
+        /// Print the trace of one row to standard error: rule degrees, activated terms.
+        #[arg(long)]
+        explain: bool,
+        /// The row `--explain` traces, from 1.
+        #[arg(long, default_value_t = 1, requires = "explain")]
+        row: usize,
     },
     /// Explain a diagnostic code, such as E011, with an example.
     Explain {
@@ -80,6 +113,23 @@ pub fn main() -> ExitCode {
             message_format == MessageFormat::Json,
             color,
         ),
+        Command::Plan { file, format } => plan::run(&file, format == PlanFormat::Json, color),
+        Command::Eval {
+            file,
+            inputs,
+            data,
+            decimals,
+            explain,
+            row,
+        } => eval::run(eval::Args {
+            file: &file,
+            inputs: &inputs,
+            data: data.as_deref(),
+            decimals,
+            explain,
+            row,
+            color,
+        }),
         Command::Explain { code } => explain(&code),
     };
     ExitCode::from(code)
@@ -136,6 +186,42 @@ impl Loader for FsLoader {
         }
         std::fs::read(path).map_err(|e| crate::check::io_reason(&e))
     }
+}
+
+/// Compiles a file, printing its diagnostics (warnings too) to standard error; on
+/// failure, the exit code.
+fn compile_or_report(file: &str, color: bool) -> Result<crate::Compiled, u8> {
+    let mut loader = FsLoader::default();
+    match crate::compile(file, &mut loader) {
+        Ok(c) => {
+            if !c.checked.diagnostics.is_empty() {
+                eprint!(
+                    "{}",
+                    crate::diag::render(&c.checked.diagnostics, &c.checked.sources, color)
+                );
+            }
+            Ok(c)
+        }
+        Err(crate::Failure::Unreadable(reason)) => {
+            eprintln!("error: cannot read \"{file}\": {reason}");
+            Err(2)
+        }
+        Err(crate::Failure::Invalid(checked)) => {
+            eprint!(
+                "{}",
+                crate::diag::render(&checked.diagnostics, &checked.sources, color)
+            );
+            Err(1)
+        }
+    }
+}
+
+/// The bytes of a file named on the command line; `-` is standard input.
+fn read_input(path: &str) -> Result<Vec<u8>, u8> {
+    FsLoader::default().read(path).map_err(|reason| {
+        eprintln!("error: cannot read \"{path}\": {reason}");
+        2
+    })
 }
 
 /// Writes to standard output, ignoring a closed pipe.

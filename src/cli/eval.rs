@@ -1,0 +1,229 @@
+//! `fzc eval FILE (--input NAME=VALUE … | --data IN.fld) [--decimals N] [--explain [--row N]]`
+
+use std::fmt::Write;
+
+use super::{compile_or_report, out, read_input};
+use crate::eval::Evaluator;
+use crate::fld;
+use crate::plan::{Plan, Target};
+
+pub(super) struct Args<'a> {
+    pub file: &'a str,
+    pub inputs: &'a [String],
+    pub data: Option<&'a str>,
+    pub decimals: usize,
+    pub explain: bool,
+    pub row: usize,
+    pub color: bool,
+}
+
+pub(super) fn run(a: Args<'_>) -> u8 {
+    let compiled = match compile_or_report(a.file, a.color) {
+        Ok(c) => c,
+        Err(code) => return code,
+    };
+    let plan = &compiled.plan;
+    let rows = match (a.data, a.inputs.is_empty()) {
+        (Some(path), true) => match data_rows(plan, path) {
+            Ok(r) => r,
+            Err(code) => return code,
+        },
+        (None, false) => match input_row(plan, a.inputs) {
+            Ok(r) => vec![r],
+            Err(code) => return code,
+        },
+        (Some(_), false) => {
+            eprintln!("error: give either --input or --data, not both");
+            return 2;
+        }
+        (None, true) => {
+            eprintln!("error: give the inputs with --input NAME=VALUE or --data FILE.fld");
+            return 2;
+        }
+    };
+    let mut eval = Evaluator::new(plan);
+    let enabled: Vec<usize> = (0..plan.inputs.len())
+        .filter(|i| plan.inputs[*i].enabled)
+        .collect();
+    let mut text = String::new();
+    let header: Vec<&str> = enabled
+        .iter()
+        .map(|i| plan.inputs[*i].name.as_str())
+        .chain(plan.outputs.iter().map(|o| o.var.name.as_str()))
+        .collect();
+    text.push_str(&header.join(" "));
+    text.push('\n');
+    for (k, row) in rows.iter().enumerate() {
+        let values = eval.eval(row);
+        let cells: Vec<String> = enabled
+            .iter()
+            .map(|i| row[*i])
+            .chain(values.iter().copied())
+            .map(|v| fld::format_value(v, a.decimals))
+            .collect();
+        text.push_str(&cells.join(" "));
+        text.push('\n');
+        if a.explain && k + 1 == a.row {
+            eprint!("{}", trace(&eval, row, k + 1));
+        }
+    }
+    if a.explain && a.row > rows.len() {
+        eprintln!("error: --row {} but there are {} rows", a.row, rows.len());
+        return 2;
+    }
+    out(&text);
+    0
+}
+
+fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
+    let mut row = vec![f64::NAN; plan.inputs.len()];
+    let mut given = vec![false; plan.inputs.len()];
+    for arg in inputs {
+        let Some((name, value)) = arg.split_once('=') else {
+            eprintln!("error: --input {arg}: expected NAME=VALUE");
+            return Err(2);
+        };
+        let Some(i) = plan.input_named(name.trim()) else {
+            let names: Vec<String> = plan.inputs.iter().map(|v| v.name.clone()).collect();
+            let hint = crate::check::suggest::best(name.trim(), &names)
+                .map(|b| format!("; did you mean `{b}`?"))
+                .unwrap_or_default();
+            eprintln!(
+                "error: --input {arg}: no input `{}` (inputs: {}){hint}",
+                name.trim(),
+                names.join(", ")
+            );
+            return Err(2);
+        };
+        let Some(v) = fld::parse_number(value.trim()) else {
+            eprintln!(
+                "error: --input {arg}: expected a number, found `{}`",
+                value.trim()
+            );
+            return Err(2);
+        };
+        row[i] = v;
+        given[i] = true;
+    }
+    let missing: Vec<&str> = plan
+        .inputs
+        .iter()
+        .zip(&given)
+        .filter(|(v, g)| v.enabled && !**g)
+        .map(|(v, _)| v.name.as_str())
+        .collect();
+    if !missing.is_empty() {
+        eprintln!("error: missing --input for {}", missing.join(", "));
+        return Err(2);
+    }
+    Ok(row)
+}
+
+fn data_rows(plan: &Plan, path: &str) -> Result<Vec<Vec<f64>>, u8> {
+    let bytes = read_input(path)?;
+    let Ok(text) = String::from_utf8(bytes) else {
+        eprintln!("{path}:1:1: error: the file is not valid UTF-8");
+        return Err(2);
+    };
+    let table = fld::parse(&text).map_err(|e| {
+        eprintln!("{path}:{}:{}: error: {}", e.line, e.column, e.message);
+        2u8
+    })?;
+    // With a header, columns are matched by name; without, the first n are the inputs.
+    let columns: Vec<usize> = match &table.header {
+        Some(names) => {
+            let mut cols = Vec::new();
+            for v in &plan.inputs {
+                match names.iter().position(|n| *n == v.name) {
+                    Some(c) => cols.push(c),
+                    None if !v.enabled => cols.push(usize::MAX),
+                    None => {
+                        eprintln!(
+                            "{path}:1:1: error: the header has no column for input `{}`",
+                            v.name
+                        );
+                        return Err(2);
+                    }
+                }
+            }
+            cols
+        }
+        None => (0..plan.inputs.len()).collect(),
+    };
+    let mut rows = Vec::with_capacity(table.rows.len());
+    for (line, values) in &table.rows {
+        let mut row = Vec::with_capacity(columns.len());
+        for (i, c) in columns.iter().enumerate() {
+            match values.get(*c) {
+                Some(v) => row.push(*v),
+                None if *c == usize::MAX => row.push(f64::NAN),
+                None => {
+                    eprintln!(
+                        "{path}:{line}:1: error: expected {} values, one per input, found {} (no value for `{}`)",
+                        columns.iter().filter(|c| **c != usize::MAX).count(),
+                        values.len(),
+                        plan.inputs[i].name
+                    );
+                    return Err(2);
+                }
+            }
+        }
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+/// Each rule's degree and each output's activated terms, with their source lines.
+fn trace(eval: &Evaluator<'_>, row: &[f64], number: usize) -> String {
+    let plan = eval.plan();
+    let mut s = String::new();
+    let inputs: Vec<String> = plan
+        .inputs
+        .iter()
+        .zip(row)
+        .map(|(v, x)| format!("{}={}", v.name, crate::model::format_number(*x)))
+        .collect();
+    let _ = writeln!(s, "row {number}: {}", inputs.join(" "));
+    for (bi, b) in plan.blocks.iter().enumerate() {
+        let _ = writeln!(s, "block {bi}  # {}", plan.locations[b.location as usize]);
+        for r in b.rules.clone() {
+            let rule = &plan.rules[r as usize];
+            let concl: Vec<String> = plan.conclusions
+                [rule.conclusions.start as usize..rule.conclusions.end as usize]
+                .iter()
+                .map(|c| match c.target {
+                    Target::Output(_) => plan.terms[c.term as usize].name.clone(),
+                    Target::Behaviour(b) => plan.behaviours[b as usize].clone(),
+                })
+                .collect();
+            let _ = writeln!(
+                s,
+                "  rule {r}: degree {:.6} -> {}  # {}",
+                eval.degrees()[r as usize],
+                concl.join(", "),
+                plan.locations[rule.location as usize]
+            );
+        }
+    }
+    for (o, out) in plan.outputs.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "output {} = {}  # {}",
+            out.var.name,
+            crate::model::format_number(eval.values()[o]),
+            plan.locations[out.var.location as usize]
+        );
+        for a in eval.activated(o) {
+            let t = &plan.terms[a.term as usize];
+            let _ = writeln!(
+                s,
+                "  {} {:.6}  # {}",
+                t.name, a.degree, plan.locations[t.location as usize]
+            );
+        }
+    }
+    for (b, name) in plan.behaviours.iter().enumerate() {
+        let _ = writeln!(s, "behaviour {name} strength {:.6}", eval.strengths()[b]);
+    }
+    s
+}
