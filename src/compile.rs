@@ -38,7 +38,7 @@ pub enum Failure {
     /// The file itself could not be read.
     Unreadable(String),
     /// The file has errors; the diagnostics say which.
-    Invalid(Checked),
+    Invalid(Box<Checked>),
 }
 
 /// Checks `path` (and what it names) and lowers it to a plan.
@@ -49,7 +49,7 @@ pub fn compile(path: &str, loader: &mut dyn Loader) -> Result<Compiled, Failure>
             let plan = Plan::lower(model, &checked.sources);
             Ok(Compiled { plan, checked })
         }
-        None => Err(Failure::Invalid(checked)),
+        None => Err(Failure::Invalid(Box::new(checked))),
     }
 }
 
