@@ -11,10 +11,31 @@ use crate::source::{FileId, Span};
 
 struct Lower {
     file: FileId,
+    /// Where the parsed text starts in its file (text embedded in another format).
+    offset: usize,
 }
 
 pub(super) fn lower_file(file: FileId, pair: Pair<'_, Rule>) -> File {
-    Lower { file }.file(pair)
+    Lower { file, offset: 0 }.file(pair)
+}
+
+/// Lowers `rule_text`; spans are shifted by `offset`.
+pub(super) fn lower_rule_text(
+    file: FileId,
+    offset: usize,
+    pair: Pair<'_, Rule>,
+) -> super::ast::Rule {
+    let rule = pair.into_inner().next().expect("rule_text holds a rule");
+    Lower { file, offset }.rule(rule)
+}
+
+/// Lowers `expr_text`; spans are shifted by `offset`.
+pub(super) fn lower_expr_text(file: FileId, offset: usize, pair: Pair<'_, Rule>) -> Expr {
+    let e = pair
+        .into_inner()
+        .next()
+        .expect("expr_text holds an expression");
+    Lower { file, offset }.expr(e)
 }
 
 fn only(pair: Pair<'_, Rule>) -> Pair<'_, Rule> {
@@ -27,7 +48,8 @@ impl Lower {
     /// The pair's span without the white space and comments pest lets it end with.
     fn span(&self, pair: &Pair<'_, Rule>) -> Span {
         let s = pair.as_span();
-        Span::new(self.file, s.start(), s.start() + content_end(s.as_str()))
+        let start = self.offset + s.start();
+        Span::new(self.file, start, start + content_end(s.as_str()))
     }
 
     fn file(&self, pair: Pair<'_, Rule>) -> File {

@@ -46,6 +46,44 @@ pub fn parse(file: FileId, text: &str) -> Result<ast::File, Diagnostic> {
     Ok(lower::lower_file(file, file_pair))
 }
 
+/// Parses one rule written inside another format's text; `offset` is where `text` starts
+/// in file `file`, so that spans and diagnostics point into that file.
+pub fn parse_rule(file: FileId, offset: usize, text: &str) -> Result<ast::Rule, Diagnostic> {
+    limits::check(file, text).map_err(|d| shift(d, offset))?;
+    let pairs = FzParser::parse(Rule::rule_text, text)
+        .map_err(|e| shift(syntax_error(file, text, e), offset))?;
+    let pair = pairs
+        .into_iter()
+        .next()
+        .expect("the rule_text rule matched");
+    Ok(lower::lower_rule_text(file, offset, pair))
+}
+
+/// Parses one formula written inside another format's text, as [`parse_rule`].
+pub fn parse_expr(file: FileId, offset: usize, text: &str) -> Result<ast::Expr, Diagnostic> {
+    limits::check(file, text).map_err(|d| shift(d, offset))?;
+    let pairs = FzParser::parse(Rule::expr_text, text)
+        .map_err(|e| shift(syntax_error(file, text, e), offset))?;
+    let pair = pairs
+        .into_iter()
+        .next()
+        .expect("the expr_text rule matched");
+    Ok(lower::lower_expr_text(file, offset, pair))
+}
+
+fn shift(mut d: Diagnostic, offset: usize) -> Diagnostic {
+    for l in &mut d.labels {
+        l.span.start += offset as u32;
+        l.span.end += offset as u32;
+    }
+    d
+}
+
+/// Whether `name` can be written as a .fz name.
+pub fn is_ident(name: &str) -> bool {
+    FzParser::parse(Rule::ident, name).is_ok_and(|p| p.as_str() == name)
+}
+
 /// One delimiter found by [`scan_delimiters`].
 struct Open {
     ch: char,

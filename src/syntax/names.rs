@@ -13,6 +13,8 @@ pub(super) fn rule_name(r: Rule) -> &'static str {
         Rule::line_comment => "a comment",
         Rule::block_comment => "a comment",
         Rule::file => "a .fz file",
+        Rule::rule_text => "a rule `if ... then ...`",
+        Rule::expr_text => "a formula",
         Rule::header => "a header such as `behaviour goal_reaching`",
         Rule::file_kind => "`behaviour`, `supervisor`, `module` or `engine`",
         Rule::item => "an item (`input`, `output`, `rules`, `use`, ...)",

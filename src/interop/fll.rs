@@ -1,0 +1,598 @@
+//! FLL, fuzzylite's engine format, read into our AST with spans into the FLL text, so
+//! that a malformed file gets the same located diagnostics as a `.fz` file (where
+//! fuzzylite skips or stops).
+//!
+//! Every imported file carries `profile fuzzylite6`, so that its numbers stay
+//! fuzzylite's. FLL's defaults are written out explicitly: an FLL block without a
+//! conjunction has `conjunction none`, as fuzzylite reads it.
+
+use crate::diag::{Code, Diagnostic};
+use crate::model::{Defuzzifier, SNorm, ShapeKind, TNorm, WeightedKind};
+use crate::source::{FileId, Span};
+use crate::syntax::ast::*;
+use crate::syntax::{self, is_ident};
+
+/// A piece of the FLL text with its byte offset.
+#[derive(Clone, Copy)]
+struct Tok<'a> {
+    text: &'a str,
+    at: usize,
+}
+
+struct Reader<'a> {
+    file: FileId,
+    src: &'a str,
+    diags: Vec<Diagnostic>,
+}
+
+fn words(t: Tok<'_>) -> Vec<Tok<'_>> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (i, c) in t.text.char_indices() {
+        if c.is_whitespace() {
+            if let Some(s) = start.take() {
+                out.push(Tok {
+                    text: &t.text[s..i],
+                    at: t.at + s,
+                });
+            }
+        } else if start.is_none() {
+            start = Some(i);
+        }
+    }
+    if let Some(s) = start {
+        out.push(Tok {
+            text: &t.text[s..],
+            at: t.at + s,
+        });
+    }
+    out
+}
+
+/// The section an FLL line belongs to.
+enum Section {
+    None,
+    Var(Box<VarDecl>),
+    Block(RuleBlock),
+}
+
+/// Parses FLL text into a `.fz` AST (an `engine` with `profile fuzzylite6`).
+pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
+    let mut r = Reader {
+        file,
+        src: text,
+        diags: Vec::new(),
+    };
+    let f = r.file();
+    if r.diags.is_empty() {
+        Ok(f)
+    } else {
+        Err(r.diags)
+    }
+}
+
+impl<'a> Reader<'a> {
+    fn span(&self, t: Tok<'_>) -> Span {
+        Span::new(self.file, t.at, t.at + t.text.len())
+    }
+
+    fn error(&mut self, t: Tok<'_>, message: impl Into<String>, label: impl Into<String>) {
+        let d = Diagnostic::new(Code::Syntax, self.span(t), message).with_label(label);
+        self.diags.push(d);
+    }
+
+    fn ident(&mut self, t: Tok<'_>, what: &str) -> Ident {
+        if !is_ident(t.text) {
+            self.error(
+                t,
+                format!("the {what} name `{}` cannot be written in .fz", t.text),
+                "a name is a letter or `_`, then letters, digits and `_`, and no keyword",
+            );
+        }
+        Ident {
+            name: t.text.to_string(),
+            span: self.span(t),
+        }
+    }
+
+    fn number(&mut self, t: Tok<'_>) -> Expr {
+        let v = crate::fld::parse_number(t.text).unwrap_or_else(|| {
+            self.error(
+                t,
+                format!("expected a number, found `{}`", t.text),
+                "not a number",
+            );
+            f64::NAN
+        });
+        Expr {
+            kind: ExprKind::Number(v),
+            span: self.span(t),
+        }
+    }
+
+    fn boolean(&mut self, t: Tok<'_>) -> bool {
+        match t.text {
+            "true" => true,
+            "false" => false,
+            _ => {
+                self.error(
+                    t,
+                    format!("expected `true` or `false`, found `{}`", t.text),
+                    "not a boolean",
+                );
+                false
+            }
+        }
+    }
+
+    fn file(&mut self) -> File {
+        let src = self.src;
+        let mut name = Ident {
+            name: "imported".into(),
+            span: Span::new(self.file, 0, 0),
+        };
+        let mut items = vec![Item::Profile(Ident {
+            name: "fuzzylite6".into(),
+            span: Span::new(self.file, 0, 0),
+        })];
+        let mut section = Section::None;
+        let mut offset = 0;
+        for raw in src.split_inclusive('\n') {
+            let at = offset;
+            offset += raw.len();
+            let line = raw.split('#').next().unwrap_or("");
+            let trimmed = line.trim();
+            if trimmed.is_empty() {
+                continue;
+            }
+            let lead = line.len() - line.trim_start().len();
+            let tok = Tok {
+                text: trimmed,
+                at: at + lead,
+            };
+            let Some(colon) = trimmed.find(':') else {
+                self.error(tok, "expected `key: value`", "no `:` on this line");
+                continue;
+            };
+            let key = Tok {
+                text: trimmed[..colon].trim(),
+                at: tok.at,
+            };
+            let rest = &trimmed[colon + 1..];
+            let value = Tok {
+                text: rest.trim(),
+                at: tok.at + colon + 1 + (rest.len() - rest.trim_start().len()),
+            };
+            match key.text {
+                "Engine" => {
+                    if !value.text.is_empty() {
+                        name = self.ident(value, "engine");
+                    }
+                }
+                "InputVariable" | "OutputVariable" => {
+                    self.close(&mut section, &mut items);
+                    let role = if key.text == "InputVariable" {
+                        VarRole::Input
+                    } else {
+                        VarRole::Output
+                    };
+                    let n = self.ident(value, "variable");
+                    let full = Span::new(self.file, tok.at, tok.at + trimmed.len());
+                    section = Section::Var(Box::new(VarDecl {
+                        role,
+                        memory: None,
+                        names: vec![n],
+                        universe: Universe {
+                            lo: num_expr(f64::NEG_INFINITY, full),
+                            hi: num_expr(f64::INFINITY, full),
+                            span: full,
+                        },
+                        unit: None,
+                        terms: Vec::new(),
+                        options: Vec::new(),
+                        span: full,
+                    }));
+                }
+                "RuleBlock" => {
+                    self.close(&mut section, &mut items);
+                    let keyword = self.span(key);
+                    let bname = if value.text.is_empty() {
+                        None
+                    } else {
+                        Some(self.ident(value, "rule block"))
+                    };
+                    // FLL's defaults: no operators, general activation.
+                    let none = |s| Ident {
+                        name: "none".into(),
+                        span: s,
+                    };
+                    section = Section::Block(RuleBlock {
+                        name: bname,
+                        keyword,
+                        options: vec![
+                            BlockOption::Conjunction(none(keyword)),
+                            BlockOption::Disjunction(none(keyword)),
+                            BlockOption::Implication(none(keyword)),
+                        ],
+                        rules: Vec::new(),
+                        span: keyword,
+                    });
+                }
+                "description" => {}
+                _ => match &mut section {
+                    Section::Var(v) => self.var_key(v, key, value),
+                    Section::Block(b) => self.block_key(b, key, value),
+                    Section::None => self.error(
+                        key,
+                        format!("unexpected `{}` before any `InputVariable:`, `OutputVariable:` or `RuleBlock:`", key.text),
+                        "outside a section",
+                    ),
+                },
+            }
+        }
+        self.close(&mut section, &mut items);
+        File {
+            kind: FileKind::Engine,
+            kind_span: Span::new(self.file, 0, 0),
+            name,
+            items,
+        }
+    }
+
+    fn close(&mut self, section: &mut Section, items: &mut Vec<Item>) {
+        match std::mem::replace(section, Section::None) {
+            Section::None => {}
+            Section::Var(v) => items.push(Item::Variable(v)),
+            Section::Block(b) => items.push(Item::Rules(b)),
+        }
+    }
+
+    fn var_key(&mut self, v: &mut VarDecl, key: Tok<'_>, value: Tok<'_>) {
+        let output = v.role == VarRole::Output;
+        let span = self.span(value);
+        match key.text {
+            "enabled" => {
+                let on = self.boolean(value);
+                if !on {
+                    v.options.push(VarOption::Enabled(false, span));
+                }
+            }
+            "range" => {
+                let w = words(value);
+                if w.len() != 2 {
+                    self.error(value, "expected `range: MIN MAX`", "two numbers");
+                    return;
+                }
+                v.universe = Universe {
+                    lo: self.number(w[0]),
+                    hi: self.number(w[1]),
+                    span,
+                };
+            }
+            "lock-range" => {
+                if self.boolean(value) {
+                    v.options.push(VarOption::LockRange(span));
+                }
+            }
+            "term" => {
+                if let Some(t) = self.term(value) {
+                    v.terms.push(t);
+                }
+            }
+            "aggregation" | "accumulation" if output => {
+                let n = self.operator(value, SNorm::ALL.iter().map(|e| (e.1, e.0)), "an s-norm");
+                v.options.push(VarOption::Aggregate(n));
+            }
+            "defuzzifier" if output => {
+                if let Some(o) = self.defuzzifier(value) {
+                    v.options.push(o);
+                }
+            }
+            "default" if output => {
+                let e = self.number(value);
+                v.options.push(VarOption::Default(e));
+            }
+            "lock-previous" | "lock-valid" if output => {
+                if self.boolean(value) {
+                    v.options.push(VarOption::LockPrevious(span));
+                }
+            }
+            _ => self.unknown_key(key, if output { OUTPUT_KEYS } else { INPUT_KEYS }),
+        }
+    }
+
+    fn unknown_key(&mut self, key: Tok<'_>, known: &[&str]) {
+        let d = Diagnostic::new(
+            Code::Syntax,
+            self.span(key),
+            format!("unknown FLL key `{}`", key.text),
+        )
+        .with_label("not a key of this section")
+        .with_note(format!("the keys here: {}", known.join(", ")));
+        self.diags.push(d);
+    }
+
+    /// An operator's FLL class name to its `.fz` name; `none` stays.
+    fn operator<'n>(
+        &mut self,
+        value: Tok<'_>,
+        names: impl Iterator<Item = (&'n str, &'n str)> + Clone,
+        what: &str,
+    ) -> Ident {
+        let span = self.span(value);
+        if value.text == "none" {
+            return Ident {
+                name: "none".into(),
+                span,
+            };
+        }
+        match names.clone().find(|(fll, _)| *fll == value.text) {
+            Some((_, fz)) => Ident {
+                name: fz.to_string(),
+                span,
+            },
+            None => {
+                let known: Vec<&str> = names.map(|(f, _)| f).collect();
+                let d = Diagnostic::new(
+                    Code::UnknownOperator,
+                    span,
+                    format!("unknown {what} `{}`", value.text),
+                )
+                .with_label("not an FLL class name")
+                .with_note(format!("the known names: {}", known.join(", ")));
+                self.diags.push(d);
+                Ident {
+                    name: "none".into(),
+                    span,
+                }
+            }
+        }
+    }
+
+    fn defuzzifier(&mut self, value: Tok<'_>) -> Option<VarOption> {
+        let span = self.span(value);
+        let w = words(value);
+        let first = *w.first()?;
+        let name = self.operator(
+            first,
+            Defuzzifier::NAMES.iter().map(|(fz, fll)| (*fll, *fz)),
+            "defuzzifier",
+        );
+        let mut args = Vec::new();
+        if let Some(p) = w.get(1) {
+            if name.name.starts_with("weighted_") {
+                let kind = WeightedKind::ALL
+                    .iter()
+                    .find(|e| e.1 == p.text)
+                    .map(|e| e.0);
+                match kind {
+                    Some(k) => args.push(Expr {
+                        kind: ExprKind::Name(k.to_string()),
+                        span: self.span(*p),
+                    }),
+                    None => self.error(
+                        *p,
+                        format!("unknown weighted defuzzifier kind `{}`", p.text),
+                        "expected Automatic, TakagiSugeno or Tsukamoto",
+                    ),
+                }
+            } else if name.name != "none" {
+                // fuzzylite truncates the resolution to a whole number.
+                let e = self.number(*p);
+                let v = match e.kind {
+                    ExprKind::Number(v) => v.trunc(),
+                    _ => f64::NAN,
+                };
+                args.push(Expr {
+                    kind: ExprKind::Number(v),
+                    span: e.span,
+                });
+            }
+        }
+        Some(VarOption::Defuzzify { name, args, span })
+    }
+
+    fn term(&mut self, value: Tok<'_>) -> Option<TermDef> {
+        let span = self.span(value);
+        let w = words(value);
+        if w.len() < 2 {
+            self.error(
+                value,
+                "expected `term: NAME CLASS PARAMETERS`",
+                "incomplete term",
+            );
+            return None;
+        }
+        let name = self.ident(w[0], "term");
+        let Some(shape) = ShapeKind::from_fll_name(w[1].text) else {
+            let known: Vec<&str> = ShapeKind::ALL.iter().map(|k| k.fll_name()).collect();
+            let d = Diagnostic::new(
+                Code::UnknownShape,
+                self.span(w[1]),
+                format!("unknown term class `{}`", w[1].text),
+            )
+            .with_label("not an FLL term class")
+            .with_note(format!("the known classes: {}", known.join(", ")));
+            self.diags.push(d);
+            return None;
+        };
+        let shape_ident = Ident {
+            name: shape.name().to_string(),
+            span: self.span(w[1]),
+        };
+        let params = &w[2..];
+        let args_span = match (params.first(), params.last()) {
+            (Some(a), Some(b)) => Span::new(self.file, a.at, b.at + b.text.len()),
+            _ => self.span(w[1]),
+        };
+        let mut height = None;
+        let mut args = Vec::new();
+        match shape.params() {
+            crate::model::Params::Fixed(names) => {
+                let n = names.len();
+                for p in params.iter().take(n) {
+                    args.push(ShapeArg::Expr(self.number(*p)));
+                }
+                if params.len() > n && !matches!(shape, ShapeKind::Constant) {
+                    height = Some(self.number(params[n]));
+                }
+                if matches!(shape, ShapeKind::Constant) && params.len() > 1 {
+                    args.extend(params[1..].iter().map(|p| ShapeArg::Expr(self.number(*p))));
+                }
+            }
+            crate::model::Params::Points => {
+                let pairs = params.len() / 2;
+                for k in 0..pairs {
+                    let (x, y) = (params[2 * k], params[2 * k + 1]);
+                    let s = Span::new(self.file, x.at, y.at + y.text.len());
+                    args.push(ShapeArg::Point(self.number(x), self.number(y), s));
+                }
+                if params.len() % 2 == 1 {
+                    height = Some(self.number(params[params.len() - 1]));
+                }
+            }
+            crate::model::Params::Coefficients => {
+                for p in params {
+                    args.push(ShapeArg::Expr(self.number(*p)));
+                }
+            }
+            crate::model::Params::Formula => {
+                let (Some(first), Some(last)) = (params.first(), params.last()) else {
+                    self.error(w[1], "a Function term needs a formula", "no formula");
+                    return None;
+                };
+                let start = first.at;
+                let end = last.at + last.text.len();
+                // fuzzylite writes negation as `~`, and calls `abs` `fabs`.
+                let formula = self.src[start..end]
+                    .replace('~', "-")
+                    .replace("fabs", " abs");
+                match syntax::parse_expr(self.file, start, &formula) {
+                    Ok(e) => args.push(ShapeArg::Expr(e)),
+                    Err(d) => {
+                        self.diags.push(d);
+                        return None;
+                    }
+                }
+            }
+        }
+        Some(TermDef {
+            name,
+            shape: shape_ident,
+            args,
+            args_span,
+            height,
+            span,
+        })
+    }
+
+    fn block_key(&mut self, b: &mut RuleBlock, key: Tok<'_>, value: Tok<'_>) {
+        let span = self.span(value);
+        let set = |b: &mut RuleBlock, opt: BlockOption| {
+            let same = |o: &BlockOption| std::mem::discriminant(o) == std::mem::discriminant(&opt);
+            b.options.retain(|o| !same(o));
+            b.options.push(opt);
+        };
+        match key.text {
+            "enabled" => {
+                let on = self.boolean(value);
+                if !on {
+                    set(b, BlockOption::Enabled(false, span));
+                }
+            }
+            "conjunction" => {
+                let n = self.operator(value, TNorm::ALL.iter().map(|e| (e.1, e.0)), "a t-norm");
+                set(b, BlockOption::Conjunction(n));
+            }
+            "disjunction" => {
+                let n = self.operator(value, SNorm::ALL.iter().map(|e| (e.1, e.0)), "an s-norm");
+                set(b, BlockOption::Disjunction(n));
+            }
+            "implication" => {
+                let n = self.operator(value, TNorm::ALL.iter().map(|e| (e.1, e.0)), "a t-norm");
+                set(b, BlockOption::Implication(n));
+            }
+            "activation" => {
+                if let Some(a) = self.activation(value) {
+                    set(b, a);
+                }
+            }
+            "rule" => {
+                // `rule:` text is a .fz rule; its spans point into the FLL file.
+                match syntax::parse_rule(self.file, value.at, value.text) {
+                    Ok(r) => b.rules.push(RuleItem::Rule(r)),
+                    Err(d) => self.diags.push(d),
+                }
+            }
+            _ => self.unknown_key(key, BLOCK_KEYS),
+        }
+    }
+
+    fn activation(&mut self, value: Tok<'_>) -> Option<BlockOption> {
+        let span = self.span(value);
+        let w = words(value);
+        let first = *w.first()?;
+        let name = match first.text {
+            "none" | "General" => "general",
+            "First" => "first",
+            "Last" => "last",
+            "Highest" => "highest",
+            "Lowest" => "lowest",
+            "Proportional" => "proportional",
+            "Threshold" => "threshold",
+            other => {
+                self.error(
+                    first,
+                    format!("unknown activation method `{other}`"),
+                    "expected General, First, Last, Highest, Lowest, Proportional or Threshold",
+                );
+                return None;
+            }
+        };
+        let mut args = Vec::new();
+        for p in &w[1..] {
+            if matches!(p.text, "<" | "<=" | "==" | "!=" | ">=" | ">") {
+                args.push(ActivationArg::Comparison(p.text.to_string(), self.span(*p)));
+            } else {
+                args.push(ActivationArg::Number(self.number(*p)));
+            }
+        }
+        Some(BlockOption::Activation {
+            name: Ident {
+                name: name.into(),
+                span: self.span(first),
+            },
+            args,
+            span,
+        })
+    }
+}
+
+const INPUT_KEYS: &[&str] = &["description", "enabled", "range", "lock-range", "term"];
+const OUTPUT_KEYS: &[&str] = &[
+    "description",
+    "enabled",
+    "range",
+    "lock-range",
+    "aggregation",
+    "defuzzifier",
+    "default",
+    "lock-previous",
+    "term",
+];
+const BLOCK_KEYS: &[&str] = &[
+    "description",
+    "enabled",
+    "conjunction",
+    "disjunction",
+    "implication",
+    "activation",
+    "rule",
+];
+
+fn num_expr(v: f64, span: Span) -> Expr {
+    Expr {
+        kind: ExprKind::Number(v),
+        span,
+    }
+}
