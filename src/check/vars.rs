@@ -658,7 +658,9 @@ impl<'s> FileChecker<'s, '_> {
     pub(super) fn resolve_pending(&mut self) {
         let n_inputs = self.inputs.len();
         for (r, span, n) in std::mem::take(&mut self.pending_linear) {
-            if n != n_inputs + 1 {
+            // fuzzylite takes any count (coefficients past the inputs but the last are
+            // ignored); its profile does too.
+            if n != n_inputs + 1 && self.profile != Profile::Fuzzylite6 {
                 let name = self.var(r).name.clone();
                 self.error(Error::ParameterCount {
                     height_note: false,
