@@ -2,6 +2,7 @@
 #![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
 mod cli;
+mod conformance;
 mod docs;
 mod fixtures;
 mod mutate;
