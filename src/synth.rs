@@ -52,22 +52,6 @@ fn terms(s: &mut String, n: usize) {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::check::{check_text, MemoryLoader};
-
-    #[test]
-    fn generated_tables_are_complete_and_clean() {
-        for (k, n) in [(1, 2), (2, 5), (3, 5), (4, 3)] {
-            let text = table_engine(k, n);
-            let c = check_text("t.fz", &text, &mut MemoryLoader::new());
-            assert!(c.diagnostics.is_empty(), "{k}x{n}: {:?}", c.diagnostics);
-            assert_eq!(c.model.unwrap().rule_count(), n.pow(k as u32));
-        }
-    }
-}
-
 /// A random FLL engine exercising every term, norm, hedge, defuzzifier and activation
 /// method fuzzylite 6.0 has, and 60 rows of inputs for it (some outside the ranges,
 /// some NaN), both as text. The same seed gives the same engine.
@@ -410,4 +394,20 @@ fn random_term<R: rand::Rng>(rng: &mut R, name: &str, lo: f64, hi: f64, shapes: 
         }
     };
     format!("term: {name} {k} {}{height}", p.join(" "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::check::{check_text, MemoryLoader};
+
+    #[test]
+    fn generated_tables_are_complete_and_clean() {
+        for (k, n) in [(1, 2), (2, 5), (3, 5), (4, 3)] {
+            let text = table_engine(k, n);
+            let c = check_text("t.fz", &text, &mut MemoryLoader::new());
+            assert!(c.diagnostics.is_empty(), "{k}x{n}: {:?}", c.diagnostics);
+            assert_eq!(c.model.unwrap().rule_count(), n.pow(k as u32));
+        }
+    }
 }
