@@ -213,7 +213,7 @@ impl From<Error> for Diagnostic {
                 if let Some(best) = super::suggest::best(&name, &candidates) {
                     d = d.with_help(format!("did you mean `{best}`?"));
                 }
-                if !candidates.is_empty() && candidates.len() <= 24 {
+                if !candidates.is_empty() && candidates.len() <= 32 {
                     let plural = if candidates.len() == 1 { "" } else { "s" };
                     d = d.with_note(format!(
                         "the known {}{plural}: {}",

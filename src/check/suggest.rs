@@ -1,7 +1,37 @@
 //! "Did you mean": the closest known name by edit distance.
 
+/// Names from other tools for what fzc calls otherwise.
+const SYNONYMS: &[(&str, &str)] = &[
+    ("ln", "log"),
+    ("fabs", "abs"),
+    ("power", "pow"),
+    ("min", "minimum"),
+    ("max", "maximum"),
+    ("prod", "algebraic_product"),
+    ("product", "algebraic_product"),
+    ("sum", "algebraic_sum"),
+    ("cog", "centroid"),
+    ("center_of_gravity", "centroid"),
+    ("mom", "mean_of_maximum"),
+    ("gauss", "gaussian"),
+    ("gaussmf", "gaussian"),
+    ("trimf", "triangle"),
+    ("trapmf", "trapezoid"),
+    ("meters", "m"),
+    ("metres", "m"),
+    ("degrees", "deg"),
+];
+
 /// The candidate closest to `name`, if it is close enough to be a likely typo.
 pub fn best<'a>(name: &str, candidates: &'a [String]) -> Option<&'a str> {
+    if let Some((_, to)) = SYNONYMS
+        .iter()
+        .find(|(from, _)| from.eq_ignore_ascii_case(name))
+    {
+        if let Some(c) = candidates.iter().find(|c| c == to) {
+            return Some(c.as_str());
+        }
+    }
     let limit = (name.chars().count() / 3).max(1);
     candidates
         .iter()

@@ -6,6 +6,7 @@
 #![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
 mod check;
+mod convert;
 mod eval;
 mod plan;
 
@@ -38,6 +39,11 @@ enum Color {
 enum MessageFormat {
     Human,
     Json,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum ExportFormat {
+    Fll,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -85,6 +91,26 @@ enum Command {
         #[arg(long, default_value_t = 1, requires = "explain")]
         row: usize,
     },
+    /// Read an FLL engine and write it as .fz (profile fuzzylite6, every number kept).
+    Import {
+        file: String,
+        /// The .fz file to write; `-` or none: standard output.
+        #[arg(short = 'o', long = "output")]
+        output: Option<String>,
+    },
+    /// Write a .fz file as FLL, for fuzzylite.
+    Export {
+        file: String,
+        /// The format to write.
+        #[arg(long, value_enum, default_value_t = ExportFormat::Fll)]
+        to: ExportFormat,
+        /// The file to write; `-` or none: standard output.
+        #[arg(short = 'o', long = "output")]
+        output: Option<String>,
+        /// The resolution for exact centroids and bisectors, which FLL samples.
+        #[arg(long)]
+        resolution: Option<u32>,
+    },
     /// Explain a diagnostic code, such as E011, with an example.
     Explain {
         /// The code, such as E011 or W001.
@@ -130,6 +156,13 @@ pub fn main() -> ExitCode {
             row,
             color,
         }),
+        Command::Import { file, output } => convert::import(&file, output.as_deref(), color),
+        Command::Export {
+            file,
+            to: ExportFormat::Fll,
+            output,
+            resolution,
+        } => convert::export(&file, output.as_deref(), resolution, color),
         Command::Explain { code } => explain(&code),
     };
     ExitCode::from(code)
@@ -221,6 +254,28 @@ fn read_input(path: &str) -> Result<Vec<u8>, u8> {
     FsLoader::default().read(path).map_err(|reason| {
         eprintln!("error: cannot read \"{path}\": {reason}");
         2
+    })
+}
+
+/// Writes a file whole or not at all: a temporary file beside it, then a rename.
+fn write_atomic(path: &str, bytes: &[u8]) -> std::io::Result<()> {
+    let target = std::path::Path::new(path);
+    let dir = target
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    let name = target
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+    {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+    }
+    std::fs::rename(&tmp, target).inspect_err(|_| {
+        let _ = std::fs::remove_file(&tmp);
     })
 }
 

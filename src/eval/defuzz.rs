@@ -16,12 +16,18 @@ use crate::plan::Plan;
 #[derive(Debug, Clone, Default)]
 pub struct Scratch {
     points: Vec<f64>,
+    /// Each entry's line on the current piece: its values at the two ends.
+    lines: Vec<(f64, f64)>,
+    /// Where the lines of the current piece cross.
+    cuts: Vec<f64>,
 }
 
 impl Scratch {
     pub fn new(max_entries: usize, max_params: usize) -> Scratch {
         Scratch {
             points: Vec::with_capacity(2 + max_entries * (3 * max_params + 2)),
+            lines: Vec::with_capacity(max_entries),
+            cuts: Vec::with_capacity(2 + max_entries * max_entries.saturating_sub(1) / 2),
         }
     }
 }
@@ -39,6 +45,7 @@ pub struct FuzzySet<'a> {
 /// Relative accuracy of exact quadrature where no closed form applies.
 const QUADRATURE_TOLERANCE: f64 = 1e-13;
 const MAX_QUADRATURE_DEPTH: u32 = 40;
+const QUADRATURE_CELLS: f64 = 256.0;
 
 impl FuzzySet<'_> {
     /// The entry's implied membership at `x`: implication(μ_term(x), degree).
@@ -259,72 +266,60 @@ impl FuzzySet<'_> {
         pts.dedup();
     }
 
-    /// Calls `f(a, b, ya, yb)` for each linear piece of the set, in order.
+    /// Calls `f(a, b, ya, yb)` for each linear piece of the set, in order; stops when
+    /// `f` returns false.
+    ///
+    /// Between two breakpoints every entry is a line; the set is their upper envelope,
+    /// which bends only where two lines cross. Splitting at every crossing and taking the
+    /// highest line at the middle of each part is exact, and robust to lines that cross
+    /// at (or within rounding of) an end.
     fn linear_pieces(&self, scratch: &mut Scratch, mut f: impl FnMut(f64, f64, f64, f64) -> bool) {
         self.breakpoints(scratch);
-        for w in scratch.points.windows(2) {
+        let Scratch {
+            points,
+            lines,
+            cuts,
+        } = scratch;
+        for w in points.windows(2) {
             let (a, b) = (w[0], w[1]);
             if b <= a || b.is_nan() || a.is_nan() {
                 continue;
             }
-            // Each entry is linear on (a, b): read it at two inner points, extend to the
-            // ends (which also steps over a jump at an end).
+            // Each entry is linear on (a, b): read it at two inner points and extend the
+            // line to the ends (which also steps over a jump at an end).
             let (p, q) = (a + 0.25 * (b - a), a + 0.75 * (b - a));
-            let line = |e: &Activated| {
+            lines.clear();
+            for e in self.entries {
                 let (yp, yq) = (self.implied(e, p), self.implied(e, q));
                 let slope = (yq - yp) / (q - p);
-                (yp - slope * (p - a), yp + slope * (b - p))
-            };
-            // Walk the upper envelope from a to b, one line at a time, starting with the
-            // highest at a (the steeper of a tie).
-            let mut x = a;
-            let mut current: Option<(f64, f64, usize)> = None;
-            for (k, e) in self.entries.iter().enumerate() {
-                let (ya, yb) = line(e);
-                let better = match current {
-                    None => true,
-                    Some((ba, bb, _)) => ya > ba || (ya == ba && yb > bb),
-                };
-                if better {
-                    current = Some((ya, yb, k));
+                lines.push((yp - slope * (p - a), yp + slope * (b - p)));
+            }
+            cuts.clear();
+            cuts.push(a);
+            for i in 0..lines.len() {
+                for j in i + 1..lines.len() {
+                    let (da, db) = (lines[i].0 - lines[j].0, lines[i].1 - lines[j].1);
+                    if da * db < 0.0 {
+                        cuts.push(a + da / (da - db) * (b - a));
+                    }
                 }
             }
-            let Some(mut best) = current else { continue };
-            let at = |(ya, yb): (f64, f64), x: f64| ya + (yb - ya) * (x - a) / (b - a);
-            loop {
-                let (ba, bb, bk) = best;
-                // The nearest point after x where another line rises above the current.
-                let mut next = b;
-                let mut next_line: Option<(f64, f64, usize)> = None;
-                let eps = 1e-12 * (b - a);
-                for (k, e) in self.entries.iter().enumerate() {
-                    if k == bk {
-                        continue;
-                    }
-                    let (ya, yb) = line(e);
-                    let (da, db) = (ya - ba, yb - bb);
-                    if db > da && db > 0.0 {
-                        let t = a + (0.0 - da) / (db - da) * (b - a);
-                        if t <= x {
-                            continue;
-                        }
-                        let steeper = next_line.is_some_and(|(_, nb, _)| yb > nb);
-                        if t < next - eps || (t <= next + eps && steeper) {
-                            next = t.min(next);
-                            next_line = Some((ya, yb, k));
-                        }
-                    }
+            cuts.push(b);
+            cuts.sort_unstable_by(f64::total_cmp);
+            let at = |(ya, yb): (f64, f64), x: f64| ya + (yb - ya) * ((x - a) / (b - a));
+            for c in cuts.windows(2) {
+                let (x0, x1) = (c[0], c[1]);
+                if x1 <= x0 {
+                    continue;
                 }
-                let (y0, y1) = (at((ba, bb), x), at((ba, bb), next));
-                if !f(x, next, y0.max(0.0), y1.max(0.0)) {
+                let mid = 0.5 * (x0 + x1);
+                let best = lines
+                    .iter()
+                    .copied()
+                    .max_by(|l, m| at(*l, mid).total_cmp(&at(*m, mid)))
+                    .expect("a set with entries");
+                if !f(x0, x1, at(best, x0).max(0.0), at(best, x1).max(0.0)) {
                     return;
-                }
-                match next_line {
-                    Some(l) if next < b => {
-                        x = next;
-                        best = l;
-                    }
-                    _ => break,
                 }
             }
         }
@@ -412,18 +407,39 @@ impl FuzzySet<'_> {
         result
     }
 
-    /// ∫ μ and ∫ x μ over [a, b], adaptive Gauss–Kronrod (7, 15).
+    /// ∫ μ and ∫ x μ over [a, b], adaptive Gauss–Kronrod (7, 15) on cells no wider
+    /// than 1/`QUADRATURE_CELLS` of the universe, so that a narrow feature between
+    /// breakpoints (a nilpotent or drastic operator's step) is not stepped over.
     fn quadrature(&self, a: f64, b: f64) -> (f64, f64) {
-        self.gk_adaptive(a, b, MAX_QUADRATURE_DEPTH)
+        let cells = (((b - a) / (self.hi - self.lo)) * QUADRATURE_CELLS)
+            .ceil()
+            .clamp(1.0, QUADRATURE_CELLS);
+        let n = cells as u32;
+        let h = (b - a) / cells;
+        let (mut m0, mut m1) = (0.0, 0.0);
+        for i in 0..n {
+            let x0 = a + i as f64 * h;
+            let x1 = if i + 1 == n {
+                b
+            } else {
+                a + (i + 1) as f64 * h
+            };
+            let (p, q) = self.gk_adaptive(x0, x1, MAX_QUADRATURE_DEPTH);
+            m0 += p;
+            m1 += q;
+        }
+        (m0, m1)
     }
 
+    /// Adaptive Gauss–Kronrod. The error is measured against the largest area the set
+    /// could have on this cell (membership 1), so that near-zero tails do not make the
+    /// recursion chase relative accuracy; a NaN stops it.
     fn gk_adaptive(&self, a: f64, b: f64, depth: u32) -> (f64, f64) {
         let (k0, k1, g0, g1) = self.gk15(a, b);
-        let scale = (k0.abs() + (b - a).abs() * 1e-300).max(1e-300);
-        let err = (k0 - g0)
-            .abs()
-            .max((k1 - g1).abs() / (a.abs().max(b.abs()).max(1.0)));
-        if depth == 0 || err <= QUADRATURE_TOLERANCE * scale.max(1e-12 * (b - a).abs()) {
+        let x_scale = a.abs().max(b.abs()).max(1.0);
+        let err = (k0 - g0).abs().max((k1 - g1).abs() / x_scale);
+        let allowed = QUADRATURE_TOLERANCE * (b - a).abs().max(1e-300).max(1e-3 * k0.abs());
+        if depth == 0 || err.is_nan() || err <= allowed {
             return (k0, k1);
         }
         let m = 0.5 * (a + b);

@@ -2,6 +2,7 @@
 //! so every reader of `.fz` accepts `.fll` too.
 
 pub mod fll;
+pub mod write;
 
 use crate::diag::Diagnostic;
 use crate::source::FileId;

@@ -237,3 +237,181 @@ fn live_random_engines() {
         );
     }
 }
+
+/// The random engine `seed` as `.fz` under the exact profile, its centroids and
+/// bisectors at `resolution` (`None`: exact).
+fn exact_variant(seed: u64, resolution: Option<u32>) -> Option<String> {
+    let (fll, _) = fzc::synth::random_fll(seed);
+    let c = fzc::check::check_text("r.fll", &fll, &mut MemoryLoader::new());
+    let fz = fzc::interop::write::to_fz(c.model.as_ref()?).ok()?;
+    let mut out = String::new();
+    let mut integral = false;
+    for line in fz.lines() {
+        if line.starts_with("profile ") {
+            continue;
+        }
+        let t = line.trim_start();
+        let replaced = ["centroid", "bisector"].iter().find_map(|d| {
+            t.starts_with(&format!("defuzzify {d}("))
+                .then(|| match resolution {
+                    Some(r) => format!("    defuzzify {d}({r})"),
+                    None => format!("    defuzzify {d}"),
+                })
+        });
+        if replaced.is_some() {
+            integral = true;
+        }
+        out.push_str(&replaced.unwrap_or_else(|| line.to_string()));
+        out.push('\n');
+    }
+    // Linear terms must have one coefficient per input outside fuzzylite6.
+    let checks = !fzc::check::check_text("e.fz", &out, &mut MemoryLoader::new()).has_errors();
+    (integral && checks).then_some(out)
+}
+
+/// Exact centroids and bisectors against dense sampling of the same sets: a gross error
+/// (a wrong piece of the envelope) shows as a difference of a whole term.
+#[test]
+fn exact_defuzzifiers_agree_with_dense_sampling() {
+    let mut compared = 0;
+    for seed in 0..100u64 {
+        let (Some(exact), Some(sampled)) =
+            (exact_variant(seed, None), exact_variant(seed, Some(4_000)))
+        else {
+            continue;
+        };
+        let (_, data) = fzc::synth::random_fll(seed);
+        let rows: Vec<Vec<f64>> = parse_rows(&data).into_iter().take(20).collect();
+        let a = ours("exact.fz", &exact, &rows);
+        let b = ours("sampled.fz", &sampled, &rows);
+        let c = fzc::check::check_text("exact.fz", &exact, &mut MemoryLoader::new());
+        let plan = fzc::plan::Plan::lower(c.model.as_ref().unwrap(), &c.sources);
+        for (ra, rb) in a.iter().zip(&b) {
+            for (k, (x, y)) in ra.iter().zip(rb).enumerate() {
+                let o = &plan.outputs[k];
+                let range = o.var.hi - o.var.lo;
+                let ok = (x.is_nan() && y.is_nan()) || (x - y).abs() <= 5e-3 * range;
+                assert!(
+                    ok,
+                    "seed {seed}, output {}: exact {x}, sampled {y}\n{exact}",
+                    o.var.name
+                );
+            }
+        }
+        compared += 1;
+    }
+    assert!(
+        compared >= 10,
+        "only {compared} engines had integral outputs"
+    );
+}
+
+/// Exact mode against fuzzylite sampling at resolution 10^6, within 1e-6 of the output
+/// range, on the shipped goal-reaching behaviour and random engines.
+#[test]
+fn live_exact_against_fuzzylite_at_high_resolution() {
+    if !live() {
+        return;
+    }
+    let goal = crate::support::check("rules/goal.fz");
+    let goal_model = goal.model.as_ref().unwrap();
+    let mut cases: Vec<(String, String)> = vec![(
+        fzc::interop::write::to_fll(goal_model, None).unwrap().0,
+        fzc::interop::write::to_fz(goal_model).unwrap(),
+    )];
+    for seed in 0..12u64 {
+        if let Some(fz) = exact_variant(seed, None) {
+            let c = fzc::check::check_text("e.fz", &fz, &mut MemoryLoader::new());
+            let m = c.model.unwrap();
+            cases.push((fzc::interop::write::to_fll(&m, None).unwrap().0, fz));
+        }
+    }
+    let (mut compared, mut skipped) = (0usize, 0usize);
+    for (k, (fll, fz)) in cases.iter().enumerate() {
+        let fll = fll
+            .lines()
+            .map(|l| match l.trim_start().strip_prefix("defuzzifier: ") {
+                Some(d) if d.starts_with("Centroid") || d.starts_with("Bisector") => {
+                    format!(
+                        "  defuzzifier: {} 1000000",
+                        d.split_whitespace().next().unwrap()
+                    )
+                }
+                _ => l.to_string(),
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+        let fll_path = scratch(&format!("exact{k}.fll"));
+        std::fs::write(&fll_path, &fll).unwrap();
+        let c = fzc::check::check_text("e.fz", fz, &mut MemoryLoader::new());
+        let plan = fzc::plan::Plan::lower(c.model.as_ref().unwrap(), &c.sources);
+        let rows = grid_rows(&plan, 300, k as u64);
+        let data = scratch(&format!("exact{k}.fld"));
+        write_rows(&data, &rows);
+        let theirs = fuzzylite(&fll_path, &data, rows.len());
+        let got = ours("e.fz", fz, &rows);
+        // Rows where the profiles differ before defuzzification (a degree under
+        // fuzzylite's 1e-6 trigger threshold, its tolerant comparisons) say nothing
+        // about integration: both profiles sampled alike tell them apart.
+        let sampled_fz = sampled_variant(fz, 10_000);
+        let sampled_exact = ours("s.fz", &sampled_fz, &rows);
+        let sampled_fl6 = ours("s6.fz", &with_profile(&sampled_fz, "fuzzylite6"), &rows);
+        for (i, (o, t)) in got.iter().zip(&theirs).enumerate() {
+            let n_in = t.len() - o.len();
+            for (j, (a, b)) in o.iter().zip(&t[n_in..]).enumerate() {
+                let out = &plan.outputs[j];
+                if !matches!(
+                    out.defuzzifier,
+                    Some(fzc::model::Defuzzifier::Centroid { resolution: None })
+                        | Some(fzc::model::Defuzzifier::Bisector { resolution: None })
+                ) {
+                    continue;
+                }
+                if !close(sampled_exact[i][j], sampled_fl6[i][j]) {
+                    skipped += 1;
+                    continue;
+                }
+                let range = out.var.hi - out.var.lo;
+                assert!(
+                    (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-6 * range,
+                    "case {k} row {i} output {}: exact {a}, fuzzylite at 10^6 {b}",
+                    out.var.name
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(
+        compared >= 500 && skipped * 5 < compared,
+        "compared {compared} values, skipped {skipped}"
+    );
+}
+
+/// `.fz` text with a `profile` line after its header.
+fn with_profile(fz: &str, profile: &str) -> String {
+    let mut out = String::new();
+    let mut done = false;
+    for l in fz.lines() {
+        out.push_str(l);
+        out.push('\n');
+        if !done && !l.starts_with("//") && !l.trim().is_empty() {
+            out.push_str(&format!("profile {profile}\n"));
+            done = true;
+        }
+    }
+    out
+}
+
+/// `.fz` text with every exact centroid and bisector sampled at `resolution`.
+fn sampled_variant(fz: &str, resolution: u32) -> String {
+    fz.lines()
+        .map(|l| {
+            let t = l.trim();
+            if t == "defuzzify centroid" || t == "defuzzify bisector" {
+                format!("    {t}({resolution})\n")
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect()
+}

@@ -5,6 +5,7 @@ mod cli;
 mod conformance;
 mod docs;
 mod fixtures;
+mod interop;
 mod mutate;
 mod rules;
 mod support;

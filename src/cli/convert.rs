@@ -1,0 +1,55 @@
+//! `fzc import FILE.fll -o OUT.fz` and `fzc export FILE.fz --to fll [-o OUT] [--resolution N]`
+
+use super::{compile_or_report, out};
+use crate::interop::write;
+
+fn write_out(path: Option<&str>, text: &str) -> u8 {
+    match path {
+        None | Some("-") => {
+            out(text);
+            0
+        }
+        Some(p) => match super::write_atomic(p, text.as_bytes()) {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("error: cannot write \"{p}\": {e}");
+                2
+            }
+        },
+    }
+}
+
+pub(super) fn import(file: &str, output: Option<&str>, color: bool) -> u8 {
+    let compiled = match compile_or_report(file, color) {
+        Ok(c) => c,
+        Err(code) => return code,
+    };
+    let model = compiled.checked.model.as_ref().expect("compiled");
+    match write::to_fz(model) {
+        Ok(text) => write_out(output, &format!("// Imported from {file}.\n{text}")),
+        Err(write::Unsupported(why)) => {
+            eprintln!("error: cannot write {file} as .fz: {why}");
+            1
+        }
+    }
+}
+
+pub(super) fn export(file: &str, output: Option<&str>, resolution: Option<u32>, color: bool) -> u8 {
+    let compiled = match compile_or_report(file, color) {
+        Ok(c) => c,
+        Err(code) => return code,
+    };
+    let model = compiled.checked.model.as_ref().expect("compiled");
+    match write::to_fll(model, resolution) {
+        Ok((text, notes)) => {
+            for write::Note(n) in notes {
+                eprintln!("warning: {n}");
+            }
+            write_out(output, &text)
+        }
+        Err(write::Unsupported(why)) => {
+            eprintln!("error: cannot export {file} to FLL: {why}");
+            1
+        }
+    }
+}

@@ -1,0 +1,455 @@
+//! Writers: a Model as FLL (`fzc export`) and as `.fz` (`fzc import`). Numbers are
+//! written at full precision (the shortest text that reads back as the same `f64`), so
+//! a round trip keeps every number.
+
+use std::fmt::Write;
+
+use crate::model::*;
+
+/// What an export could not keep, or had to choose.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Note(pub String);
+
+/// Why a Model cannot be written in a format.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Unsupported(pub String);
+
+fn num(v: f64) -> String {
+    format_number(v)
+}
+
+fn hedge_words(hedges: &[Hedge]) -> String {
+    hedges.iter().map(|h| format!("{} ", h.keyword())).collect()
+}
+
+fn weighted_kind_fll(k: WeightedKind) -> &'static str {
+    WeightedKind::ALL
+        .iter()
+        .find(|e| e.2 == k)
+        .map(|e| e.1)
+        .unwrap_or("Automatic")
+}
+
+fn weighted_kind_fz(k: WeightedKind) -> &'static str {
+    WeightedKind::ALL
+        .iter()
+        .find(|e| e.2 == k)
+        .map(|e| e.0)
+        .unwrap_or("automatic")
+}
+
+/// The FLL text of `model`. An exact centroid or bisector is written with `resolution`
+/// (fuzzylite has no exact mode); without one, 100 and a note saying so.
+pub fn to_fll(model: &Model, resolution: Option<u32>) -> Result<(String, Vec<Note>), Unsupported> {
+    if model.kind == FileKind::Supervisor {
+        return Err(Unsupported(
+            "a supervisor's contexts name behaviours, which FLL cannot express; export each behaviour".into(),
+        ));
+    }
+    let mut notes = Vec::new();
+    let mut s = String::new();
+    let file = model.path.rsplit('/').next().unwrap_or(&model.path);
+    let _ = writeln!(s, "# Exported from {file} by fzc.");
+    let _ = writeln!(s, "Engine: {}", model.name);
+    for v in &model.inputs {
+        let _ = writeln!(s, "InputVariable: {}", v.name);
+        fll_var(&mut s, v, model);
+    }
+    for o in &model.outputs {
+        let _ = writeln!(s, "OutputVariable: {}", o.var.name);
+        let _ = writeln!(s, "  enabled: {}", o.var.enabled);
+        let _ = writeln!(s, "  range: {} {}", num(o.var.lo), num(o.var.hi));
+        let _ = writeln!(s, "  lock-range: {}", o.var.lock_range);
+        let agg = o.aggregation.map(|a| a.fll_name()).unwrap_or("none");
+        let _ = writeln!(s, "  aggregation: {agg}");
+        let d = match o.defuzzifier {
+            None => "none".to_string(),
+            Some(d) => {
+                let class = Defuzzifier::NAMES
+                    .iter()
+                    .find(|n| n.0 == d.name())
+                    .map(|n| n.1)
+                    .unwrap_or("?");
+                match d {
+                    Defuzzifier::WeightedAverage { kind } | Defuzzifier::WeightedSum { kind } => {
+                        format!("{class} {}", weighted_kind_fll(kind))
+                    }
+                    Defuzzifier::Centroid { resolution: r }
+                    | Defuzzifier::Bisector { resolution: r }
+                    | Defuzzifier::MeanOfMaximum { resolution: r }
+                    | Defuzzifier::SmallestOfMaximum { resolution: r }
+                    | Defuzzifier::LargestOfMaximum { resolution: r } => {
+                        let r = match (r, resolution) {
+                            (Some(r), _) => r,
+                            (None, Some(given)) => given,
+                            (None, None) => {
+                                let exact = matches!(
+                                    d,
+                                    Defuzzifier::Centroid { .. } | Defuzzifier::Bisector { .. }
+                                ) && model.profile == Profile::Exact;
+                                if exact {
+                                    notes.push(Note(format!(
+                                        "`{}` has an exact {}; FLL samples it: written with resolution 100 (give --resolution N for another)",
+                                        o.var.name,
+                                        d.name()
+                                    )));
+                                }
+                                100
+                            }
+                        };
+                        format!("{class} {r}")
+                    }
+                }
+            }
+        };
+        let _ = writeln!(s, "  defuzzifier: {d}");
+        let _ = writeln!(s, "  default: {}", num(o.default));
+        let _ = writeln!(s, "  lock-previous: {}", o.lock_previous);
+        for t in &o.var.terms {
+            fll_term(&mut s, t, model)?;
+        }
+    }
+    for b in &model.blocks {
+        let _ = writeln!(s, "RuleBlock: {}", b.name.as_deref().unwrap_or(""));
+        let _ = writeln!(s, "  enabled: {}", b.enabled);
+        let _ = writeln!(
+            s,
+            "  conjunction: {}",
+            b.conjunction.map(|t| t.fll_name()).unwrap_or("none")
+        );
+        let _ = writeln!(
+            s,
+            "  disjunction: {}",
+            b.disjunction.map(|t| t.fll_name()).unwrap_or("none")
+        );
+        let _ = writeln!(
+            s,
+            "  implication: {}",
+            b.implication.map(|t| t.fll_name()).unwrap_or("none")
+        );
+        let act = match b.activation {
+            Activation::General => "General".to_string(),
+            Activation::Proportional => "Proportional".to_string(),
+            Activation::First { n, threshold } => format!("First {n} {}", num(threshold)),
+            Activation::Last { n, threshold } => format!("Last {n} {}", num(threshold)),
+            Activation::Highest { n } => format!("Highest {n}"),
+            Activation::Lowest { n } => format!("Lowest {n}"),
+            Activation::Threshold {
+                comparison,
+                threshold,
+            } => {
+                format!("Threshold {} {}", comparison.symbol(), num(threshold))
+            }
+        };
+        let _ = writeln!(s, "  activation: {act}");
+        for r in &b.rules {
+            let _ = writeln!(s, "  rule: {}", rule_text(model, r, true)?);
+        }
+    }
+    Ok((s, notes))
+}
+
+fn fll_var(s: &mut String, v: &Variable, model: &Model) {
+    let _ = writeln!(s, "  enabled: {}", v.enabled);
+    let _ = writeln!(s, "  range: {} {}", num(v.lo), num(v.hi));
+    let _ = writeln!(s, "  lock-range: {}", v.lock_range);
+    for t in &v.terms {
+        // Input terms are parametric or formulas; neither fails to write.
+        let _ = fll_term(s, t, model);
+    }
+}
+
+fn fll_term(s: &mut String, t: &Term, model: &Model) -> Result<(), Unsupported> {
+    let params = match t.shape {
+        ShapeKind::Function => formula_text(
+            model,
+            t.formula.as_ref().unwrap_or(&Formula::Number(f64::NAN)),
+            true,
+        ),
+        _ => t
+            .params
+            .iter()
+            .map(|v| num(*v))
+            .collect::<Vec<_>>()
+            .join(" "),
+    };
+    let height = if t.height != 1.0 {
+        format!(" {}", num(t.height))
+    } else {
+        String::new()
+    };
+    let _ = writeln!(
+        s,
+        "  term: {} {} {params}{height}",
+        t.name,
+        t.shape.fll_name()
+    );
+    Ok(())
+}
+
+/// A formula in fuzzylite's syntax (`~` negates) or ours.
+fn formula_text(model: &Model, f: &Formula, fll: bool) -> String {
+    let neg = if fll { "~" } else { "-" };
+    match f {
+        Formula::Number(v) if *v < 0.0 => format!("({neg}{})", num(-v)),
+        Formula::Number(v) => num(*v),
+        Formula::X => "x".into(),
+        Formula::Var(r) => model.var(*r).name.clone(),
+        Formula::Neg(a) => format!("({neg}{})", formula_text(model, a, fll)),
+        Formula::Binary(op, a, b) => format!(
+            "({} {} {})",
+            formula_text(model, a, fll),
+            op.symbol(),
+            formula_text(model, b, fll)
+        ),
+        Formula::Call(func, args) => {
+            let a: Vec<String> = args.iter().map(|x| formula_text(model, x, fll)).collect();
+            format!("{}({})", func.name(), a.join(", "))
+        }
+    }
+}
+
+/// A rule's text: `if CONDITION then CONCLUSIONS [with W]`.
+fn rule_text(model: &Model, r: &Rule, fll: bool) -> Result<String, Unsupported> {
+    let mut s = format!("if {} then ", condition_text(model, &r.condition, fll)?);
+    let c: Vec<String> = r
+        .conclusions
+        .iter()
+        .map(|c| match c {
+            Conclusion::Term {
+                output,
+                hedges,
+                term,
+            } => {
+                let o = model.output(*output);
+                format!(
+                    "{} is {}{}",
+                    o.var.name,
+                    hedge_words(hedges),
+                    o.var.term(*term).name
+                )
+            }
+            Conclusion::Behaviour(b) => model.behaviours[b.0 as usize].name.clone(),
+        })
+        .collect();
+    s.push_str(&c.join(" and "));
+    if r.weight != 1.0 {
+        let _ = write!(s, " with {}", num(r.weight));
+    }
+    Ok(s)
+}
+
+fn condition_text(model: &Model, c: &Condition, fll: bool) -> Result<String, Unsupported> {
+    Ok(match c {
+        Condition::Prop { var, hedges, term } => {
+            let v = model.var(*var);
+            match term {
+                Some(t) => format!("{} is {}{}", v.name, hedge_words(hedges), v.term(*t).name),
+                None => format!("{} is {}", v.name, hedge_words(hedges).trim_end()),
+            }
+        }
+        Condition::Not(inner) => match (fll, &**inner) {
+            (false, _) => format!("not ({})", condition_text(model, inner, fll)?),
+            (true, Condition::Prop { var, hedges, term }) => {
+                let mut h = vec![Hedge::Not];
+                h.extend_from_slice(hedges);
+                condition_text(
+                    model,
+                    &Condition::Prop {
+                        var: *var,
+                        hedges: h,
+                        term: *term,
+                    },
+                    fll,
+                )?
+            }
+            (true, _) => return Err(Unsupported(
+                "FLL has no `not` over a parenthesised condition; write `x is not T` or use .fz"
+                    .into(),
+            )),
+        },
+        Condition::And(a, b) => format!(
+            "{} and {}",
+            operand(model, a, fll, false, false)?,
+            operand(model, b, fll, false, true)?
+        ),
+        Condition::Or(a, b) => format!(
+            "{} or {}",
+            operand(model, a, fll, true, false)?,
+            operand(model, b, fll, true, true)?
+        ),
+        Condition::Always => match model.inputs.first() {
+            Some(v) => format!("{} is any", v.name),
+            None => {
+                return Err(Unsupported(
+                    "a rule that always fires needs an input to write it".into(),
+                ))
+            }
+        },
+    })
+}
+
+/// An operand of `and`/`or`, parenthesised where the precedence needs it (`and` binds
+/// tighter than `or`; both are read from the left, so a right operand of the same
+/// operator keeps its parentheses).
+fn operand(
+    model: &Model,
+    c: &Condition,
+    fll: bool,
+    in_or: bool,
+    right: bool,
+) -> Result<String, Unsupported> {
+    let text = condition_text(model, c, fll)?;
+    let needs = match c {
+        Condition::Or(..) => !in_or || right,
+        Condition::And(..) => !in_or && right,
+        _ => false,
+    };
+    Ok(if needs { format!("( {text} )") } else { text })
+}
+
+/// The `.fz` text of `model` (an imported engine): every option written out.
+pub fn to_fz(model: &Model) -> Result<String, Unsupported> {
+    let mut s = String::new();
+    let _ = writeln!(s, "{} {}", model.kind.keyword(), model.name);
+    if model.profile != Profile::Exact {
+        let _ = writeln!(s, "profile {}", model.profile.name());
+    }
+    for v in &model.inputs {
+        s.push('\n');
+        fz_var(&mut s, "input", v, model);
+        fz_var_options(&mut s, v);
+        s.push_str("}\n");
+    }
+    for o in &model.outputs {
+        s.push('\n');
+        fz_var(
+            &mut s,
+            if o.memory { "memory output" } else { "output" },
+            &o.var,
+            model,
+        );
+        fz_var_options(&mut s, &o.var);
+        let agg = o.aggregation.map(|a| a.name()).unwrap_or("none");
+        let _ = writeln!(s, "    aggregate {agg}");
+        let d = match o.defuzzifier {
+            None => "none".to_string(),
+            Some(d) => match d {
+                Defuzzifier::WeightedAverage { kind } | Defuzzifier::WeightedSum { kind } => {
+                    format!("{}({})", d.name(), weighted_kind_fz(kind))
+                }
+                Defuzzifier::Centroid { resolution: r }
+                | Defuzzifier::Bisector { resolution: r }
+                | Defuzzifier::MeanOfMaximum { resolution: r }
+                | Defuzzifier::SmallestOfMaximum { resolution: r }
+                | Defuzzifier::LargestOfMaximum { resolution: r } => match r {
+                    Some(r) => format!("{}({r})", d.name()),
+                    None => d.name().to_string(),
+                },
+            },
+        };
+        let _ = writeln!(s, "    defuzzify {d}");
+        let _ = writeln!(s, "    default {}", num(o.default));
+        if o.lock_previous {
+            s.push_str("    lock previous\n");
+        }
+        s.push_str("}\n");
+    }
+    for b in &model.blocks {
+        s.push('\n');
+        match &b.name {
+            Some(n) => {
+                let _ = writeln!(s, "rules {n} {{");
+            }
+            None => s.push_str("rules {\n"),
+        }
+        if !b.enabled {
+            s.push_str("    enabled false\n");
+        }
+        let _ = writeln!(
+            s,
+            "    conjunction {}",
+            b.conjunction.map(|t| t.name()).unwrap_or("none")
+        );
+        let _ = writeln!(
+            s,
+            "    disjunction {}",
+            b.disjunction.map(|t| t.name()).unwrap_or("none")
+        );
+        let _ = writeln!(
+            s,
+            "    implication {}",
+            b.implication.map(|t| t.name()).unwrap_or("none")
+        );
+        let act = match b.activation {
+            Activation::General => "general".to_string(),
+            Activation::Proportional => "proportional".to_string(),
+            Activation::First { n, threshold } => format!("first({n}, {})", num(threshold)),
+            Activation::Last { n, threshold } => format!("last({n}, {})", num(threshold)),
+            Activation::Highest { n } => format!("highest({n})"),
+            Activation::Lowest { n } => format!("lowest({n})"),
+            Activation::Threshold {
+                comparison,
+                threshold,
+            } => {
+                format!("threshold({}, {})", comparison.symbol(), num(threshold))
+            }
+        };
+        let _ = writeln!(s, "    activation {act}");
+        for r in &b.rules {
+            let _ = writeln!(s, "    {}", rule_text(model, r, false)?);
+        }
+        s.push_str("}\n");
+    }
+    Ok(s)
+}
+
+fn fz_var(s: &mut String, role: &str, v: &Variable, model: &Model) {
+    let unit = v
+        .unit
+        .map(|u| format!(" {}", u.symbol()))
+        .unwrap_or_default();
+    let _ = writeln!(
+        s,
+        "{role} {}: {} .. {}{unit} {{",
+        v.name,
+        num(v.lo),
+        num(v.hi)
+    );
+    for t in &v.terms {
+        let args = match t.shape {
+            ShapeKind::Discrete => t
+                .params
+                .chunks(2)
+                .map(|c| format!("({}, {})", num(c[0]), num(c[1])))
+                .collect::<Vec<_>>()
+                .join(", "),
+            ShapeKind::Function => formula_text(
+                model,
+                t.formula.as_ref().unwrap_or(&Formula::Number(f64::NAN)),
+                false,
+            ),
+            _ => t
+                .params
+                .iter()
+                .map(|v| num(*v))
+                .collect::<Vec<_>>()
+                .join(", "),
+        };
+        let height = if t.height != 1.0 {
+            format!(" height {}", num(t.height))
+        } else {
+            String::new()
+        };
+        let _ = writeln!(s, "    {} = {}({args}){height}", t.name, t.shape.name());
+    }
+}
+
+fn fz_var_options(s: &mut String, v: &Variable) {
+    if !v.enabled {
+        s.push_str("    enabled false\n");
+    }
+    if v.lock_range {
+        s.push_str("    lock range\n");
+    }
+}

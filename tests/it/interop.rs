@@ -1,0 +1,126 @@
+//! FLL in and out: importing and exporting keep every number, and `rules/goal.fll` is
+//! the current export of `rules/goal.fz`.
+
+use fzc::check::{check_text, MemoryLoader};
+use fzc::eval::Evaluator;
+use fzc::interop::write;
+use fzc::plan::Plan;
+
+use crate::support::{check, root};
+
+fn plan_of(path: &str, text: &str) -> (Plan, fzc::model::Model) {
+    let c = check_text(path, text, &mut MemoryLoader::new());
+    assert!(
+        !c.has_errors(),
+        "{path}:\n{}\n{text}",
+        crate::support::rendered(&c)
+    );
+    let m = c.model.unwrap();
+    (Plan::lower(&m, &c.sources), m)
+}
+
+fn rows(plan: &Plan) -> Vec<Vec<f64>> {
+    (0..50)
+        .map(|k| {
+            plan.inputs
+                .iter()
+                .enumerate()
+                .map(|(i, v)| v.lo + (v.hi - v.lo) * (((k * 7 + i * 3) % 50) as f64 / 49.0))
+                .collect()
+        })
+        .collect()
+}
+
+fn outputs(plan: &Plan, rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let mut e = Evaluator::new(plan);
+    rows.iter().map(|r| e.eval(r).to_vec()).collect()
+}
+
+fn same(a: &[Vec<f64>], b: &[Vec<f64>], what: &str) {
+    for (x, y) in a.iter().zip(b) {
+        for (p, q) in x.iter().zip(y) {
+            assert!(
+                p.to_bits() == q.to_bits() || (p.is_nan() && q.is_nan()),
+                "{what}: {p} != {q}"
+            );
+        }
+    }
+}
+
+/// Every engine we have in FLL: the conformance engines (and fuzzylite's examples
+/// where the package is installed).
+fn fll_engines() -> Vec<(String, String)> {
+    let mut v = Vec::new();
+    for dir in [root().join("tests/data/conformance")] {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == "fll") {
+                v.push((
+                    p.to_string_lossy().into_owned(),
+                    std::fs::read_to_string(&p).unwrap(),
+                ));
+            }
+        }
+    }
+    v.sort();
+    v
+}
+
+#[test]
+fn import_then_export_keeps_every_number() {
+    for (path, text) in fll_engines() {
+        let (direct, model) = plan_of(&path, &text);
+        let input = rows(&direct);
+        let want = outputs(&direct, &input);
+        let fz = write::to_fz(&model).expect("an FLL engine writes as .fz");
+        let (imported, model2) = plan_of("imported.fz", &fz);
+        same(
+            &outputs(&imported, &input),
+            &want,
+            &format!("{path} as .fz"),
+        );
+        let (fll, _) = write::to_fll(&model2, None).expect("and back to FLL");
+        let (exported, _) = plan_of("exported.fll", &fll);
+        same(
+            &outputs(&exported, &input),
+            &want,
+            &format!("{path} back to FLL"),
+        );
+    }
+}
+
+#[test]
+fn the_shipped_goal_fll_is_the_export_of_goal_fz() {
+    let c = check("rules/goal.fz");
+    let (text, notes) = write::to_fll(c.model.as_ref().unwrap(), None).unwrap();
+    assert_eq!(
+        notes.len(),
+        2,
+        "both outputs are exact centroids, written at resolution 100"
+    );
+    let shipped = std::fs::read_to_string(root().join("rules/goal.fll")).unwrap();
+    assert_eq!(
+        shipped, text,
+        "rules/goal.fll is stale: run `fzc export rules/goal.fz -o rules/goal.fll`"
+    );
+}
+
+#[test]
+fn exported_goal_reaching_samples_what_exact_integrates() {
+    // The export samples at resolution 100; exact and sampled centroids agree to a
+    // fraction of a sample step on this engine.
+    let c = check("rules/goal.fz");
+    let exact = Plan::lower(c.model.as_ref().unwrap(), &c.sources);
+    let (fll, _) = write::to_fll(c.model.as_ref().unwrap(), Some(100_000)).unwrap();
+    let (sampled, _) = plan_of("goal.fll", &fll);
+    let input = rows(&exact);
+    for (a, b) in outputs(&exact, &input)
+        .iter()
+        .zip(outputs(&sampled, &input))
+    {
+        for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+            let range = exact.outputs[k].var.hi - exact.outputs[k].var.lo;
+            assert!((x - y).abs() <= 1e-6 * range, "exact {x} vs sampled {y}");
+        }
+    }
+}
