@@ -1,11 +1,13 @@
 //! The integration tests, one binary so the suite links once.
 #![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
+mod alloc;
 mod cli;
 mod conformance;
 mod docs;
 mod fixtures;
 mod interop;
 mod mutate;
+mod plans;
 mod rules;
 mod support;

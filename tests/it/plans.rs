@@ -1,0 +1,55 @@
+//! The plan of every shipped rule file and of every `ok` fixture, as its numbered
+//! listing (insta snapshots), checked by `Plan::validate`, and the same plan as JSON.
+
+use fzc::plan::Plan;
+
+use crate::support::{check, fz_files};
+
+fn plan(path: &str) -> Option<Plan> {
+    let c = check(path);
+    let m = c.model.as_ref().unwrap_or_else(|| panic!("{path} checks"));
+    (m.kind != fzc::model::FileKind::Module).then(|| Plan::lower(m, &c.sources))
+}
+
+#[test]
+fn plans_of_the_shipped_rules() {
+    for f in fz_files("rules") {
+        let Some(p) = plan(&f) else { continue };
+        assert_eq!(p.validate(), Ok(()), "{f}");
+        let name = f
+            .trim_start_matches("rules/")
+            .trim_end_matches(".fz")
+            .to_string();
+        insta::assert_snapshot!(format!("rules__{name}"), p.to_string());
+    }
+}
+
+#[test]
+fn plans_of_the_ok_fixtures() {
+    insta::glob!("../data/check/ok", "*.fz", |path| {
+        let rel = crate::support::relative(path);
+        let Some(p) = plan(&rel) else { return };
+        assert_eq!(p.validate(), Ok(()), "{rel}");
+        insta::assert_snapshot!(p.to_string());
+    });
+}
+
+#[test]
+fn plan_json_holds_the_listing() {
+    let p = plan("rules/goal.fz").unwrap();
+    let v: serde_json::Value = serde_json::to_value(&p).unwrap();
+    assert_eq!(v["name"], "goal_reaching");
+    assert_eq!(v["rules"].as_array().unwrap().len(), 15);
+    assert_eq!(v["inputs"][0]["name"], "distance");
+    assert_eq!(v["ops"].as_array().unwrap().len(), p.ops.len());
+}
+
+#[test]
+fn validate_refuses_a_read_before_write() {
+    let mut p = plan("rules/goal.fz").unwrap();
+    // Make the first rule read a slot nothing has written yet.
+    if let fzc::plan::Op::And { a, .. } = &mut p.ops[0] {
+        *a = p.slots - 1;
+    }
+    assert!(p.validate().is_err());
+}
