@@ -5,6 +5,7 @@
 //! or IO. IO wins over errors.
 #![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
+mod bench;
 mod check;
 mod convert;
 mod eval;
@@ -91,6 +92,19 @@ enum Command {
         #[arg(long, default_value_t = 1, requires = "explain")]
         row: usize,
     },
+    /// Time the evaluation of a file on rows of inputs, in process.
+    Bench {
+        file: String,
+        /// Rows of inputs in FLD.
+        #[arg(long, value_name = "IN.fld")]
+        data: String,
+        /// Evaluate under this profile instead of the file's: exact or fuzzylite6.
+        #[arg(long)]
+        profile: Option<String>,
+        /// Sample every integral defuzzifier at this resolution.
+        #[arg(long)]
+        resolution: Option<u32>,
+    },
     /// Read an FLL engine and write it as .fz (profile fuzzylite6, every number kept).
     Import {
         file: String,
@@ -156,6 +170,12 @@ pub fn main() -> ExitCode {
             row,
             color,
         }),
+        Command::Bench {
+            file,
+            data,
+            profile,
+            resolution,
+        } => bench::run(&file, &data, profile.as_deref(), resolution, color),
         Command::Import { file, output } => convert::import(&file, output.as_deref(), color),
         Command::Export {
             file,

@@ -20,14 +20,25 @@ pub struct Scratch {
     lines: Vec<(f64, f64)>,
     /// Where the lines of the current piece cross.
     cuts: Vec<f64>,
+    /// The implied polylines of the entries, and each one's range.
+    verts: Vec<[f64; 2]>,
+    ranges: Vec<(u32, u32)>,
+    /// Per polyline, the vertex at or before the current piece.
+    cursors: Vec<u32>,
 }
 
 impl Scratch {
     pub fn new(max_entries: usize, max_params: usize) -> Scratch {
+        // A clipped polyline has at most twice the vertices of its term, which has at
+        // most `max_params` (discrete: half of them).
+        let verts = max_entries * (2 * max_params + 2);
         Scratch {
-            points: Vec::with_capacity(2 + max_entries * (3 * max_params + 2)),
+            points: Vec::with_capacity(2 + max_entries * (3 * max_params + 2) + verts),
             lines: Vec::with_capacity(max_entries),
             cuts: Vec::with_capacity(2 + max_entries * max_entries.saturating_sub(1) / 2),
+            verts: Vec::with_capacity(verts),
+            ranges: Vec::with_capacity(max_entries),
+            cursors: Vec::with_capacity(max_entries),
         }
     }
 }
@@ -89,7 +100,13 @@ impl FuzzySet<'_> {
         match d {
             Defuzzifier::Centroid {
                 resolution: Some(n),
-            } => self.sampled_centroid(n),
+            } => {
+                if self.piecewise_linear() {
+                    self.sampled_centroid_by_pieces(n, scratch)
+                } else {
+                    self.sampled_centroid(n)
+                }
+            }
             Defuzzifier::Centroid { resolution: None } => self.exact_centroid(scratch),
             Defuzzifier::Bisector {
                 resolution: Some(n),
@@ -125,6 +142,57 @@ impl FuzzySet<'_> {
             xc += y * x;
             area += y;
         }
+        xc / area
+    }
+
+    /// The sampled centroid of a piecewise-linear set without visiting every sample:
+    /// on each linear piece the sums of μ(xᵢ) and xᵢ μ(xᵢ) over its samples have closed
+    /// forms. Samples within `SNAP` of a piece's end are evaluated one by one, where
+    /// fuzzylite's tolerant comparisons (1e-6) may depart from the line.
+    fn sampled_centroid_by_pieces(&self, n: u32, scratch: &mut Scratch) -> f64 {
+        const SNAP: f64 = 1e-5;
+        let dx = self.dx(n);
+        let (lo, nf) = (self.lo, n as f64);
+        // The first sample index at or after x: xᵢ = lo + (i + 0.5) dx.
+        let index = |x: f64| (((x - lo) / dx - 0.5).ceil()).clamp(0.0, nf) as u32;
+        let (mut area, mut xc) = (0.0, 0.0);
+        let mut next = 0u32;
+        self.linear_pieces(scratch, |a, b, ya, yb| {
+            let i0 = next;
+            let i1 = if b >= self.hi { n } else { index(b).max(i0) };
+            next = i1;
+            let (mut j0, mut j1) = (i0, i1);
+            let snap = |x: f64, end: f64| (x - end).abs() < SNAP * end.abs().max(1.0);
+            while j0 < j1 && (snap(self.sample(j0, dx), a) || snap(self.sample(j0, dx), b)) {
+                let x = self.sample(j0, dx);
+                let y = self.membership(x);
+                area += y;
+                xc += y * x;
+                j0 += 1;
+            }
+            while j1 > j0 && (snap(self.sample(j1 - 1, dx), b) || snap(self.sample(j1 - 1, dx), a))
+            {
+                let x = self.sample(j1 - 1, dx);
+                let y = self.membership(x);
+                area += y;
+                xc += y * x;
+                j1 -= 1;
+            }
+            if j1 > j0 && (ya != 0.0 || yb != 0.0) {
+                // Σ over i in [j0, j1) of y(xᵢ), y linear through (a, ya) and (b, yb).
+                let m = (j1 - j0) as f64;
+                let (p, q) = (j0 as f64, j1 as f64);
+                let half_sum = 0.5 * (q * q - p * p); // Σ (i + ½)
+                let sq_sum = (q * q * q - p * p * p) * (1.0 / 3.0) - (q - p) * (1.0 / 12.0); // Σ (i + ½)²
+                let sx = m * lo + dx * half_sum;
+                let sxx = m * lo * lo + 2.0 * lo * dx * half_sum + dx * dx * sq_sum;
+                let slope = (yb - ya) / (b - a);
+                let c0 = ya - slope * a;
+                area += m * c0 + slope * sx;
+                xc += c0 * sx + slope * sxx;
+            }
+            true
+        });
         xc / area
     }
 
@@ -195,18 +263,68 @@ impl FuzzySet<'_> {
         0.5 * (xl + xs)
     }
 
-    /// Whether the set is an envelope of lines between breakpoints.
+    /// Whether the set is an envelope of lines between breakpoints: every entry a
+    /// polyline (a piecewise-linear term, implied by minimum or product), aggregated by
+    /// maximum.
     fn piecewise_linear(&self) -> bool {
         let linear_agg = self.entries.len() == 1 || self.aggregation == Some(SNorm::Maximum);
         linear_agg
             && self.entries.iter().all(|a| {
-                let shape = self.plan.terms[a.term as usize].shape;
-                terms::is_piecewise_linear(shape)
+                self.plan.terms[a.term as usize].polyline.is_some()
                     && matches!(
                         a.implication,
                         Some(TNorm::Minimum) | Some(TNorm::AlgebraicProduct) | None
                     )
             })
+    }
+
+    /// Each entry's implied polyline into `scratch.verts` (ranges in `scratch.ranges`),
+    /// and every vertex within the universe, sorted, into `scratch.points`.
+    fn implied_polylines(&self, scratch: &mut Scratch) {
+        let Scratch {
+            points,
+            verts,
+            ranges,
+            ..
+        } = scratch;
+        verts.clear();
+        ranges.clear();
+        points.clear();
+        points.push(self.lo);
+        points.push(self.hi);
+        for e in self.entries {
+            let r = self.plan.terms[e.term as usize]
+                .polyline
+                .clone()
+                .expect("a polyline entry");
+            let src = &self.plan.polylines[r.start as usize..r.end as usize];
+            let start = verts.len();
+            let d = e.degree;
+            match e.implication {
+                Some(TNorm::AlgebraicProduct) => verts.extend(src.iter().map(|v| [v[0], v[1] * d])),
+                _ => {
+                    // Clip at the degree, adding the points where a segment crosses it.
+                    for (i, v) in src.iter().enumerate() {
+                        if i > 0 {
+                            let u = src[i - 1];
+                            if (u[1] - d) * (v[1] - d) < 0.0 && v[0] > u[0] {
+                                let x = u[0] + (d - u[1]) * (v[0] - u[0]) / (v[1] - u[1]);
+                                verts.push([x, d]);
+                            }
+                        }
+                        verts.push([v[0], v[1].min(d)]);
+                    }
+                }
+            }
+            ranges.push((start as u32, verts.len() as u32));
+            for v in &verts[start..] {
+                if v[0] > self.lo && v[0] < self.hi {
+                    points.push(v[0]);
+                }
+            }
+        }
+        points.sort_unstable_by(f64::total_cmp);
+        points.dedup();
     }
 
     /// Sorted breakpoints of the set within the universe.
@@ -269,30 +387,45 @@ impl FuzzySet<'_> {
     /// Calls `f(a, b, ya, yb)` for each linear piece of the set, in order; stops when
     /// `f` returns false.
     ///
-    /// Between two breakpoints every entry is a line; the set is their upper envelope,
-    /// which bends only where two lines cross. Splitting at every crossing and taking the
-    /// highest line at the middle of each part is exact, and robust to lines that cross
-    /// at (or within rounding of) an end.
+    /// Between two vertices every entry's polyline is a line; the set is their upper
+    /// envelope, which bends only where two lines cross. Splitting at every crossing and
+    /// taking the highest line at the middle of each part is exact, and robust to lines
+    /// that cross at (or within rounding of) an end.
     fn linear_pieces(&self, scratch: &mut Scratch, mut f: impl FnMut(f64, f64, f64, f64) -> bool) {
-        self.breakpoints(scratch);
+        self.implied_polylines(scratch);
         let Scratch {
             points,
             lines,
             cuts,
+            verts,
+            ranges,
+            cursors,
         } = scratch;
+        cursors.clear();
+        cursors.extend(ranges.iter().map(|r| r.0));
         for w in points.windows(2) {
             let (a, b) = (w[0], w[1]);
             if b <= a || b.is_nan() || a.is_nan() {
                 continue;
             }
-            // Each entry is linear on (a, b): read it at two inner points and extend the
-            // line to the ends (which also steps over a jump at an end).
-            let (p, q) = (a + 0.25 * (b - a), a + 0.75 * (b - a));
+            // Each polyline's line on (a, b): its last vertex at or before a, and the next.
             lines.clear();
-            for e in self.entries {
-                let (yp, yq) = (self.implied(e, p), self.implied(e, q));
-                let slope = (yq - yp) / (q - p);
-                lines.push((yp - slope * (p - a), yp + slope * (b - p)));
+            for (k, &(start, end)) in ranges.iter().enumerate() {
+                let c = &mut cursors[k];
+                while *c + 1 < end && verts[*c as usize + 1][0] <= a {
+                    *c += 1;
+                }
+                let v = verts[*c as usize];
+                let line = if v[0] > a || *c + 1 >= end {
+                    // Before the first vertex or after the last: constant.
+                    debug_assert!(v[0] <= a || *c == start);
+                    (v[1], v[1])
+                } else {
+                    let u = verts[*c as usize + 1];
+                    let slope = (u[1] - v[1]) / (u[0] - v[0]);
+                    (v[1] + slope * (a - v[0]), v[1] + slope * (b - v[0]))
+                };
+                lines.push(line);
             }
             cuts.clear();
             cuts.push(a);
@@ -305,7 +438,9 @@ impl FuzzySet<'_> {
                 }
             }
             cuts.push(b);
-            cuts.sort_unstable_by(f64::total_cmp);
+            if cuts.len() > 2 {
+                cuts.sort_unstable_by(f64::total_cmp);
+            }
             let at = |(ya, yb): (f64, f64), x: f64| ya + (yb - ya) * ((x - a) / (b - a));
             for c in cuts.windows(2) {
                 let (x0, x1) = (c[0], c[1]);
@@ -313,11 +448,12 @@ impl FuzzySet<'_> {
                     continue;
                 }
                 let mid = 0.5 * (x0 + x1);
-                let best = lines
-                    .iter()
-                    .copied()
-                    .max_by(|l, m| at(*l, mid).total_cmp(&at(*m, mid)))
-                    .expect("a set with entries");
+                let mut best = lines[0];
+                for l in &lines[1..] {
+                    if at(*l, mid) > at(best, mid) {
+                        best = *l;
+                    }
+                }
                 if !f(x0, x1, at(best, x0).max(0.0), at(best, x1).max(0.0)) {
                     return;
                 }

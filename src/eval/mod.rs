@@ -45,6 +45,15 @@ pub struct Evaluator<'p> {
     strengths: Vec<f64>,
     heap: Vec<u32>,
     stack: Vec<f64>,
+    /// The rules a block may fire in this evaluation, in order.
+    candidates: Vec<u32>,
+    /// The trie walk of an indexed block.
+    walk: Vec<u32>,
+    /// Per block, the rules the last evaluation evaluated (indexed blocks).
+    evaluated: Vec<Vec<u32>>,
+    /// Per output: whether entries of one term merge (maximum aggregation, an integral
+    /// defuzzifier).
+    merge: Vec<bool>,
     scratch: defuzz::Scratch,
 }
 
@@ -79,6 +88,30 @@ impl<'p> Evaluator<'p> {
             activated: per_output.iter().map(|n| Vec::with_capacity(*n)).collect(),
             strengths: vec![0.0; plan.behaviours.len()],
             heap: Vec::with_capacity(plan.rules.len()),
+            candidates: Vec::with_capacity(
+                plan.blocks.iter().map(|b| b.rules.len()).max().unwrap_or(0),
+            ),
+            walk: Vec::with_capacity(
+                plan.blocks
+                    .iter()
+                    .filter_map(|b| b.index.as_ref())
+                    .map(|i| i.nodes.len())
+                    .max()
+                    .unwrap_or(0),
+            ),
+            evaluated: plan
+                .blocks
+                .iter()
+                .map(|b| Vec::with_capacity(if b.index.is_some() { b.rules.len() } else { 0 }))
+                .collect(),
+            merge: plan
+                .outputs
+                .iter()
+                .map(|o| {
+                    o.aggregation == Some(crate::model::SNorm::Maximum)
+                        && o.defuzzifier.is_some_and(|d| d.is_integral())
+                })
+                .collect(),
             stack: Vec::with_capacity(max_formula),
             scratch: defuzz::Scratch::new(max_entries, max_params),
         }
@@ -276,7 +309,20 @@ impl<'p> Evaluator<'p> {
                         d = terms::hedge(*h, d, self.tol);
                     }
                     running = d;
-                    self.activated[o as usize].push(Activated {
+                    let entries = &mut self.activated[o as usize];
+                    // Under maximum aggregation, an integral defuzzifier sees only the
+                    // highest degree of each term: T(μ, d₁) ∨ T(μ, d₂) = T(μ, d₁ ∨ d₂) for
+                    // any t-norm T, which is monotonic. One entry per term then serves.
+                    if self.merge[o as usize] {
+                        if let Some(e) = entries
+                            .iter_mut()
+                            .find(|e| e.term == c.term && e.implication == implication)
+                        {
+                            e.degree = terms::fmax(e.degree, d);
+                            continue;
+                        }
+                    }
+                    entries.push(Activated {
                         term: c.term,
                         degree: d,
                         implication,
@@ -290,17 +336,63 @@ impl<'p> Evaluator<'p> {
         }
     }
 
+    /// The rules of block `b` that may fire, in rule order, into `candidates`: all of
+    /// them, or for an indexed block those its trie reaches and its other rules.
+    fn gather(&mut self, b: usize) {
+        let block = &self.plan.blocks[b];
+        self.candidates.clear();
+        let Some(index) = &block.index else {
+            self.candidates.extend(block.rules.clone());
+            return;
+        };
+        // Above 0, or NaN (which fuzzylite's minimum ignores).
+        let open = |slots: &[f64], slot: u32| slots[slot as usize] > 0.0 || slots[slot as usize].is_nan();
+        self.walk.clear();
+        for n in index.roots.clone() {
+            if open(&self.slots, index.nodes[n as usize].slot) {
+                self.walk.push(n);
+            }
+        }
+        while let Some(n) = self.walk.pop() {
+            let node = &index.nodes[n as usize];
+            self.candidates.extend_from_slice(
+                &index.rules[node.rules.start as usize..node.rules.end as usize],
+            );
+            for c in node.children.clone() {
+                if open(&self.slots, index.nodes[c as usize].slot) {
+                    self.walk.push(c);
+                }
+            }
+        }
+        self.candidates.extend_from_slice(&index.others);
+        self.candidates.sort_unstable();
+    }
+
     fn activate(&mut self, b: usize) {
         let block = &self.plan.blocks[b];
-        let rules = block.rules.start as usize..block.rules.end as usize;
-        for r in rules.clone() {
-            self.degrees[r] = 0.0;
-            self.triggered[r] = false;
+        // Rules not evaluated keep degree 0: reset what the last evaluation set.
+        if block.index.is_some() {
+            for &r in &self.evaluated[b] {
+                self.degrees[r as usize] = 0.0;
+                self.triggered[r as usize] = false;
+            }
+        } else {
+            for r in block.rules.clone() {
+                self.degrees[r as usize] = 0.0;
+                self.triggered[r as usize] = false;
+            }
         }
+        self.gather(b);
+        if block.index.is_some() {
+            self.evaluated[b].clear();
+            self.evaluated[b].extend_from_slice(&self.candidates);
+        }
+        let n_candidates = self.candidates.len();
         let t = self.tol;
         match block.activation {
             Activation::General => {
-                for r in rules {
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
                     let d = self.rule_degree(r);
                     self.trigger(r, d);
                 }
@@ -308,12 +400,8 @@ impl<'p> Evaluator<'p> {
             Activation::First { n, threshold } | Activation::Last { n, threshold } => {
                 let first = matches!(block.activation, Activation::First { .. });
                 let mut fired = 0u32;
-                for k in 0..rules.len() {
-                    let r = if first {
-                        rules.start + k
-                    } else {
-                        rules.end - 1 - k
-                    };
+                for k in 0..n_candidates {
+                    let r = self.candidates[if first { k } else { n_candidates - 1 - k }] as usize;
                     let d = self.rule_degree(r);
                     if fired < n && t.gt(d, 0.0) && t.ge(d, threshold) {
                         self.trigger(r, d);
@@ -324,7 +412,8 @@ impl<'p> Evaluator<'p> {
             Activation::Highest { n } | Activation::Lowest { n } => {
                 let highest = matches!(block.activation, Activation::Highest { .. });
                 self.heap.clear();
-                for r in rules {
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
                     let d = self.rule_degree(r);
                     if t.gt(d, 0.0) {
                         heap_push(&mut self.heap, r as u32, &self.degrees, highest);
@@ -340,10 +429,12 @@ impl<'p> Evaluator<'p> {
             }
             Activation::Proportional => {
                 let mut sum = 0.0;
-                for r in rules.clone() {
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
                     sum += self.rule_degree(r);
                 }
-                for r in rules {
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
                     let d = self.degrees[r] / sum;
                     self.degrees[r] = d;
                     self.trigger(r, d);
@@ -353,7 +444,8 @@ impl<'p> Evaluator<'p> {
                 comparison,
                 threshold,
             } => {
-                for r in rules {
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
                     let d = self.rule_degree(r);
                     let pass = match comparison {
                         Comparison::Lt => t.lt(d, threshold),
@@ -430,20 +522,15 @@ impl<'p> Evaluator<'p> {
             }
             _ => {
                 let agg = self.plan.outputs[o].aggregation;
-                let mut scratch = std::mem::take(&mut self.scratch);
-                let v = {
-                    let set = defuzz::FuzzySet {
-                        plan: self.plan,
-                        entries: &self.activated[o],
-                        aggregation: agg,
-                        tol: self.tol,
-                        lo,
-                        hi,
-                    };
-                    set.defuzzify(d, &mut scratch)
+                let set = defuzz::FuzzySet {
+                    plan: self.plan,
+                    entries: &self.activated[o],
+                    aggregation: agg,
+                    tol: self.tol,
+                    lo,
+                    hi,
                 };
-                self.scratch = scratch;
-                v
+                set.defuzzify(d, &mut self.scratch)
             }
         }
     }

@@ -192,6 +192,15 @@ impl Display for Plan {
                 line.push_str(", disabled");
             }
             with_comment(f, &line, &self.locations[b.location as usize])?;
+            if let Some(index) = &b.index {
+                writeln!(
+                    f,
+                    "  index: {} nodes over {} rules, {} rules outside",
+                    index.nodes.len(),
+                    index.rules.len(),
+                    index.others.len()
+                )?;
+            }
             for ri in b.rules.clone() {
                 let r = &self.rules[ri as usize];
                 for oi in r.ops.clone() {

@@ -35,6 +35,10 @@ pub struct Plan {
     pub params: Vec<f64>,
     /// `function` formulas in postfix form.
     pub formulas: Vec<Vec<FormulaOp>>,
+    /// Vertices `[x, y]` (height included) of piecewise-linear output terms, sorted by x;
+    /// the membership is constant beyond the first and last. A term's `polyline` range
+    /// indexes here.
+    pub polylines: Vec<[f64; 2]>,
     /// Memberships of inputs: computed once per evaluation, before any rule.
     pub prelude: Vec<Op>,
     /// The ops of every rule, in order; a rule's `ops` range indexes here.
@@ -85,6 +89,8 @@ pub struct PlanTerm {
     pub height: f64,
     /// Index into [`Plan::formulas`] for a `function` term.
     pub formula: Option<u32>,
+    /// The term's vertices in [`Plan::polylines`], for piecewise-linear output terms.
+    pub polyline: Option<Range<u32>>,
     pub location: u32,
 }
 
@@ -188,8 +194,41 @@ pub struct PlanBlock {
     pub rules: Range<u32>,
     pub activation: Activation,
     pub implication: Option<TNorm>,
+    /// For a large block, the rules indexed by their factors, so that rules a zero
+    /// membership rules out are never evaluated.
+    pub index: Option<RuleIndex>,
     pub location: u32,
 }
+
+/// A trie over the factors of a block's conjunctive rules.
+///
+/// A rule whose condition is a conjunction (any t-norm) of plain input propositions, no
+/// hedges, has a degree of at most 0 when one of its factors is at most 0 (0 absorbs in
+/// every t-norm, and fuzzylite's tolerance can make a membership slightly negative): it
+/// cannot fire. The trie holds such rules under the sequence of their factor slots; an
+/// evaluation walks only the branches whose slots are above 0 (or NaN), and evaluates
+/// the rules it reaches and the block's other rules, in rule order.
+#[derive(Debug, Clone, Serialize)]
+pub struct RuleIndex {
+    pub nodes: Vec<IndexNode>,
+    /// The nodes of the first factor.
+    pub roots: Range<u32>,
+    /// The rules each node ends, as ranges of `rules`.
+    pub rules: Vec<u32>,
+    /// The block's rules the trie cannot hold, evaluated always.
+    pub others: Vec<u32>,
+}
+
+/// One factor of the trie: a slot, the nodes of the next factor, the rules ending here.
+#[derive(Debug, Clone, Serialize)]
+pub struct IndexNode {
+    pub slot: Slot,
+    pub children: Range<u32>,
+    pub rules: Range<u32>,
+}
+
+/// Blocks with fewer rules are evaluated rule by rule.
+const INDEX_MIN_RULES: usize = 32;
 
 impl Plan {
     /// Lowers a checked Model. Source locations come from `sources`.
@@ -205,6 +244,7 @@ impl Plan {
                 terms: Vec::new(),
                 params: Vec::new(),
                 formulas: Vec::new(),
+                polylines: Vec::new(),
                 prelude: Vec::new(),
                 ops: Vec::new(),
                 rules: Vec::new(),
@@ -227,6 +267,9 @@ impl Plan {
         for o in &model.outputs {
             let var = l.var(&o.var);
             l.output_terms.push(var.terms.start);
+            for t in var.terms.clone() {
+                l.polyline(t);
+            }
             let defuzzifier = o.defuzzifier.map(|d| resolve_resolution(d, model.profile));
             l.plan.outputs.push(PlanOutput {
                 var,
@@ -326,6 +369,30 @@ impl Plan {
         if next_op != self.ops.len() as u32 {
             return Err("ops not owned by any rule".into());
         }
+        let prelude_slots: Vec<Slot> = self.prelude.iter().map(|op| op.out()).collect();
+        for (bi, b) in self.blocks.iter().enumerate() {
+            let Some(index) = &b.index else { continue };
+            for n in &index.nodes {
+                if !prelude_slots.contains(&n.slot) {
+                    return Err(format!(
+                        "block {bi}: the index reads s{}, which the prelude does not write",
+                        n.slot
+                    ));
+                }
+                if n.children.end as usize > index.nodes.len()
+                    || n.rules.end as usize > index.rules.len()
+                {
+                    return Err(format!("block {bi}: an index node is out of range"));
+                }
+            }
+            let mut all: Vec<u32> = index.rules.iter().chain(&index.others).copied().collect();
+            all.sort_unstable();
+            if all != b.rules.clone().collect::<Vec<_>>() {
+                return Err(format!(
+                    "block {bi}: the index does not hold each rule once"
+                ));
+            }
+        }
         for t in &self.terms {
             if t.params.end as usize > self.params.len() {
                 return Err(format!("term {}: parameters out of range", t.name));
@@ -412,6 +479,7 @@ impl Lowering<'_> {
                 params: p0..self.plan.params.len() as u32,
                 height: t.height,
                 formula: None,
+                polyline: None,
                 location,
             });
         }
@@ -426,6 +494,30 @@ impl Lowering<'_> {
             terms: start..self.plan.terms.len() as u32,
             location,
         }
+    }
+
+    /// The vertices of a piecewise-linear term with finite parameters.
+    fn polyline(&mut self, t: u32) {
+        let term = &self.plan.terms[t as usize];
+        let p = &self.plan.params[term.params.start as usize..term.params.end as usize];
+        let h = term.height;
+        if p.iter().any(|v| !v.is_finite()) {
+            return;
+        }
+        let v: Vec<[f64; 2]> = match term.shape {
+            ShapeKind::Triangle => vec![[p[0], 0.0], [p[1], h], [p[2], 0.0]],
+            ShapeKind::Trapezoid => vec![[p[0], 0.0], [p[1], h], [p[2], h], [p[3], 0.0]],
+            ShapeKind::Rectangle => vec![[p[0], 0.0], [p[0], h], [p[1], h], [p[1], 0.0]],
+            ShapeKind::Ramp if p[0] < p[1] => vec![[p[0], 0.0], [p[1], h]],
+            ShapeKind::Ramp if p[0] > p[1] => vec![[p[1], h], [p[0], 0.0]],
+            ShapeKind::Discrete if p.chunks(2).is_sorted_by(|a, b| a[0] <= b[0]) => {
+                p.chunks(2).map(|c| [c[0], h * c[1]]).collect()
+            }
+            _ => return,
+        };
+        let start = self.plan.polylines.len() as u32;
+        self.plan.polylines.extend(v);
+        self.plan.terms[t as usize].polyline = Some(start..self.plan.polylines.len() as u32);
     }
 
     fn formulas(&mut self, model: &Model) {
@@ -502,14 +594,122 @@ impl Lowering<'_> {
             });
         }
         let location = self.location(b.span);
+        let index = self.index(b, first_rule);
         self.plan.blocks.push(PlanBlock {
             name: b.name.clone(),
             enabled: b.enabled,
             rules: first_rule..self.plan.rules.len() as u32,
             activation: b.activation,
             implication: b.implication,
+            index,
             location,
         });
+    }
+
+    /// The factor slots of a conjunction of plain input propositions.
+    fn factors(&self, c: &Condition, out: &mut Vec<Slot>) -> bool {
+        match c {
+            Condition::And(a, b) => self.factors(a, out) && self.factors(b, out),
+            Condition::Prop {
+                var: VarRef::Input(i),
+                hedges,
+                term: Some(t),
+            } if hedges.is_empty() && self.plan.inputs[i.0 as usize].enabled => {
+                let term = self.global_term(VarRef::Input(*i), *t);
+                match self.fuzzified.get(&(i.0, term)) {
+                    Some(s) => {
+                        out.push(*s);
+                        true
+                    }
+                    None => false,
+                }
+            }
+            _ => false,
+        }
+    }
+
+    fn index(&self, b: &RuleBlock, first_rule: u32) -> Option<RuleIndex> {
+        if b.rules.len() < INDEX_MIN_RULES {
+            return None;
+        }
+        // Build the trie with owned children, then flatten it breadth first.
+        struct Node {
+            slot: Slot,
+            children: Vec<usize>,
+            rules: Vec<u32>,
+        }
+        let mut nodes: Vec<Node> = Vec::new();
+        let mut roots: Vec<usize> = Vec::new();
+        let mut others = Vec::new();
+        for (k, r) in b.rules.iter().enumerate() {
+            let id = first_rule + k as u32;
+            let mut f = Vec::new();
+            if r.weight <= 0.0 || !self.factors(&r.condition, &mut f) || f.is_empty() {
+                others.push(id);
+                continue;
+            }
+            let mut parent: Option<usize> = None;
+            for slot in f {
+                let list = match parent {
+                    None => &roots,
+                    Some(p) => &nodes[p].children,
+                };
+                let n = match list.iter().copied().find(|&n| nodes[n].slot == slot) {
+                    Some(n) => n,
+                    None => {
+                        nodes.push(Node {
+                            slot,
+                            children: Vec::new(),
+                            rules: Vec::new(),
+                        });
+                        let n = nodes.len() - 1;
+                        match parent {
+                            None => roots.push(n),
+                            Some(p) => nodes[p].children.push(n),
+                        }
+                        n
+                    }
+                };
+                parent = Some(n);
+            }
+            if let Some(leaf) = parent {
+                nodes[leaf].rules.push(id);
+            }
+        }
+        if others.len() == b.rules.len() {
+            return None;
+        }
+        let mut flat: Vec<IndexNode> = Vec::with_capacity(nodes.len());
+        let mut rules = Vec::new();
+        let mut order: Vec<usize> = roots.clone();
+        let mut queue_pos = 0;
+        // Breadth first: each node's children are consecutive.
+        let mut position = vec![0u32; nodes.len()];
+        while queue_pos < order.len() {
+            let n = order[queue_pos];
+            position[n] = queue_pos as u32;
+            order.extend(nodes[n].children.iter().copied());
+            queue_pos += 1;
+        }
+        for &n in &order {
+            let r0 = rules.len() as u32;
+            rules.extend(nodes[n].rules.iter().copied());
+            let children = match (nodes[n].children.first(), nodes[n].children.last()) {
+                (Some(f), Some(l)) => position[*f]..position[*l] + 1,
+                _ => 0..0,
+            };
+            flat.push(IndexNode {
+                slot: nodes[n].slot,
+                children,
+                rules: r0..rules.len() as u32,
+            });
+        }
+        Some(RuleIndex {
+            nodes: flat,
+            roots: 0..roots.len() as u32,
+            rules,
+            others,
+        })
     }
 
     /// Emits the ops of a condition; returns the slot holding its value.

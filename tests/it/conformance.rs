@@ -415,3 +415,62 @@ fn sampled_variant(fz: &str, resolution: u32) -> String {
         })
         .collect()
 }
+
+/// A large block's rule index changes no number: with and without it, every output is
+/// the same, bit for bit, on complete tables and on random rule sets over them.
+#[test]
+fn the_rule_index_changes_nothing() {
+    for (k, n) in [(2usize, 6usize), (3, 5), (4, 5), (3, 4)] {
+        let text = fzc::synth::table_engine(k, n);
+        for profile in ["exact", "fuzzylite6"] {
+            let text = text.replacen('\n', &format!("\nprofile {profile}\n"), 1);
+            let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
+            let indexed = fzc::plan::Plan::lower(c.model.as_ref().unwrap(), &c.sources);
+            assert!(
+                indexed.blocks[0].index.is_some(),
+                "a {k}x{n} table is indexed"
+            );
+            assert_eq!(indexed.validate(), Ok(()));
+            let mut plain = indexed.clone();
+            plain.blocks[0].index = None;
+            let rows = grid_rows(&indexed, 300, k as u64);
+            let (mut a, mut b) = (Evaluator::new(&indexed), Evaluator::new(&plain));
+            for r in &rows {
+                let (x, y) = (a.eval(r).to_vec(), b.eval(r).to_vec());
+                for (p, q) in x.iter().zip(&y) {
+                    assert!(
+                        p.to_bits() == q.to_bits() || (p.is_nan() && q.is_nan()),
+                        "{k}x{n} {profile} at {r:?}: {p} vs {q}"
+                    );
+                }
+                assert_eq!(a.degrees(), b.degrees());
+            }
+        }
+    }
+}
+
+/// The generated complete tables (up to 625 rules) against fuzzylite.
+#[test]
+fn live_large_tables() {
+    if !live() {
+        return;
+    }
+    for k in 2..=4usize {
+        let text = fzc::synth::table_engine(k, 5);
+        let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
+        let (fll, _) = fzc::interop::write::to_fll(c.model.as_ref().unwrap(), Some(100)).unwrap();
+        let fll_path = scratch(&format!("table{k}.fll"));
+        std::fs::write(&fll_path, &fll).unwrap();
+        let plan = fzc::plan::Plan::lower(c.model.as_ref().unwrap(), &c.sources);
+        let rows = grid_rows(&plan, 300, k as u64);
+        let data = scratch(&format!("table{k}.fld"));
+        write_rows(&data, &rows);
+        let theirs = fuzzylite(&fll_path, &data, rows.len());
+        compare(
+            &format!("table {k}x5"),
+            &rows,
+            &ours("t.fll", &fll, &rows),
+            &theirs,
+        );
+    }
+}

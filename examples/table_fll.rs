@@ -1,0 +1,16 @@
+//! Prints the complete-table engine of k inputs × 5 terms as FLL (fuzzylite's profile,
+//! Centroid 100): `cargo run --example table_fll -- K`.
+#![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
+
+fn main() {
+    let k: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(4);
+    let text = fzc::synth::table_engine(k, 5);
+    let loader = &mut fzc::check::MemoryLoader::new().with("table.fz", &text);
+    let compiled = fzc::compile("table.fz", loader).expect("a generated table compiles");
+    let model = compiled.checked.model.expect("compiled");
+    let (fll, _) = fzc::interop::write::to_fll(&model, Some(100)).expect("an engine writes as FLL");
+    print!("{fll}");
+}
