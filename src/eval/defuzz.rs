@@ -154,7 +154,8 @@ impl FuzzySet<'_> {
         let dx = self.dx(n);
         let (lo, nf) = (self.lo, n as f64);
         // The first sample index at or after x: xᵢ = lo + (i + 0.5) dx.
-        let index = |x: f64| (((x - lo) / dx - 0.5).ceil()).clamp(0.0, nf) as u32;
+        let inv_dx = 1.0 / dx;
+        let index = |x: f64| (((x - lo) * inv_dx - 0.5).ceil()).clamp(0.0, nf) as u32;
         let (mut area, mut xc) = (0.0, 0.0);
         let mut next = 0u32;
         self.linear_pieces(scratch, |a, b, ya, yb| {

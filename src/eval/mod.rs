@@ -346,7 +346,8 @@ impl<'p> Evaluator<'p> {
             return;
         };
         // Above 0, or NaN (which fuzzylite's minimum ignores).
-        let open = |slots: &[f64], slot: u32| slots[slot as usize] > 0.0 || slots[slot as usize].is_nan();
+        let open =
+            |slots: &[f64], slot: u32| slots[slot as usize] > 0.0 || slots[slot as usize].is_nan();
         self.walk.clear();
         for n in index.roots.clone() {
             if open(&self.slots, index.nodes[n as usize].slot) {

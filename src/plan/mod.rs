@@ -228,7 +228,7 @@ pub struct IndexNode {
 }
 
 /// Blocks with fewer rules are evaluated rule by rule.
-const INDEX_MIN_RULES: usize = 32;
+const INDEX_MIN_RULES: usize = 8;
 
 impl Plan {
     /// Lowers a checked Model. Source locations come from `sources`.
