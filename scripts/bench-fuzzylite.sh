@@ -12,14 +12,20 @@ g++ -O2 -std=c++11 -o "$work/fuzzylite_bench" scripts/fuzzylite_bench.cpp -lfuzz
 cargo build --release --quiet
 fzc=target/release/fzc
 
+# one FLL DATA [FZC_FILE] [fzc bench options]: fuzzylite on FLL, fzc on FZC_FILE (FLL
+# when not given), both on DATA.
 one() {
-    local fll=$1 data=$2
+    local fll=$1 data=$2 mine=$1
     shift 2
+    if [ $# -gt 0 ] && [ "${1#--}" = "$1" ]; then
+        mine=$1
+        shift
+    fi
     local theirs ours
     theirs=$("$work/fuzzylite_bench" "$fll" "$data" | tail -1 | awk '{print $NF}')
-    ours=$("$fzc" bench "$fll" --data "$data" "$@" | tail -1 | awk '{print $NF}')
-    printf '%-34s fuzzylite %10.1f ns   fzc %8.1f ns   ratio %6.1fx   %s\n' \
-        "$(basename "$fll")" "$theirs" "$ours" "$(echo "$theirs / $ours" | bc -l)" "$*"
+    ours=$("$fzc" bench "$mine" --data "$data" "$@" | tail -1 | awk '{print $NF}')
+    printf '%-30s fuzzylite %10.1f ns   fzc %8.1f ns   ratio %6.1fx   %s\n' \
+        "$(basename "$fll") / $(basename "$mine")" "$theirs" "$ours" "$(echo "$theirs / $ours" | bc -l)" "$*"
 }
 
 if [ $# -ge 2 ]; then
@@ -27,7 +33,6 @@ if [ $# -ge 2 ]; then
     exit 0
 fi
 # The standard set: rules/goal.fll (Centroid 100), and generated complete tables.
-"$fzc" eval rules/goal.fz --data /dev/null >/dev/null 2>&1 || true
 python3 - "$work" <<'PY'
 import random, sys
 work = sys.argv[1]
@@ -41,7 +46,8 @@ for k in (2, 3, 4, 5):
             f.write(" ".join(str(random.random()) for _ in range(k)) + "\n")
 PY
 one rules/goal.fll "$work/goal.fld"
-one rules/goal.fll "$work/goal.fld" --profile exact
+# fzc's own default: rules/goal.fz with exact centroids, against fuzzylite's Centroid 100.
+one rules/goal.fll "$work/goal.fld" rules/goal.fz
 for k in 2 3 4 5; do
     cargo run --release --quiet --example table_fll -- "$k" > "$work/table$k.fll"
     one "$work/table$k.fll" "$work/table$k.fld"

@@ -115,3 +115,58 @@ fn the_supervisor_names_the_four_behaviours() {
         }
     }
 }
+
+/// Evaluated, goal.fz behaves as Table 1 says: it turns toward the goal (right for a
+/// negative θ-error), goes fast when aligned and far, slower when turning, and stops
+/// near the goal.
+#[test]
+fn goal_reaching_behaves_as_table_1() {
+    let c = check("rules/goal.fz");
+    let plan = fzc::plan::Plan::lower(c.model.as_ref().unwrap(), &c.sources);
+    let mut e = fzc::eval::Evaluator::new(&plan);
+    let mut at = |d: f64, t: f64| {
+        let v = e.eval(&[d, t]);
+        (v[0], v[1])
+    };
+    for d in [0.8, 2.0, 4.5] {
+        let (s, v) = at(d, 0.0);
+        assert!(
+            s.abs() < 1e-9 && v > 0.35,
+            "aligned at {d} m: F and P, got {s}, {v}"
+        );
+        let (s, v) = at(d, -120.0);
+        assert!(
+            s < -30.0 && (0.15..0.25).contains(&v),
+            "goal far right: R and SP, got {s}, {v}"
+        );
+        let (s, _) = at(d, -20.0);
+        assert!(
+            (-20.0..-10.0).contains(&s),
+            "goal a little right: RF, got {s}"
+        );
+        let (s, _) = at(d, 20.0);
+        assert!((10.0..20.0).contains(&s), "goal a little left: FL, got {s}");
+        let (s, _) = at(d, 120.0);
+        assert!(s > 30.0, "goal far left: L, got {s}");
+    }
+    // Near the goal the speed is Z whatever the bearing; steering still turns.
+    for t in [-120.0, -20.0, 0.0, 20.0, 120.0] {
+        let (s, v) = at(0.1, t);
+        assert!(v < 0.05, "near: Z, got {v}");
+        assert!(
+            s * t >= 0.0,
+            "near: still turns toward the goal, got {s} for {t}"
+        );
+    }
+    // Mirror symmetry: the rule base treats left and right alike.
+    for d in [0.2, 0.7, 3.0] {
+        for t in [5.0, 17.0, 44.0, 100.0] {
+            let (l, vl) = at(d, t);
+            let (r, vr) = at(d, -t);
+            assert!(
+                (l + r).abs() < 1e-9 && (vl - vr).abs() < 1e-12,
+                "{d} m, ±{t}°: {l} vs {r}"
+            );
+        }
+    }
+}
