@@ -14,6 +14,7 @@ pub mod fld;
 pub mod interop;
 pub mod model;
 pub mod plan;
+pub mod plot;
 pub mod signals;
 pub mod source;
 pub mod syntax;

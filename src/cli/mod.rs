@@ -10,6 +10,7 @@ mod check;
 mod convert;
 mod eval;
 mod plan;
+mod plot;
 
 use std::io::{IsTerminal, Read, Write};
 use std::process::ExitCode;
@@ -92,6 +93,28 @@ enum Command {
         #[arg(long, default_value_t = 1, requires = "explain")]
         row: usize,
     },
+    /// Draw a variable's membership functions, or a control surface, as SVG.
+    Plot {
+        file: String,
+        /// The variable whose membership functions to draw (with -o).
+        #[arg(long)]
+        var: Option<String>,
+        /// The SVG file for --var.
+        #[arg(short = 'o', long = "output-file", value_name = "OUT.svg")]
+        output_file: Option<String>,
+        /// Draw a control surface into this SVG file (with --x and --y).
+        #[arg(long, value_name = "OUT.svg")]
+        surface: Option<String>,
+        /// The input along the horizontal axis of the surface.
+        #[arg(long)]
+        x: Option<String>,
+        /// The input along the vertical axis of the surface.
+        #[arg(long)]
+        y: Option<String>,
+        /// The output the surface shows (default: the first).
+        #[arg(long)]
+        output: Option<String>,
+    },
     /// Time the evaluation of a file on rows of inputs, in process.
     Bench {
         file: String,
@@ -168,6 +191,24 @@ pub fn main() -> ExitCode {
             decimals,
             explain,
             row,
+            color,
+        }),
+        Command::Plot {
+            file,
+            var,
+            output_file,
+            surface,
+            x,
+            y,
+            output,
+        } => plot::run(plot::Args {
+            file: &file,
+            var: var.as_deref(),
+            output_file: output_file.as_deref(),
+            surface: surface.as_deref(),
+            x: x.as_deref(),
+            y: y.as_deref(),
+            output: output.as_deref(),
             color,
         }),
         Command::Bench {

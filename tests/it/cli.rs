@@ -120,3 +120,65 @@ fn explain_prints_every_code() {
     }
     assert_eq!(code(&fzc(&["explain", "E999"])), 2);
 }
+
+#[test]
+fn plot_writes_svg_figures() {
+    let dir = std::env::temp_dir().join(format!("fzc-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let var = dir.join("steering.svg");
+    let surface = dir.join("surface.svg");
+    let v = var.to_str().unwrap();
+    let s = surface.to_str().unwrap();
+    assert_eq!(
+        code(&fzc(&[
+            "plot",
+            "rules/goal.fz",
+            "--var",
+            "steering",
+            "-o",
+            v
+        ])),
+        0
+    );
+    let svg = std::fs::read_to_string(&var).unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    for term in ["R", "RF", "F", "FL", "L"] {
+        assert!(
+            svg.contains(&format!(">\n{term}\n</text>")),
+            "legend names {term}"
+        );
+    }
+    let cmd = [
+        "plot",
+        "rules/goal.fz",
+        "--surface",
+        s,
+        "--x",
+        "distance",
+        "--y",
+        "theta_error",
+    ];
+    assert_eq!(code(&fzc(&cmd)), 0);
+    let first = std::fs::read(&surface).unwrap();
+    assert_eq!(code(&fzc(&cmd)), 0);
+    assert_eq!(
+        first,
+        std::fs::read(&surface).unwrap(),
+        "the same figure, byte for byte"
+    );
+    assert_eq!(
+        code(&fzc(&["plot", "rules/goal.fz", "--var", "nope", "-o", v])),
+        2
+    );
+    assert_eq!(
+        code(&fzc(&[
+            "plot",
+            "rules/goal.fz",
+            "--surface",
+            s,
+            "--x",
+            "distance"
+        ])),
+        2
+    );
+}
