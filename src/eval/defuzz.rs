@@ -10,7 +10,7 @@
 use super::terms::{self, Tol};
 use super::Activated;
 use crate::model::{Defuzzifier, SNorm, ShapeKind, TNorm};
-use crate::plan::Plan;
+use crate::plan::{Plan, SampleTable};
 
 /// Preallocated room for breakpoints, so that defuzzifying allocates nothing.
 #[derive(Debug, Clone, Default)]
@@ -25,10 +25,12 @@ pub struct Scratch {
     ranges: Vec<(u32, u32)>,
     /// Per polyline, the vertex at or before the current piece.
     cursors: Vec<u32>,
+    /// The aggregated membership at each sample point of a tabulated output.
+    agg: Vec<f64>,
 }
 
 impl Scratch {
-    pub fn new(max_entries: usize, max_params: usize) -> Scratch {
+    pub fn new(max_entries: usize, max_params: usize, max_samples: usize) -> Scratch {
         // A clipped polyline has at most twice the vertices of its term, which has at
         // most `max_params` (discrete: half of them).
         let verts = max_entries * (2 * max_params + 2);
@@ -39,6 +41,7 @@ impl Scratch {
             verts: Vec::with_capacity(verts),
             ranges: Vec::with_capacity(max_entries),
             cursors: Vec::with_capacity(max_entries),
+            agg: Vec::with_capacity(max_samples),
         }
     }
 }
@@ -91,6 +94,114 @@ impl FuzzySet<'_> {
             mu = terms::snorm(s, mu, self.implied(a, x), self.tol);
         }
         mu
+    }
+
+    /// Defuzzifies from the output's tabulated memberships: the aggregate at every
+    /// sample point, folded over the entries in order as fuzzylite does, then the
+    /// defuzzifier's loop over it. The numbers are the sampling loops' exactly.
+    pub fn tabulated(
+        &self,
+        d: Defuzzifier,
+        table: SampleTable,
+        first_term: u32,
+        scratch: &mut Scratch,
+    ) -> f64 {
+        let n = table.n as usize;
+        let agg = &mut scratch.agg;
+        agg.clear();
+        agg.resize(n, 0.0);
+        let s = self.aggregation.unwrap_or(SNorm::Maximum);
+        let xs = &self.plan.sample_values[table.start as usize..table.start as usize + n];
+        for e in self.entries {
+            let k = (e.term - first_term) as usize;
+            let (first, last) = self.plan.sample_supports[table.supports as usize + k];
+            let at = table.start as usize + (1 + k) * n;
+            let row = &self.plan.sample_values[at + first as usize..at + last as usize];
+            let agg = &mut agg[first as usize..last as usize];
+            let dg = e.degree;
+            // Plain comparisons, which compile to vector min and max, give fuzzylite's
+            // NaN-ignoring results here: the degree and the running maximum are never
+            // NaN, and a NaN membership loses both comparisons.
+            match (s, e.implication.unwrap_or(TNorm::Minimum)) {
+                (SNorm::Maximum, TNorm::Minimum) => {
+                    for (a, &m) in agg.iter_mut().zip(row) {
+                        let v = if m < dg { m } else { dg };
+                        *a = if v > *a { v } else { *a };
+                    }
+                }
+                (SNorm::Maximum, TNorm::AlgebraicProduct) => {
+                    for (a, &m) in agg.iter_mut().zip(row) {
+                        let v = m * dg;
+                        *a = if v > *a { v } else { *a };
+                    }
+                }
+                (s, t) => {
+                    for (a, m) in agg.iter_mut().zip(row) {
+                        *a = terms::snorm(s, *a, terms::tnorm(t, *m, dg, self.tol), self.tol);
+                    }
+                }
+            }
+        }
+        let dx = self.dx(table.n);
+        match d {
+            Defuzzifier::Centroid { .. } => {
+                // Four running sums instead of one: the sums differ from fuzzylite's
+                // sequential ones only by rounding (far below 1e-9), and run four times
+                // as many additions at once.
+                let (mut area, mut xc) = ([0.0f64; 4], [0.0f64; 4]);
+                let chunks = agg.chunks_exact(4).zip(xs.chunks_exact(4));
+                let tail = n - n % 4;
+                for (y, x) in chunks {
+                    for k in 0..4 {
+                        xc[k] += y[k] * x[k];
+                        area[k] += y[k];
+                    }
+                }
+                for i in tail..n {
+                    xc[0] += agg[i] * xs[i];
+                    area[0] += agg[i];
+                }
+                ((xc[0] + xc[1]) + (xc[2] + xc[3])) / ((area[0] + area[1]) + (area[2] + area[3]))
+            }
+            Defuzzifier::SmallestOfMaximum { .. } => {
+                let (mut ymax, mut xs) = (-1.0, self.lo);
+                for (i, &y) in agg.iter().enumerate() {
+                    if self.tol.gt(y, ymax) {
+                        xs = self.sample(i as u32, dx);
+                        ymax = y;
+                    }
+                }
+                xs
+            }
+            Defuzzifier::LargestOfMaximum { .. } => {
+                let (mut ymax, mut xl) = (-1.0, self.hi);
+                for (i, &y) in agg.iter().enumerate() {
+                    if self.tol.ge(y, ymax) {
+                        ymax = y;
+                        xl = self.sample(i as u32, dx);
+                    }
+                }
+                xl
+            }
+            Defuzzifier::MeanOfMaximum { .. } => {
+                let (mut ymax, mut xs, mut xl, mut same) = (-1.0, self.lo, self.hi, false);
+                for (i, &y) in agg.iter().enumerate() {
+                    let x = self.sample(i as u32, dx);
+                    if self.tol.gt(y, ymax) {
+                        ymax = y;
+                        xs = x;
+                        xl = x;
+                        same = true;
+                    } else if same && self.tol.eq(y, ymax) {
+                        xl = x;
+                    } else if self.tol.lt(y, ymax) {
+                        same = false;
+                    }
+                }
+                0.5 * (xl + xs)
+            }
+            _ => self.defuzzify(d, scratch),
+        }
     }
 
     pub fn defuzzify(&self, d: Defuzzifier, scratch: &mut Scratch) -> f64 {
@@ -401,6 +512,7 @@ impl FuzzySet<'_> {
             verts,
             ranges,
             cursors,
+            ..
         } = scratch;
         cursors.clear();
         cursors.extend(ranges.iter().map(|r| r.0));

@@ -113,7 +113,16 @@ impl<'p> Evaluator<'p> {
                 })
                 .collect(),
             stack: Vec::with_capacity(max_formula),
-            scratch: defuzz::Scratch::new(max_entries, max_params),
+            scratch: defuzz::Scratch::new(
+                max_entries,
+                max_params,
+                plan.outputs
+                    .iter()
+                    .filter_map(|o| o.samples)
+                    .map(|t| t.n as usize)
+                    .max()
+                    .unwrap_or(0),
+            ),
         }
     }
 
@@ -531,7 +540,13 @@ impl<'p> Evaluator<'p> {
                     lo,
                     hi,
                 };
-                set.defuzzify(d, &mut self.scratch)
+                match self.plan.outputs[o].samples {
+                    Some(table) => {
+                        let first = self.plan.outputs[o].var.terms.start;
+                        set.tabulated(d, table, first, &mut self.scratch)
+                    }
+                    None => set.defuzzify(d, &mut self.scratch),
+                }
             }
         }
     }

@@ -35,6 +35,10 @@ pub struct Plan {
     pub params: Vec<f64>,
     /// `function` formulas in postfix form.
     pub formulas: Vec<Vec<FormulaOp>>,
+    /// Tabulated memberships of sampled outputs; see [`SampleTable`].
+    pub sample_values: Vec<f64>,
+    /// Where each tabulated term's membership is not 0.
+    pub sample_supports: Vec<(u32, u32)>,
     /// Vertices `[x, y]` (height included) of piecewise-linear output terms, sorted by x;
     /// the membership is constant beyond the first and last. A term's `polyline` range
     /// indexes here.
@@ -77,7 +81,24 @@ pub struct PlanOutput {
     pub default: f64,
     pub lock_previous: bool,
     pub memory: bool,
+    /// For a sampled centroid or maximum: every term's membership at every sample
+    /// point, computed once, since neither depends on the inputs.
+    pub samples: Option<SampleTable>,
 }
+
+/// Memberships at the sample points `xᵢ = lo + (i + ½) dx`, in [`Plan::sample_values`]
+/// from `start`: the `n` points, then `n` values per term of the output.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct SampleTable {
+    pub start: u32,
+    pub n: u32,
+    /// Per term, from [`Plan::sample_supports`] at this index: the sample indices
+    /// `[first, last)` outside of which its membership is 0.
+    pub supports: u32,
+}
+
+/// The most sample values a plan tabulates for one output.
+const MAX_TABLE: usize = 1 << 18;
 
 /// A membership function with its parameters.
 #[derive(Debug, Clone, Serialize)]
@@ -245,6 +266,8 @@ impl Plan {
                 params: Vec::new(),
                 formulas: Vec::new(),
                 polylines: Vec::new(),
+                sample_values: Vec::new(),
+                sample_supports: Vec::new(),
                 prelude: Vec::new(),
                 ops: Vec::new(),
                 rules: Vec::new(),
@@ -278,9 +301,13 @@ impl Plan {
                 default: o.default,
                 lock_previous: o.lock_previous,
                 memory: o.memory,
+                samples: None,
             });
         }
         l.formulas(model);
+        for o in 0..l.plan.outputs.len() {
+            l.sample_table(o);
+        }
         for b in &model.blocks {
             l.block(b);
         }
@@ -368,6 +395,19 @@ impl Plan {
         }
         if next_op != self.ops.len() as u32 {
             return Err("ops not owned by any rule".into());
+        }
+        for o in &self.outputs {
+            if let Some(t) = o.samples {
+                let terms = o.var.terms.len();
+                let end = t.start as usize + (1 + terms) * t.n as usize;
+                let supports_ok = self.sample_supports[t.supports as usize..]
+                    .iter()
+                    .take(terms)
+                    .all(|(a, b)| a <= b && *b <= t.n);
+                if end > self.sample_values.len() || !supports_ok {
+                    return Err(format!("output {}: its sample table is out of range", o.var.name));
+                }
+            }
         }
         let prelude_slots: Vec<Slot> = self.prelude.iter().map(|op| op.out()).collect();
         for (bi, b) in self.blocks.iter().enumerate() {
@@ -494,6 +534,76 @@ impl Lowering<'_> {
             terms: start..self.plan.terms.len() as u32,
             location,
         }
+    }
+
+    /// Tabulates an output's memberships at its sample points when its defuzzifier
+    /// samples them in order (centroid, the maxima) and no term depends on the inputs.
+    fn sample_table(&mut self, o: usize) {
+        let out = &self.plan.outputs[o];
+        let n = match out.defuzzifier {
+            Some(Defuzzifier::Centroid {
+                resolution: Some(n),
+            })
+            | Some(Defuzzifier::MeanOfMaximum {
+                resolution: Some(n),
+            })
+            | Some(Defuzzifier::SmallestOfMaximum {
+                resolution: Some(n),
+            })
+            | Some(Defuzzifier::LargestOfMaximum {
+                resolution: Some(n),
+            }) => n as usize,
+            _ => return,
+        };
+        let terms = out.var.terms.clone();
+        let (lo, hi) = (out.var.lo, out.var.hi);
+        let parametric = terms.clone().all(|t| {
+            !matches!(
+                self.plan.terms[t as usize].shape,
+                ShapeKind::Linear | ShapeKind::Function
+            )
+        });
+        if !parametric || n * terms.len() > MAX_TABLE || !(lo + hi).is_finite() {
+            return;
+        }
+        let tol = crate::eval::terms::Tol(if self.plan.profile == Profile::Fuzzylite6 {
+            crate::eval::FUZZYLITE_TOLERANCE
+        } else {
+            0.0
+        });
+        let start = self.plan.sample_values.len() as u32;
+        let dx = (hi - lo) / n as f64;
+        // The sample points first, exactly as the defuzzifiers compute them.
+        for i in 0..n {
+            self.plan.sample_values.push(lo + (i as f64 + 0.5) * dx);
+        }
+        let supports = self.plan.sample_supports.len() as u32;
+        for t in terms {
+            let term = &self.plan.terms[t as usize];
+            let p = &self.plan.params[term.params.start as usize..term.params.end as usize];
+            let row = self.plan.sample_values.len();
+            for i in 0..n {
+                // The sample point exactly as the defuzzifiers compute it.
+                let x = lo + (i as f64 + 0.5) * dx;
+                let v = crate::eval::terms::membership(term.shape, p, term.height, x, tol);
+                self.plan.sample_values.push(v);
+            }
+            // 0 is the identity of every s-norm and absorbs in every t-norm: samples
+            // where the term is 0 change no aggregate.
+            let values = &self.plan.sample_values[row..];
+            let first = values.iter().position(|v| *v != 0.0).unwrap_or(n);
+            let last = values
+                .iter()
+                .rposition(|v| *v != 0.0)
+                .map(|i| i + 1)
+                .unwrap_or(first);
+            self.plan.sample_supports.push((first as u32, last as u32));
+        }
+        self.plan.outputs[o].samples = Some(SampleTable {
+            start,
+            n: n as u32,
+            supports,
+        });
     }
 
     /// The vertices of a piecewise-linear term with finite parameters.
