@@ -405,7 +405,10 @@ impl Plan {
                     .take(terms)
                     .all(|(a, b)| a <= b && *b <= t.n);
                 if end > self.sample_values.len() || !supports_ok {
-                    return Err(format!("output {}: its sample table is out of range", o.var.name));
+                    return Err(format!(
+                        "output {}: its sample table is out of range",
+                        o.var.name
+                    ));
                 }
             }
         }
