@@ -25,8 +25,8 @@ impl Dimension {
     }
 }
 
-/// A unit a variable may carry.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+/// A unit a variable may carry; serialized as its symbol (`"m/s"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Unit {
     M,
     Cm,
@@ -38,6 +38,12 @@ pub enum Unit {
     DegPerS,
     RadPerS,
     S,
+}
+
+impl Serialize for Unit {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.symbol())
+    }
 }
 
 impl Unit {

@@ -21,6 +21,9 @@ use crate::source::{FileId, SourceMap, Span};
 use crate::syntax::ast;
 pub use error::Error;
 
+/// The most diagnostics one check reports; the last says how many more there were.
+pub const MAX_DIAGNOSTICS: usize = 200;
+
 /// Reads the files a check needs: the root, and every file a `use` or a `behaviours`
 /// block names.
 pub trait Loader {
@@ -94,6 +97,14 @@ pub fn check_file(path: &str, loader: &mut dyn Loader) -> Result<Checked, String
     diag::sort(&mut diagnostics);
     // A module's problem is found again by each file that uses it: report it once.
     diagnostics.dedup();
+    if diagnostics.len() > MAX_DIAGNOSTICS {
+        let more = diagnostics.len() - MAX_DIAGNOSTICS;
+        diagnostics.truncate(MAX_DIAGNOSTICS);
+        if let Some(last) = diagnostics.last_mut() {
+            last.notes
+                .push(format!("{more} more diagnostics are not shown"));
+        }
+    }
     let has_errors = diagnostics.iter().any(|d| d.is_error());
     Ok(Checked {
         model: if has_errors { None } else { model },
@@ -298,6 +309,8 @@ struct FileChecker<'s, 'a> {
     set_outputs: HashSet<OutputId>,
     /// Behaviours whose entry failed: contexts naming them are not reported again.
     failed_behaviours: HashSet<String>,
+    /// A `use` of this file failed: unknown names may be that module's.
+    use_failed: bool,
     /// Errors reported while checking this file, so that warnings about unused items,
     /// which such errors often cause, are left out.
     errors: usize,
@@ -327,6 +340,7 @@ impl<'s, 'a> FileChecker<'s, 'a> {
             used_behaviours: HashSet::new(),
             set_outputs: HashSet::new(),
             failed_behaviours: HashSet::new(),
+            use_failed: false,
             errors: 0,
             pending_formulas: Vec::new(),
             pending_linear: Vec::new(),
@@ -479,6 +493,9 @@ impl<'s, 'a> FileChecker<'s, 'a> {
     fn use_module(&mut self, u: &ast::UseItem) {
         let path = resolve_path(&self.path, &u.path);
         let Some(module) = self.session.check_named(&path, u.path_span) else {
+            // Its variables are unknown now; the names rules take from it are not
+            // reported again.
+            self.use_failed = true;
             return;
         };
         if module.kind != ast::FileKind::Module {

@@ -394,6 +394,7 @@ impl FileChecker<'_, '_> {
                 });
                 None
             }
+            None if self.use_failed => None,
             None => {
                 let candidates = self.var_names();
                 self.error(Error::Unknown {

@@ -9,7 +9,9 @@ impl FileChecker<'_, '_> {
     /// uncovered universes; a module reports only the latter, since what it defines is
     /// for others to use.
     pub(super) fn report_unused(&mut self) {
-        let unused = self.errors == 0 && self.file.kind != crate::syntax::ast::FileKind::Module;
+        let unused = self.errors == 0
+            && !self.use_failed
+            && self.file.kind != crate::syntax::ast::FileKind::Module;
         let mut problems = Vec::new();
         let refs = (0..self.inputs.len())
             .map(|i| VarRef::Input(InputId(i as u32)))

@@ -444,6 +444,8 @@ impl<'s> FileChecker<'s, '_> {
                         hi,
                         span: t.args[k].span(),
                     });
+                    // One point tells; the others say the same.
+                    break;
                 }
             }
         }

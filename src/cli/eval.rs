@@ -18,13 +18,25 @@ pub(super) struct Args<'a> {
 }
 
 pub(super) fn run(a: Args<'_>) -> u8 {
+    // Read the data first: an unreadable file is IO (2), which wins over input errors.
+    let data = match a.data {
+        Some(path) => match read_input(path) {
+            Ok(bytes) => Some((path, bytes)),
+            Err(code) => return code,
+        },
+        None => None,
+    };
+    if a.data == Some("-") && a.file == "-" {
+        eprintln!("error: the rule file and the data cannot both come from standard input");
+        return 2;
+    }
     let compiled = match compile_or_report(a.file, a.color) {
         Ok(c) => c,
         Err(code) => return code,
     };
     let plan = &compiled.plan;
-    let rows = match (a.data, a.inputs.is_empty()) {
-        (Some(path), true) => match data_rows(plan, path) {
+    let rows = match (data, a.inputs.is_empty()) {
+        (Some((path, bytes)), true) => match data_rows(plan, path, bytes) {
             Ok(r) => r,
             Err(code) => return code,
         },
@@ -68,7 +80,15 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         }
     }
     if a.explain && a.row > rows.len() {
-        eprintln!("error: --row {} but there are {} rows", a.row, rows.len());
+        eprintln!(
+            "error: --row {} but there {}",
+            a.row,
+            if rows.len() == 1 {
+                "is 1 row".to_string()
+            } else {
+                format!("are {} rows", rows.len())
+            }
+        );
         return 2;
     }
     out(&text);
@@ -119,11 +139,22 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
     Ok(row)
 }
 
-fn data_rows(plan: &Plan, path: &str) -> Result<Vec<Vec<f64>>, u8> {
-    let bytes = read_input(path)?;
-    let Ok(text) = String::from_utf8(bytes) else {
-        eprintln!("{path}:1:1: error: the file is not valid UTF-8");
-        return Err(2);
+fn data_rows(plan: &Plan, path: &str, bytes: Vec<u8>) -> Result<Vec<Vec<f64>>, u8> {
+    let text = match String::from_utf8(bytes) {
+        Ok(t) => t,
+        Err(e) => {
+            let at = e.utf8_error().valid_up_to();
+            let before = &e.as_bytes()[..at];
+            let line = before.iter().filter(|b| **b == b'\n').count() + 1;
+            let start = before
+                .iter()
+                .rposition(|b| *b == b'\n')
+                .map(|i| i + 1)
+                .unwrap_or(0);
+            let column = String::from_utf8_lossy(&before[start..]).chars().count() + 1;
+            eprintln!("{path}:{line}:{column}: error: the file is not valid UTF-8");
+            return Err(2);
+        }
     };
     let table = fld::parse(&text).map_err(|e| {
         eprintln!("{path}:{}:{}: error: {}", e.line, e.column, e.message);

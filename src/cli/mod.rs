@@ -83,15 +83,15 @@ enum Command {
         /// Rows of inputs in FLD (optional header of names; `-` is standard input).
         #[arg(long, value_name = "IN.fld")]
         data: Option<String>,
-        /// Digits after the decimal point.
-        #[arg(long, default_value_t = 9)]
-        decimals: usize,
+        /// Digits after the decimal point (0 to 60).
+        #[arg(long, default_value_t = 9, value_parser = clap::value_parser!(u16).range(0..=60))]
+        decimals: u16,
         /// Print the trace of one row to standard error: rule degrees, activated terms.
         #[arg(long)]
         explain: bool,
         /// The row `--explain` traces, from 1.
-        #[arg(long, default_value_t = 1, requires = "explain")]
-        row: usize,
+        #[arg(long, default_value_t = 1, requires = "explain", value_parser = clap::value_parser!(u64).range(1..))]
+        row: u64,
     },
     /// Draw a variable's membership functions, or a control surface, as SVG.
     Plot {
@@ -125,7 +125,7 @@ enum Command {
         #[arg(long)]
         profile: Option<String>,
         /// Sample every integral defuzzifier at this resolution.
-        #[arg(long)]
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
         resolution: Option<u32>,
     },
     /// Read an FLL engine and write it as .fz (profile fuzzylite6, every number kept).
@@ -145,7 +145,7 @@ enum Command {
         #[arg(short = 'o', long = "output")]
         output: Option<String>,
         /// The resolution for exact centroids and bisectors, which FLL samples.
-        #[arg(long)]
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
         resolution: Option<u32>,
     },
     /// Explain a diagnostic code, such as E011, with an example.
@@ -188,9 +188,9 @@ pub fn main() -> ExitCode {
             file: &file,
             inputs: &inputs,
             data: data.as_deref(),
-            decimals,
+            decimals: decimals as usize,
             explain,
-            row,
+            row: row as usize,
             color,
         }),
         Command::Plot {
@@ -343,5 +343,19 @@ fn write_atomic(path: &str, bytes: &[u8]) -> std::io::Result<()> {
 /// Writes to standard output, ignoring a closed pipe.
 fn out(text: &str) {
     let mut stdout = std::io::stdout().lock();
-    let _ = stdout.write_all(text.as_bytes());
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => {}
+        // A reader that stopped reading (`| head`) is not an error to report.
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => {
+            eprintln!(
+                "error: cannot write to standard output: {}",
+                crate::check::io_reason(&e)
+            );
+            std::process::exit(2);
+        }
+    }
 }

@@ -280,7 +280,7 @@ impl<'a> Reader<'a> {
                 }
             }
             "aggregation" | "accumulation" if output => {
-                let n = self.operator(value, SNorm::ALL.iter().map(|e| (e.1, e.0)), "an s-norm");
+                let n = self.operator(value, SNorm::ALL.iter().map(|e| (e.1, e.0)), "s-norm");
                 v.options.push(VarOption::Aggregate(n));
             }
             "defuzzifier" if output => {
@@ -501,15 +501,15 @@ impl<'a> Reader<'a> {
                 }
             }
             "conjunction" => {
-                let n = self.operator(value, TNorm::ALL.iter().map(|e| (e.1, e.0)), "a t-norm");
+                let n = self.operator(value, TNorm::ALL.iter().map(|e| (e.1, e.0)), "t-norm");
                 set(b, BlockOption::Conjunction(n));
             }
             "disjunction" => {
-                let n = self.operator(value, SNorm::ALL.iter().map(|e| (e.1, e.0)), "an s-norm");
+                let n = self.operator(value, SNorm::ALL.iter().map(|e| (e.1, e.0)), "s-norm");
                 set(b, BlockOption::Disjunction(n));
             }
             "implication" => {
-                let n = self.operator(value, TNorm::ALL.iter().map(|e| (e.1, e.0)), "a t-norm");
+                let n = self.operator(value, TNorm::ALL.iter().map(|e| (e.1, e.0)), "t-norm");
                 set(b, BlockOption::Implication(n));
             }
             "activation" => {

@@ -109,6 +109,23 @@ pub fn to_fll(model: &Model, resolution: Option<u32>) -> Result<(String, Vec<Not
             fll_term(&mut s, t, model)?;
         }
     }
+    if model.profile == Profile::Exact {
+        let carries = model.blocks.iter().flat_map(|b| &b.rules).any(|r| {
+            let n = r.conclusions.len();
+            r.conclusions
+                .iter()
+                .take(n.saturating_sub(1))
+                .any(|c| match c {
+                    Conclusion::Term { hedges, .. } => !hedges.is_empty(),
+                    Conclusion::Behaviour(_) => false,
+                })
+        });
+        if carries {
+            notes.push(Note(
+                "a rule hedges a conclusion before another: fuzzylite carries that hedge over to the next conclusions, which the exact profile does not, so their numbers differ".into(),
+            ));
+        }
+    }
     for b in &model.blocks {
         let _ = writeln!(s, "RuleBlock: {}", b.name.as_deref().unwrap_or(""));
         let _ = writeln!(s, "  enabled: {}", b.enabled);

@@ -182,3 +182,52 @@ fn plot_writes_svg_figures() {
         2
     );
 }
+
+#[test]
+fn fll_reads_from_standard_input_too() {
+    let fll = std::fs::read(root().join("rules/goal.fll")).unwrap();
+    let o = fzc_stdin(
+        &[
+            "eval",
+            "-",
+            "--input",
+            "distance=2",
+            "--input",
+            "theta_error=-30",
+        ],
+        &fll,
+    );
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.starts_with("distance theta_error steering velocity\n"),
+        "{text}"
+    );
+}
+
+#[test]
+fn eval_arguments_are_checked() {
+    let base = [
+        "eval",
+        "rules/goal.fz",
+        "--input",
+        "distance=1",
+        "--input",
+        "theta_error=1",
+    ];
+    let with = |extra: &[&str]| {
+        let mut v: Vec<&str> = base.to_vec();
+        v.extend_from_slice(extra);
+        code(&fzc(&v))
+    };
+    assert_eq!(with(&[]), 0);
+    assert_eq!(with(&["--decimals", "65536"]), 2);
+    assert_eq!(with(&["--explain", "--row", "0"]), 2);
+    assert_eq!(with(&["--explain", "--row", "2"]), 2);
+    // A missing data file is IO, whatever the rule file holds.
+    assert_eq!(code(&fzc(&["eval", BAD, "--data", "no/such.fld"])), 2);
+    assert_eq!(
+        code(&fzc(&["eval", "rules/goal.fz", "--input", "distance=1"])),
+        2
+    );
+}

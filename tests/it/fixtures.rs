@@ -79,3 +79,15 @@ fn too_large() {
     assert_eq!(c.diagnostics.len(), 1);
     assert_eq!(c.diagnostics[0].code, Code::TooLarge);
 }
+
+#[test]
+fn an_error_in_a_module_is_reported_once_not_in_every_rule_using_it() {
+    let goal = std::fs::read_to_string(crate::support::root().join("rules/goal.fz")).unwrap();
+    let motion = std::fs::read_to_string(crate::support::root().join("rules/motion.fz"))
+        .unwrap()
+        .replace("triangle(-30, -15, 0)", "triangle(0, -15, -30)");
+    let mut loader = fzc::check::MemoryLoader::new().with("rules/motion.fz", &motion);
+    let c = fzc::check::check_text("rules/goal.fz", &goal, &mut loader);
+    let codes: Vec<&str> = c.diagnostics.iter().map(|d| d.code.as_str()).collect();
+    assert_eq!(codes, ["E022"], "{}", rendered(&c));
+}
