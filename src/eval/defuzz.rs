@@ -142,7 +142,6 @@ impl FuzzySet<'_> {
                 }
             }
         }
-        let dx = self.dx(table.n);
         match d {
             Defuzzifier::Centroid { .. } => {
                 // Four running sums instead of one: the sums differ from fuzzylite's
@@ -164,41 +163,13 @@ impl FuzzySet<'_> {
                 ((xc[0] + xc[1]) + (xc[2] + xc[3])) / ((area[0] + area[1]) + (area[2] + area[3]))
             }
             Defuzzifier::SmallestOfMaximum { .. } => {
-                let (mut ymax, mut xs) = (-1.0, self.lo);
-                for (i, &y) in agg.iter().enumerate() {
-                    if self.tol.gt(y, ymax) {
-                        xs = self.sample(i as u32, dx);
-                        ymax = y;
-                    }
-                }
-                xs
+                self.smallest_of(xs.iter().copied().zip(agg.iter().copied()))
             }
             Defuzzifier::LargestOfMaximum { .. } => {
-                let (mut ymax, mut xl) = (-1.0, self.hi);
-                for (i, &y) in agg.iter().enumerate() {
-                    if self.tol.ge(y, ymax) {
-                        ymax = y;
-                        xl = self.sample(i as u32, dx);
-                    }
-                }
-                xl
+                self.largest_of(xs.iter().copied().zip(agg.iter().copied()))
             }
             Defuzzifier::MeanOfMaximum { .. } => {
-                let (mut ymax, mut xs, mut xl, mut same) = (-1.0, self.lo, self.hi, false);
-                for (i, &y) in agg.iter().enumerate() {
-                    let x = self.sample(i as u32, dx);
-                    if self.tol.gt(y, ymax) {
-                        ymax = y;
-                        xs = x;
-                        xl = x;
-                        same = true;
-                    } else if same && self.tol.eq(y, ymax) {
-                        xl = x;
-                    } else if self.tol.lt(y, ymax) {
-                        same = false;
-                    }
-                }
-                0.5 * (xl + xs)
+                self.mean_of(xs.iter().copied().zip(agg.iter().copied()))
             }
             _ => self.defuzzify(d, scratch),
         }
@@ -327,12 +298,32 @@ impl FuzzySet<'_> {
         (la * xr + ra * xl) / (la + ra)
     }
 
-    fn smallest_of_maximum(&self, n: u32) -> f64 {
+    /// `(x, μ(x))` at the `n` sample points, in order.
+    fn samples(&self, n: u32) -> impl Iterator<Item = (f64, f64)> + '_ {
         let dx = self.dx(n);
-        let (mut ymax, mut xs) = (-1.0, self.lo);
-        for i in 0..n {
+        (0..n).map(move |i| {
             let x = self.sample(i, dx);
-            let y = self.membership(x);
+            (x, self.membership(x))
+        })
+    }
+
+    fn smallest_of_maximum(&self, n: u32) -> f64 {
+        self.smallest_of(self.samples(n))
+    }
+
+    fn largest_of_maximum(&self, n: u32) -> f64 {
+        self.largest_of(self.samples(n))
+    }
+
+    fn mean_of_maximum(&self, n: u32) -> f64 {
+        self.mean_of(self.samples(n))
+    }
+
+    /// fuzzylite's smallest of maximum over samples: the first x of the (tolerantly)
+    /// highest membership.
+    fn smallest_of(&self, samples: impl Iterator<Item = (f64, f64)>) -> f64 {
+        let (mut ymax, mut xs) = (-1.0, self.lo);
+        for (x, y) in samples {
             if self.tol.gt(y, ymax) {
                 xs = x;
                 ymax = y;
@@ -341,12 +332,11 @@ impl FuzzySet<'_> {
         xs
     }
 
-    fn largest_of_maximum(&self, n: u32) -> f64 {
-        let dx = self.dx(n);
+    /// fuzzylite's largest of maximum: a later sample within the tolerance of the
+    /// maximum wins, and lowers it.
+    fn largest_of(&self, samples: impl Iterator<Item = (f64, f64)>) -> f64 {
         let (mut ymax, mut xl) = (-1.0, self.hi);
-        for i in 0..n {
-            let x = self.sample(i, dx);
-            let y = self.membership(x);
+        for (x, y) in samples {
             if self.tol.ge(y, ymax) {
                 ymax = y;
                 xl = x;
@@ -355,12 +345,10 @@ impl FuzzySet<'_> {
         xl
     }
 
-    fn mean_of_maximum(&self, n: u32) -> f64 {
-        let dx = self.dx(n);
+    /// fuzzylite's mean of maximum: the middle of the first maximal plateau.
+    fn mean_of(&self, samples: impl Iterator<Item = (f64, f64)>) -> f64 {
         let (mut ymax, mut xs, mut xl, mut same) = (-1.0, self.lo, self.hi, false);
-        for i in 0..n {
-            let x = self.sample(i, dx);
-            let y = self.membership(x);
+        for (x, y) in samples {
             if self.tol.gt(y, ymax) {
                 ymax = y;
                 xs = x;

@@ -564,16 +564,25 @@ fn bound(x: f64, lo: f64, hi: f64) -> f64 {
 }
 
 /// libstdc++'s `priority_queue` push, so that ties pop in fuzzylite's order.
-fn heap_push(h: &mut Vec<u32>, v: u32, deg: &[f64], highest: bool) {
-    let less = |a: u32, b: u32| {
+/// The heap's order: for `highest`, a rule of lower degree is "less".
+fn heap_less(deg: &[f64], highest: bool) -> impl Fn(u32, u32) -> bool + '_ {
+    move |a, b| {
         if highest {
             deg[a as usize] < deg[b as usize]
         } else {
             deg[a as usize] > deg[b as usize]
         }
-    };
+    }
+}
+
+fn heap_push(h: &mut Vec<u32>, v: u32, deg: &[f64], highest: bool) {
     h.push(v);
-    let mut hole = h.len() - 1;
+    let hole = h.len() - 1;
+    sift_up(h, hole, v, &heap_less(deg, highest));
+}
+
+/// Moves `v` up from `hole` while its parent is less, then writes it there.
+fn sift_up(h: &mut [u32], mut hole: usize, v: u32, less: &impl Fn(u32, u32) -> bool) {
     while hole > 0 {
         let parent = (hole - 1) / 2;
         if less(h[parent], v) {
@@ -588,13 +597,7 @@ fn heap_push(h: &mut Vec<u32>, v: u32, deg: &[f64], highest: bool) {
 
 /// libstdc++'s `priority_queue` pop.
 fn heap_pop(h: &mut Vec<u32>, deg: &[f64], highest: bool) -> Option<u32> {
-    let less = |a: u32, b: u32| {
-        if highest {
-            deg[a as usize] < deg[b as usize]
-        } else {
-            deg[a as usize] > deg[b as usize]
-        }
-    };
+    let less = heap_less(deg, highest);
     let n = h.len();
     if n == 0 {
         return None;
@@ -619,16 +622,7 @@ fn heap_pop(h: &mut Vec<u32>, deg: &[f64], highest: bool) -> Option<u32> {
             h[hole] = h[child - 1];
             hole = child - 1;
         }
-        while hole > 0 {
-            let parent = (hole - 1) / 2;
-            if less(h[parent], v) {
-                h[hole] = h[parent];
-                hole = parent;
-            } else {
-                break;
-            }
-        }
-        h[hole] = v;
+        sift_up(h, hole, v, &less);
     }
     h.pop();
     Some(top)
