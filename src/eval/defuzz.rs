@@ -107,17 +107,35 @@ impl FuzzySet<'_> {
         scratch: &mut Scratch,
     ) -> f64 {
         let n = table.n as usize;
+        let support = |e: &Activated| {
+            self.plan.sample_supports[table.supports as usize + (e.term - first_term) as usize]
+        };
+        // A centroid only needs the samples some entry covers (0 adds nothing to its
+        // sums); the maxima scan every sample, zeros included.
+        let (from, to) = if matches!(d, Defuzzifier::Centroid { .. }) {
+            self.entries
+                .iter()
+                .map(support)
+                .fold((n as u32, 0u32), |(a, b), (f, l)| (a.min(f), b.max(l)))
+        } else {
+            (0, n as u32)
+        };
+        let (from, to) = (from as usize, (to as usize).max(from as usize));
         let agg = &mut scratch.agg;
         agg.clear();
-        agg.resize(n, 0.0);
+        agg.resize(to - from, 0.0);
         let s = self.aggregation.unwrap_or(SNorm::Maximum);
-        let xs = &self.plan.sample_values[table.start as usize..table.start as usize + n];
+        let xs = &self.plan.sample_values[table.start as usize + from..table.start as usize + to];
         for e in self.entries {
             let k = (e.term - first_term) as usize;
-            let (first, last) = self.plan.sample_supports[table.supports as usize + k];
+            let (first, last) = support(e);
+            let (first, last) = (
+                (first as usize).max(from),
+                (last as usize).min(to).max(first as usize),
+            );
             let at = table.start as usize + (1 + k) * n;
-            let row = &self.plan.sample_values[at + first as usize..at + last as usize];
-            let agg = &mut agg[first as usize..last as usize];
+            let row = &self.plan.sample_values[at + first..at + last.max(first)];
+            let agg = &mut agg[first - from..last.max(first) - from];
             let dg = e.degree;
             // Plain comparisons, which compile to vector min and max, give fuzzylite's
             // NaN-ignoring results here: the degree and the running maximum are never
@@ -149,14 +167,15 @@ impl FuzzySet<'_> {
                 // as many additions at once.
                 let (mut area, mut xc) = ([0.0f64; 4], [0.0f64; 4]);
                 let chunks = agg.chunks_exact(4).zip(xs.chunks_exact(4));
-                let tail = n - n % 4;
+                let m = agg.len();
+                let tail = m - m % 4;
                 for (y, x) in chunks {
                     for k in 0..4 {
                         xc[k] += y[k] * x[k];
                         area[k] += y[k];
                     }
                 }
-                for i in tail..n {
+                for i in tail..m {
                     xc[0] += agg[i] * xs[i];
                     area[0] += agg[i];
                 }
