@@ -49,26 +49,26 @@ pub fn parse(file: FileId, text: &str) -> Result<ast::File, Diagnostic> {
 /// Parses one rule written inside another format's text; `offset` is where `text` starts
 /// in file `file`, so that spans and diagnostics point into that file.
 pub fn parse_rule(file: FileId, offset: usize, text: &str) -> Result<ast::Rule, Diagnostic> {
-    limits::check(file, text).map_err(|d| shift(d, offset))?;
-    let pairs = FzParser::parse(Rule::rule_text, text)
-        .map_err(|e| shift(syntax_error(file, text, e), offset))?;
-    let pair = pairs
-        .into_iter()
-        .next()
-        .expect("the rule_text rule matched");
-    Ok(lower::lower_rule_text(file, offset, pair))
+    parse_embedded(file, offset, text, Rule::rule_text, lower::lower_rule_text)
 }
 
 /// Parses one formula written inside another format's text, as [`parse_rule`].
 pub fn parse_expr(file: FileId, offset: usize, text: &str) -> Result<ast::Expr, Diagnostic> {
+    parse_embedded(file, offset, text, Rule::expr_text, lower::lower_expr_text)
+}
+
+fn parse_embedded<T>(
+    file: FileId,
+    offset: usize,
+    text: &str,
+    entry: Rule,
+    lower: fn(FileId, usize, pest::iterators::Pair<'_, Rule>) -> T,
+) -> Result<T, Diagnostic> {
     limits::check(file, text).map_err(|d| shift(d, offset))?;
-    let pairs = FzParser::parse(Rule::expr_text, text)
-        .map_err(|e| shift(syntax_error(file, text, e), offset))?;
-    let pair = pairs
-        .into_iter()
-        .next()
-        .expect("the expr_text rule matched");
-    Ok(lower::lower_expr_text(file, offset, pair))
+    let pairs =
+        FzParser::parse(entry, text).map_err(|e| shift(syntax_error(file, text, e), offset))?;
+    let pair = pairs.into_iter().next().expect("an entry rule matched");
+    Ok(lower(file, offset, pair))
 }
 
 fn shift(mut d: Diagnostic, offset: usize) -> Diagnostic {
