@@ -56,7 +56,7 @@ enum PlanFormat {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Check .fz files (and the modules and behaviours they name) for errors and warnings.
+    /// Check .fz and .fll files (and the modules and behaviours they name) for errors and warnings.
     Check {
         /// Files to check; `-` reads standard input.
         #[arg(required = true)]
@@ -70,12 +70,14 @@ enum Command {
     },
     /// Print the evaluation plan of a file: a numbered listing, or JSON.
     Plan {
+        /// A .fz or .fll file; `-` reads standard input.
         file: String,
         #[arg(long, value_enum, default_value_t = PlanFormat::Text)]
         format: PlanFormat,
     },
     /// Evaluate a file on inputs; prints FLD (a header, then one row per input row).
     Eval {
+        /// A .fz or .fll file; `-` reads standard input.
         file: String,
         /// An input value, NAME=VALUE in the variable's unit; repeat for each input.
         #[arg(long = "input", value_name = "NAME=VALUE")]
@@ -95,6 +97,7 @@ enum Command {
     },
     /// Draw a variable's membership functions, or a control surface, as SVG.
     Plot {
+        /// A .fz or .fll file; `-` reads standard input.
         file: String,
         /// The variable whose membership functions to draw (with -o).
         #[arg(long)]
@@ -117,6 +120,7 @@ enum Command {
     },
     /// Time the evaluation of a file on rows of inputs, in process.
     Bench {
+        /// A .fz or .fll file; `-` reads standard input.
         file: String,
         /// Rows of inputs in FLD.
         #[arg(long, value_name = "IN.fld")]
@@ -130,6 +134,7 @@ enum Command {
     },
     /// Read an FLL engine and write it as .fz (profile fuzzylite6, every number kept).
     Import {
+        /// A .fz or .fll file; `-` reads standard input.
         file: String,
         /// The .fz file to write; `-` or none: standard output.
         #[arg(short = 'o', long = "output")]
@@ -137,6 +142,7 @@ enum Command {
     },
     /// Write a .fz file as FLL, for fuzzylite.
     Export {
+        /// A .fz or .fll file; `-` reads standard input.
         file: String,
         /// The format to write.
         #[arg(long, value_enum, default_value_t = ExportFormat::Fll)]
