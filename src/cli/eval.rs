@@ -169,8 +169,18 @@ fn data_rows(plan: &Plan, path: &str, bytes: Vec<u8>) -> Result<Vec<Vec<f64>>, u
                     Some(c) => cols.push(c),
                     None if !v.enabled => cols.push(usize::MAX),
                     None => {
+                        // A first line of numbers with one typo reads as a header: say so.
+                        let numeric = names
+                            .iter()
+                            .filter(|n| crate::fld::parse_number(n).is_some())
+                            .count();
+                        let hint = if numeric > 0 {
+                            format!(" (the first line, `{}`, was read as a header because not all of it is numbers)", names.join(" "))
+                        } else {
+                            String::new()
+                        };
                         eprintln!(
-                            "{path}:1:1: error: the header has no column for input `{}`",
+                            "{path}:1:1: error: the header has no column for input `{}`{hint}",
                             v.name
                         );
                         return Err(2);
