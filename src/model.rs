@@ -634,6 +634,43 @@ impl Activation {
         "threshold",
     ];
 
+    /// As `.fz` writes it: `first(2, 0.5)`, `threshold(>=, 0.5)`.
+    pub fn fz_text(self) -> String {
+        let num = format_number;
+        match self {
+            Activation::General | Activation::Proportional => self.name().into(),
+            Activation::First { n, threshold } | Activation::Last { n, threshold } => {
+                format!("{}({n}, {})", self.name(), num(threshold))
+            }
+            Activation::Highest { n } | Activation::Lowest { n } => format!("{}({n})", self.name()),
+            Activation::Threshold {
+                comparison,
+                threshold,
+            } => {
+                format!("threshold({}, {})", comparison.symbol(), num(threshold))
+            }
+        }
+    }
+
+    /// As FLL writes it: `First 2 0.5`, `Threshold >= 0.5`.
+    pub fn fll_text(self) -> String {
+        let num = format_number;
+        match self {
+            Activation::General => "General".into(),
+            Activation::Proportional => "Proportional".into(),
+            Activation::First { n, threshold } => format!("First {n} {}", num(threshold)),
+            Activation::Last { n, threshold } => format!("Last {n} {}", num(threshold)),
+            Activation::Highest { n } => format!("Highest {n}"),
+            Activation::Lowest { n } => format!("Lowest {n}"),
+            Activation::Threshold {
+                comparison,
+                threshold,
+            } => {
+                format!("Threshold {} {}", comparison.symbol(), num(threshold))
+            }
+        }
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             Activation::General => "general",

@@ -201,13 +201,7 @@ impl FuzzySet<'_> {
         match d {
             Defuzzifier::Centroid {
                 resolution: Some(n),
-            } => {
-                if self.piecewise_linear() {
-                    self.sampled_centroid_by_pieces(n, scratch)
-                } else {
-                    self.sampled_centroid(n)
-                }
-            }
+            } => self.sampled_centroid(n),
             Defuzzifier::Centroid { resolution: None } => self.exact_centroid(scratch),
             Defuzzifier::Bisector {
                 resolution: Some(n),
@@ -243,58 +237,6 @@ impl FuzzySet<'_> {
             xc += y * x;
             area += y;
         }
-        xc / area
-    }
-
-    /// The sampled centroid of a piecewise-linear set without visiting every sample:
-    /// on each linear piece the sums of μ(xᵢ) and xᵢ μ(xᵢ) over its samples have closed
-    /// forms. Samples within `SNAP` of a piece's end are evaluated one by one, where
-    /// fuzzylite's tolerant comparisons (1e-6) may depart from the line.
-    fn sampled_centroid_by_pieces(&self, n: u32, scratch: &mut Scratch) -> f64 {
-        const SNAP: f64 = 1e-5;
-        let dx = self.dx(n);
-        let (lo, nf) = (self.lo, n as f64);
-        // The first sample index at or after x: xᵢ = lo + (i + 0.5) dx.
-        let inv_dx = 1.0 / dx;
-        let index = |x: f64| (((x - lo) * inv_dx - 0.5).ceil()).clamp(0.0, nf) as u32;
-        let (mut area, mut xc) = (0.0, 0.0);
-        let mut next = 0u32;
-        self.linear_pieces(scratch, |a, b, ya, yb| {
-            let i0 = next;
-            let i1 = if b >= self.hi { n } else { index(b).max(i0) };
-            next = i1;
-            let (mut j0, mut j1) = (i0, i1);
-            let snap = |x: f64, end: f64| (x - end).abs() < SNAP * end.abs().max(1.0);
-            while j0 < j1 && (snap(self.sample(j0, dx), a) || snap(self.sample(j0, dx), b)) {
-                let x = self.sample(j0, dx);
-                let y = self.membership(x);
-                area += y;
-                xc += y * x;
-                j0 += 1;
-            }
-            while j1 > j0 && (snap(self.sample(j1 - 1, dx), b) || snap(self.sample(j1 - 1, dx), a))
-            {
-                let x = self.sample(j1 - 1, dx);
-                let y = self.membership(x);
-                area += y;
-                xc += y * x;
-                j1 -= 1;
-            }
-            if j1 > j0 && (ya != 0.0 || yb != 0.0) {
-                // Σ over i in [j0, j1) of y(xᵢ), y linear through (a, ya) and (b, yb).
-                let m = (j1 - j0) as f64;
-                let (p, q) = (j0 as f64, j1 as f64);
-                let half_sum = 0.5 * (q * q - p * p); // Σ (i + ½)
-                let sq_sum = (q * q * q - p * p * p) * (1.0 / 3.0) - (q - p) * (1.0 / 12.0); // Σ (i + ½)²
-                let sx = m * lo + dx * half_sum;
-                let sxx = m * lo * lo + 2.0 * lo * dx * half_sum + dx * dx * sq_sum;
-                let slope = (yb - ya) / (b - a);
-                let c0 = ya - slope * a;
-                area += m * c0 + slope * sx;
-                xc += c0 * sx + slope * sxx;
-            }
-            true
-        });
         xc / area
     }
 

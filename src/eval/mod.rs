@@ -38,7 +38,6 @@ pub struct Evaluator<'p> {
     slots: Vec<f64>,
     /// Each rule's activation degree in this evaluation.
     degrees: Vec<f64>,
-    triggered: Vec<bool>,
     /// Each output's conclusions so far, in trigger order.
     activated: Vec<Vec<Activated>>,
     /// Each behaviour's strength: the maximum degree of the contexts naming it.
@@ -84,7 +83,6 @@ impl<'p> Evaluator<'p> {
             previous: vec![f64::NAN; plan.outputs.len()],
             slots: vec![0.0; plan.slots as usize],
             degrees: vec![0.0; plan.rules.len()],
-            triggered: vec![false; plan.rules.len()],
             activated: per_output.iter().map(|n| Vec::with_capacity(*n)).collect(),
             strengths: vec![0.0; plan.behaviours.len()],
             heap: Vec::with_capacity(plan.rules.len()),
@@ -298,7 +296,6 @@ impl<'p> Evaluator<'p> {
         if !self.tol.gt(degree, 0.0) {
             return;
         }
-        self.triggered[r] = true;
         let rule = &self.plan.rules[r];
         let implication = self.plan.blocks[rule.block as usize].implication;
         let mut running = degree;
@@ -384,12 +381,10 @@ impl<'p> Evaluator<'p> {
         if block.index.is_some() {
             for &r in &self.evaluated[b] {
                 self.degrees[r as usize] = 0.0;
-                self.triggered[r as usize] = false;
             }
         } else {
             for r in block.rules.clone() {
                 self.degrees[r as usize] = 0.0;
-                self.triggered[r as usize] = false;
             }
         }
         self.gather(b);

@@ -144,21 +144,7 @@ pub fn to_fll(model: &Model, resolution: Option<u32>) -> Result<(String, Vec<Not
             "  implication: {}",
             b.implication.map(|t| t.fll_name()).unwrap_or("none")
         );
-        let act = match b.activation {
-            Activation::General => "General".to_string(),
-            Activation::Proportional => "Proportional".to_string(),
-            Activation::First { n, threshold } => format!("First {n} {}", num(threshold)),
-            Activation::Last { n, threshold } => format!("Last {n} {}", num(threshold)),
-            Activation::Highest { n } => format!("Highest {n}"),
-            Activation::Lowest { n } => format!("Lowest {n}"),
-            Activation::Threshold {
-                comparison,
-                threshold,
-            } => {
-                format!("Threshold {} {}", comparison.symbol(), num(threshold))
-            }
-        };
-        let _ = writeln!(s, "  activation: {act}");
+        let _ = writeln!(s, "  activation: {}", b.activation.fll_text());
         for r in &b.rules {
             let _ = writeln!(s, "  rule: {}", rule_text(model, r, true)?);
         }
@@ -398,21 +384,7 @@ pub fn to_fz(model: &Model) -> Result<String, Unsupported> {
             "    implication {}",
             b.implication.map(|t| t.name()).unwrap_or("none")
         );
-        let act = match b.activation {
-            Activation::General => "general".to_string(),
-            Activation::Proportional => "proportional".to_string(),
-            Activation::First { n, threshold } => format!("first({n}, {})", num(threshold)),
-            Activation::Last { n, threshold } => format!("last({n}, {})", num(threshold)),
-            Activation::Highest { n } => format!("highest({n})"),
-            Activation::Lowest { n } => format!("lowest({n})"),
-            Activation::Threshold {
-                comparison,
-                threshold,
-            } => {
-                format!("threshold({}, {})", comparison.symbol(), num(threshold))
-            }
-        };
-        let _ = writeln!(s, "    activation {act}");
+        let _ = writeln!(s, "    activation {}", b.activation.fz_text());
         for r in &b.rules {
             let _ = writeln!(s, "    {}", rule_text(model, r, false)?);
         }

@@ -104,22 +104,6 @@ fn defuzzifier_text(d: Option<Defuzzifier>) -> String {
     }
 }
 
-fn activation_text(a: Activation) -> String {
-    match a {
-        Activation::General | Activation::Proportional => a.name().into(),
-        Activation::First { n, threshold } | Activation::Last { n, threshold } => {
-            format!("{}({n}, {})", a.name(), num(threshold))
-        }
-        Activation::Highest { n } | Activation::Lowest { n } => format!("{}({n})", a.name()),
-        Activation::Threshold {
-            comparison,
-            threshold,
-        } => {
-            format!("threshold({}, {})", comparison.symbol(), num(threshold))
-        }
-    }
-}
-
 impl Display for Plan {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
@@ -186,7 +170,7 @@ impl Display for Plan {
             let _ = write!(
                 line,
                 ": activation {}, implication {imp}",
-                activation_text(b.activation)
+                b.activation.fz_text()
             );
             if !b.enabled {
                 line.push_str(", disabled");

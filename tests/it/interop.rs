@@ -47,8 +47,7 @@ fn same(a: &[Vec<f64>], b: &[Vec<f64>], what: &str) {
     }
 }
 
-/// Every engine we have in FLL: the conformance engines (and fuzzylite's examples
-/// where the package is installed).
+/// Every engine we keep in FLL: the conformance engines.
 fn fll_engines() -> Vec<(String, String)> {
     let mut v = Vec::new();
     for dir in [root().join("tests/data/conformance")] {
