@@ -260,7 +260,7 @@ threshold(op, θ).
 defuzzifiers: centroid, bisector, mean_of_maximum, smallest_of_maximum,
 largest_of_maximum (each with an optional resolution), weighted_average,
 weighted_sum.
-formula functions: abs, sqrt, exp, log, log10, sin, cos, tan, asin, acos, atan,
+formula functions: abs (or fabs), sqrt, exp, log, log10, sin, cos, tan, asin, acos, atan,
 atan2, sinh, cosh, tanh, asinh, acosh, atanh, log1p, floor, ceil, round, min,
 max, pow, fmod.
 

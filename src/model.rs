@@ -212,6 +212,8 @@ pub enum Func {
 impl Func {
     pub const ALL: &'static [(&'static str, Func, usize)] = &[
         ("abs", Func::Abs, 1),
+        // fuzzylite's name for `abs`, so that FLL formulas read as written.
+        ("fabs", Func::Abs, 1),
         ("sqrt", Func::Sqrt, 1),
         ("exp", Func::Exp, 1),
         ("log", Func::Log, 1),

@@ -3,7 +3,6 @@
 /// Names from other tools for what fzc calls otherwise.
 const SYNONYMS: &[(&str, &str)] = &[
     ("ln", "log"),
-    ("fabs", "abs"),
     ("power", "pow"),
     ("min", "minimum"),
     ("max", "maximum"),

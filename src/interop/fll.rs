@@ -463,10 +463,8 @@ impl<'a> Reader<'a> {
                 };
                 let start = first.at;
                 let end = last.at + last.text.len();
-                // fuzzylite writes negation as `~`, and calls `abs` `fabs`.
-                let formula = self.src[start..end]
-                    .replace('~', "-")
-                    .replace("fabs", " abs");
+                // fuzzylite writes negation as `~` (same length, so spans hold).
+                let formula = self.src[start..end].replace('~', "-");
                 match syntax::parse_expr(self.file, start, &formula) {
                     Ok(e) => args.push(ShapeArg::Expr(e)),
                     Err(d) => {
