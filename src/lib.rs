@@ -16,6 +16,7 @@ pub mod model;
 pub mod plan;
 pub mod plot;
 pub mod signals;
+pub mod sim;
 pub mod source;
 pub mod syntax;
 pub mod synth;

@@ -11,6 +11,7 @@ mod convert;
 mod eval;
 mod plan;
 mod plot;
+mod sim;
 
 use std::io::{IsTerminal, Read, Write};
 use std::process::ExitCode;
@@ -154,6 +155,29 @@ enum Command {
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
         resolution: Option<u32>,
     },
+    /// Run a robot in a world from each start; writes a CSV per start and world.svg.
+    Sim {
+        /// A world .toml file; `-` reads standard input.
+        world: String,
+        /// Run this behaviour alone.
+        #[arg(long, value_name = "FILE", conflicts_with = "supervisor")]
+        behaviour: Option<String>,
+        /// Run the behaviours a supervisor names, each step the strongest context's.
+        #[arg(long, value_name = "FILE")]
+        supervisor: Option<String>,
+        /// Take a behaviour out of the supervisor's choice; repeat for more.
+        #[arg(long, value_name = "BEHAVIOUR")]
+        without: Vec<String>,
+        /// Run only this start (numbered from 0).
+        #[arg(long)]
+        start: Option<usize>,
+        /// Seed of the sensor noise and dropout.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Where start_N.csv and world.svg go.
+        #[arg(long = "out", value_name = "DIR", default_value = "out/sim")]
+        out_dir: String,
+    },
     /// Explain a diagnostic code, such as E011, with an example.
     Explain {
         /// The code, such as E011 or W001.
@@ -230,6 +254,24 @@ pub fn main() -> ExitCode {
             output,
             resolution,
         } => convert::export(&file, output.as_deref(), resolution, color),
+        Command::Sim {
+            world,
+            behaviour,
+            supervisor,
+            without,
+            start,
+            seed,
+            out_dir,
+        } => sim::run(sim::Args {
+            world: &world,
+            behaviour: behaviour.as_deref(),
+            supervisor: supervisor.as_deref(),
+            without: &without,
+            start,
+            seed,
+            out_dir: &out_dir,
+            color,
+        }),
         Command::Explain { code } => explain(&code),
     };
     ExitCode::from(code)

@@ -1,0 +1,147 @@
+//! `fzc sim WORLD (--behaviour FILE | --supervisor FILE) [--without B]… [--start N]
+//! [--seed S] [--out DIR]`
+
+use super::{compile_or_report, out, read_input, write_atomic};
+use crate::sim::{self, episode, figure, Fixed, Pilot, Runner, Sim, Supervised, World};
+
+pub(super) struct Args<'a> {
+    pub world: &'a str,
+    pub behaviour: Option<&'a str>,
+    pub supervisor: Option<&'a str>,
+    pub without: &'a [String],
+    pub start: Option<usize>,
+    pub seed: u64,
+    pub out_dir: &'a str,
+    pub color: bool,
+}
+
+/// Reads and checks a world file; prints its error and gives the exit code otherwise.
+pub(super) fn load_world(path: &str) -> Result<World, u8> {
+    let bytes = read_input(path)?;
+    let Ok(text) = String::from_utf8(bytes) else {
+        eprintln!("{path}:1:1: error: the world file is not valid UTF-8");
+        return Err(1);
+    };
+    sim::world::parse(&text).map_err(|e| {
+        eprintln!("{}", e.render(path, &text));
+        1
+    })
+}
+
+pub(super) fn run(a: Args<'_>) -> u8 {
+    let world = match load_world(a.world) {
+        Ok(w) => w,
+        Err(code) => return code,
+    };
+    let (file, supervised) = match (a.behaviour, a.supervisor) {
+        (Some(f), None) => (f, false),
+        (None, Some(f)) => (f, true),
+        _ => {
+            eprintln!("error: give one of --behaviour FILE or --supervisor FILE");
+            return 2;
+        }
+    };
+    if !supervised && !a.without.is_empty() {
+        eprintln!(
+            "error: --without takes behaviours out of a supervisor's choice; it needs --supervisor"
+        );
+        return 2;
+    }
+    let compiled = match compile_or_report(file, a.color) {
+        Ok(c) => c,
+        Err(code) => return code,
+    };
+    let rig = if supervised {
+        sim::supervisor_rig(file, compiled, &world.robot)
+    } else {
+        sim::behaviour_rig(file, compiled, &world.robot)
+    };
+    let rig = match rig {
+        Ok(r) => r,
+        Err(why) => {
+            eprintln!("error: {why}");
+            return 1;
+        }
+    };
+    let mut allowed = vec![true; rig.behaviour_count()];
+    for b in a.without {
+        match rig.behaviour_named(b) {
+            Some(i) => allowed[i] = false,
+            None => {
+                let names: Vec<&str> = rig.behaviour_names().collect();
+                eprintln!(
+                    "error: --without {b}: `{file}` has no behaviour `{b}`; its behaviours are {}",
+                    names.join(", ")
+                );
+                return 2;
+            }
+        }
+    }
+    if !allowed.iter().any(|&a| a) {
+        eprintln!("error: --without took out every behaviour");
+        return 2;
+    }
+    let starts: Vec<usize> = match a.start {
+        Some(n) if n < world.starts.len() => vec![n],
+        Some(n) => {
+            eprintln!(
+                "error: --start {n}: the world has {} starts, numbered from 0",
+                world.starts.len()
+            );
+            return 2;
+        }
+        None => (0..world.starts.len()).collect(),
+    };
+    let mut pilot: Box<dyn Pilot> = if supervised {
+        Box::new(Supervised::new(allowed))
+    } else {
+        Box::new(Fixed(0))
+    };
+    let mut runner = Runner::new(&rig);
+    let mut simulator = Sim::new(&world);
+    let mut episodes = Vec::new();
+    for &s in &starts {
+        let mut rng = sim::episode_rng(a.seed, s);
+        let e = simulator.run(s, &mut runner, pilot.as_mut(), &mut rng, true);
+        out(&format!("{}\n", episode::summary_line(&e)));
+        episodes.push(e);
+    }
+    if let Err(e) = std::fs::create_dir_all(a.out_dir) {
+        eprintln!("error: cannot create \"{}\": {e}", a.out_dir);
+        return 2;
+    }
+    let dir = std::path::Path::new(a.out_dir);
+    for e in &episodes {
+        let path = dir.join(format!("start_{}.csv", e.start));
+        if let Err(err) = write_atomic(&path.to_string_lossy(), episode::to_csv(e).as_bytes()) {
+            eprintln!("error: cannot write \"{}\": {err}", path.display());
+            return 2;
+        }
+    }
+    let title = format!(
+        "{}: {}",
+        if world.name.is_empty() {
+            a.world
+        } else {
+            &world.name
+        },
+        file
+    );
+    let svg = match figure::draw(&[figure::Panel {
+        title,
+        world: &world,
+        episodes: &episodes,
+    }]) {
+        Ok(s) => s,
+        Err(why) => {
+            eprintln!("error: {why}");
+            return 1;
+        }
+    };
+    let path = dir.join("world.svg");
+    if let Err(err) = write_atomic(&path.to_string_lossy(), svg.as_bytes()) {
+        eprintln!("error: cannot write \"{}\": {err}", path.display());
+        return 2;
+    }
+    0
+}

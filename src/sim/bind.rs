@@ -1,0 +1,360 @@
+//! Binding plans to the robot: each input reads a signal by name (with unit conversion),
+//! `prev_<output>` reads the previous step's output, and `steering` and `velocity` drive
+//! the robot. Every mismatch is found when the rig is built, not during a run.
+
+use crate::eval::Evaluator;
+use crate::plan::Plan;
+use crate::signals::PREV_PREFIX;
+use crate::units::{Dimension, Unit};
+
+use super::robot::{Robot, DT};
+
+/// Index of `distance` in [`Rig::signal_names`].
+pub const DISTANCE: usize = 0;
+/// Index of `theta_error` in [`Rig::signal_names`].
+pub const THETA_ERROR: usize = 1;
+/// Index of the first sensor group in [`Rig::signal_names`].
+pub const FIRST_GROUP: usize = 2;
+
+#[derive(Debug, Clone, Copy)]
+enum Source {
+    Signal(usize),
+    Prev(usize),
+}
+
+/// How one plan meets the robot.
+#[derive(Debug, Clone)]
+struct Binding {
+    /// Per plan input: where it reads and the factor into its unit.
+    inputs: Vec<(Source, f64)>,
+    /// `steering` (output index, factor to degrees of heading change) and `velocity`
+    /// (output index, factor to m/s), for behaviours.
+    drive: Option<[(usize, f64); 2]>,
+    /// Per plan output: its slot in the memory of the previous step.
+    outputs: Vec<usize>,
+}
+
+/// A behaviour ready to run: its name, plan and binding.
+#[derive(Debug, Clone)]
+struct Bound {
+    name: String,
+    plan: Plan,
+    binding: Binding,
+}
+
+/// The plans of a run, bound to a robot: the behaviours and, optionally, the
+/// supervisor whose contexts rank them.
+#[derive(Debug, Clone)]
+pub struct Rig {
+    behaviours: Vec<Bound>,
+    supervisor: Option<Bound>,
+    /// `distance`, `theta_error`, then the robot's group names.
+    pub signal_names: Vec<String>,
+    /// Every output any plan has: what `prev_<name>` reads.
+    memory_names: Vec<String>,
+}
+
+impl Rig {
+    /// Binds `behaviours` (name, plan), and a supervisor whose strengths rank them in
+    /// the same order, to `robot`'s signals.
+    pub fn new(
+        behaviours: Vec<(String, Plan)>,
+        supervisor: Option<Plan>,
+        robot: &Robot,
+    ) -> Result<Rig, String> {
+        let mut signal_names = vec!["distance".to_string(), "theta_error".to_string()];
+        signal_names.extend(robot.groups.iter().map(|g| g.name.clone()));
+        let mut memory_names: Vec<String> = Vec::new();
+        for plan in behaviours.iter().map(|(_, p)| p).chain(supervisor.iter()) {
+            for o in &plan.outputs {
+                if !memory_names.contains(&o.var.name) {
+                    memory_names.push(o.var.name.clone());
+                }
+            }
+        }
+        let mut rig = Rig {
+            behaviours: Vec::new(),
+            supervisor: None,
+            signal_names,
+            memory_names,
+        };
+        if let Some(sup) = &supervisor {
+            if sup.behaviours.len() != behaviours.len() {
+                return Err(format!(
+                    "`{}` ranks {} behaviours, but {} are bound",
+                    sup.name,
+                    sup.behaviours.len(),
+                    behaviours.len()
+                ));
+            }
+        }
+        for (name, plan) in behaviours {
+            let binding = rig.bind(&plan, true)?;
+            rig.behaviours.push(Bound {
+                name,
+                plan,
+                binding,
+            });
+        }
+        if let Some(plan) = supervisor {
+            let binding = rig.bind(&plan, false)?;
+            rig.supervisor = Some(Bound {
+                name: plan.name.clone(),
+                plan,
+                binding,
+            });
+        }
+        Ok(rig)
+    }
+
+    fn bind(&self, plan: &Plan, drives: bool) -> Result<Binding, String> {
+        let mut inputs = Vec::new();
+        for v in &plan.inputs {
+            let (source, unit) = if let Some(i) =
+                self.signal_names.iter().position(|s| *s == v.name)
+            {
+                let unit = if i == THETA_ERROR { Unit::Deg } else { Unit::M };
+                (Source::Signal(i), Some(unit))
+            } else if let Some(out) = v.name.strip_prefix(PREV_PREFIX) {
+                let Some(i) = self.memory_names.iter().position(|s| s == out) else {
+                    return Err(format!(
+                        "`{}`: input `{}` reads the previous value of `{out}`, but no plan of this run has an output `{out}`",
+                        plan.name, v.name
+                    ));
+                };
+                let unit = plan
+                    .output_named(out)
+                    .and_then(|o| plan.outputs[o].var.unit);
+                (Source::Prev(i), unit)
+            } else {
+                return Err(format!(
+                    "`{}`: input `{}` is not a robot signal; the signals are {}, and prev_<output>",
+                    plan.name,
+                    v.name,
+                    self.signal_names.join(", ")
+                ));
+            };
+            let factor = match (unit, v.unit) {
+                (Some(from), Some(to)) => from.convert(1.0, to).ok_or_else(|| {
+                    format!(
+                        "`{}`: input `{}` is in {}, but the signal is {} ({})",
+                        plan.name,
+                        v.name,
+                        to.symbol(),
+                        from.dimension().name(),
+                        from.symbol()
+                    )
+                })?,
+                _ => 1.0,
+            };
+            inputs.push((source, factor));
+        }
+        let outputs = plan
+            .outputs
+            .iter()
+            .map(|o| {
+                self.memory_names
+                    .iter()
+                    .position(|n| *n == o.var.name)
+                    .expect("every output has a memory slot")
+            })
+            .collect();
+        let drive = if drives {
+            let find = |name: &str, what: &str| {
+                plan.output_named(name).ok_or_else(|| {
+                    format!(
+                        "`{}` has no output `{name}` ({what}); a behaviour drives the robot with `steering` and `velocity`",
+                        plan.name
+                    )
+                })
+            };
+            let s = find("steering", "the heading change, deg")?;
+            let v = find("velocity", "the forward speed, m/s")?;
+            let s_factor = match plan.outputs[s].var.unit {
+                None => 1.0,
+                Some(u) if u.dimension() == Dimension::Angle => u.convert(1.0, Unit::Deg).unwrap(),
+                Some(u) if u.dimension() == Dimension::TurnRate => {
+                    u.convert(1.0, Unit::DegPerS).unwrap() * DT
+                }
+                Some(u) => {
+                    return Err(format!(
+                        "`{}`: output `steering` is in {}, but it must be an angle (deg) or a turn rate (deg/s)",
+                        plan.name,
+                        u.symbol()
+                    ))
+                }
+            };
+            let v_factor = match plan.outputs[v].var.unit {
+                None => 1.0,
+                Some(u) => u.convert(1.0, Unit::MPerS).ok_or_else(|| {
+                    format!(
+                        "`{}`: output `velocity` is in {}, but it must be a speed (m/s)",
+                        plan.name,
+                        u.symbol()
+                    )
+                })?,
+            };
+            Some([(s, s_factor), (v, v_factor)])
+        } else {
+            None
+        };
+        Ok(Binding {
+            inputs,
+            drive,
+            outputs,
+        })
+    }
+
+    pub fn behaviour_names(&self) -> impl Iterator<Item = &str> {
+        self.behaviours.iter().map(|b| b.name.as_str())
+    }
+
+    pub fn behaviour_count(&self) -> usize {
+        self.behaviours.len()
+    }
+
+    pub fn behaviour_named(&self, name: &str) -> Option<usize> {
+        self.behaviours.iter().position(|b| b.name == name)
+    }
+
+    pub fn has_supervisor(&self) -> bool {
+        self.supervisor.is_some()
+    }
+
+    /// The plans' names and hashes of their listings, to tell rule sets apart.
+    pub fn plans(&self) -> impl Iterator<Item = &Plan> {
+        self.supervisor
+            .iter()
+            .chain(&self.behaviours)
+            .map(|b| &b.plan)
+    }
+}
+
+/// Evaluators for a [`Rig`], with the memory between steps. Allocates only when made.
+pub struct Runner<'r> {
+    rig: &'r Rig,
+    behaviours: Vec<Evaluator<'r>>,
+    supervisor: Option<Evaluator<'r>>,
+    inputs: Vec<f64>,
+    /// What `prev_<name>` reads this step.
+    prev: Vec<f64>,
+    /// What this step's plans wrote, for the next.
+    next: Vec<f64>,
+}
+
+impl<'r> Runner<'r> {
+    pub fn new(rig: &'r Rig) -> Runner<'r> {
+        let most = rig.plans().map(|p| p.inputs.len()).max().unwrap_or(0);
+        Runner {
+            rig,
+            behaviours: rig
+                .behaviours
+                .iter()
+                .map(|b| Evaluator::new(&b.plan))
+                .collect(),
+            supervisor: rig.supervisor.as_ref().map(|s| Evaluator::new(&s.plan)),
+            inputs: vec![0.0; most],
+            prev: vec![0.0; rig.memory_names.len()],
+            next: vec![0.0; rig.memory_names.len()],
+        }
+    }
+
+    pub fn rig(&self) -> &'r Rig {
+        self.rig
+    }
+
+    /// Back to the start of an episode: no memory, fresh evaluator state.
+    pub fn reset(&mut self) {
+        self.prev.fill(0.0);
+        self.next.fill(0.0);
+        self.behaviours.iter_mut().for_each(Evaluator::reset);
+        if let Some(s) = &mut self.supervisor {
+            s.reset();
+        }
+    }
+
+    fn fill(inputs: &mut [f64], binding: &Binding, signals: &[f64], prev: &[f64]) {
+        for (slot, &(source, factor)) in inputs.iter_mut().zip(&binding.inputs) {
+            *slot = factor
+                * match source {
+                    Source::Signal(i) => signals[i],
+                    Source::Prev(i) => prev[i],
+                };
+        }
+    }
+
+    /// The supervisor's strength of each behaviour; empty without a supervisor.
+    pub fn supervise(&mut self, signals: &[f64]) -> &[f64] {
+        let (Some(eval), Some(bound)) = (&mut self.supervisor, &self.rig.supervisor) else {
+            return &[];
+        };
+        let n = bound.binding.inputs.len();
+        Self::fill(&mut self.inputs[..n], &bound.binding, signals, &self.prev);
+        let out = eval.eval(&self.inputs[..n]);
+        for (&o, &v) in bound.binding.outputs.iter().zip(out) {
+            self.next[o] = v;
+        }
+        eval.strengths()
+    }
+
+    /// Runs behaviour `b`: its steering (deg) and velocity (m/s).
+    pub fn behave(&mut self, b: usize, signals: &[f64]) -> (f64, f64) {
+        let bound = &self.rig.behaviours[b];
+        let n = bound.binding.inputs.len();
+        Self::fill(&mut self.inputs[..n], &bound.binding, signals, &self.prev);
+        let out = self.behaviours[b].eval(&self.inputs[..n]);
+        for (&o, &v) in bound.binding.outputs.iter().zip(out) {
+            self.next[o] = v;
+        }
+        let [(s, sf), (v, vf)] = bound.binding.drive.expect("behaviours drive");
+        (out[s] * sf, out[v] * vf)
+    }
+
+    /// Ends a step: what the plans wrote becomes `prev_`, and an output no plan wrote
+    /// this step reads 0 at the next.
+    pub fn end_step(&mut self) {
+        std::mem::swap(&mut self.prev, &mut self.next);
+        self.next.fill(0.0);
+    }
+}
+
+/// The supervisor's best behaviour among `allowed`: the strongest, unless nothing fires
+/// or the runner-up is within `margin` of it (the supervisor cannot decide).
+pub fn best(strengths: &[f64], allowed: &[bool], margin: f64) -> Option<usize> {
+    let mut first: Option<(usize, f64)> = None;
+    let mut second = f64::NEG_INFINITY;
+    for (i, &s) in strengths.iter().enumerate() {
+        if !allowed[i] {
+            continue;
+        }
+        match first {
+            Some((_, f)) if s <= f => second = second.max(s),
+            _ => {
+                if let Some((_, f)) = first {
+                    second = second.max(f);
+                }
+                first = Some((i, s));
+            }
+        }
+    }
+    let (i, s) = first?;
+    (s > 0.0 && s - second > margin).then_some(i)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_best_needs_a_clear_winner() {
+        let all = [true; 4];
+        assert_eq!(best(&[0.1, 0.7, 0.2, 0.0], &all, 0.05), Some(1));
+        assert_eq!(best(&[0.68, 0.7, 0.2, 0.0], &all, 0.05), None);
+        assert_eq!(best(&[0.0; 4], &all, 0.05), None);
+        assert_eq!(
+            best(&[0.1, 0.7, 0.2, 0.0], &[true, false, true, true], 0.05),
+            Some(2)
+        );
+        assert_eq!(best(&[0.5, 0.0, 0.0, 0.0], &all, 0.0), Some(0));
+    }
+}

@@ -1,0 +1,555 @@
+//! Seeded world generators for families of worlds (random fields, corridors, U-traps,
+//! mazes), each checked for solvability, and the grid shortest path that checks it.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use nalgebra::{Point2, Vector2};
+use rand::{Rng, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use super::robot::Robot;
+use super::world::{Shape, Start, World, DEFAULT_ARRIVAL_RADIUS};
+
+/// A family of worlds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    /// Discs and boxes scattered between the starts and the goal.
+    RandomField { obstacles: u32 },
+    /// A corridor with baffles from alternating sides.
+    Corridor,
+    /// A U-shaped trap opening toward the start, the goal behind it.
+    UTrap,
+    /// A perfect maze on a grid of cells, start and goal in opposite corners.
+    Maze,
+}
+
+pub const FAMILIES: &[&str] = &["random_field", "corridor", "u_trap", "maze"];
+
+impl Family {
+    /// The family named `name`; `obstacles` is the count for a random field.
+    pub fn parse(name: &str, obstacles: Option<u32>) -> Result<Family, String> {
+        let family = match name {
+            "random_field" => Family::RandomField {
+                obstacles: obstacles.unwrap_or(20),
+            },
+            "corridor" => Family::Corridor,
+            "u_trap" => Family::UTrap,
+            "maze" => Family::Maze,
+            _ => {
+                return Err(format!(
+                    "unknown world family `{name}`; the families are {}",
+                    FAMILIES.join(", ")
+                ))
+            }
+        };
+        if obstacles.is_some() && !matches!(family, Family::RandomField { .. }) {
+            return Err(format!(
+                "`obstacles` is a count for random_field, not for {name}"
+            ));
+        }
+        Ok(family)
+    }
+
+    /// A short name for tables: `random_field_20`, `corridor`, …
+    pub fn label(self) -> String {
+        match self {
+            Family::RandomField { obstacles } => format!("random_field_{obstacles}"),
+            Family::Corridor => "corridor".into(),
+            Family::UTrap => "u_trap".into(),
+            Family::Maze => "maze".into(),
+        }
+    }
+}
+
+/// What to generate.
+#[derive(Debug, Clone)]
+pub struct Params {
+    pub family: Family,
+    pub seed: u64,
+    pub starts: u32,
+    /// The arena's width and height; the family's own when `None`.
+    pub size: Option<(f64, f64)>,
+    pub max_steps: u32,
+    pub robot: Robot,
+}
+
+/// Tries this many layouts before giving up on a solvable one.
+const ATTEMPTS: u64 = 64;
+
+/// A solvable world of the family: every start reaches the goal on the grid.
+pub fn generate(p: &Params) -> Result<World, String> {
+    if p.starts == 0 {
+        return Err("a generated world needs at least one start".into());
+    }
+    let mut last = String::new();
+    for attempt in 0..ATTEMPTS {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(
+            p.seed
+                .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                .wrapping_add(attempt),
+        );
+        let layout = match p.family {
+            Family::RandomField { obstacles } => random_field(&mut rng, p, obstacles),
+            Family::Corridor => corridor(&mut rng, p),
+            Family::UTrap => u_trap(&mut rng, p),
+            Family::Maze => maze(&mut rng, p),
+        };
+        let Some((size, obstacles, goal, starts)) = layout else {
+            last = "no room for the starts".into();
+            continue;
+        };
+        let name = format!("{}-{}", p.family.label(), p.seed);
+        match World::new(
+            name,
+            size,
+            obstacles,
+            goal,
+            DEFAULT_ARRIVAL_RADIUS,
+            starts,
+            p.max_steps,
+            p.robot.clone(),
+        ) {
+            Ok(w) => {
+                let field = PathField::new(&w);
+                if w.starts.iter().all(|s| field.from(s.position).is_some()) {
+                    return Ok(w);
+                }
+                last = "no path from a start to the goal".into();
+            }
+            Err(e) => last = e.message,
+        }
+    }
+    Err(format!(
+        "no solvable {} world in {ATTEMPTS} attempts (last: {last})",
+        p.family.label()
+    ))
+}
+
+type Layout = ((f64, f64), Vec<Shape>, Point2<f64>, Vec<Start>);
+
+/// Up to `n` starts in the rectangle `[x0, x1] × [y0, y1]` with clearance, random headings.
+fn starts_in(
+    rng: &mut Xoshiro256PlusPlus,
+    n: u32,
+    area: ([f64; 2], [f64; 2]),
+    obstacles: &[Shape],
+    clear: f64,
+) -> Option<Vec<Start>> {
+    let mut out: Vec<Start> = Vec::new();
+    for _ in 0..n * 50 {
+        if out.len() == n as usize {
+            break;
+        }
+        let p = Point2::new(
+            rng.random_range(area.0[0]..area.0[1]),
+            rng.random_range(area.1[0]..area.1[1]),
+        );
+        if obstacles.iter().all(|o| far_from(o, &p, clear))
+            && out.iter().all(|s| (s.position - p).norm() > 0.5)
+        {
+            let heading = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+            out.push(Start {
+                position: p,
+                heading,
+            });
+        }
+    }
+    (out.len() == n as usize).then_some(out)
+}
+
+/// Whether `p` is at least `clear` from the shape's bounding circle (cheap and safe).
+fn far_from(shape: &Shape, p: &Point2<f64>, clear: f64) -> bool {
+    let (c, r) = match shape {
+        Shape::Disc { centre, radius } => (*centre, *radius),
+        Shape::Box { centre, size, .. } => (*centre, size.norm() / 2.0),
+        Shape::Segment { from, to } => (nalgebra::center(from, to), (to - from).norm() / 2.0),
+        Shape::Polygon { points } => {
+            let c = Point2::from(
+                points.iter().map(|q| q.coords).sum::<Vector2<f64>>() / points.len() as f64,
+            );
+            (c, points.iter().map(|q| (q - c).norm()).fold(0.0, f64::max))
+        }
+    };
+    (p - c).norm() - r >= clear
+}
+
+fn random_field(rng: &mut Xoshiro256PlusPlus, p: &Params, n: u32) -> Option<Layout> {
+    let (w, h) = p.size.unwrap_or((10.0, 10.0));
+    let goal = Point2::new(w - 1.0, rng.random_range(1.0..h - 1.0));
+    let start_area = ([0.5, 1.5], [0.6, h - 0.6]);
+    let mut obstacles = Vec::new();
+    let mut tries = 0;
+    while obstacles.len() < n as usize && tries < n * 100 {
+        tries += 1;
+        let c = Point2::new(
+            rng.random_range(2.0..w - 2.0),
+            rng.random_range(0.4..h - 0.4),
+        );
+        let shape = if rng.random_bool(0.5) {
+            Shape::Disc {
+                centre: c,
+                radius: rng.random_range(0.15..0.4),
+            }
+        } else {
+            Shape::Box {
+                centre: c,
+                size: Vector2::new(rng.random_range(0.3..0.8), rng.random_range(0.3..0.8)),
+                angle: rng.random_range(0.0..std::f64::consts::PI),
+            }
+        };
+        // Keep the goal free and leave gaps a robot fits through between obstacles.
+        if !far_from(&shape, &goal, 0.7) {
+            continue;
+        }
+        let gap = 2.0 * p.robot.radius + 0.1;
+        if obstacles.iter().all(|o: &Shape| {
+            let (c2, r2) = bound(o);
+            let (c1, r1) = bound(&shape);
+            (c1 - c2).norm() - r1 - r2 >= gap
+        }) {
+            obstacles.push(shape);
+        }
+    }
+    let starts = starts_in(rng, p.starts, start_area, &obstacles, p.robot.radius + 0.3)?;
+    Some(((w, h), obstacles, goal, starts))
+}
+
+fn bound(shape: &Shape) -> (Point2<f64>, f64) {
+    match shape {
+        Shape::Disc { centre, radius } => (*centre, *radius),
+        Shape::Box { centre, size, .. } => (*centre, size.norm() / 2.0),
+        _ => unreachable!("random fields hold discs and boxes"),
+    }
+}
+
+fn corridor(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
+    let (w, h) = p.size.unwrap_or((12.0, 4.0));
+    let mut obstacles = Vec::new();
+    let baffles = rng.random_range(2..=4);
+    let spacing = (w - 4.0) / baffles as f64;
+    let mut from_bottom = rng.random_bool(0.5);
+    for i in 0..baffles {
+        let x = 2.5 + spacing * (i as f64 + rng.random_range(0.2..0.8));
+        let len = h * rng.random_range(0.45..0.6);
+        let y = if from_bottom {
+            len / 2.0
+        } else {
+            h - len / 2.0
+        };
+        obstacles.push(Shape::Box {
+            centre: Point2::new(x, y),
+            size: Vector2::new(0.2, len),
+            angle: 0.0,
+        });
+        from_bottom = !from_bottom;
+    }
+    let goal = Point2::new(w - 0.8, rng.random_range(0.8..h - 0.8));
+    let starts = starts_in(
+        rng,
+        p.starts,
+        ([0.5, 1.5], [0.6, h - 0.6]),
+        &obstacles,
+        p.robot.radius + 0.3,
+    )?;
+    Some(((w, h), obstacles, goal, starts))
+}
+
+fn u_trap(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
+    let (w, h) = p.size.unwrap_or((10.0, 10.0));
+    let cy = h / 2.0 + rng.random_range(-1.0..1.0);
+    let depth = rng.random_range(1.2..2.0);
+    let width = rng.random_range(1.4..2.2);
+    let back_x = w / 2.0 + rng.random_range(-0.5..0.5);
+    let t = 0.2;
+    // The opening faces −x, toward the starts; the goal lies beyond the back.
+    let obstacles = vec![
+        Shape::Box {
+            centre: Point2::new(back_x, cy),
+            size: Vector2::new(t, width + t),
+            angle: 0.0,
+        },
+        Shape::Box {
+            centre: Point2::new(back_x - depth / 2.0, cy + width / 2.0),
+            size: Vector2::new(depth, t),
+            angle: 0.0,
+        },
+        Shape::Box {
+            centre: Point2::new(back_x - depth / 2.0, cy - width / 2.0),
+            size: Vector2::new(depth, t),
+            angle: 0.0,
+        },
+    ];
+    let goal = Point2::new(
+        (back_x + rng.random_range(1.5..3.0)).min(w - 0.6),
+        cy + rng.random_range(-0.5..0.5),
+    );
+    let x0 = (back_x - depth - 3.0).max(0.6);
+    let starts = starts_in(
+        rng,
+        p.starts,
+        ([x0, x0 + 1.0], [cy - 0.5, cy + 0.5]),
+        &obstacles,
+        p.robot.radius + 0.3,
+    )?;
+    // Point the robot at the trap's mouth: the trap works when the goal pulls it in.
+    let starts = starts
+        .into_iter()
+        .map(|s| Start {
+            heading: (goal - s.position).y.atan2((goal - s.position).x),
+            ..s
+        })
+        .collect();
+    Some(((w, h), obstacles, goal, starts))
+}
+
+fn maze(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
+    let (w, h) = p.size.unwrap_or((8.0, 8.0));
+    let (cols, rows) = (
+        ((w / 1.6).floor() as usize).max(2),
+        ((h / 1.6).floor() as usize).max(2),
+    );
+    let (cw, ch) = (w / cols as f64, h / rows as f64);
+    // Walls between cells: right[r][c] is the wall east of (r, c), up[r][c] north of it.
+    let mut right = vec![vec![true; cols]; rows];
+    let mut up = vec![vec![true; cols]; rows];
+    let mut seen = vec![vec![false; cols]; rows];
+    let mut stack = vec![(0usize, 0usize)];
+    seen[0][0] = true;
+    while let Some(&(r, c)) = stack.last() {
+        let mut next = Vec::new();
+        if r + 1 < rows && !seen[r + 1][c] {
+            next.push((r + 1, c));
+        }
+        if r > 0 && !seen[r - 1][c] {
+            next.push((r - 1, c));
+        }
+        if c + 1 < cols && !seen[r][c + 1] {
+            next.push((r, c + 1));
+        }
+        if c > 0 && !seen[r][c - 1] {
+            next.push((r, c - 1));
+        }
+        if next.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let (nr, nc) = next[rng.random_range(0..next.len())];
+        match (nr as isize - r as isize, nc as isize - c as isize) {
+            (1, 0) => up[r][c] = false,
+            (-1, 0) => up[nr][nc] = false,
+            (0, 1) => right[r][c] = false,
+            _ => right[nr][nc] = false,
+        }
+        seen[nr][nc] = true;
+        stack.push((nr, nc));
+    }
+    let t = 0.1;
+    let mut obstacles = Vec::new();
+    for r in 0..rows {
+        for c in 0..cols {
+            if c + 1 < cols && right[r][c] {
+                obstacles.push(Shape::Box {
+                    centre: Point2::new((c + 1) as f64 * cw, (r as f64 + 0.5) * ch),
+                    size: Vector2::new(t, ch + t),
+                    angle: 0.0,
+                });
+            }
+            if r + 1 < rows && up[r][c] {
+                obstacles.push(Shape::Box {
+                    centre: Point2::new((c as f64 + 0.5) * cw, (r + 1) as f64 * ch),
+                    size: Vector2::new(cw + t, t),
+                    angle: 0.0,
+                });
+            }
+        }
+    }
+    let goal = Point2::new(w - cw / 2.0, h - ch / 2.0);
+    let starts = starts_in(
+        rng,
+        p.starts,
+        ([cw * 0.3, cw * 0.7], [ch * 0.3, ch * 0.7]),
+        &obstacles,
+        0.0,
+    )?;
+    Some(((w, h), obstacles, goal, starts))
+}
+
+/// The grid step of [`shortest_path`], m.
+const CELL: f64 = 0.05;
+
+/// Shortest path lengths to the goal over a grid of 5 cm cells (8-connected), for the
+/// robot's disc: within a few percent of the true lengths.
+pub struct PathField {
+    nx: usize,
+    ny: usize,
+    dist: Vec<f64>,
+}
+
+fn cell_centre(ix: usize, iy: usize) -> Point2<f64> {
+    Point2::new((ix as f64 + 0.5) * CELL, (iy as f64 + 0.5) * CELL)
+}
+
+impl PathField {
+    /// Every free cell's distance to within the arrival radius of the goal.
+    pub fn new(world: &World) -> PathField {
+        let (nx, ny) = (
+            ((world.width / CELL).ceil() as usize).max(1),
+            ((world.height / CELL).ceil() as usize).max(1),
+        );
+        let free: Vec<bool> = (0..nx * ny)
+            .map(|k| world.scene.clearance(&cell_centre(k % nx, k / nx)) > world.robot.radius)
+            .collect();
+        let mut dist = vec![f64::INFINITY; nx * ny];
+        let mut heap = BinaryHeap::new();
+        for k in 0..nx * ny {
+            if free[k] && (cell_centre(k % nx, k / nx) - world.goal).norm() <= world.arrival_radius
+            {
+                dist[k] = 0.0;
+                heap.push(Entry(0.0, k));
+            }
+        }
+        let diag = CELL * std::f64::consts::SQRT_2;
+        while let Some(Entry(d, k)) = heap.pop() {
+            if d > dist[k] {
+                continue;
+            }
+            let (ix, iy) = ((k % nx) as isize, (k / nx) as isize);
+            for (dx, dy) in [
+                (-1, 0),
+                (1, 0),
+                (0, -1),
+                (0, 1),
+                (-1, -1),
+                (-1, 1),
+                (1, -1),
+                (1, 1),
+            ] {
+                let (jx, jy) = (ix + dx, iy + dy);
+                if jx < 0 || jy < 0 || jx >= nx as isize || jy >= ny as isize {
+                    continue;
+                }
+                let j = jy as usize * nx + jx as usize;
+                if !free[j] {
+                    continue;
+                }
+                let nd = d + if dx != 0 && dy != 0 { diag } else { CELL };
+                if nd < dist[j] {
+                    dist[j] = nd;
+                    heap.push(Entry(nd, j));
+                }
+            }
+        }
+        PathField { nx, ny, dist }
+    }
+
+    /// The shortest path length from `p`, through the nearest reachable cell of the
+    /// 3 × 3 around it (its own cell may be blocked on the grid while `p` is free).
+    pub fn from(&self, p: Point2<f64>) -> Option<f64> {
+        let ix = ((p.x / CELL).max(0.0) as usize).min(self.nx - 1) as isize;
+        let iy = ((p.y / CELL).max(0.0) as usize).min(self.ny - 1) as isize;
+        let mut best = f64::INFINITY;
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let (jx, jy) = (ix + dx, iy + dy);
+                if jx < 0 || jy < 0 || jx >= self.nx as isize || jy >= self.ny as isize {
+                    continue;
+                }
+                let (jx, jy) = (jx as usize, jy as usize);
+                let d = self.dist[jy * self.nx + jx] + (cell_centre(jx, jy) - p).norm();
+                best = best.min(d);
+            }
+        }
+        best.is_finite().then_some(best)
+    }
+}
+
+/// The shortest path length from start `i` to the goal; `None` when there is none.
+pub fn shortest_path(world: &World, i: usize) -> Option<f64> {
+    PathField::new(world).from(world.starts[i].position)
+}
+
+/// A heap entry ordered by smallest distance first.
+#[derive(PartialEq)]
+struct Entry(f64, usize);
+
+impl Eq for Entry {}
+
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
+    }
+}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(family: Family, seed: u64) -> Params {
+        Params {
+            family,
+            seed,
+            starts: 2,
+            size: None,
+            max_steps: 1000,
+            robot: Robot::default(),
+        }
+    }
+
+    #[test]
+    fn every_family_generates_solvable_worlds_and_repeats_them_by_seed() {
+        for family in [
+            Family::RandomField { obstacles: 20 },
+            Family::Corridor,
+            Family::UTrap,
+            Family::Maze,
+        ] {
+            for seed in 0..2 {
+                let w = generate(&params(family, seed)).unwrap();
+                assert_eq!(w.starts.len(), 2);
+                let field = PathField::new(&w);
+                for i in 0..2 {
+                    let d = field.from(w.starts[i].position).unwrap();
+                    let straight = (w.goal - w.starts[i].position).norm() - w.arrival_radius;
+                    assert!(
+                        d >= straight - 2.0 * CELL,
+                        "{family:?} {seed}: {d} < {straight}"
+                    );
+                }
+                let again = generate(&params(family, seed)).unwrap();
+                assert_eq!(w.obstacles, again.obstacles);
+                assert_eq!(w.starts, again.starts);
+            }
+        }
+    }
+
+    #[test]
+    fn the_shortest_path_goes_around_a_wall() {
+        let w = World::new(
+            String::new(),
+            (6.0, 6.0),
+            vec![Shape::Segment {
+                from: Point2::new(3.0, 0.0),
+                to: Point2::new(3.0, 5.0),
+            }],
+            Point2::new(5.0, 1.0),
+            0.3,
+            vec![Start {
+                position: Point2::new(1.0, 1.0),
+                heading: 0.0,
+            }],
+            100,
+            Robot::default(),
+        )
+        .unwrap();
+        let d = shortest_path(&w, 0).unwrap();
+        // Up past the wall's end (y = 5 + radius) and down again: about 2 × 4.3 + 2.
+        assert!(d > 9.0 && d < 11.5, "{d}");
+    }
+}

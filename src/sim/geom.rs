@@ -1,0 +1,314 @@
+//! The solid geometry the robot senses and collides with: convex parts (parry2d shapes
+//! with a pose), each with a bounding circle so that a step only queries the parts
+//! within reach.
+
+use nalgebra::{Isometry2, Point2, Vector2};
+use parry2d_f64::query::{PointQuery, Ray, RayCast};
+use parry2d_f64::shape::{Ball, ConvexPolygon, Cuboid, Segment};
+
+/// A convex solid in its own frame.
+#[derive(Debug, Clone)]
+pub enum Solid {
+    Disc(Ball),
+    Box(Cuboid),
+    Segment(Segment),
+    Convex(ConvexPolygon),
+}
+
+/// A convex solid placed in the world, with a circle that bounds it.
+#[derive(Debug, Clone)]
+pub struct Part {
+    pub solid: Solid,
+    pub pose: Isometry2<f64>,
+    pub centre: Point2<f64>,
+    pub bound: f64,
+}
+
+impl Part {
+    pub fn disc(centre: Point2<f64>, radius: f64) -> Part {
+        Part {
+            solid: Solid::Disc(Ball::new(radius)),
+            pose: Isometry2::translation(centre.x, centre.y),
+            centre,
+            bound: radius,
+        }
+    }
+
+    /// A box of full size `size`, turned by `angle` radians about its centre.
+    pub fn cuboid(centre: Point2<f64>, size: Vector2<f64>, angle: f64) -> Part {
+        Part {
+            solid: Solid::Box(Cuboid::new(size / 2.0)),
+            pose: Isometry2::new(centre.coords, angle),
+            centre,
+            bound: size.norm() / 2.0,
+        }
+    }
+
+    pub fn segment(a: Point2<f64>, b: Point2<f64>) -> Part {
+        let centre = nalgebra::center(&a, &b);
+        Part {
+            solid: Solid::Segment(Segment::new(a, b)),
+            pose: Isometry2::identity(),
+            centre,
+            bound: (b - a).norm() / 2.0,
+        }
+    }
+
+    /// A convex polygon from its vertices in counter-clockwise order; `None` if they do
+    /// not make one.
+    pub fn convex(points: &[Point2<f64>]) -> Option<Part> {
+        let n = points.len() as f64;
+        let centre = Point2::from(points.iter().map(|p| p.coords).sum::<Vector2<f64>>() / n);
+        let bound = points
+            .iter()
+            .map(|p| (p - centre).norm())
+            .fold(0.0, f64::max);
+        let poly = ConvexPolygon::from_convex_polyline(points.to_vec())?;
+        Some(Part {
+            solid: Solid::Convex(poly),
+            pose: Isometry2::identity(),
+            centre,
+            bound,
+        })
+    }
+
+    /// Where along `ray` (unit direction) it first meets the solid, up to `max`; 0 when
+    /// the ray starts inside.
+    pub fn cast(&self, ray: &Ray, max: f64) -> Option<f64> {
+        // Cheap rejection against the bounding circle first.
+        let to_centre = self.centre - ray.origin;
+        let along = to_centre.dot(&ray.dir);
+        let off2 = to_centre.norm_squared() - along * along;
+        if off2 > self.bound * self.bound || along + self.bound < 0.0 {
+            return None;
+        }
+        match &self.solid {
+            Solid::Disc(s) => s.cast_ray(&self.pose, ray, max, true),
+            Solid::Box(s) => s.cast_ray(&self.pose, ray, max, true),
+            Solid::Segment(s) => s.cast_ray(&self.pose, ray, max, true),
+            Solid::Convex(s) => s.cast_ray(&self.pose, ray, max, true),
+        }
+    }
+
+    /// The distance from `p` to the solid's surface; 0 inside.
+    pub fn distance(&self, p: &Point2<f64>) -> f64 {
+        match &self.solid {
+            Solid::Disc(s) => ((p - self.centre).norm() - s.radius).max(0.0),
+            Solid::Box(s) => s.distance_to_point(&self.pose, p, true),
+            Solid::Segment(s) => s.distance_to_point(&self.pose, p, true),
+            Solid::Convex(s) => s.distance_to_point(&self.pose, p, true),
+        }
+    }
+
+    /// A lower bound of [`Part::distance`], from the bounding circle.
+    pub fn distance_bound(&self, p: &Point2<f64>) -> f64 {
+        (p - self.centre).norm() - self.bound
+    }
+}
+
+/// Every part of a world: its obstacles' and its walls'.
+#[derive(Debug, Clone, Default)]
+pub struct Scene {
+    pub parts: Vec<Part>,
+}
+
+impl Scene {
+    /// Writes into `out` the parts that may lie within `reach` of `p`.
+    pub fn near(&self, p: &Point2<f64>, reach: f64, out: &mut Vec<u32>) {
+        out.clear();
+        for (i, part) in self.parts.iter().enumerate() {
+            if part.distance_bound(p) <= reach {
+                out.push(i as u32);
+            }
+        }
+    }
+
+    /// The nearest hit of `ray` among `candidates`, or `max` when none is closer.
+    pub fn cast(&self, candidates: &[u32], ray: &Ray, max: f64) -> f64 {
+        let mut best = max;
+        for &i in candidates {
+            if let Some(t) = self.parts[i as usize].cast(ray, best) {
+                best = best.min(t);
+            }
+        }
+        best
+    }
+
+    /// The distance from `p` to the nearest surface of any part (0 inside one).
+    pub fn clearance(&self, p: &Point2<f64>) -> f64 {
+        let mut best = f64::INFINITY;
+        for part in &self.parts {
+            if part.distance_bound(p) < best {
+                best = best.min(part.distance(p));
+            }
+        }
+        best
+    }
+}
+
+/// Splits a simple polygon (either orientation) into convex pieces, each counter-
+/// clockwise: the polygon itself when convex, else triangles by ear clipping.
+pub fn convex_pieces(points: &[Point2<f64>]) -> Vec<Vec<Point2<f64>>> {
+    let mut pts: Vec<Point2<f64>> = points.to_vec();
+    if signed_area(&pts) < 0.0 {
+        pts.reverse();
+    }
+    if is_convex(&pts) {
+        return vec![pts];
+    }
+    let mut out = Vec::new();
+    let mut idx: Vec<usize> = (0..pts.len()).collect();
+    while idx.len() > 3 {
+        let n = idx.len();
+        let ear = (0..n).find(|&i| {
+            let (a, b, c) = (
+                pts[idx[(i + n - 1) % n]],
+                pts[idx[i]],
+                pts[idx[(i + 1) % n]],
+            );
+            cross(a, b, c) > 0.0
+                && idx.iter().all(|&j| {
+                    let p = pts[j];
+                    p == a || p == b || p == c || !in_triangle(p, a, b, c)
+                })
+        });
+        // A simple polygon always has an ear; a degenerate one may not: stop there.
+        let Some(i) = ear else { break };
+        out.push(vec![
+            pts[idx[(i + n - 1) % n]],
+            pts[idx[i]],
+            pts[idx[(i + 1) % n]],
+        ]);
+        idx.remove(i);
+    }
+    if idx.len() == 3 {
+        out.push(idx.iter().map(|&i| pts[i]).collect());
+    }
+    out
+}
+
+/// The signed area: positive for counter-clockwise vertices.
+pub fn signed_area(pts: &[Point2<f64>]) -> f64 {
+    let n = pts.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (pts[i], pts[(i + 1) % n]);
+            a.x * b.y - b.x * a.y
+        })
+        .sum::<f64>()
+        / 2.0
+}
+
+fn cross(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>) -> f64 {
+    (b - a).perp(&(c - b))
+}
+
+fn is_convex(pts: &[Point2<f64>]) -> bool {
+    let n = pts.len();
+    (0..n).all(|i| cross(pts[i], pts[(i + 1) % n], pts[(i + 2) % n]) > 0.0)
+}
+
+fn in_triangle(p: Point2<f64>, a: Point2<f64>, b: Point2<f64>, c: Point2<f64>) -> bool {
+    cross(a, b, p) >= 0.0 && cross(b, c, p) >= 0.0 && cross(c, a, p) >= 0.0
+}
+
+/// Whether two closed segments `ab` and `cd` meet.
+pub fn segments_meet(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>, d: Point2<f64>) -> bool {
+    let o = |p: Point2<f64>, q: Point2<f64>, r: Point2<f64>| (q - p).perp(&(r - p));
+    let on = |p: Point2<f64>, q: Point2<f64>, r: Point2<f64>| {
+        r.x >= p.x.min(q.x) && r.x <= p.x.max(q.x) && r.y >= p.y.min(q.y) && r.y <= p.y.max(q.y)
+    };
+    let (d1, d2, d3, d4) = (o(c, d, a), o(c, d, b), o(a, b, c), o(a, b, d));
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    (d1 == 0.0 && on(c, d, a))
+        || (d2 == 0.0 && on(c, d, b))
+        || (d3 == 0.0 && on(a, b, c))
+        || (d4 == 0.0 && on(a, b, d))
+}
+
+/// Whether a polygon's edges cross one another (other than neighbours at their shared
+/// vertex).
+pub fn self_intersects(pts: &[Point2<f64>]) -> bool {
+    let n = pts.len();
+    for i in 0..n {
+        for j in i + 1..n {
+            if j == i + 1 || (i == 0 && j == n - 1) {
+                continue;
+            }
+            if segments_meet(pts[i], pts[(i + 1) % n], pts[j], pts[(j + 1) % n]) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point2<f64> {
+        Point2::new(x, y)
+    }
+
+    #[test]
+    fn rays_meet_each_kind_of_solid_where_geometry_says() {
+        let ray = Ray::new(p(0.0, 0.0), Vector2::new(1.0, 0.0));
+        let disc = Part::disc(p(2.0, 0.0), 0.5);
+        assert!((disc.cast(&ray, 10.0).unwrap() - 1.5).abs() < 1e-12);
+        let boxed = Part::cuboid(p(3.0, 0.0), Vector2::new(1.0, 4.0), 0.0);
+        assert!((boxed.cast(&ray, 10.0).unwrap() - 2.5).abs() < 1e-12);
+        let seg = Part::segment(p(1.0, -1.0), p(1.0, 1.0));
+        assert!((seg.cast(&ray, 10.0).unwrap() - 1.0).abs() < 1e-12);
+        let tri = Part::convex(&[p(4.0, -1.0), p(5.0, 0.0), p(4.0, 1.0)]).unwrap();
+        assert!((tri.cast(&ray, 10.0).unwrap() - 4.0).abs() < 1e-12);
+        // Out of range, behind, or beside: no hit.
+        assert_eq!(disc.cast(&ray, 1.0), None);
+        assert_eq!(Part::disc(p(-2.0, 0.0), 0.5).cast(&ray, 10.0), None);
+        assert_eq!(Part::disc(p(2.0, 0.6), 0.5).cast(&ray, 10.0), None);
+    }
+
+    #[test]
+    fn clearance_is_the_distance_to_the_nearest_surface() {
+        let scene = Scene {
+            parts: vec![
+                Part::disc(p(2.0, 0.0), 0.5),
+                Part::segment(p(0.0, -1.0), p(3.0, -1.0)),
+            ],
+        };
+        assert!((scene.clearance(&p(0.0, 0.0)) - 1.0).abs() < 1e-12);
+        assert!((scene.clearance(&p(2.0, -0.7)) - 0.2).abs() < 1e-12);
+        assert_eq!(scene.clearance(&p(2.0, 0.1)), 0.0);
+    }
+
+    #[test]
+    fn a_non_convex_polygon_becomes_triangles_of_the_same_area() {
+        // An L shape, clockwise.
+        let l = [
+            p(0.0, 0.0),
+            p(0.0, 2.0),
+            p(1.0, 2.0),
+            p(1.0, 1.0),
+            p(2.0, 1.0),
+            p(2.0, 0.0),
+        ];
+        let pieces = convex_pieces(&l);
+        assert!(pieces.len() > 1);
+        let area: f64 = pieces.iter().map(|t| signed_area(t)).sum();
+        assert!((area - 3.0).abs() < 1e-12, "{area}");
+        assert!(pieces.iter().all(|t| signed_area(t) > 0.0));
+        let square = [p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)];
+        assert_eq!(convex_pieces(&square).len(), 1);
+    }
+
+    #[test]
+    fn a_bow_tie_crosses_itself() {
+        let bow = [p(0.0, 0.0), p(1.0, 1.0), p(1.0, 0.0), p(0.0, 1.0)];
+        assert!(self_intersects(&bow));
+        assert!(!self_intersects(&[p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0)]));
+    }
+}

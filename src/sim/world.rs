@@ -1,0 +1,562 @@
+//! Worlds: the arena, its obstacles, the goal and the starts, read from TOML (schema in
+//! `docs/worlds.md`, version [`WORLD_VERSION`]) or made by a generator.
+
+use std::collections::BTreeMap;
+use std::ops::Range;
+
+use nalgebra::{Point2, Vector2};
+use serde::Deserialize;
+use toml::Spanned;
+
+use super::gen::{self, Family};
+use super::geom::{self, Part, Scene};
+use super::robot::{wrap_deg, Robot, DEFAULT_GROUPS};
+
+/// The schema version this build reads and writes.
+pub const WORLD_VERSION: u32 = 1;
+/// Steps before an episode times out, unless the world says otherwise.
+pub const DEFAULT_MAX_STEPS: u32 = 1000;
+/// The paper's "distance near": an episode arrives within it.
+pub const DEFAULT_ARRIVAL_RADIUS: f64 = 0.3;
+
+/// An obstacle as written.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    Disc {
+        centre: Point2<f64>,
+        radius: f64,
+    },
+    /// `size` is the full width and height; `angle` radians about the centre.
+    Box {
+        centre: Point2<f64>,
+        size: Vector2<f64>,
+        angle: f64,
+    },
+    Segment {
+        from: Point2<f64>,
+        to: Point2<f64>,
+    },
+    Polygon {
+        points: Vec<Point2<f64>>,
+    },
+}
+
+impl Shape {
+    /// The convex parts the shape is made of.
+    fn parts(&self) -> Vec<Part> {
+        match self {
+            Shape::Disc { centre, radius } => vec![Part::disc(*centre, *radius)],
+            Shape::Box {
+                centre,
+                size,
+                angle,
+            } => vec![Part::cuboid(*centre, *size, *angle)],
+            Shape::Segment { from, to } => vec![Part::segment(*from, *to)],
+            Shape::Polygon { points } => geom::convex_pieces(points)
+                .iter()
+                .filter_map(|piece| Part::convex(piece))
+                .collect(),
+        }
+    }
+
+    /// What is wrong with the shape's numbers, if anything.
+    fn problem(&self) -> Option<String> {
+        let finite = |p: &Point2<f64>| p.x.is_finite() && p.y.is_finite();
+        match self {
+            Shape::Disc { centre, radius } => {
+                if !(finite(centre) && radius.is_finite() && *radius > 0.0) {
+                    return Some(format!(
+                        "a disc needs a finite centre and a positive radius, got radius {radius}"
+                    ));
+                }
+            }
+            Shape::Box {
+                centre,
+                size,
+                angle,
+            } => {
+                if !(finite(centre) && angle.is_finite() && size.x > 0.0 && size.y > 0.0) {
+                    return Some(format!(
+                        "a box needs a finite centre and angle and a positive size, got size [{}, {}]",
+                        size.x, size.y
+                    ));
+                }
+            }
+            Shape::Segment { from, to } => {
+                if !finite(from) || !finite(to) || from == to {
+                    return Some("a segment needs two distinct finite end points".into());
+                }
+            }
+            Shape::Polygon { points } => {
+                if points.len() < 3 || !points.iter().all(finite) {
+                    return Some(format!(
+                        "a polygon needs at least 3 finite points, got {}",
+                        points.len()
+                    ));
+                }
+                if geom::signed_area(points).abs() < 1e-12 {
+                    return Some("the polygon has no area".into());
+                }
+                if geom::self_intersects(points) {
+                    return Some("the polygon's edges cross each other".into());
+                }
+            }
+        }
+        None
+    }
+}
+
+/// A start pose: heading in radians, counter-clockwise from +x.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Start {
+    pub position: Point2<f64>,
+    pub heading: f64,
+}
+
+/// A world ready to simulate.
+#[derive(Debug, Clone)]
+pub struct World {
+    pub name: String,
+    /// The arena is `[0, width] × [0, height]`, walled.
+    pub width: f64,
+    pub height: f64,
+    pub obstacles: Vec<Shape>,
+    pub goal: Point2<f64>,
+    pub arrival_radius: f64,
+    pub starts: Vec<Start>,
+    pub max_steps: u32,
+    pub robot: Robot,
+    /// The obstacles' convex parts, then the four walls.
+    pub scene: Scene,
+}
+
+/// The part of a world a problem is about, so that a reader can point at its text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Item {
+    Arena,
+    Goal,
+    Start(usize),
+    Obstacle(usize),
+}
+
+/// A problem with a world's contents.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    pub item: Item,
+    pub message: String,
+}
+
+impl World {
+    /// Checks the contents and builds the scene.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        name: String,
+        (width, height): (f64, f64),
+        obstacles: Vec<Shape>,
+        goal: Point2<f64>,
+        arrival_radius: f64,
+        starts: Vec<Start>,
+        max_steps: u32,
+        robot: Robot,
+    ) -> Result<World, Problem> {
+        let problem = |item, message: String| Err(Problem { item, message });
+        if !(width.is_finite() && height.is_finite() && width > 0.0 && height > 0.0) {
+            return problem(
+                Item::Arena,
+                format!("the arena needs a positive width and height, got {width} × {height}"),
+            );
+        }
+        let mut scene = Scene::default();
+        for (i, shape) in obstacles.iter().enumerate() {
+            if let Some(message) = shape.problem() {
+                return problem(Item::Obstacle(i), format!("obstacle {i}: {message}"));
+            }
+            scene.parts.extend(shape.parts());
+        }
+        let corners = [
+            Point2::new(0.0, 0.0),
+            Point2::new(width, 0.0),
+            Point2::new(width, height),
+            Point2::new(0.0, height),
+        ];
+        for i in 0..4 {
+            scene
+                .parts
+                .push(Part::segment(corners[i], corners[(i + 1) % 4]));
+        }
+        let inside = |p: &Point2<f64>| p.x > 0.0 && p.x < width && p.y > 0.0 && p.y < height;
+        if !(goal.x.is_finite() && goal.y.is_finite() && inside(&goal)) {
+            return problem(
+                Item::Goal,
+                format!("the goal ({}, {}) is outside the arena", goal.x, goal.y),
+            );
+        }
+        if !(arrival_radius.is_finite() && arrival_radius > 0.0) {
+            return problem(
+                Item::Goal,
+                format!("the arrival radius must be positive, got {arrival_radius}"),
+            );
+        }
+        if scene.clearance(&goal) == 0.0 {
+            return problem(
+                Item::Goal,
+                format!("the goal ({}, {}) lies inside an obstacle", goal.x, goal.y),
+            );
+        }
+        if starts.is_empty() {
+            return problem(Item::Arena, "the world has no [[start]]".into());
+        }
+        for (i, s) in starts.iter().enumerate() {
+            let p = s.position;
+            if !(p.x.is_finite() && p.y.is_finite() && s.heading.is_finite() && inside(&p)) {
+                return problem(
+                    Item::Start(i),
+                    format!("start {i} at ({}, {}) is outside the arena", p.x, p.y),
+                );
+            }
+            let c = scene.clearance(&p);
+            if c <= robot.radius {
+                return problem(
+                    Item::Start(i),
+                    format!(
+                        "start {i} at ({}, {}) puts the robot (radius {} m) inside an obstacle or wall: its centre is {:.3} m from the nearest surface",
+                        p.x, p.y, robot.radius, c
+                    ),
+                );
+            }
+        }
+        if max_steps == 0 {
+            return problem(Item::Arena, "max_steps must be at least 1".into());
+        }
+        Ok(World {
+            name,
+            width,
+            height,
+            obstacles,
+            goal,
+            arrival_radius,
+            starts,
+            max_steps,
+            robot,
+            scene,
+        })
+    }
+}
+
+/// A world file's problem at byte `offset` of its text.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Error {
+    pub offset: usize,
+    pub message: String,
+}
+
+impl Error {
+    /// `path:line:col: error: message`, lines and character columns from 1.
+    pub fn render(&self, path: &str, text: &str) -> String {
+        let file = crate::source::SourceFile::new(path, text);
+        let (line, col) = file.line_col(self.offset);
+        format!("{path}:{line}:{col}: error: {}", self.message)
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WorldFile {
+    version: Spanned<u32>,
+    name: Option<String>,
+    arena: Option<Spanned<ArenaSpec>>,
+    goal: Option<Spanned<GoalSpec>>,
+    #[serde(default)]
+    start: Vec<Spanned<StartSpec>>,
+    #[serde(default)]
+    obstacle: Vec<Spanned<ObstacleSpec>>,
+    max_steps: Option<u32>,
+    robot: Option<Spanned<RobotSpec>>,
+    generate: Option<Spanned<GenerateSpec>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ArenaSpec {
+    width: f64,
+    height: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GoalSpec {
+    position: [f64; 2],
+    radius: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StartSpec {
+    position: [f64; 2],
+    /// Degrees, counter-clockwise from +x.
+    #[serde(default)]
+    heading: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+enum ObstacleSpec {
+    Disc {
+        center: [f64; 2],
+        radius: f64,
+    },
+    Box {
+        center: [f64; 2],
+        size: [f64; 2],
+        #[serde(default)]
+        angle: f64,
+    },
+    Segment {
+        from: [f64; 2],
+        to: [f64; 2],
+    },
+    Polygon {
+        points: Vec<[f64; 2]>,
+    },
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RobotSpec {
+    radius: Option<f64>,
+    max_speed: Option<f64>,
+    max_turn_rate: Option<f64>,
+    max_accel: Option<f64>,
+    sensor_range: Option<[f64; 2]>,
+    noise: Option<f64>,
+    dropout: Option<f64>,
+    /// Group name → ray bearings in degrees.
+    groups: Option<BTreeMap<String, Vec<f64>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct GenerateSpec {
+    family: String,
+    #[serde(default)]
+    seed: u64,
+    obstacles: Option<u32>,
+    starts: Option<u32>,
+}
+
+fn pt(p: [f64; 2]) -> Point2<f64> {
+    Point2::new(p[0], p[1])
+}
+
+impl ObstacleSpec {
+    fn shape(&self) -> Shape {
+        match self {
+            ObstacleSpec::Disc { center, radius } => Shape::Disc {
+                centre: pt(*center),
+                radius: *radius,
+            },
+            ObstacleSpec::Box {
+                center,
+                size,
+                angle,
+            } => Shape::Box {
+                centre: pt(*center),
+                size: Vector2::new(size[0], size[1]),
+                angle: angle.to_radians(),
+            },
+            ObstacleSpec::Segment { from, to } => Shape::Segment {
+                from: pt(*from),
+                to: pt(*to),
+            },
+            ObstacleSpec::Polygon { points } => Shape::Polygon {
+                points: points.iter().map(|p| pt(*p)).collect(),
+            },
+        }
+    }
+}
+
+impl RobotSpec {
+    fn robot(&self) -> Result<Robot, String> {
+        let mut robot = match &self.groups {
+            None => Robot::default(),
+            Some(groups) => {
+                // The six standard groups first, in their order, then any others.
+                let mut ordered: Vec<(String, Vec<f64>)> = Vec::new();
+                for (name, _) in DEFAULT_GROUPS {
+                    if let Some(b) = groups.get(*name) {
+                        ordered.push((name.to_string(), b.clone()));
+                    }
+                }
+                for (name, b) in groups {
+                    if !DEFAULT_GROUPS.iter().any(|(n, _)| n == name) {
+                        ordered.push((name.clone(), b.clone()));
+                    }
+                }
+                for (name, b) in &ordered {
+                    if b.is_empty() || b.iter().any(|x| !x.is_finite()) {
+                        return Err(format!(
+                            "sensor group `{name}` needs at least one finite bearing"
+                        ));
+                    }
+                }
+                Robot::with_groups(&ordered)
+            }
+        };
+        let positive = |what: &str, v: Option<f64>, into: &mut f64| -> Result<(), String> {
+            if let Some(v) = v {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(format!("`{what}` must be positive, got {v}"));
+                }
+                *into = v;
+            }
+            Ok(())
+        };
+        positive("radius", self.radius, &mut robot.radius)?;
+        positive("max_speed", self.max_speed, &mut robot.max_speed)?;
+        positive(
+            "max_turn_rate",
+            self.max_turn_rate,
+            &mut robot.max_turn_rate,
+        )?;
+        if let Some(a) = self.max_accel {
+            let mut v = 0.0;
+            positive("max_accel", Some(a), &mut v)?;
+            robot.max_accel = Some(v);
+        }
+        if let Some([lo, hi]) = self.sensor_range {
+            if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi) {
+                return Err(format!(
+                    "`sensor_range` must be [low, high] with 0 ≤ low < high, got [{lo}, {hi}]"
+                ));
+            }
+            robot.range = (lo, hi);
+        }
+        if let Some(n) = self.noise {
+            if !(n.is_finite() && n >= 0.0) {
+                return Err(format!("`noise` must be 0 or more, got {n}"));
+            }
+            robot.noise = n;
+        }
+        if let Some(d) = self.dropout {
+            if !(0.0..=1.0).contains(&d) {
+                return Err(format!("`dropout` must be between 0 and 1, got {d}"));
+            }
+            robot.dropout = d;
+        }
+        Ok(robot)
+    }
+}
+
+/// Reads a world from its TOML text.
+pub fn parse(text: &str) -> Result<World, Error> {
+    let file: WorldFile = toml::from_str(text).map_err(|e| Error {
+        offset: e.span().map(|s| s.start).unwrap_or(0),
+        message: e.message().trim_end().replace('\n', "; "),
+    })?;
+    let at = |span: Range<usize>, message: String| Error {
+        offset: span.start,
+        message,
+    };
+    if *file.version.get_ref() != WORLD_VERSION {
+        return Err(at(
+            file.version.span(),
+            format!(
+                "world schema version {} is not known to this fzc, which reads version {WORLD_VERSION}",
+                file.version.get_ref()
+            ),
+        ));
+    }
+    let robot = match &file.robot {
+        Some(r) => r
+            .get_ref()
+            .robot()
+            .map_err(|m| at(r.span(), format!("robot: {m}")))?,
+        None => Robot::default(),
+    };
+    let max_steps = file.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
+    let name = file.name.clone().unwrap_or_default();
+    let spans = Spans::of(&file);
+    let built = match &file.generate {
+        Some(g) => {
+            if file.goal.is_some() || !file.start.is_empty() || !file.obstacle.is_empty() {
+                return Err(at(
+                    g.span(),
+                    "a generated world takes no [goal], [[start]] or [[obstacle]] of its own"
+                        .into(),
+                ));
+            }
+            let spec = g.get_ref();
+            let family =
+                Family::parse(&spec.family, spec.obstacles).map_err(|m| at(g.span(), m))?;
+            let size = file
+                .arena
+                .as_ref()
+                .map(|a| (a.get_ref().width, a.get_ref().height));
+            let params = gen::Params {
+                family,
+                seed: spec.seed,
+                starts: spec.starts.unwrap_or(1),
+                size,
+                max_steps,
+                robot: robot.clone(),
+            };
+            gen::generate(&params).map_err(|m| at(g.span(), m))?
+        }
+        None => {
+            let arena = file.arena.as_ref().ok_or_else(|| Error {
+                offset: 0,
+                message: "the world has no [arena] (width and height, in m)".into(),
+            })?;
+            let goal = file.goal.as_ref().ok_or_else(|| Error {
+                offset: 0,
+                message: "the world has no [goal] (position, and optionally radius, in m)".into(),
+            })?;
+            World::new(
+                name.clone(),
+                (arena.get_ref().width, arena.get_ref().height),
+                file.obstacle.iter().map(|o| o.get_ref().shape()).collect(),
+                pt(goal.get_ref().position),
+                goal.get_ref().radius.unwrap_or(DEFAULT_ARRIVAL_RADIUS),
+                file.start
+                    .iter()
+                    .map(|s| Start {
+                        position: pt(s.get_ref().position),
+                        heading: wrap_deg(s.get_ref().heading).to_radians(),
+                    })
+                    .collect(),
+                max_steps,
+                robot,
+            )
+            .map_err(|p| at(spans.of_item(p.item), p.message))?
+        }
+    };
+    Ok(World { name, ..built })
+}
+
+/// Where each item of a world file was written.
+struct Spans {
+    arena: Range<usize>,
+    goal: Range<usize>,
+    starts: Vec<Range<usize>>,
+    obstacles: Vec<Range<usize>>,
+}
+
+impl Spans {
+    fn of(file: &WorldFile) -> Spans {
+        Spans {
+            arena: file.arena.as_ref().map(|a| a.span()).unwrap_or(0..0),
+            goal: file.goal.as_ref().map(|g| g.span()).unwrap_or(0..0),
+            starts: file.start.iter().map(|s| s.span()).collect(),
+            obstacles: file.obstacle.iter().map(|o| o.span()).collect(),
+        }
+    }
+
+    fn of_item(&self, item: Item) -> Range<usize> {
+        match item {
+            Item::Arena => self.arena.clone(),
+            Item::Goal => self.goal.clone(),
+            Item::Start(i) => self.starts.get(i).cloned().unwrap_or(0..0),
+            Item::Obstacle(i) => self.obstacles.get(i).cloned().unwrap_or(0..0),
+        }
+    }
+}
