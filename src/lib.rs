@@ -9,6 +9,7 @@ pub mod cli;
 pub mod codes;
 mod compile;
 pub mod diag;
+pub mod embedded;
 pub mod eval;
 pub mod fld;
 pub mod interop;

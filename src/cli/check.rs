@@ -2,6 +2,7 @@
 
 use super::{out, FsLoader};
 use crate::check::check_file;
+use crate::check::Loader;
 use crate::diag::{self, Severity};
 
 pub(super) fn run(files: &[String], deny_warnings: bool, json: bool, color: bool) -> u8 {
@@ -9,6 +10,14 @@ pub(super) fn run(files: &[String], deny_warnings: bool, json: bool, color: bool
     let mut io_failed = false;
     let (mut errors, mut warnings) = (0usize, 0usize);
     for path in files {
+        if path.ends_with(".toml") {
+            match check_world(path, &mut loader, json) {
+                WorldCheck::Clean => {}
+                WorldCheck::Invalid => errors += 1,
+                WorldCheck::Unreadable => io_failed = true,
+            }
+            continue;
+        }
         let checked = match check_file(path, &mut loader) {
             Ok(c) => c,
             Err(reason) => {
@@ -52,4 +61,54 @@ pub(super) fn run(files: &[String], deny_warnings: bool, json: bool, color: bool
     } else {
         0
     }
+}
+
+enum WorldCheck {
+    Clean,
+    Invalid,
+    Unreadable,
+}
+
+/// Checks a world file: one line `path:line:col: error: …` (or one JSON object) for
+/// its first problem.
+fn check_world(path: &str, loader: &mut FsLoader, json: bool) -> WorldCheck {
+    let bytes = match loader.read(path) {
+        Ok(b) => b,
+        Err(reason) => {
+            eprintln!("error: cannot read \"{path}\": {reason}");
+            return WorldCheck::Unreadable;
+        }
+    };
+    let (text, error) = match String::from_utf8(bytes) {
+        Ok(text) => {
+            let error = crate::sim::world::parse(&text).err();
+            (text, error)
+        }
+        Err(_) => (
+            String::new(),
+            Some(crate::sim::world::Error {
+                offset: 0,
+                message: "the world file is not valid UTF-8".into(),
+            }),
+        ),
+    };
+    let Some(e) = error else {
+        return WorldCheck::Clean;
+    };
+    if json {
+        let (line, column) = crate::source::SourceFile::new(path, text.as_str()).line_col(e.offset);
+        let obj = serde_json::json!({
+            "severity": "error",
+            "code": null,
+            "message": e.message,
+            "file": path,
+            "line": line,
+            "column": column,
+            "labels": [],
+        });
+        out(&format!("{obj}\n"));
+    } else {
+        eprintln!("{}", e.render(path, &text));
+    }
+    WorldCheck::Invalid
 }

@@ -57,7 +57,7 @@ enum PlanFormat {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Check .fz and .fll files (and the modules and behaviours they name) for errors and warnings.
+    /// Check .fz and .fll files (and the modules and behaviours they name), and world .toml files.
     Check {
         /// Files to check; `-` reads standard input.
         #[arg(required = true)]

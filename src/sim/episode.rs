@@ -277,15 +277,17 @@ impl<'w> Sim<'w> {
                 .drive(&mut self.sensed.state, act.steering, act.velocity);
             runner.end_step();
             steps += 1;
-            let clearance = w.scene.clearance(&self.sensed.state.position) - w.robot.radius;
+            self.sense(rng);
+            let clearance =
+                w.scene
+                    .clearance_near(&self.sensed.state.position, &self.near, w.robot.reach())
+                    - w.robot.radius;
             if clearance <= 0.0 {
                 min_clearance = 0.0;
                 outcome = Outcome::Collided;
-                self.sense(rng);
                 break;
             }
             min_clearance = min_clearance.min(clearance);
-            self.sense(rng);
         }
         if outcome == Outcome::Timeout && self.sensed.distance() <= w.arrival_radius {
             outcome = Outcome::Arrived;

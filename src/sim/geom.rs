@@ -85,7 +85,7 @@ impl Part {
         match &self.solid {
             Solid::Disc(s) => s.cast_ray(&self.pose, ray, max, true),
             Solid::Box(s) => s.cast_ray(&self.pose, ray, max, true),
-            Solid::Segment(s) => s.cast_ray(&self.pose, ray, max, true),
+            Solid::Segment(s) => cast_segment(s, ray, max),
             Solid::Convex(s) => s.cast_ray(&self.pose, ray, max, true),
         }
     }
@@ -104,6 +104,30 @@ impl Part {
     pub fn distance_bound(&self, p: &Point2<f64>) -> f64 {
         (p - self.centre).norm() - self.bound
     }
+}
+
+/// A ray against a segment in closed form (parry's general support-map cast is several
+/// times slower for the long walls every step meets).
+fn cast_segment(s: &Segment, ray: &Ray, max: f64) -> Option<f64> {
+    let e = s.b - s.a;
+    let denom = ray.dir.perp(&e);
+    let w = s.a - ray.origin;
+    if denom.abs() < 1e-15 {
+        // Parallel: a hit only if the ray runs along the segment.
+        if w.perp(&ray.dir).abs() > 1e-12 {
+            return None;
+        }
+        let (ta, tb) = (w.dot(&ray.dir), (s.b - ray.origin).dot(&ray.dir));
+        let (lo, hi) = (ta.min(tb), ta.max(tb));
+        if hi < 0.0 {
+            return None;
+        }
+        let t = lo.max(0.0);
+        return (t <= max).then_some(t);
+    }
+    let t = w.perp(&e) / denom;
+    let u = w.perp(&ray.dir) / denom;
+    (t >= 0.0 && t <= max && (0.0..=1.0).contains(&u)).then_some(t)
 }
 
 /// Every part of a world: its obstacles' and its walls'.
@@ -132,6 +156,20 @@ impl Scene {
             }
         }
         best
+    }
+
+    /// [`Scene::clearance`] knowing `near`, the parts within `reach` of `p` by
+    /// [`Scene::near`]: exact, and cheaper whenever something lies within reach.
+    pub fn clearance_near(&self, p: &Point2<f64>, near: &[u32], reach: f64) -> f64 {
+        let best = near
+            .iter()
+            .map(|&i| self.parts[i as usize].distance(p))
+            .fold(f64::INFINITY, f64::min);
+        if best <= reach {
+            best
+        } else {
+            self.clearance(p)
+        }
     }
 
     /// The distance from `p` to the nearest surface of any part (0 inside one).
@@ -264,6 +302,25 @@ mod tests {
         assert!((boxed.cast(&ray, 10.0).unwrap() - 2.5).abs() < 1e-12);
         let seg = Part::segment(p(1.0, -1.0), p(1.0, 1.0));
         assert!((seg.cast(&ray, 10.0).unwrap() - 1.0).abs() < 1e-12);
+        // Along a segment, from before it and from on it; and past its end.
+        let along = Part::segment(p(2.0, 0.0), p(4.0, 0.0));
+        assert!((along.cast(&ray, 10.0).unwrap() - 2.0).abs() < 1e-12);
+        let on = Ray::new(p(3.0, 0.0), Vector2::new(1.0, 0.0));
+        assert_eq!(along.cast(&on, 10.0), Some(0.0));
+        let past = Ray::new(p(0.0, 1.5), Vector2::new(1.0, 0.0));
+        assert_eq!(seg.cast(&past, 10.0), None);
+        // The closed form agrees with parry's cast on slanted segments.
+        let slanted = Segment::new(p(1.0, -2.0), p(3.0, 1.0));
+        for k in 0..20 {
+            let a = -1.0 + 0.1 * k as f64;
+            let r = Ray::new(p(0.0, 0.0), Vector2::new(a.cos(), a.sin()));
+            let ours = cast_segment(&slanted, &r, 10.0);
+            let parry = slanted.cast_ray(&Isometry2::identity(), &r, 10.0, true);
+            match (ours, parry) {
+                (Some(x), Some(y)) => assert!((x - y).abs() < 1e-9, "{a}: {x} {y}"),
+                (x, y) => assert_eq!(x.is_some(), y.is_some(), "{a}"),
+            }
+        }
         let tri = Part::convex(&[p(4.0, -1.0), p(5.0, 0.0), p(4.0, 1.0)]).unwrap();
         assert!((tri.cast(&ray, 10.0).unwrap() - 4.0).abs() < 1e-12);
         // Out of range, behind, or beside: no hit.

@@ -50,6 +50,8 @@ pub struct Robot {
     pub dropout: f64,
     /// Ray bearings, degrees, + = left.
     pub rays: Vec<f64>,
+    /// Each ray's (sin, cos) of its bearing.
+    ray_dirs: Vec<(f64, f64)>,
     pub groups: Vec<Group>,
 }
 
@@ -95,9 +97,15 @@ impl Robot {
             range: (0.10, 0.80),
             noise: 0.0,
             dropout: 0.0,
+            ray_dirs: rays.iter().map(|b| b.to_radians().sin_cos()).collect(),
             rays,
             groups,
         }
+    }
+
+    /// How far from the centre a ray can see: the parts [`Robot::sense`] considers.
+    pub fn reach(&self) -> f64 {
+        self.radius + self.range.1
     }
 
     pub fn group_named(&self, name: &str) -> Option<usize> {
@@ -134,10 +142,10 @@ impl Robot {
         groups: &mut [f64],
     ) {
         let (lo, hi) = self.range;
-        scene.near(&state.position, self.radius + hi, near);
-        for (reading, bearing) in rays.iter_mut().zip(&self.rays) {
-            let a = state.theta + bearing.to_radians();
-            let dir = Vector2::new(a.cos(), a.sin());
+        scene.near(&state.position, self.reach(), near);
+        let (s, c) = state.theta.sin_cos();
+        for (reading, &(bs, bc)) in rays.iter_mut().zip(&self.ray_dirs) {
+            let dir = Vector2::new(c * bc - s * bs, s * bc + c * bs);
             let ray = Ray::new(state.position + dir * self.radius, dir);
             let mut r = scene.cast(near, &ray, hi);
             if self.noise > 0.0 {

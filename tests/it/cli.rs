@@ -3,16 +3,7 @@
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
-use crate::support::root;
-
-fn fzc(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fzc"))
-        .args(args)
-        .current_dir(root())
-        .env_remove("NO_COLOR")
-        .output()
-        .expect("fzc runs")
-}
+use crate::support::{code, fzc, root};
 
 fn fzc_stdin(args: &[&str], input: &[u8]) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_fzc"))
@@ -25,10 +16,6 @@ fn fzc_stdin(args: &[&str], input: &[u8]) -> Output {
         .expect("fzc runs");
     child.stdin.take().unwrap().write_all(input).unwrap();
     child.wait_with_output().unwrap()
-}
-
-fn code(o: &Output) -> i32 {
-    o.status.code().expect("fzc exits, not killed")
 }
 
 fn stderr(o: &Output) -> String {

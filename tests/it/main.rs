@@ -10,4 +10,5 @@ mod interop;
 mod mutate;
 mod plans;
 mod rules;
+mod sim;
 mod support;

@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests.
 
 use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 use fzc::check::{check_file, Checked, Loader};
 
@@ -44,4 +45,19 @@ pub fn fz_files(dir: &str) -> Vec<String> {
         .collect();
     v.sort();
     v
+}
+
+/// Runs the `fzc` binary in the crate root.
+pub fn fzc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fzc"))
+        .args(args)
+        .current_dir(root())
+        .env_remove("NO_COLOR")
+        .output()
+        .expect("fzc runs")
+}
+
+/// The exit code of a finished `fzc`.
+pub fn code(o: &Output) -> i32 {
+    o.status.code().expect("fzc exits, not killed")
 }

@@ -1,0 +1,35 @@
+//! One simulation step in the crowded world (15 rays among its 19 obstacles and 4 walls,
+//! the supervisor's plan, the chosen behaviour's plan, kinematics), timed over whole
+//! episodes: criterion reports the time per step through its throughput.
+#![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+
+use fzc::sim::{self, Runner, Sim, Supervised};
+
+fn steps(c: &mut Criterion) {
+    let world = sim::world::parse(fzc::embedded::world("fig10_crowded.toml").unwrap()).unwrap();
+    let compiled = fzc::compile("rules/supervisor.fz", &mut fzc::embedded::rules_loader())
+        .expect("supervisor.fz compiles");
+    let rig = sim::supervisor_rig("rules/supervisor.fz", compiled, &world.robot).unwrap();
+    let mut runner = Runner::new(&rig);
+    let mut s = Sim::new(&world);
+    let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
+    let mut rng = sim::episode_rng(0, 0);
+    let total: u64 = (0..world.starts.len())
+        .map(|i| s.run(i, &mut runner, &mut pilot, &mut rng, false).steps as u64)
+        .sum();
+    let mut g = c.benchmark_group("sim");
+    g.throughput(Throughput::Elements(total));
+    g.bench_function("fig10_crowded supervised, both starts", |b| {
+        b.iter(|| {
+            (0..world.starts.len())
+                .map(|i| s.run(i, &mut runner, &mut pilot, &mut rng, false).steps)
+                .sum::<u32>()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, steps);
+criterion_main!(benches);

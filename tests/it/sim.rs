@@ -1,0 +1,287 @@
+//! The simulator: the shipped worlds and what the paper's figures show, determinism,
+//! malformed worlds and plans that do not fit the robot.
+
+use fzc::sim::{self, episode, Episode, Fixed, Outcome, Pilot, Rig, Runner, Sim, Supervised};
+
+use crate::support::{code, fzc, root, DiskLoader};
+
+fn world(name: &str) -> sim::World {
+    let text = std::fs::read_to_string(root().join("examples/worlds").join(name)).unwrap();
+    sim::world::parse(&text).unwrap_or_else(|e| panic!("{}", e.render(name, &text)))
+}
+
+fn compiled(path: &str) -> fzc::Compiled {
+    fzc::compile(path, &mut DiskLoader).unwrap_or_else(|_| panic!("{path} compiles"))
+}
+
+fn supervisor(w: &sim::World) -> Rig {
+    sim::supervisor_rig(
+        "rules/supervisor.fz",
+        compiled("rules/supervisor.fz"),
+        &w.robot,
+    )
+    .unwrap()
+}
+
+/// Every start of `w` under `pilot`.
+fn run_all(w: &sim::World, rig: &Rig, pilot: &mut dyn Pilot, seed: u64) -> Vec<Episode> {
+    let mut runner = Runner::new(rig);
+    let mut s = Sim::new(w);
+    (0..w.starts.len())
+        .map(|i| s.run(i, &mut runner, pilot, &mut sim::episode_rng(seed, i), true))
+        .collect()
+}
+
+fn assert_all_arrive(episodes: &[Episode], what: &str) {
+    for e in episodes {
+        assert_eq!(
+            e.outcome,
+            Outcome::Arrived,
+            "{what}: {}",
+            episode::summary_line(e)
+        );
+        assert!(
+            e.min_clearance > 0.0,
+            "{what}: {}",
+            episode::summary_line(e)
+        );
+    }
+}
+
+#[test]
+fn goal_reaching_alone_arrives_from_every_start_of_fig4() {
+    let w = world("fig4_goal.toml");
+    assert!(w.starts.len() >= 6 && w.obstacles.is_empty());
+    let headings: std::collections::BTreeSet<i64> = w
+        .starts
+        .iter()
+        .map(|s| s.heading.to_degrees().round() as i64)
+        .collect();
+    assert!(headings.len() >= 6, "different headings: {headings:?}");
+    let rig = sim::behaviour_rig("rules/goal.fz", compiled("rules/goal.fz"), &w.robot).unwrap();
+    let episodes = run_all(&w, &rig, &mut Fixed(0), 0);
+    assert_all_arrive(&episodes, "fig4");
+    for e in &episodes {
+        // Nothing in the way: the path is not much longer than the straight line.
+        let straight = (w.goal - w.starts[e.start].position).norm() - w.arrival_radius;
+        assert!(
+            e.path_length < straight + 0.5,
+            "{}",
+            episode::summary_line(e)
+        );
+    }
+}
+
+#[test]
+fn the_supervisor_passes_the_wall_the_trap_and_the_crowded_room() {
+    for name in ["fig5_wall.toml", "fig6_utrap.toml", "fig10_crowded.toml"] {
+        let w = world(name);
+        let rig = supervisor(&w);
+        let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
+        let episodes = run_all(&w, &rig, &mut pilot, 0);
+        assert_all_arrive(&episodes, name);
+        let used = |b: &str| {
+            episodes
+                .iter()
+                .flat_map(|e| &e.rows)
+                .filter(|r| rig.behaviour_names().nth(r.choice) == Some(b))
+                .count()
+        };
+        match name {
+            "fig5_wall.toml" => assert!(used("wall_following") > 20, "follows the wall"),
+            "fig6_utrap.toml" => assert!(used("wall_following") > 20, "follows the trap out"),
+            _ => assert!(used("emergency") > 0, "start 1 is an emergency"),
+        }
+    }
+}
+
+#[test]
+fn without_wall_following_the_supervisor_never_picks_it() {
+    let w = world("fig5_wall.toml");
+    let rig = supervisor(&w);
+    let wf = rig.behaviour_named("wall_following").unwrap();
+    let mut allowed = vec![true; rig.behaviour_count()];
+    allowed[wf] = false;
+    let episodes = run_all(&w, &rig, &mut Supervised::new(allowed), 0);
+    assert!(episodes[0].rows.iter().all(|r| r.choice != wf));
+}
+
+#[test]
+fn the_same_seed_gives_the_same_bytes_and_another_seed_does_not() {
+    let mut w = world("fig10_crowded.toml");
+    w.robot.noise = 0.01;
+    w.robot.dropout = 0.05;
+    let rig = supervisor(&w);
+    let csv = |seed| -> Vec<String> {
+        let mut p = Supervised::new(vec![true; 4]);
+        run_all(&w, &rig, &mut p, seed)
+            .iter()
+            .map(episode::to_csv)
+            .collect()
+    };
+    let a = csv(7);
+    assert_eq!(a, csv(7));
+    assert_ne!(a, csv(8));
+}
+
+#[test]
+fn fzc_sim_prints_a_line_per_start_and_writes_its_files() {
+    let dir = std::env::temp_dir().join(format!("fzc-sim-{}", std::process::id()));
+    let run = |out: &str| {
+        fzc(&[
+            "sim",
+            "examples/worlds/fig10_crowded.toml",
+            "--supervisor",
+            "rules/supervisor.fz",
+            "--out",
+            out,
+        ])
+    };
+    let (a, b) = (dir.join("a"), dir.join("b"));
+    let o = run(a.to_str().unwrap());
+    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8(o.stdout).unwrap();
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines.len(), 2);
+    for (i, l) in lines.iter().enumerate() {
+        let prefix = format!("start {i}: arrived steps=");
+        assert!(l.starts_with(&prefix), "{l}");
+        assert!(l.contains(" path=") && l.ends_with(" m"), "{l}");
+    }
+    assert_eq!(code(&run(b.to_str().unwrap())), 0);
+    for f in ["start_0.csv", "start_1.csv", "world.svg"] {
+        let (x, y) = (
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+        );
+        assert!(x == y, "{f} differs between two runs");
+    }
+    let csv = std::fs::read_to_string(a.join("start_0.csv")).unwrap();
+    assert!(csv.starts_with("step,t,x,y,theta,behaviour,steering,velocity,FL,FR,LU,RU,LD,RD\n"));
+    let svg = std::fs::read_to_string(a.join("world.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("wall_following"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn fzc_sim_refuses_what_does_not_fit() {
+    let w = "examples/worlds/fig5_wall.toml";
+    let o = fzc(&[
+        "sim",
+        w,
+        "--supervisor",
+        "rules/supervisor.fz",
+        "--without",
+        "walls",
+    ]);
+    assert_eq!(code(&o), 2);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("wall_following"));
+    let o = fzc(&["sim", w, "--behaviour", "rules/goal.fz", "--start", "3"]);
+    assert_eq!(code(&o), 2);
+    let o = fzc(&["sim", w, "--behaviour", "rules/supervisor.fz"]);
+    assert_eq!(code(&o), 1);
+    let o = fzc(&[
+        "sim",
+        "examples/worlds/missing.toml",
+        "--behaviour",
+        "rules/goal.fz",
+    ]);
+    assert_eq!(code(&o), 2);
+}
+
+#[test]
+fn malformed_worlds_are_errors_at_their_line() {
+    let text = std::fs::read_to_string(root().join("examples/worlds/fig6_utrap.toml")).unwrap();
+    // Cut inside an obstacle table.
+    let cut = &text[..text.find("size = [2.0").unwrap() + 8];
+    let e = sim::world::parse(cut).unwrap_err();
+    let line = e.render("fig6_utrap.toml", cut);
+    assert!(line.starts_with("fig6_utrap.toml:"), "{line}");
+    assert!(line.contains(": error: "), "{line}");
+    // A start inside an obstacle names the start and its line.
+    let inside = text.replace("position = [1.5, 5.0]", "position = [6.0, 5.0]");
+    let e = sim::world::parse(&inside).unwrap_err();
+    let at = inside.find("[[start]]").unwrap();
+    assert_eq!(e.offset, at, "{}", e.message);
+    assert!(e.message.contains("start 0"), "{}", e.message);
+    for (bad, says) in [
+        (text.replace("version = 1", "version = 9"), "version"),
+        (text.replace("kind = \"box\"", "kind = \"blob\""), "blob"),
+        (text.replace("[goal]", "[goal]\nradius = -1"), "radius"),
+        (
+            text.replace("size = [2.0, 0.2]", "size = [2.0, 0.0]"),
+            "size",
+        ),
+        (format!("{text}\n[robot]\ndropout = 2\n"), "dropout"),
+    ] {
+        let e = sim::world::parse(&bad).unwrap_err();
+        assert!(e.message.contains(says), "{says}: {}", e.message);
+    }
+    let o = fzc(&[
+        "check",
+        "examples/worlds/fig6_utrap.toml",
+        "examples/worlds/fig4_goal.toml",
+    ]);
+    assert_eq!(code(&o), 0);
+}
+
+#[test]
+fn a_generated_world_is_read_from_its_generate_table() {
+    let w =
+        sim::world::parse("version = 1\n[generate]\nfamily = \"u_trap\"\nseed = 4\nstarts = 3\n")
+            .unwrap();
+    assert_eq!(w.starts.len(), 3);
+    assert_eq!(w.obstacles.len(), 3);
+    let e = sim::world::parse("version = 1\n[generate]\nfamily = \"cave\"\n").unwrap_err();
+    assert!(e.message.contains("random_field"), "{}", e.message);
+}
+
+#[test]
+fn plans_that_do_not_fit_the_robot_fail_when_bound() {
+    let robot = sim::Robot::default();
+    let bind = |text: &str| {
+        let loader = &mut fzc::check::MemoryLoader::new().with("b.fz", text);
+        let c = fzc::compile("b.fz", loader).expect("compiles");
+        sim::behaviour_rig("b.fz", c, &robot).map(|_| ())
+    };
+    let motion =
+        "output steering: -45 .. 45 deg { L = triangle(0, 45, 45) R = triangle(-45, -45, 0) }\n\
+                  output velocity: 0 .. 0.5 m/s { S = triangle(0, 0.2, 0.5) }\n";
+    let ok = format!("behaviour b\ninput distance: 0 .. 10 m {{ far = ramp(0, 10) }}\n{motion}rules {{ if distance is far then steering is L and velocity is S }}\n");
+    assert_eq!(bind(&ok), Ok(()));
+    let unknown = ok.replace("distance", "altitude");
+    let e = bind(&unknown).unwrap_err();
+    assert!(e.contains("`altitude` is not a robot signal"), "{e}");
+    let no_velocity = format!(
+        "behaviour b\ninput distance: 0 .. 10 m {{ far = ramp(0, 10) }}\n{}rules {{ if distance is far then steering is L }}\n",
+        motion.lines().next().unwrap().to_string() + "\n"
+    );
+    let e = bind(&no_velocity).unwrap_err();
+    assert!(e.contains("no output `velocity`"), "{e}");
+    let metres = ok.replace("-45 .. 45 deg", "-45 .. 45 m");
+    let e = bind(&metres).unwrap_err();
+    assert!(e.contains("steering"), "{e}");
+}
+
+#[test]
+fn every_shipped_rule_file_and_world_is_embedded() {
+    use fzc::embedded::{RULES, WORLDS};
+    for (dir, list, ext) in [
+        ("rules", RULES, ".fz"),
+        ("examples/worlds", WORLDS, ".toml"),
+    ] {
+        let mut on_disk: Vec<String> = std::fs::read_dir(root().join(dir))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(ext))
+            .collect();
+        on_disk.sort();
+        let mut embedded: Vec<String> = list.iter().map(|(n, _)| n.to_string()).collect();
+        embedded.sort();
+        assert_eq!(on_disk, embedded, "{dir}");
+        for (name, text) in list {
+            let file = std::fs::read_to_string(root().join(dir).join(name)).unwrap();
+            assert_eq!(&file, text, "{dir}/{name}");
+        }
+    }
+}
