@@ -13,6 +13,7 @@ pub mod embedded;
 pub mod eval;
 pub mod fld;
 pub mod interop;
+pub mod learn;
 pub mod model;
 pub mod plan;
 pub mod plot;

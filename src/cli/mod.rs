@@ -12,6 +12,7 @@ mod eval;
 mod plan;
 mod plot;
 mod sim;
+mod train;
 
 use std::io::{IsTerminal, Read, Write};
 use std::process::ExitCode;
@@ -163,8 +164,11 @@ enum Command {
         #[arg(long, value_name = "FILE", conflicts_with = "supervisor")]
         behaviour: Option<String>,
         /// Run the behaviours a supervisor names, each step the strongest context's.
-        #[arg(long, value_name = "FILE")]
+        #[arg(long, value_name = "FILE", conflicts_with = "q")]
         supervisor: Option<String>,
+        /// Run a learned coordinator: each step the best-valued behaviour of a Q-table.
+        #[arg(long, value_name = "Q.json", conflicts_with = "behaviour")]
+        q: Option<String>,
         /// Take a behaviour out of the supervisor's choice; repeat for more.
         #[arg(long, value_name = "BEHAVIOUR")]
         without: Vec<String>,
@@ -177,6 +181,27 @@ enum Command {
         /// Where start_N.csv and world.svg go.
         #[arg(long = "out", value_name = "DIR", default_value = "out/sim")]
         out_dir: String,
+    },
+    /// Learn which behaviour to activate in each state (Q-learning) in a world.
+    Train {
+        /// A world .toml file.
+        world: String,
+        #[arg(long, default_value_t = 200)]
+        episodes: u32,
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// An experiment file: parameters, rewards, exploration (defaults: the paper's).
+        #[arg(long, value_name = "EXP.toml")]
+        config: Option<String>,
+        /// Resume from this Q-table.
+        #[arg(long, value_name = "Q.json")]
+        init: Option<String>,
+        /// The Q-table to write.
+        #[arg(short = 'o', long = "output", value_name = "Q.json")]
+        output: String,
+        /// Write one row per episode here.
+        #[arg(long, value_name = "CURVE.csv")]
+        curve: Option<String>,
     },
     /// Explain a diagnostic code, such as E011, with an example.
     Explain {
@@ -258,6 +283,7 @@ pub fn main() -> ExitCode {
             world,
             behaviour,
             supervisor,
+            q,
             without,
             start,
             seed,
@@ -266,10 +292,29 @@ pub fn main() -> ExitCode {
             world: &world,
             behaviour: behaviour.as_deref(),
             supervisor: supervisor.as_deref(),
+            q: q.as_deref(),
             without: &without,
             start,
             seed,
             out_dir: &out_dir,
+            color,
+        }),
+        Command::Train {
+            world,
+            episodes,
+            seed,
+            config,
+            init,
+            output,
+            curve,
+        } => train::run(train::Args {
+            world: &world,
+            episodes,
+            seed,
+            config: config.as_deref(),
+            init: init.as_deref(),
+            output: &output,
+            curve: curve.as_deref(),
             color,
         }),
         Command::Explain { code } => explain(&code),

@@ -1,4 +1,4 @@
-//! `fzc sim WORLD (--behaviour FILE | --supervisor FILE) [--without B]… [--start N]
+//! `fzc sim WORLD (--behaviour FILE | --supervisor FILE | --q Q.json) [--without B]… [--start N]
 //! [--seed S] [--out DIR]`
 
 use super::{compile_or_report, out, read_input, write_atomic};
@@ -8,6 +8,7 @@ pub(super) struct Args<'a> {
     pub world: &'a str,
     pub behaviour: Option<&'a str>,
     pub supervisor: Option<&'a str>,
+    pub q: Option<&'a str>,
     pub without: &'a [String],
     pub start: Option<usize>,
     pub seed: u64,
@@ -28,33 +29,60 @@ pub(super) fn load_world(path: &str) -> Result<World, u8> {
     })
 }
 
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    Behaviour,
+    Supervisor,
+    Learned,
+}
+
 pub(super) fn run(a: Args<'_>) -> u8 {
     let world = match load_world(a.world) {
         Ok(w) => w,
         Err(code) => return code,
     };
-    let (file, supervised) = match (a.behaviour, a.supervisor) {
-        (Some(f), None) => (f, false),
-        (None, Some(f)) => (f, true),
+    let (file, mode) = match (a.behaviour, a.supervisor, a.q) {
+        (Some(f), None, None) => (f, Mode::Behaviour),
+        (None, Some(f), None) => (f, Mode::Supervisor),
+        (None, None, Some(f)) => (f, Mode::Learned),
         _ => {
-            eprintln!("error: give one of --behaviour FILE or --supervisor FILE");
+            eprintln!("error: give one of --behaviour FILE, --supervisor FILE or --q Q.json");
             return 2;
         }
     };
-    if !supervised && !a.without.is_empty() {
-        eprintln!(
-            "error: --without takes behaviours out of a supervisor's choice; it needs --supervisor"
-        );
+    if mode == Mode::Behaviour && !a.without.is_empty() {
+        eprintln!("error: --without takes behaviours out of a supervisor's choice; it needs --supervisor or --q");
         return 2;
     }
-    let compiled = match compile_or_report(file, a.color) {
-        Ok(c) => c,
-        Err(code) => return code,
-    };
-    let rig = if supervised {
-        sim::supervisor_rig(file, compiled, &world.robot)
-    } else {
-        sim::behaviour_rig(file, compiled, &world.robot)
+    let mut table = None;
+    let rig = match mode {
+        Mode::Learned => {
+            let q = match super::train::load_q(file) {
+                Ok(q) => q,
+                Err(code) => return code,
+            };
+            let (rig, rules) =
+                match super::train::supervisor(&q.parameters.supervisor, &world, a.color) {
+                    Ok(r) => r,
+                    Err(code) => return code,
+                };
+            if let Err(code) = super::train::fits(&q, file, &rig, &rules) {
+                return code;
+            }
+            table = Some(q);
+            Ok(rig)
+        }
+        _ => {
+            let compiled = match compile_or_report(file, a.color) {
+                Ok(c) => c,
+                Err(code) => return code,
+            };
+            if mode == Mode::Supervisor {
+                sim::supervisor_rig(file, compiled, &world.robot)
+            } else {
+                sim::behaviour_rig(file, compiled, &world.robot)
+            }
+        }
     };
     let rig = match rig {
         Ok(r) => r,
@@ -92,10 +120,26 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         }
         None => (0..world.starts.len()).collect(),
     };
-    let mut pilot: Box<dyn Pilot> = if supervised {
-        Box::new(Supervised::new(allowed))
-    } else {
-        Box::new(Fixed(0))
+    let config = table
+        .as_ref()
+        .map(|q| q.parameters.clone())
+        .unwrap_or_default();
+    let map = match crate::learn::StateMap::new(&rig.signal_names) {
+        Ok(m) => m,
+        Err(why) if mode == Mode::Learned => {
+            eprintln!("error: {why}");
+            return 1;
+        }
+        Err(_) => crate::learn::StateMap::default(),
+    };
+    let mut pilot: Box<dyn Pilot + '_> = match (&mut table, mode) {
+        (Some(q), _) => {
+            let mut l = crate::learn::Learner::new(q, &config, map, false);
+            l.allowed = allowed;
+            Box::new(l)
+        }
+        (None, Mode::Supervisor) => Box::new(Supervised::new(allowed)),
+        (None, _) => Box::new(Fixed(0)),
     };
     let mut runner = Runner::new(&rig);
     let mut simulator = Sim::new(&world);

@@ -285,3 +285,72 @@ fn every_shipped_rule_file_and_world_is_embedded() {
         }
     }
 }
+
+#[test]
+fn fzc_train_repeats_its_bytes_and_refuses_damaged_tables() {
+    let dir = std::env::temp_dir().join(format!("fzc-train-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = |f: &str| dir.join(f).to_string_lossy().into_owned();
+    let world = "examples/worlds/fig10_crowded.toml";
+    let train = |q: &str, curve: &str, seed: &str| {
+        let o = fzc(&[
+            "train",
+            world,
+            "--episodes",
+            "30",
+            "--seed",
+            seed,
+            "-o",
+            q,
+            "--curve",
+            curve,
+        ]);
+        assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    train(&p("a.json"), &p("a.csv"), "3");
+    train(&p("b.json"), &p("b.csv"), "3");
+    let read = |f: &str| std::fs::read(dir.join(f)).unwrap();
+    assert!(read("a.json") == read("b.json"), "Q.json differs");
+    assert!(read("a.csv") == read("b.csv"), "CURVE.csv differs");
+    let curve = String::from_utf8(read("a.csv")).unwrap();
+    let mut lines = curve.lines();
+    assert_eq!(
+        lines.next(),
+        Some("episode,start,steps,final_distance,path_length,reward,oracle_agreement,epsilon,outcome")
+    );
+    assert_eq!(lines.count(), 30);
+    // The learned table runs as a coordinator, and resumes.
+    let o = fzc(&["sim", world, "--q", &p("a.json"), "--out", &p("sim")]);
+    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(String::from_utf8_lossy(&o.stdout).lines().count(), 2);
+    let o = fzc(&[
+        "train",
+        world,
+        "--episodes",
+        "2",
+        "--init",
+        &p("a.json"),
+        "-o",
+        &p("c.json"),
+    ]);
+    assert_eq!(code(&o), 0);
+    let resumed = fzc::learn::QTable::parse(&String::from_utf8(read("c.json")).unwrap()).unwrap();
+    assert_eq!(resumed.episodes, 32);
+    // Truncated, not JSON, or another format: an error at a line, never a panic.
+    let text = String::from_utf8(read("a.json")).unwrap();
+    for (name, bad) in [
+        ("cut.json", text[..text.len() / 3].to_string()),
+        ("junk.json", "\u{0}\u{1}garbage".to_string()),
+        ("other.json", text.replace("fzc-qtable", "something-else")),
+    ] {
+        std::fs::write(dir.join(name), bad).unwrap();
+        let o = fzc(&["sim", world, "--q", &p(name)]);
+        assert_eq!(code(&o), 1, "{name}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains(&format!("{name}:")) && err.contains("error:"),
+            "{err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

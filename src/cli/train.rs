@@ -1,0 +1,184 @@
+//! `fzc train WORLD [--episodes N] [--seed S] [--config EXP.toml] [--init Q.json]
+//! -o Q.json [--curve CURVE.csv]`, and the pieces `fzc sim --q` shares with it.
+
+use std::io::IsTerminal;
+
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use super::sim::load_world;
+use super::{compile_or_report, out, read_input, write_atomic};
+use crate::learn::qtable::{hash, RuleFile};
+use crate::learn::{self, Config, QTable};
+use crate::sim::{self, Rig, Runner, Sim};
+
+pub(super) struct Args<'a> {
+    pub world: &'a str,
+    pub episodes: u32,
+    pub seed: u64,
+    pub config: Option<&'a str>,
+    pub init: Option<&'a str>,
+    pub output: &'a str,
+    pub curve: Option<&'a str>,
+    pub color: bool,
+}
+
+/// Reads an experiment file, or the defaults.
+fn load_config(path: Option<&str>) -> Result<Config, u8> {
+    let Some(path) = path else {
+        return Ok(Config::default());
+    };
+    let bytes = read_input(path)?;
+    let text = String::from_utf8_lossy(&bytes).into_owned();
+    Config::parse(&text).map_err(|(offset, message)| {
+        let e = sim::world::Error { offset, message };
+        eprintln!("{}", e.render(path, &text));
+        1
+    })
+}
+
+/// The supervisor `path` bound to `world`'s robot, and the rule files it read. The
+/// default path falls back to the shipped rules when it is not on disk.
+pub(super) fn supervisor(
+    path: &str,
+    world: &sim::World,
+    color: bool,
+) -> Result<(Rig, Vec<RuleFile>), u8> {
+    let compiled = if std::path::Path::new(path).exists() || path != Config::default().supervisor {
+        compile_or_report(path, color)?
+    } else {
+        crate::compile(path, &mut crate::embedded::rules_loader()).map_err(|_| 1u8)?
+    };
+    let rules = compiled
+        .checked
+        .sources
+        .files()
+        .map(|(_, f)| RuleFile {
+            path: f.path.clone(),
+            hash: hash(&f.text),
+        })
+        .collect();
+    let rig = sim::supervisor_rig(path, compiled, &world.robot).map_err(|why| {
+        eprintln!("error: {why}");
+        1u8
+    })?;
+    Ok((rig, rules))
+}
+
+/// Reads a Q-table; a damaged one is a located error.
+pub(super) fn load_q(path: &str) -> Result<QTable, u8> {
+    let bytes = read_input(path)?;
+    let text = String::from_utf8_lossy(&bytes).into_owned();
+    QTable::parse(&text).map_err(|(line, col, message)| {
+        eprintln!("{path}:{line}:{col}: error: {message}");
+        1
+    })
+}
+
+/// Checks that `q` decides among `rig`'s behaviours, and warns when it was learned
+/// against other rule texts.
+pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> Result<(), u8> {
+    let names: Vec<&str> = rig.behaviour_names().collect();
+    if q.decisions != names {
+        eprintln!(
+            "error: {q_path}: the table decides among {}, but the supervisor's behaviours are {}",
+            q.decisions.join(", "),
+            names.join(", ")
+        );
+        return Err(1);
+    }
+    if q.rules != rules {
+        eprintln!("warning: {q_path} was learned against other rules (their paths or texts differ); using it anyway");
+    }
+    Ok(())
+}
+
+pub(super) fn run(a: Args<'_>) -> u8 {
+    let world = match load_world(a.world) {
+        Ok(w) => w,
+        Err(c) => return c,
+    };
+    let config = match load_config(a.config) {
+        Ok(c) => c,
+        Err(c) => return c,
+    };
+    let (rig, rules) = match supervisor(&config.supervisor, &world, a.color) {
+        Ok(r) => r,
+        Err(c) => return c,
+    };
+    let mut q = match a.init {
+        Some(path) => {
+            let q = match load_q(path) {
+                Ok(q) => q,
+                Err(c) => return c,
+            };
+            if let Err(c) = fits(&q, path, &rig, &rules) {
+                return c;
+            }
+            q
+        }
+        None => QTable::new(
+            rig.behaviour_names().map(String::from).collect(),
+            config.clone(),
+            rules,
+        ),
+    };
+    q.parameters = config.clone();
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(a.episodes as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} episodes {elapsed}")
+                .expect("a valid template"),
+        );
+        b
+    });
+    let mut runner = Runner::new(&rig);
+    let mut s = Sim::new(&world);
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(a.seed);
+    let curve = learn::train(
+        &mut s,
+        &mut runner,
+        &mut q,
+        &config,
+        a.episodes,
+        &mut rng,
+        |k| {
+            if let Some(b) = &bar {
+                b.set_position(k as u64);
+            }
+        },
+    );
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let curve = match curve {
+        Ok(c) => c,
+        Err(why) => {
+            eprintln!("error: {why}");
+            return 1;
+        }
+    };
+    q.episodes += a.episodes;
+    if let Err(e) = write_atomic(a.output, q.to_json().as_bytes()) {
+        eprintln!("error: cannot write \"{}\": {e}", a.output);
+        return 2;
+    }
+    if let Some(path) = a.curve {
+        if let Err(e) = write_atomic(path, learn::curve_csv(&curve).as_bytes()) {
+            eprintln!("error: cannot write \"{path}\": {e}");
+            return 2;
+        }
+    }
+    let arrived = curve
+        .iter()
+        .filter(|r| r.outcome == sim::Outcome::Arrived)
+        .count();
+    let stable = learn::stable_episode(&curve, 20, 0.25)
+        .map(|e| e.to_string())
+        .unwrap_or_else(|| "never".into());
+    out(&format!(
+        "trained {} episodes: {arrived} arrived; stable from episode {stable}\n",
+        a.episodes
+    ));
+    0
+}

@@ -1,0 +1,138 @@
+//! An experiment's parameters, read from TOML (every key optional; the defaults are the
+//! paper's values where it gives them, ours elsewhere, documented in docs/learning.md).
+
+use serde::{Deserialize, Serialize};
+
+/// The schema version of experiment files.
+pub const CONFIG_VERSION: u32 = 1;
+
+/// How the learner explores.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Exploration {
+    /// With probability ε a uniformly random behaviour.
+    EpsilonGreedy,
+    /// With probability ε the supervisor's best behaviour (random when it cannot
+    /// decide): the paper's "the decision is chosen based on the fuzzy logic results".
+    SupervisorGuided,
+}
+
+/// Everything an experiment can set.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Config {
+    pub version: u32,
+    /// The supervisor whose behaviours are the decisions and whose best is the oracle.
+    pub supervisor: String,
+    /// Learning rate α and discount γ (the paper: 0.2 and 0.8).
+    pub alpha: f64,
+    pub gamma: f64,
+    /// Sensor groups at or below this read "near" in the state, m (the paper: 0.3).
+    pub obstacle_split: f64,
+    /// The goal is "near" at or below this distance, m (the paper: 0.3).
+    pub goal_split: f64,
+    /// |θ-error| below this is the "aligned" band, deg (the paper: 5).
+    pub theta_band: f64,
+    /// Reward on arriving (the paper: 60000).
+    pub goal_reward: f64,
+    /// Reward when the decision is the supervisor's best, and when it is not (the
+    /// paper: +1500 and −1500).
+    pub agree: f64,
+    pub disagree: f64,
+    /// The supervisor cannot decide when its top two are within this margin (reward 0).
+    pub margin: f64,
+    /// Use the supervisor's opinion in the reward; `false` is the oracle-free reward.
+    pub oracle: bool,
+    /// Reward per metre of progress toward the goal (0: off).
+    pub progress: f64,
+    /// Subtracted on collision.
+    pub collision_penalty: f64,
+    /// Subtracted every step.
+    pub step_cost: f64,
+    pub exploration: Exploration,
+    /// ε at the first episode, its floor, and its decay per episode.
+    pub epsilon: f64,
+    pub epsilon_floor: f64,
+    pub epsilon_decay: f64,
+}
+
+impl Default for Config {
+    fn default() -> Config {
+        Config {
+            version: CONFIG_VERSION,
+            supervisor: "rules/supervisor.fz".into(),
+            alpha: 0.2,
+            gamma: 0.8,
+            obstacle_split: 0.3,
+            goal_split: 0.3,
+            theta_band: 5.0,
+            goal_reward: 60000.0,
+            agree: 1500.0,
+            disagree: -1500.0,
+            margin: 0.05,
+            oracle: true,
+            progress: 0.0,
+            collision_penalty: 0.0,
+            step_cost: 0.0,
+            exploration: Exploration::SupervisorGuided,
+            epsilon: 0.5,
+            epsilon_floor: 0.05,
+            epsilon_decay: 0.95,
+        }
+    }
+}
+
+impl Config {
+    /// ε at episode `k` (from 0): decays to its floor and stays there.
+    pub fn epsilon_at(&self, k: u32) -> f64 {
+        (self.epsilon * self.epsilon_decay.powi(k as i32)).max(self.epsilon_floor)
+    }
+
+    /// Reads an experiment file; an error is `(byte offset, message)`.
+    pub fn parse(text: &str) -> Result<Config, (usize, String)> {
+        let c: Config = toml::from_str(text).map_err(|e| {
+            (
+                e.span().map(|s| s.start).unwrap_or(0),
+                e.message().trim_end().replace('\n', "; "),
+            )
+        })?;
+        if c.version != CONFIG_VERSION {
+            return Err((
+                0,
+                format!(
+                    "experiment version {} is not known to this fzc, which reads version {CONFIG_VERSION}",
+                    c.version
+                ),
+            ));
+        }
+        let unit = |name: &str, v: f64| {
+            if (0.0..=1.0).contains(&v) {
+                Ok(())
+            } else {
+                Err((0, format!("`{name}` must be between 0 and 1, got {v}")))
+            }
+        };
+        unit("alpha", c.alpha)?;
+        unit("gamma", c.gamma)?;
+        unit("epsilon", c.epsilon)?;
+        unit("epsilon_floor", c.epsilon_floor)?;
+        unit("epsilon_decay", c.epsilon_decay)?;
+        for (name, v) in [
+            ("obstacle_split", c.obstacle_split),
+            ("goal_split", c.goal_split),
+            ("theta_band", c.theta_band),
+            ("margin", c.margin),
+            ("goal_reward", c.goal_reward),
+            ("agree", c.agree),
+            ("disagree", c.disagree),
+            ("progress", c.progress),
+            ("collision_penalty", c.collision_penalty),
+            ("step_cost", c.step_cost),
+        ] {
+            if !v.is_finite() {
+                return Err((0, format!("`{name}` must be a finite number, got {v}")));
+            }
+        }
+        Ok(c)
+    }
+}

@@ -1,0 +1,569 @@
+//! The coordinator: Q-learning over the paper's 96 states and four behaviours, with the
+//! paper's reward (the supervisor as oracle), and the baselines it is compared with.
+//!
+//! Architecture Invariant: no IO and no clock; tables and curves go out as strings.
+
+pub mod config;
+pub mod qtable;
+
+use rand::Rng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use crate::sim::{best, Act, Episode, Outcome, Pilot, Runner, Sensed, Sim, Supervised};
+
+pub use config::{Config, Exploration};
+pub use qtable::QTable;
+
+/// The four groups of the state, by name, in the paper's order D_ro_1..4.
+pub const STATE_GROUPS: [&str; 4] = ["RU", "FR", "FL", "LU"];
+/// 2⁴ obstacle bits × 2 goal-distance bits × 3 θ-error bands.
+pub const STATES: usize = 96;
+
+/// Where the state's signals are in [`Sensed::signals`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StateMap {
+    groups: [usize; 4],
+}
+
+impl StateMap {
+    /// The state's groups among `signal_names`; an error names a missing one.
+    pub fn new(signal_names: &[String]) -> Result<StateMap, String> {
+        let mut groups = [0; 4];
+        for (slot, name) in groups.iter_mut().zip(STATE_GROUPS) {
+            *slot = signal_names.iter().position(|s| s == name).ok_or_else(|| {
+                format!(
+                    "the coordinator's state reads sensor group `{name}`, which the robot lacks"
+                )
+            })?;
+        }
+        Ok(StateMap { groups })
+    }
+
+    /// The state index: obstacle bits (near = 1) RU, FR, FL, LU, then the goal bit
+    /// (near = 1), then the θ band (0: |θ| < band, 1: θ > 0, 2: θ < 0).
+    pub fn state(&self, s: &Sensed, c: &Config) -> usize {
+        let mut k = 0;
+        for (bit, &g) in self.groups.iter().enumerate() {
+            if s.signals[g] <= c.obstacle_split {
+                k |= 1 << bit;
+            }
+        }
+        let near = usize::from(s.distance() <= c.goal_split);
+        let t = s.theta_error();
+        let band = if t.abs() < c.theta_band {
+            0
+        } else if t > 0.0 {
+            1
+        } else {
+            2
+        };
+        (k * 2 + near) * 3 + band
+    }
+}
+
+/// The label of state `k`, as the Q-table writes it: `RU=N FR=F FL=F LU=F D=F T=0`.
+pub fn state_label(k: usize) -> String {
+    let band = ["0", "+", "-"][k % 3];
+    let near = (k / 3) % 2 == 1;
+    let bits = k / 6;
+    let mut out = String::new();
+    for (bit, name) in STATE_GROUPS.iter().enumerate() {
+        let n = bits & (1 << bit) != 0;
+        out.push_str(&format!("{name}={} ", if n { "N" } else { "F" }));
+    }
+    out.push_str(&format!("D={} T={band}", if near { "N" } else { "F" }));
+    out
+}
+
+/// What the coordinator learns from: a pending transition.
+#[derive(Debug, Clone, Copy)]
+struct Pending {
+    state: usize,
+    decision: usize,
+    reward: f64,
+}
+
+/// Per-episode figures of a learner, for the curve.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Tally {
+    pub reward: f64,
+    pub decided: u32,
+    pub agreed: u32,
+}
+
+/// Q-learning over behaviours: learns while it flies when `learning`, else always takes
+/// the best-valued decision (the test phase).
+pub struct Learner<'q> {
+    pub q: &'q mut QTable,
+    pub config: &'q Config,
+    pub map: StateMap,
+    pub learning: bool,
+    /// The chance this episode of exploring.
+    pub epsilon: f64,
+    pending: Option<Pending>,
+    last_distance: f64,
+    pub tally: Tally,
+    /// The decisions it may take (`--without` takes some out of the greedy choice).
+    pub allowed: Vec<bool>,
+    all: Vec<bool>,
+}
+
+impl<'q> Learner<'q> {
+    pub fn new(q: &'q mut QTable, config: &'q Config, map: StateMap, learning: bool) -> Self {
+        let n = q.decisions.len();
+        Learner {
+            q,
+            config,
+            map,
+            learning,
+            epsilon: 0.0,
+            pending: None,
+            last_distance: 0.0,
+            tally: Tally::default(),
+            allowed: vec![true; n],
+            all: vec![true; n],
+        }
+    }
+
+    fn update(&mut self, target: f64) {
+        if let Some(p) = self.pending.take() {
+            let a = self.config.alpha;
+            let q = &mut self.q.values[p.state][p.decision];
+            *q = (1.0 - a) * *q + a * target;
+        }
+    }
+}
+
+impl Pilot for Learner<'_> {
+    fn labels(&self) -> Vec<String> {
+        Vec::new()
+    }
+
+    fn begin(&mut self) {
+        self.pending = None;
+        self.tally = Tally::default();
+        self.last_distance = f64::NAN;
+    }
+
+    fn act(&mut self, runner: &mut Runner<'_>, s: &Sensed, rng: &mut Xoshiro256PlusPlus) -> Act {
+        let c = self.config;
+        let state = self.map.state(s, c);
+        if let Some(p) = self.pending {
+            self.tally.reward += p.reward;
+            if self.learning {
+                let target = p.reward + c.gamma * self.q.max(state);
+                self.update(target);
+            }
+        }
+        let strengths = runner.supervise(&s.signals);
+        let oracle = best(strengths, &self.all, c.margin);
+        let greedy = self.q.argmax_among(state, &self.allowed);
+        let decision = if !self.learning || rng.random::<f64>() >= self.epsilon {
+            greedy
+        } else {
+            match c.exploration {
+                Exploration::EpsilonGreedy => rng.random_range(0..self.q.decisions.len()),
+                Exploration::SupervisorGuided => {
+                    oracle.unwrap_or_else(|| rng.random_range(0..self.q.decisions.len()))
+                }
+            }
+        };
+        let mut reward = 0.0;
+        if let Some(b) = oracle {
+            self.tally.decided += 1;
+            if b == decision {
+                self.tally.agreed += 1;
+            }
+            if c.oracle {
+                reward += if b == decision { c.agree } else { c.disagree };
+            }
+        }
+        if c.progress != 0.0 && self.last_distance.is_finite() {
+            reward += c.progress * (self.last_distance - s.distance());
+        }
+        self.last_distance = s.distance();
+        reward -= c.step_cost;
+        self.pending = Some(Pending {
+            state,
+            decision,
+            reward,
+        });
+        let (steering, velocity) = runner.behave(decision, &s.signals);
+        Act {
+            choice: decision,
+            steering,
+            velocity,
+        }
+    }
+
+    fn end(&mut self, outcome: Outcome, s: &Sensed) {
+        let c = self.config;
+        let Some(p) = self.pending else { return };
+        let progress = if c.progress != 0.0 && self.last_distance.is_finite() {
+            c.progress * (self.last_distance - s.distance())
+        } else {
+            0.0
+        };
+        let (reward, target) = match outcome {
+            // The paper: 60000 when the goal is near, in place of the oracle's reward.
+            Outcome::Arrived => (c.goal_reward, c.goal_reward),
+            Outcome::Collided => {
+                let r = p.reward + progress - c.collision_penalty;
+                (r, r)
+            }
+            // Truncated, not terminal: bootstrap from where the robot stopped.
+            Outcome::Timeout => {
+                let r = p.reward + progress;
+                (r, r + c.gamma * self.q.max(self.map.state(s, c)))
+            }
+        };
+        self.tally.reward += reward;
+        if self.learning {
+            self.update(target);
+        }
+        self.pending = None;
+    }
+}
+
+/// The rows of a learning curve, one per episode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurveRow {
+    pub episode: u32,
+    pub start: usize,
+    pub steps: u32,
+    pub final_distance: f64,
+    pub path_length: f64,
+    pub reward: f64,
+    pub oracle_agreement: f64,
+    pub epsilon: f64,
+    pub outcome: Outcome,
+}
+
+/// Trains `q` for `episodes` episodes, cycling through the world's starts; the curve.
+pub fn train(
+    sim: &mut Sim<'_>,
+    runner: &mut Runner<'_>,
+    q: &mut QTable,
+    config: &Config,
+    episodes: u32,
+    rng: &mut Xoshiro256PlusPlus,
+    mut progress: impl FnMut(u32),
+) -> Result<Vec<CurveRow>, String> {
+    let map = StateMap::new(&runner.rig().signal_names)?;
+    let starts = sim.world.starts.len();
+    let mut learner = Learner::new(q, config, map, true);
+    let mut curve = Vec::with_capacity(episodes as usize);
+    for k in 0..episodes {
+        learner.epsilon = config.epsilon_at(k);
+        let start = k as usize % starts;
+        let e = sim.run(start, runner, &mut learner, rng, false);
+        let t = learner.tally;
+        curve.push(CurveRow {
+            episode: k + 1,
+            start,
+            steps: e.steps,
+            final_distance: e.final_distance,
+            path_length: e.path_length,
+            reward: t.reward,
+            oracle_agreement: if t.decided == 0 {
+                0.0
+            } else {
+                t.agreed as f64 / t.decided as f64
+            },
+            epsilon: learner.epsilon,
+            outcome: e.outcome,
+        });
+        progress(k + 1);
+    }
+    Ok(curve)
+}
+
+/// The curve as CSV (section 9 of the design).
+pub fn curve_csv(rows: &[CurveRow]) -> String {
+    let mut out = String::from(
+        "episode,start,steps,final_distance,path_length,reward,oracle_agreement,epsilon,outcome\n",
+    );
+    for r in rows {
+        out.push_str(&format!(
+            "{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{}\n",
+            r.episode,
+            r.start,
+            r.steps,
+            r.final_distance,
+            r.path_length,
+            r.reward,
+            r.oracle_agreement,
+            r.epsilon,
+            r.outcome.name()
+        ));
+    }
+    out
+}
+
+/// The episode from which learning is stable: the first after which every episode
+/// arrives and takes within `tolerance` (a fraction) of the median steps of the last
+/// `tail` episodes of its start. `None` when it never settles.
+pub fn stable_episode(rows: &[CurveRow], tail: usize, tolerance: f64) -> Option<u32> {
+    let starts = rows.iter().map(|r| r.start).max()? + 1;
+    let mut settled_from = 0usize;
+    for s in 0..starts {
+        let mine: Vec<&CurveRow> = rows.iter().filter(|r| r.start == s).collect();
+        if mine.is_empty() {
+            continue;
+        }
+        let mut last: Vec<u32> = mine.iter().rev().take(tail).map(|r| r.steps).collect();
+        last.sort_unstable();
+        let median = last[last.len() / 2] as f64;
+        let ok = |r: &CurveRow| {
+            r.outcome == Outcome::Arrived
+                && (r.steps as f64 - median).abs() <= tolerance * median.max(1.0)
+        };
+        // The last of this start's episodes that is not yet settled.
+        match mine.iter().rposition(|r| !ok(r)) {
+            Some(i) if i + 1 == mine.len() => return None,
+            Some(i) => settled_from = settled_from.max(mine[i + 1].episode as usize),
+            None => settled_from = settled_from.max(mine[0].episode as usize),
+        }
+    }
+    Some(settled_from as u32)
+}
+
+/// The learned coordinator's greedy run of every start.
+pub fn test_runs(
+    sim: &mut Sim<'_>,
+    runner: &mut Runner<'_>,
+    q: &mut QTable,
+    config: &Config,
+    seed: u64,
+    record: bool,
+) -> Result<Vec<Episode>, String> {
+    let map = StateMap::new(&runner.rig().signal_names)?;
+    let mut learner = Learner::new(q, config, map, false);
+    Ok((0..sim.world.starts.len())
+        .map(|i| {
+            sim.run(
+                i,
+                runner,
+                &mut learner,
+                &mut crate::sim::episode_rng(seed, i),
+                record,
+            )
+        })
+        .collect())
+}
+
+/// Weighted fusion, the paper's first strategy: every behaviour runs and the commands
+/// are averaged with the supervisor's strengths as weights.
+pub struct Fusion;
+
+impl Pilot for Fusion {
+    fn labels(&self) -> Vec<String> {
+        vec!["fusion".into()]
+    }
+
+    fn act(&mut self, runner: &mut Runner<'_>, s: &Sensed, _: &mut Xoshiro256PlusPlus) -> Act {
+        let n = runner.rig().behaviour_count();
+        let mut w = [0.0f64; 16];
+        let strengths = runner.supervise(&s.signals);
+        let k = n.min(16);
+        w[..k].copy_from_slice(&strengths[..k]);
+        let (mut steer, mut vel, mut total) = (0.0, 0.0, 0.0);
+        let top = (0..k).max_by(|&a, &b| w[a].total_cmp(&w[b])).unwrap_or(0);
+        for (b, &wb) in w.iter().enumerate().take(k) {
+            if wb > 0.0 {
+                let (st, v) = runner.behave(b, &s.signals);
+                let (st, v) = (finite(st), finite(v));
+                steer += wb * st;
+                vel += wb * v;
+                total += wb;
+            }
+        }
+        if total == 0.0 {
+            let (st, v) = runner.behave(top, &s.signals);
+            return Act {
+                choice: 0,
+                steering: st,
+                velocity: v,
+            };
+        }
+        Act {
+            choice: 0,
+            steering: steer / total,
+            velocity: vel / total,
+        }
+    }
+}
+
+fn finite(x: f64) -> f64 {
+    if x.is_finite() {
+        x
+    } else {
+        0.0
+    }
+}
+
+/// A behaviour drawn at random each step.
+pub struct RandomPilot;
+
+impl Pilot for RandomPilot {
+    fn labels(&self) -> Vec<String> {
+        Vec::new()
+    }
+
+    fn act(&mut self, runner: &mut Runner<'_>, s: &Sensed, rng: &mut Xoshiro256PlusPlus) -> Act {
+        let b = rng.random_range(0..runner.rig().behaviour_count());
+        let (steering, velocity) = runner.behave(b, &s.signals);
+        Act {
+            choice: b,
+            steering,
+            velocity,
+        }
+    }
+}
+
+/// The primitive actions plain Q-learning chooses among: (name, steering deg, velocity).
+pub const PRIMITIVES: [(&str, f64, f64); 3] = [
+    ("turn_left", 20.0, 0.1),
+    ("turn_right", -20.0, 0.1),
+    ("straight", 0.0, 0.3),
+];
+
+/// Plain Q-learning over primitive actions on the same states, with no fuzzy behaviour
+/// and no oracle: the reward is the goal, progress toward it, and a collision penalty.
+pub struct Primitive<'q> {
+    pub q: &'q mut QTable,
+    pub config: &'q Config,
+    pub map: StateMap,
+    pub learning: bool,
+    pub epsilon: f64,
+    pending: Option<Pending>,
+    last_distance: f64,
+}
+
+impl<'q> Primitive<'q> {
+    pub fn new(q: &'q mut QTable, config: &'q Config, map: StateMap, learning: bool) -> Self {
+        Primitive {
+            q,
+            config,
+            map,
+            learning,
+            epsilon: 0.0,
+            pending: None,
+            last_distance: f64::NAN,
+        }
+    }
+
+    /// The progress weight primitives learn with (the configured one, or 1000 per m).
+    fn progress(&self) -> f64 {
+        if self.config.progress != 0.0 {
+            self.config.progress
+        } else {
+            1000.0
+        }
+    }
+
+    fn update(&mut self, target: f64) {
+        if let Some(p) = self.pending.take() {
+            let a = self.config.alpha;
+            let q = &mut self.q.values[p.state][p.decision];
+            *q = (1.0 - a) * *q + a * target;
+        }
+    }
+}
+
+impl Pilot for Primitive<'_> {
+    fn labels(&self) -> Vec<String> {
+        PRIMITIVES.iter().map(|p| p.0.to_string()).collect()
+    }
+
+    fn begin(&mut self) {
+        self.pending = None;
+        self.last_distance = f64::NAN;
+    }
+
+    fn act(&mut self, _: &mut Runner<'_>, s: &Sensed, rng: &mut Xoshiro256PlusPlus) -> Act {
+        let c = self.config;
+        let state = self.map.state(s, c);
+        if self.learning {
+            if let Some(mut p) = self.pending {
+                p.reward += self.progress() * (self.last_distance - s.distance());
+                self.pending = Some(p);
+                let target = p.reward + c.gamma * self.q.max(state);
+                self.update(target);
+            }
+        }
+        self.last_distance = s.distance();
+        let decision = if self.learning && rng.random::<f64>() < self.epsilon {
+            rng.random_range(0..PRIMITIVES.len())
+        } else {
+            self.q.argmax(state)
+        };
+        self.pending = Some(Pending {
+            state,
+            decision,
+            reward: -c.step_cost,
+        });
+        let (_, steering, velocity) = PRIMITIVES[decision];
+        Act {
+            choice: decision,
+            steering,
+            velocity,
+        }
+    }
+
+    fn end(&mut self, outcome: Outcome, s: &Sensed) {
+        let c = self.config;
+        let Some(p) = self.pending else { return };
+        let r = p.reward + self.progress() * (self.last_distance - s.distance());
+        let target = match outcome {
+            Outcome::Arrived => c.goal_reward,
+            Outcome::Collided => r - c.collision_penalty.max(1500.0),
+            Outcome::Timeout => r + c.gamma * self.q.max(self.map.state(s, c)),
+        };
+        if self.learning {
+            self.update(target);
+        }
+        self.pending = None;
+    }
+}
+
+/// The supervisor as a fixed coordinator (re-exported for the experiments).
+pub fn supervised(n: usize) -> Supervised {
+    Supervised::new(vec![true; n])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn there_are_96_distinct_state_labels() {
+        let labels: std::collections::BTreeSet<String> = (0..STATES).map(state_label).collect();
+        assert_eq!(labels.len(), STATES);
+        assert_eq!(state_label(0), "RU=F FR=F FL=F LU=F D=F T=0");
+        assert_eq!(state_label(STATES - 1), "RU=N FR=N FL=N LU=N D=N T=-");
+    }
+
+    fn row(episode: u32, steps: u32, outcome: Outcome) -> CurveRow {
+        CurveRow {
+            episode,
+            start: 0,
+            steps,
+            final_distance: 0.0,
+            path_length: 0.0,
+            reward: 0.0,
+            oracle_agreement: 0.0,
+            epsilon: 0.0,
+            outcome,
+        }
+    }
+
+    #[test]
+    fn learning_is_stable_from_the_episode_after_the_last_outlier() {
+        let mut rows: Vec<CurveRow> = (1..=10).map(|e| row(e, 900, Outcome::Timeout)).collect();
+        rows.extend((11..=40).map(|e| row(e, 300 + e % 3, Outcome::Arrived)));
+        assert_eq!(stable_episode(&rows, 10, 0.2), Some(11));
+        rows.push(row(41, 1000, Outcome::Timeout));
+        assert_eq!(stable_episode(&rows, 10, 0.2), None);
+    }
+}
