@@ -8,6 +8,7 @@ pub mod check;
 pub mod cli;
 pub mod codes;
 mod compile;
+pub mod demo;
 pub mod diag;
 pub mod embedded;
 pub mod eval;

@@ -8,6 +8,7 @@
 mod bench;
 mod check;
 mod convert;
+mod demo;
 mod eval;
 mod plan;
 mod plot;
@@ -203,6 +204,21 @@ enum Command {
         #[arg(long, value_name = "CURVE.csv")]
         curve: Option<String>,
     },
+    /// Run the paper's experiments end to end: figures and summary.md.
+    Demo {
+        /// Where the figures and summary.md go.
+        #[arg(long = "out", value_name = "DIR", default_value = "out")]
+        out_dir: String,
+        /// Training seeds per learner (default 5; 10 with --full).
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+        seeds: Option<u32>,
+        /// More seeds, episodes and held-out worlds (100 per family).
+        #[arg(long)]
+        full: bool,
+        /// Rules to use instead of the shipped ones (a directory like rules/).
+        #[arg(long, value_name = "DIR")]
+        rules: Option<String>,
+    },
     /// Explain a diagnostic code, such as E011, with an example.
     Explain {
         /// The code, such as E011 or W001.
@@ -317,6 +333,12 @@ pub fn main() -> ExitCode {
             curve: curve.as_deref(),
             color,
         }),
+        Command::Demo {
+            out_dir,
+            seeds,
+            full,
+            rules,
+        } => demo::run(&out_dir, seeds, full, rules.as_deref()),
         Command::Explain { code } => explain(&code),
     };
     ExitCode::from(code)

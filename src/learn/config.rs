@@ -74,10 +74,10 @@ impl Default for Config {
             progress: 0.0,
             collision_penalty: 0.0,
             step_cost: 0.0,
-            exploration: Exploration::SupervisorGuided,
-            epsilon: 0.5,
+            exploration: Exploration::EpsilonGreedy,
+            epsilon: 1.0,
             epsilon_floor: 0.05,
-            epsilon_decay: 0.95,
+            epsilon_decay: 0.97,
         }
     }
 }

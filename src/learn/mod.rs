@@ -302,7 +302,8 @@ pub fn curve_csv(rows: &[CurveRow]) -> String {
 
 /// The episode from which learning is stable: the first after which every episode
 /// arrives and takes within `tolerance` (a fraction) of the median steps of the last
-/// `tail` episodes of its start. `None` when it never settles.
+/// `tail` episodes of its start, for at least `tail` episodes of each start. `None`
+/// when it never settles.
 pub fn stable_episode(rows: &[CurveRow], tail: usize, tolerance: f64) -> Option<u32> {
     let starts = rows.iter().map(|r| r.start).max()? + 1;
     let mut settled_from = 0usize;
@@ -318,9 +319,10 @@ pub fn stable_episode(rows: &[CurveRow], tail: usize, tolerance: f64) -> Option<
             r.outcome == Outcome::Arrived
                 && (r.steps as f64 - median).abs() <= tolerance * median.max(1.0)
         };
-        // The last of this start's episodes that is not yet settled.
+        // The last of this start's episodes that is not yet settled; what follows must
+        // cover the tail, or it is too short to call stable.
         match mine.iter().rposition(|r| !ok(r)) {
-            Some(i) if i + 1 == mine.len() => return None,
+            Some(i) if mine.len() - (i + 1) < tail.min(mine.len() / 2).max(1) => return None,
             Some(i) => settled_from = settled_from.max(mine[i + 1].episode as usize),
             None => settled_from = settled_from.max(mine[0].episode as usize),
         }

@@ -317,6 +317,26 @@ impl<'w> Sim<'w> {
     }
 }
 
+/// How often the robot's turning changes direction over the recorded steps: sign
+/// changes of the heading change, ignoring changes under 1°.
+pub fn heading_reversals(e: &Episode) -> u32 {
+    let mut headings: Vec<f64> = e.rows.iter().map(|r| r.state.theta).collect();
+    headings.push(e.final_state.theta);
+    let mut last = 0.0f64;
+    let mut count = 0;
+    for w in headings.windows(2) {
+        let d = super::robot::wrap_rad(w[1] - w[0]).to_degrees();
+        if d.abs() < 1.0 {
+            continue;
+        }
+        if last != 0.0 && d.signum() != last.signum() {
+            count += 1;
+        }
+        last = d;
+    }
+    count
+}
+
 /// The line `fzc sim` prints for an episode.
 pub fn summary_line(e: &Episode) -> String {
     format!(

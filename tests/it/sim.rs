@@ -89,7 +89,10 @@ fn the_supervisor_passes_the_wall_the_trap_and_the_crowded_room() {
         };
         match name {
             "fig5_wall.toml" => assert!(used("wall_following") > 20, "follows the wall"),
-            "fig6_utrap.toml" => assert!(used("wall_following") > 20, "follows the trap out"),
+            "fig6_utrap.toml" => {
+                assert!(used("emergency") > 0, "turns round in the trap");
+                assert!(used("wall_following") > 20, "follows the trap out");
+            }
             _ => assert!(used("emergency") > 0, "start 1 is an emergency"),
         }
     }
@@ -353,4 +356,61 @@ fn fzc_train_repeats_its_bytes_and_refuses_damaged_tables() {
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_demo_writes_every_figure_and_the_summary() {
+    let o = fzc::demo::Options {
+        seeds: 2,
+        episodes: 12,
+        worlds: 1,
+    };
+    let mut loader = fzc::embedded::rules_loader();
+    let made = fzc::demo::run(&o, &mut loader, "rules", &mut |_| {}).unwrap();
+    let names: Vec<&str> = made.files.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "fig4_goal.svg",
+            "fig5_wall.svg",
+            "fig6_utrap.svg",
+            "fig9_learning.svg",
+            "fig10_crowded.svg",
+            "summary.md"
+        ]
+    );
+    for (name, text) in &made.files {
+        if name.ends_with(".svg") {
+            assert!(
+                text.starts_with("<svg") && text.trim_end().ends_with("</svg>"),
+                "{name}"
+            );
+        }
+    }
+    let summary = &made.files[5].1;
+    for family in [
+        "random_field_10",
+        "random_field_20",
+        "random_field_30",
+        "corridor",
+        "u_trap",
+    ] {
+        assert!(
+            summary.contains(&format!("### {family} (1 worlds, held out)")),
+            "{family}"
+        );
+    }
+    for who in [
+        "learned coordinator",
+        "fixed supervisor",
+        "weighted fusion",
+        "random behaviour",
+        "Q over primitive actions",
+        "oracle-free",
+    ] {
+        assert!(summary.contains(who), "{who}");
+    }
+    // The same budget gives the same files.
+    let again = fzc::demo::run(&o, &mut loader, "rules", &mut |_| {}).unwrap();
+    assert!(made.files == again.files);
 }

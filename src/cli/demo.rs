@@ -1,0 +1,47 @@
+//! `fzc demo [--out DIR] [--seeds N] [--full] [--rules DIR]`
+
+use std::time::Instant;
+
+use super::{out, write_atomic, FsLoader};
+use crate::check::Loader;
+use crate::demo::{self, Options};
+
+pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&str>) -> u8 {
+    let began = Instant::now();
+    let options = Options::new(seeds, full);
+    let mut fs = FsLoader::default();
+    let mut embedded = crate::embedded::rules_loader();
+    let (loader, dir): (&mut dyn Loader, &str) = match rules {
+        Some(d) => (&mut fs, d.trim_end_matches('/')),
+        None => (&mut embedded, "rules"),
+    };
+    let mut progress = |what: &str| eprintln!("fzc demo: {what}");
+    let made = match demo::run(&options, loader, dir, &mut progress) {
+        Ok(m) => m,
+        Err(why) => {
+            eprintln!("error: {why}");
+            return 1;
+        }
+    };
+    if let Err(e) = std::fs::create_dir_all(out_dir) {
+        eprintln!("error: cannot create \"{out_dir}\": {e}");
+        return 2;
+    }
+    for (name, text) in &made.files {
+        let path = std::path::Path::new(out_dir).join(name);
+        if let Err(e) = write_atomic(&path.to_string_lossy(), text.as_bytes()) {
+            eprintln!("error: cannot write \"{}\": {e}", path.display());
+            return 2;
+        }
+    }
+    let secs = began.elapsed().as_secs_f64();
+    let mut text: String = made.report.iter().map(|l| format!("{l}\n")).collect();
+    text.push_str(&format!(
+        "wrote {} files to {out_dir}/ in {secs:.1} s ({} simulated steps, {:.0} steps/s)\n",
+        made.files.len(),
+        made.steps,
+        made.steps as f64 / secs.max(1e-9)
+    ));
+    out(&text);
+    0
+}

@@ -1,0 +1,710 @@
+//! `fzc demo`: the paper's experiments end to end, and the comparison beyond it. Pure:
+//! takes the rules through a [`Loader`], gives back the files to write.
+
+use std::fmt::Write as _;
+
+use plotters::prelude::*;
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use crate::check::Loader;
+use crate::learn::{
+    self, Config, CurveRow, Fusion, Learner, Primitive, QTable, RandomPilot, StateMap,
+};
+use crate::sim::gen::{self, Family, PathField};
+use crate::sim::{
+    self, episode, figure, Episode, Fixed, Outcome, Pilot, Rig, Runner, Sim, Supervised, World,
+};
+
+/// How much the demo runs.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Training runs (seeds) per learner.
+    pub seeds: u32,
+    /// Episodes per training run.
+    pub episodes: u32,
+    /// Held-out worlds per family.
+    pub worlds: usize,
+}
+
+impl Options {
+    pub fn new(seeds: Option<u32>, full: bool) -> Options {
+        Options {
+            seeds: seeds.unwrap_or(if full { 10 } else { 5 }).max(1),
+            episodes: if full { 300 } else { 200 },
+            worlds: if full { 100 } else { 20 },
+        }
+    }
+}
+
+/// What the demo made: files by name, and lines for the terminal.
+pub struct Made {
+    pub files: Vec<(String, String)>,
+    pub report: Vec<String>,
+    /// Simulated steps, over every episode the demo ran.
+    pub steps: u64,
+}
+
+/// The held-out families, seeded apart from every training world.
+const FAMILIES: &[Family] = &[
+    Family::RandomField { obstacles: 10 },
+    Family::RandomField { obstacles: 20 },
+    Family::RandomField { obstacles: 30 },
+    Family::Corridor,
+    Family::UTrap,
+];
+const HELD_OUT_SEED: u64 = 10_000;
+
+fn world(name: &str) -> Result<World, String> {
+    let text = crate::embedded::world(name).ok_or_else(|| format!("no shipped world {name}"))?;
+    sim::world::parse(text).map_err(|e| e.render(name, text))
+}
+
+fn compile(path: &str, loader: &mut dyn Loader) -> Result<crate::Compiled, String> {
+    crate::compile(path, loader).map_err(|f| match f {
+        crate::Failure::Unreadable(why) => format!("cannot read {path}: {why}"),
+        crate::Failure::Invalid(c) => {
+            format!(
+                "{path} has errors:\n{}",
+                crate::diag::render(&c.diagnostics, &c.sources, false)
+            )
+        }
+    })
+}
+
+fn run_starts(
+    w: &World,
+    rig: &Rig,
+    pilot: &mut dyn Pilot,
+    record: bool,
+    steps: &mut u64,
+) -> Vec<Episode> {
+    let mut runner = Runner::new(rig);
+    let mut s = Sim::new(w);
+    (0..w.starts.len())
+        .map(|i| {
+            let e = s.run(i, &mut runner, pilot, &mut sim::episode_rng(0, i), record);
+            *steps += e.steps as u64;
+            e
+        })
+        .collect()
+}
+
+fn lines(episodes: &[Episode]) -> String {
+    episodes
+        .iter()
+        .map(|e| format!("    {}\n", episode::summary_line(e)))
+        .collect()
+}
+
+/// Trains one learner per seed on `w`; the tables and curves.
+fn train_seeds(
+    w: &World,
+    rig: &Rig,
+    config: &Config,
+    o: &Options,
+    primitive: bool,
+    steps: &mut u64,
+) -> Result<Vec<(QTable, Vec<CurveRow>)>, String> {
+    let map = StateMap::new(&rig.signal_names)?;
+    let mut out = Vec::new();
+    for seed in 0..o.seeds {
+        let decisions: Vec<String> = if primitive {
+            learn::PRIMITIVES.iter().map(|p| p.0.to_string()).collect()
+        } else {
+            rig.behaviour_names().map(String::from).collect()
+        };
+        let mut q = QTable::new(decisions, config.clone(), Vec::new());
+        let mut runner = Runner::new(rig);
+        let mut s = Sim::new(w);
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed as u64);
+        let curve = if primitive {
+            train_primitive(
+                &mut s,
+                &mut runner,
+                &mut q,
+                config,
+                map,
+                o.episodes,
+                &mut rng,
+            )
+        } else {
+            learn::train(
+                &mut s,
+                &mut runner,
+                &mut q,
+                config,
+                o.episodes,
+                &mut rng,
+                |_| {},
+            )?
+        };
+        *steps += curve.iter().map(|r| r.steps as u64).sum::<u64>();
+        q.episodes = o.episodes;
+        out.push((q, curve));
+    }
+    Ok(out)
+}
+
+fn train_primitive(
+    s: &mut Sim<'_>,
+    runner: &mut Runner<'_>,
+    q: &mut QTable,
+    config: &Config,
+    map: StateMap,
+    episodes: u32,
+    rng: &mut Xoshiro256PlusPlus,
+) -> Vec<CurveRow> {
+    let starts = s.world.starts.len();
+    let mut p = Primitive::new(q, config, map, true);
+    (0..episodes)
+        .map(|k| {
+            p.epsilon = config.epsilon_at(k);
+            let start = k as usize % starts;
+            let e = s.run(start, runner, &mut p, rng, false);
+            CurveRow {
+                episode: k + 1,
+                start,
+                steps: e.steps,
+                final_distance: e.final_distance,
+                path_length: e.path_length,
+                reward: 0.0,
+                oracle_agreement: 0.0,
+                epsilon: p.epsilon,
+                outcome: e.outcome,
+            }
+        })
+        .collect()
+}
+
+/// Per-seed stable episodes, and their median ("never" counts as past the end).
+fn stability(curves: &[&[CurveRow]], episodes: u32) -> (Vec<Option<u32>>, Option<u32>) {
+    let per: Vec<Option<u32>> = curves
+        .iter()
+        .map(|c| learn::stable_episode(c, STABLE_TAIL, STABLE_TOLERANCE))
+        .collect();
+    let mut v: Vec<u32> = per.iter().map(|s| s.unwrap_or(episodes + 1)).collect();
+    v.sort_unstable();
+    let m = v[v.len() / 2];
+    (per, (m <= episodes).then_some(m))
+}
+
+/// The stability rule: within 25 % of the median steps of a start's last 20 episodes.
+pub const STABLE_TAIL: usize = 20;
+pub const STABLE_TOLERANCE: f64 = 0.25;
+
+/// The results of one coordinator over a set of runs.
+#[derive(Debug, Default, Clone)]
+struct Score {
+    runs: u32,
+    arrived: u32,
+    collided: u32,
+    ratio_sum: f64,
+    time_sum: f64,
+    clearance_sum: f64,
+}
+
+impl Score {
+    fn add(&mut self, e: &Episode, shortest: Option<f64>) {
+        self.runs += 1;
+        self.clearance_sum += e.min_clearance;
+        match e.outcome {
+            Outcome::Arrived => {
+                self.arrived += 1;
+                self.time_sum += e.steps as f64 * sim::robot::DT;
+                if let Some(s) = shortest.filter(|s| *s > 0.0) {
+                    self.ratio_sum += e.path_length / s;
+                }
+            }
+            Outcome::Collided => self.collided += 1,
+            Outcome::Timeout => {}
+        }
+    }
+
+    fn row(&self, name: &str, stable: &str) -> String {
+        let pct = |n: u32| 100.0 * n as f64 / self.runs.max(1) as f64;
+        let mean = |s: f64| {
+            if self.arrived == 0 {
+                "–".to_string()
+            } else {
+                format!("{:.2}", s / self.arrived as f64)
+            }
+        };
+        format!(
+            "| {name} | {:.0} % | {:.0} % | {} | {} | {:.2} | {stable} |\n",
+            pct(self.arrived),
+            pct(self.collided),
+            mean(self.ratio_sum),
+            mean(self.time_sum),
+            self.clearance_sum / self.runs.max(1) as f64,
+        )
+    }
+}
+
+/// Each start's shortest path to the goal.
+fn shortest_paths(w: &World) -> Vec<Option<f64>> {
+    let field = PathField::new(w);
+    w.starts.iter().map(|s| field.from(s.position)).collect()
+}
+
+/// A coordinator of the comparison.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Who {
+    Learned,
+    OracleFree,
+    Supervisor,
+    Fusion,
+    Random,
+    Primitive,
+}
+
+const WHO: &[(Who, &str)] = &[
+    (Who::Learned, "learned coordinator (Q over behaviours)"),
+    (Who::OracleFree, "learned, oracle-free reward"),
+    (Who::Supervisor, "fixed supervisor"),
+    (Who::Fusion, "weighted fusion"),
+    (Who::Random, "random behaviour"),
+    (Who::Primitive, "Q over primitive actions"),
+];
+
+struct Tables<'a> {
+    learned: &'a QTable,
+    oracle_free: &'a QTable,
+    primitive: &'a QTable,
+    config: &'a Config,
+    oracle_free_config: &'a Config,
+}
+
+fn evaluate(
+    w: &World,
+    shortest: &[Option<f64>],
+    rig: &Rig,
+    who: Who,
+    t: &Tables<'_>,
+    score: &mut Score,
+    steps: &mut u64,
+) -> Result<(), String> {
+    let map = StateMap::new(&rig.signal_names)?;
+    let (mut q1, mut q2, mut q3) = (
+        t.learned.clone(),
+        t.oracle_free.clone(),
+        t.primitive.clone(),
+    );
+    let mut pilot: Box<dyn Pilot + '_> = match who {
+        Who::Learned => Box::new(Learner::new(&mut q1, t.config, map, false)),
+        Who::OracleFree => Box::new(Learner::new(&mut q2, t.oracle_free_config, map, false)),
+        Who::Supervisor => Box::new(Supervised::new(vec![true; rig.behaviour_count()])),
+        Who::Fusion => Box::new(Fusion),
+        Who::Random => Box::new(RandomPilot),
+        Who::Primitive => Box::new(Primitive::new(&mut q3, t.config, map, false)),
+    };
+    let mut runner = Runner::new(rig);
+    let mut s = Sim::new(w);
+    for (i, &best) in shortest.iter().enumerate() {
+        let e = s.run(
+            i,
+            &mut runner,
+            pilot.as_mut(),
+            &mut sim::episode_rng(7, i),
+            false,
+        );
+        *steps += e.steps as u64;
+        score.add(&e, best);
+    }
+    Ok(())
+}
+
+/// Runs the demo.
+pub fn run(
+    o: &Options,
+    loader: &mut dyn Loader,
+    rules_dir: &str,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Made, String> {
+    let path = |f: &str| format!("{rules_dir}/{f}");
+    let sup_path = path("supervisor.fz");
+    let goal_path = path("goal.fz");
+    let mut files = Vec::new();
+    let mut report = Vec::new();
+    let mut steps = 0u64;
+    let mut summary = String::new();
+
+    // The paper's behaviour figures.
+    progress("figures 4, 5 and 6");
+    let w4 = world("fig4_goal.toml")?;
+    let goal_rig = sim::behaviour_rig(&goal_path, compile(&goal_path, loader)?, &w4.robot)?;
+    let fig4 = run_starts(&w4, &goal_rig, &mut Fixed(0), true, &mut steps);
+    files.push((
+        "fig4_goal.svg".to_string(),
+        figure::draw(&[figure::Panel {
+            title: "Fig. 4: goal reaching alone".into(),
+            world: &w4,
+            episodes: &fig4,
+        }])?,
+    ));
+    report.push(format!("fig4_goal: goal reaching alone\n{}", lines(&fig4)));
+
+    let w5 = world("fig5_wall.toml")?;
+    let rig = sim::supervisor_rig(&sup_path, compile(&sup_path, loader)?, &w5.robot)?;
+    let n = rig.behaviour_count();
+    let with = run_starts(
+        &w5,
+        &rig,
+        &mut Supervised::new(vec![true; n]),
+        true,
+        &mut steps,
+    );
+    let mut allowed = vec![true; n];
+    if let Some(wf) = rig.behaviour_named("wall_following") {
+        allowed[wf] = false;
+    }
+    let without = run_starts(&w5, &rig, &mut Supervised::new(allowed), true, &mut steps);
+    files.push((
+        "fig5_wall.svg".to_string(),
+        figure::draw(&[
+            figure::Panel {
+                title: "Fig. 5: with wall following".into(),
+                world: &w5,
+                episodes: &with,
+            },
+            figure::Panel {
+                title: "Fig. 5: without wall following".into(),
+                world: &w5,
+                episodes: &without,
+            },
+        ])?,
+    ));
+    report.push(format!(
+        "fig5_wall: with wall following\n{}  without it\n{}",
+        lines(&with),
+        lines(&without)
+    ));
+
+    let w6 = world("fig6_utrap.toml")?;
+    let fig6 = run_starts(
+        &w6,
+        &rig,
+        &mut Supervised::new(vec![true; n]),
+        true,
+        &mut steps,
+    );
+    files.push((
+        "fig6_utrap.svg".to_string(),
+        figure::draw(&[figure::Panel {
+            title: "Fig. 6: out of a U-trap (fixed supervisor)".into(),
+            world: &w6,
+            episodes: &fig6,
+        }])?,
+    ));
+    report.push(format!("fig6_utrap: fixed supervisor\n{}", lines(&fig6)));
+
+    // Learning on the crowded world.
+    progress("learning (Fig. 9)");
+    let w10 = world("fig10_crowded.toml")?;
+    let config = Config::default();
+    let trained = train_seeds(&w10, &rig, &config, o, false, &mut steps)?;
+    let curves: Vec<&[CurveRow]> = trained.iter().map(|(_, c)| c.as_slice()).collect();
+    let (per_seed, stable) = stability(&curves, o.episodes);
+    files.push((
+        "fig9_learning.svg".to_string(),
+        learning_figure(&curves, stable)?,
+    ));
+
+    progress("after learning (Fig. 10)");
+    let mut q0 = trained[0].0.clone();
+    let fig10 = {
+        let mut runner = Runner::new(&rig);
+        let mut s = Sim::new(&w10);
+        let e = learn::test_runs(&mut s, &mut runner, &mut q0, &config, 0, true)?;
+        steps += e.iter().map(|e| e.steps as u64).sum::<u64>();
+        e
+    };
+    files.push((
+        "fig10_crowded.svg".to_string(),
+        figure::draw(&[figure::Panel {
+            title: "Fig. 10: the crowded world after learning".into(),
+            world: &w10,
+            episodes: &fig10,
+        }])?,
+    ));
+    report.push(format!(
+        "fig10_crowded: learned coordinator (seed 0)\n{}",
+        lines(&fig10)
+    ));
+
+    // The baselines' learning.
+    progress("baselines: oracle-free and primitive-action learning");
+    let free_config = Config {
+        oracle: false,
+        progress: 1000.0,
+        collision_penalty: 1500.0,
+        ..Config::default()
+    };
+    let free = train_seeds(&w10, &rig, &free_config, o, false, &mut steps)?;
+    let prim = train_seeds(&w10, &rig, &config, o, true, &mut steps)?;
+    let stable_of = |t: &[(QTable, Vec<CurveRow>)]| {
+        let c: Vec<&[CurveRow]> = t.iter().map(|(_, c)| c.as_slice()).collect();
+        stability(&c, o.episodes)
+    };
+    let (free_per, free_stable) = stable_of(&free);
+    let (prim_per, prim_stable) = stable_of(&prim);
+
+    // The comparison.
+    progress("comparison on the paper's worlds and held-out families");
+    let tables = Tables {
+        learned: &trained[0].0,
+        oracle_free: &free[0].0,
+        primitive: &prim[0].0,
+        config: &config,
+        oracle_free_config: &free_config,
+    };
+    let show = |s: Option<u32>| {
+        s.map(|e| e.to_string())
+            .unwrap_or_else(|| format!("not within {}", o.episodes))
+    };
+    let stable_col = |who: Who| match who {
+        Who::Learned => show(stable),
+        Who::OracleFree => show(free_stable),
+        Who::Primitive => show(prim_stable),
+        _ => "–".to_string(),
+    };
+    let header = "| coordinator | success | collision | path / shortest | time to goal (s) | min clearance (m) | episodes to stable |\n|---|---|---|---|---|---|---|\n";
+    let mut sections = String::new();
+    let paper_worlds = [
+        ("fig5_wall", &w5),
+        ("fig6_utrap", &w6),
+        ("fig10_crowded (training world)", &w10),
+    ];
+    for (name, w) in paper_worlds {
+        let _ = writeln!(sections, "\n### {name}\n\n{header}");
+        sections.pop();
+        let shortest = shortest_paths(w);
+        for &(who, label) in WHO {
+            let mut sc = Score::default();
+            evaluate(w, &shortest, &rig, who, &tables, &mut sc, &mut steps)?;
+            sections.push_str(&sc.row(label, &stable_col(who)));
+        }
+    }
+    let robot = sim::Robot::default();
+    for &family in FAMILIES {
+        let mut scores = vec![Score::default(); WHO.len()];
+        for k in 0..o.worlds {
+            let w = gen::generate(&gen::Params {
+                family,
+                seed: HELD_OUT_SEED + k as u64,
+                starts: 1,
+                size: None,
+                max_steps: 1500,
+                robot: robot.clone(),
+            })?;
+            let shortest = shortest_paths(&w);
+            for (i, &(who, _)) in WHO.iter().enumerate() {
+                evaluate(
+                    &w,
+                    &shortest,
+                    &rig,
+                    who,
+                    &tables,
+                    &mut scores[i],
+                    &mut steps,
+                )?;
+            }
+        }
+        let _ = writeln!(
+            sections,
+            "\n### {} ({} worlds, held out)\n\n{header}",
+            family.label(),
+            o.worlds
+        );
+        sections.pop();
+        for (i, &(who, label)) in WHO.iter().enumerate() {
+            sections.push_str(&scores[i].row(label, &stable_col(who)));
+        }
+    }
+
+    let per = |v: &[Option<u32>]| {
+        v.iter()
+            .map(|s| s.map(|e| e.to_string()).unwrap_or_else(|| "never".into()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let (r_with, r_without) = (&with[0], &without[0]);
+    let _ = write!(
+        summary,
+        "# fzc demo\n\n\
+         Budgets: {seeds} training seeds × {eps} episodes per learner on fig10_crowded; {worlds} held-out worlds per family \
+         (seeds from {HELD_OUT_SEED}), one start each; 1500 steps per held-out episode. \
+         Learning: α = {a}, γ = {g}, ε from {e0} decaying ×{ed} per episode to a floor of {ef} ({expl}). \
+         Stable: from the first episode after which every episode of each start arrives within {tol:.0} % of the median \
+         steps of that start's last {tail}.\n\n\
+         ## The paper's figures\n\n\
+         - Fig. 4 (`fig4_goal.svg`): goal reaching alone, {n4} starts: {a4} arrived.\n\
+         - Fig. 5 (`fig5_wall.svg`): with wall following {o1} in {s1} steps, path {p1:.2} m, {h1} heading reversals; \
+         without it {o2} in {s2} steps, path {p2:.2} m, {h2} heading reversals.\n\
+         - Fig. 6 (`fig6_utrap.svg`): the fixed supervisor {o6} in {s6} steps.\n\
+         - Fig. 9 (`fig9_learning.svg`): learning becomes stable at episode {st} (median over seeds; per seed: {ps}; the paper: about 60).\n\
+         - Fig. 10 (`fig10_crowded.svg`): after learning, start 0 {o10a} in {s10a} steps, start 1 (an emergency) {o10b} in {s10b} steps.\n\n\
+         ## Learning without the supervisor's behaviours\n\n\
+         Episodes to become stable, per seed: Q over behaviours {ps}; oracle-free reward {fp}; Q over primitive actions {pp}.\n\n\
+         ## Comparison\n\n\
+         Path / shortest and time to goal are over the runs that arrived; min clearance over all runs (0 on collision). \
+         The learners run their seed-0 table greedily.\n{sections}",
+        seeds = o.seeds,
+        eps = o.episodes,
+        worlds = o.worlds,
+        a = config.alpha,
+        g = config.gamma,
+        e0 = config.epsilon,
+        ed = config.epsilon_decay,
+        ef = config.epsilon_floor,
+        expl = match config.exploration {
+            learn::Exploration::EpsilonGreedy => "ε-greedy",
+            learn::Exploration::SupervisorGuided => "supervisor-guided",
+        },
+        tol = STABLE_TOLERANCE * 100.0,
+        tail = STABLE_TAIL,
+        n4 = fig4.len(),
+        a4 = fig4.iter().filter(|e| e.outcome == Outcome::Arrived).count(),
+        o1 = r_with.outcome.name(),
+        s1 = r_with.steps,
+        p1 = r_with.path_length,
+        h1 = episode::heading_reversals(r_with),
+        o2 = r_without.outcome.name(),
+        s2 = r_without.steps,
+        p2 = r_without.path_length,
+        h2 = episode::heading_reversals(r_without),
+        o6 = fig6[0].outcome.name(),
+        s6 = fig6[0].steps,
+        st = show(stable),
+        ps = per(&per_seed),
+        o10a = fig10[0].outcome.name(),
+        s10a = fig10[0].steps,
+        o10b = fig10.get(1).map(|e| e.outcome.name()).unwrap_or("-"),
+        s10b = fig10.get(1).map(|e| e.steps).unwrap_or(0),
+        fp = per(&free_per),
+        pp = per(&prim_per),
+    );
+    files.push(("summary.md".to_string(), summary));
+    report.push(format!(
+        "learning stable at episode {} (median over {} seeds)",
+        show(stable),
+        o.seeds
+    ));
+    Ok(Made {
+        files,
+        report,
+        steps,
+    })
+}
+
+/// Fig. 9: steps and final distance to the goal per episode, for each start its median
+/// and range over the seeds, the stable episode marked.
+fn learning_figure(curves: &[&[CurveRow]], stable: Option<u32>) -> Result<String, String> {
+    let err = |e: &dyn std::fmt::Display| format!("cannot draw the figure: {e}");
+    let n = curves.iter().map(|c| c.len()).min().unwrap_or(0);
+    let starts = curves
+        .first()
+        .map(|c| c.iter().map(|r| r.start).max().unwrap_or(0) + 1)
+        .unwrap_or(1);
+    // Per start: (episode, min, median, max) over the seeds.
+    let series = |start: usize, f: &dyn Fn(&CurveRow) -> f64| -> Vec<(f64, f64, f64, f64)> {
+        (0..n)
+            .filter(|&k| curves[0][k].start == start)
+            .map(|k| {
+                let mut v: Vec<f64> = curves.iter().map(|c| f(&c[k])).collect();
+                v.sort_by(f64::total_cmp);
+                ((k + 1) as f64, v[0], v[v.len() / 2], v[v.len() - 1])
+            })
+            .collect()
+    };
+    let colours = [
+        RGBColor(31, 119, 180),
+        RGBColor(255, 127, 14),
+        RGBColor(44, 160, 44),
+    ];
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (760, 640)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let (top, bottom) = root.split_vertically(320);
+        type Panel<'a, 'b> = (
+            &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+            &'static str,
+            &'a dyn Fn(&CurveRow) -> f64,
+        );
+        let steps = |r: &CurveRow| r.steps as f64;
+        let dist = |r: &CurveRow| r.final_distance;
+        let panels: [Panel<'_, '_>; 2] = [
+            (&top, "steps per episode", &steps),
+            (&bottom, "distance to goal at the end (m)", &dist),
+        ];
+        for (area, what, f) in panels {
+            let all: Vec<Vec<(f64, f64, f64, f64)>> = (0..starts).map(|s| series(s, f)).collect();
+            let ymax = all.iter().flatten().map(|p| p.3).fold(1e-9, f64::max) * 1.05;
+            let mut chart = ChartBuilder::on(area)
+                .caption(
+                    format!(
+                        "Fig. 9: {what}, median and range over {} seeds",
+                        curves.len()
+                    ),
+                    ("sans-serif", 15),
+                )
+                .margin(10)
+                .x_label_area_size(30)
+                .y_label_area_size(50)
+                .build_cartesian_2d(1.0..n.max(2) as f64, 0.0..ymax)
+                .map_err(|e| err(&e))?;
+            chart
+                .configure_mesh()
+                .x_desc("episode")
+                .y_desc(what)
+                .x_label_formatter(&|x| format!("{x:.0}"))
+                .light_line_style(WHITE.mix(0.0))
+                .draw()
+                .map_err(|e| err(&e))?;
+            for (start, pts) in all.iter().enumerate() {
+                let c = colours[start % colours.len()];
+                let band: Vec<(f64, f64)> = pts
+                    .iter()
+                    .map(|p| (p.0, p.3))
+                    .chain(pts.iter().rev().map(|p| (p.0, p.1)))
+                    .collect();
+                chart
+                    .draw_series(std::iter::once(Polygon::new(band, c.mix(0.18).filled())))
+                    .map_err(|e| err(&e))?;
+                chart
+                    .draw_series(LineSeries::new(
+                        pts.iter().map(|p| (p.0, p.2)),
+                        c.stroke_width(2),
+                    ))
+                    .map_err(|e| err(&e))?
+                    .label(format!("start {start}: median (band: range)"))
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                    });
+            }
+            if let Some(s) = stable {
+                let red = RGBColor(214, 39, 40);
+                chart
+                    .draw_series(std::iter::once(PathElement::new(
+                        vec![(s as f64, 0.0), (s as f64, ymax)],
+                        red.stroke_width(2),
+                    )))
+                    .map_err(|e| err(&e))?
+                    .label(format!("stable from episode {s}"))
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], red.stroke_width(2))
+                    });
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .position(SeriesLabelPosition::UpperRight)
+                .draw()
+                .map_err(|e| err(&e))?;
+        }
+        root.present().map_err(|e| err(&e))?;
+    }
+    Ok(svg)
+}
