@@ -1,10 +1,12 @@
 //! One simulation step in the crowded world (15 rays among its 19 obstacles and 4 walls,
 //! the supervisor's plan, the chosen behaviour's plan, kinematics), timed over whole
-//! episodes: criterion reports the time per step through its throughput.
+//! episodes: criterion reports the time per step through its throughput. Supervised,
+//! and while learning (the same, plus the state, exploration and the Q update).
 #![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
+use fzc::learn::{Config, Learner, QTable, StateMap};
 use fzc::sim::{self, Runner, Sim, Supervised};
 
 fn steps(c: &mut Criterion) {
@@ -25,6 +27,29 @@ fn steps(c: &mut Criterion) {
         b.iter(|| {
             (0..world.starts.len())
                 .map(|i| s.run(i, &mut runner, &mut pilot, &mut rng, false).steps)
+                .sum::<u32>()
+        })
+    });
+    let config = Config {
+        epsilon: 0.05,
+        ..Config::default()
+    };
+    let mut q = QTable::new(
+        rig.behaviour_names().map(String::from).collect(),
+        config.clone(),
+        Vec::new(),
+    );
+    let map = StateMap::new(&rig.signal_names).unwrap();
+    let mut learner = Learner::new(&mut q, &config, map, true);
+    learner.epsilon = 0.05;
+    let total: u64 = (0..world.starts.len())
+        .map(|i| s.run(i, &mut runner, &mut learner, &mut rng, false).steps as u64)
+        .sum();
+    g.throughput(Throughput::Elements(total));
+    g.bench_function("fig10_crowded learning, both starts", |b| {
+        b.iter(|| {
+            (0..world.starts.len())
+                .map(|i| s.run(i, &mut runner, &mut learner, &mut rng, false).steps)
                 .sum::<u32>()
         })
     });

@@ -117,3 +117,50 @@ fn evaluating_any_engine_allocates_nothing() {
         );
     }
 }
+
+/// A simulation step allocates nothing: an episode's allocations (its result's labels
+/// and names) do not grow with its steps, supervised or learning.
+#[test]
+fn a_simulation_step_allocates_nothing() {
+    use fzc::learn::{Config, Learner, QTable, StateMap};
+    use fzc::sim::{self, Pilot, Runner, Sim, Supervised};
+
+    let text = fzc::embedded::world("fig10_crowded.toml").unwrap();
+    let mut world = sim::world::parse(text).unwrap();
+    // Noise and dropout draw every step too.
+    world.robot.noise = 0.01;
+    world.robot.dropout = 0.01;
+    let c = fzc::compile("rules/supervisor.fz", &mut fzc::embedded::rules_loader()).unwrap();
+    let rig = sim::supervisor_rig("rules/supervisor.fz", c, &world.robot).unwrap();
+    let config = Config::default();
+    let mut q = QTable::new(
+        rig.behaviour_names().map(String::from).collect(),
+        config.clone(),
+        Vec::new(),
+    );
+    let map = StateMap::new(&rig.signal_names).unwrap();
+    let mut runner = Runner::new(&rig);
+    let mut supervised = Supervised::new(vec![true; 4]);
+    let mut learner = Learner::new(&mut q, &config, map, true);
+    learner.epsilon = 0.3;
+    let pilots: [&mut dyn Pilot; 2] = [&mut supervised, &mut learner];
+    for pilot in pilots {
+        let mut count = |steps: u32| {
+            world.max_steps = steps;
+            let mut s = Sim::new(&world);
+            let mut rng = sim::episode_rng(1, 0);
+            // Once to grow the scratch, then counted.
+            s.run(0, &mut runner, pilot, &mut rng, false);
+            let mut e = None;
+            let n = allocations(|| e = Some(s.run(0, &mut runner, pilot, &mut rng, false)));
+            assert_eq!(
+                e.unwrap().steps,
+                steps,
+                "the episode runs to its step limit"
+            );
+            n
+        };
+        let (short, long) = (count(20), count(200));
+        assert_eq!(short, long, "allocations grow with the steps");
+    }
+}

@@ -91,3 +91,41 @@ fn whole_file_examples_in_the_reference_check_clean() {
         "expected whole-file examples in the reference, found {checked}"
     );
 }
+
+/// The code blocks of `lang` in a document.
+fn blocks(doc: &str, lang: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(root().join(doc)).unwrap();
+    let fence = format!("```{lang}\n");
+    let mut out = Vec::new();
+    let mut rest = text.as_str();
+    while let Some(start) = rest.find(&fence) {
+        let body = &rest[start + fence.len()..];
+        let end = body.find("```").expect("a closed code block");
+        out.push(body[..end].to_string());
+        rest = &body[end + 3..];
+    }
+    out
+}
+
+#[test]
+fn the_world_schema_examples_are_valid_worlds() {
+    let worlds = blocks("docs/worlds.md", "toml");
+    assert_eq!(worlds.len(), 2);
+    for w in &worlds {
+        if let Err(e) = fzc::sim::world::parse(w) {
+            panic!("{}\n{w}", e.render("docs/worlds.md", w));
+        }
+    }
+    let full = fzc::sim::world::parse(&worlds[0]).unwrap();
+    assert_eq!(full.robot.max_accel, Some(1.0));
+    assert_eq!(full.robot.rays.len(), 15);
+    assert_eq!(full.obstacles.len(), 4);
+}
+
+#[test]
+fn the_experiment_example_is_the_defaults() {
+    let exp = blocks("docs/learning.md", "toml");
+    assert_eq!(exp.len(), 1);
+    let parsed = fzc::learn::Config::parse(&exp[0]).map_err(|e| e.1).unwrap();
+    assert_eq!(parsed, fzc::learn::Config::default());
+}
