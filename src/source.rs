@@ -185,3 +185,10 @@ impl<'a> codespan_reporting::files::Files<'a> for SourceMap {
         }
     }
 }
+
+/// The one-line error of the readers of TOML, JSON, FLD and command-line values:
+/// `path:line:col: error: message`, for byte `offset` of `text`.
+pub fn one_line_error(path: &str, text: &str, offset: usize, message: &str) -> String {
+    let (line, col) = SourceFile::new(path, text).line_col(offset);
+    format!("{path}:{line}:{col}: error: {message}")
+}

@@ -31,8 +31,10 @@ fn load_config(path: Option<&str>) -> Result<Config, u8> {
     let bytes = read_input(path)?;
     let text = String::from_utf8_lossy(&bytes).into_owned();
     Config::parse(&text).map_err(|(offset, message)| {
-        let e = sim::world::Error { offset, message };
-        eprintln!("{}", e.render(path, &text));
+        eprintln!(
+            "{}",
+            crate::source::one_line_error(path, &text, offset, &message)
+        );
         1
     })
 }

@@ -253,9 +253,7 @@ pub struct Error {
 impl Error {
     /// `path:line:col: error: message`, lines and character columns from 1.
     pub fn render(&self, path: &str, text: &str) -> String {
-        let file = crate::source::SourceFile::new(path, text);
-        let (line, col) = file.line_col(self.offset);
-        format!("{path}:{line}:{col}: error: {}", self.message)
+        crate::source::one_line_error(path, text, self.offset, &self.message)
     }
 }
 
@@ -474,7 +472,7 @@ pub fn parse(text: &str) -> Result<World, Error> {
         None => Robot::default(),
     };
     let max_steps = file.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
-    let name = file.name.clone().unwrap_or_default();
+    let name = file.name.clone();
     let spans = Spans::of(&file);
     let built = match &file.generate {
         Some(g) => {
@@ -512,7 +510,7 @@ pub fn parse(text: &str) -> Result<World, Error> {
                 message: "the world has no [goal] (position, and optionally radius, in m)".into(),
             })?;
             World::new(
-                name.clone(),
+                name.clone().unwrap_or_default(),
                 (arena.get_ref().width, arena.get_ref().height),
                 file.obstacle.iter().map(|o| o.get_ref().shape()).collect(),
                 pt(goal.get_ref().position),
@@ -530,7 +528,10 @@ pub fn parse(text: &str) -> Result<World, Error> {
             .map_err(|p| at(spans.of_item(p.item), p.message))?
         }
     };
-    Ok(World { name, ..built })
+    Ok(match name {
+        Some(name) => World { name, ..built },
+        None => built,
+    })
 }
 
 /// Where each item of a world file was written.
