@@ -27,6 +27,8 @@ pub struct Scratch {
     cursors: Vec<u32>,
     /// The aggregated membership at each sample point of a tabulated output.
     agg: Vec<f64>,
+    /// Whether this processor has AVX2, for the sample loops.
+    avx2: bool,
 }
 
 impl Scratch {
@@ -42,6 +44,7 @@ impl Scratch {
             ranges: Vec::with_capacity(max_entries),
             cursors: Vec::with_capacity(max_entries),
             agg: Vec::with_capacity(max_samples),
+            avx2: has_avx2(),
         }
     }
 }
@@ -142,10 +145,13 @@ impl FuzzySet<'_> {
             // NaN, and a NaN membership loses both comparisons.
             match (s, e.implication.unwrap_or(TNorm::Minimum)) {
                 (SNorm::Maximum, TNorm::Minimum) => {
-                    for (a, &m) in agg.iter_mut().zip(row) {
-                        let v = if m < dg { m } else { dg };
-                        *a = if v > *a { v } else { *a };
+                    #[cfg(target_arch = "x86_64")]
+                    if scratch.avx2 {
+                        // SAFETY: the processor has AVX2 (checked when the scratch was made).
+                        unsafe { max_min_avx2(agg, row, dg) };
+                        continue;
                     }
+                    max_min(agg, row, dg);
                 }
                 (SNorm::Maximum, TNorm::AlgebraicProduct) => {
                     for (a, &m) in agg.iter_mut().zip(row) {
@@ -165,21 +171,12 @@ impl FuzzySet<'_> {
                 // Four running sums instead of one: the sums differ from fuzzylite's
                 // sequential ones only by rounding (far below 1e-9), and run four times
                 // as many additions at once.
-                let (mut area, mut xc) = ([0.0f64; 4], [0.0f64; 4]);
-                let chunks = agg.chunks_exact(4).zip(xs.chunks_exact(4));
-                let m = agg.len();
-                let tail = m - m % 4;
-                for (y, x) in chunks {
-                    for k in 0..4 {
-                        xc[k] += y[k] * x[k];
-                        area[k] += y[k];
-                    }
+                #[cfg(target_arch = "x86_64")]
+                if scratch.avx2 {
+                    // SAFETY: the processor has AVX2 (checked when the scratch was made).
+                    return unsafe { centroid_sums_avx2(agg, xs) };
                 }
-                for i in tail..m {
-                    xc[0] += agg[i] * xs[i];
-                    area[0] += agg[i];
-                }
-                ((xc[0] + xc[1]) + (xc[2] + xc[3])) / ((area[0] + area[1]) + (area[2] + area[3]))
+                centroid_sums(agg, xs)
             }
             Defuzzifier::SmallestOfMaximum { .. } => {
                 self.smallest_of(xs.iter().copied().zip(agg.iter().copied()))
@@ -693,4 +690,62 @@ impl FuzzySet<'_> {
         }
         (k0 * h, k1 * h, g0 * h, g1 * h)
     }
+}
+
+/// Whether the processor running this has AVX2 (the sample loops then run 4 wide).
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// `agg = max(agg, min(row, dg))`, element by element. Plain comparisons, which compile
+/// to vector min and max, give fuzzylite's NaN-ignoring results here: the degree and
+/// the running maximum are never NaN, and a NaN membership loses both comparisons.
+#[inline(always)]
+fn max_min(agg: &mut [f64], row: &[f64], dg: f64) {
+    for (a, &m) in agg.iter_mut().zip(row) {
+        let v = if m < dg { m } else { dg };
+        *a = if v > *a { v } else { *a };
+    }
+}
+
+/// [`max_min`] compiled for AVX2: the same operations, so the same numbers.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn max_min_avx2(agg: &mut [f64], row: &[f64], dg: f64) {
+    max_min(agg, row, dg)
+}
+
+/// Σ x·y / Σ y with four running sums instead of one: the sums differ from fuzzylite's
+/// sequential ones only by rounding (far below 1e-9), and run four additions at once.
+#[inline(always)]
+fn centroid_sums(agg: &[f64], xs: &[f64]) -> f64 {
+    let (mut area, mut xc) = ([0.0f64; 4], [0.0f64; 4]);
+    let m = agg.len();
+    let tail = m - m % 4;
+    for (y, x) in agg.chunks_exact(4).zip(xs.chunks_exact(4)) {
+        for k in 0..4 {
+            xc[k] += y[k] * x[k];
+            area[k] += y[k];
+        }
+    }
+    for i in tail..m {
+        xc[0] += agg[i] * xs[i];
+        area[0] += agg[i];
+    }
+    ((xc[0] + xc[1]) + (xc[2] + xc[3])) / ((area[0] + area[1]) + (area[2] + area[3]))
+}
+
+/// [`centroid_sums`] compiled for AVX2: the same operations in the same order, so the
+/// same numbers.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn centroid_sums_avx2(agg: &[f64], xs: &[f64]) -> f64 {
+    centroid_sums(agg, xs)
 }

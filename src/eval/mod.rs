@@ -18,6 +18,8 @@ use terms::Tol;
 /// fuzzylite's tolerance for comparisons, used under the `fuzzylite6` profile.
 pub const FUZZYLITE_TOLERANCE: f64 = 1e-6;
 
+const NO_ENTRY: u32 = u32::MAX;
+
 /// One conclusion added to an output's fuzzy set: its term, degree and implication.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Activated {
@@ -53,6 +55,19 @@ pub struct Evaluator<'p> {
     /// Per output: whether entries of one term merge (maximum aggregation, an integral
     /// defuzzifier).
     merge: Vec<bool>,
+    /// Per block: whether its trie computes its rules' degrees itself. True for an
+    /// indexed block under general activation whose every conclusion goes to an output
+    /// that merges entries, or to a behaviour: the maximum is exact and commutative, so
+    /// the order the trie reaches its rules in cannot change a number.
+    kernel: Vec<bool>,
+    /// The trie walk of a kernel block: node and the t-norm of its path so far.
+    kernel_walk: Vec<(u32, f64)>,
+    /// Per merging output, per term (from the variable's first): the index of its entry
+    /// in `activated`, or `NO_ENTRY`.
+    entry_of: Vec<Vec<u32>>,
+    /// Per rule of a kernel block with one plain conclusion to a merging, enabled
+    /// output: (output, term from the variable's first), for `trigger`'s short path.
+    simple: Vec<Option<(u32, u32)>>,
     scratch: defuzz::Scratch,
 }
 
@@ -74,6 +89,14 @@ impl<'p> Evaluator<'p> {
             .unwrap_or(0);
         let max_entries = per_output.iter().copied().max().unwrap_or(0);
         let fuzzylite = plan.profile == Profile::Fuzzylite6;
+        let merge: Vec<bool> = plan
+            .outputs
+            .iter()
+            .map(|o| {
+                o.aggregation == Some(crate::model::SNorm::Maximum)
+                    && o.defuzzifier.is_some_and(|d| d.is_integral())
+            })
+            .collect();
         Evaluator {
             plan,
             tol: Tol(if fuzzylite { FUZZYLITE_TOLERANCE } else { 0.0 }),
@@ -102,14 +125,59 @@ impl<'p> Evaluator<'p> {
                 .iter()
                 .map(|b| Vec::with_capacity(if b.index.is_some() { b.rules.len() } else { 0 }))
                 .collect(),
-            merge: plan
-                .outputs
+            merge: merge.clone(),
+            kernel: plan
+                .blocks
                 .iter()
-                .map(|o| {
-                    o.aggregation == Some(crate::model::SNorm::Maximum)
-                        && o.defuzzifier.is_some_and(|d| d.is_integral())
+                .map(|b| {
+                    b.index.is_some()
+                        && b.activation == Activation::General
+                        && b.conjunction.is_some()
+                        && plan.rules[b.rules.start as usize..b.rules.end as usize]
+                            .iter()
+                            .flat_map(|r| {
+                                &plan.conclusions
+                                    [r.conclusions.start as usize..r.conclusions.end as usize]
+                            })
+                            .all(|c| match c.target {
+                                Target::Output(o) => merge[o as usize],
+                                Target::Behaviour(_) => true,
+                            })
                 })
                 .collect(),
+            simple: plan
+                .rules
+                .iter()
+                .map(|r| {
+                    let cs =
+                        &plan.conclusions[r.conclusions.start as usize..r.conclusions.end as usize];
+                    match cs {
+                        [c] if c.hedges.is_empty() => match c.target {
+                            Target::Output(o)
+                                if merge[o as usize] && plan.outputs[o as usize].var.enabled =>
+                            {
+                                Some((o, c.term - plan.outputs[o as usize].var.terms.start))
+                            }
+                            _ => None,
+                        },
+                        _ => None,
+                    }
+                })
+                .collect(),
+            entry_of: plan
+                .outputs
+                .iter()
+                .zip(&merge)
+                .map(|(o, &m)| vec![NO_ENTRY; if m { o.var.terms.len() } else { 0 }])
+                .collect(),
+            kernel_walk: Vec::with_capacity(
+                plan.blocks
+                    .iter()
+                    .filter_map(|b| b.index.as_ref())
+                    .map(|i| i.nodes.len())
+                    .max()
+                    .unwrap_or(0),
+            ),
             stack: Vec::with_capacity(max_formula),
             scratch: defuzz::Scratch::new(
                 max_entries,
@@ -133,7 +201,18 @@ impl<'p> Evaluator<'p> {
         self.values.fill(f64::NAN);
         self.previous.fill(f64::NAN);
         self.inputs.fill(f64::NAN);
-        for a in &mut self.activated {
+        self.clear_activated();
+    }
+
+    /// Empties every output's entries, and the index of the merging ones.
+    fn clear_activated(&mut self) {
+        for (o, a) in self.activated.iter_mut().enumerate() {
+            if self.merge[o] {
+                let first = self.plan.outputs[o].var.terms.start;
+                for e in a.iter() {
+                    self.entry_of[o][(e.term - first) as usize] = NO_ENTRY;
+                }
+            }
             a.clear();
         }
     }
@@ -149,12 +228,16 @@ impl<'p> Evaluator<'p> {
                 x
             };
         }
-        for a in &mut self.activated {
-            a.clear();
-        }
+        self.clear_activated();
         self.strengths.fill(0.0);
-        for op in &self.plan.prelude {
-            let v = self.op(op);
+        let plan = self.plan;
+        for op in &plan.prelude {
+            let v = match *op {
+                Op::Fuzzify { input, term, .. } => {
+                    self.term_membership(term, self.inputs[input as usize])
+                }
+                _ => self.op(op),
+            };
             self.slots[op.out() as usize] = v;
         }
         for b in 0..self.plan.blocks.len() {
@@ -229,6 +312,7 @@ impl<'p> Evaluator<'p> {
 
     /// The membership of `x` in term `t`, with `linear`, `constant` and `function` terms
     /// computed from the current variable values.
+    #[inline]
     fn term_membership(&mut self, t: u32, x: f64) -> f64 {
         let term = &self.plan.terms[t as usize];
         let p = self.plan.term_params(t);
@@ -320,12 +404,24 @@ impl<'p> Evaluator<'p> {
                     // highest degree of each term: T(μ, d₁) ∨ T(μ, d₂) = T(μ, d₁ ∨ d₂) for
                     // any t-norm T, which is monotonic. One entry per term then serves.
                     if self.merge[o as usize] {
+                        let local =
+                            (c.term - self.plan.outputs[o as usize].var.terms.start) as usize;
+                        let at = self.entry_of[o as usize][local];
+                        if at != NO_ENTRY && entries[at as usize].implication == implication {
+                            let e = &mut entries[at as usize];
+                            e.degree = terms::fmax(e.degree, d);
+                            continue;
+                        }
                         if let Some(e) = entries
                             .iter_mut()
                             .find(|e| e.term == c.term && e.implication == implication)
                         {
+                            // Another block's implication took the index: search.
                             e.degree = terms::fmax(e.degree, d);
                             continue;
+                        }
+                        if at == NO_ENTRY {
+                            self.entry_of[o as usize][local] = entries.len() as u32;
                         }
                     }
                     entries.push(Activated {
@@ -375,7 +471,88 @@ impl<'p> Evaluator<'p> {
         self.candidates.sort_unstable();
     }
 
+    /// The rules ending at a kernel block's trie node, whose path folds to `run`.
+    #[inline]
+    fn kernel_rules(&mut self, b: usize, rules: &[u32], run: f64) {
+        let plan = self.plan;
+        let implication = plan.blocks[b].implication;
+        for &r in rules {
+            let d = plan.rules[r as usize].weight * run;
+            self.degrees[r as usize] = d;
+            self.evaluated[b].push(r);
+            match self.simple[r as usize] {
+                // One plain conclusion to a merging output whose entry for this block's
+                // implication exists: what `trigger` would do, directly.
+                Some((o, local)) if self.tol.gt(d, 0.0) => {
+                    let at = self.entry_of[o as usize][local as usize];
+                    let entries = &mut self.activated[o as usize];
+                    if at != NO_ENTRY && entries[at as usize].implication == implication {
+                        let e = &mut entries[at as usize];
+                        e.degree = terms::fmax(e.degree, d);
+                    } else {
+                        self.trigger(r as usize, d);
+                    }
+                }
+                _ => self.trigger(r as usize, d),
+            }
+        }
+    }
+
+    /// A kernel block: the trie walk computes each reached rule's degree as the t-norm
+    /// folded along its path (the rule's own ops, in their order), then the block's
+    /// other rules run as usual.
+    fn activate_kernel(&mut self, b: usize) {
+        let plan = self.plan;
+        let block = &plan.blocks[b];
+        let index = block.index.as_ref().expect("a kernel block is indexed");
+        let norm = block.conjunction.expect("a kernel block has a conjunction");
+        for k in 0..self.evaluated[b].len() {
+            let r = self.evaluated[b][k];
+            self.degrees[r as usize] = 0.0;
+        }
+        self.evaluated[b].clear();
+        // Above 0, or NaN (which fuzzylite's minimum ignores).
+        let open = |v: f64| v > 0.0 || v.is_nan();
+        self.kernel_walk.clear();
+        for n in index.roots.clone() {
+            let v = self.slots[index.nodes[n as usize].slot as usize];
+            if open(v) {
+                self.kernel_walk.push((n, v));
+            }
+        }
+        while let Some((n, run)) = self.kernel_walk.pop() {
+            let node = &index.nodes[n as usize];
+            if !node.rules.is_empty() {
+                let rules = &index.rules[node.rules.start as usize..node.rules.end as usize];
+                self.kernel_rules(b, rules, run);
+            }
+            for c in node.children.clone() {
+                let child = &index.nodes[c as usize];
+                let v = self.slots[child.slot as usize];
+                if open(v) {
+                    let next = terms::tnorm(norm, run, v, self.tol);
+                    if child.children.is_empty() {
+                        // A leaf: its rules now, without a trip through the stack.
+                        let rules =
+                            &index.rules[child.rules.start as usize..child.rules.end as usize];
+                        self.kernel_rules(b, rules, next);
+                    } else {
+                        self.kernel_walk.push((c, next));
+                    }
+                }
+            }
+        }
+        for &r in &index.others {
+            let d = self.rule_degree(r as usize);
+            self.evaluated[b].push(r);
+            self.trigger(r as usize, d);
+        }
+    }
+
     fn activate(&mut self, b: usize) {
+        if self.kernel[b] {
+            return self.activate_kernel(b);
+        }
         let block = &self.plan.blocks[b];
         // Rules not evaluated keep degree 0: reset what the last evaluation set.
         if block.index.is_some() {

@@ -215,6 +215,8 @@ pub struct PlanBlock {
     pub rules: Range<u32>,
     pub activation: Activation,
     pub implication: Option<TNorm>,
+    /// The t-norm of `and` (`None`: `conjunction none`, which no rule then uses).
+    pub conjunction: Option<TNorm>,
     /// For a large block, the rules indexed by their factors, so that rules a zero
     /// membership rules out are never evaluated.
     pub index: Option<RuleIndex>,
@@ -246,6 +248,16 @@ pub struct IndexNode {
     pub slot: Slot,
     pub children: Range<u32>,
     pub rules: Range<u32>,
+}
+
+/// Whether a condition is a chain `((p1 and p2) and p3) …` with a proposition on the
+/// right of every `and`.
+fn left_deep(c: &Condition) -> bool {
+    match c {
+        Condition::And(a, b) => left_deep(a) && matches!(**b, Condition::Prop { .. }),
+        Condition::Prop { .. } => true,
+        _ => false,
+    }
 }
 
 /// Blocks with fewer rules are evaluated rule by rule.
@@ -714,12 +726,13 @@ impl Lowering<'_> {
             rules: first_rule..self.plan.rules.len() as u32,
             activation: b.activation,
             implication: b.implication,
+            conjunction: b.conjunction,
             index,
             location,
         });
     }
 
-    /// The factor slots of a conjunction of plain input propositions.
+    /// The factor slots of a conjunction of plain input propositions, left to right.
     fn factors(&self, c: &Condition, out: &mut Vec<Slot>) -> bool {
         match c {
             Condition::And(a, b) => self.factors(a, out) && self.factors(b, out),
@@ -741,6 +754,10 @@ impl Lowering<'_> {
         }
     }
 
+    /// The trie of a block's conjunctive rules. Only left-deep conjunctions
+    /// (`a and b and c`, not `a and (b and c)`) enter it, so that folding the t-norm
+    /// along a trie path computes what the rule's ops compute, in the same order (which
+    /// matters for rounding and for NaN).
     fn index(&self, b: &RuleBlock, first_rule: u32) -> Option<RuleIndex> {
         if b.rules.len() < INDEX_MIN_RULES {
             return None;
@@ -757,7 +774,11 @@ impl Lowering<'_> {
         for (k, r) in b.rules.iter().enumerate() {
             let id = first_rule + k as u32;
             let mut f = Vec::new();
-            if r.weight <= 0.0 || !self.factors(&r.condition, &mut f) || f.is_empty() {
+            if r.weight <= 0.0
+                || !left_deep(&r.condition)
+                || !self.factors(&r.condition, &mut f)
+                || f.is_empty()
+            {
                 others.push(id);
                 continue;
             }

@@ -433,7 +433,19 @@ fn the_rule_index_changes_nothing() {
             assert_eq!(indexed.validate(), Ok(()));
             let mut plain = indexed.clone();
             plain.blocks[0].index = None;
-            let rows = grid_rows(&indexed, 300, k as u64);
+            let mut rows = grid_rows(&indexed, 300, k as u64);
+            // NaN and infinities, which the trie's pruning and the folded t-norm must
+            // treat as the rule's own ops do.
+            for (i, special) in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY]
+                .into_iter()
+                .enumerate()
+            {
+                for j in 0..k {
+                    let mut r = rows[i * k + j].clone();
+                    r[j] = special;
+                    rows.push(r);
+                }
+            }
             let (mut a, mut b) = (Evaluator::new(&indexed), Evaluator::new(&plain));
             for r in &rows {
                 let (x, y) = (a.eval(r).to_vec(), b.eval(r).to_vec());
