@@ -221,6 +221,15 @@ fn draw_path(chart: &mut Chart<'_, '_>, w: &World, e: &Episode) -> Result<(), St
                     BLACK.stroke_width(2),
                 )))
                 .map_err(err)?;
+            // The label sits opposite the heading, clear of the path's start.
+            let (lx, ly) = (x - 0.45 * h.cos() - 0.3, y - 0.45 * h.sin() + 0.25);
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    format!("start {}", e.start),
+                    (lx, ly),
+                    ("sans-serif", 12),
+                )))
+                .map_err(err)?;
         }
     }
     let end = (e.final_state.position.x, e.final_state.position.y);
