@@ -41,7 +41,7 @@ fn steps(c: &mut Criterion) {
     );
     let map = StateMap::new(&rig.signal_names).unwrap();
     let mut learner = Learner::new(&mut q, &config, map, true);
-    learner.epsilon = 0.05;
+    learner.core.epsilon = 0.05;
     let total: u64 = (0..world.starts.len())
         .map(|i| s.run(i, &mut runner, &mut learner, &mut rng, false).steps as u64)
         .sum();

@@ -119,14 +119,15 @@ fn train_seeds(
         let mut s = Sim::new(w);
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed as u64);
         let curve = if primitive {
-            train_primitive(
+            let mut p = Primitive::new(&mut q, config, map, true);
+            learn::train_pilot(
                 &mut s,
                 &mut runner,
-                &mut q,
+                &mut p,
                 config,
-                map,
                 o.episodes,
                 &mut rng,
+                |_| {},
             )
         } else {
             learn::train(
@@ -144,37 +145,6 @@ fn train_seeds(
         out.push((q, curve));
     }
     Ok(out)
-}
-
-fn train_primitive(
-    s: &mut Sim<'_>,
-    runner: &mut Runner<'_>,
-    q: &mut QTable,
-    config: &Config,
-    map: StateMap,
-    episodes: u32,
-    rng: &mut Xoshiro256PlusPlus,
-) -> Vec<CurveRow> {
-    let starts = s.world.starts.len();
-    let mut p = Primitive::new(q, config, map, true);
-    (0..episodes)
-        .map(|k| {
-            p.epsilon = config.epsilon_at(k);
-            let start = k as usize % starts;
-            let e = s.run(start, runner, &mut p, rng, false);
-            CurveRow {
-                episode: k + 1,
-                start,
-                steps: e.steps,
-                final_distance: e.final_distance,
-                path_length: e.path_length,
-                reward: 0.0,
-                oracle_agreement: 0.0,
-                epsilon: p.epsilon,
-                outcome: e.outcome,
-            }
-        })
-        .collect()
 }
 
 /// Per-seed stable episodes, and their median ("never" counts as past the end).
@@ -273,6 +243,7 @@ struct Tables<'a> {
     primitive: &'a QTable,
     config: &'a Config,
     oracle_free_config: &'a Config,
+    primitive_config: &'a Config,
 }
 
 fn evaluate(
@@ -296,7 +267,7 @@ fn evaluate(
         Who::Supervisor => Box::new(Supervised::new(vec![true; rig.behaviour_count()])),
         Who::Fusion => Box::new(Fusion),
         Who::Random => Box::new(RandomPilot),
-        Who::Primitive => Box::new(Primitive::new(&mut q3, t.config, map, false)),
+        Who::Primitive => Box::new(Primitive::new(&mut q3, t.primitive_config, map, false)),
     };
     let mut runner = Runner::new(rig);
     let mut s = Sim::new(w);
@@ -441,7 +412,9 @@ pub fn run(
         ..Config::default()
     };
     let free = train_seeds(&w10, &rig, &free_config, o, false, &mut steps)?;
-    let prim = train_seeds(&w10, &rig, &config, o, true, &mut steps)?;
+    // Primitive actions have no oracle to imitate: the same reward as the oracle-free one.
+    let primitive_config = free_config.clone();
+    let prim = train_seeds(&w10, &rig, &primitive_config, o, true, &mut steps)?;
     let stable_of = |t: &[(QTable, Vec<CurveRow>)]| {
         let c: Vec<&[CurveRow]> = t.iter().map(|(_, c)| c.as_slice()).collect();
         stability(&c, o.episodes)
@@ -457,6 +430,7 @@ pub fn run(
         primitive: &prim[0].0,
         config: &config,
         oracle_free_config: &free_config,
+        primitive_config: &primitive_config,
     };
     let show = |s: Option<u32>| {
         s.map(|e| e.to_string())

@@ -89,6 +89,14 @@ impl<'p> Evaluator<'p> {
             .unwrap_or(0);
         let max_entries = per_output.iter().copied().max().unwrap_or(0);
         let fuzzylite = plan.profile == Profile::Fuzzylite6;
+        // The most trie nodes a walk can hold.
+        let max_nodes = plan
+            .blocks
+            .iter()
+            .filter_map(|b| b.index.as_ref())
+            .map(|i| i.nodes.len())
+            .max()
+            .unwrap_or(0);
         let merge: Vec<bool> = plan
             .outputs
             .iter()
@@ -112,14 +120,7 @@ impl<'p> Evaluator<'p> {
             candidates: Vec::with_capacity(
                 plan.blocks.iter().map(|b| b.rules.len()).max().unwrap_or(0),
             ),
-            walk: Vec::with_capacity(
-                plan.blocks
-                    .iter()
-                    .filter_map(|b| b.index.as_ref())
-                    .map(|i| i.nodes.len())
-                    .max()
-                    .unwrap_or(0),
-            ),
+            walk: Vec::with_capacity(max_nodes),
             evaluated: plan
                 .blocks
                 .iter()
@@ -170,14 +171,7 @@ impl<'p> Evaluator<'p> {
                 .zip(&merge)
                 .map(|(o, &m)| vec![NO_ENTRY; if m { o.var.terms.len() } else { 0 }])
                 .collect(),
-            kernel_walk: Vec::with_capacity(
-                plan.blocks
-                    .iter()
-                    .filter_map(|b| b.index.as_ref())
-                    .map(|i| i.nodes.len())
-                    .max()
-                    .unwrap_or(0),
-            ),
+            kernel_walk: Vec::with_capacity(max_nodes),
             stack: Vec::with_capacity(max_formula),
             scratch: defuzz::Scratch::new(
                 max_entries,

@@ -91,18 +91,122 @@ pub struct Tally {
     pub agreed: u32,
 }
 
-/// Q-learning over behaviours: learns while it flies when `learning`, else always takes
-/// the best-valued decision (the test phase).
-pub struct Learner<'q> {
+/// Tabular Q-learning as both learners run it: the table, the transition waiting for
+/// its next state, the update, the end of an episode.
+pub struct Core<'q> {
     pub q: &'q mut QTable,
     pub config: &'q Config,
     pub map: StateMap,
+    /// Learn as it flies; `false` is the test phase (always the best-valued decision).
     pub learning: bool,
     /// The chance this episode of exploring.
     pub epsilon: f64,
     pending: Option<Pending>,
     last_distance: f64,
     pub tally: Tally,
+}
+
+impl<'q> Core<'q> {
+    pub fn new(q: &'q mut QTable, config: &'q Config, map: StateMap, learning: bool) -> Self {
+        Core {
+            q,
+            config,
+            map,
+            learning,
+            epsilon: 0.0,
+            pending: None,
+            last_distance: f64::NAN,
+            tally: Tally::default(),
+        }
+    }
+
+    fn begin(&mut self) {
+        self.pending = None;
+        self.last_distance = f64::NAN;
+        self.tally = Tally::default();
+    }
+
+    /// The progress reward of the step that ended at `s`.
+    fn progress(&mut self, s: &Sensed) -> f64 {
+        let r = if self.config.progress != 0.0 && self.last_distance.is_finite() {
+            self.config.progress * (self.last_distance - s.distance())
+        } else {
+            0.0
+        };
+        self.last_distance = s.distance();
+        r
+    }
+
+    fn update(&mut self, p: Pending, target: f64) {
+        if self.learning {
+            let a = self.config.alpha;
+            let q = &mut self.q.values[p.state][p.decision];
+            *q = (1.0 - a) * *q + a * target;
+        }
+    }
+
+    /// At a new step: the state, after settling the last step's transition with it.
+    fn observe(&mut self, s: &Sensed) -> usize {
+        let state = self.map.state(s, self.config);
+        let progress = self.progress(s);
+        if let Some(p) = self.pending.take() {
+            let reward = p.reward + progress;
+            self.tally.reward += reward;
+            self.update(p, reward + self.config.gamma * self.q.max(state));
+        }
+        state
+    }
+
+    /// Whether to explore at this step.
+    fn explores(&self, rng: &mut Xoshiro256PlusPlus) -> bool {
+        self.learning && rng.random::<f64>() < self.epsilon
+    }
+
+    /// Records this step's decision and its reward so far (the step's progress is added
+    /// when the next state is seen).
+    fn decided(&mut self, state: usize, decision: usize, reward: f64) {
+        self.pending = Some(Pending {
+            state,
+            decision,
+            reward: reward - self.config.step_cost,
+        });
+    }
+
+    /// The end of an episode: no bootstrap from `arrived` or `collided`; a timeout is a
+    /// truncation and bootstraps from where the robot stopped.
+    fn end(&mut self, outcome: Outcome, s: &Sensed) {
+        let progress = self.progress(s);
+        let Some(p) = self.pending.take() else { return };
+        let c = self.config;
+        let (reward, target) = match outcome {
+            // The paper: 60000 when the goal is near, in place of the step's reward.
+            Outcome::Arrived => (c.goal_reward, c.goal_reward),
+            Outcome::Collided => {
+                let r = p.reward + progress - c.collision_penalty;
+                (r, r)
+            }
+            Outcome::Timeout => {
+                let r = p.reward + progress;
+                (r, r + c.gamma * self.q.max(self.map.state(s, c)))
+            }
+        };
+        self.tally.reward += reward;
+        self.update(p, target);
+    }
+}
+
+/// A learner `train_pilot` can drive.
+pub trait Learning {
+    fn set_epsilon(&mut self, epsilon: f64);
+    /// The figures of the last episode.
+    fn tally(&self) -> Tally;
+    fn pilot(&mut self) -> &mut dyn Pilot;
+}
+
+/// Q-learning over behaviours, the paper's coordinator: its reward compares each
+/// decision with the supervisor's best.
+pub struct Learner<'q> {
+    pub core: Core<'q>,
     /// The decisions it may take (`--without` takes some out of the greedy choice).
     pub allowed: Vec<bool>,
     all: Vec<bool>,
@@ -112,24 +216,9 @@ impl<'q> Learner<'q> {
     pub fn new(q: &'q mut QTable, config: &'q Config, map: StateMap, learning: bool) -> Self {
         let n = q.decisions.len();
         Learner {
-            q,
-            config,
-            map,
-            learning,
-            epsilon: 0.0,
-            pending: None,
-            last_distance: 0.0,
-            tally: Tally::default(),
+            core: Core::new(q, config, map, learning),
             allowed: vec![true; n],
             all: vec![true; n],
-        }
-    }
-
-    fn update(&mut self, target: f64) {
-        if let Some(p) = self.pending.take() {
-            let a = self.config.alpha;
-            let q = &mut self.q.values[p.state][p.decision];
-            *q = (1.0 - a) * *q + a * target;
         }
     }
 }
@@ -140,54 +229,33 @@ impl Pilot for Learner<'_> {
     }
 
     fn begin(&mut self) {
-        self.pending = None;
-        self.tally = Tally::default();
-        self.last_distance = f64::NAN;
+        self.core.begin();
     }
 
     fn act(&mut self, runner: &mut Runner<'_>, s: &Sensed, rng: &mut Xoshiro256PlusPlus) -> Act {
-        let c = self.config;
-        let state = self.map.state(s, c);
-        if let Some(p) = self.pending {
-            self.tally.reward += p.reward;
-            if self.learning {
-                let target = p.reward + c.gamma * self.q.max(state);
-                self.update(target);
-            }
-        }
-        let strengths = runner.supervise(&s.signals);
-        let oracle = best(strengths, &self.all, c.margin);
-        let greedy = self.q.argmax_among(state, &self.allowed);
-        let decision = if !self.learning || rng.random::<f64>() >= self.epsilon {
-            greedy
+        let state = self.core.observe(s);
+        let c = self.core.config;
+        let oracle = best(runner.supervise(&s.signals), &self.all, c.margin);
+        let n = self.core.q.decisions.len();
+        let decision = if !self.core.explores(rng) {
+            self.core.q.argmax_among(state, &self.allowed)
         } else {
             match c.exploration {
-                Exploration::EpsilonGreedy => rng.random_range(0..self.q.decisions.len()),
-                Exploration::SupervisorGuided => {
-                    oracle.unwrap_or_else(|| rng.random_range(0..self.q.decisions.len()))
-                }
+                Exploration::EpsilonGreedy => rng.random_range(0..n),
+                Exploration::SupervisorGuided => oracle.unwrap_or_else(|| rng.random_range(0..n)),
             }
         };
         let mut reward = 0.0;
         if let Some(b) = oracle {
-            self.tally.decided += 1;
+            self.core.tally.decided += 1;
             if b == decision {
-                self.tally.agreed += 1;
+                self.core.tally.agreed += 1;
             }
             if c.oracle {
-                reward += if b == decision { c.agree } else { c.disagree };
+                reward = if b == decision { c.agree } else { c.disagree };
             }
         }
-        if c.progress != 0.0 && self.last_distance.is_finite() {
-            reward += c.progress * (self.last_distance - s.distance());
-        }
-        self.last_distance = s.distance();
-        reward -= c.step_cost;
-        self.pending = Some(Pending {
-            state,
-            decision,
-            reward,
-        });
+        self.core.decided(state, decision, reward);
         let (steering, velocity) = runner.behave(decision, &s.signals);
         Act {
             choice: decision,
@@ -197,31 +265,21 @@ impl Pilot for Learner<'_> {
     }
 
     fn end(&mut self, outcome: Outcome, s: &Sensed) {
-        let c = self.config;
-        let Some(p) = self.pending else { return };
-        let progress = if c.progress != 0.0 && self.last_distance.is_finite() {
-            c.progress * (self.last_distance - s.distance())
-        } else {
-            0.0
-        };
-        let (reward, target) = match outcome {
-            // The paper: 60000 when the goal is near, in place of the oracle's reward.
-            Outcome::Arrived => (c.goal_reward, c.goal_reward),
-            Outcome::Collided => {
-                let r = p.reward + progress - c.collision_penalty;
-                (r, r)
-            }
-            // Truncated, not terminal: bootstrap from where the robot stopped.
-            Outcome::Timeout => {
-                let r = p.reward + progress;
-                (r, r + c.gamma * self.q.max(self.map.state(s, c)))
-            }
-        };
-        self.tally.reward += reward;
-        if self.learning {
-            self.update(target);
-        }
-        self.pending = None;
+        self.core.end(outcome, s);
+    }
+}
+
+impl Learning for Learner<'_> {
+    fn set_epsilon(&mut self, epsilon: f64) {
+        self.core.epsilon = epsilon;
+    }
+
+    fn tally(&self) -> Tally {
+        self.core.tally
+    }
+
+    fn pilot(&mut self) -> &mut dyn Pilot {
+        self
     }
 }
 
@@ -239,7 +297,8 @@ pub struct CurveRow {
     pub outcome: Outcome,
 }
 
-/// Trains `q` for `episodes` episodes, cycling through the world's starts; the curve.
+/// Trains `q` over behaviours for `episodes` episodes, cycling through the world's
+/// starts; the curve.
 pub fn train(
     sim: &mut Sim<'_>,
     runner: &mut Runner<'_>,
@@ -247,17 +306,40 @@ pub fn train(
     config: &Config,
     episodes: u32,
     rng: &mut Xoshiro256PlusPlus,
-    mut progress: impl FnMut(u32),
+    progress: impl FnMut(u32),
 ) -> Result<Vec<CurveRow>, String> {
     let map = StateMap::new(&runner.rig().signal_names)?;
-    let starts = sim.world.starts.len();
     let mut learner = Learner::new(q, config, map, true);
+    Ok(train_pilot(
+        sim,
+        runner,
+        &mut learner,
+        config,
+        episodes,
+        rng,
+        progress,
+    ))
+}
+
+/// Runs `episodes` learning episodes of any learner, ε following `config`'s schedule,
+/// episode k from start (k − 1) mod n; the curve.
+pub fn train_pilot(
+    sim: &mut Sim<'_>,
+    runner: &mut Runner<'_>,
+    learner: &mut dyn Learning,
+    config: &Config,
+    episodes: u32,
+    rng: &mut Xoshiro256PlusPlus,
+    mut progress: impl FnMut(u32),
+) -> Vec<CurveRow> {
+    let starts = sim.world.starts.len();
     let mut curve = Vec::with_capacity(episodes as usize);
     for k in 0..episodes {
-        learner.epsilon = config.epsilon_at(k);
+        let epsilon = config.epsilon_at(k);
+        learner.set_epsilon(epsilon);
         let start = k as usize % starts;
-        let e = sim.run(start, runner, &mut learner, rng, false);
-        let t = learner.tally;
+        let e = sim.run(start, runner, learner.pilot(), rng, false);
+        let t = learner.tally();
         curve.push(CurveRow {
             episode: k + 1,
             start,
@@ -270,12 +352,12 @@ pub fn train(
             } else {
                 t.agreed as f64 / t.decided as f64
             },
-            epsilon: learner.epsilon,
+            epsilon,
             outcome: e.outcome,
         });
         progress(k + 1);
     }
-    Ok(curve)
+    curve
 }
 
 /// The curve as CSV (section 9 of the design).
@@ -430,45 +512,17 @@ pub const PRIMITIVES: [(&str, f64, f64); 3] = [
     ("straight", 0.0, 0.3),
 ];
 
-/// Plain Q-learning over primitive actions on the same states, with no fuzzy behaviour
-/// and no oracle: the reward is the goal, progress toward it, and a collision penalty.
+/// Plain Q-learning over primitive actions on the same states: no fuzzy behaviour and
+/// no oracle, so its reward is what its config gives (the demo: the goal, progress
+/// toward it, a collision penalty).
 pub struct Primitive<'q> {
-    pub q: &'q mut QTable,
-    pub config: &'q Config,
-    pub map: StateMap,
-    pub learning: bool,
-    pub epsilon: f64,
-    pending: Option<Pending>,
-    last_distance: f64,
+    pub core: Core<'q>,
 }
 
 impl<'q> Primitive<'q> {
     pub fn new(q: &'q mut QTable, config: &'q Config, map: StateMap, learning: bool) -> Self {
         Primitive {
-            q,
-            config,
-            map,
-            learning,
-            epsilon: 0.0,
-            pending: None,
-            last_distance: f64::NAN,
-        }
-    }
-
-    /// The progress weight primitives learn with (the configured one, or 1000 per m).
-    fn progress(&self) -> f64 {
-        if self.config.progress != 0.0 {
-            self.config.progress
-        } else {
-            1000.0
-        }
-    }
-
-    fn update(&mut self, target: f64) {
-        if let Some(p) = self.pending.take() {
-            let a = self.config.alpha;
-            let q = &mut self.q.values[p.state][p.decision];
-            *q = (1.0 - a) * *q + a * target;
+            core: Core::new(q, config, map, learning),
         }
     }
 }
@@ -479,32 +533,17 @@ impl Pilot for Primitive<'_> {
     }
 
     fn begin(&mut self) {
-        self.pending = None;
-        self.last_distance = f64::NAN;
+        self.core.begin();
     }
 
     fn act(&mut self, _: &mut Runner<'_>, s: &Sensed, rng: &mut Xoshiro256PlusPlus) -> Act {
-        let c = self.config;
-        let state = self.map.state(s, c);
-        if self.learning {
-            if let Some(mut p) = self.pending {
-                p.reward += self.progress() * (self.last_distance - s.distance());
-                self.pending = Some(p);
-                let target = p.reward + c.gamma * self.q.max(state);
-                self.update(target);
-            }
-        }
-        self.last_distance = s.distance();
-        let decision = if self.learning && rng.random::<f64>() < self.epsilon {
+        let state = self.core.observe(s);
+        let decision = if self.core.explores(rng) {
             rng.random_range(0..PRIMITIVES.len())
         } else {
-            self.q.argmax(state)
+            self.core.q.argmax(state)
         };
-        self.pending = Some(Pending {
-            state,
-            decision,
-            reward: -c.step_cost,
-        });
+        self.core.decided(state, decision, 0.0);
         let (_, steering, velocity) = PRIMITIVES[decision];
         Act {
             choice: decision,
@@ -514,18 +553,21 @@ impl Pilot for Primitive<'_> {
     }
 
     fn end(&mut self, outcome: Outcome, s: &Sensed) {
-        let c = self.config;
-        let Some(p) = self.pending else { return };
-        let r = p.reward + self.progress() * (self.last_distance - s.distance());
-        let target = match outcome {
-            Outcome::Arrived => c.goal_reward,
-            Outcome::Collided => r - c.collision_penalty.max(1500.0),
-            Outcome::Timeout => r + c.gamma * self.q.max(self.map.state(s, c)),
-        };
-        if self.learning {
-            self.update(target);
-        }
-        self.pending = None;
+        self.core.end(outcome, s);
+    }
+}
+
+impl Learning for Primitive<'_> {
+    fn set_epsilon(&mut self, epsilon: f64) {
+        self.core.epsilon = epsilon;
+    }
+
+    fn tally(&self) -> Tally {
+        self.core.tally
+    }
+
+    fn pilot(&mut self) -> &mut dyn Pilot {
+        self
     }
 }
 

@@ -142,7 +142,7 @@ fn a_simulation_step_allocates_nothing() {
     let mut runner = Runner::new(&rig);
     let mut supervised = Supervised::new(vec![true; 4]);
     let mut learner = Learner::new(&mut q, &config, map, true);
-    learner.epsilon = 0.3;
+    learner.core.epsilon = 0.3;
     let pilots: [&mut dyn Pilot; 2] = [&mut supervised, &mut learner];
     for pilot in pilots {
         let mut count = |steps: u32| {
