@@ -148,20 +148,20 @@ fn train_seeds(
 }
 
 /// Per-seed stable episodes, and their median ("never" counts as past the end).
-fn stability(curves: &[&[CurveRow]], episodes: u32) -> (Vec<Option<u32>>, Option<u32>) {
+fn stability(
+    curves: &[&[CurveRow]],
+    episodes: u32,
+    rule: learn::Stability,
+) -> (Vec<Option<u32>>, Option<u32>) {
     let per: Vec<Option<u32>> = curves
         .iter()
-        .map(|c| learn::stable_episode(c, STABLE_TAIL, STABLE_TOLERANCE))
+        .map(|c| learn::stable_episode(c, rule))
         .collect();
     let mut v: Vec<u32> = per.iter().map(|s| s.unwrap_or(episodes + 1)).collect();
     v.sort_unstable();
     let m = v[v.len() / 2];
     (per, (m <= episodes).then_some(m))
 }
-
-/// The stability rule: within 25 % of the median steps of a start's last 20 episodes.
-pub const STABLE_TAIL: usize = 20;
-pub const STABLE_TOLERANCE: f64 = 0.25;
 
 /// The results of one coordinator over a set of runs.
 #[derive(Debug, Default, Clone)]
@@ -375,7 +375,14 @@ pub fn run(
     let config = Config::default();
     let trained = train_seeds(&w10, &rig, &config, o, false, &mut steps)?;
     let curves: Vec<&[CurveRow]> = trained.iter().map(|(_, c)| c.as_slice()).collect();
-    let (per_seed, stable) = stability(&curves, o.episodes);
+    let (per_seed, stable) = stability(&curves, o.episodes, learn::STABILITY);
+    let stable_within = |tolerance: f64| {
+        let rule = learn::Stability {
+            tolerance,
+            ..learn::STABILITY
+        };
+        stability(&curves, o.episodes, rule).1
+    };
     files.push((
         "fig9_learning.svg".to_string(),
         learning_figure(&curves, stable)?,
@@ -417,7 +424,7 @@ pub fn run(
     let prim = train_seeds(&w10, &rig, &primitive_config, o, true, &mut steps)?;
     let stable_of = |t: &[(QTable, Vec<CurveRow>)]| {
         let c: Vec<&[CurveRow]> = t.iter().map(|(_, c)| c.as_slice()).collect();
-        stability(&c, o.episodes)
+        stability(&c, o.episodes, learn::STABILITY)
     };
     let (free_per, free_stable) = stable_of(&free);
     let (prim_per, prim_stable) = stable_of(&prim);
@@ -509,14 +516,15 @@ pub fn run(
          Budgets: {seeds} training seeds × {eps} episodes per learner on fig10_crowded; {worlds} held-out worlds per family \
          (seeds from {HELD_OUT_SEED}), one start each; 1500 steps per held-out episode. \
          Learning: α = {a}, γ = {g}, ε from {e0} decaying ×{ed} per episode to a floor of {ef} ({expl}). \
-         Stable: from the first episode after which every episode of each start arrives within {tol:.0} % of the median \
-         steps of that start's last {tail}.\n\n\
+         Stable: from the first episode after which, for each start, the median steps of every {win} of its episodes \
+         (a failure counting as infinite) is within {tol:.0} % of the median of its last {tail}.\n\n\
          ## The paper's figures\n\n\
          - Fig. 4 (`fig4_goal.svg`): goal reaching alone, {n4} starts: {a4} arrived.\n\
          - Fig. 5 (`fig5_wall.svg`): with wall following {o1} in {s1} steps, path {p1:.2} m, {h1} heading reversals; \
          without it {o2} in {s2} steps, path {p2:.2} m, {h2} heading reversals.\n\
          - Fig. 6 (`fig6_utrap.svg`): the fixed supervisor {o6} in {s6} steps.\n\
-         - Fig. 9 (`fig9_learning.svg`): learning becomes stable at episode {st} (median over seeds; per seed: {ps}; the paper: about 60).\n\
+         - Fig. 9 (`fig9_learning.svg`): learning becomes stable at episode {st} (median over seeds; per seed: {ps}; the paper: about 60). \
+         The number depends on the band: within 10 % it is {st10}, within 25 % {st25}.\n\
          - Fig. 10 (`fig10_crowded.svg`): after learning, start 0 {o10a} in {s10a} steps, start 1 (an emergency) {o10b} in {s10b} steps.\n\n\
          ## Learning without the supervisor's behaviours\n\n\
          Episodes to become stable, per seed: Q over behaviours {ps}; oracle-free reward {fp}; Q over primitive actions {pp}.\n\n\
@@ -535,8 +543,9 @@ pub fn run(
             learn::Exploration::EpsilonGreedy => "ε-greedy",
             learn::Exploration::SupervisorGuided => "supervisor-guided",
         },
-        tol = STABLE_TOLERANCE * 100.0,
-        tail = STABLE_TAIL,
+        win = learn::STABILITY.window,
+        tol = learn::STABILITY.tolerance * 100.0,
+        tail = learn::STABILITY.tail,
         n4 = fig4.len(),
         a4 = fig4.iter().filter(|e| e.outcome == Outcome::Arrived).count(),
         o1 = r_with.outcome.name(),
@@ -550,6 +559,8 @@ pub fn run(
         o6 = fig6[0].outcome.name(),
         s6 = fig6[0].steps,
         st = show(stable),
+        st10 = show(stable_within(0.10)),
+        st25 = show(stable_within(0.25)),
         ps = per(&per_seed),
         o10a = fig10[0].outcome.name(),
         s10a = fig10[0].steps,

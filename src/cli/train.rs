@@ -175,7 +175,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         .iter()
         .filter(|r| r.outcome == sim::Outcome::Arrived)
         .count();
-    let stable = learn::stable_episode(&curve, 20, 0.25)
+    let stable = learn::stable_episode(&curve, learn::STABILITY)
         .map(|e| e.to_string())
         .unwrap_or_else(|| "never".into());
     out(&format!(

@@ -382,34 +382,76 @@ pub fn curve_csv(rows: &[CurveRow]) -> String {
     out
 }
 
-/// The episode from which learning is stable: the first after which every episode
-/// arrives and takes within `tolerance` (a fraction) of the median steps of the last
-/// `tail` episodes of its start, for at least `tail` episodes of each start. `None`
-/// when it never settles.
-pub fn stable_episode(rows: &[CurveRow], tail: usize, tolerance: f64) -> Option<u32> {
+/// When learning counts as stable; see [`stable_episode`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stability {
+    /// Episodes of one start whose median is judged (an outlier in it does not count).
+    pub window: usize,
+    /// The last episodes of a start whose median steps are the settled value.
+    pub tail: usize,
+    /// How far, as a fraction of the settled value, a window's median may be.
+    pub tolerance: f64,
+}
+
+/// The rule `fzc train` and `fzc demo` report: windows of 5 episodes of a start, within
+/// 5 % of the median of its last 20 (the usual 5 % settling band).
+pub const STABILITY: Stability = Stability {
+    window: 5,
+    tail: 20,
+    tolerance: 0.05,
+};
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// The episode from which learning is stable. Per start, an episode's steps count as
+/// infinite unless it arrived; the settled value is the median over the start's last
+/// `tail` episodes; learning is stable from the first episode after which the median
+/// of every window of `window` episodes of the start is within `tolerance` of it, over
+/// at least `tail` episodes. The latest of the starts' episodes; `None` when a start
+/// never settles. Medians of windows let a single exploratory collision late on pass,
+/// as ε's floor makes some.
+pub fn stable_episode(rows: &[CurveRow], rule: Stability) -> Option<u32> {
     let starts = rows.iter().map(|r| r.start).max()? + 1;
-    let mut settled_from = 0usize;
+    let mut settled_from = 0u32;
     for s in 0..starts {
         let mine: Vec<&CurveRow> = rows.iter().filter(|r| r.start == s).collect();
-        if mine.is_empty() {
-            continue;
+        let steps: Vec<f64> = mine
+            .iter()
+            .map(|r| {
+                if r.outcome == Outcome::Arrived {
+                    r.steps as f64
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .collect();
+        let n = steps.len();
+        if n < rule.window.max(1) {
+            return None;
         }
-        let mut last: Vec<u32> = mine.iter().rev().take(tail).map(|r| r.steps).collect();
-        last.sort_unstable();
-        let median = last[last.len() / 2] as f64;
-        let ok = |r: &CurveRow| {
-            r.outcome == Outcome::Arrived
-                && (r.steps as f64 - median).abs() <= tolerance * median.max(1.0)
+        let settled = median(&mut steps[n.saturating_sub(rule.tail)..].to_vec());
+        if !settled.is_finite() {
+            return None;
+        }
+        let ok = |k: usize| {
+            let m = median(&mut steps[k..k + rule.window].to_vec());
+            (m - settled).abs() <= rule.tolerance * settled.max(1.0)
         };
-        // The last of this start's episodes that is not yet settled; what follows must
-        // cover the tail, or it is too short to call stable.
-        match mine.iter().rposition(|r| !ok(r)) {
-            Some(i) if mine.len() - (i + 1) < tail.min(mine.len() / 2).max(1) => return None,
-            Some(i) => settled_from = settled_from.max(mine[i + 1].episode as usize),
-            None => settled_from = settled_from.max(mine[0].episode as usize),
+        let windows = n - rule.window + 1;
+        // The first window from which every later window is within the tolerance.
+        let mut from = windows;
+        while from > 0 && ok(from - 1) {
+            from -= 1;
         }
+        if from == windows || n - from < rule.tail.min(n / 2).max(1) {
+            return None;
+        }
+        settled_from = settled_from.max(mine[from].episode);
     }
-    Some(settled_from as u32)
+    Some(settled_from)
 }
 
 /// The learned coordinator's greedy run of every start.
@@ -603,11 +645,25 @@ mod tests {
     }
 
     #[test]
-    fn learning_is_stable_from_the_episode_after_the_last_outlier() {
+    fn learning_is_stable_once_every_window_settles() {
+        let rule = Stability {
+            window: 5,
+            tail: 10,
+            tolerance: 0.2,
+        };
         let mut rows: Vec<CurveRow> = (1..=10).map(|e| row(e, 900, Outcome::Timeout)).collect();
         rows.extend((11..=40).map(|e| row(e, 300 + e % 3, Outcome::Arrived)));
-        assert_eq!(stable_episode(&rows, 10, 0.2), Some(11));
-        rows.push(row(41, 1000, Outcome::Timeout));
-        assert_eq!(stable_episode(&rows, 10, 0.2), None);
+        // The first window of five with a settled median starts at episode 9: episodes
+        // 9 and 10 timed out, 11 to 13 arrived.
+        assert_eq!(stable_episode(&rows, rule), Some(9));
+        // One late collision does not undo it; a run of them does.
+        rows[30].outcome = Outcome::Collided;
+        assert_eq!(stable_episode(&rows, rule), Some(9));
+        for r in &mut rows[35..] {
+            r.outcome = Outcome::Timeout;
+        }
+        assert_eq!(stable_episode(&rows, rule), None);
+        // Too few episodes to judge.
+        assert_eq!(stable_episode(&rows[..3], rule), None);
     }
 }
