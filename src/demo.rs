@@ -37,6 +37,29 @@ impl Options {
     }
 }
 
+/// Why the demo stopped.
+#[derive(Debug)]
+pub enum DemoError {
+    /// A rule file could not be read.
+    Unreadable(String),
+    /// Anything else: rules with errors, plans that do not fit, a figure.
+    Failed(String),
+}
+
+impl From<String> for DemoError {
+    fn from(s: String) -> DemoError {
+        DemoError::Failed(s)
+    }
+}
+
+impl std::fmt::Display for DemoError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DemoError::Unreadable(s) | DemoError::Failed(s) => f.write_str(s),
+        }
+    }
+}
+
 /// What the demo made: files by name, and lines for the terminal.
 pub struct Made {
     pub files: Vec<(String, String)>,
@@ -60,15 +83,15 @@ fn world(name: &str) -> Result<World, String> {
     sim::world::parse(text).map_err(|e| e.render(name, text))
 }
 
-fn compile(path: &str, loader: &mut dyn Loader) -> Result<crate::Compiled, String> {
+fn compile(path: &str, loader: &mut dyn Loader) -> Result<crate::Compiled, DemoError> {
     crate::compile(path, loader).map_err(|f| match f {
-        crate::Failure::Unreadable(why) => format!("cannot read {path}: {why}"),
-        crate::Failure::Invalid(c) => {
-            format!(
-                "{path} has errors:\n{}",
-                crate::diag::render(&c.diagnostics, &c.sources, false)
-            )
+        crate::Failure::Unreadable(why) => {
+            DemoError::Unreadable(format!("cannot read \"{path}\": {why}"))
         }
+        crate::Failure::Invalid(c) => DemoError::Failed(format!(
+            "{path} has errors:\n{}",
+            crate::diag::render(&c.diagnostics, &c.sources, false)
+        )),
     })
 }
 
@@ -125,7 +148,7 @@ fn train_seeds(
                 &mut runner,
                 &mut p,
                 config,
-                o.episodes,
+                (0, o.episodes),
                 &mut rng,
                 |_| {},
             )
@@ -141,7 +164,6 @@ fn train_seeds(
             )?
         };
         *steps += curve.iter().map(|r| r.steps as u64).sum::<u64>();
-        q.episodes = o.episodes;
         out.push((q, curve));
     }
     Ok(out)
@@ -169,6 +191,8 @@ struct Score {
     runs: u32,
     arrived: u32,
     collided: u32,
+    /// Arrivals with a known shortest path, and the sum of their ratios.
+    ratios: u32,
     ratio_sum: f64,
     time_sum: f64,
     clearance_sum: f64,
@@ -183,6 +207,7 @@ impl Score {
                 self.arrived += 1;
                 self.time_sum += e.steps as f64 * sim::robot::DT;
                 if let Some(s) = shortest.filter(|s| *s > 0.0) {
+                    self.ratios += 1;
                     self.ratio_sum += e.path_length / s;
                 }
             }
@@ -193,19 +218,19 @@ impl Score {
 
     fn row(&self, name: &str, stable: &str) -> String {
         let pct = |n: u32| 100.0 * n as f64 / self.runs.max(1) as f64;
-        let mean = |s: f64| {
-            if self.arrived == 0 {
+        let mean = |s: f64, n: u32| {
+            if n == 0 {
                 "–".to_string()
             } else {
-                format!("{:.2}", s / self.arrived as f64)
+                format!("{:.2}", s / n as f64)
             }
         };
         format!(
             "| {name} | {:.0} % | {:.0} % | {} | {} | {:.2} | {stable} |\n",
             pct(self.arrived),
             pct(self.collided),
-            mean(self.ratio_sum),
-            mean(self.time_sum),
+            mean(self.ratio_sum, self.ratios),
+            mean(self.time_sum, self.arrived),
             self.clearance_sum / self.runs.max(1) as f64,
         )
     }
@@ -265,7 +290,7 @@ fn evaluate(
         Who::Learned => Box::new(Learner::new(&mut q1, t.config, map, false)),
         Who::OracleFree => Box::new(Learner::new(&mut q2, t.oracle_free_config, map, false)),
         Who::Supervisor => Box::new(Supervised::new(vec![true; rig.behaviour_count()])),
-        Who::Fusion => Box::new(Fusion),
+        Who::Fusion => Box::new(Fusion::new(rig.behaviour_count())),
         Who::Random => Box::new(RandomPilot),
         Who::Primitive => Box::new(Primitive::new(&mut q3, t.primitive_config, map, false)),
     };
@@ -291,7 +316,7 @@ pub fn run(
     loader: &mut dyn Loader,
     rules_dir: &str,
     progress: &mut dyn FnMut(&str),
-) -> Result<Made, String> {
+) -> Result<Made, DemoError> {
     let path = |f: &str| format!("{rules_dir}/{f}");
     let sup_path = path("supervisor.fz");
     let goal_path = path("goal.fz");

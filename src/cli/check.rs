@@ -10,7 +10,7 @@ pub(super) fn run(files: &[String], deny_warnings: bool, json: bool, color: bool
     let mut io_failed = false;
     let (mut errors, mut warnings) = (0usize, 0usize);
     for path in files {
-        if path.ends_with(".toml") {
+        if path.to_ascii_lowercase().ends_with(".toml") {
             match check_world(path, &mut loader, json) {
                 WorldCheck::Clean => {}
                 WorldCheck::Invalid => errors += 1,

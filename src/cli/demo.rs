@@ -18,6 +18,10 @@ pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&
     let mut progress = |what: &str| eprintln!("fzc demo: {what}");
     let made = match demo::run(&options, loader, dir, &mut progress) {
         Ok(m) => m,
+        Err(demo::DemoError::Unreadable(why)) => {
+            eprintln!("error: {why}");
+            return 2;
+        }
         Err(why) => {
             eprintln!("error: {why}");
             return 1;

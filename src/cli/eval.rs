@@ -254,7 +254,11 @@ fn trace(eval: &Evaluator<'_>, row: &[f64], number: usize) -> String {
             crate::model::format_number(eval.values()[o]),
             plan.locations[out.var.location as usize]
         );
-        for a in eval.activated(o) {
+        // In term order: the order entries were made in depends on how the rules
+        // were reached, which is not something the trace should show.
+        let mut entries = eval.activated(o).to_vec();
+        entries.sort_by_key(|a| a.term);
+        for a in &entries {
             let t = &plan.terms[a.term as usize];
             let _ = writeln!(
                 s,

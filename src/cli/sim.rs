@@ -141,6 +141,10 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         (None, Mode::Supervisor) => Box::new(Supervised::new(allowed)),
         (None, _) => Box::new(Fixed(0)),
     };
+    if let Err(e) = std::fs::create_dir_all(a.out_dir) {
+        eprintln!("error: cannot create \"{}\": {e}", a.out_dir);
+        return 2;
+    }
     let mut runner = Runner::new(&rig);
     let mut simulator = Sim::new(&world);
     let mut episodes = Vec::new();
@@ -149,10 +153,6 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         let e = simulator.run(s, &mut runner, pilot.as_mut(), &mut rng, true);
         out(&format!("{}\n", episode::summary_line(&e)));
         episodes.push(e);
-    }
-    if let Err(e) = std::fs::create_dir_all(a.out_dir) {
-        eprintln!("error: cannot create \"{}\": {e}", a.out_dir);
-        return 2;
     }
     let dir = std::path::Path::new(a.out_dir);
     for e in &episodes {

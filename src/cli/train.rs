@@ -49,7 +49,10 @@ pub(super) fn supervisor(
     let compiled = if std::path::Path::new(path).exists() || path != Config::default().supervisor {
         compile_or_report(path, color)?
     } else {
-        crate::compile(path, &mut crate::embedded::rules_loader()).map_err(|_| 1u8)?
+        crate::compile(path, &mut crate::embedded::rules_loader()).map_err(|_| {
+            eprintln!("error: the shipped {path} does not compile");
+            1u8
+        })?
     };
     let rules = compiled
         .checked
@@ -117,7 +120,15 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             if let Err(c) = fits(&q, path, &rig, &rules) {
                 return c;
             }
-            q
+            if !q.parameters.same_states(&config) {
+                eprintln!(
+                    "error: {path} was learned with obstacle_split {}, goal_split {} and theta_band {}, which the experiment changes: its states would mean something else",
+                    q.parameters.obstacle_split, q.parameters.goal_split, q.parameters.theta_band
+                );
+                return 1;
+            }
+            // From now on the table is learned against these rules.
+            QTable { rules, ..q }
         }
         None => QTable::new(
             rig.behaviour_names().map(String::from).collect(),
@@ -160,7 +171,6 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             return 1;
         }
     };
-    q.episodes += a.episodes;
     if let Err(e) = write_atomic(a.output, q.to_json().as_bytes()) {
         eprintln!("error: cannot write \"{}\": {e}", a.output);
         return 2;

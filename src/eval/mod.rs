@@ -20,6 +20,13 @@ pub const FUZZYLITE_TOLERANCE: f64 = 1e-6;
 
 const NO_ENTRY: u32 = u32::MAX;
 
+/// Whether a trie node's factor lets its rules fire: above 0, or NaN (which fuzzylite's
+/// minimum ignores).
+#[inline]
+fn open(v: f64) -> bool {
+    v > 0.0 || v.is_nan()
+}
+
 /// One conclusion added to an output's fuzzy set: its term, degree and implication.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Activated {
@@ -393,19 +400,17 @@ impl<'p> Evaluator<'p> {
                         d = terms::hedge(*h, d, self.tol);
                     }
                     running = d;
-                    let entries = &mut self.activated[o as usize];
                     // Under maximum aggregation, an integral defuzzifier sees only the
                     // highest degree of each term: T(μ, d₁) ∨ T(μ, d₂) = T(μ, d₁ ∨ d₂) for
                     // any t-norm T, which is monotonic. One entry per term then serves.
                     if self.merge[o as usize] {
                         let local =
                             (c.term - self.plan.outputs[o as usize].var.terms.start) as usize;
-                        let at = self.entry_of[o as usize][local];
-                        if at != NO_ENTRY && entries[at as usize].implication == implication {
-                            let e = &mut entries[at as usize];
-                            e.degree = terms::fmax(e.degree, d);
+                        if self.merge_indexed(o as usize, local, implication, d) {
                             continue;
                         }
+                        let at = self.entry_of[o as usize][local];
+                        let entries = &mut self.activated[o as usize];
                         if let Some(e) = entries
                             .iter_mut()
                             .find(|e| e.term == c.term && e.implication == implication)
@@ -418,7 +423,7 @@ impl<'p> Evaluator<'p> {
                             self.entry_of[o as usize][local] = entries.len() as u32;
                         }
                     }
-                    entries.push(Activated {
+                    self.activated[o as usize].push(Activated {
                         term: c.term,
                         degree: d,
                         implication,
@@ -441,9 +446,7 @@ impl<'p> Evaluator<'p> {
             self.candidates.extend(block.rules.clone());
             return;
         };
-        // Above 0, or NaN (which fuzzylite's minimum ignores).
-        let open =
-            |slots: &[f64], slot: u32| slots[slot as usize] > 0.0 || slots[slot as usize].is_nan();
+        let open = |slots: &[f64], slot: u32| open(slots[slot as usize]);
         self.walk.clear();
         for n in index.roots.clone() {
             if open(&self.slots, index.nodes[n as usize].slot) {
@@ -465,6 +468,26 @@ impl<'p> Evaluator<'p> {
         self.candidates.sort_unstable();
     }
 
+    /// Raises the entry of term `local` (from the variable's first) of merging output
+    /// `o` to `d`, when the index holds one under `implication`; whether it did.
+    #[inline]
+    fn merge_indexed(
+        &mut self,
+        o: usize,
+        local: usize,
+        implication: Option<TNorm>,
+        d: f64,
+    ) -> bool {
+        let at = self.entry_of[o][local];
+        match self.activated[o].get_mut(at as usize) {
+            Some(e) if at != NO_ENTRY && e.implication == implication => {
+                e.degree = terms::fmax(e.degree, d);
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// The rules ending at a kernel block's trie node, whose path folds to `run`.
     #[inline]
     fn kernel_rules(&mut self, b: usize, rules: &[u32], run: f64) {
@@ -478,12 +501,7 @@ impl<'p> Evaluator<'p> {
                 // One plain conclusion to a merging output whose entry for this block's
                 // implication exists: what `trigger` would do, directly.
                 Some((o, local)) if self.tol.gt(d, 0.0) => {
-                    let at = self.entry_of[o as usize][local as usize];
-                    let entries = &mut self.activated[o as usize];
-                    if at != NO_ENTRY && entries[at as usize].implication == implication {
-                        let e = &mut entries[at as usize];
-                        e.degree = terms::fmax(e.degree, d);
-                    } else {
+                    if !self.merge_indexed(o as usize, local as usize, implication, d) {
                         self.trigger(r as usize, d);
                     }
                 }
@@ -505,8 +523,6 @@ impl<'p> Evaluator<'p> {
             self.degrees[r as usize] = 0.0;
         }
         self.evaluated[b].clear();
-        // Above 0, or NaN (which fuzzylite's minimum ignores).
-        let open = |v: f64| v > 0.0 || v.is_nan();
         self.kernel_walk.clear();
         for n in index.roots.clone() {
             let v = self.slots[index.nodes[n as usize].slot as usize];

@@ -85,54 +85,72 @@ impl Default for Config {
 impl Config {
     /// ε at episode `k` (from 0): decays to its floor and stays there.
     pub fn epsilon_at(&self, k: u32) -> f64 {
-        (self.epsilon * self.epsilon_decay.powi(k as i32)).max(self.epsilon_floor)
+        (self.epsilon * self.epsilon_decay.powi(k.min(i32::MAX as u32) as i32))
+            .max(self.epsilon_floor)
     }
 
     /// Reads an experiment file; an error is `(byte offset, message)`.
     pub fn parse(text: &str) -> Result<Config, (usize, String)> {
-        let c: Config = toml::from_str(text).map_err(|e| {
-            (
-                e.span().map(|s| s.start).unwrap_or(0),
-                e.message().trim_end().replace('\n', "; "),
-            )
-        })?;
-        if c.version != CONFIG_VERSION {
+        let c: Config = toml::from_str(text).map_err(|e| crate::sim::world::toml_error(&e))?;
+        c.validate()
+            .map_err(|(key, m)| (crate::sim::world::key_offset(text, key), m))?;
+        Ok(c)
+    }
+
+    /// What is wrong with the parameters, if anything: the key and why.
+    pub fn validate(&self) -> Result<(), (&'static str, String)> {
+        if self.version != CONFIG_VERSION {
             return Err((
-                0,
+                "version",
                 format!(
                     "experiment version {} is not known to this fzc, which reads version {CONFIG_VERSION}",
-                    c.version
+                    self.version
                 ),
             ));
         }
-        let unit = |name: &str, v: f64| {
-            if (0.0..=1.0).contains(&v) {
-                Ok(())
-            } else {
-                Err((0, format!("`{name}` must be between 0 and 1, got {v}")))
-            }
-        };
-        unit("alpha", c.alpha)?;
-        unit("gamma", c.gamma)?;
-        unit("epsilon", c.epsilon)?;
-        unit("epsilon_floor", c.epsilon_floor)?;
-        unit("epsilon_decay", c.epsilon_decay)?;
-        for (name, v) in [
-            ("obstacle_split", c.obstacle_split),
-            ("goal_split", c.goal_split),
-            ("theta_band", c.theta_band),
-            ("margin", c.margin),
-            ("goal_reward", c.goal_reward),
-            ("agree", c.agree),
-            ("disagree", c.disagree),
-            ("progress", c.progress),
-            ("collision_penalty", c.collision_penalty),
-            ("step_cost", c.step_cost),
+        for (key, v) in [
+            ("alpha", self.alpha),
+            ("gamma", self.gamma),
+            ("epsilon", self.epsilon),
+            ("epsilon_floor", self.epsilon_floor),
+            ("epsilon_decay", self.epsilon_decay),
         ] {
-            if !v.is_finite() {
-                return Err((0, format!("`{name}` must be a finite number, got {v}")));
+            if !(0.0..=1.0).contains(&v) {
+                return Err((key, format!("`{key}` must be between 0 and 1, got {v}")));
             }
         }
-        Ok(c)
+        for (key, v) in [
+            ("obstacle_split", self.obstacle_split),
+            ("goal_split", self.goal_split),
+            ("theta_band", self.theta_band),
+            ("margin", self.margin),
+            ("collision_penalty", self.collision_penalty),
+            ("step_cost", self.step_cost),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err((
+                    key,
+                    format!("`{key}` must be a finite number, 0 or more, got {v}"),
+                ));
+            }
+        }
+        for (key, v) in [
+            ("goal_reward", self.goal_reward),
+            ("agree", self.agree),
+            ("disagree", self.disagree),
+            ("progress", self.progress),
+        ] {
+            if !v.is_finite() {
+                return Err((key, format!("`{key}` must be a finite number, got {v}")));
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether two configurations split the state space the same way.
+    pub fn same_states(&self, other: &Config) -> bool {
+        self.obstacle_split == other.obstacle_split
+            && self.goal_split == other.goal_split
+            && self.theta_band == other.theta_band
     }
 }

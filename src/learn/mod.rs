@@ -298,7 +298,8 @@ pub struct CurveRow {
 }
 
 /// Trains `q` over behaviours for `episodes` episodes, cycling through the world's
-/// starts; the curve.
+/// starts; the curve. ε follows the schedule from the table's own episode count, so a
+/// resumed table goes on where it stopped.
 pub fn train(
     sim: &mut Sim<'_>,
     runner: &mut Runner<'_>,
@@ -309,33 +310,37 @@ pub fn train(
     progress: impl FnMut(u32),
 ) -> Result<Vec<CurveRow>, String> {
     let map = StateMap::new(&runner.rig().signal_names)?;
+    let learned = q.episodes;
     let mut learner = Learner::new(q, config, map, true);
-    Ok(train_pilot(
+    let curve = train_pilot(
         sim,
         runner,
         &mut learner,
         config,
-        episodes,
+        (learned, episodes),
         rng,
         progress,
-    ))
+    );
+    q.episodes = q.episodes.saturating_add(episodes);
+    Ok(curve)
 }
 
-/// Runs `episodes` learning episodes of any learner, ε following `config`'s schedule,
-/// episode k from start (k − 1) mod n; the curve.
+/// Runs `episodes.1` learning episodes of any learner after the `episodes.0` it has
+/// already learned, ε following `config`'s schedule, episode k (from 1) from start
+/// (k − 1) mod n; the curve.
 pub fn train_pilot(
     sim: &mut Sim<'_>,
     runner: &mut Runner<'_>,
     learner: &mut dyn Learning,
     config: &Config,
-    episodes: u32,
+    (learned, episodes): (u32, u32),
     rng: &mut Xoshiro256PlusPlus,
     mut progress: impl FnMut(u32),
 ) -> Vec<CurveRow> {
     let starts = sim.world.starts.len();
-    let mut curve = Vec::with_capacity(episodes as usize);
+    let mut curve = Vec::new();
     for k in 0..episodes {
-        let epsilon = config.epsilon_at(k);
+        let epsilon = config.epsilon_at(learned.saturating_add(k));
         learner.set_epsilon(epsilon);
         let start = k as usize % starts;
         let e = sim.run(start, runner, learner.pilot(), rng, false);
@@ -479,43 +484,59 @@ pub fn test_runs(
 }
 
 /// Weighted fusion, the paper's first strategy: every behaviour runs and the commands
-/// are averaged with the supervisor's strengths as weights.
-pub struct Fusion;
+/// are averaged with the supervisor's strengths as weights. When no context fires, the
+/// last behaviour that had the most weight drives, as the fixed supervisor does.
+pub struct Fusion {
+    weights: Vec<f64>,
+    current: usize,
+}
+
+impl Fusion {
+    pub fn new(behaviours: usize) -> Fusion {
+        Fusion {
+            weights: vec![0.0; behaviours],
+            current: 0,
+        }
+    }
+}
 
 impl Pilot for Fusion {
     fn labels(&self) -> Vec<String> {
         vec!["fusion".into()]
     }
 
+    fn begin(&mut self) {
+        self.current = 0;
+    }
+
     fn act(&mut self, runner: &mut Runner<'_>, s: &Sensed, _: &mut Xoshiro256PlusPlus) -> Act {
-        let n = runner.rig().behaviour_count();
-        let mut w = [0.0f64; 16];
         let strengths = runner.supervise(&s.signals);
-        let k = n.min(16);
-        w[..k].copy_from_slice(&strengths[..k]);
+        let n = self.weights.len().min(strengths.len());
+        self.weights[..n].copy_from_slice(&strengths[..n]);
         let (mut steer, mut vel, mut total) = (0.0, 0.0, 0.0);
-        let top = (0..k).max_by(|&a, &b| w[a].total_cmp(&w[b])).unwrap_or(0);
-        for (b, &wb) in w.iter().enumerate().take(k) {
-            if wb > 0.0 {
+        let mut top = f64::NEG_INFINITY;
+        for b in 0..n {
+            let w = self.weights[b];
+            if w > 0.0 {
                 let (st, v) = runner.behave(b, &s.signals);
-                let (st, v) = (finite(st), finite(v));
-                steer += wb * st;
-                vel += wb * v;
-                total += wb;
+                steer += w * finite(st);
+                vel += w * finite(v);
+                total += w;
+                if w > top {
+                    top = w;
+                    self.current = b;
+                }
             }
         }
-        if total == 0.0 {
-            let (st, v) = runner.behave(top, &s.signals);
-            return Act {
-                choice: 0,
-                steering: st,
-                velocity: v,
-            };
-        }
+        let (steering, velocity) = if total > 0.0 {
+            (steer / total, vel / total)
+        } else {
+            runner.behave(self.current, &s.signals)
+        };
         Act {
             choice: 0,
-            steering: steer / total,
-            velocity: vel / total,
+            steering,
+            velocity,
         }
     }
 }

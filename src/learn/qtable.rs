@@ -127,6 +127,9 @@ impl QTable {
                 t.values.len()
             )));
         }
+        if let Err((key, m)) = t.parameters.validate() {
+            return Err(at_start(format!("parameters: {m} (`{key}`)")));
+        }
         for (i, row) in t.values.iter().enumerate() {
             if row.len() != t.decisions.len() || row.iter().any(|v| !v.is_finite()) {
                 return Err(at_start(format!(

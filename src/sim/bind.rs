@@ -30,8 +30,9 @@ struct Binding {
     /// `steering` (output index, factor to degrees of heading change) and `velocity`
     /// (output index, factor to m/s), for behaviours.
     drive: Option<[(usize, f64); 2]>,
-    /// Per plan output: its slot in the memory of the previous step.
-    outputs: Vec<usize>,
+    /// Per plan output: its slot in the memory of the previous step, and the factor into
+    /// the memory's unit.
+    outputs: Vec<(usize, f64)>,
 }
 
 /// A behaviour ready to run: its name, plan and binding.
@@ -52,6 +53,8 @@ pub struct Rig {
     pub signal_names: Vec<String>,
     /// Every output any plan has: what `prev_<name>` reads.
     memory_names: Vec<String>,
+    /// Each memory slot's unit: that of the first plan output of its name.
+    memory_units: Vec<Option<Unit>>,
 }
 
 impl Rig {
@@ -65,10 +68,29 @@ impl Rig {
         let mut signal_names = vec!["distance".to_string(), "theta_error".to_string()];
         signal_names.extend(robot.groups.iter().map(|g| g.name.clone()));
         let mut memory_names: Vec<String> = Vec::new();
+        let mut memory_units: Vec<(Option<Unit>, String)> = Vec::new();
         for plan in behaviours.iter().map(|(_, p)| p).chain(supervisor.iter()) {
             for o in &plan.outputs {
-                if !memory_names.contains(&o.var.name) {
-                    memory_names.push(o.var.name.clone());
+                match memory_names.iter().position(|n| *n == o.var.name) {
+                    None => {
+                        memory_names.push(o.var.name.clone());
+                        memory_units.push((o.var.unit, plan.name.clone()));
+                    }
+                    Some(i) => {
+                        if let (Some(a), Some(b)) = (memory_units[i].0, o.var.unit) {
+                            if a.dimension() != b.dimension() {
+                                return Err(format!(
+                                    "output `{}` is in {} in `{}` but in {} in `{}`: `prev_{}` cannot be both",
+                                    o.var.name,
+                                    a.symbol(),
+                                    memory_units[i].1,
+                                    b.symbol(),
+                                    plan.name,
+                                    o.var.name
+                                ));
+                            }
+                        }
+                    }
                 }
             }
         }
@@ -77,6 +99,7 @@ impl Rig {
             supervisor: None,
             signal_names,
             memory_names,
+            memory_units: memory_units.into_iter().map(|(u, _)| u).collect(),
         };
         if let Some(sup) = &supervisor {
             if sup.behaviours.len() != behaviours.len() {
@@ -122,10 +145,7 @@ impl Rig {
                         plan.name, v.name
                     ));
                 };
-                let unit = plan
-                    .output_named(out)
-                    .and_then(|o| plan.outputs[o].var.unit);
-                (Source::Prev(i), unit)
+                (Source::Prev(i), self.memory_units[i])
             } else {
                 return Err(format!(
                     "`{}`: input `{}` is not a robot signal; the signals are {}, and prev_<output>",
@@ -153,10 +173,16 @@ impl Rig {
             .outputs
             .iter()
             .map(|o| {
-                self.memory_names
+                let i = self
+                    .memory_names
                     .iter()
                     .position(|n| *n == o.var.name)
-                    .expect("every output has a memory slot")
+                    .expect("every output has a memory slot");
+                let factor = match (o.var.unit, self.memory_units[i]) {
+                    (Some(from), Some(to)) => from.convert(1.0, to).unwrap_or(1.0),
+                    _ => 1.0,
+                };
+                (i, factor)
             })
             .collect();
         let drive = if drives {
@@ -291,8 +317,8 @@ impl<'r> Runner<'r> {
         let n = bound.binding.inputs.len();
         Self::fill(&mut self.inputs[..n], &bound.binding, signals, &self.prev);
         let out = eval.eval(&self.inputs[..n]);
-        for (&o, &v) in bound.binding.outputs.iter().zip(out) {
-            self.next[o] = v;
+        for (&(o, f), &v) in bound.binding.outputs.iter().zip(out) {
+            self.next[o] = f * v;
         }
         eval.strengths()
     }
@@ -303,8 +329,8 @@ impl<'r> Runner<'r> {
         let n = bound.binding.inputs.len();
         Self::fill(&mut self.inputs[..n], &bound.binding, signals, &self.prev);
         let out = self.behaviours[b].eval(&self.inputs[..n]);
-        for (&o, &v) in bound.binding.outputs.iter().zip(out) {
-            self.next[o] = v;
+        for (&(o, f), &v) in bound.binding.outputs.iter().zip(out) {
+            self.next[o] = f * v;
         }
         let [(s, sf), (v, vf)] = bound.binding.drive.expect("behaviours drive");
         (out[s] * sf, out[v] * vf)

@@ -51,6 +51,16 @@ impl Family {
         Ok(family)
     }
 
+    /// The smallest arena the family's layout fits in, m.
+    pub fn smallest_arena(self) -> (f64, f64) {
+        match self {
+            Family::RandomField { .. } => (6.0, 3.0),
+            Family::Corridor => (7.0, 2.5),
+            Family::UTrap => (9.0, 5.0),
+            Family::Maze => (3.2, 3.2),
+        }
+    }
+
     /// A short name for tables: `random_field_20`, `corridor`, …
     pub fn label(self) -> String {
         match self {
@@ -74,13 +84,39 @@ pub struct Params {
     pub robot: Robot,
 }
 
+/// The most starts and random-field obstacles a generated world takes.
+pub const MAX_STARTS: u32 = 100;
+pub const MAX_OBSTACLES: u32 = 2000;
+/// The largest side of a generated arena, m (the solvability grid has 5 cm cells).
+pub const MAX_GENERATED_SIDE: f64 = 100.0;
+
 /// Tries this many layouts before giving up on a solvable one.
 const ATTEMPTS: u64 = 64;
 
 /// A solvable world of the family: every start reaches the goal on the grid.
 pub fn generate(p: &Params) -> Result<World, String> {
-    if p.starts == 0 {
-        return Err("a generated world needs at least one start".into());
+    if !(1..=MAX_STARTS).contains(&p.starts) {
+        return Err(format!(
+            "a generated world takes 1 to {MAX_STARTS} starts, not {}",
+            p.starts
+        ));
+    }
+    if let Family::RandomField { obstacles } = p.family {
+        if obstacles > MAX_OBSTACLES {
+            return Err(format!(
+                "a random field takes at most {MAX_OBSTACLES} obstacles, not {obstacles}"
+            ));
+        }
+    }
+    let (min_w, min_h) = p.family.smallest_arena();
+    if let Some((w, h)) = p.size {
+        let fits = w.is_finite() && h.is_finite() && w >= min_w && h >= min_h;
+        if !fits || w > MAX_GENERATED_SIDE || h > MAX_GENERATED_SIDE {
+            return Err(format!(
+                "a {} world needs an arena from {min_w} × {min_h} m to {MAX_GENERATED_SIDE} × {MAX_GENERATED_SIDE} m, not {w} × {h}",
+                p.family.label()
+            ));
+        }
     }
     let mut last = String::new();
     for attempt in 0..ATTEMPTS {
@@ -160,17 +196,7 @@ fn starts_in(
 
 /// Whether `p` is at least `clear` from the shape's bounding circle (cheap and safe).
 fn far_from(shape: &Shape, p: &Point2<f64>, clear: f64) -> bool {
-    let (c, r) = match shape {
-        Shape::Disc { centre, radius } => (*centre, *radius),
-        Shape::Box { centre, size, .. } => (*centre, size.norm() / 2.0),
-        Shape::Segment { from, to } => (nalgebra::center(from, to), (to - from).norm() / 2.0),
-        Shape::Polygon { points } => {
-            let c = Point2::from(
-                points.iter().map(|q| q.coords).sum::<Vector2<f64>>() / points.len() as f64,
-            );
-            (c, points.iter().map(|q| (q - c).norm()).fold(0.0, f64::max))
-        }
-    };
+    let (c, r) = shape.bounding_circle();
     (p - c).norm() - r >= clear
 }
 
@@ -179,8 +205,8 @@ fn random_field(rng: &mut Xoshiro256PlusPlus, p: &Params, n: u32) -> Option<Layo
     let goal = Point2::new(w - 1.0, rng.random_range(1.0..h - 1.0));
     let start_area = ([0.5, 1.5], [0.6, h - 0.6]);
     let mut obstacles = Vec::new();
-    let mut tries = 0;
-    while obstacles.len() < n as usize && tries < n * 100 {
+    let mut tries = 0u64;
+    while obstacles.len() < n as usize && tries < n as u64 * 100 {
         tries += 1;
         let c = Point2::new(
             rng.random_range(2.0..w - 2.0),
@@ -204,8 +230,8 @@ fn random_field(rng: &mut Xoshiro256PlusPlus, p: &Params, n: u32) -> Option<Layo
         }
         let gap = 2.0 * p.robot.radius + 0.1;
         if obstacles.iter().all(|o: &Shape| {
-            let (c2, r2) = bound(o);
-            let (c1, r1) = bound(&shape);
+            let (c2, r2) = o.bounding_circle();
+            let (c1, r1) = shape.bounding_circle();
             (c1 - c2).norm() - r1 - r2 >= gap
         }) {
             obstacles.push(shape);
@@ -213,14 +239,6 @@ fn random_field(rng: &mut Xoshiro256PlusPlus, p: &Params, n: u32) -> Option<Layo
     }
     let starts = starts_in(rng, p.starts, start_area, &obstacles, p.robot.radius + 0.3)?;
     Some(((w, h), obstacles, goal, starts))
-}
-
-fn bound(shape: &Shape) -> (Point2<f64>, f64) {
-    match shape {
-        Shape::Disc { centre, radius } => (*centre, *radius),
-        Shape::Box { centre, size, .. } => (*centre, size.norm() / 2.0),
-        _ => unreachable!("random fields hold discs and boxes"),
-    }
 }
 
 fn corridor(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {

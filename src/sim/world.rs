@@ -16,6 +16,8 @@ use super::robot::{wrap_deg, Robot, DEFAULT_GROUPS};
 pub const WORLD_VERSION: u32 = 1;
 /// Steps before an episode times out, unless the world says otherwise.
 pub const DEFAULT_MAX_STEPS: u32 = 1000;
+/// The largest arena side a world may have, m.
+pub const MAX_SIDE: f64 = 10_000.0;
 /// The paper's "distance near": an episode arrives within it.
 pub const DEFAULT_ARRIVAL_RADIUS: f64 = 0.3;
 
@@ -42,6 +44,21 @@ pub enum Shape {
 }
 
 impl Shape {
+    /// A circle holding the whole shape: centre and radius.
+    pub fn bounding_circle(&self) -> (Point2<f64>, f64) {
+        match self {
+            Shape::Disc { centre, radius } => (*centre, *radius),
+            Shape::Box { centre, size, .. } => (*centre, size.norm() / 2.0),
+            Shape::Segment { from, to } => (nalgebra::center(from, to), (to - from).norm() / 2.0),
+            Shape::Polygon { points } => {
+                let c = Point2::from(
+                    points.iter().map(|q| q.coords).sum::<Vector2<f64>>() / points.len() as f64,
+                );
+                (c, points.iter().map(|q| (q - c).norm()).fold(0.0, f64::max))
+            }
+        }
+    }
+
     /// The convex parts the shape is made of.
     fn parts(&self) -> Vec<Part> {
         match self {
@@ -75,7 +92,13 @@ impl Shape {
                 size,
                 angle,
             } => {
-                if !(finite(centre) && angle.is_finite() && size.x > 0.0 && size.y > 0.0) {
+                if !(finite(centre)
+                    && angle.is_finite()
+                    && size.x.is_finite()
+                    && size.y.is_finite()
+                    && size.x > 0.0
+                    && size.y > 0.0)
+                {
                     return Some(format!(
                         "a box needs a finite centre and angle and a positive size, got size [{}, {}]",
                         size.x, size.y
@@ -137,6 +160,8 @@ pub enum Item {
     Goal,
     Start(usize),
     Obstacle(usize),
+    Robot,
+    MaxSteps,
 }
 
 /// A problem with a world's contents.
@@ -160,10 +185,22 @@ impl World {
         robot: Robot,
     ) -> Result<World, Problem> {
         let problem = |item, message: String| Err(Problem { item, message });
-        if !(width.is_finite() && height.is_finite() && width > 0.0 && height > 0.0) {
+        if !(width > 0.0 && height > 0.0 && width <= MAX_SIDE && height <= MAX_SIDE) {
             return problem(
                 Item::Arena,
-                format!("the arena needs a positive width and height, got {width} × {height}"),
+                format!("the arena's width and height must be above 0 and at most {MAX_SIDE} m, got {width} × {height}"),
+            );
+        }
+        if robot.max_speed * super::robot::DT >= robot.radius {
+            return problem(
+                Item::Robot,
+                format!(
+                    "a step of {} s at max_speed {} m/s moves the robot more than its radius ({} m), so it could pass through a thin wall; lower max_speed below {} m/s",
+                    super::robot::DT,
+                    robot.max_speed,
+                    robot.radius,
+                    robot.radius / super::robot::DT
+                ),
             );
         }
         let mut scene = Scene::default();
@@ -226,7 +263,7 @@ impl World {
             }
         }
         if max_steps == 0 {
-            return problem(Item::Arena, "max_steps must be at least 1".into());
+            return problem(Item::MaxSteps, "max_steps must be at least 1".into());
         }
         Ok(World {
             name,
@@ -262,15 +299,17 @@ impl Error {
 struct WorldFile {
     version: Spanned<u32>,
     name: Option<String>,
-    arena: Option<Spanned<ArenaSpec>>,
-    goal: Option<Spanned<GoalSpec>>,
+    // Tables that may be written with dotted keys (`robot.radius = 0.3`) are not
+    // `Spanned`, which toml cannot give for them; `key_offset` finds them instead.
+    arena: Option<ArenaSpec>,
+    goal: Option<GoalSpec>,
     #[serde(default)]
     start: Vec<Spanned<StartSpec>>,
     #[serde(default)]
     obstacle: Vec<Spanned<ObstacleSpec>>,
     max_steps: Option<u32>,
-    robot: Option<Spanned<RobotSpec>>,
-    generate: Option<Spanned<GenerateSpec>>,
+    robot: Option<RobotSpec>,
+    generate: Option<GenerateSpec>,
 }
 
 #[derive(Deserialize)]
@@ -445,12 +484,43 @@ impl RobotSpec {
     }
 }
 
+/// The TOML errors of `text`'s readers as (byte offset, one-line message).
+pub fn toml_error(e: &toml::de::Error) -> (usize, String) {
+    (
+        e.span().map(|s| s.start).unwrap_or(0),
+        e.message().trim_end().replace('\n', "; "),
+    )
+}
+
+/// Where top-level key or table `key` is first written in `text` (`[key]`, `[key.…]`,
+/// `key = …` or `key.… = …`); 0 when it is not.
+pub fn key_offset(text: &str, key: &str) -> usize {
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let t = line.trim_start();
+        let lead = line.len() - t.len();
+        let rest = t.strip_prefix('[').map(str::trim_start).unwrap_or(t);
+        if let Some(after) = rest.strip_prefix(key) {
+            let after = after.trim_start();
+            if after.starts_with(['=', '.', ']']) {
+                return offset + lead;
+            }
+        }
+        offset += line.len();
+    }
+    0
+}
+
 /// Reads a world from its TOML text.
 pub fn parse(text: &str) -> Result<World, Error> {
-    let file: WorldFile = toml::from_str(text).map_err(|e| Error {
-        offset: e.span().map(|s| s.start).unwrap_or(0),
-        message: e.message().trim_end().replace('\n', "; "),
+    let file: WorldFile = toml::from_str(text).map_err(|e| {
+        let (offset, message) = toml_error(&e);
+        Error { offset, message }
     })?;
+    let key = |k: &str| {
+        let o = key_offset(text, k);
+        o..o
+    };
     let at = |span: Range<usize>, message: String| Error {
         offset: span.start,
         message,
@@ -466,30 +536,25 @@ pub fn parse(text: &str) -> Result<World, Error> {
     }
     let robot = match &file.robot {
         Some(r) => r
-            .get_ref()
             .robot()
-            .map_err(|m| at(r.span(), format!("robot: {m}")))?,
+            .map_err(|m| at(key("robot"), format!("robot: {m}")))?,
         None => Robot::default(),
     };
     let max_steps = file.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
     let name = file.name.clone();
-    let spans = Spans::of(&file);
+    let spans = Spans::of(&file, text);
     let built = match &file.generate {
-        Some(g) => {
+        Some(spec) => {
             if file.goal.is_some() || !file.start.is_empty() || !file.obstacle.is_empty() {
                 return Err(at(
-                    g.span(),
+                    key("generate"),
                     "a generated world takes no [goal], [[start]] or [[obstacle]] of its own"
                         .into(),
                 ));
             }
-            let spec = g.get_ref();
             let family =
-                Family::parse(&spec.family, spec.obstacles).map_err(|m| at(g.span(), m))?;
-            let size = file
-                .arena
-                .as_ref()
-                .map(|a| (a.get_ref().width, a.get_ref().height));
+                Family::parse(&spec.family, spec.obstacles).map_err(|m| at(key("generate"), m))?;
+            let size = file.arena.as_ref().map(|a| (a.width, a.height));
             let params = gen::Params {
                 family,
                 seed: spec.seed,
@@ -498,7 +563,7 @@ pub fn parse(text: &str) -> Result<World, Error> {
                 max_steps,
                 robot: robot.clone(),
             };
-            gen::generate(&params).map_err(|m| at(g.span(), m))?
+            gen::generate(&params).map_err(|m| at(key("generate"), m))?
         }
         None => {
             let arena = file.arena.as_ref().ok_or_else(|| Error {
@@ -511,10 +576,10 @@ pub fn parse(text: &str) -> Result<World, Error> {
             })?;
             World::new(
                 name.clone().unwrap_or_default(),
-                (arena.get_ref().width, arena.get_ref().height),
+                (arena.width, arena.height),
                 file.obstacle.iter().map(|o| o.get_ref().shape()).collect(),
-                pt(goal.get_ref().position),
-                goal.get_ref().radius.unwrap_or(DEFAULT_ARRIVAL_RADIUS),
+                pt(goal.position),
+                goal.radius.unwrap_or(DEFAULT_ARRIVAL_RADIUS),
                 file.start
                     .iter()
                     .map(|s| Start {
@@ -538,15 +603,23 @@ pub fn parse(text: &str) -> Result<World, Error> {
 struct Spans {
     arena: Range<usize>,
     goal: Range<usize>,
+    robot: Range<usize>,
+    max_steps: Range<usize>,
     starts: Vec<Range<usize>>,
     obstacles: Vec<Range<usize>>,
 }
 
 impl Spans {
-    fn of(file: &WorldFile) -> Spans {
+    fn of(file: &WorldFile, text: &str) -> Spans {
+        let key = |k: &str| {
+            let o = key_offset(text, k);
+            o..o
+        };
         Spans {
-            arena: file.arena.as_ref().map(|a| a.span()).unwrap_or(0..0),
-            goal: file.goal.as_ref().map(|g| g.span()).unwrap_or(0..0),
+            arena: key("arena"),
+            goal: key("goal"),
+            robot: key("robot"),
+            max_steps: key("max_steps"),
             starts: file.start.iter().map(|s| s.span()).collect(),
             obstacles: file.obstacle.iter().map(|o| o.span()).collect(),
         }
@@ -556,6 +629,8 @@ impl Spans {
         match item {
             Item::Arena => self.arena.clone(),
             Item::Goal => self.goal.clone(),
+            Item::Robot => self.robot.clone(),
+            Item::MaxSteps => self.max_steps.clone(),
             Item::Start(i) => self.starts.get(i).cloned().unwrap_or(0..0),
             Item::Obstacle(i) => self.obstacles.get(i).cloned().unwrap_or(0..0),
         }

@@ -414,3 +414,182 @@ fn the_demo_writes_every_figure_and_the_summary() {
     let again = fzc::demo::run(&o, &mut loader, "rules", &mut |_| {}).unwrap();
     assert!(made.files == again.files);
 }
+
+#[test]
+fn odd_worlds_are_errors_not_panics() {
+    let parse = |t: &str| sim::world::parse(t).map(|_| ()).map_err(|e| e.message);
+    let base = "version = 1\n[arena]\nwidth = 6\nheight = 6\n[goal]\nposition = [5, 5]\n[[start]]\nposition = [1, 1]\n";
+    // Dotted keys and a sub-table without its parent's header are TOML too.
+    let dotted_robot = base.replace("version = 1\n", "version = 1\nrobot.radius = 0.25\n");
+    assert_eq!(parse(&dotted_robot), Ok(()));
+    assert_eq!(
+        parse(&format!("{base}[robot.groups]\nFL = [10]\nFR = [-10]\n")),
+        Ok(())
+    );
+    let dotted = "version = 1\narena.width = 6.0\narena.height = 6.0\ngoal.position = [5, 5]\n[[start]]\nposition = [1, 1]\n";
+    assert_eq!(parse(dotted), Ok(()));
+    for (text, says) in [
+        (
+            format!("{base}[[obstacle]]\nkind = \"box\"\ncenter = [3, 3]\nsize = [inf, 0.5]\n"),
+            "size",
+        ),
+        (base.replace("width = 6", "width = 1e300"), "at most"),
+        (base.replace("width = 6", "width = nan"), "width"),
+        (format!("{base}[robot]\nmax_speed = 5.0\n"), "max_speed"),
+        (format!("max_steps = 0\n{base}"), "max_steps"),
+        (
+            "version = 1\n[generate]\nfamily = \"random_field\"\n[arena]\nwidth = 3\nheight = 3\n"
+                .into(),
+            "arena",
+        ),
+        (
+            "version = 1\n[generate]\nfamily = \"corridor\"\n[arena]\nwidth = nan\nheight = 1\n"
+                .into(),
+            "arena",
+        ),
+        (
+            "version = 1\n[generate]\nfamily = \"u_trap\"\nstarts = 100000000\n".into(),
+            "starts",
+        ),
+        (
+            "version = 1\n[generate]\nfamily = \"random_field\"\nobstacles = 4294967295\n".into(),
+            "obstacles",
+        ),
+    ] {
+        let e = parse(&text).unwrap_err();
+        assert!(e.contains(says), "{says}: {e}");
+    }
+    // A problem in a table points at its line.
+    let text = format!("{base}\n[robot]\nmax_speed = 5.0\n");
+    let e = sim::world::parse(&text).unwrap_err();
+    assert!(e.render("w.toml", &text).starts_with("w.toml:10:1: error:"));
+}
+
+#[test]
+fn plans_writing_one_memory_in_two_dimensions_fail_when_bound() {
+    let robot = sim::Robot::default();
+    let behaviour = |name: &str, unit: &str| {
+        let text = format!(
+            "behaviour {name}\ninput distance: 0 .. 10 m {{ far = ramp(0, 10) }}\n\
+             output steering: -45 .. 45 deg {{ L = triangle(0, 45, 45) }}\n\
+             output velocity: 0 .. 0.5 m/s {{ S = triangle(0, 0.2, 0.5) }}\n\
+             memory output mark: 0 .. 1 {unit} {{ on = triangle(0, 1, 1) }}\n\
+             rules {{ if distance is far then steering is L and velocity is S and mark is on }}\n"
+        );
+        let loader = &mut fzc::check::MemoryLoader::new().with("b.fz", &text);
+        fzc::compile("b.fz", loader).expect("compiles").plan
+    };
+    let rig = fzc::sim::Rig::new(
+        vec![
+            ("a".into(), behaviour("a", "m")),
+            ("b".into(), behaviour("b", "deg")),
+        ],
+        None,
+        &robot,
+    );
+    let e = rig.unwrap_err();
+    assert!(e.contains("`mark`") && e.contains("cannot be both"), "{e}");
+    assert!(fzc::sim::Rig::new(
+        vec![
+            ("a".into(), behaviour("a", "m")),
+            ("b".into(), behaviour("b", "cm"))
+        ],
+        None,
+        &robot
+    )
+    .is_ok());
+}
+
+#[test]
+fn resuming_keeps_the_schedule_and_takes_the_current_rules() {
+    let dir = std::env::temp_dir().join(format!("fzc-resume-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = |f: &str| dir.join(f).to_string_lossy().into_owned();
+    let world = "examples/worlds/fig10_crowded.toml";
+    let o = fzc(&["train", world, "--episodes", "5", "-o", &p("a.json")]);
+    assert_eq!(code(&o), 0);
+    // Pretend it was learned against another text of the rules.
+    let text = std::fs::read_to_string(dir.join("a.json")).unwrap();
+    let q = fzc::learn::QTable::parse(&text).unwrap();
+    let stale = text.replace(&q.rules[0].hash, "0000000000000000");
+    std::fs::write(dir.join("stale.json"), &stale).unwrap();
+    let o = fzc(&["sim", world, "--q", &p("stale.json"), "--out", &p("sim")]);
+    assert_eq!(code(&o), 0);
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("warning"),
+        "warns"
+    );
+    let o = fzc(&[
+        "train",
+        world,
+        "--episodes",
+        "3",
+        "--init",
+        &p("stale.json"),
+        "-o",
+        &p("b.json"),
+        "--curve",
+        &p("b.csv"),
+    ]);
+    assert_eq!(code(&o), 0);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("warning"));
+    let b =
+        fzc::learn::QTable::parse(&std::fs::read_to_string(dir.join("b.json")).unwrap()).unwrap();
+    assert_eq!(
+        b.rules, q.rules,
+        "the resumed table takes the current hashes"
+    );
+    assert_eq!(b.episodes, 8);
+    // ε goes on from episode 6 of the table: 0.97⁵.
+    let curve = std::fs::read_to_string(dir.join("b.csv")).unwrap();
+    let eps: f64 = curve
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .nth(7)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((eps - 0.97f64.powi(5)).abs() < 1e-6, "{eps}");
+    // An experiment that splits the states differently is refused.
+    std::fs::write(dir.join("exp.toml"), "obstacle_split = 0.4\n").unwrap();
+    let o = fzc(&[
+        "train",
+        world,
+        "--episodes",
+        "1",
+        "--init",
+        &p("b.json"),
+        "--config",
+        &p("exp.toml"),
+        "-o",
+        &p("c.json"),
+    ]);
+    assert_eq!(code(&o), 1);
+    // Parameters out of range, in an experiment or a table, are located errors.
+    std::fs::write(dir.join("bad.toml"), "alpha = 0.2\nobstacle_split = -1\n").unwrap();
+    let o = fzc(&[
+        "train",
+        world,
+        "--config",
+        &p("bad.toml"),
+        "-o",
+        &p("d.json"),
+    ]);
+    assert_eq!(code(&o), 1);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("bad.toml:2:1: error:") && err.contains("obstacle_split"),
+        "{err}"
+    );
+    let bad_q = text.replace("\"alpha\": 0.2", "\"alpha\": 7.0");
+    std::fs::write(dir.join("bad.json"), bad_q).unwrap();
+    let o = fzc(&["sim", world, "--q", &p("bad.json"), "--out", &p("sim")]);
+    assert_eq!(code(&o), 1);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("alpha"));
+    // The demo with rules that are not there is an IO error.
+    let o = fzc(&["demo", "--rules", &p("no-such-dir"), "--out", &p("demo")]);
+    assert_eq!(code(&o), 2);
+    let _ = std::fs::remove_dir_all(&dir);
+}
