@@ -199,6 +199,26 @@ struct Score {
 }
 
 impl Score {
+    fn merge(&mut self, o: &Score) {
+        self.runs += o.runs;
+        self.arrived += o.arrived;
+        self.collided += o.collided;
+        self.ratios += o.ratios;
+        self.ratio_sum += o.ratio_sum;
+        self.time_sum += o.time_sum;
+        self.clearance_sum += o.clearance_sum;
+    }
+
+    /// `A % (C % collided)`: the shares of runs that arrived and collided.
+    fn outcomes(&self) -> String {
+        let pct = |n: u32| 100.0 * n as f64 / self.runs.max(1) as f64;
+        format!(
+            "{:.0} % ({:.0} % collided)",
+            pct(self.arrived),
+            pct(self.collided)
+        )
+    }
+
     fn add(&mut self, e: &Episode, shortest: Option<f64>) {
         self.runs += 1;
         self.clearance_sum += e.min_clearance;
@@ -492,6 +512,8 @@ pub fn run(
         }
     }
     let robot = sim::Robot::default();
+    // Every held-out run, per coordinator, for the answers below the tables.
+    let mut held_out = vec![Score::default(); WHO.len()];
     for &family in FAMILIES {
         let mut scores = vec![Score::default(); WHO.len()];
         for k in 0..o.worlds {
@@ -525,8 +547,13 @@ pub fn run(
         sections.pop();
         for (i, &(who, label)) in WHO.iter().enumerate() {
             sections.push_str(&scores[i].row(label, &stable_col(who)));
+            held_out[i].merge(&scores[i]);
         }
     }
+    let success = |who: Who| {
+        let i = WHO.iter().position(|(w, _)| *w == who).expect("listed");
+        held_out[i].outcomes()
+    };
 
     let per = |v: &[Option<u32>]| {
         v.iter()
@@ -552,7 +579,9 @@ pub fn run(
          The number depends on the band: within 10 % it is {st10}, within 25 % {st25}.\n\
          - Fig. 10 (`fig10_crowded.svg`): after learning, start 0 {o10a} in {s10a} steps, start 1 (an emergency) {o10b} in {s10b} steps.\n\n\
          ## Learning without the supervisor's behaviours\n\n\
-         Episodes to become stable, per seed: Q over behaviours {ps}; oracle-free reward {fp}; Q over primitive actions {pp}.\n\n\
+         Episodes to become stable, per seed: Q over behaviours {ps}; oracle-free reward {fp}; Q over primitive actions {pp}. \
+         Over all held-out worlds the learners arrive in: Q over behaviours {s_learned}, oracle-free reward \
+         {s_free}, primitive actions {s_prim}; the fixed supervisor the first imitates, {s_sup}.\n\n\
          ## Comparison\n\n\
          Path / shortest and time to goal are over the runs that arrived; min clearance over all runs (0 on collision). \
          The learners run their seed-0 table greedily.\n{sections}",
@@ -592,6 +621,10 @@ pub fn run(
         o10b = fig10.get(1).map(|e| e.outcome.name()).unwrap_or("-"),
         s10b = fig10.get(1).map(|e| e.steps).unwrap_or(0),
         fp = per(&free_per),
+        s_learned = success(Who::Learned),
+        s_free = success(Who::OracleFree),
+        s_prim = success(Who::Primitive),
+        s_sup = success(Who::Supervisor),
         pp = per(&prim_per),
     );
     files.push(("summary.md".to_string(), summary));
