@@ -72,9 +72,9 @@ pub struct Evaluator<'p> {
     /// Per merging output, per term (from the variable's first): the index of its entry
     /// in `activated`, or `NO_ENTRY`.
     entry_of: Vec<Vec<u32>>,
-    /// Per rule of a kernel block with one plain conclusion to a merging, enabled
-    /// output: (output, term from the variable's first), for `trigger`'s short path.
-    simple: Vec<Option<(u32, u32)>>,
+    /// Per rule: whether every conclusion is plain (no hedge) and goes to a merging,
+    /// enabled output, so that a kernel block adds them without `trigger`'s cases.
+    simple: Vec<bool>,
     scratch: defuzz::Scratch,
 }
 
@@ -157,19 +157,13 @@ impl<'p> Evaluator<'p> {
                 .rules
                 .iter()
                 .map(|r| {
-                    let cs =
-                        &plan.conclusions[r.conclusions.start as usize..r.conclusions.end as usize];
-                    match cs {
-                        [c] if c.hedges.is_empty() => match c.target {
-                            Target::Output(o)
-                                if merge[o as usize] && plan.outputs[o as usize].var.enabled =>
-                            {
-                                Some((o, c.term - plan.outputs[o as usize].var.terms.start))
-                            }
-                            _ => None,
-                        },
-                        _ => None,
-                    }
+                    plan.conclusions[r.conclusions.start as usize..r.conclusions.end as usize]
+                        .iter()
+                        .all(|c| {
+                            c.hedges.is_empty()
+                                && matches!(c.target, Target::Output(o)
+                                    if merge[o as usize] && plan.outputs[o as usize].var.enabled)
+                        })
                 })
                 .collect(),
             entry_of: plan
@@ -400,34 +394,15 @@ impl<'p> Evaluator<'p> {
                         d = terms::hedge(*h, d, self.tol);
                     }
                     running = d;
-                    // Under maximum aggregation, an integral defuzzifier sees only the
-                    // highest degree of each term: T(μ, d₁) ∨ T(μ, d₂) = T(μ, d₁ ∨ d₂) for
-                    // any t-norm T, which is monotonic. One entry per term then serves.
                     if self.merge[o as usize] {
-                        let local =
-                            (c.term - self.plan.outputs[o as usize].var.terms.start) as usize;
-                        if self.merge_indexed(o as usize, local, implication, d) {
-                            continue;
-                        }
-                        let at = self.entry_of[o as usize][local];
-                        let entries = &mut self.activated[o as usize];
-                        if let Some(e) = entries
-                            .iter_mut()
-                            .find(|e| e.term == c.term && e.implication == implication)
-                        {
-                            // Another block's implication took the index: search.
-                            e.degree = terms::fmax(e.degree, d);
-                            continue;
-                        }
-                        if at == NO_ENTRY {
-                            self.entry_of[o as usize][local] = entries.len() as u32;
-                        }
+                        self.add_merged(o as usize, c.term, implication, d);
+                    } else {
+                        self.activated[o as usize].push(Activated {
+                            term: c.term,
+                            degree: d,
+                            implication,
+                        });
                     }
-                    self.activated[o as usize].push(Activated {
-                        term: c.term,
-                        degree: d,
-                        implication,
-                    });
                 }
                 Target::Behaviour(b) => {
                     let s = &mut self.strengths[b as usize];
@@ -468,6 +443,34 @@ impl<'p> Evaluator<'p> {
         self.candidates.sort_unstable();
     }
 
+    /// Adds degree `d` of global term `term` to merging output `o`. Under maximum
+    /// aggregation an integral defuzzifier sees only the highest degree of each term:
+    /// T(μ, d₁) ∨ T(μ, d₂) = T(μ, d₁ ∨ d₂) for any t-norm T, which is monotonic. One entry
+    /// per term and implication then serves.
+    fn add_merged(&mut self, o: usize, term: u32, implication: Option<TNorm>, d: f64) {
+        let local = (term - self.plan.outputs[o].var.terms.start) as usize;
+        if self.merge_indexed(o, local, implication, d) {
+            return;
+        }
+        let entries = &mut self.activated[o];
+        if let Some(e) = entries
+            .iter_mut()
+            .find(|e| e.term == term && e.implication == implication)
+        {
+            // Another block's implication took the index: search.
+            e.degree = terms::fmax(e.degree, d);
+            return;
+        }
+        if self.entry_of[o][local] == NO_ENTRY {
+            self.entry_of[o][local] = entries.len() as u32;
+        }
+        entries.push(Activated {
+            term,
+            degree: d,
+            implication,
+        });
+    }
+
     /// Raises the entry of term `local` (from the variable's first) of merging output
     /// `o` to `d`, when the index holds one under `implication`; whether it did.
     #[inline]
@@ -497,15 +500,19 @@ impl<'p> Evaluator<'p> {
             let d = plan.rules[r as usize].weight * run;
             self.degrees[r as usize] = d;
             self.evaluated[b].push(r);
-            match self.simple[r as usize] {
-                // One plain conclusion to a merging output whose entry for this block's
-                // implication exists: what `trigger` would do, directly.
-                Some((o, local)) if self.tol.gt(d, 0.0) => {
-                    if !self.merge_indexed(o as usize, local as usize, implication, d) {
-                        self.trigger(r as usize, d);
+            if self.simple[r as usize] {
+                if self.tol.gt(d, 0.0) {
+                    let rule = &plan.rules[r as usize];
+                    for c in &plan.conclusions
+                        [rule.conclusions.start as usize..rule.conclusions.end as usize]
+                    {
+                        if let Target::Output(o) = c.target {
+                            self.add_merged(o as usize, c.term, implication, d);
+                        }
                     }
                 }
-                _ => self.trigger(r as usize, d),
+            } else {
+                self.trigger(r as usize, d);
             }
         }
     }
