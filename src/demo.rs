@@ -102,15 +102,9 @@ fn run_starts(
     record: bool,
     steps: &mut u64,
 ) -> Vec<Episode> {
-    let mut runner = Runner::new(rig);
-    let mut s = Sim::new(w);
-    (0..w.starts.len())
-        .map(|i| {
-            let e = s.run(i, &mut runner, pilot, &mut sim::episode_rng(0, i), record);
-            *steps += e.steps as u64;
-            e
-        })
-        .collect()
+    let episodes = Sim::new(w).run_all(&mut Runner::new(rig), pilot, 0, record);
+    *steps += episodes.iter().map(|e| e.steps as u64).sum::<u64>();
+    episodes
 }
 
 fn lines(episodes: &[Episode]) -> String {
@@ -314,18 +308,10 @@ fn evaluate(
         Who::Random => Box::new(RandomPilot),
         Who::Primitive => Box::new(Primitive::new(&mut q3, t.primitive_config, map, false)),
     };
-    let mut runner = Runner::new(rig);
-    let mut s = Sim::new(w);
-    for (i, &best) in shortest.iter().enumerate() {
-        let e = s.run(
-            i,
-            &mut runner,
-            pilot.as_mut(),
-            &mut sim::episode_rng(7, i),
-            false,
-        );
+    let episodes = Sim::new(w).run_all(&mut Runner::new(rig), pilot.as_mut(), 7, false);
+    for (e, &best) in episodes.iter().zip(shortest) {
         *steps += e.steps as u64;
-        score.add(&e, best);
+        score.add(e, best);
     }
     Ok(())
 }

@@ -147,12 +147,9 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     }
     let mut runner = Runner::new(&rig);
     let mut simulator = Sim::new(&world);
-    let mut episodes = Vec::new();
-    for &s in &starts {
-        let mut rng = sim::episode_rng(a.seed, s);
-        let e = simulator.run(s, &mut runner, pilot.as_mut(), &mut rng, true);
-        out(&format!("{}\n", episode::summary_line(&e)));
-        episodes.push(e);
+    let episodes = simulator.run_starts(&starts, &mut runner, pilot.as_mut(), a.seed, true);
+    for e in &episodes {
+        out(&format!("{}\n", episode::summary_line(e)));
     }
     let dir = std::path::Path::new(a.out_dir);
     for e in &episodes {

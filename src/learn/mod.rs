@@ -470,17 +470,7 @@ pub fn test_runs(
 ) -> Result<Vec<Episode>, String> {
     let map = StateMap::new(&runner.rig().signal_names)?;
     let mut learner = Learner::new(q, config, map, false);
-    Ok((0..sim.world.starts.len())
-        .map(|i| {
-            sim.run(
-                i,
-                runner,
-                &mut learner,
-                &mut crate::sim::episode_rng(seed, i),
-                record,
-            )
-        })
-        .collect())
+    Ok(sim.run_all(runner, &mut learner, seed, record))
 }
 
 /// Weighted fusion, the paper's first strategy: every behaviour runs and the commands

@@ -317,6 +317,37 @@ impl<'w> Sim<'w> {
     }
 }
 
+impl Sim<'_> {
+    /// Runs the given starts in turn, start i on its own random stream
+    /// ([`super::episode_rng`]`(seed, i)`), so that a start's run does not depend on
+    /// which others ran.
+    pub fn run_starts(
+        &mut self,
+        starts: &[usize],
+        runner: &mut Runner<'_>,
+        pilot: &mut dyn Pilot,
+        seed: u64,
+        record: bool,
+    ) -> Vec<Episode> {
+        starts
+            .iter()
+            .map(|&i| self.run(i, runner, pilot, &mut super::episode_rng(seed, i), record))
+            .collect()
+    }
+
+    /// [`Sim::run_starts`] over every start of the world.
+    pub fn run_all(
+        &mut self,
+        runner: &mut Runner<'_>,
+        pilot: &mut dyn Pilot,
+        seed: u64,
+        record: bool,
+    ) -> Vec<Episode> {
+        let all: Vec<usize> = (0..self.world.starts.len()).collect();
+        self.run_starts(&all, runner, pilot, seed, record)
+    }
+}
+
 /// How often the robot's turning changes direction over the recorded steps: sign
 /// changes of the heading change, ignoring changes under 1°.
 pub fn heading_reversals(e: &Episode) -> u32 {

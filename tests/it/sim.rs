@@ -25,11 +25,7 @@ fn supervisor(w: &sim::World) -> Rig {
 
 /// Every start of `w` under `pilot`.
 fn run_all(w: &sim::World, rig: &Rig, pilot: &mut dyn Pilot, seed: u64) -> Vec<Episode> {
-    let mut runner = Runner::new(rig);
-    let mut s = Sim::new(w);
-    (0..w.starts.len())
-        .map(|i| s.run(i, &mut runner, pilot, &mut sim::episode_rng(seed, i), true))
-        .collect()
+    Sim::new(w).run_all(&mut Runner::new(rig), pilot, seed, true)
 }
 
 fn assert_all_arrive(episodes: &[Episode], what: &str) {
