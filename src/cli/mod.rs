@@ -170,7 +170,7 @@ enum Command {
         /// Run a learned coordinator: each step the best-valued behaviour of a Q-table.
         #[arg(long, value_name = "Q.json", conflicts_with = "behaviour")]
         q: Option<String>,
-        /// Take a behaviour out of the supervisor's choice; repeat for more.
+        /// Take a behaviour out of the supervisor's (or the Q-table's) choice; repeat for more.
         #[arg(long, value_name = "BEHAVIOUR")]
         without: Vec<String>,
         /// Run only this start (numbered from 0).
@@ -187,8 +187,10 @@ enum Command {
     Train {
         /// A world .toml file.
         world: String,
+        /// Episodes to learn, cycling through the world's starts.
         #[arg(long, default_value_t = 200)]
         episodes: u32,
+        /// Seed of exploration, sensor noise and dropout: the same seed, the same bytes.
         #[arg(long, default_value_t = 0)]
         seed: u64,
         /// An experiment file: parameters, rewards, exploration (defaults: the paper's).
