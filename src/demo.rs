@@ -276,10 +276,11 @@ const WHO: &[(Who, &str)] = &[
     (Who::Primitive, "Q over primitive actions"),
 ];
 
+/// The learners' tables, one per training seed, and their configurations.
 struct Tables<'a> {
-    learned: &'a QTable,
-    oracle_free: &'a QTable,
-    primitive: &'a QTable,
+    learned: Vec<&'a QTable>,
+    oracle_free: Vec<&'a QTable>,
+    primitive: Vec<&'a QTable>,
     config: &'a Config,
     oracle_free_config: &'a Config,
     primitive_config: &'a Config,
@@ -295,23 +296,32 @@ fn evaluate(
     steps: &mut u64,
 ) -> Result<(), String> {
     let map = StateMap::new(&rig.signal_names)?;
-    let (mut q1, mut q2, mut q3) = (
-        t.learned.clone(),
-        t.oracle_free.clone(),
-        t.primitive.clone(),
-    );
-    let mut pilot: Box<dyn Pilot + '_> = match who {
-        Who::Learned => Box::new(Learner::new(&mut q1, t.config, map, false)),
-        Who::OracleFree => Box::new(Learner::new(&mut q2, t.oracle_free_config, map, false)),
-        Who::Supervisor => Box::new(Supervised::new(vec![true; rig.behaviour_count()])),
-        Who::Fusion => Box::new(Fusion::new(rig.behaviour_count())),
-        Who::Random => Box::new(RandomPilot),
-        Who::Primitive => Box::new(Primitive::new(&mut q3, t.primitive_config, map, false)),
+    // A learner runs once per training seed's table; the fixed coordinators once.
+    let tables = match who {
+        Who::Learned => &t.learned,
+        Who::OracleFree => &t.oracle_free,
+        Who::Primitive => &t.primitive,
+        _ => &Vec::new(),
     };
-    let episodes = Sim::new(w).run_all(&mut Runner::new(rig), pilot.as_mut(), 7, false);
-    for (e, &best) in episodes.iter().zip(shortest) {
-        *steps += e.steps as u64;
-        score.add(e, best);
+    for k in 0..tables.len().max(1) {
+        let mut q = tables.get(k).map(|q| (*q).clone());
+        let mut pilot: Box<dyn Pilot + '_> = match (who, q.as_mut()) {
+            (Who::Learned, Some(q)) => Box::new(Learner::new(q, t.config, map, false)),
+            (Who::OracleFree, Some(q)) => {
+                Box::new(Learner::new(q, t.oracle_free_config, map, false))
+            }
+            (Who::Primitive, Some(q)) => {
+                Box::new(Primitive::new(q, t.primitive_config, map, false))
+            }
+            (Who::Fusion, _) => Box::new(Fusion::new(rig.behaviour_count())),
+            (Who::Random, _) => Box::new(RandomPilot),
+            _ => Box::new(Supervised::new(vec![true; rig.behaviour_count()])),
+        };
+        let episodes = Sim::new(w).run_all(&mut Runner::new(rig), pilot.as_mut(), 7, false);
+        for (e, &best) in episodes.iter().zip(shortest) {
+            *steps += e.steps as u64;
+            score.add(e, best);
+        }
     }
     Ok(())
 }
@@ -463,9 +473,9 @@ pub fn run(
     // The comparison.
     progress("comparison on the paper's worlds and held-out families");
     let tables = Tables {
-        learned: &trained[0].0,
-        oracle_free: &free[0].0,
-        primitive: &prim[0].0,
+        learned: trained.iter().map(|(q, _)| q).collect(),
+        oracle_free: free.iter().map(|(q, _)| q).collect(),
+        primitive: prim.iter().map(|(q, _)| q).collect(),
         config: &config,
         oracle_free_config: &free_config,
         primitive_config: &primitive_config,
@@ -570,7 +580,7 @@ pub fn run(
          {s_free}, primitive actions {s_prim}; the fixed supervisor the first imitates, {s_sup}.\n\n\
          ## Comparison\n\n\
          Path / shortest and time to goal are over the runs that arrived; min clearance over all runs (0 on collision). \
-         The learners run their seed-0 table greedily.\n{sections}",
+         The learners run greedily, every training seed's table on every world.\n{sections}",
         seeds = o.seeds,
         eps = o.episodes,
         worlds = o.worlds,
