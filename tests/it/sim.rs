@@ -589,3 +589,100 @@ fn resuming_keeps_the_schedule_and_takes_the_current_rules() {
     assert_eq!(code(&o), 2);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Over generated worlds of every family, with every kind of pilot: the run never
+/// leaves the arena or enters an obstacle without ending `collided`, moves no faster
+/// than the robot can, and reports what the rows show.
+#[test]
+fn episodes_keep_their_invariants_in_generated_worlds() {
+    use fzc::learn::{Fusion, RandomPilot};
+    use fzc::sim::gen::{self, Family};
+    let robot = sim::Robot::default();
+    let c = fzc::compile("rules/supervisor.fz", &mut fzc::embedded::rules_loader()).unwrap();
+    let rig = sim::supervisor_rig("rules/supervisor.fz", c, &robot).unwrap();
+    let families = [
+        Family::RandomField { obstacles: 25 },
+        Family::Corridor,
+        Family::UTrap,
+        Family::Maze,
+    ];
+    for (k, family) in families.into_iter().enumerate() {
+        let mut w = gen::generate(&gen::Params {
+            family,
+            seed: 77 + k as u64,
+            starts: 2,
+            size: None,
+            max_steps: 400,
+            robot: robot.clone(),
+        })
+        .unwrap();
+        w.robot.noise = 0.02;
+        w.robot.dropout = 0.05;
+        let mut pilots: Vec<Box<dyn Pilot>> = vec![
+            Box::new(Supervised::new(vec![true; 4])),
+            Box::new(Fusion::new(4)),
+            Box::new(RandomPilot),
+        ];
+        for pilot in &mut pilots {
+            for e in run_all(&w, &rig, pilot.as_mut(), k as u64) {
+                let line = episode::summary_line(&e);
+                assert_eq!(e.rows.len(), e.steps as usize, "{line}");
+                let mut travelled = 0.0;
+                let mut points: Vec<_> = e.rows.iter().map(|r| r.state.position).collect();
+                points.push(e.final_state.position);
+                for (a, b) in points.iter().zip(&points[1..]) {
+                    let step = (b - a).norm();
+                    assert!(step <= w.robot.max_speed * 0.1 + 1e-12, "{line}: {step}");
+                    travelled += step;
+                }
+                assert!((travelled - e.path_length).abs() < 1e-9, "{line}");
+                for p in &points[..points.len() - 1] {
+                    let clear = w.scene.clearance(p) - w.robot.radius;
+                    assert!(clear > 0.0, "{line}: inside something at {p:?}");
+                    assert!(e.min_clearance <= clear + 1e-12, "{line}");
+                }
+                let last = w.scene.clearance(&e.final_state.position) - w.robot.radius;
+                match e.outcome {
+                    Outcome::Collided => assert!(last <= 0.0 && e.min_clearance == 0.0),
+                    Outcome::Arrived => {
+                        assert!(e.final_distance <= w.arrival_radius, "{line}")
+                    }
+                    Outcome::Timeout => assert_eq!(e.steps, w.max_steps, "{line}"),
+                }
+            }
+        }
+    }
+}
+
+/// Every prefix of every shipped world, and seeded byte changes, read without a panic;
+/// an error always points inside the text.
+#[test]
+fn damaged_worlds_never_panic() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
+    for (name, text) in fzc::embedded::WORLDS {
+        let mut cases: Vec<String> = (0..text.len())
+            .step_by(3)
+            .filter(|&i| text.is_char_boundary(i))
+            .map(|i| text[..i].to_string())
+            .collect();
+        let bytes = text.as_bytes();
+        let alphabet = b"[]=\"., 0123456789-einfa\n#";
+        for _ in 0..300 {
+            let mut b = bytes.to_vec();
+            for _ in 0..2 {
+                let i = rng.random_range(0..b.len());
+                b[i] = alphabet[rng.random_range(0..alphabet.len())];
+            }
+            if let Ok(s) = String::from_utf8(b) {
+                cases.push(s);
+            }
+        }
+        for case in &cases {
+            if let Err(e) = sim::world::parse(case) {
+                assert!(e.offset <= case.len(), "{name}: {e:?}");
+                let _ = e.render(name, case);
+            }
+        }
+    }
+}
