@@ -568,8 +568,8 @@ pub fn run(
          (a failure counting as infinite) is within {tol:.0} % of the median of its last {tail}.\n\n\
          ## The paper's figures\n\n\
          - Fig. 4 (`fig4_goal.svg`): goal reaching alone, {n4} starts: {a4} arrived.\n\
-         - Fig. 5 (`fig5_wall.svg`): with wall following {o1} in {s1} steps, path {p1:.2} m, {h1} heading reversals; \
-         without it {o2} in {s2} steps, path {p2:.2} m, {h2} heading reversals.\n\
+         - Fig. 5 (`fig5_wall.svg`): with wall following {o1} in {s1} steps, path {p1:.2} m, {h1} heading reversals, \
+         {w1} behaviour switches; without it {o2} in {s2} steps, path {p2:.2} m, {h2} heading reversals, {w2} behaviour switches.\n\
          - Fig. 6 (`fig6_utrap.svg`): the fixed supervisor {o6} in {s6} steps.\n\
          - Fig. 9 (`fig9_learning.svg`): learning becomes stable at episode {st} (median over seeds; per seed: {ps}; the paper: about 60). \
          The number depends on the band: within 10 % it is {st10}, within 25 % {st25}.\n\
@@ -602,6 +602,8 @@ pub fn run(
         s1 = r_with.steps,
         p1 = r_with.path_length,
         h1 = episode::heading_reversals(r_with),
+        w1 = episode::switches(r_with),
+        w2 = episode::switches(r_without),
         o2 = r_without.outcome.name(),
         s2 = r_without.steps,
         p2 = r_without.path_length,

@@ -348,6 +348,14 @@ impl Sim<'_> {
     }
 }
 
+/// How often the choice changes from one step to the next.
+pub fn switches(e: &Episode) -> u32 {
+    e.rows
+        .windows(2)
+        .filter(|w| w[0].choice != w[1].choice)
+        .count() as u32
+}
+
 /// How often the robot's turning changes direction over the recorded steps: sign
 /// changes of the heading change, ignoring changes under 1°.
 pub fn heading_reversals(e: &Episode) -> u32 {
