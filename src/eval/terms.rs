@@ -145,6 +145,7 @@ pub fn hedge(h: Hedge, x: f64, t: Tol) -> f64 {
 
 /// The membership of `x` in a parametric shape (not `linear`, `constant` or
 /// `function`, which the evaluator computes from the variables' values).
+#[inline]
 pub fn membership(shape: ShapeKind, p: &[f64], h: f64, x: f64, t: Tol) -> f64 {
     if x.is_nan() {
         return f64::NAN;
