@@ -75,6 +75,7 @@ const FAMILIES: &[Family] = &[
     Family::RandomField { obstacles: 30 },
     Family::Corridor,
     Family::UTrap,
+    Family::Maze,
 ];
 const HELD_OUT_SEED: u64 = 10_000;
 

@@ -390,6 +390,7 @@ fn the_demo_writes_every_figure_and_the_summary() {
         "random_field_30",
         "corridor",
         "u_trap",
+        "maze",
     ] {
         assert!(
             summary.contains(&format!("### {family} (1 worlds, held out)")),
