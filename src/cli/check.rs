@@ -79,20 +79,8 @@ fn check_world(path: &str, loader: &mut FsLoader, json: bool) -> WorldCheck {
             return WorldCheck::Unreadable;
         }
     };
-    let (text, error) = match String::from_utf8(bytes) {
-        Ok(text) => {
-            let error = crate::sim::world::parse(&text).err();
-            (text, error)
-        }
-        Err(_) => (
-            String::new(),
-            Some(crate::sim::world::Error {
-                offset: 0,
-                message: "the world file is not valid UTF-8".into(),
-            }),
-        ),
-    };
-    let Some(e) = error else {
+    let (text, world) = crate::sim::world::parse_bytes(bytes);
+    let Err(e) = world else {
         return WorldCheck::Clean;
     };
     if json {

@@ -18,12 +18,8 @@ pub(super) struct Args<'a> {
 
 /// Reads and checks a world file; prints its error and gives the exit code otherwise.
 pub(super) fn load_world(path: &str) -> Result<World, u8> {
-    let bytes = read_input(path)?;
-    let Ok(text) = String::from_utf8(bytes) else {
-        eprintln!("{path}:1:1: error: the world file is not valid UTF-8");
-        return Err(1);
-    };
-    sim::world::parse(&text).map_err(|e| {
+    let (text, world) = sim::world::parse_bytes(read_input(path)?);
+    world.map_err(|e| {
         eprintln!("{}", e.render(path, &text));
         1
     })

@@ -168,9 +168,6 @@ impl FuzzySet<'_> {
         }
         match d {
             Defuzzifier::Centroid { .. } => {
-                // Four running sums instead of one: the sums differ from fuzzylite's
-                // sequential ones only by rounding (far below 1e-9), and run four times
-                // as many additions at once.
                 #[cfg(target_arch = "x86_64")]
                 if scratch.avx2 {
                     // SAFETY: the processor has AVX2 (checked when the scratch was made).

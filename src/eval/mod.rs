@@ -225,6 +225,8 @@ impl<'p> Evaluator<'p> {
         }
         self.clear_activated();
         self.strengths.fill(0.0);
+        // Memberships straight to `term_membership`: through `op`'s dispatch the
+        // prelude of goal.fll costs about 5 % more of an evaluation (fzc bench).
         let plan = self.plan;
         for op in &plan.prelude {
             let v = match *op {
@@ -421,10 +423,9 @@ impl<'p> Evaluator<'p> {
             self.candidates.extend(block.rules.clone());
             return;
         };
-        let open = |slots: &[f64], slot: u32| open(slots[slot as usize]);
         self.walk.clear();
         for n in index.roots.clone() {
-            if open(&self.slots, index.nodes[n as usize].slot) {
+            if open(self.slots[index.nodes[n as usize].slot as usize]) {
                 self.walk.push(n);
             }
         }
@@ -434,7 +435,7 @@ impl<'p> Evaluator<'p> {
                 &index.rules[node.rules.start as usize..node.rules.end as usize],
             );
             for c in node.children.clone() {
-                if open(&self.slots, index.nodes[c as usize].slot) {
+                if open(self.slots[index.nodes[c as usize].slot as usize]) {
                     self.walk.push(c);
                 }
             }

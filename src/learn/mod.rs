@@ -9,7 +9,7 @@ pub mod qtable;
 use rand::Rng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use crate::sim::{best, Act, Episode, Outcome, Pilot, Runner, Sensed, Sim, Supervised};
+use crate::sim::{best, Act, Episode, Outcome, Pilot, Rig, Runner, Sensed, Sim};
 
 pub use config::{Config, Exploration};
 pub use qtable::QTable;
@@ -224,10 +224,6 @@ impl<'q> Learner<'q> {
 }
 
 impl Pilot for Learner<'_> {
-    fn labels(&self) -> Vec<String> {
-        Vec::new()
-    }
-
     fn begin(&mut self) {
         self.core.begin();
     }
@@ -491,7 +487,7 @@ impl Fusion {
 }
 
 impl Pilot for Fusion {
-    fn labels(&self) -> Vec<String> {
+    fn labels(&self, _: &Rig) -> Vec<String> {
         vec!["fusion".into()]
     }
 
@@ -543,10 +539,6 @@ fn finite(x: f64) -> f64 {
 pub struct RandomPilot;
 
 impl Pilot for RandomPilot {
-    fn labels(&self) -> Vec<String> {
-        Vec::new()
-    }
-
     fn act(&mut self, runner: &mut Runner<'_>, s: &Sensed, rng: &mut Xoshiro256PlusPlus) -> Act {
         let b = rng.random_range(0..runner.rig().behaviour_count());
         let (steering, velocity) = runner.behave(b, &s.signals);
@@ -581,7 +573,7 @@ impl<'q> Primitive<'q> {
 }
 
 impl Pilot for Primitive<'_> {
-    fn labels(&self) -> Vec<String> {
+    fn labels(&self, _: &Rig) -> Vec<String> {
         PRIMITIVES.iter().map(|p| p.0.to_string()).collect()
     }
 
@@ -622,11 +614,6 @@ impl Learning for Primitive<'_> {
     fn pilot(&mut self) -> &mut dyn Pilot {
         self
     }
-}
-
-/// The supervisor as a fixed coordinator (re-exported for the experiments).
-pub fn supervised(n: usize) -> Supervised {
-    Supervised::new(vec![true; n])
 }
 
 #[cfg(test)]

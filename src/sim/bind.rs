@@ -243,11 +243,7 @@ impl Rig {
         self.behaviours.iter().position(|b| b.name == name)
     }
 
-    pub fn has_supervisor(&self) -> bool {
-        self.supervisor.is_some()
-    }
-
-    /// The plans' names and hashes of their listings, to tell rule sets apart.
+    /// Every plan of the rig: the supervisor's, then the behaviours'.
     pub fn plans(&self) -> impl Iterator<Item = &Plan> {
         self.supervisor
             .iter()

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use super::bind::{Runner, DISTANCE, FIRST_GROUP, THETA_ERROR};
+use super::bind::{Rig, Runner, DISTANCE, FIRST_GROUP, THETA_ERROR};
 use super::robot::{wrap_deg, State};
 use super::world::World;
 
@@ -66,8 +66,11 @@ pub struct Act {
 
 /// Chooses what the robot does at each step.
 pub trait Pilot {
-    /// The names of the choices [`Act::choice`] indexes: behaviours or actions.
-    fn labels(&self) -> Vec<String>;
+    /// The names of the choices [`Act::choice`] indexes: the rig's behaviours, unless
+    /// the pilot chooses among something else.
+    fn labels(&self, rig: &Rig) -> Vec<String> {
+        rig.behaviour_names().map(String::from).collect()
+    }
     /// Called before the first step of each episode.
     fn begin(&mut self) {}
     fn act(
@@ -84,10 +87,6 @@ pub trait Pilot {
 pub struct Fixed(pub usize);
 
 impl Pilot for Fixed {
-    fn labels(&self) -> Vec<String> {
-        Vec::new()
-    }
-
     fn act(&mut self, runner: &mut Runner<'_>, s: &Sensed, _: &mut Xoshiro256PlusPlus) -> Act {
         let (steering, velocity) = runner.behave(self.0, &s.signals);
         Act {
@@ -138,10 +137,6 @@ impl Supervised {
 pub const HYSTERESIS: f64 = 0.1;
 
 impl Pilot for Supervised {
-    fn labels(&self) -> Vec<String> {
-        Vec::new()
-    }
-
     fn begin(&mut self) {
         self.current = self.allowed.iter().position(|&a| a).unwrap_or(0);
     }
@@ -191,7 +186,6 @@ pub struct Sim<'w> {
     pub world: &'w World,
     sensed: Sensed,
     near: Vec<u32>,
-    groups: Vec<f64>,
 }
 
 impl<'w> Sim<'w> {
@@ -209,7 +203,6 @@ impl<'w> Sim<'w> {
                 rays: vec![0.0; world.robot.rays.len()],
             },
             near: Vec::new(),
-            groups: vec![0.0; g],
         }
     }
 
@@ -223,13 +216,12 @@ impl<'w> Sim<'w> {
             rng,
             &mut self.near,
             &mut s.rays,
-            &mut self.groups,
+            &mut s.signals[FIRST_GROUP..],
         );
         let to_goal = w.goal - s.state.position;
         s.signals[DISTANCE] = to_goal.norm();
         s.signals[THETA_ERROR] =
             wrap_deg(to_goal.y.atan2(to_goal.x).to_degrees() - s.state.theta.to_degrees());
-        s.signals[FIRST_GROUP..].copy_from_slice(&self.groups);
     }
 
     /// Runs one episode from start `start`.
@@ -293,14 +285,7 @@ impl<'w> Sim<'w> {
             outcome = Outcome::Arrived;
         }
         pilot.end(outcome, &self.sensed);
-        let labels = {
-            let l = pilot.labels();
-            if l.is_empty() {
-                runner.rig().behaviour_names().map(String::from).collect()
-            } else {
-                l
-            }
-        };
+        let labels = pilot.labels(runner.rig());
         Episode {
             start,
             outcome,

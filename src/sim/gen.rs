@@ -482,11 +482,6 @@ impl PathField {
     }
 }
 
-/// The shortest path length from start `i` to the goal; `None` when there is none.
-pub fn shortest_path(world: &World, i: usize) -> Option<f64> {
-    PathField::new(world).from(world.starts[i].position)
-}
-
 /// A heap entry ordered by smallest distance first.
 #[derive(PartialEq)]
 struct Entry(f64, usize);
@@ -566,7 +561,7 @@ mod tests {
             Robot::default(),
         )
         .unwrap();
-        let d = shortest_path(&w, 0).unwrap();
+        let d = PathField::new(&w).from(w.starts[0].position).unwrap();
         // Up past the wall's end (y = 5 + radius) and down again: about 2 × 4.3 + 2.
         assert!(d > 9.0 && d < 11.5, "{d}");
     }

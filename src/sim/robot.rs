@@ -108,10 +108,6 @@ impl Robot {
         self.radius + self.range.1
     }
 
-    pub fn group_named(&self, name: &str) -> Option<usize> {
-        self.groups.iter().position(|g| g.name == name)
-    }
-
     /// Applies one control period of `steering` (heading change asked for, deg, + =
     /// left) and `velocity` (m/s) within the limits; returns the distance travelled.
     pub fn drive(&self, state: &mut State, steering: f64, velocity: f64) -> f64 {

@@ -511,16 +511,30 @@ pub fn key_offset(text: &str, key: &str) -> usize {
     0
 }
 
+/// Reads a world from the bytes of a file: its text (for rendering an error) and the
+/// world. Bytes that are not UTF-8 are an error at the first bad one.
+pub fn parse_bytes(bytes: Vec<u8>) -> (String, Result<World, Error>) {
+    match String::from_utf8(bytes) {
+        Ok(text) => {
+            let world = parse(&text);
+            (text, world)
+        }
+        Err(e) => {
+            let offset = e.utf8_error().valid_up_to();
+            let text = String::from_utf8_lossy(e.as_bytes()).into_owned();
+            let message = "the world file is not valid UTF-8".to_string();
+            (text, Err(Error { offset, message }))
+        }
+    }
+}
+
 /// Reads a world from its TOML text.
 pub fn parse(text: &str) -> Result<World, Error> {
     let file: WorldFile = toml::from_str(text).map_err(|e| {
         let (offset, message) = toml_error(&e);
         Error { offset, message }
     })?;
-    let key = |k: &str| {
-        let o = key_offset(text, k);
-        o..o
-    };
+    let spans = Spans::of(&file, text);
     let at = |span: Range<usize>, message: String| Error {
         offset: span.start,
         message,
@@ -537,23 +551,22 @@ pub fn parse(text: &str) -> Result<World, Error> {
     let robot = match &file.robot {
         Some(r) => r
             .robot()
-            .map_err(|m| at(key("robot"), format!("robot: {m}")))?,
+            .map_err(|m| at(spans.robot.clone(), format!("robot: {m}")))?,
         None => Robot::default(),
     };
     let max_steps = file.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
     let name = file.name.clone();
-    let spans = Spans::of(&file, text);
     let built = match &file.generate {
         Some(spec) => {
             if file.goal.is_some() || !file.start.is_empty() || !file.obstacle.is_empty() {
                 return Err(at(
-                    key("generate"),
+                    spans.generate.clone(),
                     "a generated world takes no [goal], [[start]] or [[obstacle]] of its own"
                         .into(),
                 ));
             }
-            let family =
-                Family::parse(&spec.family, spec.obstacles).map_err(|m| at(key("generate"), m))?;
+            let family = Family::parse(&spec.family, spec.obstacles)
+                .map_err(|m| at(spans.generate.clone(), m))?;
             let size = file.arena.as_ref().map(|a| (a.width, a.height));
             let params = gen::Params {
                 family,
@@ -563,7 +576,7 @@ pub fn parse(text: &str) -> Result<World, Error> {
                 max_steps,
                 robot: robot.clone(),
             };
-            gen::generate(&params).map_err(|m| at(key("generate"), m))?
+            gen::generate(&params).map_err(|m| at(spans.generate.clone(), m))?
         }
         None => {
             let arena = file.arena.as_ref().ok_or_else(|| Error {
@@ -599,12 +612,14 @@ pub fn parse(text: &str) -> Result<World, Error> {
     })
 }
 
-/// Where each item of a world file was written.
+/// Where each item of a world file was written: array items by their `Spanned` tables,
+/// the tables that may be dotted by [`key_offset`].
 struct Spans {
     arena: Range<usize>,
     goal: Range<usize>,
     robot: Range<usize>,
     max_steps: Range<usize>,
+    generate: Range<usize>,
     starts: Vec<Range<usize>>,
     obstacles: Vec<Range<usize>>,
 }
@@ -620,6 +635,7 @@ impl Spans {
             goal: key("goal"),
             robot: key("robot"),
             max_steps: key("max_steps"),
+            generate: key("generate"),
             starts: file.start.iter().map(|s| s.span()).collect(),
             obstacles: file.obstacle.iter().map(|o| o.span()).collect(),
         }
