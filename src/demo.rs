@@ -283,8 +283,8 @@ struct Tables<'a> {
     oracle_free: Vec<&'a QTable>,
     primitive: Vec<&'a QTable>,
     config: &'a Config,
-    oracle_free_config: &'a Config,
-    primitive_config: &'a Config,
+    /// The reward of the learners without an oracle: oracle-free and primitive.
+    no_oracle: &'a Config,
 }
 
 fn evaluate(
@@ -308,12 +308,8 @@ fn evaluate(
         let mut q = tables.get(k).map(|q| (*q).clone());
         let mut pilot: Box<dyn Pilot + '_> = match (who, q.as_mut()) {
             (Who::Learned, Some(q)) => Box::new(Learner::new(q, t.config, map, false)),
-            (Who::OracleFree, Some(q)) => {
-                Box::new(Learner::new(q, t.oracle_free_config, map, false))
-            }
-            (Who::Primitive, Some(q)) => {
-                Box::new(Primitive::new(q, t.primitive_config, map, false))
-            }
+            (Who::OracleFree, Some(q)) => Box::new(Learner::new(q, t.no_oracle, map, false)),
+            (Who::Primitive, Some(q)) => Box::new(Primitive::new(q, t.no_oracle, map, false)),
             (Who::Fusion, _) => Box::new(Fusion::new(rig.behaviour_count())),
             (Who::Random, _) => Box::new(RandomPilot),
             _ => Box::new(Supervised::new(vec![true; rig.behaviour_count()])),
@@ -417,7 +413,11 @@ pub fn run(
     let config = Config::default();
     let trained = train_seeds(&w10, &rig, &config, o, false, &mut steps)?;
     let curves: Vec<&[CurveRow]> = trained.iter().map(|(_, c)| c.as_slice()).collect();
-    let (per_seed, stable) = stability(&curves, o.episodes, learn::STABILITY);
+    let stable_of = |t: &[(QTable, Vec<CurveRow>)]| {
+        let c: Vec<&[CurveRow]> = t.iter().map(|(_, c)| c.as_slice()).collect();
+        stability(&c, o.episodes, learn::STABILITY)
+    };
+    let (per_seed, stable) = stable_of(&trained);
     let stable_within = |tolerance: f64| {
         let rule = learn::Stability {
             tolerance,
@@ -462,12 +462,7 @@ pub fn run(
     };
     let free = train_seeds(&w10, &rig, &free_config, o, false, &mut steps)?;
     // Primitive actions have no oracle to imitate: the same reward as the oracle-free one.
-    let primitive_config = free_config.clone();
-    let prim = train_seeds(&w10, &rig, &primitive_config, o, true, &mut steps)?;
-    let stable_of = |t: &[(QTable, Vec<CurveRow>)]| {
-        let c: Vec<&[CurveRow]> = t.iter().map(|(_, c)| c.as_slice()).collect();
-        stability(&c, o.episodes, learn::STABILITY)
-    };
+    let prim = train_seeds(&w10, &rig, &free_config, o, true, &mut steps)?;
     let (free_per, free_stable) = stable_of(&free);
     let (prim_per, prim_stable) = stable_of(&prim);
 
@@ -478,8 +473,7 @@ pub fn run(
         oracle_free: free.iter().map(|(q, _)| q).collect(),
         primitive: prim.iter().map(|(q, _)| q).collect(),
         config: &config,
-        oracle_free_config: &free_config,
-        primitive_config: &primitive_config,
+        no_oracle: &free_config,
     };
     let show = |s: Option<u32>| {
         s.map(|e| e.to_string())
