@@ -295,7 +295,17 @@ impl<'r> Runner<'r> {
         }
     }
 
-    fn fill(inputs: &mut [f64], binding: &Binding, signals: &[f64], prev: &[f64]) {
+    /// Evaluates one bound plan on this step's signals and memory, and writes its
+    /// outputs to the memory of the next step; its output values.
+    fn step<'e>(
+        eval: &'e mut Evaluator<'_>,
+        binding: &Binding,
+        inputs: &mut [f64],
+        signals: &[f64],
+        prev: &[f64],
+        next: &mut [f64],
+    ) -> &'e [f64] {
+        let inputs = &mut inputs[..binding.inputs.len()];
         for (slot, &(source, factor)) in inputs.iter_mut().zip(&binding.inputs) {
             *slot = factor
                 * match source {
@@ -303,6 +313,11 @@ impl<'r> Runner<'r> {
                     Source::Prev(i) => prev[i],
                 };
         }
+        let out = eval.eval(inputs);
+        for (&(o, f), &v) in binding.outputs.iter().zip(out) {
+            next[o] = f * v;
+        }
+        out
     }
 
     /// The supervisor's strength of each behaviour; empty without a supervisor.
@@ -310,25 +325,31 @@ impl<'r> Runner<'r> {
         let (Some(eval), Some(bound)) = (&mut self.supervisor, &self.rig.supervisor) else {
             return &[];
         };
-        let n = bound.binding.inputs.len();
-        Self::fill(&mut self.inputs[..n], &bound.binding, signals, &self.prev);
-        let out = eval.eval(&self.inputs[..n]);
-        for (&(o, f), &v) in bound.binding.outputs.iter().zip(out) {
-            self.next[o] = f * v;
-        }
+        let b = &bound.binding;
+        Self::step(
+            eval,
+            b,
+            &mut self.inputs,
+            signals,
+            &self.prev,
+            &mut self.next,
+        );
         eval.strengths()
     }
 
     /// Runs behaviour `b`: its steering (deg) and velocity (m/s).
     pub fn behave(&mut self, b: usize, signals: &[f64]) -> (f64, f64) {
-        let bound = &self.rig.behaviours[b];
-        let n = bound.binding.inputs.len();
-        Self::fill(&mut self.inputs[..n], &bound.binding, signals, &self.prev);
-        let out = self.behaviours[b].eval(&self.inputs[..n]);
-        for (&(o, f), &v) in bound.binding.outputs.iter().zip(out) {
-            self.next[o] = f * v;
-        }
-        let [(s, sf), (v, vf)] = bound.binding.drive.expect("behaviours drive");
+        let binding = &self.rig.behaviours[b].binding;
+        let eval = &mut self.behaviours[b];
+        let out = Self::step(
+            eval,
+            binding,
+            &mut self.inputs,
+            signals,
+            &self.prev,
+            &mut self.next,
+        );
+        let [(s, sf), (v, vf)] = binding.drive.expect("behaviours drive");
         (out[s] * sf, out[v] * vf)
     }
 
