@@ -209,7 +209,6 @@ pub struct Learner<'q> {
     pub core: Core<'q>,
     /// The decisions it may take (`--without` takes some out of the greedy choice).
     pub allowed: Vec<bool>,
-    all: Vec<bool>,
 }
 
 impl<'q> Learner<'q> {
@@ -218,7 +217,6 @@ impl<'q> Learner<'q> {
         Learner {
             core: Core::new(q, config, map, learning),
             allowed: vec![true; n],
-            all: vec![true; n],
         }
     }
 }
@@ -231,7 +229,8 @@ impl Pilot for Learner<'_> {
     fn act(&mut self, runner: &mut Runner<'_>, s: &Sensed, rng: &mut Xoshiro256PlusPlus) -> Act {
         let state = self.core.observe(s);
         let c = self.core.config;
-        let oracle = best(runner.supervise(&s.signals), &self.all, c.margin);
+        // The oracle's opinion is over every behaviour, whatever this run allows.
+        let oracle = best(runner.supervise(&s.signals), &[], c.margin);
         let n = self.core.q.decisions.len();
         let decision = if !self.core.explores(rng) {
             self.core.q.argmax_among(state, &self.allowed)

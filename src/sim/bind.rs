@@ -361,13 +361,14 @@ impl<'r> Runner<'r> {
     }
 }
 
-/// The supervisor's best behaviour among `allowed`: the strongest, unless nothing fires
-/// or the runner-up is within `margin` of it (the supervisor cannot decide).
+/// The supervisor's best behaviour among `allowed` (all of them past its end): the
+/// strongest, unless nothing fires or the runner-up is within `margin` of it (the
+/// supervisor cannot decide).
 pub fn best(strengths: &[f64], allowed: &[bool], margin: f64) -> Option<usize> {
     let mut first: Option<(usize, f64)> = None;
     let mut second = f64::NEG_INFINITY;
     for (i, &s) in strengths.iter().enumerate() {
-        if !allowed[i] {
+        if !allowed.get(i).copied().unwrap_or(true) {
             continue;
         }
         match first {
@@ -399,5 +400,6 @@ mod tests {
             Some(2)
         );
         assert_eq!(best(&[0.5, 0.0, 0.0, 0.0], &all, 0.0), Some(0));
+        assert_eq!(best(&[0.1, 0.7, 0.2, 0.0], &[], 0.05), Some(1));
     }
 }
