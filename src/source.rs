@@ -192,3 +192,30 @@ pub fn one_line_error(path: &str, text: &str, offset: usize, message: &str) -> S
     let (line, col) = SourceFile::new(path, text).line_col(offset);
     format!("{path}:{line}:{col}: error: {message}")
 }
+
+/// A TOML reader's error as (byte offset, one-line message).
+pub fn toml_error(e: &toml::de::Error) -> (usize, String) {
+    (
+        e.span().map(|s| s.start).unwrap_or(0),
+        e.message().trim_end().replace('\n', "; "),
+    )
+}
+
+/// Where top-level key or table `key` is first written in `text` (`[key]`, `[key.…]`,
+/// `key = …` or `key.… = …`); 0 when it is not.
+pub fn key_offset(text: &str, key: &str) -> usize {
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let t = line.trim_start();
+        let lead = line.len() - t.len();
+        let rest = t.strip_prefix('[').map(str::trim_start).unwrap_or(t);
+        if let Some(after) = rest.strip_prefix(key) {
+            let after = after.trim_start();
+            if after.starts_with(['=', '.', ']']) {
+                return offset + lead;
+            }
+        }
+        offset += line.len();
+    }
+    0
+}

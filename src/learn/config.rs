@@ -91,9 +91,9 @@ impl Config {
 
     /// Reads an experiment file; an error is `(byte offset, message)`.
     pub fn parse(text: &str) -> Result<Config, (usize, String)> {
-        let c: Config = toml::from_str(text).map_err(|e| crate::sim::world::toml_error(&e))?;
+        let c: Config = toml::from_str(text).map_err(|e| crate::source::toml_error(&e))?;
         c.validate()
-            .map_err(|(key, m)| (crate::sim::world::key_offset(text, key), m))?;
+            .map_err(|(key, m)| (crate::source::key_offset(text, key), m))?;
         Ok(c)
     }
 

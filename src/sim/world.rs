@@ -11,6 +11,7 @@ use toml::Spanned;
 use super::gen::{self, Family};
 use super::geom::{self, Part, Scene};
 use super::robot::{wrap_deg, Robot, DEFAULT_GROUPS};
+use crate::source::{key_offset, toml_error};
 
 /// The schema version this build reads and writes.
 pub const WORLD_VERSION: u32 = 1;
@@ -482,33 +483,6 @@ impl RobotSpec {
         }
         Ok(robot)
     }
-}
-
-/// The TOML errors of `text`'s readers as (byte offset, one-line message).
-pub fn toml_error(e: &toml::de::Error) -> (usize, String) {
-    (
-        e.span().map(|s| s.start).unwrap_or(0),
-        e.message().trim_end().replace('\n', "; "),
-    )
-}
-
-/// Where top-level key or table `key` is first written in `text` (`[key]`, `[key.…]`,
-/// `key = …` or `key.… = …`); 0 when it is not.
-pub fn key_offset(text: &str, key: &str) -> usize {
-    let mut offset = 0;
-    for line in text.split_inclusive('\n') {
-        let t = line.trim_start();
-        let lead = line.len() - t.len();
-        let rest = t.strip_prefix('[').map(str::trim_start).unwrap_or(t);
-        if let Some(after) = rest.strip_prefix(key) {
-            let after = after.trim_start();
-            if after.starts_with(['=', '.', ']']) {
-                return offset + lead;
-            }
-        }
-        offset += line.len();
-    }
-    0
 }
 
 /// Reads a world from the bytes of a file: its text (for rendering an error) and the
