@@ -10,7 +10,7 @@
 use super::terms::{self, Tol};
 use super::Activated;
 use crate::model::{Defuzzifier, SNorm, ShapeKind, TNorm};
-use crate::plan::{Plan, SampleTable};
+use crate::plan::{MomentRow, MomentTerm, Plan, SampleMoments, SampleTable};
 
 /// Preallocated room for breakpoints, so that defuzzifying allocates nothing.
 #[derive(Debug, Clone, Default)]
@@ -27,12 +27,21 @@ pub struct Scratch {
     cursors: Vec<u32>,
     /// The aggregated membership at each sample point of a tabulated output.
     agg: Vec<f64>,
+    /// Per term of a closed-form centroid's output, its entry's implied membership as
+    /// `min(y · scale, cap)`: minimum is `(d, 1)`, product `(∞, d)`. Only the entries'
+    /// terms are written and read.
+    clips: Vec<(f64, f64)>,
     /// Whether this processor has AVX2, for the sample loops.
     avx2: bool,
 }
 
 impl Scratch {
-    pub fn new(max_entries: usize, max_params: usize, max_samples: usize) -> Scratch {
+    pub fn new(
+        max_entries: usize,
+        max_params: usize,
+        max_samples: usize,
+        max_terms: usize,
+    ) -> Scratch {
         // A clipped polyline has at most twice the vertices of its term, which has at
         // most `max_params` (discrete: half of them).
         let verts = max_entries * (2 * max_params + 2);
@@ -44,7 +53,8 @@ impl Scratch {
             ranges: Vec::with_capacity(max_entries),
             cursors: Vec::with_capacity(max_entries),
             agg: Vec::with_capacity(max_samples),
-            avx2: has_avx2(),
+            clips: vec![(0.0, 0.0); max_terms.min(64)],
+            avx2: terms::has_avx2(),
         }
     }
 }
@@ -109,6 +119,13 @@ impl FuzzySet<'_> {
         first_term: u32,
         scratch: &mut Scratch,
     ) -> f64 {
+        if let (Defuzzifier::Centroid { .. }, Some(m), Some(SNorm::Maximum)) =
+            (d, table.moments, self.aggregation)
+        {
+            if let Some(v) = self.closed_centroid(table, m, first_term, scratch) {
+                return v;
+            }
+        }
         let n = table.n as usize;
         let support = |e: &Activated| {
             self.plan.sample_supports[table.supports as usize + (e.term - first_term) as usize]
@@ -186,6 +203,101 @@ impl FuzzySet<'_> {
             }
             _ => self.defuzzify(d, scratch),
         }
+    }
+
+    /// A tabulated centroid from its terms' sorted sums (see [`SampleMoments`]): each
+    /// entry's clipped sums in one search, less what overlapping entries count twice.
+    /// None where it does not apply: an implication other than minimum or product, a
+    /// degree not finite or not above 0, or a term with two entries.
+    fn closed_centroid(
+        &self,
+        table: SampleTable,
+        m: SampleMoments,
+        first_term: u32,
+        scratch: &mut Scratch,
+    ) -> Option<f64> {
+        let plan = self.plan;
+        let mut mask = 0u64;
+        for e in self.entries {
+            let k = (e.term - first_term) as usize;
+            let d = e.degree;
+            if mask & (1 << k) != 0 || !(d.is_finite() && d > 0.0) {
+                return None;
+            }
+            mask |= 1 << k;
+            scratch.clips[k] = match e.implication.unwrap_or(TNorm::Minimum) {
+                TNorm::Minimum => (d, 1.0),
+                TNorm::AlgebraicProduct => (f64::INFINITY, d),
+                _ => return None,
+            };
+        }
+        // In term order, not the entries' order: the numbers do not depend on which rule
+        // fired first.
+        let (mut area, mut first) = (0.0, 0.0);
+        let mut bits = mask;
+        while bits != 0 {
+            let k = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let t = &plan.sample_moment_terms[m.terms as usize + k];
+            let rows = &plan.sample_moments[t.rows as usize..=(t.rows + t.len) as usize];
+            match scratch.clips[k] {
+                (d, _) if d.is_finite() => {
+                    let j = count_below(t, rows, &plan.sample_levels, d);
+                    let r = rows[j];
+                    area += r.sum + d * (t.len as usize - j) as f64;
+                    first += r.moment + d * r.rest_x;
+                }
+                (_, d) => {
+                    let r = rows[t.len as usize];
+                    area += d * r.sum;
+                    first += d * r.moment;
+                }
+            }
+        }
+        let n = table.n as usize;
+        let xs = &plan.sample_values[table.start as usize..table.start as usize + n];
+        let row = |k: usize| {
+            let at = table.start as usize + (1 + k) * n;
+            &plan.sample_values[at..at + n]
+        };
+        let (mut over, mut over_x) = (0.0, 0.0);
+        for o in &plan.sample_overlaps[m.overlaps.0 as usize..m.overlaps.1 as usize] {
+            let live = o.mask & mask;
+            if live.count_ones() < 2 {
+                continue;
+            }
+            let (p, q) = (o.first as usize, o.last as usize);
+            let k1 = live.trailing_zeros() as usize;
+            let rest = live & (live - 1);
+            if rest.count_ones() == 1 {
+                // Two entries: the sum counts the smaller once too many.
+                let k2 = rest.trailing_zeros() as usize;
+                let ((c1, s1), (c2, s2)) = (scratch.clips[k1], scratch.clips[k2]);
+                for ((&x, &y1), &y2) in xs[p..q].iter().zip(&row(k1)[p..q]).zip(&row(k2)[p..q]) {
+                    let v1 = (y1 * s1).min(c1);
+                    let v2 = (y2 * s2).min(c2);
+                    let extra = v1.min(v2);
+                    over += extra;
+                    over_x += x * extra;
+                }
+            } else {
+                for (i, &x) in xs.iter().enumerate().take(q).skip(p) {
+                    let (mut sum, mut max) = (0.0, 0.0f64);
+                    let mut bits = live;
+                    while bits != 0 {
+                        let k = bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        let (c, s) = scratch.clips[k];
+                        let v = (row(k)[i] * s).min(c);
+                        sum += v;
+                        max = max.max(v);
+                    }
+                    over += sum - max;
+                    over_x += x * (sum - max);
+                }
+            }
+        }
+        Some((first - over_x) / (area - over))
     }
 
     pub fn defuzzify(&self, d: Defuzzifier, scratch: &mut Scratch) -> f64 {
@@ -689,16 +801,19 @@ impl FuzzySet<'_> {
     }
 }
 
-/// Whether the processor running this has AVX2 (the sample loops then run 4 wide).
-fn has_avx2() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx2")
+/// How many of a term's sorted memberships (`rows`, see [`MomentTerm`]) are below `d`,
+/// which is above 0: from its level, a scan of the few in the same level.
+#[inline]
+fn count_below(t: &MomentTerm, rows: &[MomentRow], levels: &[u32], d: f64) -> usize {
+    if d >= t.max {
+        return if d > t.max { t.len } else { t.below_max } as usize;
     }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
+    let level = ((d * t.scale) as usize).min(t.len as usize - 1);
+    let mut j = levels[t.levels as usize + level] as usize;
+    while rows[j].value < d {
+        j += 1;
     }
+    j
 }
 
 /// `agg = max(agg, min(row, dg))`, element by element. Plain comparisons, which compile

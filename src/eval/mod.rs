@@ -76,6 +76,8 @@ pub struct Evaluator<'p> {
     /// enabled output, so that a kernel block adds them without `trigger`'s cases.
     simple: Vec<bool>,
     scratch: defuzz::Scratch,
+    /// Whether the processor has AVX2, for the prelude's lanes.
+    avx2: bool,
 }
 
 impl<'p> Evaluator<'p> {
@@ -173,6 +175,7 @@ impl<'p> Evaluator<'p> {
                 .map(|(o, &m)| vec![NO_ENTRY; if m { o.var.terms.len() } else { 0 }])
                 .collect(),
             kernel_walk: Vec::with_capacity(max_nodes),
+            avx2: terms::has_avx2(),
             stack: Vec::with_capacity(max_formula),
             scratch: defuzz::Scratch::new(
                 max_entries,
@@ -181,6 +184,11 @@ impl<'p> Evaluator<'p> {
                     .iter()
                     .filter_map(|o| o.samples)
                     .map(|t| t.n as usize)
+                    .max()
+                    .unwrap_or(0),
+                plan.outputs
+                    .iter()
+                    .map(|o| o.var.terms.len())
                     .max()
                     .unwrap_or(0),
             ),
@@ -225,10 +233,18 @@ impl<'p> Evaluator<'p> {
         }
         self.clear_activated();
         self.strengths.fill(0.0);
+        let plan = self.plan;
+        terms::run_lanes(
+            &plan.prelude_lanes,
+            &self.inputs,
+            &mut self.slots,
+            self.tol,
+            self.avx2,
+        );
         // Memberships straight to `term_membership`: through `op`'s dispatch the
         // prelude of goal.fll costs about 5 % more of an evaluation (fzc bench).
-        let plan = self.plan;
-        for op in &plan.prelude {
+        for &i in &plan.prelude_rest {
+            let op = &plan.prelude[i as usize];
             let v = match *op {
                 Op::Fuzzify { input, term, .. } => {
                     self.term_membership(term, self.inputs[input as usize])

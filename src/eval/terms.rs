@@ -3,6 +3,7 @@
 //! under the `fuzzylite6` profile, 0 (exact comparisons) under `exact`.
 
 use crate::model::{Hedge, SNorm, ShapeKind, TNorm};
+use crate::plan::{LaneShape, Lanes};
 
 /// Tolerant comparisons: `eq` is `a == b`, or closer than `tol`, or both NaN.
 #[derive(Debug, Clone, Copy)]
@@ -140,6 +141,126 @@ pub fn hedge(h: Hedge, x: f64, t: Tol) -> f64 {
             }
         }
         Hedge::Any => 1.0,
+    }
+}
+
+/// Four memberships at once (see [`Lanes`]): on each lane [`membership`]'s comparisons
+/// and arithmetic, chosen by selects instead of branches, so the same numbers. `x` is
+/// each lane's signed input; the parameters are finite.
+#[inline(always)]
+pub fn lanes(l: &Lanes, x: [f64; 4], t: Tol) -> [f64; 4] {
+    match l.shape {
+        LaneShape::Triangle => triangle_lanes(l, x, t.0),
+        LaneShape::Trapezoid => trapezoid_lanes(l, x, t.0),
+        LaneShape::Ramp => ramp_lanes(l, x, t.0),
+    }
+}
+
+/// `Tol::eq` for an x that is not NaN and a finite parameter.
+#[inline(always)]
+fn near(x: f64, v: f64, t: f64) -> bool {
+    (x == v) | ((x - v).abs() < t)
+}
+
+#[inline(always)]
+fn triangle_lanes(l: &Lanes, x: [f64; 4], t: f64) -> [f64; 4] {
+    let mut r = [0.0; 4];
+    for k in 0..4 {
+        let (x, h) = (x[k], l.height[k]);
+        let (a, b, c) = (l.params[0][k], l.params[1][k], l.params[2][k]);
+        let outside = (!near(x, a, t) & (x < a)) | (!near(x, c, t) & (x > c));
+        let rise = h * (x - a) / (b - a);
+        let fall = h * (c - x) / (c - b);
+        let v = if x < b { rise } else { fall };
+        let v = if near(x, b, t) { h * 1.0 } else { v };
+        let v = if outside { h * 0.0 } else { v };
+        r[k] = if x.is_nan() { f64::NAN } else { v };
+    }
+    r
+}
+
+#[inline(always)]
+fn trapezoid_lanes(l: &Lanes, x: [f64; 4], t: f64) -> [f64; 4] {
+    let mut r = [0.0; 4];
+    for k in 0..4 {
+        let (x, h) = (x[k], l.height[k]);
+        let (a, b) = (l.params[0][k], l.params[1][k]);
+        let (c, d) = (l.params[2][k], l.params[3][k]);
+        let outside = (!near(x, a, t) & (x < a)) | (!near(x, d, t) & (x > d));
+        let q = (x - a) / (b - a);
+        let rise = h * if q < 1.0 { q } else { 1.0 };
+        let fall = h * (d - x) / (d - c);
+        let v = if !near(x, d, t) & (x < d) {
+            fall
+        } else {
+            h * 0.0
+        };
+        let v = if near(x, c, t) | (x < c) { h * 1.0 } else { v };
+        let v = if !near(x, b, t) & (x < b) { rise } else { v };
+        let v = if outside { h * 0.0 } else { v };
+        r[k] = if x.is_nan() { f64::NAN } else { v };
+    }
+    r
+}
+
+#[inline(always)]
+fn ramp_lanes(l: &Lanes, x: [f64; 4], t: f64) -> [f64; 4] {
+    let mut r = [0.0; 4];
+    for k in 0..4 {
+        let (x, h) = (x[k], l.height[k]);
+        let (s, e) = (l.params[0][k], l.params[1][k]);
+        let v = h * (x - s) / (e - s);
+        let v = if near(x, e, t) | (x > e) { h * 1.0 } else { v };
+        let v = if near(x, s, t) | (x < s) { h * 0.0 } else { v };
+        r[k] = if x.is_nan() { f64::NAN } else { v };
+    }
+    r
+}
+
+/// Runs the prelude's lanes: every lane's membership into its slot.
+#[inline(always)]
+fn run_lanes_inline(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol) {
+    for l in lanes {
+        let mut x = [0.0; 4];
+        for k in 0..4 {
+            x[k] = inputs[l.input[k] as usize] * l.sign[k];
+        }
+        let v = self::lanes(l, x, t);
+        for k in 0..4 {
+            slots[l.out[k] as usize] = v[k];
+        }
+    }
+}
+
+/// [`run_lanes_inline`] compiled for AVX2: the same operations, so the same numbers.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn run_lanes_avx2(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol) {
+    run_lanes_inline(lanes, inputs, slots, t)
+}
+
+/// Runs the prelude's lanes, four wide where the processor has AVX2 (`avx2`, from
+/// [`has_avx2`]).
+pub fn run_lanes(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol, avx2: bool) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: the caller found AVX2 with `has_avx2`.
+        return unsafe { run_lanes_avx2(lanes, inputs, slots, t) };
+    }
+    let _ = avx2;
+    run_lanes_inline(lanes, inputs, slots, t)
+}
+
+/// Whether the processor running this has AVX2 (the sample loops and the prelude's
+/// lanes then run 4 wide).
+pub fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
     }
 }
 
@@ -448,6 +569,72 @@ mod tests {
             assert!((got - want).abs() <= 1e-15, "x={x}: {got} != {want}");
         }
         assert!(membership(ShapeKind::Triangle, &p, 1.0, f64::NAN, F).is_nan());
+    }
+
+    /// The lanes give `membership`'s numbers bit for bit: near every parameter (within
+    /// and just beyond the tolerance), at NaN and ±∞, for random triangles, trapezoids
+    /// and both kinds of ramp, degenerate ones included, under both tolerances.
+    #[test]
+    fn lanes_are_membership_bit_for_bit() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(3);
+        let mut lanes_seen = [0usize; 3];
+        for case in 0..4000 {
+            let tol = if case % 2 == 0 { F } else { Tol(0.0) };
+            let shape = [ShapeKind::Triangle, ShapeKind::Trapezoid, ShapeKind::Ramp][case % 3];
+            let n = match shape {
+                ShapeKind::Triangle => 3,
+                ShapeKind::Trapezoid => 4,
+                _ => 2,
+            };
+            let mut p: Vec<f64> = (0..n).map(|_| rng.random_range(-2.0..2.0)).collect();
+            if shape != ShapeKind::Ramp {
+                p.sort_by(f64::total_cmp);
+            }
+            // Degenerate shapes: equal neighbours, or ends within the tolerance.
+            match rng.random_range(0..6) {
+                0 => p[1] = p[0],
+                1 => p[n - 1] = p[n - 2],
+                2 => p[1] = p[0] + 5e-7,
+                _ => {}
+            }
+            let h = [1.0, 0.5, -0.7, 2.0][rng.random_range(0..4)];
+            let Some((lane, params, sign)) = Lanes::lane(shape, &p, h, tol) else {
+                continue;
+            };
+            lanes_seen[lane as usize] += 1;
+            let mut xs = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0];
+            for &v in &p {
+                for d in [0.0, 5e-7, -5e-7, 1e-6, -1e-6, 2e-6, -2e-6, 1e-12, -1e-12] {
+                    xs.push(v + d);
+                }
+            }
+            xs.extend((0..8).map(|_| rng.random_range(-3.0..3.0)));
+            for chunk in xs.chunks(4) {
+                let l = Lanes {
+                    shape: lane,
+                    input: [0; 4],
+                    out: [0; 4],
+                    params: [0, 1, 2, 3].map(|i| [params[i]; 4]),
+                    height: [h; 4],
+                    sign: [sign; 4],
+                };
+                let x: [f64; 4] = [0, 1, 2, 3].map(|k| chunk[k.min(chunk.len() - 1)]);
+                let got = lanes(&l, x.map(|x| x * sign), tol);
+                for k in 0..4 {
+                    let want = membership(shape, &p, h, x[k], tol);
+                    assert!(
+                        got[k].to_bits() == want.to_bits() || (got[k].is_nan() && want.is_nan()),
+                        "{shape:?} {p:?} h={h} tol={} at x={}: lanes {}, membership {}",
+                        tol.0,
+                        x[k],
+                        got[k],
+                        want
+                    );
+                }
+            }
+        }
+        assert!(lanes_seen.iter().all(|&n| n > 500), "{lanes_seen:?}");
     }
 
     #[test]

@@ -39,12 +39,28 @@ pub struct Plan {
     pub sample_values: Vec<f64>,
     /// Where each tabulated term's membership is not 0.
     pub sample_supports: Vec<(u32, u32)>,
+    /// Per term of a tabulated centroid, its support's memberships sorted, with running
+    /// sums; see [`SampleMoments`].
+    pub sample_moments: Vec<MomentRow>,
+    /// Per term of a tabulated centroid: where its rows and levels begin.
+    pub sample_moment_terms: Vec<MomentTerm>,
+    /// Per term of a tabulated centroid, a level index into its sorted rows; see
+    /// [`MomentTerm`].
+    pub sample_levels: Vec<u32>,
+    /// Runs of samples where two or more terms of a tabulated centroid are not 0; see
+    /// [`SampleMoments`].
+    pub sample_overlaps: Vec<Overlap>,
     /// Vertices `[x, y]` (height included) of piecewise-linear output terms, sorted by x;
     /// the membership is constant beyond the first and last. A term's `polyline` range
     /// indexes here.
     pub polylines: Vec<[f64; 2]>,
     /// Memberships of inputs: computed once per evaluation, before any rule.
     pub prelude: Vec<Op>,
+    /// The prelude's triangles, trapezoids and ramps with finite parameters, grouped by
+    /// shape four at a time; see [`Lanes`].
+    pub prelude_lanes: Vec<Lanes>,
+    /// The rest of the prelude, as indices into `prelude`.
+    pub prelude_rest: Vec<u32>,
     /// The ops of every rule, in order; a rule's `ops` range indexes here.
     pub ops: Vec<Op>,
     pub rules: Vec<PlanRule>,
@@ -95,6 +111,112 @@ pub struct SampleTable {
     /// Per term, from [`Plan::sample_supports`] at this index: the sample indices
     /// `[first, last)` outside of which its membership is 0.
     pub supports: u32,
+    /// For a centroid whose tabulated memberships are finite and not negative: what
+    /// computes its sums without visiting every sample.
+    pub moments: Option<SampleMoments>,
+}
+
+/// A sampled centroid in closed form. Clipped at degree `d`, a term's support of `m`
+/// samples sums to `sum[j] + d (m - j)`, and its first moment to `moment[j] + d rest_x[j]`,
+/// where `j` counts its memberships below `d`: its rows in [`Plan::sample_moments`] (see
+/// [`MomentTerm`]) hold those sums for every `j`. Where terms overlap, the aggregate is
+/// their maximum, not their sum: the runs in [`Plan::sample_overlaps`]
+/// (`overlaps.0..overlaps.1`) say where to subtract the rest.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct SampleMoments {
+    /// Into [`Plan::sample_moment_terms`], one per term of the output.
+    pub terms: u32,
+    pub overlaps: (u32, u32),
+}
+
+/// Where a term's sorted support lies: `len + 1` rows in [`Plan::sample_moments`] from
+/// `rows`, and `len` levels in [`Plan::sample_levels`] from `levels`. Level `b` is the
+/// first row whose value `v` has `⌊v · scale⌋ ≥ b`: no row before it reaches a `d` with
+/// `⌊d · scale⌋ = b`, so the count below `d` is a short scan from there.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MomentTerm {
+    pub rows: u32,
+    pub levels: u32,
+    pub len: u32,
+    /// `len` over the largest membership.
+    pub scale: f64,
+    /// The largest membership, and how many are below it.
+    pub max: f64,
+    pub below_max: u32,
+}
+
+/// Row `j` of a term's sorted support (see [`SampleMoments`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MomentRow {
+    /// The `j`-th smallest membership (from 0); +∞ in the last row.
+    pub value: f64,
+    /// Σ y over the `j` smallest memberships.
+    pub sum: f64,
+    /// Σ x y over the `j` smallest.
+    pub moment: f64,
+    /// Σ x over the others.
+    pub rest_x: f64,
+}
+
+/// Samples `[first, last)` where the terms in `mask` (bit `k`: the output's term `k`), and
+/// no others, are all not 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Overlap {
+    pub first: u32,
+    pub last: u32,
+    pub mask: u64,
+}
+
+/// Four prelude memberships of one shape, computed together without branches (the same
+/// operations as one at a time, so the same numbers): `out[k] = μ(sign[k] · x)` with
+/// `x = inputs[input[k]]`. A falling ramp is the rising ramp of `-x`, so its parameters
+/// are negated and its sign is -1; every other sign is 1. A group of fewer than four
+/// repeats its last lane.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Lanes {
+    pub shape: LaneShape,
+    pub input: [u32; 4],
+    pub out: [Slot; 4],
+    /// `params[i][k]`: parameter `i` of lane `k` (a ramp's start and end, then unused).
+    pub params: [[f64; 4]; 4],
+    pub height: [f64; 4],
+    pub sign: [f64; 4],
+}
+
+impl Lanes {
+    /// A term's lane: its shape, parameters and sign, for a triangle, trapezoid or ramp
+    /// with finite parameters and height (a ramp's ends apart under `tol`).
+    pub fn lane(
+        shape: ShapeKind,
+        p: &[f64],
+        height: f64,
+        tol: crate::eval::terms::Tol,
+    ) -> Option<(LaneShape, [f64; 4], f64)> {
+        if !(height.is_finite() && p.iter().all(|v| v.is_finite())) {
+            return None;
+        }
+        match (shape, p.len()) {
+            (ShapeKind::Triangle, 3) => Some((LaneShape::Triangle, [p[0], p[1], p[2], 0.0], 1.0)),
+            (ShapeKind::Trapezoid, 4) => {
+                Some((LaneShape::Trapezoid, [p[0], p[1], p[2], p[3]], 1.0))
+            }
+            (ShapeKind::Ramp, 2) if tol.lt(p[0], p[1]) => {
+                Some((LaneShape::Ramp, [p[0], p[1], 0.0, 0.0], 1.0))
+            }
+            (ShapeKind::Ramp, 2) if tol.gt(p[0], p[1]) => {
+                Some((LaneShape::Ramp, [-p[0], -p[1], 0.0, 0.0], -1.0))
+            }
+            _ => None,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum LaneShape {
+    Triangle,
+    Trapezoid,
+    /// Rising: 0 up to the start, 1 from the end.
+    Ramp,
 }
 
 /// The most sample values a plan tabulates for one output.
@@ -280,7 +402,13 @@ impl Plan {
                 polylines: Vec::new(),
                 sample_values: Vec::new(),
                 sample_supports: Vec::new(),
+                sample_moments: Vec::new(),
+                sample_moment_terms: Vec::new(),
+                sample_levels: Vec::new(),
+                sample_overlaps: Vec::new(),
                 prelude: Vec::new(),
+                prelude_lanes: Vec::new(),
+                prelude_rest: Vec::new(),
                 ops: Vec::new(),
                 rules: Vec::new(),
                 conclusions: Vec::new(),
@@ -326,6 +454,7 @@ impl Plan {
         if let Some(c) = &model.contexts {
             l.block(c);
         }
+        l.lanes();
         let plan = l.plan;
         debug_assert_eq!(plan.validate(), Ok(()));
         plan
@@ -408,6 +537,34 @@ impl Plan {
         if next_op != self.ops.len() as u32 {
             return Err("ops not owned by any rule".into());
         }
+        // The lanes and the rest run the prelude: each of its ops once, as it says.
+        let mut covered = vec![false; self.prelude.len()];
+        for &i in &self.prelude_rest {
+            match covered.get_mut(i as usize) {
+                Some(c) if !*c => *c = true,
+                _ => return Err(format!("prelude rest {i}: out of range or repeated")),
+            }
+        }
+        for l in &self.prelude_lanes {
+            for k in 0..4 {
+                let at = self.prelude.iter().position(|op| {
+                    matches!(*op, Op::Fuzzify { input, out, .. }
+                        if input == l.input[k] && out == l.out[k])
+                });
+                match at {
+                    Some(i) => covered[i] = true,
+                    None => {
+                        return Err(format!(
+                            "a lane writes s{}, which no prelude op does",
+                            l.out[k]
+                        ))
+                    }
+                }
+            }
+        }
+        if let Some(i) = covered.iter().position(|c| !c) {
+            return Err(format!("prelude op {i} is in no lane and not in the rest"));
+        }
         for o in &self.outputs {
             if let Some(t) = o.samples {
                 let terms = o.var.terms.len();
@@ -416,7 +573,37 @@ impl Plan {
                     .iter()
                     .take(terms)
                     .all(|(a, b)| a <= b && *b <= t.n);
-                if end > self.sample_values.len() || !supports_ok {
+                let moments_ok = t.moments.is_none_or(|m| {
+                    let per_term = self
+                        .sample_moment_terms
+                        .get(m.terms as usize..m.terms as usize + terms);
+                    let rows_ok = per_term.is_some_and(|per_term| {
+                        per_term
+                            .iter()
+                            .zip(&self.sample_supports[t.supports as usize..])
+                            .all(|(r, &(a, b))| {
+                                r.len == b - a
+                                    && r.below_max <= r.len
+                                    && ((r.rows + r.len) as usize) < self.sample_moments.len()
+                                    && self
+                                        .sample_levels
+                                        .get(r.levels as usize..(r.levels + r.len) as usize)
+                                        .is_some_and(|l| l.iter().all(|&j| j <= r.len))
+                            })
+                    });
+                    let overlaps = self
+                        .sample_overlaps
+                        .get(m.overlaps.0 as usize..m.overlaps.1 as usize);
+                    rows_ok
+                        && overlaps.is_some_and(|v| {
+                            v.iter().all(|r| {
+                                r.first < r.last
+                                    && r.last <= t.n
+                                    && (terms >= 64 || r.mask >> terms == 0)
+                            })
+                        })
+                });
+                if end > self.sample_values.len() || !supports_ok || !moments_ok {
                     return Err(format!(
                         "output {}: its sample table is out of range",
                         o.var.name
@@ -551,6 +738,63 @@ impl Lowering<'_> {
         }
     }
 
+    /// The comparison tolerance of the plan's profile.
+    fn tol(&self) -> crate::eval::terms::Tol {
+        crate::eval::terms::Tol(if self.plan.profile == Profile::Fuzzylite6 {
+            crate::eval::FUZZYLITE_TOLERANCE
+        } else {
+            0.0
+        })
+    }
+
+    /// Groups the prelude's triangles, trapezoids and ramps into [`Lanes`]; the rest of
+    /// it into `prelude_rest`.
+    fn lanes(&mut self) {
+        let tol = self.tol();
+        let plan = &mut self.plan;
+        // Per shape: each lane's input, slot, parameters, height and sign.
+        type Lane = (u32, Slot, [f64; 4], f64, f64);
+        let mut groups: [Vec<Lane>; 3] = Default::default();
+        for (i, op) in plan.prelude.iter().enumerate() {
+            let Op::Fuzzify { input, term, out } = *op else {
+                plan.prelude_rest.push(i as u32);
+                continue;
+            };
+            let t = &plan.terms[term as usize];
+            let p = &plan.params[t.params.start as usize..t.params.end as usize];
+            match Lanes::lane(t.shape, p, t.height, tol) {
+                Some((shape, params, sign)) => {
+                    groups[shape as usize].push((input, out, params, t.height, sign))
+                }
+                None => plan.prelude_rest.push(i as u32),
+            }
+        }
+        let shapes = [LaneShape::Triangle, LaneShape::Trapezoid, LaneShape::Ramp];
+        for (shape, group) in shapes.into_iter().zip(&groups) {
+            for chunk in group.chunks(4) {
+                let mut l = Lanes {
+                    shape,
+                    input: [0; 4],
+                    out: [0; 4],
+                    params: [[0.0; 4]; 4],
+                    height: [0.0; 4],
+                    sign: [1.0; 4],
+                };
+                for k in 0..4 {
+                    let (input, out, params, height, sign) = chunk[k.min(chunk.len() - 1)];
+                    l.input[k] = input;
+                    l.out[k] = out;
+                    for (i, v) in params.into_iter().enumerate() {
+                        l.params[i][k] = v;
+                    }
+                    l.height[k] = height;
+                    l.sign[k] = sign;
+                }
+                plan.prelude_lanes.push(l);
+            }
+        }
+    }
+
     /// Tabulates an output's memberships at its sample points when its defuzzifier
     /// samples them in order (centroid, the maxima) and no term depends on the inputs.
     fn sample_table(&mut self, o: usize) {
@@ -581,11 +825,7 @@ impl Lowering<'_> {
         if !parametric || n * terms.len() > MAX_TABLE || !(lo + hi).is_finite() {
             return;
         }
-        let tol = crate::eval::terms::Tol(if self.plan.profile == Profile::Fuzzylite6 {
-            crate::eval::FUZZYLITE_TOLERANCE
-        } else {
-            0.0
-        });
+        let tol = self.tol();
         let start = self.plan.sample_values.len() as u32;
         let dx = (hi - lo) / n as f64;
         // The sample points first, exactly as the defuzzifiers compute them.
@@ -614,11 +854,112 @@ impl Lowering<'_> {
                 .unwrap_or(first);
             self.plan.sample_supports.push((first as u32, last as u32));
         }
+        let moments = match out.defuzzifier {
+            Some(Defuzzifier::Centroid { .. }) => self.sample_moments(start, n, supports),
+            _ => None,
+        };
         self.plan.outputs[o].samples = Some(SampleTable {
             start,
             n: n as u32,
             supports,
+            moments,
         });
+    }
+
+    /// The closed form of a tabulated centroid (see [`SampleMoments`]), when every
+    /// membership is finite and not negative (the aggregate starts at 0) and the output
+    /// has at most 64 terms.
+    fn sample_moments(&mut self, start: u32, n: usize, supports: u32) -> Option<SampleMoments> {
+        let plan = &mut self.plan;
+        let start = start as usize;
+        let terms = (plan.sample_values.len() - start) / n - 1;
+        let values = &plan.sample_values[start + n..];
+        if terms > 64 || values.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
+            return None;
+        }
+        let xs = &plan.sample_values[start..start + n];
+        let spans = &plan.sample_supports[supports as usize..supports as usize + terms];
+        let first_term = plan.sample_moment_terms.len() as u32;
+        let mut order: Vec<usize> = Vec::with_capacity(n);
+        for (k, &(first, last)) in spans.iter().enumerate() {
+            let row = &values[k * n..(k + 1) * n];
+            order.clear();
+            order.extend(first as usize..last as usize);
+            // Ascending memberships, so that each running sum adds small numbers first.
+            order.sort_by(|&a, &b| row[a].total_cmp(&row[b]).then(a.cmp(&b)));
+            let at = plan.sample_moments.len();
+            let (mut sum, mut moment) = (0.0, 0.0);
+            for &i in &order {
+                plan.sample_moments.push(MomentRow {
+                    value: row[i],
+                    sum,
+                    moment,
+                    rest_x: 0.0,
+                });
+                sum += row[i];
+                moment += xs[i] * row[i];
+            }
+            plan.sample_moments.push(MomentRow {
+                value: f64::INFINITY,
+                sum,
+                moment,
+                rest_x: 0.0,
+            });
+            // Σ x of the largest, summed from the largest down.
+            let mut rest_x = 0.0;
+            for (j, &i) in order.iter().enumerate().rev() {
+                rest_x += xs[i];
+                plan.sample_moments[at + j].rest_x = rest_x;
+            }
+            let len = order.len();
+            let max = order.last().map_or(0.0, |&i| row[i]);
+            let scale = if max > 0.0 { len as f64 / max } else { 0.0 };
+            let levels = plan.sample_levels.len() as u32;
+            let sorted = &plan.sample_moments[at..at + len];
+            let mut j = 0;
+            for b in 0..len {
+                while j < len && ((sorted[j].value * scale) as usize) < b {
+                    j += 1;
+                }
+                plan.sample_levels.push(j as u32);
+            }
+            plan.sample_moment_terms.push(MomentTerm {
+                rows: at as u32,
+                levels,
+                len: len as u32,
+                scale,
+                max,
+                below_max: sorted.iter().take_while(|r| r.value < max).count() as u32,
+            });
+        }
+        // Runs between consecutive support ends where two or more terms are not 0.
+        let mut ends: Vec<u32> = spans
+            .iter()
+            .filter(|(a, b)| a < b)
+            .flat_map(|&(a, b)| [a, b])
+            .collect();
+        ends.sort_unstable();
+        ends.dedup();
+        let first_overlap = plan.sample_overlaps.len() as u32;
+        for w in ends.windows(2) {
+            let (p, q) = (w[0], w[1]);
+            let mask = spans
+                .iter()
+                .enumerate()
+                .filter(|(_, &(a, b))| a <= p && q <= b)
+                .fold(0u64, |m, (k, _)| m | 1 << k);
+            if mask.count_ones() >= 2 {
+                plan.sample_overlaps.push(Overlap {
+                    first: p,
+                    last: q,
+                    mask,
+                });
+            }
+        }
+        Some(SampleMoments {
+            terms: first_term,
+            overlaps: (first_overlap, plan.sample_overlaps.len() as u32),
+        })
     }
 
     /// The vertices of a piecewise-linear term with finite parameters.

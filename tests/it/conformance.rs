@@ -486,3 +486,77 @@ fn live_large_tables() {
         );
     }
 }
+
+/// A tabulated centroid's closed form (sorted sums per term, overlaps subtracted) gives
+/// the sampling loop's numbers, and so does the loop over the tables: on random engines
+/// of every shape, norm and implication, on goal.fll and on complete tables, against the
+/// plan without tables, within 1e-12 · max(1, |b|).
+#[test]
+fn tabulated_centroids_agree_with_the_sampling_loop() {
+    let mut engines: Vec<(String, String)> = (0..300u64)
+        .map(|seed| (format!("random {seed}"), fzc::synth::random_fll(seed).0))
+        .collect();
+    engines.push((
+        "goal.fll".into(),
+        std::fs::read_to_string(root().join("rules/goal.fll")).unwrap(),
+    ));
+    for k in [2, 3] {
+        let text = fzc::synth::table_engine(k, 5).replacen('\n', "\nprofile fuzzylite6\n", 1);
+        engines.push((format!("table {k}"), text));
+    }
+    let (mut closed, mut multi, mut three) = (0, 0, 0);
+    for (what, text) in &engines {
+        let path = if what.starts_with("table") {
+            "t.fz"
+        } else {
+            "e.fll"
+        };
+        let c = fzc::check::check_text(path, text, &mut MemoryLoader::new());
+        let Some(model) = c.model.as_ref().filter(|_| !c.has_errors()) else {
+            continue;
+        };
+        let plan = fzc::plan::Plan::lower(model, &c.sources);
+        let mut looped = plan.clone();
+        let mut direct = plan.clone();
+        for o in 0..plan.outputs.len() {
+            if let Some(t) = &mut looped.outputs[o].samples {
+                if t.moments.take().is_some() {
+                    closed += 1;
+                }
+            }
+            direct.outputs[o].samples = None;
+        }
+        assert_eq!(looped.validate(), Ok(()));
+        let rows = grid_rows(&plan, 200, 11);
+        let (mut a, mut b, mut d) = (
+            Evaluator::new(&plan),
+            Evaluator::new(&looped),
+            Evaluator::new(&direct),
+        );
+        for r in &rows {
+            let (x, y, z) = (a.eval(r).to_vec(), b.eval(r).to_vec(), d.eval(r).to_vec());
+            for o in 0..x.len() {
+                if plan.outputs[o].samples.is_some_and(|t| t.moments.is_some()) {
+                    multi += (a.activated(o).len() > 1) as u32;
+                    three += (a.activated(o).len() > 2) as u32;
+                }
+                for (name, v) in [("closed form", x[o]), ("tabulated loop", y[o])] {
+                    let w = z[o];
+                    let ok = if w.is_nan() {
+                        v.is_nan()
+                    } else {
+                        v == w || (v - w).abs() <= 1e-12 * w.abs().max(1.0)
+                    };
+                    assert!(
+                        ok,
+                        "{what}, inputs {r:?}, output {o}: {name} {v:?}, sampling loop {w:?}\n{text}"
+                    );
+                }
+            }
+        }
+    }
+    assert!(
+        closed >= 60 && multi >= 5000 && three >= 1000,
+        "{closed} outputs in closed form, {multi} evaluations with several entries, {three} with three or more"
+    );
+}
