@@ -273,10 +273,10 @@ impl FuzzySet<'_> {
                 // Two entries: the sum counts the smaller once too many.
                 let k2 = rest.trailing_zeros() as usize;
                 let ((c1, s1), (c2, s2)) = (scratch.clips[k1], scratch.clips[k2]);
+                // Plain comparisons, which vectorize: no value here is NaN.
+                let min = |a: f64, b: f64| if a < b { a } else { b };
                 for ((&x, &y1), &y2) in xs[p..q].iter().zip(&row(k1)[p..q]).zip(&row(k2)[p..q]) {
-                    let v1 = (y1 * s1).min(c1);
-                    let v2 = (y2 * s2).min(c2);
-                    let extra = v1.min(v2);
+                    let extra = min(min(y1 * s1, c1), min(y2 * s2, c2));
                     over += extra;
                     over_x += x * extra;
                 }
@@ -810,6 +810,7 @@ fn count_below(t: &MomentTerm, rows: &[MomentRow], levels: &[u32], d: f64) -> us
     }
     let level = ((d * t.scale) as usize).min(t.len as usize - 1);
     let mut j = levels[t.levels as usize + level] as usize;
+    // The last row's +∞ ends the scan.
     while rows[j].value < d {
         j += 1;
     }

@@ -69,9 +69,9 @@ pub struct Evaluator<'p> {
     kernel: Vec<bool>,
     /// The trie walk of a kernel block: node and the t-norm of its path so far.
     kernel_walk: Vec<(u32, f64)>,
-    /// Per merging output, per term (from the variable's first): the index of its entry
-    /// in `activated`, or `NO_ENTRY`.
-    entry_of: Vec<Vec<u32>>,
+    /// Per term of a merging output (global term index): the index of its entry in its
+    /// output's `activated`, or `NO_ENTRY`.
+    entry_of: Vec<u32>,
     /// Per rule: whether every conclusion is plain (no hedge) and goes to a merging,
     /// enabled output, so that a kernel block adds them without `trigger`'s cases.
     simple: Vec<bool>,
@@ -168,12 +168,7 @@ impl<'p> Evaluator<'p> {
                         })
                 })
                 .collect(),
-            entry_of: plan
-                .outputs
-                .iter()
-                .zip(&merge)
-                .map(|(o, &m)| vec![NO_ENTRY; if m { o.var.terms.len() } else { 0 }])
-                .collect(),
+            entry_of: vec![NO_ENTRY; plan.terms.len()],
             kernel_walk: Vec::with_capacity(max_nodes),
             avx2: terms::has_avx2(),
             stack: Vec::with_capacity(max_formula),
@@ -209,12 +204,9 @@ impl<'p> Evaluator<'p> {
 
     /// Empties every output's entries, and the index of the merging ones.
     fn clear_activated(&mut self) {
-        for (o, a) in self.activated.iter_mut().enumerate() {
-            if self.merge[o] {
-                let first = self.plan.outputs[o].var.terms.start;
-                for e in a.iter() {
-                    self.entry_of[o][(e.term - first) as usize] = NO_ENTRY;
-                }
+        for a in &mut self.activated {
+            for e in a.iter() {
+                self.entry_of[e.term as usize] = NO_ENTRY;
             }
             a.clear();
         }
@@ -464,12 +456,16 @@ impl<'p> Evaluator<'p> {
     /// aggregation an integral defuzzifier sees only the highest degree of each term:
     /// T(μ, d₁) ∨ T(μ, d₂) = T(μ, d₁ ∨ d₂) for any t-norm T, which is monotonic. One entry
     /// per term and implication then serves.
+    #[inline]
     fn add_merged(&mut self, o: usize, term: u32, implication: Option<TNorm>, d: f64) {
-        let local = (term - self.plan.outputs[o].var.terms.start) as usize;
-        if self.merge_indexed(o, local, implication, d) {
-            return;
-        }
+        let at = self.entry_of[term as usize];
         let entries = &mut self.activated[o];
+        if let Some(e) = entries.get_mut(at as usize) {
+            if e.implication == implication {
+                e.degree = terms::fmax(e.degree, d);
+                return;
+            }
+        }
         if let Some(e) = entries
             .iter_mut()
             .find(|e| e.term == term && e.implication == implication)
@@ -478,34 +474,14 @@ impl<'p> Evaluator<'p> {
             e.degree = terms::fmax(e.degree, d);
             return;
         }
-        if self.entry_of[o][local] == NO_ENTRY {
-            self.entry_of[o][local] = entries.len() as u32;
+        if at == NO_ENTRY {
+            self.entry_of[term as usize] = entries.len() as u32;
         }
         entries.push(Activated {
             term,
             degree: d,
             implication,
         });
-    }
-
-    /// Raises the entry of term `local` (from the variable's first) of merging output
-    /// `o` to `d`, when the index holds one under `implication`; whether it did.
-    #[inline]
-    fn merge_indexed(
-        &mut self,
-        o: usize,
-        local: usize,
-        implication: Option<TNorm>,
-        d: f64,
-    ) -> bool {
-        let at = self.entry_of[o][local];
-        match self.activated[o].get_mut(at as usize) {
-            Some(e) if at != NO_ENTRY && e.implication == implication => {
-                e.degree = terms::fmax(e.degree, d);
-                true
-            }
-            _ => false,
-        }
     }
 
     /// The rules ending at a kernel block's trie node, whose path folds to `run`.

@@ -149,72 +149,154 @@ pub fn hedge(h: Hedge, x: f64, t: Tol) -> f64 {
 /// each lane's signed input; the parameters are finite.
 #[inline(always)]
 pub fn lanes(l: &Lanes, x: [f64; 4], t: Tol) -> [f64; 4] {
-    match l.shape {
-        LaneShape::Triangle => triangle_lanes(l, x, t.0),
-        LaneShape::Trapezoid => trapezoid_lanes(l, x, t.0),
-        LaneShape::Ramp => ramp_lanes(l, x, t.0),
-    }
+    let x = F4(x);
+    let t = F4([t.0; 4]);
+    let p = |i: usize| F4(l.params[i]);
+    let h = F4(l.height);
+    let v = match l.shape {
+        LaneShape::Triangle => triangle_lanes(x, [p(0), p(1), p(2)], h, t),
+        LaneShape::Trapezoid => trapezoid_lanes(x, [p(0), p(1), p(2), p(3)], h, t),
+        LaneShape::Ramp => ramp_lanes(x, [p(0), p(1)], h, t),
+    };
+    F4::select(x.is_nan(), F4([f64::NAN; 4]), v).0
 }
 
 /// `Tol::eq` for an x that is not NaN and a finite parameter.
 #[inline(always)]
-fn near(x: f64, v: f64, t: f64) -> bool {
-    (x == v) | ((x - v).abs() < t)
+fn near(x: F4, v: F4, t: F4) -> M4 {
+    x.eq(v) | (x - v).abs().lt(t)
 }
 
 #[inline(always)]
-fn triangle_lanes(l: &Lanes, x: [f64; 4], t: f64) -> [f64; 4] {
-    let mut r = [0.0; 4];
-    for k in 0..4 {
-        let (x, h) = (x[k], l.height[k]);
-        let (a, b, c) = (l.params[0][k], l.params[1][k], l.params[2][k]);
-        let outside = (!near(x, a, t) & (x < a)) | (!near(x, c, t) & (x > c));
-        let rise = h * (x - a) / (b - a);
-        let fall = h * (c - x) / (c - b);
-        let v = if x < b { rise } else { fall };
-        let v = if near(x, b, t) { h * 1.0 } else { v };
-        let v = if outside { h * 0.0 } else { v };
-        r[k] = if x.is_nan() { f64::NAN } else { v };
-    }
-    r
+fn triangle_lanes(x: F4, [a, b, c]: [F4; 3], h: F4, t: F4) -> F4 {
+    let outside = (!near(x, a, t) & x.lt(a)) | (!near(x, c, t) & c.lt(x));
+    // One division: the rising or the falling side's, as `membership` computes it.
+    let rising = x.lt(b);
+    let num = F4::select(rising, h * (x - a), h * (c - x));
+    let den = F4::select(rising, b - a, c - b);
+    let v = F4::select(near(x, b, t), h, num / den);
+    F4::select(outside, h * F4([0.0; 4]), v)
 }
 
 #[inline(always)]
-fn trapezoid_lanes(l: &Lanes, x: [f64; 4], t: f64) -> [f64; 4] {
-    let mut r = [0.0; 4];
-    for k in 0..4 {
-        let (x, h) = (x[k], l.height[k]);
-        let (a, b) = (l.params[0][k], l.params[1][k]);
-        let (c, d) = (l.params[2][k], l.params[3][k]);
-        let outside = (!near(x, a, t) & (x < a)) | (!near(x, d, t) & (x > d));
-        let q = (x - a) / (b - a);
-        let rise = h * if q < 1.0 { q } else { 1.0 };
-        let fall = h * (d - x) / (d - c);
-        let v = if !near(x, d, t) & (x < d) {
-            fall
-        } else {
-            h * 0.0
-        };
-        let v = if near(x, c, t) | (x < c) { h * 1.0 } else { v };
-        let v = if !near(x, b, t) & (x < b) { rise } else { v };
-        let v = if outside { h * 0.0 } else { v };
-        r[k] = if x.is_nan() { f64::NAN } else { v };
-    }
-    r
+fn trapezoid_lanes(x: F4, [a, b, c, d]: [F4; 4], h: F4, t: F4) -> F4 {
+    let outside = (!near(x, a, t) & x.lt(a)) | (!near(x, d, t) & d.lt(x));
+    // One division: the rising side's ratio, or the falling side's value.
+    let rising = !near(x, b, t) & x.lt(b);
+    let num = F4::select(rising, x - a, h * (d - x));
+    let den = F4::select(rising, b - a, d - c);
+    let q = num / den;
+    let one = F4([1.0; 4]);
+    let zero = h * F4([0.0; 4]);
+    let rise = h * F4::select(q.lt(one), q, one);
+    let v = F4::select(!near(x, d, t) & x.lt(d), q, zero);
+    let v = F4::select(near(x, c, t) | x.lt(c), h, v);
+    let v = F4::select(rising, rise, v);
+    F4::select(outside, zero, v)
 }
 
 #[inline(always)]
-fn ramp_lanes(l: &Lanes, x: [f64; 4], t: f64) -> [f64; 4] {
-    let mut r = [0.0; 4];
-    for k in 0..4 {
-        let (x, h) = (x[k], l.height[k]);
-        let (s, e) = (l.params[0][k], l.params[1][k]);
-        let v = h * (x - s) / (e - s);
-        let v = if near(x, e, t) | (x > e) { h * 1.0 } else { v };
-        let v = if near(x, s, t) | (x < s) { h * 0.0 } else { v };
-        r[k] = if x.is_nan() { f64::NAN } else { v };
+fn ramp_lanes(x: F4, [s, e]: [F4; 2], h: F4, t: F4) -> F4 {
+    let v = h * (x - s) / (e - s);
+    let v = F4::select(near(x, e, t) | e.lt(x), h, v);
+    F4::select(near(x, s, t) | x.lt(s), h * F4([0.0; 4]), v)
+}
+
+/// Four f64 lanes, each operation written lane by lane so that it compiles to one
+/// vector instruction.
+#[derive(Clone, Copy)]
+struct F4([f64; 4]);
+
+/// Four lane masks: all ones or all zeros.
+#[derive(Clone, Copy)]
+struct M4([u64; 4]);
+
+impl F4 {
+    #[inline(always)]
+    fn zip(self, o: F4, f: impl Fn(f64, f64) -> f64) -> F4 {
+        F4([
+            f(self.0[0], o.0[0]),
+            f(self.0[1], o.0[1]),
+            f(self.0[2], o.0[2]),
+            f(self.0[3], o.0[3]),
+        ])
     }
-    r
+    #[inline(always)]
+    fn test(self, o: F4, f: impl Fn(f64, f64) -> bool) -> M4 {
+        let m = |k: usize| if f(self.0[k], o.0[k]) { u64::MAX } else { 0 };
+        M4([m(0), m(1), m(2), m(3)])
+    }
+    #[inline(always)]
+    fn lt(self, o: F4) -> M4 {
+        self.test(o, |a, b| a < b)
+    }
+    #[inline(always)]
+    fn eq(self, o: F4) -> M4 {
+        self.test(o, |a, b| a == b)
+    }
+    #[inline(always)]
+    fn is_nan(self) -> M4 {
+        self.test(self, |a, b| a != b)
+    }
+    #[inline(always)]
+    fn abs(self) -> F4 {
+        F4(self.0.map(f64::abs))
+    }
+    /// `a` where the mask is set, else `b`.
+    #[inline(always)]
+    fn select(m: M4, a: F4, b: F4) -> F4 {
+        let s =
+            |k: usize| f64::from_bits((m.0[k] & a.0[k].to_bits()) | (!m.0[k] & b.0[k].to_bits()));
+        F4([s(0), s(1), s(2), s(3)])
+    }
+}
+
+impl std::ops::Sub for F4 {
+    type Output = F4;
+    #[inline(always)]
+    fn sub(self, o: F4) -> F4 {
+        self.zip(o, |a, b| a - b)
+    }
+}
+
+impl std::ops::Mul for F4 {
+    type Output = F4;
+    #[inline(always)]
+    fn mul(self, o: F4) -> F4 {
+        self.zip(o, |a, b| a * b)
+    }
+}
+
+impl std::ops::Div for F4 {
+    type Output = F4;
+    #[inline(always)]
+    fn div(self, o: F4) -> F4 {
+        self.zip(o, |a, b| a / b)
+    }
+}
+
+impl std::ops::BitAnd for M4 {
+    type Output = M4;
+    #[inline(always)]
+    fn bitand(self, o: M4) -> M4 {
+        M4([0, 1, 2, 3].map(|k| self.0[k] & o.0[k]))
+    }
+}
+
+impl std::ops::BitOr for M4 {
+    type Output = M4;
+    #[inline(always)]
+    fn bitor(self, o: M4) -> M4 {
+        M4([0, 1, 2, 3].map(|k| self.0[k] | o.0[k]))
+    }
+}
+
+impl std::ops::Not for M4 {
+    type Output = M4;
+    #[inline(always)]
+    fn not(self) -> M4 {
+        M4(self.0.map(|m| !m))
+    }
 }
 
 /// Runs the prelude's lanes: every lane's membership into its slot.
