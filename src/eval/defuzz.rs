@@ -434,7 +434,11 @@ impl FuzzySet<'_> {
     /// polyline (a piecewise-linear term, implied by minimum or product), aggregated by
     /// maximum.
     fn piecewise_linear(&self) -> bool {
-        let linear_agg = self.entries.len() == 1 || self.aggregation == Some(SNorm::Maximum);
+        let linear_agg = match self.entries {
+            // One entry under any s-norm: S(0, y) = y for y in [0, 1].
+            [e] => self.aggregation.is_none_or(|s| s == SNorm::Maximum) || self.within_unit(e),
+            _ => self.aggregation == Some(SNorm::Maximum),
+        };
         linear_agg
             && self.entries.iter().all(|a| {
                 self.plan.terms[a.term as usize].polyline.is_some()
@@ -443,6 +447,24 @@ impl FuzzySet<'_> {
                         Some(TNorm::Minimum) | Some(TNorm::AlgebraicProduct) | None
                     )
             })
+    }
+
+    /// Whether an entry's implied polyline stays within [0, 1].
+    fn within_unit(&self, e: &Activated) -> bool {
+        let Some(r) = self.plan.terms[e.term as usize].polyline.clone() else {
+            return false;
+        };
+        let src = &self.plan.polylines[r.start as usize..r.end as usize];
+        let (lo, hi) = src
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v[1]), b.max(v[1]))
+            });
+        let top = match e.implication {
+            Some(TNorm::AlgebraicProduct) => hi * e.degree,
+            _ => hi.min(e.degree),
+        };
+        lo >= 0.0 && top <= 1.0
     }
 
     /// Each entry's implied polyline into `scratch.verts` (ranges in `scratch.ranges`),
@@ -629,10 +651,66 @@ impl FuzzySet<'_> {
         }
     }
 
+    /// ∫ μ and ∫ x μ of one entry's implied polyline (minimum or product of a
+    /// piecewise-linear term not below 0) over the universe, piece by piece: there is
+    /// no envelope to find. None for any other entry. The set must be piecewise linear.
+    fn single_moments(&self, e: &Activated) -> Option<(f64, f64)> {
+        let r = self.plan.terms[e.term as usize].polyline.clone()?;
+        let src = &self.plan.polylines[r.start as usize..r.end as usize];
+        let d = e.degree;
+        let product = match e.implication {
+            Some(TNorm::AlgebraicProduct) => true,
+            Some(TNorm::Minimum) | None => false,
+            Some(_) => return None,
+        };
+        let (first_v, last_v) = (*src.first()?, *src.last()?);
+        if !(d >= 0.0 && d.is_finite()) || src.iter().any(|v| v[1] < 0.0 || v[1].is_nan()) {
+            return None;
+        }
+        let implied = |y: f64| if product { y * d } else { y.min(d) };
+        let (lo, hi) = (self.lo, self.hi);
+        let (mut area, mut first) = (0.0, 0.0);
+        let mut piece = |a: f64, b: f64, ya: f64, yb: f64| {
+            if b > a {
+                area += 0.5 * (b - a) * (ya + yb);
+                first += (b - a) / 6.0 * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb));
+            }
+        };
+        // Constant before the first vertex and after the last.
+        let y0 = implied(first_v[1]);
+        piece(lo, first_v[0].min(hi), y0, y0);
+        for w in src.windows(2) {
+            let (u, v) = (w[0], w[1]);
+            // Vertices and universe are finite here.
+            let (a, b) = (u[0].max(lo), v[0].min(hi));
+            if b <= a {
+                continue;
+            }
+            let at = |x: f64| u[1] + (v[1] - u[1]) * ((x - u[0]) / (v[0] - u[0]));
+            let (ya, yb) = (at(a), at(b));
+            if !product && (ya - d) * (yb - d) < 0.0 {
+                // The segment crosses the clipping degree: two pieces.
+                let x = a + (d - ya) * (b - a) / (yb - ya);
+                piece(a, x, implied(ya), d);
+                piece(x, b, d, implied(yb));
+            } else {
+                piece(a, b, implied(ya), implied(yb));
+            }
+        }
+        let yn = implied(last_v[1]);
+        piece(last_v[0].max(lo), hi, yn, yn);
+        Some((area, first))
+    }
+
     /// ∫ μ and ∫ x μ over the universe, exactly.
     fn moments(&self, scratch: &mut Scratch) -> (f64, f64) {
         let (mut area, mut first) = (0.0, 0.0);
         if self.piecewise_linear() {
+            if let [e] = self.entries {
+                if let Some(m) = self.single_moments(e) {
+                    return m;
+                }
+            }
             self.linear_pieces(scratch, |a, b, ya, yb| {
                 area += 0.5 * (b - a) * (ya + yb);
                 first += (b - a) / 6.0 * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb));

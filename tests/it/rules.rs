@@ -170,3 +170,47 @@ fn goal_reaching_behaves_as_table_1() {
         }
     }
 }
+
+/// Exact centroids of goal reaching, one entry or several, against the same sets sampled
+/// at 200,000 points (piecewise-linear sets, so the midpoint rule is off by far less
+/// than the tolerance of 1e-10 of the range).
+#[test]
+fn goal_reaching_exact_centroids_match_fine_sampling() {
+    let c = check("rules/goal.fz");
+    let model = c.model.as_ref().unwrap();
+    let exact = fzc::plan::Plan::lower(model, &c.sources);
+    let mut sampled_model = model.clone();
+    for o in &mut sampled_model.outputs {
+        o.defuzzifier = Some(fzc::model::Defuzzifier::Centroid {
+            resolution: Some(200_000),
+        });
+    }
+    let sampled = fzc::plan::Plan::lower(&sampled_model, &c.sources);
+    let (mut a, mut b) = (
+        fzc::eval::Evaluator::new(&exact),
+        fzc::eval::Evaluator::new(&sampled),
+    );
+    let (mut single, mut several) = (0, 0);
+    for i in 0..40 {
+        let row = [0.05 + 0.04 * i as f64, -170.0 + 8.5 * i as f64];
+        let (x, y) = (a.eval(&row).to_vec(), b.eval(&row).to_vec());
+        for o in 0..x.len() {
+            let range = exact.outputs[o].var.hi - exact.outputs[o].var.lo;
+            assert!(
+                (x[o] - y[o]).abs() <= 1e-10 * range,
+                "at {row:?}, {}: exact {}, sampled {}",
+                exact.outputs[o].var.name,
+                x[o],
+                y[o]
+            );
+            match a.activated(o).len() {
+                1 => single += 1,
+                _ => several += 1,
+            }
+        }
+    }
+    assert!(
+        single >= 10 && several >= 10,
+        "{single} single, {several} several"
+    );
+}
