@@ -150,7 +150,9 @@ pub fn hedge(h: Hedge, x: f64, t: Tol) -> f64 {
 #[inline(always)]
 pub fn lanes(l: &Lanes, x: [f64; 4], t: Tol) -> [f64; 4] {
     let x = F4(x);
-    let t = F4([t.0; 4]);
+    // `near` as one comparison: with no tolerance, only 0 is below the least
+    // positive number, and the difference of two finite numbers is 0 only when equal.
+    let t = F4([if t.0 > 0.0 { t.0 } else { f64::from_bits(1) }; 4]);
     let p = |i: usize| F4(l.params[i]);
     let h = F4(l.height);
     let v = match l.shape {
@@ -161,10 +163,11 @@ pub fn lanes(l: &Lanes, x: [f64; 4], t: Tol) -> [f64; 4] {
     F4::select(x.is_nan(), F4([f64::NAN; 4]), v).0
 }
 
-/// `Tol::eq` for an x that is not NaN and a finite parameter.
+/// `Tol::eq` for an x that is not NaN and a finite parameter, `t` above 0: `x == v`
+/// implies `|x - v| < t`.
 #[inline(always)]
 fn near(x: F4, v: F4, t: F4) -> M4 {
-    x.eq(v) | (x - v).abs().lt(t)
+    (x - v).abs().lt(t)
 }
 
 #[inline(always)]
@@ -229,10 +232,6 @@ impl F4 {
     #[inline(always)]
     fn lt(self, o: F4) -> M4 {
         self.test(o, |a, b| a < b)
-    }
-    #[inline(always)]
-    fn eq(self, o: F4) -> M4 {
-        self.test(o, |a, b| a == b)
     }
     #[inline(always)]
     fn is_nan(self) -> M4 {
@@ -305,7 +304,12 @@ fn run_lanes_inline(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol) 
     for l in lanes {
         let mut x = [0.0; 4];
         for k in 0..4 {
-            x[k] = inputs[l.input[k] as usize] * l.sign[k];
+            x[k] = inputs[l.input[k] as usize];
+        }
+        if l.shape == LaneShape::Ramp {
+            for (x, s) in x.iter_mut().zip(&l.sign) {
+                *x *= s;
+            }
         }
         let v = self::lanes(l, x, t);
         for k in 0..4 {
