@@ -119,13 +119,6 @@ impl FuzzySet<'_> {
         first_term: u32,
         scratch: &mut Scratch,
     ) -> f64 {
-        if let (Defuzzifier::Centroid { .. }, Some(m), Some(SNorm::Maximum)) =
-            (d, table.moments, self.aggregation)
-        {
-            if let Some(v) = self.closed_centroid(table, m, first_term, scratch) {
-                return v;
-            }
-        }
         let n = table.n as usize;
         let support = |e: &Activated| {
             self.plan.sample_supports[table.supports as usize + (e.term - first_term) as usize]
@@ -203,101 +196,6 @@ impl FuzzySet<'_> {
             }
             _ => self.defuzzify(d, scratch),
         }
-    }
-
-    /// A tabulated centroid from its terms' sorted sums (see [`SampleMoments`]): each
-    /// entry's clipped sums in one search, less what overlapping entries count twice.
-    /// None where it does not apply: an implication other than minimum or product, a
-    /// degree not finite or not above 0, or a term with two entries.
-    fn closed_centroid(
-        &self,
-        table: SampleTable,
-        m: SampleMoments,
-        first_term: u32,
-        scratch: &mut Scratch,
-    ) -> Option<f64> {
-        let plan = self.plan;
-        let mut mask = 0u64;
-        for e in self.entries {
-            let k = (e.term - first_term) as usize;
-            let d = e.degree;
-            if mask & (1 << k) != 0 || !(d.is_finite() && d > 0.0) {
-                return None;
-            }
-            mask |= 1 << k;
-            scratch.clips[k] = match e.implication.unwrap_or(TNorm::Minimum) {
-                TNorm::Minimum => (d, 1.0),
-                TNorm::AlgebraicProduct => (f64::INFINITY, d),
-                _ => return None,
-            };
-        }
-        // In term order, not the entries' order: the numbers do not depend on which rule
-        // fired first.
-        let (mut area, mut first) = (0.0, 0.0);
-        let mut bits = mask;
-        while bits != 0 {
-            let k = bits.trailing_zeros() as usize;
-            bits &= bits - 1;
-            let t = &plan.sample_moment_terms[m.terms as usize + k];
-            let rows = &plan.sample_moments[t.rows as usize..=(t.rows + t.len) as usize];
-            match scratch.clips[k] {
-                (d, _) if d.is_finite() => {
-                    let j = count_below(t, rows, &plan.sample_levels, d);
-                    let r = rows[j];
-                    area += r.sum + d * (t.len as usize - j) as f64;
-                    first += r.moment + d * r.rest_x;
-                }
-                (_, d) => {
-                    let r = rows[t.len as usize];
-                    area += d * r.sum;
-                    first += d * r.moment;
-                }
-            }
-        }
-        let n = table.n as usize;
-        let xs = &plan.sample_values[table.start as usize..table.start as usize + n];
-        let row = |k: usize| {
-            let at = table.start as usize + (1 + k) * n;
-            &plan.sample_values[at..at + n]
-        };
-        let (mut over, mut over_x) = (0.0, 0.0);
-        for o in &plan.sample_overlaps[m.overlaps.0 as usize..m.overlaps.1 as usize] {
-            let live = o.mask & mask;
-            if live.count_ones() < 2 {
-                continue;
-            }
-            let (p, q) = (o.first as usize, o.last as usize);
-            let k1 = live.trailing_zeros() as usize;
-            let rest = live & (live - 1);
-            if rest.count_ones() == 1 {
-                // Two entries: the sum counts the smaller once too many.
-                let k2 = rest.trailing_zeros() as usize;
-                let ((c1, s1), (c2, s2)) = (scratch.clips[k1], scratch.clips[k2]);
-                // Plain comparisons, which vectorize: no value here is NaN.
-                let min = |a: f64, b: f64| if a < b { a } else { b };
-                for ((&x, &y1), &y2) in xs[p..q].iter().zip(&row(k1)[p..q]).zip(&row(k2)[p..q]) {
-                    let extra = min(min(y1 * s1, c1), min(y2 * s2, c2));
-                    over += extra;
-                    over_x += x * extra;
-                }
-            } else {
-                for (i, &x) in xs.iter().enumerate().take(q).skip(p) {
-                    let (mut sum, mut max) = (0.0, 0.0f64);
-                    let mut bits = live;
-                    while bits != 0 {
-                        let k = bits.trailing_zeros() as usize;
-                        bits &= bits - 1;
-                        let (c, s) = scratch.clips[k];
-                        let v = (row(k)[i] * s).min(c);
-                        sum += v;
-                        max = max.max(v);
-                    }
-                    over += sum - max;
-                    over_x += x * (sum - max);
-                }
-            }
-        }
-        Some((first - over_x) / (area - over))
     }
 
     pub fn defuzzify(&self, d: Defuzzifier, scratch: &mut Scratch) -> f64 {
@@ -877,6 +775,101 @@ impl FuzzySet<'_> {
         }
         (k0 * h, k1 * h, g0 * h, g1 * h)
     }
+}
+
+/// A tabulated centroid under maximum aggregation, from its terms' sorted sums (see
+/// [`SampleMoments`]): each entry's clipped sums in one search, less what overlapping
+/// entries count twice. None where it does not apply: an implication other than minimum or product, a
+/// degree not finite or not above 0, or a term with two entries.
+pub fn closed_centroid(
+    plan: &Plan,
+    entries: &[Activated],
+    table: SampleTable,
+    m: SampleMoments,
+    first_term: u32,
+    scratch: &mut Scratch,
+) -> Option<f64> {
+    let mut mask = 0u64;
+    for e in entries {
+        let k = (e.term - first_term) as usize;
+        let d = e.degree;
+        if mask & (1 << k) != 0 || !(d.is_finite() && d > 0.0) {
+            return None;
+        }
+        mask |= 1 << k;
+        scratch.clips[k] = match e.implication.unwrap_or(TNorm::Minimum) {
+            TNorm::Minimum => (d, 1.0),
+            TNorm::AlgebraicProduct => (f64::INFINITY, d),
+            _ => return None,
+        };
+    }
+    // In term order, not the entries' order: the numbers do not depend on which rule
+    // fired first.
+    let (mut area, mut first) = (0.0, 0.0);
+    let mut bits = mask;
+    while bits != 0 {
+        let k = bits.trailing_zeros() as usize;
+        bits &= bits - 1;
+        let t = &plan.sample_moment_terms[m.terms as usize + k];
+        let rows = &plan.sample_moments[t.rows as usize..=(t.rows + t.len) as usize];
+        match scratch.clips[k] {
+            (d, _) if d.is_finite() => {
+                let j = count_below(t, rows, &plan.sample_levels, d);
+                let r = rows[j];
+                area += r.sum + d * (t.len as usize - j) as f64;
+                first += r.moment + d * r.rest_x;
+            }
+            (_, d) => {
+                let r = rows[t.len as usize];
+                area += d * r.sum;
+                first += d * r.moment;
+            }
+        }
+    }
+    let n = table.n as usize;
+    let xs = &plan.sample_values[table.start as usize..table.start as usize + n];
+    let row = |k: usize| {
+        let at = table.start as usize + (1 + k) * n;
+        &plan.sample_values[at..at + n]
+    };
+    let (mut over, mut over_x) = (0.0, 0.0);
+    for o in &plan.sample_overlaps[m.overlaps.0 as usize..m.overlaps.1 as usize] {
+        let live = o.mask & mask;
+        if live.count_ones() < 2 {
+            continue;
+        }
+        let (p, q) = (o.first as usize, o.last as usize);
+        let k1 = live.trailing_zeros() as usize;
+        let rest = live & (live - 1);
+        if rest.count_ones() == 1 {
+            // Two entries: the sum counts the smaller once too many.
+            let k2 = rest.trailing_zeros() as usize;
+            let ((c1, s1), (c2, s2)) = (scratch.clips[k1], scratch.clips[k2]);
+            // Plain comparisons, which vectorize: no value here is NaN.
+            let min = |a: f64, b: f64| if a < b { a } else { b };
+            for ((&x, &y1), &y2) in xs[p..q].iter().zip(&row(k1)[p..q]).zip(&row(k2)[p..q]) {
+                let extra = min(min(y1 * s1, c1), min(y2 * s2, c2));
+                over += extra;
+                over_x += x * extra;
+            }
+        } else {
+            for (i, &x) in xs.iter().enumerate().take(q).skip(p) {
+                let (mut sum, mut max) = (0.0, 0.0f64);
+                let mut bits = live;
+                while bits != 0 {
+                    let k = bits.trailing_zeros() as usize;
+                    bits &= bits - 1;
+                    let (c, s) = scratch.clips[k];
+                    let v = (row(k)[i] * s).min(c);
+                    sum += v;
+                    max = max.max(v);
+                }
+                over += sum - max;
+                over_x += x * (sum - max);
+            }
+        }
+    }
+    Some((first - over_x) / (area - over))
 }
 
 /// How many of a term's sorted memberships (`rows`, see [`MomentTerm`]) are below `d`,

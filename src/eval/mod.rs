@@ -682,6 +682,18 @@ impl<'p> Evaluator<'p> {
     }
 
     fn defuzzify_with(&mut self, o: usize, d: Defuzzifier) -> f64 {
+        let out = &self.plan.outputs[o];
+        if let (Defuzzifier::Centroid { .. }, Some(t), Some(crate::model::SNorm::Maximum)) =
+            (d, out.samples, out.aggregation)
+        {
+            if let Some(m) = t.moments {
+                let first = out.var.terms.start;
+                let (entries, scratch) = (&self.activated[o], &mut self.scratch);
+                if let Some(v) = defuzz::closed_centroid(self.plan, entries, t, m, first, scratch) {
+                    return v;
+                }
+            }
+        }
         let (lo, hi) = (self.plan.outputs[o].var.lo, self.plan.outputs[o].var.hi);
         match d {
             Defuzzifier::WeightedAverage { kind } | Defuzzifier::WeightedSum { kind } => {
