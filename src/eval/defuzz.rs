@@ -779,8 +779,8 @@ impl FuzzySet<'_> {
 
 /// A tabulated centroid under maximum aggregation, from its terms' sorted sums (see
 /// [`SampleMoments`]): each entry's clipped sums in one search, less what overlapping
-/// entries count twice. None where it does not apply: an implication other than minimum or product, a
-/// degree not finite or not above 0, or a term with two entries.
+/// entries count twice. None where it does not apply: an implication other than
+/// minimum or product, a degree not finite or not above 0, or a term with two entries.
 pub fn closed_centroid(
     plan: &Plan,
     entries: &[Activated],

@@ -233,8 +233,8 @@ impl<'p> Evaluator<'p> {
             self.tol,
             self.avx2,
         );
-        // Memberships straight to `term_membership`: through `op`'s dispatch the
-        // prelude of goal.fll costs about 5 % more of an evaluation (fzc bench).
+        // The rest of the prelude (shapes the lanes do not hold) straight to
+        // `term_membership`, without `op`'s dispatch.
         for &i in &plan.prelude_rest {
             let op = &plan.prelude[i as usize];
             let v = match *op {
