@@ -7,7 +7,15 @@
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
 use fzc::learn::{Config, Learner, QTable, StateMap};
-use fzc::sim::{self, Runner, Sim, Supervised};
+use fzc::sim::{self, Pilot, Runner, Sim, Supervised};
+
+/// Every start run once (seed 0); the steps taken.
+fn all_steps(s: &mut Sim<'_>, runner: &mut Runner<'_>, pilot: &mut dyn Pilot) -> u64 {
+    s.run_all(runner, pilot, 0, false)
+        .iter()
+        .map(|e| e.steps as u64)
+        .sum()
+}
 
 fn steps(c: &mut Criterion) {
     let world = sim::world::parse(fzc::embedded::world("fig10_crowded.toml").unwrap()).unwrap();
@@ -17,18 +25,14 @@ fn steps(c: &mut Criterion) {
     let mut runner = Runner::new(&rig);
     let mut s = Sim::new(&world);
     let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
-    let mut rng = sim::episode_rng(0, 0);
-    let total: u64 = (0..world.starts.len())
-        .map(|i| s.run(i, &mut runner, &mut pilot, &mut rng, false).steps as u64)
-        .sum();
     let mut g = c.benchmark_group("sim");
-    g.throughput(Throughput::Elements(total));
+    g.throughput(Throughput::Elements(all_steps(
+        &mut s,
+        &mut runner,
+        &mut pilot,
+    )));
     g.bench_function("fig10_crowded supervised, both starts", |b| {
-        b.iter(|| {
-            (0..world.starts.len())
-                .map(|i| s.run(i, &mut runner, &mut pilot, &mut rng, false).steps)
-                .sum::<u32>()
-        })
+        b.iter(|| all_steps(&mut s, &mut runner, &mut pilot))
     });
     let config = Config {
         epsilon: 0.05,
@@ -42,16 +46,13 @@ fn steps(c: &mut Criterion) {
     let map = StateMap::new(&rig.signal_names).unwrap();
     let mut learner = Learner::new(&mut q, &config, map, true);
     learner.core.epsilon = 0.05;
-    let total: u64 = (0..world.starts.len())
-        .map(|i| s.run(i, &mut runner, &mut learner, &mut rng, false).steps as u64)
-        .sum();
-    g.throughput(Throughput::Elements(total));
+    g.throughput(Throughput::Elements(all_steps(
+        &mut s,
+        &mut runner,
+        &mut learner,
+    )));
     g.bench_function("fig10_crowded learning, both starts", |b| {
-        b.iter(|| {
-            (0..world.starts.len())
-                .map(|i| s.run(i, &mut runner, &mut learner, &mut rng, false).steps)
-                .sum::<u32>()
-        })
+        b.iter(|| all_steps(&mut s, &mut runner, &mut learner))
     });
     g.finish();
 }

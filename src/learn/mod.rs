@@ -195,12 +195,9 @@ impl<'q> Core<'q> {
     }
 }
 
-/// A learner `train_pilot` can drive.
-pub trait Learning {
-    fn set_epsilon(&mut self, epsilon: f64);
-    /// The figures of the last episode.
-    fn tally(&self) -> Tally;
-    fn pilot(&mut self) -> &mut dyn Pilot;
+/// A learner `train_pilot` can drive: a pilot over a Q-learning core.
+pub trait Learning<'q>: Pilot {
+    fn core(&mut self) -> &mut Core<'q>;
 }
 
 /// Q-learning over behaviours, the paper's coordinator: its reward compares each
@@ -264,17 +261,9 @@ impl Pilot for Learner<'_> {
     }
 }
 
-impl Learning for Learner<'_> {
-    fn set_epsilon(&mut self, epsilon: f64) {
-        self.core.epsilon = epsilon;
-    }
-
-    fn tally(&self) -> Tally {
-        self.core.tally
-    }
-
-    fn pilot(&mut self) -> &mut dyn Pilot {
-        self
+impl<'q> Learning<'q> for Learner<'q> {
+    fn core(&mut self) -> &mut Core<'q> {
+        &mut self.core
     }
 }
 
@@ -323,10 +312,10 @@ pub fn train(
 /// Runs `episodes.1` learning episodes of any learner after the `episodes.0` it has
 /// already learned, ε following `config`'s schedule, episode k (from 1) from start
 /// (k − 1) mod n; the curve.
-pub fn train_pilot(
+pub fn train_pilot<'q>(
     sim: &mut Sim<'_>,
     runner: &mut Runner<'_>,
-    learner: &mut dyn Learning,
+    learner: &mut impl Learning<'q>,
     config: &Config,
     (learned, episodes): (u32, u32),
     rng: &mut Xoshiro256PlusPlus,
@@ -336,10 +325,10 @@ pub fn train_pilot(
     let mut curve = Vec::new();
     for k in 0..episodes {
         let epsilon = config.epsilon_at(learned.saturating_add(k));
-        learner.set_epsilon(epsilon);
+        learner.core().epsilon = epsilon;
         let start = k as usize % starts;
-        let e = sim.run(start, runner, learner.pilot(), rng, false);
-        let t = learner.tally();
+        let e = sim.run(start, runner, learner, rng, false);
+        let t = learner.core().tally;
         curve.push(CurveRow {
             episode: k + 1,
             start,
@@ -601,17 +590,9 @@ impl Pilot for Primitive<'_> {
     }
 }
 
-impl Learning for Primitive<'_> {
-    fn set_epsilon(&mut self, epsilon: f64) {
-        self.core.epsilon = epsilon;
-    }
-
-    fn tally(&self) -> Tally {
-        self.core.tally
-    }
-
-    fn pilot(&mut self) -> &mut dyn Pilot {
-        self
+impl<'q> Learning<'q> for Primitive<'q> {
+    fn core(&mut self) -> &mut Core<'q> {
+        &mut self.core
     }
 }
 
