@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
-use crate::support::{code, fzc, root};
+use crate::support::{code, fzc, root, scratch_dir};
 
 fn fzc_stdin(args: &[&str], input: &[u8]) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_fzc"))
@@ -110,8 +110,7 @@ fn explain_prints_every_code() {
 
 #[test]
 fn plot_writes_svg_figures() {
-    let dir = std::env::temp_dir().join(format!("fzc-plot-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("plot");
     let var = dir.join("steering.svg");
     let surface = dir.join("surface.svg");
     let v = var.to_str().unwrap();

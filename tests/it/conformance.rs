@@ -13,7 +13,7 @@ use std::process::Command;
 use fzc::check::MemoryLoader;
 use fzc::eval::Evaluator;
 
-use crate::support::root;
+use crate::support::{root, scratch_dir};
 
 const LIVE: &str = "FZC_FUZZYLITE";
 const EXAMPLES: &str = "/usr/share/doc/fuzzylite/examples";
@@ -23,13 +23,18 @@ fn live() -> bool {
 }
 
 fn close(a: f64, b: f64) -> bool {
+    within(a, b, 1e-9)
+}
+
+/// |a − b| ≤ `rel` · max(1, |b|); NaN only with NaN, an infinity only with itself.
+fn within(a: f64, b: f64, rel: f64) -> bool {
     if b.is_nan() {
         return a.is_nan();
     }
     if b.is_infinite() {
         return a == b;
     }
-    (a - b).abs() <= 1e-9 * b.abs().max(1.0)
+    (a - b).abs() <= rel * b.abs().max(1.0)
 }
 
 fn parse_rows(text: &str) -> Vec<Vec<f64>> {
@@ -186,9 +191,7 @@ fn write_rows(path: &Path, rows: &[Vec<f64>]) {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("fzc-conformance-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    scratch_dir("conformance").join(name)
 }
 
 #[test]
@@ -542,13 +545,8 @@ fn tabulated_centroids_agree_with_the_sampling_loop() {
                 }
                 for (name, v) in [("closed form", x[o]), ("tabulated loop", y[o])] {
                     let w = z[o];
-                    let ok = if w.is_nan() {
-                        v.is_nan()
-                    } else {
-                        v == w || (v - w).abs() <= 1e-12 * w.abs().max(1.0)
-                    };
                     assert!(
-                        ok,
+                        within(v, w, 1e-12),
                         "{what}, inputs {r:?}, output {o}: {name} {v:?}, sampling loop {w:?}\n{text}"
                     );
                 }

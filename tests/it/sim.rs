@@ -3,7 +3,7 @@
 
 use fzc::sim::{self, episode, Episode, Fixed, Outcome, Pilot, Rig, Runner, Sim, Supervised};
 
-use crate::support::{code, fzc, root, DiskLoader};
+use crate::support::{code, fzc, root, scratch_dir, DiskLoader};
 
 fn world(name: &str) -> sim::World {
     let text = std::fs::read_to_string(root().join("examples/worlds").join(name)).unwrap();
@@ -125,7 +125,7 @@ fn the_same_seed_gives_the_same_bytes_and_another_seed_does_not() {
 
 #[test]
 fn fzc_sim_prints_a_line_per_start_and_writes_its_files() {
-    let dir = std::env::temp_dir().join(format!("fzc-sim-{}", std::process::id()));
+    let dir = scratch_dir("sim");
     let run = |out: &str| {
         fzc(&[
             "sim",
@@ -287,8 +287,7 @@ fn every_shipped_rule_file_and_world_is_embedded() {
 
 #[test]
 fn fzc_train_repeats_its_bytes_and_refuses_damaged_tables() {
-    let dir = std::env::temp_dir().join(format!("fzc-train-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("train");
     let p = |f: &str| dir.join(f).to_string_lossy().into_owned();
     let world = "examples/worlds/fig10_crowded.toml";
     let train = |q: &str, curve: &str, seed: &str| {
@@ -499,8 +498,7 @@ fn plans_writing_one_memory_in_two_dimensions_fail_when_bound() {
 
 #[test]
 fn resuming_keeps_the_schedule_and_takes_the_current_rules() {
-    let dir = std::env::temp_dir().join(format!("fzc-resume-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("resume");
     let p = |f: &str| dir.join(f).to_string_lossy().into_owned();
     let world = "examples/worlds/fig10_crowded.toml";
     let o = fzc(&["train", world, "--episodes", "5", "-o", &p("a.json")]);
