@@ -53,11 +53,7 @@ pub fn memberships(plan: &Plan, name: &str) -> Result<String, String> {
                 .collect();
             format!("no variable `{name}` (variables: {})", names.join(", "))
         })?;
-    let tol = Tol(if plan.profile == crate::model::Profile::Fuzzylite6 {
-        crate::eval::FUZZYLITE_TOLERANCE
-    } else {
-        0.0
-    });
+    let tol = Tol::of(plan.profile);
     let (lo, hi) = (var.lo, var.hi);
     let mut svg = String::new();
     {

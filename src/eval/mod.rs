@@ -116,7 +116,7 @@ impl<'p> Evaluator<'p> {
             .collect();
         Evaluator {
             plan,
-            tol: Tol(if fuzzylite { FUZZYLITE_TOLERANCE } else { 0.0 }),
+            tol: Tol::of(plan.profile),
             exact: !fuzzylite,
             inputs: vec![f64::NAN; plan.inputs.len()],
             values: vec![f64::NAN; plan.outputs.len()],

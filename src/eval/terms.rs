@@ -2,7 +2,7 @@
 //! (docs/fuzzylite6-semantics.md), with its comparison tolerance as a parameter: 1e-6
 //! under the `fuzzylite6` profile, 0 (exact comparisons) under `exact`.
 
-use crate::model::{Hedge, SNorm, ShapeKind, TNorm};
+use crate::model::{Hedge, Profile, SNorm, ShapeKind, TNorm};
 use crate::plan::{LaneShape, Lanes};
 
 /// Tolerant comparisons: `eq` is `a == b`, or closer than `tol`, or both NaN.
@@ -10,6 +10,15 @@ use crate::plan::{LaneShape, Lanes};
 pub struct Tol(pub f64);
 
 impl Tol {
+    /// The tolerance of a profile: fuzzylite's 1e-6 under `fuzzylite6`, none under
+    /// `exact`.
+    pub fn of(profile: Profile) -> Tol {
+        Tol(match profile {
+            Profile::Fuzzylite6 => super::FUZZYLITE_TOLERANCE,
+            Profile::Exact => 0.0,
+        })
+    }
+
     #[inline]
     pub fn eq(self, a: f64, b: f64) -> bool {
         a == b || (a - b).abs() < self.0 || (a.is_nan() && b.is_nan())

@@ -12,6 +12,7 @@ use std::ops::Range;
 
 use serde::Serialize;
 
+use crate::eval::terms::Tol;
 use crate::model::*;
 use crate::source::SourceMap;
 use crate::units::Unit;
@@ -190,7 +191,7 @@ impl Lanes {
         shape: ShapeKind,
         p: &[f64],
         height: f64,
-        tol: crate::eval::terms::Tol,
+        tol: Tol,
     ) -> Option<(LaneShape, [f64; 4], f64)> {
         if !(height.is_finite() && p.iter().all(|v| v.is_finite())) {
             return None;
@@ -545,21 +546,45 @@ impl Plan {
                 _ => return Err(format!("prelude rest {i}: out of range or repeated")),
             }
         }
+        let tol = Tol::of(self.profile);
         for l in &self.prelude_lanes {
             for k in 0..4 {
-                let at = self.prelude.iter().position(|op| {
-                    matches!(*op, Op::Fuzzify { input, out, .. }
-                        if input == l.input[k] && out == l.out[k])
-                });
-                match at {
-                    Some(i) => covered[i] = true,
-                    None => {
-                        return Err(format!(
-                            "a lane writes s{}, which no prelude op does",
-                            l.out[k]
-                        ))
-                    }
+                // The prelude op the lane stands for, and the lane its term makes.
+                let found = self
+                    .prelude
+                    .iter()
+                    .enumerate()
+                    .find_map(|(i, op)| match *op {
+                        Op::Fuzzify { input, term, out }
+                            if input == l.input[k] && out == l.out[k] =>
+                        {
+                            let t = self.terms.get(term as usize)?;
+                            let p = self
+                                .params
+                                .get(t.params.start as usize..t.params.end as usize)?;
+                            Some((i, Lanes::lane(t.shape, p, t.height, tol), t.height))
+                        }
+                        _ => None,
+                    });
+                let Some((i, Some((shape, params, sign)), height)) = found else {
+                    return Err(format!(
+                        "a lane writes s{}, which no prelude op of its shape does",
+                        l.out[k]
+                    ));
+                };
+                let same = shape == l.shape
+                    && (0..4).all(|p| params[p].to_bits() == l.params[p][k].to_bits())
+                    && height.to_bits() == l.height[k].to_bits()
+                    && sign == l.sign[k];
+                if !same {
+                    return Err(format!("the lane of prelude op {i} is not its term's"));
                 }
+                // A short group repeats its last lane; any other repeat runs an op twice.
+                let padding = k > 0 && (l.input[k], l.out[k]) == (l.input[k - 1], l.out[k - 1]);
+                if covered[i] && !padding {
+                    return Err(format!("prelude op {i} runs twice"));
+                }
+                covered[i] = true;
             }
         }
         if let Some(i) = covered.iter().position(|c| !c) {
@@ -738,19 +763,10 @@ impl Lowering<'_> {
         }
     }
 
-    /// The comparison tolerance of the plan's profile.
-    fn tol(&self) -> crate::eval::terms::Tol {
-        crate::eval::terms::Tol(if self.plan.profile == Profile::Fuzzylite6 {
-            crate::eval::FUZZYLITE_TOLERANCE
-        } else {
-            0.0
-        })
-    }
-
     /// Groups the prelude's triangles, trapezoids and ramps into [`Lanes`]; the rest of
     /// it into `prelude_rest`.
     fn lanes(&mut self) {
-        let tol = self.tol();
+        let tol = Tol::of(self.plan.profile);
         let plan = &mut self.plan;
         // Per shape: each lane's input, slot, parameters, height and sign.
         type Lane = (u32, Slot, [f64; 4], f64, f64);
@@ -815,6 +831,7 @@ impl Lowering<'_> {
             _ => return,
         };
         let terms = out.var.terms.clone();
+        let n_terms = terms.len();
         let (lo, hi) = (out.var.lo, out.var.hi);
         let parametric = terms.clone().all(|t| {
             !matches!(
@@ -825,7 +842,7 @@ impl Lowering<'_> {
         if !parametric || n * terms.len() > MAX_TABLE || !(lo + hi).is_finite() {
             return;
         }
-        let tol = self.tol();
+        let tol = Tol::of(self.plan.profile);
         let start = self.plan.sample_values.len() as u32;
         let dx = (hi - lo) / n as f64;
         // The sample points first, exactly as the defuzzifiers compute them.
@@ -855,7 +872,7 @@ impl Lowering<'_> {
             self.plan.sample_supports.push((first as u32, last as u32));
         }
         let moments = match out.defuzzifier {
-            Some(Defuzzifier::Centroid { .. }) => self.sample_moments(start, n, supports),
+            Some(Defuzzifier::Centroid { .. }) => self.sample_moments(start, n, n_terms, supports),
             _ => None,
         };
         self.plan.outputs[o].samples = Some(SampleTable {
@@ -866,14 +883,19 @@ impl Lowering<'_> {
         });
     }
 
-    /// The closed form of a tabulated centroid (see [`SampleMoments`]), when every
-    /// membership is finite and not negative (the aggregate starts at 0) and the output
-    /// has at most 64 terms.
-    fn sample_moments(&mut self, start: u32, n: usize, supports: u32) -> Option<SampleMoments> {
+    /// The closed form of a tabulated centroid (see [`SampleMoments`]) of `terms` terms
+    /// tabulated at `n` samples from `start`, when every membership is finite and not
+    /// negative (the aggregate starts at 0) and there are at most 64 terms.
+    fn sample_moments(
+        &mut self,
+        start: u32,
+        n: usize,
+        terms: usize,
+        supports: u32,
+    ) -> Option<SampleMoments> {
         let plan = &mut self.plan;
         let start = start as usize;
-        let terms = (plan.sample_values.len() - start) / n - 1;
-        let values = &plan.sample_values[start + n..];
+        let values = &plan.sample_values[start + n..start + (1 + terms) * n];
         if terms > 64 || values.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             return None;
         }

@@ -53,3 +53,21 @@ fn validate_refuses_a_read_before_write() {
     }
     assert!(p.validate().is_err());
 }
+
+#[test]
+fn validate_refuses_lanes_that_are_not_the_prelude() {
+    let p = plan("rules/goal.fz").unwrap();
+    assert!(!p.prelude_lanes.is_empty());
+    // A lane whose parameter is not its term's.
+    let mut q = p.clone();
+    q.prelude_lanes[0].params[1][0] += 0.5;
+    assert!(q.validate().is_err());
+    // A prelude op neither in a lane nor in the rest.
+    let mut q = p.clone();
+    q.prelude_lanes.pop();
+    assert!(q.validate().is_err());
+    // An op in the rest as well as in a lane.
+    let mut q = p.clone();
+    q.prelude_rest.push(0);
+    assert!(q.validate().is_err());
+}
