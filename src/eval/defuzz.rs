@@ -31,8 +31,8 @@ pub struct Scratch {
     /// `min(y · scale, cap)`: minimum is `(d, 1)`, product `(∞, d)`. Only the entries'
     /// terms are written and read.
     clips: Vec<(f64, f64)>,
-    /// Whether this processor has AVX2, for the sample loops.
-    avx2: bool,
+    /// Whether this processor has AVX2, for the sample loops and the prelude's lanes.
+    pub(super) avx2: bool,
 }
 
 impl Scratch {

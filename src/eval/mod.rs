@@ -76,8 +76,6 @@ pub struct Evaluator<'p> {
     /// enabled output, so that a kernel block adds them without `trigger`'s cases.
     simple: Vec<bool>,
     scratch: defuzz::Scratch,
-    /// Whether the processor has AVX2, for the prelude's lanes.
-    avx2: bool,
 }
 
 impl<'p> Evaluator<'p> {
@@ -170,7 +168,6 @@ impl<'p> Evaluator<'p> {
                 .collect(),
             entry_of: vec![NO_ENTRY; plan.terms.len()],
             kernel_walk: Vec::with_capacity(max_nodes),
-            avx2: terms::has_avx2(),
             stack: Vec::with_capacity(max_formula),
             scratch: defuzz::Scratch::new(
                 max_entries,
@@ -231,7 +228,7 @@ impl<'p> Evaluator<'p> {
             &self.inputs,
             &mut self.slots,
             self.tol,
-            self.avx2,
+            self.scratch.avx2,
         );
         // The rest of the prelude (shapes the lanes do not hold) straight to
         // `term_membership`, without `op`'s dispatch.
