@@ -229,8 +229,8 @@ fn trace(eval: &Evaluator<'_>, row: &[f64], number: usize) -> String {
         let _ = writeln!(s, "block {bi}  # {}", plan.locations[b.location as usize]);
         for r in b.rules.clone() {
             let rule = &plan.rules[r as usize];
-            let concl: Vec<String> = plan.conclusions
-                [rule.conclusions.start as usize..rule.conclusions.end as usize]
+            let concl: Vec<String> = plan
+                .conclusions_of(rule)
                 .iter()
                 .map(|c| match c.target {
                     Target::Output(_) => plan.terms[c.term as usize].name.clone(),

@@ -143,10 +143,7 @@ impl<'p> Evaluator<'p> {
                         && b.conjunction.is_some()
                         && plan.rules[b.rules.start as usize..b.rules.end as usize]
                             .iter()
-                            .flat_map(|r| {
-                                &plan.conclusions
-                                    [r.conclusions.start as usize..r.conclusions.end as usize]
-                            })
+                            .flat_map(|r| plan.conclusions_of(r))
                             .all(|c| match c.target {
                                 Target::Output(o) => merge[o as usize],
                                 Target::Behaviour(_) => true,
@@ -157,13 +154,11 @@ impl<'p> Evaluator<'p> {
                 .rules
                 .iter()
                 .map(|r| {
-                    plan.conclusions[r.conclusions.start as usize..r.conclusions.end as usize]
-                        .iter()
-                        .all(|c| {
-                            c.hedges.is_empty()
-                                && matches!(c.target, Target::Output(o)
+                    plan.conclusions_of(r).iter().all(|c| {
+                        c.hedges.is_empty()
+                            && matches!(c.target, Target::Output(o)
                                     if merge[o as usize] && plan.outputs[o as usize].var.enabled)
-                        })
+                    })
                 })
                 .collect(),
             entry_of: vec![NO_ENTRY; plan.terms.len()],
@@ -385,9 +380,7 @@ impl<'p> Evaluator<'p> {
         let rule = &self.plan.rules[r];
         let implication = self.plan.blocks[rule.block as usize].implication;
         let mut running = degree;
-        for c in
-            &self.plan.conclusions[rule.conclusions.start as usize..rule.conclusions.end as usize]
-        {
+        for c in self.plan.conclusions_of(rule) {
             let hedges = &self.plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
             match c.target {
                 Target::Output(o) => {
@@ -436,9 +429,7 @@ impl<'p> Evaluator<'p> {
         }
         while let Some(n) = self.walk.pop() {
             let node = &index.nodes[n as usize];
-            self.candidates.extend_from_slice(
-                &index.rules[node.rules.start as usize..node.rules.end as usize],
-            );
+            self.candidates.extend_from_slice(index.rules_of(node));
             for c in node.children.clone() {
                 if open(self.slots[index.nodes[c as usize].slot as usize]) {
                     self.walk.push(c);
@@ -493,9 +484,7 @@ impl<'p> Evaluator<'p> {
             if self.simple[r as usize] {
                 if self.tol.gt(d, 0.0) {
                     let rule = &plan.rules[r as usize];
-                    for c in &plan.conclusions
-                        [rule.conclusions.start as usize..rule.conclusions.end as usize]
-                    {
+                    for c in plan.conclusions_of(rule) {
                         if let Target::Output(o) = c.target {
                             self.add_merged(o as usize, c.term, implication, d);
                         }
@@ -530,7 +519,7 @@ impl<'p> Evaluator<'p> {
         while let Some((n, run)) = self.kernel_walk.pop() {
             let node = &index.nodes[n as usize];
             if !node.rules.is_empty() {
-                let rules = &index.rules[node.rules.start as usize..node.rules.end as usize];
+                let rules = index.rules_of(node);
                 self.kernel_rules(b, rules, run);
             }
             for c in node.children.clone() {
@@ -540,8 +529,7 @@ impl<'p> Evaluator<'p> {
                     let next = terms::tnorm(norm, run, v, self.tol);
                     if child.children.is_empty() {
                         // A leaf: its rules now, without a trip through the stack.
-                        let rules =
-                            &index.rules[child.rules.start as usize..child.rules.end as usize];
+                        let rules = index.rules_of(child);
                         self.kernel_rules(b, rules, next);
                     } else {
                         self.kernel_walk.push((c, next));

@@ -190,8 +190,8 @@ impl Display for Plan {
                 for oi in r.ops.clone() {
                     writeln!(f, "  {oi:04} {}", self.op_text(&self.ops[oi as usize]))?;
                 }
-                let concl: Vec<String> = self.conclusions
-                    [r.conclusions.start as usize..r.conclusions.end as usize]
+                let concl: Vec<String> = self
+                    .conclusions_of(r)
                     .iter()
                     .map(|c| self.conclusion_text(c))
                     .collect();

@@ -365,6 +365,13 @@ pub struct RuleIndex {
     pub others: Vec<u32>,
 }
 
+impl RuleIndex {
+    /// The rules ending at `node`.
+    pub fn rules_of(&self, node: &IndexNode) -> &[u32] {
+        &self.rules[node.rules.start as usize..node.rules.end as usize]
+    }
+}
+
 /// One factor of the trie: a slot, the nodes of the next factor, the rules ending here.
 #[derive(Debug, Clone, Serialize)]
 pub struct IndexNode {
@@ -684,6 +691,11 @@ impl Plan {
     pub fn term_params(&self, term: u32) -> &[f64] {
         let t = &self.terms[term as usize];
         &self.params[t.params.start as usize..t.params.end as usize]
+    }
+
+    /// A rule's conclusions.
+    pub fn conclusions_of(&self, rule: &PlanRule) -> &[PlanConclusion] {
+        &self.conclusions[rule.conclusions.start as usize..rule.conclusions.end as usize]
     }
 }
 
