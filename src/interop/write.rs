@@ -311,8 +311,14 @@ fn operand(
     Ok(if needs { format!("( {text} )") } else { text })
 }
 
-/// The `.fz` text of `model` (an imported engine): every option written out.
+/// The `.fz` text of `model` (an imported engine): every option written out. A
+/// supervisor's contexts name behaviour files, which this does not write.
 pub fn to_fz(model: &Model) -> Result<String, Unsupported> {
+    if model.kind == FileKind::Supervisor {
+        return Err(Unsupported(
+            "a supervisor's behaviours and contexts are not written; it is .fz already".into(),
+        ));
+    }
     let mut s = String::new();
     let _ = writeln!(s, "{} {}", model.kind.keyword(), model.name);
     if model.profile != Profile::Exact {

@@ -123,3 +123,19 @@ fn exported_goal_reaching_samples_what_exact_integrates() {
         }
     }
 }
+
+/// A supervisor cannot go through either writer: its contexts name behaviour files.
+/// Both commands say so and exit 1, writing nothing.
+#[test]
+fn a_supervisor_is_neither_imported_nor_exported() {
+    for args in [
+        &["import", "rules/supervisor.fz"][..],
+        &["export", "rules/supervisor.fz", "--to", "fll"][..],
+    ] {
+        let o = crate::support::fzc(args);
+        assert_eq!(crate::support::code(&o), 1, "{args:?}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("supervisor"), "{args:?}: {err}");
+    }
+}
