@@ -701,6 +701,21 @@ impl WeightedKind {
         ("takagi_sugeno", "TakagiSugeno", WeightedKind::TakagiSugeno),
         ("tsukamoto", "Tsukamoto", WeightedKind::Tsukamoto),
     ];
+
+    fn entry(self) -> &'static (&'static str, &'static str, WeightedKind) {
+        WeightedKind::ALL
+            .iter()
+            .find(|e| e.2 == self)
+            .expect("every kind is listed")
+    }
+
+    pub fn name(self) -> &'static str {
+        self.entry().0
+    }
+
+    pub fn fll_name(self) -> &'static str {
+        self.entry().1
+    }
 }
 
 /// How an output's aggregate becomes a number.
@@ -774,6 +789,56 @@ impl Defuzzifier {
             self,
             Defuzzifier::WeightedAverage { .. } | Defuzzifier::WeightedSum { .. }
         )
+    }
+
+    /// An integral defuzzifier's resolution (`Some(None)`: none given); `None` for a
+    /// weighted one.
+    pub fn resolution(self) -> Option<Option<u32>> {
+        match self {
+            Defuzzifier::Centroid { resolution }
+            | Defuzzifier::Bisector { resolution }
+            | Defuzzifier::MeanOfMaximum { resolution }
+            | Defuzzifier::SmallestOfMaximum { resolution }
+            | Defuzzifier::LargestOfMaximum { resolution } => Some(resolution),
+            Defuzzifier::WeightedAverage { .. } | Defuzzifier::WeightedSum { .. } => None,
+        }
+    }
+
+    /// A weighted defuzzifier's kind; `None` for an integral one.
+    pub fn kind(self) -> Option<WeightedKind> {
+        match self {
+            Defuzzifier::WeightedAverage { kind } | Defuzzifier::WeightedSum { kind } => Some(kind),
+            _ => None,
+        }
+    }
+
+    /// The same defuzzifier with `resolution`; a weighted one unchanged.
+    pub fn with_resolution(self, resolution: Option<u32>) -> Defuzzifier {
+        match self {
+            Defuzzifier::Centroid { .. } => Defuzzifier::Centroid { resolution },
+            Defuzzifier::Bisector { .. } => Defuzzifier::Bisector { resolution },
+            Defuzzifier::MeanOfMaximum { .. } => Defuzzifier::MeanOfMaximum { resolution },
+            Defuzzifier::SmallestOfMaximum { .. } => Defuzzifier::SmallestOfMaximum { resolution },
+            Defuzzifier::LargestOfMaximum { .. } => Defuzzifier::LargestOfMaximum { resolution },
+            d => d,
+        }
+    }
+
+    /// The resolution `profile` evaluates it at. Under `fuzzylite6`, an integral
+    /// defuzzifier without one samples 100 points, as fuzzylite does; the maxima do so
+    /// under both profiles. Under `exact`, centroid and bisector without one stay exact
+    /// (`None`).
+    pub fn resolved(self, profile: Profile) -> Defuzzifier {
+        const FUZZYLITE_RESOLUTION: u32 = 100;
+        let stays_exact = profile == Profile::Exact
+            && matches!(
+                self,
+                Defuzzifier::Centroid { .. } | Defuzzifier::Bisector { .. }
+            );
+        match self.resolution() {
+            Some(None) if !stays_exact => self.with_resolution(Some(FUZZYLITE_RESOLUTION)),
+            _ => self,
+        }
     }
 }
 

@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use super::{compile_or_report, out, read_input};
 use crate::eval::Evaluator;
-use crate::model::{Defuzzifier, Profile};
+use crate::model::Profile;
 use crate::plan::Plan;
 
 pub(super) fn run(
@@ -31,7 +31,7 @@ pub(super) fn run(
     }
     if let Some(r) = resolution {
         for o in &mut model.outputs {
-            o.defuzzifier = o.defuzzifier.map(|d| with_resolution(d, r));
+            o.defuzzifier = o.defuzzifier.map(|d| d.with_resolution(Some(r)));
         }
     }
     let plan = Plan::lower(&model, &compiled.checked.sources);
@@ -95,16 +95,4 @@ pub(super) fn run(
         ns[ns.len() / 2]
     ));
     0
-}
-
-fn with_resolution(d: Defuzzifier, r: u32) -> Defuzzifier {
-    let resolution = Some(r);
-    match d {
-        Defuzzifier::Centroid { .. } => Defuzzifier::Centroid { resolution },
-        Defuzzifier::Bisector { .. } => Defuzzifier::Bisector { resolution },
-        Defuzzifier::MeanOfMaximum { .. } => Defuzzifier::MeanOfMaximum { resolution },
-        Defuzzifier::SmallestOfMaximum { .. } => Defuzzifier::SmallestOfMaximum { resolution },
-        Defuzzifier::LargestOfMaximum { .. } => Defuzzifier::LargestOfMaximum { resolution },
-        d => d,
-    }
 }

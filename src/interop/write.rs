@@ -22,22 +22,6 @@ fn hedge_words(hedges: &[Hedge]) -> String {
     hedges.iter().map(|h| format!("{} ", h.keyword())).collect()
 }
 
-fn weighted_kind_fll(k: WeightedKind) -> &'static str {
-    WeightedKind::ALL
-        .iter()
-        .find(|e| e.2 == k)
-        .map(|e| e.1)
-        .unwrap_or("Automatic")
-}
-
-fn weighted_kind_fz(k: WeightedKind) -> &'static str {
-    WeightedKind::ALL
-        .iter()
-        .find(|e| e.2 == k)
-        .map(|e| e.0)
-        .unwrap_or("automatic")
-}
-
 /// The FLL text of `model`. An exact centroid or bisector is written with `resolution`
 /// (fuzzylite has no exact mode); without one, 100 and a note saying so.
 pub fn to_fll(model: &Model, resolution: Option<u32>) -> Result<(String, Vec<Note>), Unsupported> {
@@ -70,33 +54,20 @@ pub fn to_fll(model: &Model, resolution: Option<u32>) -> Result<(String, Vec<Not
                     .find(|n| n.0 == d.name())
                     .map(|n| n.1)
                     .unwrap_or("?");
-                match d {
-                    Defuzzifier::WeightedAverage { kind } | Defuzzifier::WeightedSum { kind } => {
-                        format!("{class} {}", weighted_kind_fll(kind))
-                    }
-                    Defuzzifier::Centroid { resolution: r }
-                    | Defuzzifier::Bisector { resolution: r }
-                    | Defuzzifier::MeanOfMaximum { resolution: r }
-                    | Defuzzifier::SmallestOfMaximum { resolution: r }
-                    | Defuzzifier::LargestOfMaximum { resolution: r } => {
-                        let r = match (r, resolution) {
-                            (Some(r), _) => r,
-                            (None, Some(given)) => given,
-                            (None, None) => {
-                                let exact = matches!(
-                                    d,
-                                    Defuzzifier::Centroid { .. } | Defuzzifier::Bisector { .. }
-                                ) && model.profile == Profile::Exact;
-                                if exact {
-                                    notes.push(Note(format!(
-                                        "`{}` has an exact {}; FLL samples it: written with resolution 100 (give --resolution N for another)",
-                                        o.var.name,
-                                        d.name()
-                                    )));
-                                }
-                                100
-                            }
-                        };
+                let d = d.resolved(model.profile);
+                match (d.kind(), d.resolution().flatten()) {
+                    (Some(kind), _) => format!("{class} {}", kind.fll_name()),
+                    (None, Some(r)) => format!("{class} {r}"),
+                    (None, None) => {
+                        // Exact: FLL samples it.
+                        let r = resolution.unwrap_or_else(|| {
+                            notes.push(Note(format!(
+                                "`{}` has an exact {}; FLL samples it: written with resolution 100 (give --resolution N for another)",
+                                o.var.name,
+                                d.name()
+                            )));
+                            100
+                        });
                         format!("{class} {r}")
                     }
                 }
@@ -343,18 +314,10 @@ pub fn to_fz(model: &Model) -> Result<String, Unsupported> {
         let _ = writeln!(s, "    aggregate {agg}");
         let d = match o.defuzzifier {
             None => "none".to_string(),
-            Some(d) => match d {
-                Defuzzifier::WeightedAverage { kind } | Defuzzifier::WeightedSum { kind } => {
-                    format!("{}({})", d.name(), weighted_kind_fz(kind))
-                }
-                Defuzzifier::Centroid { resolution: r }
-                | Defuzzifier::Bisector { resolution: r }
-                | Defuzzifier::MeanOfMaximum { resolution: r }
-                | Defuzzifier::SmallestOfMaximum { resolution: r }
-                | Defuzzifier::LargestOfMaximum { resolution: r } => match r {
-                    Some(r) => format!("{}({r})", d.name()),
-                    None => d.name().to_string(),
-                },
+            Some(d) => match (d.kind(), d.resolution().flatten()) {
+                (Some(kind), _) => format!("{}({})", d.name(), kind.name()),
+                (None, Some(r)) => format!("{}({r})", d.name()),
+                (None, None) => d.name().to_string(),
             },
         };
         let _ = writeln!(s, "    defuzzify {d}");

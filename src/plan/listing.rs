@@ -84,23 +84,10 @@ impl Plan {
 
 fn defuzzifier_text(d: Option<Defuzzifier>) -> String {
     let Some(d) = d else { return "none".into() };
-    match d {
-        Defuzzifier::Centroid { resolution }
-        | Defuzzifier::Bisector { resolution }
-        | Defuzzifier::MeanOfMaximum { resolution }
-        | Defuzzifier::SmallestOfMaximum { resolution }
-        | Defuzzifier::LargestOfMaximum { resolution } => match resolution {
-            Some(r) => format!("{}({r})", d.name()),
-            None => format!("{} exact", d.name()),
-        },
-        Defuzzifier::WeightedAverage { kind } | Defuzzifier::WeightedSum { kind } => {
-            let k = WeightedKind::ALL
-                .iter()
-                .find(|e| e.2 == kind)
-                .map(|e| e.0)
-                .unwrap_or("?");
-            format!("{}({k})", d.name())
-        }
+    match (d.kind(), d.resolution().flatten()) {
+        (Some(k), _) => format!("{}({})", d.name(), k.name()),
+        (None, Some(r)) => format!("{}({r})", d.name()),
+        (None, None) => format!("{} exact", d.name()),
     }
 }
 

@@ -441,7 +441,7 @@ impl Plan {
             for t in var.terms.clone() {
                 l.polyline(t);
             }
-            let defuzzifier = o.defuzzifier.map(|d| resolve_resolution(d, model.profile));
+            let defuzzifier = o.defuzzifier.map(|d| d.resolved(model.profile));
             l.plan.outputs.push(PlanOutput {
                 var,
                 aggregation: o.aggregation,
@@ -696,32 +696,6 @@ impl Plan {
     /// A rule's conclusions.
     pub fn conclusions_of(&self, rule: &PlanRule) -> &[PlanConclusion] {
         &self.conclusions[rule.conclusions.start as usize..rule.conclusions.end as usize]
-    }
-}
-
-/// Under `fuzzylite6`, an integral defuzzifier without a resolution samples 100 points, as
-/// fuzzylite does; the maxima defuzzifiers do so under both profiles. Under `exact`,
-/// centroid and bisector without a resolution stay exact (`None`).
-fn resolve_resolution(d: Defuzzifier, profile: Profile) -> Defuzzifier {
-    const FUZZYLITE_RESOLUTION: u32 = 100;
-    let fill = |r: Option<u32>| r.or(Some(FUZZYLITE_RESOLUTION));
-    match (d, profile) {
-        (Defuzzifier::Centroid { resolution }, Profile::Fuzzylite6) => Defuzzifier::Centroid {
-            resolution: fill(resolution),
-        },
-        (Defuzzifier::Bisector { resolution }, Profile::Fuzzylite6) => Defuzzifier::Bisector {
-            resolution: fill(resolution),
-        },
-        (Defuzzifier::MeanOfMaximum { resolution }, _) => Defuzzifier::MeanOfMaximum {
-            resolution: fill(resolution),
-        },
-        (Defuzzifier::SmallestOfMaximum { resolution }, _) => Defuzzifier::SmallestOfMaximum {
-            resolution: fill(resolution),
-        },
-        (Defuzzifier::LargestOfMaximum { resolution }, _) => Defuzzifier::LargestOfMaximum {
-            resolution: fill(resolution),
-        },
-        (d, _) => d,
     }
 }
 

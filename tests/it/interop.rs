@@ -139,3 +139,32 @@ fn a_supervisor_is_neither_imported_nor_exported() {
         assert!(err.contains("supervisor"), "{args:?}: {err}");
     }
 }
+
+/// `--resolution` is for what fuzzylite cannot do, exact centroids and bisectors: a
+/// defuzzifier fzc samples at 100 (a maximum, or anything under `fuzzylite6`) is
+/// written at 100, so that the engine keeps fzc's numbers.
+#[test]
+fn export_resolution_only_replaces_exact_integration() {
+    let engine = |profile: &str| {
+        format!(
+            "engine e\n{profile}\ninput x: 0 .. 1 {{\n    a = triangle(0, 0.5, 1)\n}}\n\
+             output y: 0 .. 1 {{\n    b = triangle(0, 0.5, 1)\n    defuzzify centroid\n}}\n\
+             output z: 0 .. 1 {{\n    b = triangle(0, 0.5, 1)\n    defuzzify mean_of_maximum\n}}\n\
+             rules {{\n    if x is a then y is b and z is b\n}}\n"
+        )
+    };
+    for (profile, centroid) in [("", "Centroid 500"), ("profile fuzzylite6", "Centroid 100")] {
+        let text = engine(profile);
+        let c = check_text("e.fz", &text, &mut MemoryLoader::new());
+        assert!(!c.has_errors(), "{}", crate::support::rendered(&c));
+        let (fll, _) = write::to_fll(c.model.as_ref().unwrap(), Some(500)).unwrap();
+        assert!(
+            fll.contains(&format!("defuzzifier: {centroid}\n")),
+            "{profile}:\n{fll}"
+        );
+        assert!(
+            fll.contains("defuzzifier: MeanOfMaximum 100\n"),
+            "{profile}:\n{fll}"
+        );
+    }
+}
