@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use super::{compile_or_report, out, read_input};
+use super::{compile_or_report, out};
 use crate::eval::Evaluator;
 use crate::model::Profile;
 use crate::plan::Plan;
@@ -15,6 +15,10 @@ pub(super) fn run(
     resolution: Option<u32>,
     color: bool,
 ) -> u8 {
+    let text = match super::eval::read_data(file, data) {
+        Ok(t) => t,
+        Err(code) => return code,
+    };
     let compiled = match compile_or_report(file, color) {
         Ok(c) => c,
         Err(code) => return code,
@@ -35,33 +39,23 @@ pub(super) fn run(
         }
     }
     let plan = Plan::lower(&model, &compiled.checked.sources);
-    let bytes = match read_input(data) {
-        Ok(b) => b,
+    // The rows as `fzc eval` reads them (a header matched by name), laid end to end.
+    let rows = match super::eval::data_rows(&plan, data, &text) {
+        Ok(r) => r,
         Err(code) => return code,
     };
-    let table = match crate::fld::parse(&String::from_utf8_lossy(&bytes)) {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("{data}:{}:{}: error: {}", e.line, e.column, e.message);
-            return 2;
-        }
-    };
-    let n_in = plan.inputs.len();
-    let rows: Vec<f64> = table
-        .rows
-        .iter()
-        .flat_map(|(_, v)| (0..n_in).map(move |i| v.get(i).copied().unwrap_or(f64::NAN)))
-        .collect();
     if rows.is_empty() {
         eprintln!("error: {data} has no rows");
         return 2;
     }
-    let n_rows = rows.len() / n_in.max(1);
+    let (n_in, n_rows) = (plan.inputs.len(), rows.len());
+    let rows = rows.concat();
     let mut eval = Evaluator::new(&plan);
     let mut sink = 0.0;
     let mut batch = |times: usize| {
         for _ in 0..times {
-            for row in rows.chunks(n_in.max(1)) {
+            for r in 0..n_rows {
+                let row = &rows[r * n_in..(r + 1) * n_in];
                 sink += eval.eval(row).first().copied().unwrap_or(0.0);
             }
         }

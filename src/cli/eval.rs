@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use super::{compile_or_report, out, read_input};
+use super::{compile_or_report, out, read_text};
 use crate::eval::Evaluator;
 use crate::fld;
 use crate::plan::{Plan, Target};
@@ -18,25 +18,20 @@ pub(super) struct Args<'a> {
 }
 
 pub(super) fn run(a: Args<'_>) -> u8 {
-    // Read the data first: an unreadable file is IO (2), which wins over input errors.
     let data = match a.data {
-        Some(path) => match read_input(path) {
-            Ok(bytes) => Some((path, bytes)),
+        Some(path) => match read_data(a.file, path) {
+            Ok(text) => Some((path, text)),
             Err(code) => return code,
         },
         None => None,
     };
-    if a.data == Some("-") && a.file == "-" {
-        eprintln!("error: the rule file and the data cannot both come from standard input");
-        return 2;
-    }
     let compiled = match compile_or_report(a.file, a.color) {
         Ok(c) => c,
         Err(code) => return code,
     };
     let plan = &compiled.plan;
     let rows = match (data, a.inputs.is_empty()) {
-        (Some((path, bytes)), true) => match data_rows(plan, path, bytes) {
+        (Some((path, text)), true) => match data_rows(plan, path, &text) {
             Ok(r) => r,
             Err(code) => return code,
         },
@@ -139,24 +134,20 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
     Ok(row)
 }
 
-fn data_rows(plan: &Plan, path: &str, bytes: Vec<u8>) -> Result<Vec<Vec<f64>>, u8> {
-    let text = match String::from_utf8(bytes) {
-        Ok(t) => t,
-        Err(e) => {
-            let at = e.utf8_error().valid_up_to();
-            let before = &e.as_bytes()[..at];
-            let line = before.iter().filter(|b| **b == b'\n').count() + 1;
-            let start = before
-                .iter()
-                .rposition(|b| *b == b'\n')
-                .map(|i| i + 1)
-                .unwrap_or(0);
-            let column = String::from_utf8_lossy(&before[start..]).chars().count() + 1;
-            eprintln!("{path}:{line}:{column}: error: the file is not valid UTF-8");
-            return Err(2);
-        }
-    };
-    let table = fld::parse(&text).map_err(|e| {
+/// Reads the data file of rule file `file`, before the rules: an unreadable file is IO
+/// (2), which wins over the rules' errors. Both cannot be standard input.
+pub(super) fn read_data(file: &str, data: &str) -> Result<String, u8> {
+    if data == "-" && file == "-" {
+        eprintln!("error: the rule file and the data cannot both come from standard input");
+        return Err(2);
+    }
+    read_text(data)
+}
+
+/// The rows of FLD `text` as input vectors of `plan`: with a header, columns matched
+/// by name; without, the first n are the inputs.
+pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f64>>, u8> {
+    let table = fld::parse(text).map_err(|e| {
         eprintln!("{path}:{}:{}: error: {}", e.line, e.column, e.message);
         2u8
     })?;

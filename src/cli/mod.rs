@@ -435,6 +435,21 @@ fn read_input(path: &str) -> Result<Vec<u8>, u8> {
     })
 }
 
+/// Reads a text file (`-`: standard input); bytes that are not UTF-8 are an error at
+/// the first bad one. Exit code 2 either way.
+fn read_text(path: &str) -> Result<String, u8> {
+    String::from_utf8(read_input(path)?).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let text = String::from_utf8_lossy(e.as_bytes());
+        let message = "the file is not valid UTF-8";
+        eprintln!(
+            "{}",
+            crate::source::one_line_error(path, &text, at, message)
+        );
+        2
+    })
+}
+
 /// Writes a file whole or not at all: a temporary file beside it, then a rename.
 fn write_atomic(path: &str, bytes: &[u8]) -> std::io::Result<()> {
     let target = std::path::Path::new(path);

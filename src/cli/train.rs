@@ -7,7 +7,7 @@ use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::sim::load_world;
-use super::{compile_or_report, out, read_input, write_atomic};
+use super::{compile_or_report, out, read_text, write_atomic};
 use crate::learn::qtable::{hash, RuleFile};
 use crate::learn::{self, Config, QTable};
 use crate::sim::{self, Rig, Runner, Sim};
@@ -28,8 +28,7 @@ fn load_config(path: Option<&str>) -> Result<Config, u8> {
     let Some(path) = path else {
         return Ok(Config::default());
     };
-    let bytes = read_input(path)?;
-    let text = String::from_utf8_lossy(&bytes).into_owned();
+    let text = read_text(path)?;
     Config::parse(&text).map_err(|(offset, message)| {
         eprintln!(
             "{}",
@@ -72,8 +71,7 @@ pub(super) fn supervisor(
 
 /// Reads a Q-table; a damaged one is a located error.
 pub(super) fn load_q(path: &str) -> Result<QTable, u8> {
-    let bytes = read_input(path)?;
-    let text = String::from_utf8_lossy(&bytes).into_owned();
+    let text = read_text(path)?;
     QTable::parse(&text).map_err(|(line, col, message)| {
         eprintln!("{path}:{line}:{col}: error: {message}");
         1

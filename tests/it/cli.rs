@@ -217,3 +217,51 @@ fn eval_arguments_are_checked() {
         2
     );
 }
+
+/// `fzc bench` reads its data as `fzc eval` does: a header matched by name (a missing
+/// input's column is an error), bytes that are not UTF-8 an error at the first, and
+/// the rules and the data not both from standard input, refused before either is read.
+#[test]
+fn bench_reads_data_as_eval_does() {
+    let dir = scratch_dir("bench");
+    let data = |name: &str, bytes: &[u8]| {
+        let p = dir.join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p.to_string_lossy().into_owned()
+    };
+    let bench = |d: &str| fzc(&["bench", "rules/goal.fz", "--data", d]);
+    let swapped = data("swapped.fld", b"theta_error distance\n0 2\n30 1\n");
+    let o = bench(&swapped);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let last = String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .last()
+        .unwrap_or("")
+        .to_string();
+    assert!(last.starts_with("ns per evaluation: "), "{last}");
+    let missing = data("missing.fld", b"theta_error\n0\n");
+    let o = bench(&missing);
+    assert_eq!(code(&o), 2);
+    assert!(
+        stderr(&o).contains("no column for input `distance`"),
+        "{}",
+        stderr(&o)
+    );
+    let bad = data("bad.fld", b"0 1\n\xff 2\n");
+    let o = bench(&bad);
+    assert_eq!(code(&o), 2);
+    assert!(
+        stderr(&o).contains("bad.fld:2:1: error: the file is not valid UTF-8"),
+        "{}",
+        stderr(&o)
+    );
+    for cmd in ["bench", "eval"] {
+        let o = fzc_stdin(&[cmd, "-", "--data", "-"], b"");
+        assert_eq!(code(&o), 2, "{cmd}");
+        assert!(
+            stderr(&o).contains("both come from standard input"),
+            "{cmd}: {}",
+            stderr(&o)
+        );
+    }
+}
