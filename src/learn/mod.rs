@@ -226,8 +226,14 @@ impl Pilot for Learner<'_> {
     fn act(&mut self, runner: &mut Runner<'_>, s: &Sensed, rng: &mut Xoshiro256PlusPlus) -> Act {
         let state = self.core.observe(s);
         let c = self.core.config;
-        // The oracle's opinion is over every behaviour, whatever this run allows.
-        let oracle = best(runner.supervise(&s.signals), &[], c.margin);
+        // The oracle's opinion is over every behaviour, whatever this run allows. The
+        // test phase neither rewards nor explores: it needs none (a supervisor writes
+        // no memory, so skipping it changes nothing else).
+        let oracle = if self.core.learning {
+            best(runner.supervise(&s.signals), c.margin)
+        } else {
+            None
+        };
         let n = self.core.q.decisions.len();
         let decision = if !self.core.explores(rng) {
             self.core.q.argmax_among(state, &self.allowed)

@@ -361,16 +361,12 @@ impl<'r> Runner<'r> {
     }
 }
 
-/// The supervisor's best behaviour among `allowed` (all of them past its end): the
-/// strongest, unless nothing fires or the runner-up is within `margin` of it (the
-/// supervisor cannot decide).
-pub fn best(strengths: &[f64], allowed: &[bool], margin: f64) -> Option<usize> {
+/// The supervisor's best behaviour: the strongest, unless nothing fires or the
+/// runner-up is within `margin` of it (the supervisor cannot decide).
+pub fn best(strengths: &[f64], margin: f64) -> Option<usize> {
     let mut first: Option<(usize, f64)> = None;
     let mut second = f64::NEG_INFINITY;
     for (i, &s) in strengths.iter().enumerate() {
-        if !allowed.get(i).copied().unwrap_or(true) {
-            continue;
-        }
         match first {
             Some((_, f)) if s <= f => second = second.max(s),
             _ => {
@@ -391,15 +387,10 @@ mod tests {
 
     #[test]
     fn the_best_needs_a_clear_winner() {
-        let all = [true; 4];
-        assert_eq!(best(&[0.1, 0.7, 0.2, 0.0], &all, 0.05), Some(1));
-        assert_eq!(best(&[0.68, 0.7, 0.2, 0.0], &all, 0.05), None);
-        assert_eq!(best(&[0.0; 4], &all, 0.05), None);
-        assert_eq!(
-            best(&[0.1, 0.7, 0.2, 0.0], &[true, false, true, true], 0.05),
-            Some(2)
-        );
-        assert_eq!(best(&[0.5, 0.0, 0.0, 0.0], &all, 0.0), Some(0));
-        assert_eq!(best(&[0.1, 0.7, 0.2, 0.0], &[], 0.05), Some(1));
+        assert_eq!(best(&[0.1, 0.7, 0.2, 0.0], 0.05), Some(1));
+        assert_eq!(best(&[0.68, 0.7, 0.2, 0.0], 0.05), None);
+        assert_eq!(best(&[0.7, 0.68, 0.2, 0.0], 0.05), None);
+        assert_eq!(best(&[0.0; 4], 0.05), None);
+        assert_eq!(best(&[0.5, 0.0, 0.0, 0.0], 0.0), Some(0));
     }
 }
