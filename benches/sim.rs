@@ -6,7 +6,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 
-use fzc::learn::{Config, Learner, QTable, StateMap};
+use fzc::learn::{Config, Learner, QTable, StateMap, Table};
 use fzc::sim::{self, Pilot, Runner, Sim, Supervised};
 
 /// Every start run once (seed 0); the steps taken.
@@ -44,7 +44,7 @@ fn steps(c: &mut Criterion) {
         Vec::new(),
     );
     let map = StateMap::new(&rig.signal_names).unwrap();
-    let mut learner = Learner::new(&mut q, &config, map, true);
+    let mut learner = Learner::new(Table::Learn(&mut q), &config, map);
     learner.core.epsilon = 0.05;
     g.throughput(Throughput::Elements(all_steps(
         &mut s,

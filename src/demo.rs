@@ -9,7 +9,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::check::Loader;
 use crate::learn::{
-    self, Config, CurveRow, Fusion, Learner, Primitive, QTable, RandomPilot, StateMap,
+    self, Config, CurveRow, Fusion, Learner, Primitive, QTable, RandomPilot, StateMap, Table,
 };
 use crate::sim::gen::{self, Family, PathField};
 use crate::sim::{
@@ -137,7 +137,7 @@ fn train_seeds(
         let mut s = Sim::new(w);
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed as u64);
         let curve = if primitive {
-            let mut p = Primitive::new(&mut q, config, map, true);
+            let mut p = Primitive::new(Table::Learn(&mut q), config, map);
             learn::train_pilot(
                 &mut s,
                 &mut runner,
@@ -305,11 +305,11 @@ fn evaluate(
         _ => &Vec::new(),
     };
     for k in 0..tables.len().max(1) {
-        let mut q = tables.get(k).map(|q| (*q).clone());
-        let mut pilot: Box<dyn Pilot + '_> = match (who, q.as_mut()) {
-            (Who::Learned, Some(q)) => Box::new(Learner::new(q, t.config, map, false)),
-            (Who::OracleFree, Some(q)) => Box::new(Learner::new(q, t.no_oracle, map, false)),
-            (Who::Primitive, Some(q)) => Box::new(Primitive::new(q, t.no_oracle, map, false)),
+        let q = tables.get(k).map(|q| Table::Fixed(q));
+        let mut pilot: Box<dyn Pilot + '_> = match (who, q) {
+            (Who::Learned, Some(q)) => Box::new(Learner::new(q, t.config, map)),
+            (Who::OracleFree, Some(q)) => Box::new(Learner::new(q, t.no_oracle, map)),
+            (Who::Primitive, Some(q)) => Box::new(Primitive::new(q, t.no_oracle, map)),
             (Who::Fusion, _) => Box::new(Fusion::new(rig.behaviour_count())),
             (Who::Random, _) => Box::new(RandomPilot),
             _ => Box::new(Supervised::new(vec![true; rig.behaviour_count()])),
@@ -431,11 +431,10 @@ pub fn run(
     ));
 
     progress("after learning (Fig. 10)");
-    let mut q0 = trained[0].0.clone();
     let fig10 = {
         let mut runner = Runner::new(&rig);
         let mut s = Sim::new(&w10);
-        let e = learn::test_runs(&mut s, &mut runner, &mut q0, &config, 0, true)?;
+        let e = learn::test_runs(&mut s, &mut runner, &trained[0].0, &config, 0, true)?;
         steps += e.iter().map(|e| e.steps as u64).sum::<u64>();
         e
     };

@@ -50,7 +50,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         eprintln!("error: --without takes behaviours out of a supervisor's choice; it needs --supervisor or --q");
         return 2;
     }
-    let mut table = None;
+    let mut table: Option<crate::learn::QTable> = None;
     let rig = match mode {
         Mode::Learned => {
             let q = match super::train::load_q(file) {
@@ -116,21 +116,17 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         }
         None => (0..world.starts.len()).collect(),
     };
-    let config = table
-        .as_ref()
-        .map(|q| q.parameters.clone())
-        .unwrap_or_default();
-    let map = match crate::learn::StateMap::new(&rig.signal_names) {
-        Ok(m) => m,
-        Err(why) if mode == Mode::Learned => {
-            eprintln!("error: {why}");
-            return 1;
-        }
-        Err(_) => crate::learn::StateMap::default(),
-    };
-    let mut pilot: Box<dyn Pilot + '_> = match (&mut table, mode) {
+    let mut pilot: Box<dyn Pilot + '_> = match (&table, mode) {
         (Some(q), _) => {
-            let mut l = crate::learn::Learner::new(q, &config, map, false);
+            let map = match crate::learn::StateMap::new(&rig.signal_names) {
+                Ok(m) => m,
+                Err(why) => {
+                    eprintln!("error: {why}");
+                    return 1;
+                }
+            };
+            let mut l =
+                crate::learn::Learner::new(crate::learn::Table::Fixed(q), &q.parameters, map);
             l.allowed = allowed;
             Box::new(l)
         }

@@ -20,7 +20,7 @@ pub const STATE_GROUPS: [&str; 4] = ["RU", "FR", "FL", "LU"];
 pub const STATES: usize = 96;
 
 /// Where the state's signals are in [`Sensed::signals`].
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 pub struct StateMap {
     groups: [usize; 4],
 }
@@ -91,14 +91,28 @@ pub struct Tally {
     pub agreed: u32,
 }
 
+/// The table a learner reads: one it learns into, or, in the test phase, one it only
+/// reads (always the best-valued decision).
+pub enum Table<'q> {
+    Learn(&'q mut QTable),
+    Fixed(&'q QTable),
+}
+
+impl Table<'_> {
+    pub fn get(&self) -> &QTable {
+        match self {
+            Table::Learn(q) => q,
+            Table::Fixed(q) => q,
+        }
+    }
+}
+
 /// Tabular Q-learning as both learners run it: the table, the transition waiting for
 /// its next state, the update, the end of an episode.
 pub struct Core<'q> {
-    pub q: &'q mut QTable,
+    pub table: Table<'q>,
     pub config: &'q Config,
     pub map: StateMap,
-    /// Learn as it flies; `false` is the test phase (always the best-valued decision).
-    pub learning: bool,
     /// The chance this episode of exploring.
     pub epsilon: f64,
     pending: Option<Pending>,
@@ -107,12 +121,11 @@ pub struct Core<'q> {
 }
 
 impl<'q> Core<'q> {
-    pub fn new(q: &'q mut QTable, config: &'q Config, map: StateMap, learning: bool) -> Self {
+    pub fn new(table: Table<'q>, config: &'q Config, map: StateMap) -> Self {
         Core {
-            q,
+            table,
             config,
             map,
-            learning,
             epsilon: 0.0,
             pending: None,
             last_distance: f64::NAN,
@@ -137,10 +150,19 @@ impl<'q> Core<'q> {
         r
     }
 
+    /// Whether it learns (not the test phase).
+    pub fn learning(&self) -> bool {
+        matches!(self.table, Table::Learn(_))
+    }
+
+    fn q(&self) -> &QTable {
+        self.table.get()
+    }
+
     fn update(&mut self, p: Pending, target: f64) {
-        if self.learning {
+        if let Table::Learn(q) = &mut self.table {
             let a = self.config.alpha;
-            let q = &mut self.q.values[p.state][p.decision];
+            let q = &mut q.values[p.state][p.decision];
             *q = (1.0 - a) * *q + a * target;
         }
     }
@@ -152,14 +174,14 @@ impl<'q> Core<'q> {
         if let Some(p) = self.pending.take() {
             let reward = p.reward + progress;
             self.tally.reward += reward;
-            self.update(p, reward + self.config.gamma * self.q.max(state));
+            self.update(p, reward + self.config.gamma * self.q().max(state));
         }
         state
     }
 
     /// Whether to explore at this step.
     fn explores(&self, rng: &mut Xoshiro256PlusPlus) -> bool {
-        self.learning && rng.random::<f64>() < self.epsilon
+        self.learning() && rng.random::<f64>() < self.epsilon
     }
 
     /// Records this step's decision and its reward so far (the step's progress is added
@@ -187,7 +209,7 @@ impl<'q> Core<'q> {
             }
             Outcome::Timeout => {
                 let r = p.reward + progress;
-                (r, r + c.gamma * self.q.max(self.map.state(s, c)))
+                (r, r + c.gamma * self.q().max(self.map.state(s, c)))
             }
         };
         self.tally.reward += reward;
@@ -209,10 +231,10 @@ pub struct Learner<'q> {
 }
 
 impl<'q> Learner<'q> {
-    pub fn new(q: &'q mut QTable, config: &'q Config, map: StateMap, learning: bool) -> Self {
-        let n = q.decisions.len();
+    pub fn new(table: Table<'q>, config: &'q Config, map: StateMap) -> Self {
+        let n = table.get().decisions.len();
         Learner {
-            core: Core::new(q, config, map, learning),
+            core: Core::new(table, config, map),
             allowed: vec![true; n],
         }
     }
@@ -229,14 +251,14 @@ impl Pilot for Learner<'_> {
         // The oracle's opinion is over every behaviour, whatever this run allows. The
         // test phase neither rewards nor explores: it needs none (a supervisor writes
         // no memory, so skipping it changes nothing else).
-        let oracle = if self.core.learning {
+        let oracle = if self.core.learning() {
             best(runner.supervise(&s.signals), c.margin)
         } else {
             None
         };
-        let n = self.core.q.decisions.len();
+        let n = self.core.q().decisions.len();
         let decision = if !self.core.explores(rng) {
-            self.core.q.argmax_among(state, &self.allowed)
+            self.core.q().argmax_among(state, &self.allowed)
         } else {
             match c.exploration {
                 Exploration::EpsilonGreedy => rng.random_range(0..n),
@@ -301,7 +323,7 @@ pub fn train(
 ) -> Result<Vec<CurveRow>, String> {
     let map = StateMap::new(&runner.rig().signal_names)?;
     let learned = q.episodes;
-    let mut learner = Learner::new(q, config, map, true);
+    let mut learner = Learner::new(Table::Learn(q), config, map);
     let curve = train_pilot(
         sim,
         runner,
@@ -453,13 +475,13 @@ pub fn stable_episode(rows: &[CurveRow], rule: Stability) -> Option<u32> {
 pub fn test_runs(
     sim: &mut Sim<'_>,
     runner: &mut Runner<'_>,
-    q: &mut QTable,
+    q: &QTable,
     config: &Config,
     seed: u64,
     record: bool,
 ) -> Result<Vec<Episode>, String> {
     let map = StateMap::new(&runner.rig().signal_names)?;
-    let mut learner = Learner::new(q, config, map, false);
+    let mut learner = Learner::new(Table::Fixed(q), config, map);
     Ok(sim.run_all(runner, &mut learner, seed, record))
 }
 
@@ -559,9 +581,9 @@ pub struct Primitive<'q> {
 }
 
 impl<'q> Primitive<'q> {
-    pub fn new(q: &'q mut QTable, config: &'q Config, map: StateMap, learning: bool) -> Self {
+    pub fn new(table: Table<'q>, config: &'q Config, map: StateMap) -> Self {
         Primitive {
-            core: Core::new(q, config, map, learning),
+            core: Core::new(table, config, map),
         }
     }
 }
@@ -580,7 +602,7 @@ impl Pilot for Primitive<'_> {
         let decision = if self.core.explores(rng) {
             rng.random_range(0..PRIMITIVES.len())
         } else {
-            self.core.q.argmax(state)
+            self.core.q().argmax(state)
         };
         self.core.decided(state, decision, 0.0);
         let (_, steering, velocity) = PRIMITIVES[decision];

@@ -122,7 +122,7 @@ fn evaluating_any_engine_allocates_nothing() {
 /// and names) do not grow with its steps, supervised or learning.
 #[test]
 fn a_simulation_step_allocates_nothing() {
-    use fzc::learn::{Config, Learner, QTable, StateMap};
+    use fzc::learn::{Config, Learner, QTable, StateMap, Table};
     use fzc::sim::{self, Pilot, Runner, Sim, Supervised};
 
     let text = fzc::embedded::world("fig10_crowded.toml").unwrap();
@@ -141,7 +141,7 @@ fn a_simulation_step_allocates_nothing() {
     let map = StateMap::new(&rig.signal_names).unwrap();
     let mut runner = Runner::new(&rig);
     let mut supervised = Supervised::new(vec![true; 4]);
-    let mut learner = Learner::new(&mut q, &config, map, true);
+    let mut learner = Learner::new(Table::Learn(&mut q), &config, map);
     learner.core.epsilon = 0.3;
     let pilots: [&mut dyn Pilot; 2] = [&mut supervised, &mut learner];
     for pilot in pilots {
