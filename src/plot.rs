@@ -136,6 +136,11 @@ pub fn surface(
     let yi = plan
         .input_named(y)
         .ok_or_else(|| format!("no input `{y}`"))?;
+    if xi == yi {
+        return Err(format!(
+            "--x and --y are both `{x}`: a surface needs two inputs"
+        ));
+    }
     let oi = match output {
         Some(o) => plan
             .output_named(o)

@@ -77,7 +77,7 @@ pub fn to_fll(model: &Model, resolution: Option<u32>) -> Result<(String, Vec<Not
         let _ = writeln!(s, "  default: {}", num(o.default));
         let _ = writeln!(s, "  lock-previous: {}", o.lock_previous);
         for t in &o.var.terms {
-            fll_term(&mut s, t, model)?;
+            fll_term(&mut s, t, model);
         }
     }
     if model.profile == Profile::Exact {
@@ -128,12 +128,11 @@ fn fll_var(s: &mut String, v: &Variable, model: &Model) {
     let _ = writeln!(s, "  range: {} {}", num(v.lo), num(v.hi));
     let _ = writeln!(s, "  lock-range: {}", v.lock_range);
     for t in &v.terms {
-        // Input terms are parametric or formulas; neither fails to write.
-        let _ = fll_term(s, t, model);
+        fll_term(s, t, model);
     }
 }
 
-fn fll_term(s: &mut String, t: &Term, model: &Model) -> Result<(), Unsupported> {
+fn fll_term(s: &mut String, t: &Term, model: &Model) {
     let params = match t.shape {
         ShapeKind::Function => formula_text(
             model,
@@ -158,7 +157,6 @@ fn fll_term(s: &mut String, t: &Term, model: &Model) -> Result<(), Unsupported> 
         t.name,
         t.shape.fll_name()
     );
-    Ok(())
 }
 
 /// A formula in fuzzylite's syntax (`~` negates) or ours.

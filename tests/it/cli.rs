@@ -167,6 +167,22 @@ fn plot_writes_svg_figures() {
         ])),
         2
     );
+    let same = fzc(&[
+        "plot",
+        "rules/goal.fz",
+        "--surface",
+        s,
+        "--x",
+        "distance",
+        "--y",
+        "distance",
+    ]);
+    assert_eq!(code(&same), 2);
+    assert!(
+        stderr(&same).contains("both `distance`"),
+        "{}",
+        stderr(&same)
+    );
 }
 
 #[test]
