@@ -11,6 +11,7 @@ use crate::check::Loader;
 use crate::learn::{
     self, Config, CurveRow, Fusion, Learner, Primitive, QTable, RandomPilot, StateMap, Table,
 };
+use crate::plot::{err, PALETTE};
 use crate::sim::gen::{self, Family, PathField};
 use crate::sim::{
     self, episode, figure, Episode, Fixed, Outcome, Pilot, Rig, Runner, Sim, Supervised, World,
@@ -635,7 +636,6 @@ pub fn run(
 /// Fig. 9: steps and final distance to the goal per episode, for each start its median
 /// and range over the seeds, the stable episode marked.
 fn learning_figure(curves: &[&[CurveRow]], stable: Option<u32>) -> Result<String, String> {
-    let err = |e: &dyn std::fmt::Display| format!("cannot draw the figure: {e}");
     let n = curves.iter().map(|c| c.len()).min().unwrap_or(0);
     let starts = curves
         .first()
@@ -652,15 +652,10 @@ fn learning_figure(curves: &[&[CurveRow]], stable: Option<u32>) -> Result<String
             })
             .collect()
     };
-    let colours = [
-        RGBColor(31, 119, 180),
-        RGBColor(255, 127, 14),
-        RGBColor(44, 160, 44),
-    ];
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (760, 640)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| err(&e))?;
+        root.fill(&WHITE).map_err(err)?;
         let (top, bottom) = root.split_vertically(320);
         type Panel<'a, 'b> = (
             &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
@@ -688,7 +683,7 @@ fn learning_figure(curves: &[&[CurveRow]], stable: Option<u32>) -> Result<String
                 .x_label_area_size(30)
                 .y_label_area_size(50)
                 .build_cartesian_2d(1.0..n.max(2) as f64, 0.0..ymax)
-                .map_err(|e| err(&e))?;
+                .map_err(err)?;
             chart
                 .configure_mesh()
                 .x_desc("episode")
@@ -696,9 +691,9 @@ fn learning_figure(curves: &[&[CurveRow]], stable: Option<u32>) -> Result<String
                 .x_label_formatter(&|x| format!("{x:.0}"))
                 .light_line_style(WHITE.mix(0.0))
                 .draw()
-                .map_err(|e| err(&e))?;
+                .map_err(err)?;
             for (start, pts) in all.iter().enumerate() {
-                let c = colours[start % colours.len()];
+                let c = PALETTE[start % PALETTE.len()];
                 let band: Vec<(f64, f64)> = pts
                     .iter()
                     .map(|p| (p.0, p.3))
@@ -706,13 +701,13 @@ fn learning_figure(curves: &[&[CurveRow]], stable: Option<u32>) -> Result<String
                     .collect();
                 chart
                     .draw_series(std::iter::once(Polygon::new(band, c.mix(0.18).filled())))
-                    .map_err(|e| err(&e))?;
+                    .map_err(err)?;
                 chart
                     .draw_series(LineSeries::new(
                         pts.iter().map(|p| (p.0, p.2)),
                         c.stroke_width(2),
                     ))
-                    .map_err(|e| err(&e))?
+                    .map_err(err)?
                     .label(format!("start {start}: median (band: range)"))
                     .legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
@@ -725,7 +720,7 @@ fn learning_figure(curves: &[&[CurveRow]], stable: Option<u32>) -> Result<String
                         vec![(s as f64, 0.0), (s as f64, ymax)],
                         red.stroke_width(2),
                     )))
-                    .map_err(|e| err(&e))?
+                    .map_err(err)?
                     .label(format!("stable from episode {s}"))
                     .legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 18, y)], red.stroke_width(2))
@@ -737,9 +732,9 @@ fn learning_figure(curves: &[&[CurveRow]], stable: Option<u32>) -> Result<String
                 .border_style(BLACK)
                 .position(SeriesLabelPosition::UpperRight)
                 .draw()
-                .map_err(|e| err(&e))?;
+                .map_err(err)?;
         }
-        root.present().map_err(|e| err(&e))?;
+        root.present().map_err(err)?;
     }
     Ok(svg)
 }

@@ -14,8 +14,9 @@ const WIDTH: u32 = 720;
 const HEIGHT: u32 = 420;
 const SAMPLES: usize = 600;
 
-/// Colours for terms, in order; they repeat after the last.
-const PALETTE: &[RGBColor] = &[
+/// Colours for terms (and the figures' behaviours and starts), in order; they repeat
+/// after the last.
+pub(crate) const PALETTE: &[RGBColor] = &[
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -33,7 +34,8 @@ fn axis_label(v: &PlanVar) -> String {
     }
 }
 
-fn err<E: std::fmt::Display>(e: E) -> String {
+/// A drawing error, as every figure reports it.
+pub(crate) fn err<E: std::fmt::Display>(e: E) -> String {
     format!("cannot draw the figure: {e}")
 }
 

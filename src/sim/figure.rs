@@ -7,6 +7,7 @@ use plotters::prelude::*;
 
 use super::episode::Episode;
 use super::world::{Shape, World};
+use crate::plot::{err, PALETTE};
 
 /// One panel: a world and the episodes run in it.
 pub struct Panel<'a> {
@@ -19,24 +20,16 @@ pub struct Panel<'a> {
 const FOOTPRINT_EVERY: usize = 10;
 const PANEL_WIDTH: u32 = 640;
 
-/// A choice's colour: the four behaviours keep theirs in every figure.
+/// A choice's colour: the four behaviours keep theirs (the palette's first four) in
+/// every figure; other choices take the rest in turn.
 fn colour(label: &str, index: usize) -> RGBColor {
-    match label {
-        "goal_reaching" => RGBColor(31, 119, 180),
-        "obstacle_avoidance" => RGBColor(255, 127, 14),
-        "wall_following" => RGBColor(44, 160, 44),
-        "emergency" => RGBColor(214, 39, 40),
-        _ => [
-            RGBColor(148, 103, 189),
-            RGBColor(140, 86, 75),
-            RGBColor(227, 119, 194),
-            RGBColor(127, 127, 127),
-        ][index % 4],
-    }
-}
-
-fn err<E: std::fmt::Display>(e: E) -> String {
-    format!("cannot draw the figure: {e}")
+    PALETTE[match label {
+        "goal_reaching" => 0,
+        "obstacle_avoidance" => 1,
+        "wall_following" => 2,
+        "emergency" => 3,
+        _ => 4 + index % 4,
+    }]
 }
 
 fn circle(c: (f64, f64), r: f64, n: usize) -> Vec<(f64, f64)> {
