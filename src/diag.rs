@@ -209,15 +209,50 @@ pub fn to_json(d: &Diagnostic, sources: &SourceMap) -> serde_json::Value {
             })
         })
         .collect();
+    json_object(
+        d.severity.as_str(),
+        Some(d.code.as_str()),
+        &d.message,
+        (file, line, column),
+        labels,
+        &d.notes,
+        d.help.as_deref(),
+    )
+}
+
+/// An error without a code (a world file's, say) as `--message-format json` writes
+/// diagnostics: the same keys.
+pub fn error_json(message: &str, file: &str, line: usize, column: usize) -> serde_json::Value {
+    json_object(
+        "error",
+        None,
+        message,
+        (file.into(), line, column),
+        Vec::new(),
+        &[],
+        None,
+    )
+}
+
+/// One JSON diagnostic: every key, always.
+fn json_object(
+    severity: &str,
+    code: Option<&str>,
+    message: &str,
+    (file, line, column): (serde_json::Value, usize, usize),
+    labels: Vec<serde_json::Value>,
+    notes: &[String],
+    help: Option<&str>,
+) -> serde_json::Value {
     serde_json::json!({
-        "severity": d.severity.as_str(),
-        "code": d.code.as_str(),
-        "message": d.message,
+        "severity": severity,
+        "code": code,
+        "message": message,
         "file": file,
         "line": line,
         "column": column,
         "labels": labels,
-        "notes": d.notes,
-        "help": d.help,
+        "notes": notes,
+        "help": help,
     })
 }

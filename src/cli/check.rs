@@ -85,15 +85,7 @@ fn check_world(path: &str, loader: &mut FsLoader, json: bool) -> WorldCheck {
     };
     if json {
         let (line, column) = crate::source::SourceFile::new(path, text.as_str()).line_col(e.offset);
-        let obj = serde_json::json!({
-            "severity": "error",
-            "code": null,
-            "message": e.message,
-            "file": path,
-            "line": line,
-            "column": column,
-            "labels": [],
-        });
+        let obj = crate::diag::error_json(&e.message, path, line, column);
         out(&format!("{obj}\n"));
     } else {
         eprintln!("{}", e.render(path, &text));

@@ -46,25 +46,37 @@ fn check_exit_codes() {
     assert_eq!(code(&fzc(&["frobnicate"])), 2);
 }
 
+/// Every line is one JSON object with every key, for rule files and world files alike
+/// (a world error has no code).
 #[test]
 fn check_json_is_one_object_per_line() {
-    let o = fzc(&["check", "--message-format", "json", BAD]);
-    assert_eq!(code(&o), 1);
-    let text = String::from_utf8(o.stdout).unwrap();
-    let lines: Vec<&str> = text.lines().collect();
-    assert!(!lines.is_empty());
-    for line in lines {
-        let v: serde_json::Value = serde_json::from_str(line).expect("each line is JSON");
-        for key in [
-            "severity", "code", "message", "file", "line", "column", "labels",
-        ] {
-            assert!(v.get(key).is_some(), "missing {key} in {line}");
-        }
-        assert_eq!(v["file"], BAD);
-        assert!(v["line"].as_u64().unwrap() >= 1 && v["column"].as_u64().unwrap() >= 1);
-        for l in v["labels"].as_array().unwrap() {
-            for key in ["file", "line", "column", "message"] {
-                assert!(l.get(key).is_some(), "label lacks {key}: {line}");
+    let world = scratch_dir("json").join("bad.toml");
+    std::fs::write(
+        &world,
+        "version = 1\nname = \"w\"\n[arena]\nwidth = \"wide\"\n",
+    )
+    .unwrap();
+    let world = world.to_string_lossy().into_owned();
+    for file in [BAD, world.as_str()] {
+        let o = fzc(&["check", "--message-format", "json", file]);
+        assert_eq!(code(&o), 1, "{file}");
+        let text = String::from_utf8(o.stdout).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert!(!lines.is_empty(), "{file}");
+        for line in lines {
+            let v: serde_json::Value = serde_json::from_str(line).expect("each line is JSON");
+            for key in [
+                "severity", "code", "message", "file", "line", "column", "labels", "notes", "help",
+            ] {
+                assert!(v.get(key).is_some(), "missing {key} in {line}");
+            }
+            assert_eq!(v["file"], file);
+            assert!(v["line"].as_u64().unwrap() >= 1 && v["column"].as_u64().unwrap() >= 1);
+            assert_eq!(v["code"].is_null(), file == world, "{line}");
+            for l in v["labels"].as_array().unwrap() {
+                for key in ["file", "line", "column", "message"] {
+                    assert!(l.get(key).is_some(), "label lacks {key}: {line}");
+                }
             }
         }
     }
