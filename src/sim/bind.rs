@@ -4,14 +4,14 @@
 
 use crate::eval::Evaluator;
 use crate::plan::Plan;
-use crate::signals::PREV_PREFIX;
+use crate::signals::{signal_unit, PREV_PREFIX, SIGNALS};
 use crate::units::{Dimension, Unit};
 
 use super::robot::{Robot, DT};
 
-/// Index of `distance` in [`Rig::signal_names`].
+/// Index of `distance` in [`Rig::signal_names`] (and in [`SIGNALS`]).
 pub const DISTANCE: usize = 0;
-/// Index of `theta_error` in [`Rig::signal_names`].
+/// Index of `theta_error` in [`Rig::signal_names`] (and in [`SIGNALS`]).
 pub const THETA_ERROR: usize = 1;
 /// Index of the first sensor group in [`Rig::signal_names`].
 pub const FIRST_GROUP: usize = 2;
@@ -65,7 +65,9 @@ impl Rig {
         supervisor: Option<Plan>,
         robot: &Robot,
     ) -> Result<Rig, String> {
-        let mut signal_names = vec!["distance".to_string(), "theta_error".to_string()];
+        let mut signal_names: Vec<String> = [DISTANCE, THETA_ERROR]
+            .map(|i| SIGNALS[i].0.to_string())
+            .to_vec();
         signal_names.extend(robot.groups.iter().map(|g| g.name.clone()));
         let mut memory_names: Vec<String> = Vec::new();
         let mut memory_units: Vec<(Option<Unit>, String)> = Vec::new();
@@ -136,7 +138,8 @@ impl Rig {
             let (source, unit) = if let Some(i) =
                 self.signal_names.iter().position(|s| *s == v.name)
             {
-                let unit = if i == THETA_ERROR { Unit::Deg } else { Unit::M };
+                // A group the world names itself reads in metres, as every group does.
+                let unit = signal_unit(&self.signal_names[i]).unwrap_or(Unit::M);
                 (Source::Signal(i), Some(unit))
             } else if let Some(out) = v.name.strip_prefix(PREV_PREFIX) {
                 let Some(i) = self.memory_names.iter().position(|s| s == out) else {
@@ -384,6 +387,12 @@ pub fn best(strengths: &[f64], margin: f64) -> Option<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_rig_signals_begin_as_the_contract_lists_them() {
+        assert_eq!(SIGNALS[DISTANCE], ("distance", Unit::M));
+        assert_eq!(SIGNALS[THETA_ERROR], ("theta_error", Unit::Deg));
+    }
 
     #[test]
     fn the_best_needs_a_clear_winner() {
