@@ -521,8 +521,8 @@ impl Pilot for Fusion {
             let w = self.weights[b];
             if w > 0.0 {
                 let (st, v) = runner.behave(b, &s.signals);
-                steer += w * finite(st);
-                vel += w * finite(v);
+                steer += w * st;
+                vel += w * v;
                 total += w;
                 if w > top {
                     top = w;
@@ -540,14 +540,6 @@ impl Pilot for Fusion {
             steering,
             velocity,
         }
-    }
-}
-
-fn finite(x: f64) -> f64 {
-    if x.is_finite() {
-        x
-    } else {
-        0.0
     }
 }
 

@@ -340,7 +340,8 @@ impl<'r> Runner<'r> {
         eval.strengths()
     }
 
-    /// Runs behaviour `b`: its steering (deg) and velocity (m/s).
+    /// Runs behaviour `b`: its steering (deg) and velocity (m/s); 0 for a command that
+    /// is not a number (a behaviour whose rules concluded nothing).
     pub fn behave(&mut self, b: usize, signals: &[f64]) -> (f64, f64) {
         let binding = &self.rig.behaviours[b].binding;
         let eval = &mut self.behaviours[b];
@@ -353,7 +354,8 @@ impl<'r> Runner<'r> {
             &mut self.next,
         );
         let [(s, sf), (v, vf)] = binding.drive.expect("behaviours drive");
-        (out[s] * sf, out[v] * vf)
+        let finite = |x: f64| if x.is_finite() { x } else { 0.0 };
+        (finite(out[s] * sf), finite(out[v] * vf))
     }
 
     /// Ends a step: what the plans wrote becomes `prev_`, and an output no plan wrote
