@@ -508,7 +508,7 @@ pub fn run(
     for &family in FAMILIES {
         let mut scores = vec![Score::default(); WHO.len()];
         for k in 0..o.worlds {
-            let w = gen::generate(&gen::Params {
+            let (w, paths) = gen::generate_with_paths(&gen::Params {
                 family,
                 seed: HELD_OUT_SEED + k as u64,
                 starts: 1,
@@ -516,7 +516,7 @@ pub fn run(
                 max_steps: 1500,
                 robot: robot.clone(),
             })?;
-            let shortest = shortest_paths(&w);
+            let shortest: Vec<Option<f64>> = paths.into_iter().map(Some).collect();
             for (i, &(who, _)) in WHO.iter().enumerate() {
                 evaluate(
                     &w,

@@ -95,6 +95,11 @@ const ATTEMPTS: u64 = 64;
 
 /// A solvable world of the family: every start reaches the goal on the grid.
 pub fn generate(p: &Params) -> Result<World, String> {
+    generate_with_paths(p).map(|(w, _)| w)
+}
+
+/// [`generate`], with each start's shortest path on the grid that proved it solvable.
+pub fn generate_with_paths(p: &Params) -> Result<(World, Vec<f64>), String> {
     if !(1..=MAX_STARTS).contains(&p.starts) {
         return Err(format!(
             "a generated world takes 1 to {MAX_STARTS} starts, not {}",
@@ -148,8 +153,10 @@ pub fn generate(p: &Params) -> Result<World, String> {
         ) {
             Ok(w) => {
                 let field = PathField::new(&w);
-                if w.starts.iter().all(|s| field.from(s.position).is_some()) {
-                    return Ok(w);
+                let paths: Option<Vec<f64>> =
+                    w.starts.iter().map(|s| field.from(s.position)).collect();
+                if let Some(paths) = paths {
+                    return Ok((w, paths));
                 }
                 last = "no path from a start to the goal".into();
             }
