@@ -236,9 +236,9 @@ fn random_field(rng: &mut Xoshiro256PlusPlus, p: &Params, n: u32) -> Option<Layo
             continue;
         }
         let gap = 2.0 * p.robot.radius + 0.1;
+        let (c1, r1) = shape.bounding_circle();
         if obstacles.iter().all(|o: &Shape| {
             let (c2, r2) = o.bounding_circle();
-            let (c1, r1) = shape.bounding_circle();
             (c1 - c2).norm() - r1 - r2 >= gap
         }) {
             obstacles.push(shape);

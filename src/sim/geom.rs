@@ -15,6 +15,17 @@ pub enum Solid {
     Convex(ConvexPolygon),
 }
 
+/// A circle holding `points`: centred on their mean, out to the farthest.
+pub fn vertex_circle(points: &[Point2<f64>]) -> (Point2<f64>, f64) {
+    let n = points.len() as f64;
+    let centre = Point2::from(points.iter().map(|p| p.coords).sum::<Vector2<f64>>() / n);
+    let bound = points
+        .iter()
+        .map(|p| (p - centre).norm())
+        .fold(0.0, f64::max);
+    (centre, bound)
+}
+
 /// A convex solid placed in the world, with a circle that bounds it.
 #[derive(Debug, Clone)]
 pub struct Part {
@@ -57,12 +68,7 @@ impl Part {
     /// A convex polygon from its vertices in counter-clockwise order; `None` if they do
     /// not make one.
     pub fn convex(points: &[Point2<f64>]) -> Option<Part> {
-        let n = points.len() as f64;
-        let centre = Point2::from(points.iter().map(|p| p.coords).sum::<Vector2<f64>>() / n);
-        let bound = points
-            .iter()
-            .map(|p| (p - centre).norm())
-            .fold(0.0, f64::max);
+        let (centre, bound) = vertex_circle(points);
         let poly = ConvexPolygon::from_convex_polyline(points.to_vec())?;
         Some(Part {
             solid: Solid::Convex(poly),

@@ -51,12 +51,7 @@ impl Shape {
             Shape::Disc { centre, radius } => (*centre, *radius),
             Shape::Box { centre, size, .. } => (*centre, size.norm() / 2.0),
             Shape::Segment { from, to } => (nalgebra::center(from, to), (to - from).norm() / 2.0),
-            Shape::Polygon { points } => {
-                let c = Point2::from(
-                    points.iter().map(|q| q.coords).sum::<Vector2<f64>>() / points.len() as f64,
-                );
-                (c, points.iter().map(|q| (q - c).norm()).fold(0.0, f64::max))
-            }
+            Shape::Polygon { points } => super::geom::vertex_circle(points),
         }
     }
 
