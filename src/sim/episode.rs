@@ -246,14 +246,15 @@ impl<'w> Sim<'w> {
         let mut readings = Vec::new();
         let mut path_length = 0.0;
         let mut min_clearance = w.scene.clearance(&s0.position) - w.robot.radius;
-        let mut outcome = Outcome::Timeout;
         let mut steps = 0;
         self.sense(rng);
-        while steps < w.max_steps {
-            if self.sensed.distance() <= w.arrival_radius {
-                outcome = Outcome::Arrived;
-                break;
-            }
+        let arrived = |s: &Sensed| s.distance() <= w.arrival_radius;
+        let mut outcome = if arrived(&self.sensed) {
+            Outcome::Arrived
+        } else {
+            Outcome::Timeout
+        };
+        while outcome == Outcome::Timeout && steps < w.max_steps {
             let act = pilot.act(runner, &self.sensed, rng);
             if record {
                 rows.push(Row {
@@ -280,9 +281,9 @@ impl<'w> Sim<'w> {
                 break;
             }
             min_clearance = min_clearance.min(clearance);
-        }
-        if outcome == Outcome::Timeout && self.sensed.distance() <= w.arrival_radius {
-            outcome = Outcome::Arrived;
+            if arrived(&self.sensed) {
+                outcome = Outcome::Arrived;
+            }
         }
         pilot.end(outcome, &self.sensed);
         let labels = pilot.labels(runner.rig());
