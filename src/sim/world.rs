@@ -525,7 +525,7 @@ pub fn parse(text: &str) -> Result<World, Error> {
     };
     let max_steps = file.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
     let name = file.name.clone();
-    let built = match &file.generate {
+    Ok(match &file.generate {
         Some(spec) => {
             if file.goal.is_some() || !file.start.is_empty() || !file.obstacle.is_empty() {
                 return Err(at(
@@ -545,7 +545,13 @@ pub fn parse(text: &str) -> Result<World, Error> {
                 max_steps,
                 robot: robot.clone(),
             };
-            gen::generate(&params).map_err(|m| at(spans.generate.clone(), m))?
+            let generated =
+                gen::generate(&params).map_err(|m| at(spans.generate.clone(), m))?;
+            // Its own name, unless the file gives one.
+            match name {
+                Some(name) => World { name, ..generated },
+                None => generated,
+            }
         }
         None => {
             let arena = file.arena.as_ref().ok_or_else(|| Error {
@@ -557,7 +563,7 @@ pub fn parse(text: &str) -> Result<World, Error> {
                 message: "the world has no [goal] (position, and optionally radius, in m)".into(),
             })?;
             World::new(
-                name.clone().unwrap_or_default(),
+                name.unwrap_or_default(),
                 (arena.width, arena.height),
                 file.obstacle.iter().map(|o| o.get_ref().shape()).collect(),
                 pt(goal.position),
@@ -574,10 +580,6 @@ pub fn parse(text: &str) -> Result<World, Error> {
             )
             .map_err(|p| at(spans.of_item(p.item), p.message))?
         }
-    };
-    Ok(match name {
-        Some(name) => World { name, ..built },
-        None => built,
     })
 }
 
