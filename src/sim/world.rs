@@ -545,8 +545,7 @@ pub fn parse(text: &str) -> Result<World, Error> {
                 max_steps,
                 robot: robot.clone(),
             };
-            let generated =
-                gen::generate(&params).map_err(|m| at(spans.generate.clone(), m))?;
+            let generated = gen::generate(&params).map_err(|m| at(spans.generate.clone(), m))?;
             // Its own name, unless the file gives one.
             match name {
                 Some(name) => World { name, ..generated },
