@@ -792,17 +792,62 @@ pub fn closed_centroid(
     let mut mask = 0u64;
     for e in entries {
         let k = (e.term - first_term) as usize;
-        let d = e.degree;
-        if mask & (1 << k) != 0 || !(d.is_finite() && d > 0.0) {
+        if mask & (1 << k) != 0 {
             return None;
         }
         mask |= 1 << k;
-        scratch.clips[k] = match e.implication.unwrap_or(TNorm::Minimum) {
-            TNorm::Minimum => (d, 1.0),
-            TNorm::AlgebraicProduct => (f64::INFINITY, d),
-            _ => return None,
-        };
+        scratch.clips[k] = clip(e.degree, e.implication)?;
     }
+    let clips = &scratch.clips;
+    clipped_centroid(plan, table, m, mask, |k| Some(clips[k]))
+}
+
+/// [`closed_centroid`] of one entry per term in `live` (bit `k`: the output's term `k`),
+/// of degree `degrees[k]`, all under `implication`.
+pub fn dense_centroid(
+    plan: &Plan,
+    degrees: &[f64],
+    live: u64,
+    implication: Option<TNorm>,
+    table: SampleTable,
+    m: SampleMoments,
+) -> Option<f64> {
+    let product = clip(1.0, implication)?.0.is_infinite();
+    let clip = |k: usize| {
+        let d = degrees[k];
+        match (d.is_finite() && d > 0.0, product) {
+            (false, _) => None,
+            (true, false) => Some((d, 1.0)),
+            (true, true) => Some((f64::INFINITY, d)),
+        }
+    };
+    clipped_centroid(plan, table, m, live, clip)
+}
+
+/// An entry's implied membership as `min(y · scale, cap)`, `(cap, scale)`: minimum is
+/// `(d, 1)`, product `(∞, d)`. None for another implication, or a degree not finite or
+/// not above 0.
+#[inline]
+fn clip(d: f64, implication: Option<TNorm>) -> Option<(f64, f64)> {
+    if !(d.is_finite() && d > 0.0) {
+        return None;
+    }
+    match implication.unwrap_or(TNorm::Minimum) {
+        TNorm::Minimum => Some((d, 1.0)),
+        TNorm::AlgebraicProduct => Some((f64::INFINITY, d)),
+        _ => None,
+    }
+}
+
+/// The closed form itself: `clip(k)` (see [`clip`]) for each term `k` in `mask`; None
+/// where a clip is.
+fn clipped_centroid(
+    plan: &Plan,
+    table: SampleTable,
+    m: SampleMoments,
+    mask: u64,
+    clip: impl Fn(usize) -> Option<(f64, f64)>,
+) -> Option<f64> {
     // In term order, not the entries' order: the numbers do not depend on which rule
     // fired first.
     let (mut area, mut first) = (0.0, 0.0);
@@ -812,7 +857,7 @@ pub fn closed_centroid(
         bits &= bits - 1;
         let t = &plan.sample_moment_terms[m.terms as usize + k];
         let rows = &plan.sample_moments[t.rows as usize..=(t.rows + t.len) as usize];
-        match scratch.clips[k] {
+        match clip(k)? {
             (d, _) if d.is_finite() => {
                 let j = count_below(t, rows, &plan.sample_levels, d);
                 let r = rows[j];
@@ -844,7 +889,7 @@ pub fn closed_centroid(
         if rest.count_ones() == 1 {
             // Two entries: the sum counts the smaller once too many.
             let k2 = rest.trailing_zeros() as usize;
-            let ((c1, s1), (c2, s2)) = (scratch.clips[k1], scratch.clips[k2]);
+            let ((c1, s1), (c2, s2)) = (clip(k1)?, clip(k2)?);
             // Plain comparisons, which vectorize: no value here is NaN.
             let min = |a: f64, b: f64| if a < b { a } else { b };
             for ((&x, &y1), &y2) in xs[p..q].iter().zip(&row(k1)[p..q]).zip(&row(k2)[p..q]) {
@@ -859,7 +904,7 @@ pub fn closed_centroid(
                 while bits != 0 {
                     let k = bits.trailing_zeros() as usize;
                     bits &= bits - 1;
-                    let (c, s) = scratch.clips[k];
+                    let (c, s) = clip(k)?;
                     let v = (row(k)[i] * s).min(c);
                     sum += v;
                     max = max.max(v);

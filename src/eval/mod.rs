@@ -12,7 +12,7 @@ mod defuzz;
 pub mod terms;
 
 use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm};
-use crate::plan::{FormulaOp, Op, Plan, Target};
+use crate::plan::{FormulaOp, Op, Plan, RuleIndex, Target};
 use terms::Tol;
 
 /// fuzzylite's tolerance for comparisons, used under the `fuzzylite6` profile.
@@ -35,6 +35,14 @@ pub struct Activated {
     pub implication: Option<TNorm>,
 }
 
+/// Where a lean rule's conclusion goes (see `Evaluator::fire`).
+#[derive(Debug, Clone, Copy, Default)]
+struct Fire {
+    output: u32,
+    term: u32,
+    bit: u64,
+}
+
 /// The evaluation state of one plan.
 #[derive(Debug, Clone)]
 pub struct Evaluator<'p> {
@@ -47,8 +55,19 @@ pub struct Evaluator<'p> {
     slots: Vec<f64>,
     /// Each rule's activation degree in this evaluation.
     degrees: Vec<f64>,
-    /// Each output's conclusions so far, in trigger order.
+    /// Each output's conclusions so far, in trigger order (a dense output's only while
+    /// it is defuzzified, where its defuzzifier reads entries).
     activated: Vec<Vec<Activated>>,
+    /// Per output: whether its entries are kept dense, as a degree per term. True for a
+    /// merging output with at most 64 terms whose conclusions all come under one
+    /// implication (`implication`), and that no proposition reads.
+    dense: Vec<bool>,
+    implication: Vec<Option<TNorm>>,
+    /// Per output: the terms that have an entry (bit `k`: the output's term `k`).
+    live: Vec<u64>,
+    /// Per global term of a dense output: its entry's degree, NaN for none (which
+    /// fuzzylite's maximum ignores).
+    term_degree: Vec<f64>,
     /// Each behaviour's strength: the maximum degree of the contexts naming it.
     strengths: Vec<f64>,
     heap: Vec<u32>,
@@ -75,6 +94,12 @@ pub struct Evaluator<'p> {
     /// Per rule: whether every conclusion is plain (no hedge) and goes to a merging,
     /// enabled output, so that a kernel block adds them without `trigger`'s cases.
     simple: Vec<bool>,
+    /// Per rule: whether it is simple and every conclusion goes to a dense output, so
+    /// that a kernel block adds them as `fire` says.
+    lean: Vec<bool>,
+    /// Per conclusion (as [`Plan::conclusions`]) to a dense output: its output, global
+    /// term, and the term's bit in `live`.
+    fire: Vec<Fire>,
     scratch: defuzz::Scratch,
 }
 
@@ -112,8 +137,71 @@ impl<'p> Evaluator<'p> {
                     && o.defuzzifier.is_some_and(|d| d.is_integral())
             })
             .collect();
+        // The implication each output's conclusions come under, if one; whether some
+        // proposition reads its entries.
+        let mut implication: Vec<Option<Option<TNorm>>> = vec![None; plan.outputs.len()];
+        let mut mixed = vec![false; plan.outputs.len()];
+        for r in &plan.rules {
+            let i = plan.blocks[r.block as usize].implication;
+            for c in plan.conclusions_of(r) {
+                if let Target::Output(o) = c.target {
+                    let o = o as usize;
+                    mixed[o] |= implication[o].is_some_and(|j| j != i);
+                    implication[o] = Some(i);
+                }
+            }
+        }
+        for op in plan.ops.iter().chain(&plan.prelude) {
+            if let Op::OutputDegree { output, .. } = *op {
+                mixed[output as usize] = true;
+            }
+        }
+        let dense: Vec<bool> = (0..plan.outputs.len())
+            .map(|o| merge[o] && !mixed[o] && plan.outputs[o].var.terms.len() <= 64)
+            .collect();
+        let simple: Vec<bool> = plan
+            .rules
+            .iter()
+            .map(|r| {
+                plan.conclusions_of(r).iter().all(|c| {
+                    c.hedges.is_empty()
+                        && matches!(c.target, Target::Output(o)
+                                if merge[o as usize] && plan.outputs[o as usize].var.enabled)
+                })
+            })
+            .collect();
+        let fire: Vec<Fire> = plan
+            .conclusions
+            .iter()
+            .map(|c| match c.target {
+                Target::Output(o) if dense[o as usize] => Fire {
+                    output: o,
+                    term: c.term,
+                    bit: 1 << (c.term - plan.outputs[o as usize].var.terms.start),
+                },
+                _ => Fire::default(),
+            })
+            .collect();
+        let lean = plan
+            .rules
+            .iter()
+            .enumerate()
+            .map(|(r, rule)| {
+                simple[r]
+                    && plan
+                        .conclusions_of(rule)
+                        .iter()
+                        .all(|c| matches!(c.target, Target::Output(o) if dense[o as usize]))
+            })
+            .collect();
         Evaluator {
             plan,
+            fire,
+            lean,
+            dense,
+            implication: implication.iter().map(|i| i.flatten()).collect(),
+            live: vec![0; plan.outputs.len()],
+            term_degree: vec![f64::NAN; plan.terms.len()],
             tol: Tol::of(plan.profile),
             exact: !fuzzylite,
             inputs: vec![f64::NAN; plan.inputs.len()],
@@ -150,17 +238,7 @@ impl<'p> Evaluator<'p> {
                             })
                 })
                 .collect(),
-            simple: plan
-                .rules
-                .iter()
-                .map(|r| {
-                    plan.conclusions_of(r).iter().all(|c| {
-                        c.hedges.is_empty()
-                            && matches!(c.target, Target::Output(o)
-                                    if merge[o as usize] && plan.outputs[o as usize].var.enabled)
-                    })
-                })
-                .collect(),
+            simple,
             entry_of: vec![NO_ENTRY; plan.terms.len()],
             kernel_walk: Vec::with_capacity(max_nodes),
             stack: Vec::with_capacity(max_formula),
@@ -201,6 +279,13 @@ impl<'p> Evaluator<'p> {
                 self.entry_of[e.term as usize] = NO_ENTRY;
             }
             a.clear();
+        }
+        for (o, live) in self.live.iter_mut().enumerate() {
+            let first = self.plan.outputs[o].var.terms.start as usize;
+            while *live != 0 {
+                self.term_degree[first + live.trailing_zeros() as usize] = f64::NAN;
+                *live &= *live - 1;
+            }
         }
     }
 
@@ -273,9 +358,32 @@ impl<'p> Evaluator<'p> {
         &self.degrees
     }
 
-    /// The conclusions added to output `o` in the last evaluation.
-    pub fn activated(&self, o: usize) -> &[Activated] {
-        &self.activated[o]
+    /// The conclusions added to output `o` in the last evaluation: in trigger order, or
+    /// where entries of one term merge (maximum aggregation, an integral defuzzifier),
+    /// one per term, in an order that changes no number.
+    pub fn activated(&self, o: usize) -> Vec<Activated> {
+        if self.dense[o] {
+            let mut v = Vec::new();
+            self.dense_entries(o, &mut v);
+            v
+        } else {
+            self.activated[o].clone()
+        }
+    }
+
+    /// A dense output's entries, in term order, onto `out`.
+    fn dense_entries(&self, o: usize, out: &mut Vec<Activated>) {
+        let first = self.plan.outputs[o].var.terms.start;
+        let mut live = self.live[o];
+        while live != 0 {
+            let term = first + live.trailing_zeros();
+            live &= live - 1;
+            out.push(Activated {
+                term,
+                degree: self.term_degree[term as usize],
+                implication: self.implication[o],
+            });
+        }
     }
 
     fn op(&mut self, op: &Op) -> f64 {
@@ -374,7 +482,7 @@ impl<'p> Evaluator<'p> {
 
     /// Adds a fired rule's conclusions; a degree below the trigger threshold adds none.
     fn trigger(&mut self, r: usize, degree: f64) {
-        if !self.tol.gt(degree, 0.0) {
+        if !self.tol.positive(degree) {
             return;
         }
         let rule = &self.plan.rules[r];
@@ -446,6 +554,12 @@ impl<'p> Evaluator<'p> {
     /// per term and implication then serves.
     #[inline]
     fn add_merged(&mut self, o: usize, term: u32, implication: Option<TNorm>, d: f64) {
+        if self.dense[o] {
+            let t = &mut self.term_degree[term as usize];
+            *t = terms::fmax(*t, d);
+            self.live[o] |= 1 << (term - self.plan.outputs[o].var.terms.start);
+            return;
+        }
         let at = self.entry_of[term as usize];
         let entries = &mut self.activated[o];
         if let Some(e) = entries.get_mut(at as usize) {
@@ -473,17 +587,27 @@ impl<'p> Evaluator<'p> {
     }
 
     /// The rules ending at a kernel block's trie node, whose path folds to `run`.
-    #[inline]
+    #[inline(always)]
     fn kernel_rules(&mut self, b: usize, rules: &[u32], run: f64) {
         let plan = self.plan;
         let implication = plan.blocks[b].implication;
         for &r in rules {
-            let d = plan.rules[r as usize].weight * run;
+            let rule = &plan.rules[r as usize];
+            let d = rule.weight * run;
             self.degrees[r as usize] = d;
             self.evaluated[b].push(r);
-            if self.simple[r as usize] {
-                if self.tol.gt(d, 0.0) {
-                    let rule = &plan.rules[r as usize];
+            if self.lean[r as usize] {
+                if self.tol.positive(d) {
+                    let fire =
+                        &self.fire[rule.conclusions.start as usize..rule.conclusions.end as usize];
+                    for f in fire {
+                        let t = &mut self.term_degree[f.term as usize];
+                        *t = terms::fmax(*t, d);
+                        self.live[f.output as usize] |= f.bit;
+                    }
+                }
+            } else if self.simple[r as usize] {
+                if self.tol.positive(d) {
                     for c in plan.conclusions_of(rule) {
                         if let Target::Output(o) = c.target {
                             self.add_merged(o as usize, c.term, implication, d);
@@ -492,6 +616,58 @@ impl<'p> Evaluator<'p> {
                 }
             } else {
                 self.trigger(r as usize, d);
+            }
+        }
+    }
+
+    /// The walk of a kernel block's trie, depth first from each open root in turn, with
+    /// `and` its t-norm. Leaves are visited in place, so a trie of two levels never
+    /// uses the stack.
+    #[inline(always)]
+    fn kernel_walk(
+        &mut self,
+        b: usize,
+        index: &'p RuleIndex,
+        and: impl Fn(f64, f64) -> f64 + Copy,
+    ) {
+        self.kernel_walk.clear();
+        for n in index.roots.clone() {
+            let v = self.slots[index.nodes[n as usize].slot as usize];
+            if !open(v) {
+                continue;
+            }
+            self.kernel_visit(b, index, n, v, and);
+            while let Some((n, run)) = self.kernel_walk.pop() {
+                self.kernel_visit(b, index, n, run, and);
+            }
+        }
+    }
+
+    /// A trie node whose path folds to `run`: its rules, its leaves' rules, and its
+    /// other open children onto the stack.
+    #[inline(always)]
+    fn kernel_visit(
+        &mut self,
+        b: usize,
+        index: &'p RuleIndex,
+        n: u32,
+        run: f64,
+        and: impl Fn(f64, f64) -> f64,
+    ) {
+        let node = &index.nodes[n as usize];
+        if !node.rules.is_empty() {
+            self.kernel_rules(b, index.rules_of(node), run);
+        }
+        for c in node.children.clone() {
+            let child = &index.nodes[c as usize];
+            let v = self.slots[child.slot as usize];
+            if open(v) {
+                let next = and(run, v);
+                if child.children.is_empty() {
+                    self.kernel_rules(b, index.rules_of(child), next);
+                } else {
+                    self.kernel_walk.push((c, next));
+                }
             }
         }
     }
@@ -509,33 +685,12 @@ impl<'p> Evaluator<'p> {
             self.degrees[r as usize] = 0.0;
         }
         self.evaluated[b].clear();
-        self.kernel_walk.clear();
-        for n in index.roots.clone() {
-            let v = self.slots[index.nodes[n as usize].slot as usize];
-            if open(v) {
-                self.kernel_walk.push((n, v));
-            }
-        }
-        while let Some((n, run)) = self.kernel_walk.pop() {
-            let node = &index.nodes[n as usize];
-            if !node.rules.is_empty() {
-                let rules = index.rules_of(node);
-                self.kernel_rules(b, rules, run);
-            }
-            for c in node.children.clone() {
-                let child = &index.nodes[c as usize];
-                let v = self.slots[child.slot as usize];
-                if open(v) {
-                    let next = terms::tnorm(norm, run, v, self.tol);
-                    if child.children.is_empty() {
-                        // A leaf: its rules now, without a trip through the stack.
-                        let rules = index.rules_of(child);
-                        self.kernel_rules(b, rules, next);
-                    } else {
-                        self.kernel_walk.push((c, next));
-                    }
-                }
-            }
+        // The t-norm chosen once, not per node.
+        let tol = self.tol;
+        match norm {
+            TNorm::Minimum => self.kernel_walk(b, index, terms::fmin),
+            TNorm::AlgebraicProduct => self.kernel_walk(b, index, |x, y| x * y),
+            n => self.kernel_walk(b, index, move |x, y| terms::tnorm(n, x, y, tol)),
         }
         for &r in &index.others {
             let d = self.rule_degree(r as usize);
@@ -649,7 +804,7 @@ impl<'p> Evaluator<'p> {
         if value.is_finite() {
             self.previous[o] = value;
         }
-        let result = if self.activated[o].is_empty() {
+        let result = if self.live[o] == 0 && self.activated[o].is_empty() {
             None
         } else {
             out.defuzzifier.map(|d| self.defuzzify_with(o, d))
@@ -672,12 +827,25 @@ impl<'p> Evaluator<'p> {
             (d, out.samples, out.aggregation)
         {
             if let Some(m) = t.moments {
-                let first = out.var.terms.start;
-                let (entries, scratch) = (&self.activated[o], &mut self.scratch);
-                if let Some(v) = defuzz::closed_centroid(self.plan, entries, t, m, first, scratch) {
+                let terms = out.var.terms.clone();
+                let closed = if self.dense[o] {
+                    let degrees = &self.term_degree[terms.start as usize..terms.end as usize];
+                    let (live, implication) = (self.live[o], self.implication[o]);
+                    defuzz::dense_centroid(self.plan, degrees, live, implication, t, m)
+                } else {
+                    let (entries, scratch) = (&self.activated[o], &mut self.scratch);
+                    defuzz::closed_centroid(self.plan, entries, t, m, terms.start, scratch)
+                };
+                if let Some(v) = closed {
                     return v;
                 }
             }
+        }
+        if self.dense[o] {
+            // The defuzzifiers below read entries.
+            let mut entries = std::mem::take(&mut self.activated[o]);
+            self.dense_entries(o, &mut entries);
+            self.activated[o] = entries;
         }
         let (lo, hi) = (self.plan.outputs[o].var.lo, self.plan.outputs[o].var.hi);
         match d {

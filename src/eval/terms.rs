@@ -31,6 +31,12 @@ impl Tol {
     pub fn gt(self, a: f64, b: f64) -> bool {
         !self.eq(a, b) && a > b
     }
+    /// `gt(x, 0.0)`, the trigger test of a degree, without branches: above 0 and not
+    /// within the tolerance of it.
+    #[inline]
+    pub fn positive(self, x: f64) -> bool {
+        (x > 0.0) & (x >= self.0)
+    }
     #[inline]
     pub fn le(self, a: f64, b: f64) -> bool {
         self.eq(a, b) || a < b
@@ -41,27 +47,27 @@ impl Tol {
     }
 }
 
-/// fuzzylite's NaN-ignoring minimum.
+/// fuzzylite's NaN-ignoring minimum, written as two selects so that it compiles
+/// without branches: `a < b` is false when either is NaN, which leaves `b`, and a NaN `b`
+/// gives way to `a`.
 #[inline]
 pub fn fmin(a: f64, b: f64) -> f64 {
-    if a.is_nan() {
-        b
-    } else if b.is_nan() || a < b {
+    let m = if a < b { a } else { b };
+    if b.is_nan() {
         a
     } else {
-        b
+        m
     }
 }
 
-/// fuzzylite's NaN-ignoring maximum.
+/// fuzzylite's NaN-ignoring maximum, as [`fmin`].
 #[inline]
 pub fn fmax(a: f64, b: f64) -> f64 {
-    if a.is_nan() {
-        b
-    } else if b.is_nan() || a > b {
+    let m = if a > b { a } else { b };
+    if b.is_nan() {
         a
     } else {
-        b
+        m
     }
 }
 
