@@ -27,21 +27,12 @@ pub struct Scratch {
     cursors: Vec<u32>,
     /// The aggregated membership at each sample point of a tabulated output.
     agg: Vec<f64>,
-    /// Per term of a closed-form centroid's output, its entry's implied membership as
-    /// `min(y · scale, cap)`: minimum is `(d, 1)`, product `(∞, d)`. Only the entries'
-    /// terms are written and read.
-    clips: Vec<(f64, f64)>,
     /// Whether this processor has AVX2, for the sample loops and the prelude's lanes.
     pub(super) avx2: bool,
 }
 
 impl Scratch {
-    pub fn new(
-        max_entries: usize,
-        max_params: usize,
-        max_samples: usize,
-        max_terms: usize,
-    ) -> Scratch {
+    pub fn new(max_entries: usize, max_params: usize, max_samples: usize) -> Scratch {
         // A clipped polyline has at most twice the vertices of its term, which has at
         // most `max_params` (discrete: half of them).
         let verts = max_entries * (2 * max_params + 2);
@@ -53,7 +44,6 @@ impl Scratch {
             ranges: Vec::with_capacity(max_entries),
             cursors: Vec::with_capacity(max_entries),
             agg: Vec::with_capacity(max_samples),
-            clips: vec![(0.0, 0.0); max_terms.min(64)],
             avx2: terms::has_avx2(),
         }
     }
@@ -778,97 +768,48 @@ impl FuzzySet<'_> {
 }
 
 /// A tabulated centroid under maximum aggregation, from its terms' sorted sums (see
-/// [`SampleMoments`]): each entry's clipped sums in one search, less what overlapping
-/// entries count twice. None where it does not apply: an implication other than
-/// minimum or product, a degree not finite or not above 0, or a term with two entries.
-pub fn closed_centroid(
+/// [`SampleMoments`]), of one entry per term in `live` (bit `k`: the output's term `k`)
+/// of degree `degrees[k]`, implied by minimum, or by product where `PRODUCT`: each
+/// entry's clipped sums in one search, less what overlapping entries count twice. None
+/// where a degree is not finite or not above 0.
+pub fn closed_centroid<const PRODUCT: bool>(
     plan: &Plan,
-    entries: &[Activated],
     table: SampleTable,
     m: SampleMoments,
-    first_term: u32,
-    scratch: &mut Scratch,
-) -> Option<f64> {
-    let mut mask = 0u64;
-    for e in entries {
-        let k = (e.term - first_term) as usize;
-        if mask & (1 << k) != 0 {
-            return None;
-        }
-        mask |= 1 << k;
-        scratch.clips[k] = clip(e.degree, e.implication)?;
-    }
-    let clips = &scratch.clips;
-    clipped_centroid(plan, table, m, mask, |k| Some(clips[k]))
-}
-
-/// [`closed_centroid`] of one entry per term in `live` (bit `k`: the output's term `k`),
-/// of degree `degrees[k]`, all under `implication`.
-pub fn dense_centroid(
-    plan: &Plan,
     degrees: &[f64],
     live: u64,
-    implication: Option<TNorm>,
-    table: SampleTable,
-    m: SampleMoments,
 ) -> Option<f64> {
-    let product = clip(1.0, implication)?.0.is_infinite();
-    let clip = |k: usize| {
-        let d = degrees[k];
-        match (d.is_finite() && d > 0.0, product) {
-            (false, _) => None,
-            (true, false) => Some((d, 1.0)),
-            (true, true) => Some((f64::INFINITY, d)),
+    // The implied membership of entry `k` at a tabulated membership `y`.
+    let implied = |y: f64, d: f64| {
+        if PRODUCT {
+            y * d
+        } else if y < d {
+            y
+        } else {
+            d
         }
     };
-    clipped_centroid(plan, table, m, live, clip)
-}
-
-/// An entry's implied membership as `min(y · scale, cap)`, `(cap, scale)`: minimum is
-/// `(d, 1)`, product `(∞, d)`. None for another implication, or a degree not finite or
-/// not above 0.
-#[inline]
-fn clip(d: f64, implication: Option<TNorm>) -> Option<(f64, f64)> {
-    if !(d.is_finite() && d > 0.0) {
-        return None;
-    }
-    match implication.unwrap_or(TNorm::Minimum) {
-        TNorm::Minimum => Some((d, 1.0)),
-        TNorm::AlgebraicProduct => Some((f64::INFINITY, d)),
-        _ => None,
-    }
-}
-
-/// The closed form itself: `clip(k)` (see [`clip`]) for each term `k` in `mask`; None
-/// where a clip is.
-fn clipped_centroid(
-    plan: &Plan,
-    table: SampleTable,
-    m: SampleMoments,
-    mask: u64,
-    clip: impl Fn(usize) -> Option<(f64, f64)>,
-) -> Option<f64> {
-    // In term order, not the entries' order: the numbers do not depend on which rule
-    // fired first.
+    // In term order: the numbers do not depend on which rule fired first.
     let (mut area, mut first) = (0.0, 0.0);
-    let mut bits = mask;
+    let mut bits = live;
     while bits != 0 {
         let k = bits.trailing_zeros() as usize;
         bits &= bits - 1;
+        let d = degrees[k];
+        if !(d.is_finite() && d > 0.0) {
+            return None;
+        }
         let t = &plan.sample_moment_terms[m.terms as usize + k];
         let rows = &plan.sample_moments[t.rows as usize..=(t.rows + t.len) as usize];
-        match clip(k)? {
-            (d, _) if d.is_finite() => {
-                let j = count_below(t, rows, &plan.sample_levels, d);
-                let r = rows[j];
-                area += r.sum + d * (t.len as usize - j) as f64;
-                first += r.moment + d * r.rest_x;
-            }
-            (_, d) => {
-                let r = rows[t.len as usize];
-                area += d * r.sum;
-                first += d * r.moment;
-            }
+        if PRODUCT {
+            let r = rows[t.len as usize];
+            area += d * r.sum;
+            first += d * r.moment;
+        } else {
+            let j = count_below(t, rows, &plan.sample_levels, d);
+            let r = rows[j];
+            area += r.sum + d * (t.len as usize - j) as f64;
+            first += r.moment + d * r.rest_x;
         }
     }
     let n = table.n as usize;
@@ -879,33 +820,32 @@ fn clipped_centroid(
     };
     let (mut over, mut over_x) = (0.0, 0.0);
     for o in &plan.sample_overlaps[m.overlaps.0 as usize..m.overlaps.1 as usize] {
-        let live = o.mask & mask;
-        if live.count_ones() < 2 {
+        let both = o.mask & live;
+        if both.count_ones() < 2 {
             continue;
         }
         let (p, q) = (o.first as usize, o.last as usize);
-        let k1 = live.trailing_zeros() as usize;
-        let rest = live & (live - 1);
+        let k1 = both.trailing_zeros() as usize;
+        let rest = both & (both - 1);
         if rest.count_ones() == 1 {
             // Two entries: the sum counts the smaller once too many.
             let k2 = rest.trailing_zeros() as usize;
-            let ((c1, s1), (c2, s2)) = (clip(k1)?, clip(k2)?);
+            let (d1, d2) = (degrees[k1], degrees[k2]);
             // Plain comparisons, which vectorize: no value here is NaN.
             let min = |a: f64, b: f64| if a < b { a } else { b };
             for ((&x, &y1), &y2) in xs[p..q].iter().zip(&row(k1)[p..q]).zip(&row(k2)[p..q]) {
-                let extra = min(min(y1 * s1, c1), min(y2 * s2, c2));
+                let extra = min(implied(y1, d1), implied(y2, d2));
                 over += extra;
                 over_x += x * extra;
             }
         } else {
             for (i, &x) in xs.iter().enumerate().take(q).skip(p) {
                 let (mut sum, mut max) = (0.0, 0.0f64);
-                let mut bits = live;
+                let mut bits = both;
                 while bits != 0 {
                     let k = bits.trailing_zeros() as usize;
                     bits &= bits - 1;
-                    let (c, s) = clip(k)?;
-                    let v = (row(k)[i] * s).min(c);
+                    let v = implied(row(k)[i], degrees[k]);
                     sum += v;
                     max = max.max(v);
                 }

@@ -60,9 +60,13 @@ pub struct Evaluator<'p> {
     activated: Vec<Vec<Activated>>,
     /// Per output: whether its entries are kept dense, as a degree per term. True for a
     /// merging output with at most 64 terms whose conclusions all come under one
-    /// implication (`implication`), and that no proposition reads.
+    /// implication (`implication`).
     dense: Vec<bool>,
     implication: Vec<Option<TNorm>>,
+    /// Per output: whether its centroid is computed in closed form (a dense output with
+    /// a tabulated centroid, see [`crate::plan::SampleMoments`]), and if so whether under
+    /// product implication.
+    closed: Vec<Option<bool>>,
     /// Per output: the terms that have an entry (bit `k`: the output's term `k`).
     live: Vec<u64>,
     /// Per global term of a dense output: its entry's degree, NaN for none (which
@@ -151,11 +155,6 @@ impl<'p> Evaluator<'p> {
                 }
             }
         }
-        for op in plan.ops.iter().chain(&plan.prelude) {
-            if let Op::OutputDegree { output, .. } = *op {
-                mixed[output as usize] = true;
-            }
-        }
         let dense: Vec<bool> = (0..plan.outputs.len())
             .map(|o| merge[o] && !mixed[o] && plan.outputs[o].var.terms.len() <= 64)
             .collect();
@@ -194,8 +193,26 @@ impl<'p> Evaluator<'p> {
                         .all(|c| matches!(c.target, Target::Output(o) if dense[o as usize]))
             })
             .collect();
+        let closed = plan
+            .outputs
+            .iter()
+            .enumerate()
+            .map(|(o, out)| {
+                let tabulated = out.samples.is_some_and(|t| t.moments.is_some());
+                let centroid = matches!(out.defuzzifier, Some(Defuzzifier::Centroid { .. }));
+                if !(dense[o] && tabulated && centroid) {
+                    return None;
+                }
+                match implication[o].flatten().unwrap_or(TNorm::Minimum) {
+                    TNorm::Minimum => Some(false),
+                    TNorm::AlgebraicProduct => Some(true),
+                    _ => None,
+                }
+            })
+            .collect();
         Evaluator {
             plan,
+            closed,
             fire,
             lean,
             dense,
@@ -249,11 +266,6 @@ impl<'p> Evaluator<'p> {
                     .iter()
                     .filter_map(|o| o.samples)
                     .map(|t| t.n as usize)
-                    .max()
-                    .unwrap_or(0),
-                plan.outputs
-                    .iter()
-                    .map(|o| o.var.terms.len())
                     .max()
                     .unwrap_or(0),
             ),
@@ -391,6 +403,17 @@ impl<'p> Evaluator<'p> {
         match *op {
             Op::Fuzzify { input, term, .. } => {
                 self.term_membership(term, self.inputs[input as usize])
+            }
+            Op::OutputDegree { output, term, .. } if self.dense[output as usize] => {
+                // One entry per term, if any.
+                let o = output as usize;
+                let first = self.plan.outputs[o].var.terms.start;
+                match self.plan.outputs[o].aggregation {
+                    Some(n) if self.live[o] & 1 << (term - first) != 0 => {
+                        terms::snorm(n, 0.0, self.term_degree[term as usize], self.tol)
+                    }
+                    _ => 0.0,
+                }
             }
             Op::OutputDegree { output, term, .. } => {
                 let agg = self.plan.outputs[output as usize].aggregation;
@@ -822,23 +845,19 @@ impl<'p> Evaluator<'p> {
     }
 
     fn defuzzify_with(&mut self, o: usize, d: Defuzzifier) -> f64 {
-        let out = &self.plan.outputs[o];
-        if let (Defuzzifier::Centroid { .. }, Some(t), Some(crate::model::SNorm::Maximum)) =
-            (d, out.samples, out.aggregation)
-        {
-            if let Some(m) = t.moments {
-                let terms = out.var.terms.clone();
-                let closed = if self.dense[o] {
-                    let degrees = &self.term_degree[terms.start as usize..terms.end as usize];
-                    let (live, implication) = (self.live[o], self.implication[o]);
-                    defuzz::dense_centroid(self.plan, degrees, live, implication, t, m)
-                } else {
-                    let (entries, scratch) = (&self.activated[o], &mut self.scratch);
-                    defuzz::closed_centroid(self.plan, entries, t, m, terms.start, scratch)
-                };
-                if let Some(v) = closed {
-                    return v;
-                }
+        if let Some(product) = self.closed[o] {
+            let out = &self.plan.outputs[o];
+            let (t, terms) = (out.samples.expect("tabulated"), out.var.terms.clone());
+            let m = t.moments.expect("closed form");
+            let degrees = &self.term_degree[terms.start as usize..terms.end as usize];
+            let live = self.live[o];
+            let closed = if product {
+                defuzz::closed_centroid::<true>(self.plan, t, m, degrees, live)
+            } else {
+                defuzz::closed_centroid::<false>(self.plan, t, m, degrees, live)
+            };
+            if let Some(v) = closed {
+                return v;
             }
         }
         if self.dense[o] {
