@@ -50,6 +50,8 @@ pub struct Evaluator<'p> {
     tol: Tol,
     exact: bool,
     inputs: Vec<f64>,
+    /// Whether some input locks its range (a plain copy of the inputs serves if not).
+    lock_inputs: bool,
     values: Vec<f64>,
     previous: Vec<f64>,
     slots: Vec<f64>,
@@ -222,6 +224,7 @@ impl<'p> Evaluator<'p> {
             tol: Tol::of(plan.profile),
             exact: !fuzzylite,
             inputs: vec![f64::NAN; plan.inputs.len()],
+            lock_inputs: plan.inputs.iter().any(|v| v.lock_range),
             values: vec![f64::NAN; plan.outputs.len()],
             previous: vec![f64::NAN; plan.outputs.len()],
             slots: vec![0.0; plan.slots as usize],
@@ -304,13 +307,18 @@ impl<'p> Evaluator<'p> {
     /// Evaluates one input vector (in the plan's input order, in each variable's unit);
     /// returns the output values.
     pub fn eval(&mut self, inputs: &[f64]) -> &[f64] {
-        for (i, v) in self.plan.inputs.iter().enumerate() {
-            let x = inputs.get(i).copied().unwrap_or(f64::NAN);
-            self.inputs[i] = if v.lock_range {
-                bound(x, v.lo, v.hi)
-            } else {
-                x
-            };
+        let n = self.inputs.len();
+        if !self.lock_inputs && inputs.len() >= n {
+            self.inputs.copy_from_slice(&inputs[..n]);
+        } else {
+            for (i, v) in self.plan.inputs.iter().enumerate() {
+                let x = inputs.get(i).copied().unwrap_or(f64::NAN);
+                self.inputs[i] = if v.lock_range {
+                    bound(x, v.lo, v.hi)
+                } else {
+                    x
+                };
+            }
         }
         self.clear_activated();
         self.strengths.fill(0.0);
@@ -340,9 +348,45 @@ impl<'p> Evaluator<'p> {
             }
         }
         for o in 0..self.plan.outputs.len() {
-            self.defuzzify(o);
+            if !self.closed_form(o) {
+                self.defuzzify(o);
+            }
         }
         &self.values
+    }
+
+    /// Output `o`'s value from its closed-form centroid, where it has one and it applies
+    /// (see [`Self::defuzzify`] for the rest); whether it did.
+    #[inline(always)]
+    fn closed_form(&mut self, o: usize) -> bool {
+        let (Some(product), live) = (self.closed[o], self.live[o]) else {
+            return false;
+        };
+        let out = &self.plan.outputs[o];
+        let (Some(t), true) = (out.samples, live != 0) else {
+            return false;
+        };
+        let m = t.moments.expect("a closed form");
+        let terms = out.var.terms.clone();
+        let degrees = &self.term_degree[terms.start as usize..terms.end as usize];
+        let v = if product {
+            defuzz::closed_centroid::<true>(self.plan, t, m, degrees, live)
+        } else {
+            defuzz::closed_centroid::<false>(self.plan, t, m, degrees, live)
+        };
+        let Some(v) = v else {
+            return false;
+        };
+        let value = self.values[o];
+        if value.is_finite() {
+            self.previous[o] = value;
+        }
+        self.values[o] = if out.var.lock_range {
+            bound(v, out.var.lo, out.var.hi)
+        } else {
+            v
+        };
+        true
     }
 
     /// Evaluates many rows (`inputs.len()` values each) in order on this one state,
@@ -504,6 +548,7 @@ impl<'p> Evaluator<'p> {
     }
 
     /// Adds a fired rule's conclusions; a degree below the trigger threshold adds none.
+    #[inline(never)]
     fn trigger(&mut self, r: usize, degree: f64) {
         if !self.tol.positive(degree) {
             return;
@@ -724,8 +769,16 @@ impl<'p> Evaluator<'p> {
 
     fn activate(&mut self, b: usize) {
         if self.kernel[b] {
-            return self.activate_kernel(b);
+            self.activate_kernel(b)
+        } else {
+            self.activate_rules(b)
         }
+    }
+
+    /// A block that is not a kernel: its rules one by one, as its activation method
+    /// says. Kept out of line, so that the kernel's code stays together.
+    #[inline(never)]
+    fn activate_rules(&mut self, b: usize) {
         let block = &self.plan.blocks[b];
         // Rules not evaluated keep degree 0: reset what the last evaluation set.
         if block.index.is_some() {
@@ -845,21 +898,6 @@ impl<'p> Evaluator<'p> {
     }
 
     fn defuzzify_with(&mut self, o: usize, d: Defuzzifier) -> f64 {
-        if let Some(product) = self.closed[o] {
-            let out = &self.plan.outputs[o];
-            let (t, terms) = (out.samples.expect("tabulated"), out.var.terms.clone());
-            let m = t.moments.expect("closed form");
-            let degrees = &self.term_degree[terms.start as usize..terms.end as usize];
-            let live = self.live[o];
-            let closed = if product {
-                defuzz::closed_centroid::<true>(self.plan, t, m, degrees, live)
-            } else {
-                defuzz::closed_centroid::<false>(self.plan, t, m, degrees, live)
-            };
-            if let Some(v) = closed {
-                return v;
-            }
-        }
         if self.dense[o] {
             // The defuzzifiers below read entries.
             let mut entries = std::mem::take(&mut self.activated[o]);
