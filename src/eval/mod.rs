@@ -60,6 +60,8 @@ pub struct Evaluator<'p> {
     /// Each output's conclusions so far, in trigger order (a dense output's only while
     /// it is defuzzified, where its defuzzifier reads entries).
     activated: Vec<Vec<Activated>>,
+    /// Whether some output's `activated` may hold entries.
+    filled: bool,
     /// Per output: whether its entries are kept dense, as a degree per term. True for a
     /// merging output with at most 64 terms whose conclusions all come under one
     /// implication (`implication`).
@@ -103,6 +105,9 @@ pub struct Evaluator<'p> {
     /// Per rule: whether it is simple and every conclusion goes to a dense output, so
     /// that a kernel block adds them as `fire` says.
     lean: Vec<bool>,
+    /// Per block: a kernel block under the minimum whose rules are all lean and in its
+    /// trie (see `activate_minimal`).
+    minimal: Vec<bool>,
     /// Per conclusion (as [`Plan::conclusions`]) to a dense output: its output, global
     /// term, and the term's bit in `live`.
     fire: Vec<Fire>,
@@ -183,7 +188,7 @@ impl<'p> Evaluator<'p> {
                 _ => Fire::default(),
             })
             .collect();
-        let lean = plan
+        let lean: Vec<bool> = plan
             .rules
             .iter()
             .enumerate()
@@ -212,8 +217,36 @@ impl<'p> Evaluator<'p> {
                 }
             })
             .collect();
+        let kernel: Vec<bool> = plan
+            .blocks
+            .iter()
+            .map(|b| {
+                b.index.is_some()
+                    && b.activation == Activation::General
+                    && b.conjunction.is_some()
+                    && plan.rules[b.rules.start as usize..b.rules.end as usize]
+                        .iter()
+                        .flat_map(|r| plan.conclusions_of(r))
+                        .all(|c| match c.target {
+                            Target::Output(o) => merge[o as usize],
+                            Target::Behaviour(_) => true,
+                        })
+            })
+            .collect();
+        let minimal = plan
+            .blocks
+            .iter()
+            .enumerate()
+            .map(|(b, block)| {
+                kernel[b]
+                    && block.conjunction == Some(TNorm::Minimum)
+                    && block.index.as_ref().is_some_and(|i| i.others.is_empty())
+                    && block.rules.clone().all(|r| lean[r as usize])
+            })
+            .collect();
         Evaluator {
             plan,
+            minimal,
             closed,
             fire,
             lean,
@@ -229,6 +262,7 @@ impl<'p> Evaluator<'p> {
             previous: vec![f64::NAN; plan.outputs.len()],
             slots: vec![0.0; plan.slots as usize],
             degrees: vec![0.0; plan.rules.len()],
+            filled: false,
             activated: per_output.iter().map(|n| Vec::with_capacity(*n)).collect(),
             strengths: vec![0.0; plan.behaviours.len()],
             heap: Vec::with_capacity(plan.rules.len()),
@@ -242,22 +276,7 @@ impl<'p> Evaluator<'p> {
                 .map(|b| Vec::with_capacity(if b.index.is_some() { b.rules.len() } else { 0 }))
                 .collect(),
             merge: merge.clone(),
-            kernel: plan
-                .blocks
-                .iter()
-                .map(|b| {
-                    b.index.is_some()
-                        && b.activation == Activation::General
-                        && b.conjunction.is_some()
-                        && plan.rules[b.rules.start as usize..b.rules.end as usize]
-                            .iter()
-                            .flat_map(|r| plan.conclusions_of(r))
-                            .all(|c| match c.target {
-                                Target::Output(o) => merge[o as usize],
-                                Target::Behaviour(_) => true,
-                            })
-                })
-                .collect(),
+            kernel,
             simple,
             entry_of: vec![NO_ENTRY; plan.terms.len()],
             kernel_walk: Vec::with_capacity(max_nodes),
@@ -289,11 +308,13 @@ impl<'p> Evaluator<'p> {
 
     /// Empties every output's entries, and the index of the merging ones.
     fn clear_activated(&mut self) {
-        for a in &mut self.activated {
-            for e in a.iter() {
-                self.entry_of[e.term as usize] = NO_ENTRY;
+        if std::mem::take(&mut self.filled) {
+            for a in &mut self.activated {
+                for e in a.iter() {
+                    self.entry_of[e.term as usize] = NO_ENTRY;
+                }
+                a.clear();
             }
-            a.clear();
         }
         for (o, live) in self.live.iter_mut().enumerate() {
             let first = self.plan.outputs[o].var.terms.start as usize;
@@ -321,7 +342,9 @@ impl<'p> Evaluator<'p> {
             }
         }
         self.clear_activated();
-        self.strengths.fill(0.0);
+        if !self.strengths.is_empty() {
+            self.strengths.fill(0.0);
+        }
         let plan = self.plan;
         terms::run_lanes(
             &plan.prelude_lanes,
@@ -343,7 +366,12 @@ impl<'p> Evaluator<'p> {
             self.slots[op.out() as usize] = v;
         }
         for b in 0..self.plan.blocks.len() {
-            if self.plan.blocks[b].enabled {
+            if !self.plan.blocks[b].enabled {
+                continue;
+            }
+            if self.minimal[b] {
+                self.activate_minimal(b);
+            } else {
                 self.activate(b);
             }
         }
@@ -573,6 +601,7 @@ impl<'p> Evaluator<'p> {
                     if self.merge[o as usize] {
                         self.add_merged(o as usize, c.term, implication, d);
                     } else {
+                        self.filled = true;
                         self.activated[o as usize].push(Activated {
                             term: c.term,
                             degree: d,
@@ -647,6 +676,7 @@ impl<'p> Evaluator<'p> {
         if at == NO_ENTRY {
             self.entry_of[term as usize] = entries.len() as u32;
         }
+        self.filled = true;
         entries.push(Activated {
             term,
             degree: d,
@@ -656,7 +686,7 @@ impl<'p> Evaluator<'p> {
 
     /// The rules ending at a kernel block's trie node, whose path folds to `run`.
     #[inline(always)]
-    fn kernel_rules(&mut self, b: usize, rules: &[u32], run: f64) {
+    fn kernel_rules<const LEAN: bool>(&mut self, b: usize, rules: &[u32], run: f64) {
         let plan = self.plan;
         let implication = plan.blocks[b].implication;
         for &r in rules {
@@ -664,7 +694,7 @@ impl<'p> Evaluator<'p> {
             let d = rule.weight * run;
             self.degrees[r as usize] = d;
             self.evaluated[b].push(r);
-            if self.lean[r as usize] {
+            if LEAN || self.lean[r as usize] {
                 if self.tol.positive(d) {
                     let fire =
                         &self.fire[rule.conclusions.start as usize..rule.conclusions.end as usize];
@@ -692,7 +722,7 @@ impl<'p> Evaluator<'p> {
     /// `and` its t-norm. Leaves are visited in place, so a trie of two levels never
     /// uses the stack.
     #[inline(always)]
-    fn kernel_walk(
+    fn kernel_walk<const LEAN: bool>(
         &mut self,
         b: usize,
         index: &'p RuleIndex,
@@ -704,9 +734,9 @@ impl<'p> Evaluator<'p> {
             if !open(v) {
                 continue;
             }
-            self.kernel_visit(b, index, n, v, and);
+            self.kernel_visit::<LEAN>(b, index, n, v, and);
             while let Some((n, run)) = self.kernel_walk.pop() {
-                self.kernel_visit(b, index, n, run, and);
+                self.kernel_visit::<LEAN>(b, index, n, run, and);
             }
         }
     }
@@ -714,7 +744,7 @@ impl<'p> Evaluator<'p> {
     /// A trie node whose path folds to `run`: its rules, its leaves' rules, and its
     /// other open children onto the stack.
     #[inline(always)]
-    fn kernel_visit(
+    fn kernel_visit<const LEAN: bool>(
         &mut self,
         b: usize,
         index: &'p RuleIndex,
@@ -724,7 +754,7 @@ impl<'p> Evaluator<'p> {
     ) {
         let node = &index.nodes[n as usize];
         if !node.rules.is_empty() {
-            self.kernel_rules(b, index.rules_of(node), run);
+            self.kernel_rules::<LEAN>(b, index.rules_of(node), run);
         }
         for c in node.children.clone() {
             let child = &index.nodes[c as usize];
@@ -732,7 +762,7 @@ impl<'p> Evaluator<'p> {
             if open(v) {
                 let next = and(run, v);
                 if child.children.is_empty() {
-                    self.kernel_rules(b, index.rules_of(child), next);
+                    self.kernel_rules::<LEAN>(b, index.rules_of(child), next);
                 } else {
                     self.kernel_walk.push((c, next));
                 }
@@ -756,15 +786,28 @@ impl<'p> Evaluator<'p> {
         // The t-norm chosen once, not per node.
         let tol = self.tol;
         match norm {
-            TNorm::Minimum => self.kernel_walk(b, index, terms::fmin),
-            TNorm::AlgebraicProduct => self.kernel_walk(b, index, |x, y| x * y),
-            n => self.kernel_walk(b, index, move |x, y| terms::tnorm(n, x, y, tol)),
+            TNorm::Minimum => self.kernel_walk::<false>(b, index, terms::fmin),
+            TNorm::AlgebraicProduct => self.kernel_walk::<false>(b, index, |x, y| x * y),
+            n => self.kernel_walk::<false>(b, index, move |x, y| terms::tnorm(n, x, y, tol)),
         }
         for &r in &index.others {
             let d = self.rule_degree(r as usize);
             self.evaluated[b].push(r);
             self.trigger(r as usize, d);
         }
+    }
+
+    /// A kernel block under the minimum whose rules are all lean and all in its trie:
+    /// the common case, its walk in line.
+    #[inline(always)]
+    fn activate_minimal(&mut self, b: usize) {
+        let index = self.plan.blocks[b].index.as_ref().expect("a kernel block");
+        for k in 0..self.evaluated[b].len() {
+            let r = self.evaluated[b][k];
+            self.degrees[r as usize] = 0.0;
+        }
+        self.evaluated[b].clear();
+        self.kernel_walk::<true>(b, index, terms::fmin);
     }
 
     fn activate(&mut self, b: usize) {
@@ -903,6 +946,7 @@ impl<'p> Evaluator<'p> {
             let mut entries = std::mem::take(&mut self.activated[o]);
             self.dense_entries(o, &mut entries);
             self.activated[o] = entries;
+            self.filled = true;
         }
         let (lo, hi) = (self.plan.outputs[o].var.lo, self.plan.outputs[o].var.hi);
         match d {
