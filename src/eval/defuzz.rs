@@ -551,43 +551,13 @@ impl FuzzySet<'_> {
             Some(TNorm::Minimum) | None => false,
             Some(_) => return None,
         };
-        let (first_v, last_v) = (*src.first()?, *src.last()?);
-        if !(d >= 0.0 && d.is_finite()) || src.iter().any(|v| v[1] < 0.0 || v[1].is_nan()) {
+        if src.is_empty()
+            || !(d >= 0.0 && d.is_finite())
+            || src.iter().any(|v| v[1] < 0.0 || v[1].is_nan())
+        {
             return None;
         }
-        let implied = |y: f64| if product { y * d } else { y.min(d) };
-        let (lo, hi) = (self.lo, self.hi);
-        let (mut area, mut first) = (0.0, 0.0);
-        let mut piece = |a: f64, b: f64, ya: f64, yb: f64| {
-            if b > a {
-                area += 0.5 * (b - a) * (ya + yb);
-                first += (b - a) / 6.0 * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb));
-            }
-        };
-        // Constant before the first vertex and after the last.
-        let y0 = implied(first_v[1]);
-        piece(lo, first_v[0].min(hi), y0, y0);
-        for w in src.windows(2) {
-            let (u, v) = (w[0], w[1]);
-            // Vertices and universe are finite here.
-            let (a, b) = (u[0].max(lo), v[0].min(hi));
-            if b <= a {
-                continue;
-            }
-            let at = |x: f64| u[1] + (v[1] - u[1]) * ((x - u[0]) / (v[0] - u[0]));
-            let (ya, yb) = (at(a), at(b));
-            if !product && (ya - d) * (yb - d) < 0.0 {
-                // The segment crosses the clipping degree: two pieces.
-                let x = a + (d - ya) * (b - a) / (yb - ya);
-                piece(a, x, implied(ya), d);
-                piece(x, b, d, implied(yb));
-            } else {
-                piece(a, b, implied(ya), implied(yb));
-            }
-        }
-        let yn = implied(last_v[1]);
-        piece(last_v[0].max(lo), hi, yn, yn);
-        Some((area, first))
+        Some(clipped_moments(src, d, product, self.lo, self.hi))
     }
 
     /// ∫ μ and ∫ x μ over the universe, exactly.
@@ -765,6 +735,89 @@ impl FuzzySet<'_> {
         }
         (k0 * h, k1 * h, g0 * h, g1 * h)
     }
+}
+
+/// ∫ and ∫ x over `[lo, hi]` of a term polyline `src` (finite, not below 0, constant
+/// beyond its ends) implied at degree `d`: `min(y, d)`, or `y · d` for `product`.
+pub fn clipped_moments(src: &[[f64; 2]], d: f64, product: bool, lo: f64, hi: f64) -> (f64, f64) {
+    let implied = |y: f64| if product { y * d } else { y.min(d) };
+    let (mut area, mut first) = (0.0, 0.0);
+    let mut piece = |a: f64, b: f64, ya: f64, yb: f64| {
+        if b > a {
+            area += 0.5 * (b - a) * (ya + yb);
+            first += (b - a) / 6.0 * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb));
+        }
+    };
+    // Constant before the first vertex and after the last.
+    let (first_v, last_v) = (src[0], src[src.len() - 1]);
+    let y0 = implied(first_v[1]);
+    piece(lo, first_v[0].min(hi), y0, y0);
+    for w in src.windows(2) {
+        let (u, v) = (w[0], w[1]);
+        // Vertices and universe are finite here.
+        let (a, b) = (u[0].max(lo), v[0].min(hi));
+        if b <= a {
+            continue;
+        }
+        let at = |x: f64| u[1] + (v[1] - u[1]) * ((x - u[0]) / (v[0] - u[0]));
+        let (ya, yb) = (at(a), at(b));
+        if !product && (ya - d) * (yb - d) < 0.0 {
+            // The segment crosses the clipping degree: two pieces.
+            let x = a + (d - ya) * (b - a) / (yb - ya);
+            piece(a, x, implied(ya), d);
+            piece(x, b, d, implied(yb));
+        } else {
+            piece(a, b, implied(ya), implied(yb));
+        }
+    }
+    let yn = implied(last_v[1]);
+    piece(last_v[0].max(lo), hi, yn, yn);
+    (area, first)
+}
+
+/// An exact centroid under maximum aggregation and minimum implication of one entry per
+/// term in `live` (bit `k`: the output's term `k`) of degree `degrees[k]`, from
+/// [`crate::plan::TermPairs`]. None where three entries may overlap, or a degree is not
+/// finite or not above 0.
+pub fn pair_centroid(
+    plan: &Plan,
+    first_term: u32,
+    pairs: crate::plan::TermPairs,
+    degrees: &[f64],
+    live: u64,
+    (lo, hi): (f64, f64),
+) -> Option<f64> {
+    let triples = &plan.term_triples[pairs.triples.0 as usize..pairs.triples.1 as usize];
+    // A triple within `live`: every bit outside `live` is outside it.
+    if triples.iter().any(|&t| live | !t == u64::MAX) {
+        return None;
+    }
+    let poly = |r: &std::ops::Range<u32>| &plan.polylines[r.start as usize..r.end as usize];
+    let (mut area, mut first) = (0.0, 0.0);
+    let mut bits = live;
+    while bits != 0 {
+        let k = bits.trailing_zeros() as usize;
+        bits &= bits - 1;
+        let d = degrees[k];
+        if !(d.is_finite() && d > 0.0) {
+            return None;
+        }
+        let term = &plan.terms[first_term as usize + k];
+        let (a, f) = clipped_moments(poly(term.polyline.as_ref()?), d, false, lo, hi);
+        area += a;
+        first += f;
+    }
+    for p in &plan.term_pairs[pairs.pairs.0 as usize..pairs.pairs.1 as usize] {
+        if p.mask & live != p.mask {
+            continue;
+        }
+        let (k1, k2) = (p.mask.trailing_zeros(), 63 - p.mask.leading_zeros());
+        let (d1, d2) = (degrees[k1 as usize], degrees[k2 as usize]);
+        let (a, f) = clipped_moments(poly(&p.polyline), d1.min(d2), false, lo, hi);
+        area -= a;
+        first -= f;
+    }
+    Some(first / area)
 }
 
 /// A tabulated centroid under maximum aggregation, from its terms' sorted sums (see

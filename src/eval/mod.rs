@@ -35,6 +35,14 @@ pub struct Activated {
     pub implication: Option<TNorm>,
 }
 
+/// How a dense output's centroid is computed in closed form: tabulated (under product
+/// implication or not), or exact from its terms' pairs.
+#[derive(Debug, Clone, Copy)]
+enum Closed {
+    Sampled(crate::plan::SampleTable, crate::plan::SampleMoments, bool),
+    Exact(crate::plan::TermPairs),
+}
+
 /// Where a lean rule's conclusion goes (see `Evaluator::fire`).
 #[derive(Debug, Clone, Copy, Default)]
 struct Fire {
@@ -70,7 +78,7 @@ pub struct Evaluator<'p> {
     /// Per output: whether its centroid is computed in closed form (a dense output with
     /// a tabulated centroid, see [`crate::plan::SampleMoments`]), and if so whether under
     /// product implication.
-    closed: Vec<Option<bool>>,
+    closed: Vec<Option<Closed>>,
     /// Per output: the terms that have an entry (bit `k`: the output's term `k`).
     live: Vec<u64>,
     /// Per global term of a dense output: its entry's degree, NaN for none (which
@@ -205,14 +213,19 @@ impl<'p> Evaluator<'p> {
             .iter()
             .enumerate()
             .map(|(o, out)| {
-                let tabulated = out.samples.is_some_and(|t| t.moments.is_some());
                 let centroid = matches!(out.defuzzifier, Some(Defuzzifier::Centroid { .. }));
-                if !(dense[o] && tabulated && centroid) {
+                if !(dense[o] && centroid) {
                     return None;
                 }
-                match implication[o].flatten().unwrap_or(TNorm::Minimum) {
-                    TNorm::Minimum => Some(false),
-                    TNorm::AlgebraicProduct => Some(true),
+                let moments = out.samples.and_then(|t| t.moments.map(|m| (t, m)));
+                match (
+                    implication[o].flatten().unwrap_or(TNorm::Minimum),
+                    moments,
+                    out.pairs,
+                ) {
+                    (TNorm::Minimum, Some((t, m)), _) => Some(Closed::Sampled(t, m, false)),
+                    (TNorm::AlgebraicProduct, Some((t, m)), _) => Some(Closed::Sampled(t, m, true)),
+                    (TNorm::Minimum, None, Some(p)) => Some(Closed::Exact(p)),
                     _ => None,
                 }
             })
@@ -375,6 +388,13 @@ impl<'p> Evaluator<'p> {
                 self.activate(b);
             }
         }
+        // The entries of dense outputs whose defuzzifier reads entries, made before any
+        // output is defuzzified.
+        for o in 0..self.plan.outputs.len() {
+            if self.dense[o] && self.closed[o].is_none() {
+                self.materialize(o);
+            }
+        }
         for o in 0..self.plan.outputs.len() {
             if !self.closed_form(o) {
                 self.defuzzify(o);
@@ -387,20 +407,26 @@ impl<'p> Evaluator<'p> {
     /// (see [`Self::defuzzify`] for the rest); whether it did.
     #[inline(always)]
     fn closed_form(&mut self, o: usize) -> bool {
-        let (Some(product), live) = (self.closed[o], self.live[o]) else {
+        let (Some(closed), live) = (self.closed[o], self.live[o]) else {
             return false;
         };
+        if live == 0 {
+            return false;
+        }
         let out = &self.plan.outputs[o];
-        let (Some(t), true) = (out.samples, live != 0) else {
-            return false;
-        };
-        let m = t.moments.expect("a closed form");
         let terms = out.var.terms.clone();
         let degrees = &self.term_degree[terms.start as usize..terms.end as usize];
-        let v = if product {
-            defuzz::closed_centroid::<true>(self.plan, t, m, degrees, live)
-        } else {
-            defuzz::closed_centroid::<false>(self.plan, t, m, degrees, live)
+        let v = match closed {
+            Closed::Sampled(t, m, true) => {
+                defuzz::closed_centroid::<true>(self.plan, t, m, degrees, live)
+            }
+            Closed::Sampled(t, m, false) => {
+                defuzz::closed_centroid::<false>(self.plan, t, m, degrees, live)
+            }
+            Closed::Exact(p) => {
+                let range = (out.var.lo, out.var.hi);
+                defuzz::pair_centroid(self.plan, terms.start, p, degrees, live, range)
+            }
         };
         let Some(v) = v else {
             return false;
@@ -453,6 +479,14 @@ impl<'p> Evaluator<'p> {
         } else {
             self.activated[o].clone()
         }
+    }
+
+    /// A dense output's entries, into its `activated`.
+    fn materialize(&mut self, o: usize) {
+        let mut entries = std::mem::take(&mut self.activated[o]);
+        self.dense_entries(o, &mut entries);
+        self.activated[o] = entries;
+        self.filled = true;
     }
 
     /// A dense output's entries, in term order, onto `out`.
@@ -941,12 +975,9 @@ impl<'p> Evaluator<'p> {
     }
 
     fn defuzzify_with(&mut self, o: usize, d: Defuzzifier) -> f64 {
-        if self.dense[o] {
-            // The defuzzifiers below read entries.
-            let mut entries = std::mem::take(&mut self.activated[o]);
-            self.dense_entries(o, &mut entries);
-            self.activated[o] = entries;
-            self.filled = true;
+        if self.dense[o] && self.activated[o].is_empty() {
+            // The defuzzifiers below read entries (a closed form that did not apply).
+            self.materialize(o);
         }
         let (lo, hi) = (self.plan.outputs[o].var.lo, self.plan.outputs[o].var.hi);
         match d {

@@ -55,6 +55,10 @@ pub struct Plan {
     /// the membership is constant beyond the first and last. A term's `polyline` range
     /// indexes here.
     pub polylines: Vec<[f64; 2]>,
+    /// Overlapping pairs of terms of exact centroids; see [`TermPairs`].
+    pub term_pairs: Vec<TermPair>,
+    /// Triples of terms that may overlap at one point, as masks; see [`TermPairs`].
+    pub term_triples: Vec<u64>,
     /// Memberships of inputs: computed once per evaluation, before any rule.
     pub prelude: Vec<Op>,
     /// The prelude's triangles, trapezoids and ramps with finite parameters, grouped by
@@ -101,6 +105,32 @@ pub struct PlanOutput {
     /// For a sampled centroid or maximum: every term's membership at every sample
     /// point, computed once, since neither depends on the inputs.
     pub samples: Option<SampleTable>,
+    /// For an exact centroid under maximum aggregation of piecewise-linear terms: the
+    /// overlaps of its terms (see [`TermPairs`]).
+    pub pairs: Option<TermPairs>,
+}
+
+/// The exact centroid of one entry per term, no three of them above 0 at one point:
+/// under maximum aggregation `max(a, b) = a + b - min(a, b)`, and under minimum
+/// implication `min(min(μ₁, d₁), min(μ₂, d₂)) = min(min(μ₁, μ₂), min(d₁, d₂))`, so its
+/// moments are the entries' clipped moments less those of each pair's minimum, clipped
+/// at the lower degree. `pairs` ranges over [`Plan::term_pairs`]: the pairs of terms
+/// whose minimum is above 0 somewhere. `triples` ranges over [`Plan::term_triples`]: the
+/// three terms of a triangle of such pairs, which may be above 0 at one point (the sum
+/// does not serve where all three are entries).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct TermPairs {
+    pub pairs: (u32, u32),
+    pub triples: (u32, u32),
+}
+
+/// Two terms of an output (bits of `mask`: the output's terms) and their minimum, a
+/// polyline in [`Plan::polylines`] with a term's conventions (constant beyond its ends;
+/// two vertices at one x for a jump).
+#[derive(Debug, Clone, Serialize)]
+pub struct TermPair {
+    pub mask: u64,
+    pub polyline: Range<u32>,
 }
 
 /// Memberships at the sample points `xᵢ = lo + (i + ½) dx`, in [`Plan::sample_values`]
@@ -380,6 +410,60 @@ pub struct IndexNode {
     pub rules: Range<u32>,
 }
 
+/// A polyline's value just left of `x` (`left`) or just right of it, with a term's
+/// conventions: constant beyond its ends, two vertices at one x for a jump.
+fn polyline_at(v: &[[f64; 2]], x: f64, left: bool) -> f64 {
+    let (first, last) = (v[0], v[v.len() - 1]);
+    if (left && x <= first[0]) || (!left && x < first[0]) {
+        return first[1];
+    }
+    if (left && x > last[0]) || (!left && x >= last[0]) {
+        return last[1];
+    }
+    // The segment (u, w) holding x: for the left limit the first vertex at or after x
+    // ends it, for the right one the last vertex at or before x starts it.
+    let j = if left {
+        v.iter().position(|p| p[0] >= x).expect("x is within")
+    } else {
+        v.iter().rposition(|p| p[0] <= x).expect("x is within") + 1
+    };
+    let (u, w) = (v[j - 1], v[j]);
+    if w[0] == x {
+        w[1]
+    } else if u[0] == x {
+        u[1]
+    } else {
+        u[1] + (w[1] - u[1]) * ((x - u[0]) / (w[0] - u[0]))
+    }
+}
+
+/// The polyline of `min(f, g)` for two term polylines: their vertices' x, and where
+/// they cross between.
+fn pair_minimum(f: &[[f64; 2]], g: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let mut xs: Vec<f64> = f.iter().chain(g).map(|p| p[0]).collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup();
+    let at = |x: f64, left: bool| (polyline_at(f, x, left), polyline_at(g, x, left));
+    let min = |(a, b): (f64, f64)| a.min(b);
+    let mut v = vec![[xs[0], min(at(xs[0], true))]];
+    for (i, &x) in xs.iter().enumerate() {
+        let right = at(x, false);
+        if min(right) != v[v.len() - 1][1] {
+            v.push([x, min(right)]);
+        }
+        if let Some(&y) = xs.get(i + 1) {
+            let end = at(y, true);
+            let (da, db) = (right.0 - right.1, end.0 - end.1);
+            if da * db < 0.0 {
+                let t = da / (da - db);
+                v.push([x + t * (y - x), right.0 + t * (end.0 - right.0)]);
+            }
+            v.push([y, min(end)]);
+        }
+    }
+    v
+}
+
 /// Whether a condition is a chain `((p1 and p2) and p3) …` with a proposition on the
 /// right of every `and`.
 fn left_deep(c: &Condition) -> bool {
@@ -408,6 +492,8 @@ impl Plan {
                 params: Vec::new(),
                 formulas: Vec::new(),
                 polylines: Vec::new(),
+                term_pairs: Vec::new(),
+                term_triples: Vec::new(),
                 sample_values: Vec::new(),
                 sample_supports: Vec::new(),
                 sample_moments: Vec::new(),
@@ -450,7 +536,10 @@ impl Plan {
                 lock_previous: o.lock_previous,
                 memory: o.memory,
                 samples: None,
+                pairs: None,
             });
+            let o = l.plan.outputs.len() - 1;
+            l.plan.outputs[o].pairs = l.term_pairs(o);
         }
         l.formulas(model);
         for o in 0..l.plan.outputs.len() {
@@ -638,6 +727,35 @@ impl Plan {
                 if end > self.sample_values.len() || !supports_ok || !moments_ok {
                     return Err(format!(
                         "output {}: its sample table is out of range",
+                        o.var.name
+                    ));
+                }
+            }
+            if let Some(p) = o.pairs {
+                // Two of the output's terms per pair, three per triple, every range in
+                // bounds, and every term a polyline.
+                let within = |m: u64, bits: u32| {
+                    m.count_ones() == bits
+                        && (o.var.terms.len() >= 64 || m >> o.var.terms.len() == 0)
+                };
+                let pairs = self.term_pairs.get(p.pairs.0 as usize..p.pairs.1 as usize);
+                let triples = self
+                    .term_triples
+                    .get(p.triples.0 as usize..p.triples.1 as usize);
+                let ok = pairs.is_some_and(|v| {
+                    v.iter().all(|q| {
+                        within(q.mask, 2)
+                            && q.polyline.start < q.polyline.end
+                            && q.polyline.end as usize <= self.polylines.len()
+                    })
+                }) && triples.is_some_and(|v| v.iter().all(|&m| within(m, 3)))
+                    && o.var
+                        .terms
+                        .clone()
+                        .all(|t| self.terms[t as usize].polyline.is_some());
+                if !ok {
+                    return Err(format!(
+                        "output {}: its term pairs are out of range",
                         o.var.name
                     ));
                 }
@@ -967,6 +1085,62 @@ impl Lowering<'_> {
         Some(SampleMoments {
             terms: first_term,
             overlaps: (first_overlap, plan.sample_overlaps.len() as u32),
+        })
+    }
+
+    /// The overlaps of output `o`'s terms, for an exact centroid under maximum
+    /// aggregation of at most 64 terms, all piecewise linear, none below 0.
+    fn term_pairs(&mut self, o: usize) -> Option<TermPairs> {
+        let plan = &mut self.plan;
+        let out = &plan.outputs[o];
+        let exact = out.defuzzifier == Some(Defuzzifier::Centroid { resolution: None });
+        if !(exact && out.aggregation == Some(SNorm::Maximum) && out.var.terms.len() <= 64) {
+            return None;
+        }
+        let mut lines = Vec::new();
+        for t in out.var.terms.clone() {
+            let r = plan.terms[t as usize].polyline.clone()?;
+            let v = plan.polylines[r.start as usize..r.end as usize].to_vec();
+            if v.iter().any(|p| !(p[1] >= 0.0 && p[1].is_finite())) {
+                return None;
+            }
+            lines.push(v);
+        }
+        let first_pair = plan.term_pairs.len() as u32;
+        for k1 in 0..lines.len() {
+            for k2 in k1 + 1..lines.len() {
+                let v = pair_minimum(&lines[k1], &lines[k2]);
+                if v.iter().all(|p| p[1] <= 0.0) {
+                    continue;
+                }
+                let start = plan.polylines.len() as u32;
+                plan.polylines.extend(v);
+                plan.term_pairs.push(TermPair {
+                    mask: 1 << k1 | 1 << k2,
+                    polyline: start..plan.polylines.len() as u32,
+                });
+            }
+        }
+        let pairs: Vec<u64> = plan.term_pairs[first_pair as usize..]
+            .iter()
+            .map(|p| p.mask)
+            .collect();
+        let mut triples = Vec::new();
+        for (i, &a) in pairs.iter().enumerate() {
+            for &b in &pairs[i + 1..] {
+                let m = a | b;
+                if m.count_ones() == 3 && pairs.contains(&(m & !(a & b))) {
+                    triples.push(m);
+                }
+            }
+        }
+        triples.sort_unstable();
+        triples.dedup();
+        let first_triple = plan.term_triples.len() as u32;
+        plan.term_triples.extend(triples);
+        Some(TermPairs {
+            pairs: (first_pair, plan.term_pairs.len() as u32),
+            triples: (first_triple, plan.term_triples.len() as u32),
         })
     }
 
