@@ -779,6 +779,7 @@ pub fn clipped_moments(src: &[[f64; 2]], d: f64, product: bool, lo: f64, hi: f64
 /// term in `live` (bit `k`: the output's term `k`) of degree `degrees[k]`, from
 /// [`crate::plan::TermPairs`]. None where three entries may overlap, or a degree is not
 /// finite or not above 0.
+#[inline(never)]
 pub fn pair_centroid(
     plan: &Plan,
     first_term: u32,

@@ -39,8 +39,8 @@ pub struct Activated {
 /// implication or not), or exact from its terms' pairs.
 #[derive(Debug, Clone, Copy)]
 enum Closed {
-    Sampled(crate::plan::SampleTable, crate::plan::SampleMoments, bool),
-    Exact(crate::plan::TermPairs),
+    Sampled { product: bool },
+    Exact,
 }
 
 /// Where a lean rule's conclusion goes (see `Evaluator::fire`).
@@ -79,6 +79,8 @@ pub struct Evaluator<'p> {
     /// a tabulated centroid, see [`crate::plan::SampleMoments`]), and if so whether under
     /// product implication.
     closed: Vec<Option<Closed>>,
+    /// The dense outputs without a closed form, whose defuzzifiers read entries.
+    listed: Vec<u32>,
     /// Per output: the terms that have an entry (bit `k`: the output's term `k`).
     live: Vec<u64>,
     /// Per global term of a dense output: its entry's degree, NaN for none (which
@@ -208,7 +210,7 @@ impl<'p> Evaluator<'p> {
                         .all(|c| matches!(c.target, Target::Output(o) if dense[o as usize]))
             })
             .collect();
-        let closed = plan
+        let closed: Vec<Option<Closed>> = plan
             .outputs
             .iter()
             .enumerate()
@@ -217,15 +219,14 @@ impl<'p> Evaluator<'p> {
                 if !(dense[o] && centroid) {
                     return None;
                 }
-                let moments = out.samples.and_then(|t| t.moments.map(|m| (t, m)));
+                let tabulated = out.samples.is_some_and(|t| t.moments.is_some());
                 match (
                     implication[o].flatten().unwrap_or(TNorm::Minimum),
-                    moments,
-                    out.pairs,
+                    tabulated,
                 ) {
-                    (TNorm::Minimum, Some((t, m)), _) => Some(Closed::Sampled(t, m, false)),
-                    (TNorm::AlgebraicProduct, Some((t, m)), _) => Some(Closed::Sampled(t, m, true)),
-                    (TNorm::Minimum, None, Some(p)) => Some(Closed::Exact(p)),
+                    (TNorm::Minimum, true) => Some(Closed::Sampled { product: false }),
+                    (TNorm::AlgebraicProduct, true) => Some(Closed::Sampled { product: true }),
+                    (TNorm::Minimum, false) if out.pairs.is_some() => Some(Closed::Exact),
                     _ => None,
                 }
             })
@@ -257,8 +258,12 @@ impl<'p> Evaluator<'p> {
                     && block.rules.clone().all(|r| lean[r as usize])
             })
             .collect();
+        let listed = (0..plan.outputs.len() as u32)
+            .filter(|&o| dense[o as usize] && closed[o as usize].is_none())
+            .collect();
         Evaluator {
             plan,
+            listed,
             minimal,
             closed,
             fire,
@@ -390,10 +395,8 @@ impl<'p> Evaluator<'p> {
         }
         // The entries of dense outputs whose defuzzifier reads entries, made before any
         // output is defuzzified.
-        for o in 0..self.plan.outputs.len() {
-            if self.dense[o] && self.closed[o].is_none() {
-                self.materialize(o);
-            }
+        for k in 0..self.listed.len() {
+            self.materialize(self.listed[k] as usize);
         }
         for o in 0..self.plan.outputs.len() {
             if !self.closed_form(o) {
@@ -416,17 +419,20 @@ impl<'p> Evaluator<'p> {
         let out = &self.plan.outputs[o];
         let terms = out.var.terms.clone();
         let degrees = &self.term_degree[terms.start as usize..terms.end as usize];
-        let v = match closed {
-            Closed::Sampled(t, m, true) => {
-                defuzz::closed_centroid::<true>(self.plan, t, m, degrees, live)
+        let v = match (closed, out.samples, out.pairs) {
+            (Closed::Sampled { product }, Some(t), _) => {
+                let m = t.moments.expect("a closed form");
+                if product {
+                    defuzz::closed_centroid::<true>(self.plan, t, m, degrees, live)
+                } else {
+                    defuzz::closed_centroid::<false>(self.plan, t, m, degrees, live)
+                }
             }
-            Closed::Sampled(t, m, false) => {
-                defuzz::closed_centroid::<false>(self.plan, t, m, degrees, live)
-            }
-            Closed::Exact(p) => {
+            (Closed::Exact, _, Some(p)) => {
                 let range = (out.var.lo, out.var.hi);
                 defuzz::pair_centroid(self.plan, terms.start, p, degrees, live, range)
             }
+            _ => None,
         };
         let Some(v) = v else {
             return false;
