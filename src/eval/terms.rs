@@ -654,6 +654,65 @@ mod tests {
 
     const F: Tol = Tol(1e-6);
 
+    /// The branchless forms are fuzzylite's: `positive` is `gt(x, 0)` under both
+    /// tolerances, and `fmin`/`fmax` ignore a NaN on either side.
+    #[test]
+    fn branchless_comparisons_are_the_plain_ones() {
+        let values = [
+            f64::NAN,
+            f64::NEG_INFINITY,
+            -1.0,
+            -1e-7,
+            -0.0,
+            0.0,
+            5e-324,
+            1e-7,
+            1e-6,
+            1.0000001e-6,
+            0.5,
+            1.0,
+            f64::INFINITY,
+        ];
+        for t in [F, Tol(0.0)] {
+            for &x in &values {
+                assert_eq!(t.positive(x), t.gt(x, 0.0), "{x} under {}", t.0);
+            }
+        }
+        let (reference_min, reference_max) = (
+            |a: f64, b: f64| {
+                if a.is_nan() {
+                    b
+                } else if b.is_nan() || a < b {
+                    a
+                } else {
+                    b
+                }
+            },
+            |a: f64, b: f64| {
+                if a.is_nan() {
+                    b
+                } else if b.is_nan() || a > b {
+                    a
+                } else {
+                    b
+                }
+            },
+        );
+        for &a in &values {
+            for &b in &values {
+                for (got, want) in [
+                    (fmin(a, b), reference_min(a, b)),
+                    (fmax(a, b), reference_max(a, b)),
+                ] {
+                    assert!(
+                        got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                        "{a} {b}"
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn triangle_matches_fuzzylite_at_its_edges() {
         let p = [0.0, 0.5, 1.0];
