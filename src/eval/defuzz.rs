@@ -795,14 +795,8 @@ pub fn pair_centroid(
     }
     let poly = |r: &std::ops::Range<u32>| &plan.polylines[r.start as usize..r.end as usize];
     let (mut area, mut first) = (0.0, 0.0);
-    let mut bits = live;
-    while bits != 0 {
-        let k = bits.trailing_zeros() as usize;
-        bits &= bits - 1;
-        let d = degrees[k];
-        if !(d.is_finite() && d > 0.0) {
-            return None;
-        }
+    for entry in live_entries(degrees, live) {
+        let (k, d) = entry?;
         let term = &plan.terms[first_term as usize + k];
         let (a, f) = clipped_moments(poly(term.polyline.as_ref()?), d, false, lo, hi);
         area += a;
@@ -819,6 +813,19 @@ pub fn pair_centroid(
         first -= f;
     }
     Some(first / area)
+}
+
+/// The entries of `live` (bit `k`: the output's term `k`) with their degrees, in term
+/// order; None for a degree not finite or not above 0, where no closed form applies.
+#[inline(always)]
+fn live_entries(degrees: &[f64], live: u64) -> impl Iterator<Item = Option<(usize, f64)>> + '_ {
+    let mut bits = live;
+    std::iter::from_fn(move || {
+        let k = (bits != 0).then(|| bits.trailing_zeros() as usize)?;
+        bits &= bits - 1;
+        let d = degrees[k];
+        Some((d.is_finite() && d > 0.0).then_some((k, d)))
+    })
 }
 
 /// A tabulated centroid under maximum aggregation, from its terms' sorted sums (see
@@ -845,14 +852,8 @@ pub fn closed_centroid<const PRODUCT: bool>(
     };
     // In term order: the numbers do not depend on which rule fired first.
     let (mut area, mut first) = (0.0, 0.0);
-    let mut bits = live;
-    while bits != 0 {
-        let k = bits.trailing_zeros() as usize;
-        bits &= bits - 1;
-        let d = degrees[k];
-        if !(d.is_finite() && d > 0.0) {
-            return None;
-        }
+    for entry in live_entries(degrees, live) {
+        let (k, d) = entry?;
         let t = &plan.sample_moment_terms[m.terms as usize + k];
         let rows = &plan.sample_moments[t.rows as usize..=(t.rows + t.len) as usize];
         if PRODUCT {
