@@ -65,8 +65,8 @@ pub struct Evaluator<'p> {
     slots: Vec<f64>,
     /// Each rule's activation degree in this evaluation.
     degrees: Vec<f64>,
-    /// Each output's conclusions so far, in trigger order (a dense output's only while
-    /// it is defuzzified, where its defuzzifier reads entries).
+    /// Each output's conclusions so far, in trigger order (a dense output's only where
+    /// its defuzzifier reads entries, made after the blocks ran).
     activated: Vec<Vec<Activated>>,
     /// Whether some output's `activated` may hold entries.
     filled: bool,
@@ -75,9 +75,9 @@ pub struct Evaluator<'p> {
     /// implication (`implication`).
     dense: Vec<bool>,
     implication: Vec<Option<TNorm>>,
-    /// Per output: whether its centroid is computed in closed form (a dense output with
-    /// a tabulated centroid, see [`crate::plan::SampleMoments`]), and if so whether under
-    /// product implication.
+    /// Per output: how its centroid is computed in closed form, for a dense output with a
+    /// tabulated centroid ([`crate::plan::SampleMoments`]) or an exact one from its
+    /// terms' pairs ([`crate::plan::TermPairs`]).
     closed: Vec<Option<Closed>>,
     /// The dense outputs without a closed form, whose defuzzifiers read entries.
     listed: Vec<u32>,
@@ -158,8 +158,8 @@ impl<'p> Evaluator<'p> {
                     && o.defuzzifier.is_some_and(|d| d.is_integral())
             })
             .collect();
-        // The implication each output's conclusions come under, if one; whether some
-        // proposition reads its entries.
+        // The implication each output's conclusions come under, and whether they come
+        // under more than one.
         let mut implication: Vec<Option<Option<TNorm>>> = vec![None; plan.outputs.len()];
         let mut mixed = vec![false; plan.outputs.len()];
         for r in &plan.rules {
