@@ -783,7 +783,7 @@ pub fn clipped_moments(src: &[[f64; 2]], d: f64, product: bool, lo: f64, hi: f64
 pub fn pair_centroid(
     plan: &Plan,
     first_term: u32,
-    pairs: crate::plan::TermPairs,
+    pairs: &crate::plan::TermPairs,
     degrees: &[f64],
     live: u64,
     (lo, hi): (f64, f64),
@@ -835,8 +835,8 @@ fn live_entries(degrees: &[f64], live: u64) -> impl Iterator<Item = Option<(usiz
 /// where a degree is not finite or not above 0.
 pub fn closed_centroid<const PRODUCT: bool>(
     plan: &Plan,
-    table: SampleTable,
-    m: SampleMoments,
+    table: &SampleTable,
+    m: &SampleMoments,
     degrees: &[f64],
     live: u64,
 ) -> Option<f64> {

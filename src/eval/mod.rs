@@ -419,20 +419,21 @@ impl<'p> Evaluator<'p> {
         let out = &self.plan.outputs[o];
         let terms = out.var.terms.clone();
         let degrees = &self.term_degree[terms.start as usize..terms.end as usize];
-        let v = match (closed, out.samples, out.pairs) {
-            (Closed::Sampled { product }, Some(t), _) => {
-                let m = t.moments.expect("a closed form");
+        let v = match closed {
+            Closed::Sampled { product } => {
+                let t = out.samples.as_ref().expect("a sample table");
+                let m = t.moments.as_ref().expect("a closed form");
                 if product {
                     defuzz::closed_centroid::<true>(self.plan, t, m, degrees, live)
                 } else {
                     defuzz::closed_centroid::<false>(self.plan, t, m, degrees, live)
                 }
             }
-            (Closed::Exact, _, Some(p)) => {
+            Closed::Exact => {
+                let p = out.pairs.as_ref().expect("term pairs");
                 let range = (out.var.lo, out.var.hi);
                 defuzz::pair_centroid(self.plan, terms.start, p, degrees, live, range)
             }
-            _ => None,
         };
         let Some(v) = v else {
             return false;
