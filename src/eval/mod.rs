@@ -293,7 +293,7 @@ impl<'p> Evaluator<'p> {
                 .iter()
                 .map(|b| Vec::with_capacity(if b.index.is_some() { b.rules.len() } else { 0 }))
                 .collect(),
-            merge: merge.clone(),
+            merge,
             kernel,
             simple,
             entry_of: vec![NO_ENTRY; plan.terms.len()],
@@ -438,16 +438,30 @@ impl<'p> Evaluator<'p> {
         let Some(v) = v else {
             return false;
         };
+        self.store(o, Some(v));
+        true
+    }
+
+    /// Output `o`'s new value, from its defuzzified `result`: none gives the previous
+    /// finite value under `lock previous`, else the default; the range locks it. The
+    /// value it replaces is kept as the previous one when finite.
+    #[inline(always)]
+    fn store(&mut self, o: usize, result: Option<f64>) {
+        let out = &self.plan.outputs[o];
         let value = self.values[o];
         if value.is_finite() {
             self.previous[o] = value;
         }
-        self.values[o] = if out.var.lock_range {
-            bound(v, out.var.lo, out.var.hi)
-        } else {
-            v
+        let result = match result {
+            Some(v) => v,
+            None if out.lock_previous && !self.previous[o].is_nan() => self.previous[o],
+            None => out.default,
         };
-        true
+        self.values[o] = if out.var.lock_range {
+            bound(result, out.var.lo, out.var.hi)
+        } else {
+            result
+        };
     }
 
     /// Evaluates many rows (`inputs.len()` values each) in order on this one state,
@@ -819,11 +833,7 @@ impl<'p> Evaluator<'p> {
         let block = &plan.blocks[b];
         let index = block.index.as_ref().expect("a kernel block is indexed");
         let norm = block.conjunction.expect("a kernel block has a conjunction");
-        for k in 0..self.evaluated[b].len() {
-            let r = self.evaluated[b][k];
-            self.degrees[r as usize] = 0.0;
-        }
-        self.evaluated[b].clear();
+        self.forget_degrees(b);
         // The t-norm chosen once, not per node.
         let tol = self.tol;
         match norm {
@@ -838,16 +848,23 @@ impl<'p> Evaluator<'p> {
         }
     }
 
-    /// A kernel block under the minimum whose rules are all lean and all in its trie:
-    /// the common case, its walk in line.
+    /// Sets to 0 the degrees the last walk of kernel block `b` set (rules it does not
+    /// reach keep 0).
     #[inline(always)]
-    fn activate_minimal(&mut self, b: usize) {
-        let index = self.plan.blocks[b].index.as_ref().expect("a kernel block");
+    fn forget_degrees(&mut self, b: usize) {
         for k in 0..self.evaluated[b].len() {
             let r = self.evaluated[b][k];
             self.degrees[r as usize] = 0.0;
         }
         self.evaluated[b].clear();
+    }
+
+    /// A kernel block under the minimum whose rules are all lean and all in its trie:
+    /// the common case, its walk in line.
+    #[inline(always)]
+    fn activate_minimal(&mut self, b: usize) {
+        let index = self.plan.blocks[b].index.as_ref().expect("a kernel block");
+        self.forget_degrees(b);
         self.kernel_walk::<true>(b, index, terms::fmin);
     }
 
@@ -960,25 +977,12 @@ impl<'p> Evaluator<'p> {
         if !out.var.enabled {
             return;
         }
-        let value = self.values[o];
-        if value.is_finite() {
-            self.previous[o] = value;
-        }
         let result = if self.live[o] == 0 && self.activated[o].is_empty() {
             None
         } else {
             out.defuzzifier.map(|d| self.defuzzify_with(o, d))
         };
-        let result = match result {
-            Some(v) => v,
-            None if out.lock_previous && !self.previous[o].is_nan() => self.previous[o],
-            None => out.default,
-        };
-        self.values[o] = if out.var.lock_range {
-            bound(result, out.var.lo, out.var.hi)
-        } else {
-            result
-        };
+        self.store(o, result);
     }
 
     fn defuzzify_with(&mut self, o: usize, d: Defuzzifier) -> f64 {
