@@ -179,16 +179,10 @@ fn plot_writes_svg_figures() {
         ])),
         2
     );
-    let same = fzc(&[
-        "plot",
-        "rules/goal.fz",
-        "--surface",
-        s,
-        "--x",
-        "distance",
-        "--y",
-        "distance",
-    ]);
+    // The surface command with both axes on one input.
+    let mut both = cmd;
+    both[7] = "distance";
+    let same = fzc(&both);
     assert_eq!(code(&same), 2);
     assert!(
         stderr(&same).contains("both `distance`"),
