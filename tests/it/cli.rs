@@ -261,22 +261,23 @@ fn bench_reads_data_as_eval_does() {
         .unwrap_or("")
         .to_string();
     assert!(last.starts_with("ns per evaluation: "), "{last}");
-    let missing = data("missing.fld", b"theta_error\n0\n");
-    let o = bench(&missing);
-    assert_eq!(code(&o), 2);
-    assert!(
-        stderr(&o).contains("no column for input `distance`"),
-        "{}",
-        stderr(&o)
-    );
-    let bad = data("bad.fld", b"0 1\n\xff 2\n");
-    let o = bench(&bad);
-    assert_eq!(code(&o), 2);
-    assert!(
-        stderr(&o).contains("bad.fld:2:1: error: the file is not valid UTF-8"),
-        "{}",
-        stderr(&o)
-    );
+    let refused: [(&str, &[u8], &str); 2] = [
+        (
+            "missing.fld",
+            b"theta_error\n0\n",
+            "no column for input `distance`",
+        ),
+        (
+            "bad.fld",
+            b"0 1\n\xff 2\n",
+            "bad.fld:2:1: error: the file is not valid UTF-8",
+        ),
+    ];
+    for (name, text, message) in refused {
+        let o = bench(&data(name, text));
+        assert_eq!(code(&o), 2, "{name}");
+        assert!(stderr(&o).contains(message), "{name}: {}", stderr(&o));
+    }
     for cmd in ["bench", "eval"] {
         let o = fzc_stdin(&[cmd, "-", "--data", "-"], b"");
         assert_eq!(code(&o), 2, "{cmd}");
