@@ -863,7 +863,7 @@ pub fn closed_centroid<const PRODUCT: bool>(
         } else {
             let j = count_below(t, rows, &plan.sample_levels, d);
             let r = rows[j];
-            area += r.sum + d * (t.len as usize - j) as f64;
+            area += r.sum + d * f64::from(t.len - j as u32);
             first += r.moment + d * r.rest_x;
         }
     }

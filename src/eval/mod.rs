@@ -12,7 +12,7 @@ mod defuzz;
 pub mod terms;
 
 use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm};
-use crate::plan::{FormulaOp, Op, Plan, RuleIndex, Target};
+use crate::plan::{FormulaOp, Op, Plan, PlanRule, RuleIndex, Target};
 use terms::Tol;
 
 /// fuzzylite's tolerance for comparisons, used under the `fuzzylite6` profile.
@@ -106,6 +106,8 @@ pub struct Evaluator<'p> {
     kernel: Vec<bool>,
     /// The trie walk of a kernel block: node and the t-norm of its path so far.
     kernel_walk: Vec<(u32, f64)>,
+    /// The rules the walk reached, with their paths' t-norms.
+    reached: Vec<(u32, f64)>,
     /// Per term of a merging output (global term index): the index of its entry in its
     /// output's `activated`, or `NO_ENTRY`.
     entry_of: Vec<u32>,
@@ -298,6 +300,9 @@ impl<'p> Evaluator<'p> {
             simple,
             entry_of: vec![NO_ENTRY; plan.terms.len()],
             kernel_walk: Vec::with_capacity(max_nodes),
+            reached: Vec::with_capacity(
+                plan.blocks.iter().map(|b| b.rules.len()).max().unwrap_or(0),
+            ),
             stack: Vec::with_capacity(max_formula),
             scratch: defuzz::Scratch::new(
                 max_entries,
@@ -484,9 +489,27 @@ impl<'p> Evaluator<'p> {
         &self.strengths
     }
 
-    /// Each rule's activation degree in the last evaluation.
-    pub fn degrees(&self) -> &[f64] {
-        &self.degrees
+    /// Each rule's activation degree in the last evaluation (a rule no membership
+    /// let fire has 0).
+    pub fn degrees(&self) -> Vec<f64> {
+        let mut degrees = self.degrees.clone();
+        // A minimal block keeps none: its trie walked again over the last memberships.
+        let mut stack = Vec::new();
+        for (b, block) in self.plan.blocks.iter().enumerate() {
+            let Some(index) = block
+                .index
+                .as_ref()
+                .filter(|_| self.minimal[b] && block.enabled)
+            else {
+                continue;
+            };
+            trie_walk(index, &self.slots, terms::fmin, &mut stack, |rules, run| {
+                for &r in rules {
+                    degrees[r as usize] = self.plan.rules[r as usize].weight * run;
+                }
+            });
+        }
+        degrees
     }
 
     /// The conclusions added to output `o` in the last evaluation: in trigger order, or
@@ -739,88 +762,39 @@ impl<'p> Evaluator<'p> {
         });
     }
 
-    /// The rules ending at a kernel block's trie node, whose path folds to `run`.
+    /// A rule of a kernel block the walk reached, whose path folds to `run`.
     #[inline(always)]
-    fn kernel_rules<const LEAN: bool>(&mut self, b: usize, rules: &[u32], run: f64) {
+    fn kernel_rule(&mut self, b: usize, r: u32, run: f64) {
         let plan = self.plan;
-        let implication = plan.blocks[b].implication;
-        for &r in rules {
-            let rule = &plan.rules[r as usize];
-            let d = rule.weight * run;
-            self.degrees[r as usize] = d;
-            self.evaluated[b].push(r);
-            if LEAN || self.lean[r as usize] {
-                if self.tol.positive(d) {
-                    let fire =
-                        &self.fire[rule.conclusions.start as usize..rule.conclusions.end as usize];
-                    for f in fire {
-                        let t = &mut self.term_degree[f.term as usize];
-                        *t = terms::fmax(*t, d);
-                        self.live[f.output as usize] |= f.bit;
+        let rule = &plan.rules[r as usize];
+        let d = rule.weight * run;
+        self.degrees[r as usize] = d;
+        self.evaluated[b].push(r);
+        if self.lean[r as usize] {
+            self.fire_lean(rule, d);
+        } else if self.simple[r as usize] {
+            if self.tol.positive(d) {
+                let implication = plan.blocks[b].implication;
+                for c in plan.conclusions_of(rule) {
+                    if let Target::Output(o) = c.target {
+                        self.add_merged(o as usize, c.term, implication, d);
                     }
                 }
-            } else if self.simple[r as usize] {
-                if self.tol.positive(d) {
-                    for c in plan.conclusions_of(rule) {
-                        if let Target::Output(o) = c.target {
-                            self.add_merged(o as usize, c.term, implication, d);
-                        }
-                    }
-                }
-            } else {
-                self.trigger(r as usize, d);
             }
+        } else {
+            self.trigger(r as usize, d);
         }
     }
 
-    /// The walk of a kernel block's trie, depth first from each open root in turn, with
-    /// `and` its t-norm. Leaves are visited in place, so a trie of two levels never
-    /// uses the stack.
+    /// A lean rule of degree `d`: its terms' degrees, as `fire` lists them.
     #[inline(always)]
-    fn kernel_walk<const LEAN: bool>(
-        &mut self,
-        b: usize,
-        index: &'p RuleIndex,
-        and: impl Fn(f64, f64) -> f64 + Copy,
-    ) {
-        self.kernel_walk.clear();
-        for n in index.roots.clone() {
-            let v = self.slots[index.nodes[n as usize].slot as usize];
-            if !open(v) {
-                continue;
-            }
-            self.kernel_visit::<LEAN>(b, index, n, v, and);
-            while let Some((n, run)) = self.kernel_walk.pop() {
-                self.kernel_visit::<LEAN>(b, index, n, run, and);
-            }
-        }
-    }
-
-    /// A trie node whose path folds to `run`: its rules, its leaves' rules, and its
-    /// other open children onto the stack.
-    #[inline(always)]
-    fn kernel_visit<const LEAN: bool>(
-        &mut self,
-        b: usize,
-        index: &'p RuleIndex,
-        n: u32,
-        run: f64,
-        and: impl Fn(f64, f64) -> f64,
-    ) {
-        let node = &index.nodes[n as usize];
-        if !node.rules.is_empty() {
-            self.kernel_rules::<LEAN>(b, index.rules_of(node), run);
-        }
-        for c in node.children.clone() {
-            let child = &index.nodes[c as usize];
-            let v = self.slots[child.slot as usize];
-            if open(v) {
-                let next = and(run, v);
-                if child.children.is_empty() {
-                    self.kernel_rules::<LEAN>(b, index.rules_of(child), next);
-                } else {
-                    self.kernel_walk.push((c, next));
-                }
+    fn fire_lean(&mut self, rule: &PlanRule, d: f64) {
+        if self.tol.positive(d) {
+            let fire = &self.fire[rule.conclusions.start as usize..rule.conclusions.end as usize];
+            for f in fire {
+                let t = &mut self.term_degree[f.term as usize];
+                *t = terms::fmax(*t, d);
+                self.live[f.output as usize] |= f.bit;
             }
         }
     }
@@ -836,10 +810,23 @@ impl<'p> Evaluator<'p> {
         self.forget_degrees(b);
         // The t-norm chosen once, not per node.
         let tol = self.tol;
+        let (slots, stack, reached) = (&self.slots, &mut self.kernel_walk, &mut self.reached);
+        reached.clear();
+        let visit = |rules: &[u32], run: f64| reached.extend(rules.iter().map(|&r| (r, run)));
         match norm {
-            TNorm::Minimum => self.kernel_walk::<false>(b, index, terms::fmin),
-            TNorm::AlgebraicProduct => self.kernel_walk::<false>(b, index, |x, y| x * y),
-            n => self.kernel_walk::<false>(b, index, move |x, y| terms::tnorm(n, x, y, tol)),
+            TNorm::Minimum => trie_walk(index, slots, terms::fmin, stack, visit),
+            TNorm::AlgebraicProduct => trie_walk(index, slots, |x, y| x * y, stack, visit),
+            n => trie_walk(
+                index,
+                slots,
+                |x, y| terms::tnorm(n, x, y, tol),
+                stack,
+                visit,
+            ),
+        }
+        for k in 0..self.reached.len() {
+            let (r, run) = self.reached[k];
+            self.kernel_rule(b, r, run);
         }
         for &r in &index.others {
             let d = self.rule_degree(r as usize);
@@ -860,12 +847,34 @@ impl<'p> Evaluator<'p> {
     }
 
     /// A kernel block under the minimum whose rules are all lean and all in its trie:
-    /// the common case, its walk in line.
+    /// the common case, its walk in line. Its rules' degrees are not kept:
+    /// [`Self::degrees`] walks the trie again when asked.
     #[inline(always)]
     fn activate_minimal(&mut self, b: usize) {
-        let index = self.plan.blocks[b].index.as_ref().expect("a kernel block");
-        self.forget_degrees(b);
-        self.kernel_walk::<true>(b, index, terms::fmin);
+        let Evaluator {
+            plan,
+            slots,
+            kernel_walk,
+            fire,
+            term_degree,
+            live,
+            tol,
+            ..
+        } = self;
+        let index = plan.blocks[b].index.as_ref().expect("a kernel block");
+        trie_walk(index, slots, terms::fmin, kernel_walk, |rules, run| {
+            for &r in rules {
+                let rule = &plan.rules[r as usize];
+                let d = rule.weight * run;
+                if tol.positive(d) {
+                    for f in &fire[rule.conclusions.start as usize..rule.conclusions.end as usize] {
+                        let t = &mut term_degree[f.term as usize];
+                        *t = terms::fmax(*t, d);
+                        live[f.output as usize] |= f.bit;
+                    }
+                }
+            }
+        });
     }
 
     fn activate(&mut self, b: usize) {
@@ -1036,6 +1045,45 @@ impl<'p> Evaluator<'p> {
                         set.tabulated(d, table, first, &mut self.scratch)
                     }
                     None => set.defuzzify(d, &mut self.scratch),
+                }
+            }
+        }
+    }
+}
+
+/// The walk of a kernel block's trie over `slots`: depth first from each open root in
+/// turn, `visit(rules, run)` for the rules ending at each node whose factors are all
+/// open, with `run` its path's factors folded by `and`. Leaves are visited in place.
+#[inline(always)]
+fn trie_walk(
+    index: &RuleIndex,
+    slots: &[f64],
+    and: impl Fn(f64, f64) -> f64 + Copy,
+    stack: &mut Vec<(u32, f64)>,
+    mut visit: impl FnMut(&[u32], f64),
+) {
+    stack.clear();
+    for n in index.roots.clone() {
+        let v = slots[index.nodes[n as usize].slot as usize];
+        if !open(v) {
+            continue;
+        }
+        stack.push((n, v));
+        while let Some((n, run)) = stack.pop() {
+            let node = &index.nodes[n as usize];
+            if !node.rules.is_empty() {
+                visit(index.rules_of(node), run);
+            }
+            for c in node.children.clone() {
+                let child = &index.nodes[c as usize];
+                let v = slots[child.slot as usize];
+                if open(v) {
+                    let next = and(run, v);
+                    if child.children.is_empty() {
+                        visit(index.rules_of(child), next);
+                    } else {
+                        stack.push((c, next));
+                    }
                 }
             }
         }
