@@ -216,6 +216,7 @@ fn trace(eval: &Evaluator<'_>, row: &[f64], number: usize) -> String {
         .map(|(v, x)| format!("{}={}", v.name, crate::model::format_number(*x)))
         .collect();
     let _ = writeln!(s, "row {number}: {}", inputs.join(" "));
+    let degrees = eval.degrees();
     for (bi, b) in plan.blocks.iter().enumerate() {
         let _ = writeln!(s, "block {bi}  # {}", plan.locations[b.location as usize]);
         for r in b.rules.clone() {
@@ -231,7 +232,7 @@ fn trace(eval: &Evaluator<'_>, row: &[f64], number: usize) -> String {
             let _ = writeln!(
                 s,
                 "  rule {r}: degree {:.6} -> {}  # {}",
-                eval.degrees()[r as usize],
+                degrees[r as usize],
                 concl.join(", "),
                 plan.locations[rule.location as usize]
             );
