@@ -874,7 +874,13 @@ pub fn closed_centroid<const PRODUCT: bool>(
         &plan.sample_values[at..at + n]
     };
     let (mut over, mut over_x) = (0.0, 0.0);
-    for o in &plan.sample_overlaps[m.overlaps.0 as usize..m.overlaps.1 as usize] {
+    // One entry overlaps none.
+    let runs = if live & (live - 1) == 0 {
+        &[][..]
+    } else {
+        &plan.sample_overlaps[m.overlaps.0 as usize..m.overlaps.1 as usize]
+    };
+    for o in runs {
         let both = o.mask & live;
         if both.count_ones() < 2 {
             continue;
