@@ -855,16 +855,14 @@ pub fn closed_centroid<const PRODUCT: bool>(
     for entry in live_entries(degrees, live) {
         let (k, d) = entry?;
         let t = &plan.sample_moment_terms[m.terms as usize + k];
-        let rows = &plan.sample_moments[t.rows as usize..=(t.rows + t.len) as usize];
         if PRODUCT {
-            let r = rows[t.len as usize];
+            let r = plan.sample_moments[(t.rows + t.len) as usize];
             area += d * r.sum;
             first += d * r.moment;
         } else {
-            let j = count_below(t, rows, &plan.sample_levels, d);
-            let r = rows[j];
-            area += r.sum + d * f64::from(t.len - j as u32);
-            first += r.moment + d * r.rest_x;
+            let (sum, moment) = clipped_sums(plan, t, d);
+            area += sum;
+            first += moment;
         }
     }
     let n = table.n as usize;
@@ -892,6 +890,15 @@ pub fn closed_centroid<const PRODUCT: bool>(
             // Two entries: the sum counts the smaller once too many.
             let k2 = rest.trailing_zeros() as usize;
             let (d1, d2) = (degrees[k1], degrees[k2]);
+            let pairs = &plan.sample_pairs[o.pairs.0 as usize..o.pairs.1 as usize];
+            if let Some(pair) = pairs.iter().find(|p| !PRODUCT && p.mask == both) {
+                // The pair's minimum clipped at the lower degree.
+                let t = &plan.sample_moment_terms[pair.term as usize];
+                let (sum, moment) = clipped_sums(plan, t, if d1 < d2 { d1 } else { d2 });
+                over += sum;
+                over_x += moment;
+                continue;
+            }
             // Plain comparisons, which vectorize: no value here is NaN.
             let min = |a: f64, b: f64| if a < b { a } else { b };
             for ((&x, &y1), &y2) in xs[p..q].iter().zip(&row(k1)[p..q]).zip(&row(k2)[p..q]) {
@@ -916,6 +923,19 @@ pub fn closed_centroid<const PRODUCT: bool>(
         }
     }
     Some((first - over_x) / (area - over))
+}
+
+/// A sorted support's sums (see [`SampleMoments`]) clipped at `d`, which is above 0:
+/// Σ min(y, d) and Σ x min(y, d).
+#[inline(always)]
+fn clipped_sums(plan: &Plan, t: &MomentTerm, d: f64) -> (f64, f64) {
+    let rows = &plan.sample_moments[t.rows as usize..=(t.rows + t.len) as usize];
+    let j = count_below(t, rows, &plan.sample_levels, d);
+    let r = rows[j];
+    (
+        r.sum + d * f64::from(t.len - j as u32),
+        r.moment + d * r.rest_x,
+    )
 }
 
 /// How many of a term's sorted memberships (`rows`, see [`MomentTerm`]) are below `d`,

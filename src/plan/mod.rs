@@ -43,7 +43,8 @@ pub struct Plan {
     /// Per term of a tabulated centroid, its support's memberships sorted, with running
     /// sums; see [`SampleMoments`].
     pub sample_moments: Vec<MomentRow>,
-    /// Per term of a tabulated centroid: where its rows and levels begin.
+    /// Per term of a tabulated centroid (and per pair of an overlap run, see
+    /// [`SamplePair`]): where its rows and levels begin.
     pub sample_moment_terms: Vec<MomentTerm>,
     /// Per term of a tabulated centroid, a level index into its sorted rows; see
     /// [`MomentTerm`].
@@ -51,6 +52,8 @@ pub struct Plan {
     /// Runs of samples where two or more terms of a tabulated centroid are not 0; see
     /// [`SampleMoments`].
     pub sample_overlaps: Vec<Overlap>,
+    /// The pairs of terms of overlap runs; see [`SamplePair`].
+    pub sample_pairs: Vec<SamplePair>,
     /// Vertices `[x, y]` (height included) of piecewise-linear output terms, sorted by x;
     /// the membership is constant beyond the first and last. A term's `polyline` range
     /// indexes here.
@@ -152,7 +155,9 @@ pub struct SampleTable {
 /// where `j` counts its memberships below `d`: its rows in [`Plan::sample_moments`] (see
 /// [`MomentTerm`]) hold those sums for every `j`. Where terms overlap, the aggregate is
 /// their maximum, not their sum: the runs in [`Plan::sample_overlaps`]
-/// (`overlaps.0..overlaps.1`) say where to subtract the rest.
+/// (`overlaps.0..overlaps.1`) say where to subtract the rest, which for two entries
+/// under minimum implication their pair's sorted minimum gives in one search
+/// ([`SamplePair`]).
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct SampleMoments {
     /// Into [`Plan::sample_moment_terms`], one per term of the output.
@@ -190,12 +195,25 @@ pub struct MomentRow {
 }
 
 /// Samples `[first, last)` where the terms in `mask` (bit `k`: the output's term `k`), and
-/// no others, are all not 0.
+/// no others, are all not 0. `pairs` ranges over [`Plan::sample_pairs`]: for a run of at
+/// most four terms, each pair's minimum over the run, sorted as a term's support is.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Overlap {
     pub first: u32,
     pub last: u32,
     pub mask: u64,
+    pub pairs: (u32, u32),
+}
+
+/// Two terms of an overlap run (`mask`, two bits) and their minimum over it, as a term
+/// of [`Plan::sample_moment_terms`] (`term`). Under minimum implication
+/// `min(min(μ₁, d₁), min(μ₂, d₂)) = min(min(μ₁, μ₂), min(d₁, d₂))`: what two entries
+/// count twice over the run is that minimum clipped at the lower degree, whose sums
+/// the rows give as a term's.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SamplePair {
+    pub mask: u64,
+    pub term: u32,
 }
 
 /// Four prelude memberships of one shape, computed together without branches (the same
@@ -464,6 +482,58 @@ fn pair_minimum(f: &[[f64; 2]], g: &[[f64; 2]]) -> Vec<[f64; 2]> {
     v
 }
 
+/// Sorts `row` over `range` (the samples `xs`) as [`MomentTerm`] says: its rows onto
+/// [`Plan::sample_moments`] with running sums, its levels onto [`Plan::sample_levels`].
+fn sorted_moments(plan: &mut Plan, xs: &[f64], row: &[f64], range: Range<usize>) -> MomentTerm {
+    let mut order: Vec<usize> = range.collect();
+    // Ascending memberships, so that each running sum adds small numbers first.
+    order.sort_by(|&a, &b| row[a].total_cmp(&row[b]).then(a.cmp(&b)));
+    let at = plan.sample_moments.len();
+    let (mut sum, mut moment) = (0.0, 0.0);
+    for &i in &order {
+        plan.sample_moments.push(MomentRow {
+            value: row[i],
+            sum,
+            moment,
+            rest_x: 0.0,
+        });
+        sum += row[i];
+        moment += xs[i] * row[i];
+    }
+    plan.sample_moments.push(MomentRow {
+        value: f64::INFINITY,
+        sum,
+        moment,
+        rest_x: 0.0,
+    });
+    // Σ x of the largest, summed from the largest down.
+    let mut rest_x = 0.0;
+    for (j, &i) in order.iter().enumerate().rev() {
+        rest_x += xs[i];
+        plan.sample_moments[at + j].rest_x = rest_x;
+    }
+    let len = order.len();
+    let max = order.last().map_or(0.0, |&i| row[i]);
+    let scale = if max > 0.0 { len as f64 / max } else { 0.0 };
+    let levels = plan.sample_levels.len() as u32;
+    let sorted = &plan.sample_moments[at..at + len];
+    let mut j = 0;
+    for b in 0..len {
+        while j < len && ((sorted[j].value * scale) as usize) < b {
+            j += 1;
+        }
+        plan.sample_levels.push(j as u32);
+    }
+    MomentTerm {
+        rows: at as u32,
+        levels,
+        len: len as u32,
+        scale,
+        max,
+        below_max: sorted.iter().take_while(|r| r.value < max).count() as u32,
+    }
+}
+
 /// Whether a condition is a chain `((p1 and p2) and p3) …` with a proposition on the
 /// right of every `and`.
 fn left_deep(c: &Condition) -> bool {
@@ -500,6 +570,7 @@ impl Plan {
                 sample_moment_terms: Vec::new(),
                 sample_levels: Vec::new(),
                 sample_overlaps: Vec::new(),
+                sample_pairs: Vec::new(),
                 prelude: Vec::new(),
                 prelude_lanes: Vec::new(),
                 prelude_rest: Vec::new(),
@@ -694,6 +765,16 @@ impl Plan {
                     .iter()
                     .take(terms)
                     .all(|(a, b)| a <= b && *b <= t.n);
+                // A sorted support of `len` samples: its rows and levels in range.
+                let sorted_ok = |r: &MomentTerm, len: u32| {
+                    r.len == len
+                        && r.below_max <= r.len
+                        && ((r.rows + r.len) as usize) < self.sample_moments.len()
+                        && self
+                            .sample_levels
+                            .get(r.levels as usize..(r.levels + r.len) as usize)
+                            .is_some_and(|l| l.iter().all(|&j| j <= r.len))
+                };
                 let moments_ok = t.moments.is_none_or(|m| {
                     let per_term = self
                         .sample_moment_terms
@@ -702,25 +783,30 @@ impl Plan {
                         per_term
                             .iter()
                             .zip(&self.sample_supports[t.supports as usize..])
-                            .all(|(r, &(a, b))| {
-                                r.len == b - a
-                                    && r.below_max <= r.len
-                                    && ((r.rows + r.len) as usize) < self.sample_moments.len()
-                                    && self
-                                        .sample_levels
-                                        .get(r.levels as usize..(r.levels + r.len) as usize)
-                                        .is_some_and(|l| l.iter().all(|&j| j <= r.len))
-                            })
+                            .all(|(r, &(a, b))| sorted_ok(r, b - a))
                     });
                     let overlaps = self
                         .sample_overlaps
                         .get(m.overlaps.0 as usize..m.overlaps.1 as usize);
+                    // Each pair: two of the run's terms, sorted over the run.
+                    let pair_ok = |r: &Overlap, p: &SamplePair| {
+                        p.mask.count_ones() == 2
+                            && p.mask & !r.mask == 0
+                            && self
+                                .sample_moment_terms
+                                .get(p.term as usize)
+                                .is_some_and(|t| sorted_ok(t, r.last - r.first))
+                    };
                     rows_ok
                         && overlaps.is_some_and(|v| {
                             v.iter().all(|r| {
                                 r.first < r.last
                                     && r.last <= t.n
                                     && (terms >= 64 || r.mask >> terms == 0)
+                                    && self
+                                        .sample_pairs
+                                        .get(r.pairs.0 as usize..r.pairs.1 as usize)
+                                        .is_some_and(|ps| ps.iter().all(|p| pair_ok(r, p)))
                             })
                         })
                 });
@@ -999,64 +1085,21 @@ impl Lowering<'_> {
     ) -> Option<SampleMoments> {
         let plan = &mut self.plan;
         let start = start as usize;
-        let values = &plan.sample_values[start + n..start + (1 + terms) * n];
+        let table = start..start + (1 + terms) * n;
+        let values = &plan.sample_values[table.start + n..table.end];
         if terms > 64 || values.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             return None;
         }
-        let xs = &plan.sample_values[start..start + n];
-        let spans = &plan.sample_supports[supports as usize..supports as usize + terms];
+        // The table and supports, copied so that the plan's arrays can grow meanwhile.
+        let table: Vec<f64> = plan.sample_values[table].to_vec();
+        let (xs, values) = table.split_at(n);
+        let spans: Vec<(u32, u32)> =
+            plan.sample_supports[supports as usize..supports as usize + terms].to_vec();
         let first_term = plan.sample_moment_terms.len() as u32;
-        let mut order: Vec<usize> = Vec::with_capacity(n);
         for (k, &(first, last)) in spans.iter().enumerate() {
             let row = &values[k * n..(k + 1) * n];
-            order.clear();
-            order.extend(first as usize..last as usize);
-            // Ascending memberships, so that each running sum adds small numbers first.
-            order.sort_by(|&a, &b| row[a].total_cmp(&row[b]).then(a.cmp(&b)));
-            let at = plan.sample_moments.len();
-            let (mut sum, mut moment) = (0.0, 0.0);
-            for &i in &order {
-                plan.sample_moments.push(MomentRow {
-                    value: row[i],
-                    sum,
-                    moment,
-                    rest_x: 0.0,
-                });
-                sum += row[i];
-                moment += xs[i] * row[i];
-            }
-            plan.sample_moments.push(MomentRow {
-                value: f64::INFINITY,
-                sum,
-                moment,
-                rest_x: 0.0,
-            });
-            // Σ x of the largest, summed from the largest down.
-            let mut rest_x = 0.0;
-            for (j, &i) in order.iter().enumerate().rev() {
-                rest_x += xs[i];
-                plan.sample_moments[at + j].rest_x = rest_x;
-            }
-            let len = order.len();
-            let max = order.last().map_or(0.0, |&i| row[i]);
-            let scale = if max > 0.0 { len as f64 / max } else { 0.0 };
-            let levels = plan.sample_levels.len() as u32;
-            let sorted = &plan.sample_moments[at..at + len];
-            let mut j = 0;
-            for b in 0..len {
-                while j < len && ((sorted[j].value * scale) as usize) < b {
-                    j += 1;
-                }
-                plan.sample_levels.push(j as u32);
-            }
-            plan.sample_moment_terms.push(MomentTerm {
-                rows: at as u32,
-                levels,
-                len: len as u32,
-                scale,
-                max,
-                below_max: sorted.iter().take_while(|r| r.value < max).count() as u32,
-            });
+            let term = sorted_moments(plan, xs, row, first as usize..last as usize);
+            plan.sample_moment_terms.push(term);
         }
         // Runs between consecutive support ends where two or more terms are not 0.
         let mut ends: Vec<u32> = spans
@@ -1074,13 +1117,32 @@ impl Lowering<'_> {
                 .enumerate()
                 .filter(|(_, &(a, b))| a <= p && q <= b)
                 .fold(0u64, |m, (k, _)| m | 1 << k);
-            if mask.count_ones() >= 2 {
-                plan.sample_overlaps.push(Overlap {
-                    first: p,
-                    last: q,
-                    mask,
-                });
+            if mask.count_ones() < 2 {
+                continue;
             }
+            let first_pair = plan.sample_pairs.len() as u32;
+            if mask.count_ones() <= 4 {
+                let ks: Vec<usize> = (0..terms).filter(|k| mask >> k & 1 == 1).collect();
+                for (i, &k1) in ks.iter().enumerate() {
+                    for &k2 in &ks[i + 1..] {
+                        let (r1, r2) =
+                            (&values[k1 * n..(k1 + 1) * n], &values[k2 * n..(k2 + 1) * n]);
+                        let min: Vec<f64> = r1.iter().zip(r2).map(|(a, b)| a.min(*b)).collect();
+                        let term = sorted_moments(plan, xs, &min, p as usize..q as usize);
+                        plan.sample_moment_terms.push(term);
+                        plan.sample_pairs.push(SamplePair {
+                            mask: 1 << k1 | 1 << k2,
+                            term: plan.sample_moment_terms.len() as u32 - 1,
+                        });
+                    }
+                }
+            }
+            plan.sample_overlaps.push(Overlap {
+                first: p,
+                last: q,
+                mask,
+                pairs: (first_pair, plan.sample_pairs.len() as u32),
+            });
         }
         Some(SampleMoments {
             terms: first_term,
