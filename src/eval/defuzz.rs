@@ -795,8 +795,9 @@ pub fn pair_centroid(
     }
     let poly = |r: &std::ops::Range<u32>| &plan.polylines[r.start as usize..r.end as usize];
     let (mut area, mut first) = (0.0, 0.0);
-    for entry in live_entries(degrees, live) {
-        let (k, d) = entry?;
+    let mut applies = true;
+    for (k, d) in live_entries(degrees, live) {
+        applies &= closed_degree(d);
         let term = &plan.terms[first_term as usize + k];
         let (a, f) = clipped_moments(poly(term.polyline.as_ref()?), d, false, lo, hi);
         area += a;
@@ -812,20 +813,26 @@ pub fn pair_centroid(
         area -= a;
         first -= f;
     }
-    Some(first / area)
+    applies.then_some(first / area)
 }
 
 /// The entries of `live` (bit `k`: the output's term `k`) with their degrees, in term
-/// order; None for a degree not finite or not above 0, where no closed form applies.
+/// order.
 #[inline(always)]
-fn live_entries(degrees: &[f64], live: u64) -> impl Iterator<Item = Option<(usize, f64)>> + '_ {
+fn live_entries(degrees: &[f64], live: u64) -> impl Iterator<Item = (usize, f64)> + '_ {
     let mut bits = live;
     std::iter::from_fn(move || {
         let k = (bits != 0).then(|| bits.trailing_zeros() as usize)?;
         bits &= bits - 1;
-        let d = degrees[k];
-        Some((d.is_finite() && d > 0.0).then_some((k, d)))
+        Some((k, degrees[k]))
     })
+}
+
+/// Whether a closed form applies to an entry's degree: finite and above 0. Checked
+/// once for all entries, after their sums (which any degree leaves in range).
+#[inline(always)]
+fn closed_degree(d: f64) -> bool {
+    d > 0.0 && d < f64::INFINITY
 }
 
 /// A tabulated centroid under maximum aggregation, from its terms' sorted sums (see
@@ -852,8 +859,9 @@ pub fn closed_centroid<const PRODUCT: bool>(
     };
     // In term order: the numbers do not depend on which rule fired first.
     let (mut area, mut first) = (0.0, 0.0);
-    for entry in live_entries(degrees, live) {
-        let (k, d) = entry?;
+    let mut applies = true;
+    for (k, d) in live_entries(degrees, live) {
+        applies &= closed_degree(d);
         let t = &plan.sample_moment_terms[m.terms as usize + k];
         if PRODUCT {
             let r = plan.sample_moments[(t.rows + t.len) as usize];
@@ -922,7 +930,7 @@ pub fn closed_centroid<const PRODUCT: bool>(
             }
         }
     }
-    Some((first - over_x) / (area - over))
+    applies.then_some((first - over_x) / (area - over))
 }
 
 /// A sorted support's sums (see [`SampleMoments`]) clipped at `d`, which is above 0:
