@@ -953,7 +953,7 @@ fn count_below(t: &MomentTerm, rows: &[MomentRow], levels: &[u32], d: f64) -> us
     if d >= t.max {
         return if d > t.max { t.len } else { t.below_max } as usize;
     }
-    let level = ((d * t.scale) as usize).min(t.len as usize - 1);
+    let level = ((d * t.scale) as u32).min(t.len - 1) as usize;
     let mut j = levels[t.levels as usize + level] as usize;
     // The last row's +∞ ends the scan.
     while rows[j].value < d {
