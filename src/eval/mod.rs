@@ -730,9 +730,12 @@ impl<'p> Evaluator<'p> {
     #[inline]
     fn add_merged(&mut self, o: usize, term: u32, implication: Option<TNorm>, d: f64) {
         if self.dense[o] {
-            let t = &mut self.term_degree[term as usize];
-            *t = terms::fmax(*t, d);
-            self.live[o] |= 1 << (term - self.plan.outputs[o].var.terms.start);
+            let f = Fire {
+                output: o as u32,
+                term,
+                bit: 1 << (term - self.plan.outputs[o].var.terms.start),
+            };
+            raise(&mut self.term_degree, &mut self.live, &f, d);
             return;
         }
         let at = self.entry_of[term as usize];
@@ -792,9 +795,7 @@ impl<'p> Evaluator<'p> {
         if self.tol.positive(d) {
             let fire = &self.fire[rule.conclusions.start as usize..rule.conclusions.end as usize];
             for f in fire {
-                let t = &mut self.term_degree[f.term as usize];
-                *t = terms::fmax(*t, d);
-                self.live[f.output as usize] |= f.bit;
+                raise(&mut self.term_degree, &mut self.live, f, d);
             }
         }
     }
@@ -868,9 +869,7 @@ impl<'p> Evaluator<'p> {
                 let d = rule.weight * run;
                 if tol.positive(d) {
                     for f in &fire[rule.conclusions.start as usize..rule.conclusions.end as usize] {
-                        let t = &mut term_degree[f.term as usize];
-                        *t = terms::fmax(*t, d);
-                        live[f.output as usize] |= f.bit;
+                        raise(term_degree, live, f, d);
                     }
                 }
             }
@@ -1049,6 +1048,15 @@ impl<'p> Evaluator<'p> {
             }
         }
     }
+}
+
+/// Raises dense term `f` to degree `d`: the maximum with its entry's degree (NaN for
+/// none, which fuzzylite's maximum ignores), and its bit in `live`.
+#[inline(always)]
+fn raise(term_degree: &mut [f64], live: &mut [u64], f: &Fire, d: f64) {
+    let t = &mut term_degree[f.term as usize];
+    *t = terms::fmax(*t, d);
+    live[f.output as usize] |= f.bit;
 }
 
 /// The walk of a kernel block's trie over `slots`: depth first from each open root in
