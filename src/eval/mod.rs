@@ -330,6 +330,7 @@ impl<'p> Evaluator<'p> {
     }
 
     /// Empties every output's entries, and the index of the merging ones.
+    #[inline(always)]
     fn clear_activated(&mut self) {
         if std::mem::take(&mut self.filled) {
             for a in &mut self.activated {
