@@ -326,10 +326,9 @@ fn run_lanes_inline(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol) 
                 *x *= s;
             }
         }
-        let v = self::lanes(l, x, t);
-        for k in 0..4 {
-            slots[l.out[k] as usize] = v[k];
-        }
+        // The four slots are consecutive: one store.
+        let at = l.out[0] as usize;
+        slots[at..at + 4].copy_from_slice(&self::lanes(l, x, t));
     }
 }
 
@@ -773,6 +772,7 @@ mod tests {
             for chunk in xs.chunks(4) {
                 let l = Lanes {
                     shape: lane,
+                    len: 4,
                     input: [0; 4],
                     out: [0; 4],
                     params: [0, 1, 2, 3].map(|i| [params[i]; 4]),

@@ -219,11 +219,14 @@ pub struct SamplePair {
 /// Four prelude memberships of one shape, computed together without branches (the same
 /// operations as one at a time, so the same numbers): `out[k] = μ(sign[k] · x)` with
 /// `x = inputs[input[k]]`. A falling ramp is the rising ramp of `-x`, so its parameters
-/// are negated and its sign is -1; every other sign is 1. A group of fewer than four
-/// repeats its last lane.
+/// are negated and its sign is -1; every other sign is 1. The four slots are
+/// consecutive, so that the four are stored at once. A group of `len` < 4 repeats its
+/// last lane into slots nothing else writes or reads.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Lanes {
     pub shape: LaneShape,
+    /// How many lanes are memberships of the prelude (the rest repeat the last).
+    pub len: u32,
     pub input: [u32; 4],
     pub out: [Slot; 4],
     /// `params[i][k]`: parameter `i` of lane `k` (a ramp's start and end, then unused).
@@ -616,13 +619,13 @@ impl Plan {
         for o in 0..l.plan.outputs.len() {
             l.sample_table(o);
         }
+        l.prelude(model);
         for b in &model.blocks {
             l.block(b);
         }
         if let Some(c) = &model.contexts {
             l.block(c);
         }
-        l.lanes();
         let plan = l.plan;
         debug_assert_eq!(plan.validate(), Ok(()));
         plan
@@ -714,8 +717,33 @@ impl Plan {
             }
         }
         let tol = Tol::of(self.profile);
+        // Every slot an op writes, which no lane's padding may.
+        let op_outs: std::collections::HashSet<Slot> =
+            self.prelude.iter().chain(&self.ops).map(Op::out).collect();
         for l in &self.prelude_lanes {
+            let contiguous = (0..4).all(|k| l.out[k] == l.out[0] + k as u32);
+            if !(1..=4).contains(&l.len) || !contiguous || l.out[3] >= self.slots {
+                return Err(format!(
+                    "a lane group at s{} is not 1 to 4 lanes in four consecutive slots",
+                    l.out[0]
+                ));
+            }
             for k in 0..4 {
+                if k as u32 >= l.len {
+                    // Padding: the last lane again, into a slot of its own.
+                    let last = l.len as usize - 1;
+                    let same = l.input[k] == l.input[last]
+                        && (0..4).all(|p| l.params[p][k].to_bits() == l.params[p][last].to_bits())
+                        && l.height[k].to_bits() == l.height[last].to_bits()
+                        && l.sign[k] == l.sign[last];
+                    if !same || op_outs.contains(&l.out[k]) {
+                        return Err(format!(
+                            "the padding lane at s{} is not its group's last",
+                            l.out[k]
+                        ));
+                    }
+                    continue;
+                }
                 // The prelude op the lane stands for, and the lane its term makes.
                 let found = self
                     .prelude
@@ -746,9 +774,7 @@ impl Plan {
                 if !same {
                     return Err(format!("the lane of prelude op {i} is not its term's"));
                 }
-                // A short group repeats its last lane; any other repeat runs an op twice.
-                let padding = k > 0 && (l.input[k], l.out[k]) == (l.input[k - 1], l.out[k - 1]);
-                if covered[i] && !padding {
+                if covered[i] {
                     return Err(format!("prelude op {i} runs twice"));
                 }
                 covered[i] = true;
@@ -953,52 +979,94 @@ impl Lowering<'_> {
         }
     }
 
-    /// Groups the prelude's triangles, trapezoids and ramps into [`Lanes`]; the rest of
-    /// it into `prelude_rest`.
-    fn lanes(&mut self) {
+    /// The prelude: every membership of an enabled input that a condition reads, once
+    /// per (input, term), in the order the rules read them. The triangles, trapezoids and
+    /// ramps come first, grouped by shape four at a time into [`Lanes`] of four
+    /// consecutive slots; the rest follow, in `prelude_rest`.
+    fn prelude(&mut self, model: &Model) {
+        fn props(c: &Condition, out: &mut Vec<(u32, TermId)>) {
+            match c {
+                Condition::Prop {
+                    var: VarRef::Input(i),
+                    term: Some(t),
+                    ..
+                } => out.push((i.0, *t)),
+                Condition::Not(a) => props(a, out),
+                Condition::And(a, b) | Condition::Or(a, b) => {
+                    props(a, out);
+                    props(b, out);
+                }
+                _ => {}
+            }
+        }
+        let mut read = Vec::new();
+        for b in model.blocks.iter().chain(&model.contexts) {
+            for r in &b.rules {
+                props(&r.condition, &mut read);
+            }
+        }
+        let mut used: Vec<(u32, u32)> = Vec::new();
+        for (i, t) in read {
+            let term = self.global_term(VarRef::Input(InputId(i)), t);
+            if self.plan.inputs[i as usize].enabled && !used.contains(&(i, term)) {
+                used.push((i, term));
+            }
+        }
         let tol = Tol::of(self.plan.profile);
-        let plan = &mut self.plan;
-        // Per shape: each lane's input, slot, parameters, height and sign.
-        type Lane = (u32, Slot, [f64; 4], f64, f64);
+        // Per shape: each lane's input, term, parameters, height and sign.
+        type Lane = (u32, u32, [f64; 4], f64, f64);
         let mut groups: [Vec<Lane>; 3] = Default::default();
-        for (i, op) in plan.prelude.iter().enumerate() {
-            let Op::Fuzzify { input, term, out } = *op else {
-                plan.prelude_rest.push(i as u32);
-                continue;
-            };
-            let t = &plan.terms[term as usize];
-            let p = &plan.params[t.params.start as usize..t.params.end as usize];
+        let mut rest = Vec::new();
+        for (input, term) in used {
+            let t = &self.plan.terms[term as usize];
+            let p = &self.plan.params[t.params.start as usize..t.params.end as usize];
             match Lanes::lane(t.shape, p, t.height, tol) {
                 Some((shape, params, sign)) => {
-                    groups[shape as usize].push((input, out, params, t.height, sign))
+                    groups[shape as usize].push((input, term, params, t.height, sign))
                 }
-                None => plan.prelude_rest.push(i as u32),
+                None => rest.push((input, term)),
             }
         }
         let shapes = [LaneShape::Triangle, LaneShape::Trapezoid, LaneShape::Ramp];
         for (shape, group) in shapes.into_iter().zip(&groups) {
             for chunk in group.chunks(4) {
+                let base = self.plan.slots;
+                self.plan.slots += 4;
                 let mut l = Lanes {
                     shape,
+                    len: chunk.len() as u32,
                     input: [0; 4],
-                    out: [0; 4],
+                    out: [base, base + 1, base + 2, base + 3],
                     params: [[0.0; 4]; 4],
                     height: [0.0; 4],
                     sign: [1.0; 4],
                 };
                 for k in 0..4 {
-                    let (input, out, params, height, sign) = chunk[k.min(chunk.len() - 1)];
+                    let (input, _, params, height, sign) = chunk[k.min(chunk.len() - 1)];
                     l.input[k] = input;
-                    l.out[k] = out;
                     for (i, v) in params.into_iter().enumerate() {
                         l.params[i][k] = v;
                     }
                     l.height[k] = height;
                     l.sign[k] = sign;
                 }
-                plan.prelude_lanes.push(l);
+                for (k, &(input, term, ..)) in chunk.iter().enumerate() {
+                    self.fuzzify(input, term, l.out[k]);
+                }
+                self.plan.prelude_lanes.push(l);
             }
         }
+        for (input, term) in rest {
+            self.plan.prelude_rest.push(self.plan.prelude.len() as u32);
+            let out = self.slot();
+            self.fuzzify(input, term, out);
+        }
+    }
+
+    /// The prelude op of `input`'s `term`, writing `out`.
+    fn fuzzify(&mut self, input: u32, term: u32, out: Slot) {
+        self.plan.prelude.push(Op::Fuzzify { input, term, out });
+        self.fuzzified.insert((input, term), out);
     }
 
     /// Tabulates an output's memberships at its sample points when its defuzzifier
@@ -1453,19 +1521,11 @@ impl Lowering<'_> {
                     }
                     (VarRef::Input(i), Some(t)) => {
                         let term = self.global_term(*var, *t);
-                        match self.fuzzified.get(&(i.0, term)) {
-                            Some(s) => *s,
-                            None => {
-                                let out = self.slot();
-                                self.plan.prelude.push(Op::Fuzzify {
-                                    input: i.0,
-                                    term,
-                                    out,
-                                });
-                                self.fuzzified.insert((i.0, term), out);
-                                out
-                            }
-                        }
+                        // The prelude holds every membership a condition reads.
+                        *self
+                            .fuzzified
+                            .get(&(i.0, term))
+                            .expect("a membership of the prelude")
                     }
                     (VarRef::Output(o), Some(t)) => {
                         let term = self.global_term(*var, *t);
