@@ -70,4 +70,22 @@ fn validate_refuses_lanes_that_are_not_the_prelude() {
     let mut q = p.clone();
     q.prelude_rest.push(0);
     assert!(q.validate().is_err());
+    // A group whose four slots are not consecutive (a lane's store would miss its op).
+    let mut q = p.clone();
+    q.prelude_lanes[0].out.swap(0, 1);
+    assert!(q.validate().is_err());
+    // Padding that writes a slot an op writes, or is not the group's last lane.
+    let short = p
+        .prelude_lanes
+        .iter()
+        .position(|l| l.len < 4)
+        .expect("a short group");
+    let mut q = p.clone();
+    q.prelude_lanes[short].len += 1;
+    assert!(q.validate().is_err());
+    let mut q = p.clone();
+    let l = &mut q.prelude_lanes[short];
+    l.params[0][3] += 1.0;
+    assert!(q.validate().is_err());
+    assert_eq!(p.validate(), Ok(()));
 }
