@@ -788,9 +788,11 @@ pub fn pair_centroid(
     live: u64,
     (lo, hi): (f64, f64),
 ) -> Option<f64> {
+    // One entry overlaps none.
+    let single = live & (live - 1) == 0;
     let triples = &plan.term_triples[pairs.triples.0 as usize..pairs.triples.1 as usize];
     // A triple within `live`: every bit outside `live` is outside it.
-    if triples.iter().any(|&t| live | !t == u64::MAX) {
+    if !single && triples.iter().any(|&t| live | !t == u64::MAX) {
         return None;
     }
     let poly = |r: &std::ops::Range<u32>| &plan.polylines[r.start as usize..r.end as usize];
@@ -803,7 +805,12 @@ pub fn pair_centroid(
         area += a;
         first += f;
     }
-    for p in &plan.term_pairs[pairs.pairs.0 as usize..pairs.pairs.1 as usize] {
+    let pairs = if single {
+        &[][..]
+    } else {
+        &plan.term_pairs[pairs.pairs.0 as usize..pairs.pairs.1 as usize]
+    };
+    for p in pairs {
         if p.mask & live != p.mask {
             continue;
         }
