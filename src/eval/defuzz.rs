@@ -759,7 +759,17 @@ pub fn clipped_moments(src: &[[f64; 2]], d: f64, product: bool, lo: f64, hi: f64
         if b <= a {
             continue;
         }
-        let at = |x: f64| u[1] + (v[1] - u[1]) * ((x - u[0]) / (v[0] - u[0]));
+        // At a vertex the ratio is exactly 0 or 1: no division, the same number.
+        let at = |x: f64| {
+            let t = if x == u[0] {
+                0.0
+            } else if x == v[0] {
+                1.0
+            } else {
+                (x - u[0]) / (v[0] - u[0])
+            };
+            u[1] + (v[1] - u[1]) * t
+        };
         let (ya, yb) = (at(a), at(b));
         if !product && (ya - d) * (yb - d) < 0.0 {
             // The segment crosses the clipping degree: two pieces.
