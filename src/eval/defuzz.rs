@@ -742,8 +742,9 @@ impl FuzzySet<'_> {
 pub fn clipped_moments(src: &[[f64; 2]], d: f64, product: bool, lo: f64, hi: f64) -> (f64, f64) {
     let implied = |y: f64| if product { y * d } else { y.min(d) };
     let (mut area, mut first) = (0.0, 0.0);
+    // A piece at 0 adds ±0 to sums that are never -0: skipping it changes no bit.
     let mut piece = |a: f64, b: f64, ya: f64, yb: f64| {
-        if b > a {
+        if b > a && (ya != 0.0 || yb != 0.0) {
             area += 0.5 * (b - a) * (ya + yb);
             first += (b - a) / 6.0 * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb));
         }
