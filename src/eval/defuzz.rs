@@ -808,9 +808,10 @@ pub fn pair_centroid(
     }
     let poly = |r: &std::ops::Range<u32>| &plan.polylines[r.start as usize..r.end as usize];
     let (mut area, mut first) = (0.0, 0.0);
-    let mut applies = true;
     for (k, d) in live_entries(degrees, live) {
-        applies &= closed_degree(d);
+        if !closed_degree(d) {
+            return None;
+        }
         let term = &plan.terms[first_term as usize + k];
         let (a, f) = clipped_moments(poly(term.polyline.as_ref()?), d, false, lo, hi);
         area += a;
@@ -831,7 +832,7 @@ pub fn pair_centroid(
         area -= a;
         first -= f;
     }
-    applies.then_some(first / area)
+    Some(first / area)
 }
 
 /// The entries of `live` (bit `k`: the output's term `k`) with their degrees, in term
@@ -846,8 +847,7 @@ fn live_entries(degrees: &[f64], live: u64) -> impl Iterator<Item = (usize, f64)
     })
 }
 
-/// Whether a closed form applies to an entry's degree: finite and above 0. Checked
-/// once for all entries, after their sums (which any degree leaves in range).
+/// Whether a closed form applies to an entry's degree: finite and above 0.
 #[inline(always)]
 fn closed_degree(d: f64) -> bool {
     d > 0.0 && d < f64::INFINITY
@@ -877,9 +877,10 @@ pub fn closed_centroid<const PRODUCT: bool>(
     };
     // In term order: the numbers do not depend on which rule fired first.
     let (mut area, mut first) = (0.0, 0.0);
-    let mut applies = true;
     for (k, d) in live_entries(degrees, live) {
-        applies &= closed_degree(d);
+        if !closed_degree(d) {
+            return None;
+        }
         let t = &plan.sample_moment_terms[m.terms as usize + k];
         if PRODUCT {
             let r = plan.sample_moments[(t.rows + t.len) as usize];
@@ -948,7 +949,7 @@ pub fn closed_centroid<const PRODUCT: bool>(
             }
         }
     }
-    applies.then_some((first - over_x) / (area - over))
+    Some((first - over_x) / (area - over))
 }
 
 /// A sorted support's sums (see [`SampleMoments`]) clipped at `d`, which is above 0:

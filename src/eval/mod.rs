@@ -775,7 +775,15 @@ impl<'p> Evaluator<'p> {
         self.degrees[r as usize] = d;
         self.evaluated[b].push(r);
         if self.lean[r as usize] {
-            self.fire_lean(rule, d);
+            let tol = self.tol;
+            fire_lean(
+                &self.fire,
+                &mut self.term_degree,
+                &mut self.live,
+                tol,
+                rule,
+                d,
+            );
         } else if self.simple[r as usize] {
             if self.tol.positive(d) {
                 let implication = plan.blocks[b].implication;
@@ -787,17 +795,6 @@ impl<'p> Evaluator<'p> {
             }
         } else {
             self.trigger(r as usize, d);
-        }
-    }
-
-    /// A lean rule of degree `d`: its terms' degrees, as `fire` lists them.
-    #[inline(always)]
-    fn fire_lean(&mut self, rule: &PlanRule, d: f64) {
-        if self.tol.positive(d) {
-            let fire = &self.fire[rule.conclusions.start as usize..rule.conclusions.end as usize];
-            for f in fire {
-                raise(&mut self.term_degree, &mut self.live, f, d);
-            }
         }
     }
 
@@ -867,12 +864,7 @@ impl<'p> Evaluator<'p> {
         trie_walk(index, slots, terms::fmin, kernel_walk, |rules, run| {
             for &r in rules {
                 let rule = &plan.rules[r as usize];
-                let d = rule.weight * run;
-                if tol.positive(d) {
-                    for f in &fire[rule.conclusions.start as usize..rule.conclusions.end as usize] {
-                        raise(term_degree, live, f, d);
-                    }
-                }
+                fire_lean(fire, term_degree, live, *tol, rule, rule.weight * run);
             }
         });
     }
@@ -1047,6 +1039,24 @@ impl<'p> Evaluator<'p> {
                     None => set.defuzzify(d, &mut self.scratch),
                 }
             }
+        }
+    }
+}
+
+/// A lean rule of degree `d`: where it fires, its terms' degrees raised as `fire` lists
+/// them.
+#[inline(always)]
+fn fire_lean(
+    fire: &[Fire],
+    term_degree: &mut [f64],
+    live: &mut [u64],
+    tol: Tol,
+    rule: &PlanRule,
+    d: f64,
+) {
+    if tol.positive(d) {
+        for f in &fire[rule.conclusions.start as usize..rule.conclusions.end as usize] {
+            raise(term_degree, live, f, d);
         }
     }
 }
