@@ -948,8 +948,10 @@ pub fn closed_centroid<const PRODUCT: bool>(
             // Two entries: the sum counts the smaller once too many.
             let k2 = rest.trailing_zeros() as usize;
             let (d1, d2) = (degrees[k1], degrees[k2]);
+            // Under minimum implication, from the pair's sorted minimum if the plan has it.
             let pairs = &plan.sample_pairs[o.pairs.0 as usize..o.pairs.1 as usize];
-            if let Some(pair) = pairs.iter().find(|p| !PRODUCT && p.mask == both) {
+            let pair = pairs.iter().find(|p| p.mask == both).filter(|_| !PRODUCT);
+            if let Some(pair) = pair {
                 // The pair's minimum clipped at the lower degree.
                 let t = &plan.sample_moment_terms[pair.term as usize];
                 let (sum, moment) = clipped_sums(plan, t, if d1 < d2 { d1 } else { d2 });
