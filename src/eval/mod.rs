@@ -63,7 +63,8 @@ pub struct Evaluator<'p> {
     values: Vec<f64>,
     previous: Vec<f64>,
     slots: Vec<f64>,
-    /// Each rule's activation degree in this evaluation.
+    /// Each rule's activation degree in this evaluation, but for minimal blocks, which
+    /// keep none (see [`Self::degrees`]).
     degrees: Vec<f64>,
     /// Each output's conclusions so far, in trigger order (a dense output's only where
     /// its defuzzifier reads entries, made after the blocks ran).
@@ -97,8 +98,6 @@ pub struct Evaluator<'p> {
     stack: Vec<f64>,
     /// The rules a block may fire in this evaluation, in order.
     candidates: Vec<u32>,
-    /// The trie walk of an indexed block.
-    walk: Vec<u32>,
     /// Per block, the rules the last evaluation evaluated (indexed blocks).
     evaluated: Vec<Vec<u32>>,
     /// Per output: whether entries of one term merge (maximum aggregation, an integral
@@ -109,7 +108,7 @@ pub struct Evaluator<'p> {
     /// that merges entries, or to a behaviour: the maximum is exact and commutative, so
     /// the order the trie reaches its rules in cannot change a number.
     kernel: Vec<bool>,
-    /// The trie walk of a kernel block: node and the t-norm of its path so far.
+    /// The trie walk of an indexed block: node and the t-norm of its path so far.
     kernel_walk: Vec<(u32, f64)>,
     /// The rules the walk reached, with their paths' t-norms.
     reached: Vec<(u32, f64)>,
@@ -148,6 +147,7 @@ impl<'p> Evaluator<'p> {
             .max()
             .unwrap_or(0);
         let max_entries = per_output.iter().copied().max().unwrap_or(0);
+        let most_rules = plan.blocks.iter().map(|b| b.rules.len()).max().unwrap_or(0);
         let fuzzylite = plan.profile == Profile::Fuzzylite6;
         // The most trie nodes a walk can hold.
         let max_nodes = plan
@@ -311,10 +311,7 @@ impl<'p> Evaluator<'p> {
             activated: per_output.iter().map(|n| Vec::with_capacity(*n)).collect(),
             strengths: vec![0.0; plan.behaviours.len()],
             heap: Vec::with_capacity(plan.rules.len()),
-            candidates: Vec::with_capacity(
-                plan.blocks.iter().map(|b| b.rules.len()).max().unwrap_or(0),
-            ),
-            walk: Vec::with_capacity(max_nodes),
+            candidates: Vec::with_capacity(most_rules),
             evaluated: plan
                 .blocks
                 .iter()
@@ -325,9 +322,7 @@ impl<'p> Evaluator<'p> {
             simple,
             entry_of: vec![NO_ENTRY; plan.terms.len()],
             kernel_walk: Vec::with_capacity(max_nodes),
-            reached: Vec::with_capacity(
-                plan.blocks.iter().map(|b| b.rules.len()).max().unwrap_or(0),
-            ),
+            reached: Vec::with_capacity(most_rules),
             stack: Vec::with_capacity(max_formula),
             scratch: defuzz::Scratch::new(
                 max_entries,
@@ -420,8 +415,10 @@ impl<'p> Evaluator<'p> {
             }
             if self.minimal[b] {
                 self.activate_minimal(b);
+            } else if self.kernel[b] {
+                self.activate_kernel(b);
             } else {
-                self.activate(b);
+                self.activate_rules(b);
             }
         }
         // The entries of dense outputs whose defuzzifier reads entries, made before any
@@ -731,21 +728,15 @@ impl<'p> Evaluator<'p> {
             self.candidates.extend(block.rules.clone());
             return;
         };
-        self.walk.clear();
-        for n in index.roots.clone() {
-            if open(self.slots[index.nodes[n as usize].slot as usize]) {
-                self.walk.push(n);
-            }
-        }
-        while let Some(n) = self.walk.pop() {
-            let node = &index.nodes[n as usize];
-            self.candidates.extend_from_slice(index.rules_of(node));
-            for c in node.children.clone() {
-                if open(self.slots[index.nodes[c as usize].slot as usize]) {
-                    self.walk.push(c);
-                }
-            }
-        }
+        // The walk's fold is not needed: the rules run their own ops.
+        let (slots, stack, candidates) = (&self.slots, &mut self.kernel_walk, &mut self.candidates);
+        trie_walk(
+            index,
+            slots,
+            |_, _| 0.0,
+            stack,
+            |rules, _| candidates.extend_from_slice(rules),
+        );
         self.candidates.extend_from_slice(&index.others);
         self.candidates.sort_unstable();
     }
@@ -860,8 +851,8 @@ impl<'p> Evaluator<'p> {
         }
     }
 
-    /// Sets to 0 the degrees the last walk of kernel block `b` set (rules it does not
-    /// reach keep 0).
+    /// Sets to 0 the degrees the last evaluation of indexed block `b` set (rules it does
+    /// not reach keep 0).
     #[inline(always)]
     fn forget_degrees(&mut self, b: usize) {
         for k in 0..self.evaluated[b].len() {
@@ -895,14 +886,6 @@ impl<'p> Evaluator<'p> {
         });
     }
 
-    fn activate(&mut self, b: usize) {
-        if self.kernel[b] {
-            self.activate_kernel(b)
-        } else {
-            self.activate_rules(b)
-        }
-    }
-
     /// A block that is not a kernel: its rules one by one, as its activation method
     /// says. Kept out of line, so that the kernel's code stays together.
     #[inline(never)]
@@ -910,9 +893,7 @@ impl<'p> Evaluator<'p> {
         let block = &self.plan.blocks[b];
         // Rules not evaluated keep degree 0: reset what the last evaluation set.
         if block.index.is_some() {
-            for &r in &self.evaluated[b] {
-                self.degrees[r as usize] = 0.0;
-            }
+            self.forget_degrees(b);
         } else {
             for r in block.rules.clone() {
                 self.degrees[r as usize] = 0.0;
@@ -920,7 +901,6 @@ impl<'p> Evaluator<'p> {
         }
         self.gather(b);
         if block.index.is_some() {
-            self.evaluated[b].clear();
             self.evaluated[b].extend_from_slice(&self.candidates);
         }
         let n_candidates = self.candidates.len();
