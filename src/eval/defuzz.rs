@@ -570,8 +570,9 @@ impl FuzzySet<'_> {
                 }
             }
             self.linear_pieces(scratch, |a, b, ya, yb| {
-                area += 0.5 * (b - a) * (ya + yb);
-                first += (b - a) / 6.0 * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb));
+                let (m0, m1) = piece_moments(a, b, ya, yb);
+                area += m0;
+                first += m1;
                 true
             });
         } else {
@@ -600,7 +601,7 @@ impl FuzzySet<'_> {
         let mut result = f64::NAN;
         if self.piecewise_linear() {
             self.linear_pieces(scratch, |a, b, ya, yb| {
-                let piece = 0.5 * (b - a) * (ya + yb);
+                let piece = piece_moments(a, b, ya, yb).0;
                 if acc + piece < half {
                     acc += piece;
                     return true;
@@ -737,6 +738,15 @@ impl FuzzySet<'_> {
     }
 }
 
+/// ∫ y and ∫ x y over `[a, b]` of the line from `ya` to `yb`.
+#[inline(always)]
+fn piece_moments(a: f64, b: f64, ya: f64, yb: f64) -> (f64, f64) {
+    (
+        0.5 * (b - a) * (ya + yb),
+        (b - a) / 6.0 * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb)),
+    )
+}
+
 /// The pieces of a term polyline `src` (finite, constant beyond its ends) over
 /// `[lo, hi]`, in order: `f(a, b, ya, yb)` for each, the constant ends included.
 #[inline(always)]
@@ -775,8 +785,9 @@ pub fn clipped_moments(src: &[[f64; 2]], d: f64, product: bool, lo: f64, hi: f64
     // A piece at 0 adds ±0 to sums that are never -0: skipping it changes no bit.
     let mut piece = |a: f64, b: f64, ya: f64, yb: f64| {
         if b > a && (ya != 0.0 || yb != 0.0) {
-            area += 0.5 * (b - a) * (ya + yb);
-            first += (b - a) / 6.0 * (a * (2.0 * ya + yb) + b * (ya + 2.0 * yb));
+            let (m0, m1) = piece_moments(a, b, ya, yb);
+            area += m0;
+            first += m1;
         }
     };
     polyline_pieces(src, lo, hi, |a, b, ya, yb| {
