@@ -837,7 +837,6 @@ pub fn pair_centroid(
     pairs: &crate::plan::TermPairs,
     (degrees, live): (&[f64], u64),
     (lo, hi): (f64, f64),
-    (term_full, pair_full): (&[[f64; 3]], &[[f64; 3]]),
 ) -> Option<f64> {
     // One entry overlaps none.
     let single = live & (live - 1) == 0;
@@ -852,25 +851,24 @@ pub fn pair_centroid(
         if !closed_degree(d) {
             return None;
         }
-        let t = first_term as usize + k;
-        let src = poly(plan.terms[t].polyline.as_ref()?);
-        let (a, f) = moments_at(src, d, term_full[t], lo, hi);
+        let src = poly(plan.terms[first_term as usize + k].polyline.as_ref()?);
+        let full = plan.term_unclipped[pairs.unclipped.0 as usize + k];
+        let (a, f) = moments_at(src, d, full, lo, hi);
         area += a;
         first += f;
     }
-    let range = if single {
-        0..0
+    let pairs = if single {
+        &[][..]
     } else {
-        pairs.pairs.0 as usize..pairs.pairs.1 as usize
+        &plan.term_pairs[pairs.pairs.0 as usize..pairs.pairs.1 as usize]
     };
-    for i in range {
-        let p = &plan.term_pairs[i];
+    for p in pairs {
         if p.mask & live != p.mask {
             continue;
         }
         let (k1, k2) = (p.mask.trailing_zeros(), 63 - p.mask.leading_zeros());
         let (d1, d2) = (degrees[k1 as usize], degrees[k2 as usize]);
-        let (a, f) = moments_at(poly(&p.polyline), d1.min(d2), pair_full[i], lo, hi);
+        let (a, f) = moments_at(poly(&p.polyline), d1.min(d2), p.unclipped, lo, hi);
         area -= a;
         first -= f;
     }

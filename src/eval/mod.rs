@@ -8,7 +8,7 @@
 //! value and its last finite value (for `lock previous`), and output values feed
 //! propositions and formulas that read them.
 
-mod defuzz;
+pub(crate) mod defuzz;
 pub mod terms;
 
 use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm};
@@ -82,11 +82,6 @@ pub struct Evaluator<'p> {
     closed: Vec<Option<Closed>>,
     /// The dense outputs without a closed form, whose defuzzifiers read entries.
     listed: Vec<u32>,
-    /// Per global term, and per pair of [`Plan::term_pairs`], of an output with an exact
-    /// closed form: its moments where the degree clips nothing
-    /// ([`defuzz::unclipped_moments`]); NaN elsewhere.
-    term_full: Vec<[f64; 3]>,
-    pair_full: Vec<[f64; 3]>,
     /// Per output: the terms that have an entry (bit `k`: the output's term `k`).
     live: Vec<u64>,
     /// Per global term of a dense output: its entry's degree, NaN for none (which
@@ -265,31 +260,11 @@ impl<'p> Evaluator<'p> {
                     && block.rules.clone().all(|r| lean[r as usize])
             })
             .collect();
-        let mut term_full = vec![[f64::NAN; 3]; plan.terms.len()];
-        let mut pair_full = vec![[f64::NAN; 3]; plan.term_pairs.len()];
-        for (o, out) in plan.outputs.iter().enumerate() {
-            let (Some(Closed::Exact), Some(pairs)) = (closed[o], out.pairs.as_ref()) else {
-                continue;
-            };
-            let (lo, hi) = (out.var.lo, out.var.hi);
-            let poly = |r: &std::ops::Range<u32>| &plan.polylines[r.start as usize..r.end as usize];
-            for t in out.var.terms.clone() {
-                if let Some(r) = &plan.terms[t as usize].polyline {
-                    term_full[t as usize] = defuzz::unclipped_moments(poly(r), lo, hi);
-                }
-            }
-            for i in pairs.pairs.0..pairs.pairs.1 {
-                let r = &plan.term_pairs[i as usize].polyline;
-                pair_full[i as usize] = defuzz::unclipped_moments(poly(r), lo, hi);
-            }
-        }
         let listed = (0..plan.outputs.len() as u32)
             .filter(|&o| dense[o as usize] && closed[o as usize].is_none())
             .collect();
         Evaluator {
             plan,
-            term_full,
-            pair_full,
             listed,
             minimal,
             closed,
@@ -460,8 +435,7 @@ impl<'p> Evaluator<'p> {
             Closed::Exact => {
                 let p = out.pairs.as_ref().expect("term pairs");
                 let range = (out.var.lo, out.var.hi);
-                let full = (&self.term_full[..], &self.pair_full[..]);
-                defuzz::pair_centroid(self.plan, terms.start, p, (degrees, live), range, full)
+                defuzz::pair_centroid(self.plan, terms.start, p, (degrees, live), range)
             }
         };
         let Some(v) = v else {

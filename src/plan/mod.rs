@@ -62,6 +62,10 @@ pub struct Plan {
     pub term_pairs: Vec<TermPair>,
     /// Triples of terms that may overlap at one point, as masks; see [`TermPairs`].
     pub term_triples: Vec<u64>,
+    /// Per term of an exact centroid's output, `[top, ∫, ∫ x]`: its moments at any
+    /// degree at or above `top`, which clips nothing
+    /// ([`crate::eval::defuzz::unclipped_moments`]); see [`TermPairs`].
+    pub term_unclipped: Vec<[f64; 3]>,
     /// Memberships of inputs: computed once per evaluation, before any rule.
     pub prelude: Vec<Op>,
     /// The prelude's triangles, trapezoids and ramps with finite parameters, grouped by
@@ -125,6 +129,9 @@ pub struct PlanOutput {
 pub struct TermPairs {
     pub pairs: (u32, u32),
     pub triples: (u32, u32),
+    /// Per term of the output, into [`Plan::term_unclipped`]: its moments where a degree
+    /// clips nothing.
+    pub unclipped: (u32, u32),
 }
 
 /// Two terms of an output (bits of `mask`: the output's terms) and their minimum, a
@@ -134,6 +141,9 @@ pub struct TermPairs {
 pub struct TermPair {
     pub mask: u64,
     pub polyline: Range<u32>,
+    /// Its moments where a degree clips nothing
+    /// ([`crate::eval::defuzz::unclipped_moments`]).
+    pub unclipped: [f64; 3],
 }
 
 /// Memberships at the sample points `xᵢ = lo + (i + ½) dx`, in [`Plan::sample_values`]
@@ -567,6 +577,7 @@ impl Plan {
                 polylines: Vec::new(),
                 term_pairs: Vec::new(),
                 term_triples: Vec::new(),
+                term_unclipped: Vec::new(),
                 sample_values: Vec::new(),
                 sample_supports: Vec::new(),
                 sample_moments: Vec::new(),
@@ -861,6 +872,8 @@ impl Plan {
                             && q.polyline.end as usize <= self.polylines.len()
                     })
                 }) && triples.is_some_and(|v| v.iter().all(|&m| within(m, 3)))
+                    && p.unclipped.1 - p.unclipped.0 == o.var.terms.len() as u32
+                    && p.unclipped.1 as usize <= self.term_unclipped.len()
                     && o.var
                         .terms
                         .clone()
@@ -1236,6 +1249,11 @@ impl Lowering<'_> {
             }
             lines.push(v);
         }
+        let (lo, hi) = (out.var.lo, out.var.hi);
+        let unclipped = |v: &[[f64; 2]]| crate::eval::defuzz::unclipped_moments(v, lo, hi);
+        let first_term = plan.term_unclipped.len() as u32;
+        plan.term_unclipped
+            .extend(lines.iter().map(|v| unclipped(v)));
         let first_pair = plan.term_pairs.len() as u32;
         for k1 in 0..lines.len() {
             for k2 in k1 + 1..lines.len() {
@@ -1244,10 +1262,12 @@ impl Lowering<'_> {
                     continue;
                 }
                 let start = plan.polylines.len() as u32;
+                let full = unclipped(&v);
                 plan.polylines.extend(v);
                 plan.term_pairs.push(TermPair {
                     mask: 1 << k1 | 1 << k2,
                     polyline: start..plan.polylines.len() as u32,
+                    unclipped: full,
                 });
             }
         }
@@ -1271,6 +1291,7 @@ impl Lowering<'_> {
         Some(TermPairs {
             pairs: (first_pair, plan.term_pairs.len() as u32),
             triples: (first_triple, plan.term_triples.len() as u32),
+            unclipped: (first_term, plan.term_unclipped.len() as u32),
         })
     }
 

@@ -89,3 +89,27 @@ fn validate_refuses_lanes_that_are_not_the_prelude() {
     assert!(q.validate().is_err());
     assert_eq!(p.validate(), Ok(()));
 }
+
+#[test]
+fn validate_refuses_term_pairs_out_of_range() {
+    let p = plan("rules/goal.fz").unwrap();
+    let pairs = p.outputs[0]
+        .pairs
+        .expect("goal.fz's steering has an exact closed form");
+    assert_eq!(p.validate(), Ok(()));
+    // Unclipped moments for one term fewer than the output has.
+    let mut q = p.clone();
+    q.outputs[0].pairs = Some(fzc::plan::TermPairs {
+        unclipped: (pairs.unclipped.0, pairs.unclipped.1 - 1),
+        ..pairs
+    });
+    assert!(q.validate().is_err());
+    // Past the end of the table.
+    let mut q = p.clone();
+    q.term_unclipped.truncate(pairs.unclipped.1 as usize - 1);
+    assert!(q.validate().is_err());
+    // A pair of three terms.
+    let mut q = p.clone();
+    q.term_pairs[pairs.pairs.0 as usize].mask |= 1 << 4;
+    assert!(q.validate().is_err());
+}
