@@ -261,9 +261,12 @@ pub(crate) fn content_end(text: &str) -> usize {
 
 /// The identifier that `text` ends with, if any.
 fn last_word(text: &str) -> &str {
+    // The byte after the last character that is not part of a word: a character's own
+    // length, since the text may hold multi-byte characters (a BOM, `é`, `→`).
     let start = text
-        .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
-        .map(|i| i + 1)
+        .char_indices()
+        .rfind(|&(_, c)| !(c.is_ascii_alphanumeric() || c == '_'))
+        .map(|(i, c)| i + c.len_utf8())
         .unwrap_or(0);
     &text[start..]
 }

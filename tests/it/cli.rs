@@ -288,3 +288,47 @@ fn bench_reads_data_as_eval_does() {
         );
     }
 }
+
+/// A reader that stops early (`fzc … | head -1`) closes the pipe: fzc ends quietly,
+/// by the signal or with 0, never with a panic's 101.
+#[test]
+fn a_closed_pipe_is_a_quiet_end() {
+    use std::io::{BufRead, BufReader};
+    let dir = scratch_dir("pipe");
+    let data = dir.join("rows.fld");
+    let rows: String = (0..200_000)
+        .map(|i| format!("{} {}\n", (i % 50) as f64 / 10.0, (i % 360) as f64 - 180.0))
+        .collect();
+    std::fs::write(&data, format!("distance theta_error\n{rows}")).unwrap();
+    let commands: [&[&str]; 2] = [
+        &["eval", "rules/goal.fz", "--data", data.to_str().unwrap()],
+        &["explain", "W004"],
+    ];
+    for args in commands {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_fzc"))
+            .args(args)
+            .current_dir(root())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut first)
+            .unwrap();
+        assert!(!first.is_empty(), "{args:?} printed nothing");
+        // The reader is gone: the rest of fzc's output meets a closed pipe.
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        #[cfg(unix)]
+        {
+            use std::os::unix::process::ExitStatusExt;
+            assert!(
+                out.status.code() == Some(0) || out.status.signal() == Some(libc::SIGPIPE),
+                "{args:?}: {:?}",
+                out.status
+            );
+        }
+    }
+}

@@ -50,6 +50,11 @@ fn mutation() -> impl Strategy<Value = Mutation> {
         Just("/*".to_string()),
         Just("1e999".to_string()),
         Just("-".to_string()),
+        Just("\u{feff}".to_string()),
+        Just("é".to_string()),
+        Just("→".to_string()),
+        Just("\u{a0}".to_string()),
+        Just("\r\n".to_string()),
         "[a-z_]{1,8}",
         "[ -~]{1,12}",
     ];
@@ -168,4 +173,54 @@ fn deep_nesting_is_a_diagnostic_not_a_stack_overflow() {
     );
     let c = check_text("deep.fz", &ok, &mut MemoryLoader::new());
     assert!(c.diagnostics.is_empty(), "{:?}", c.diagnostics);
+}
+
+/// Every shipped `.fz` and `.fll` file with a BOM, CRLF line ends, or a non-ASCII
+/// character (`é`, `→`, a non-breaking space, a BOM) put before and after every token in
+/// turn: each reader must answer with located diagnostics, never a panic.
+#[test]
+fn non_ascii_text_around_every_token_is_located() {
+    let mut files = rule_files();
+    for f in ["rules/goal.fll", "tests/data/conformance/random_1001.fll"] {
+        files.push((f.to_string(), std::fs::read(root().join(f)).unwrap()));
+    }
+    let inserts = ["\u{feff}", "é", "→", "\u{a0}"];
+    let mut checked = 0;
+    for (path, bytes) in &files {
+        let text = String::from_utf8(bytes.clone()).unwrap();
+        let mut variants = vec![format!("\u{feff}{text}"), text.replace('\n', "\r\n")];
+        // Each token in turn gets one character before it, inside it or after it,
+        // cycling through the characters and the three places.
+        let b = text.as_bytes();
+        let starts = (0..b.len())
+            .filter(|&i| !b[i].is_ascii_whitespace() && (i == 0 || b[i - 1].is_ascii_whitespace()));
+        for (k, start) in starts.enumerate() {
+            let end = (start..b.len())
+                .find(|&i| b[i].is_ascii_whitespace())
+                .unwrap_or(b.len());
+            let inside = (start + 1..end)
+                .find(|&i| text.is_char_boundary(i))
+                .unwrap_or(end);
+            let at = [start, inside, end][k % 3];
+            let ins = inserts[(k / 3) % inserts.len()];
+            variants.push(format!("{}{ins}{}", &text[..at], &text[at..]));
+        }
+        for v in variants {
+            let mut loader = MemoryLoader::new();
+            for (p, bytes) in &files {
+                loader.files.insert(p.clone(), bytes.clone());
+            }
+            let c = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                check_text(path, &v, &mut loader)
+            }))
+            .unwrap_or_else(|_| panic!("{path} panicked on:\n{v}"));
+            for d in &c.diagnostics {
+                if let Err(e) = located(&c.sources, d) {
+                    panic!("{path}: {e}");
+                }
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 1000, "only {checked} variants");
 }
