@@ -27,9 +27,9 @@ fn main() {
     let distance = plan
         .input_named("distance")
         .expect("goal.fz reads distance");
-    let theta = plan.input_named("theta_error").expect("and theta_error");
+    let theta = plan.input_named("path_error").expect("and path_error");
     let mut eval = Evaluator::new(plan);
-    println!("distance theta_error -> steering velocity");
+    println!("distance path_error -> steering velocity");
     for (d, t) in [
         (2.0, 0.0),
         (2.0, 90.0),

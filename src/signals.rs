@@ -7,6 +7,7 @@ use crate::units::Unit;
 pub const SIGNALS: &[(&str, Unit)] = &[
     ("distance", Unit::M),
     ("theta_error", Unit::Deg),
+    ("path_error", Unit::Deg),
     ("FL", Unit::M),
     ("FR", Unit::M),
     ("LU", Unit::M),

@@ -16,10 +16,11 @@ pub(super) struct Args<'a> {
     pub color: bool,
 }
 
-/// Reads and checks a world file; prints its error and gives the exit code otherwise.
-pub(super) fn load_world(path: &str) -> Result<World, u8> {
-    let (text, world) = sim::world::parse_bytes(read_input(path)?);
-    world.map_err(|e| {
+/// Reads and checks a world file (one world, or a generated world's `count`); prints
+/// its error and gives the exit code otherwise.
+pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, u8> {
+    let (text, worlds) = sim::world::parse_bytes(read_input(path)?);
+    worlds.map_err(|e| {
         eprintln!("{}", e.render(path, &text));
         1
     })
@@ -33,10 +34,12 @@ enum Mode {
 }
 
 pub(super) fn run(a: Args<'_>) -> u8 {
-    let world = match load_world(a.world) {
+    let worlds = match load_worlds(a.world) {
         Ok(w) => w,
         Err(code) => return code,
     };
+    // The worlds of one file share one robot: the rig binds to the first's.
+    let world = &worlds[0];
     let (file, mode) = match (a.behaviour, a.supervisor, a.q) {
         (Some(f), None, None) => (f, Mode::Behaviour),
         (None, Some(f), None) => (f, Mode::Supervisor),
@@ -58,7 +61,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                 Err(code) => return code,
             };
             let (rig, rules) =
-                match super::train::supervisor(&q.parameters.supervisor, &world, a.color) {
+                match super::train::supervisor(&q.parameters.supervisor, world, a.color) {
                     Ok(r) => r,
                     Err(code) => return code,
                 };
@@ -105,17 +108,6 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         eprintln!("error: --without took out every behaviour");
         return 2;
     }
-    let starts: Vec<usize> = match a.start {
-        Some(n) if n < world.starts.len() => vec![n],
-        Some(n) => {
-            eprintln!(
-                "error: --start {n}: the world has {} starts, numbered from 0",
-                world.starts.len()
-            );
-            return 2;
-        }
-        None => (0..world.starts.len()).collect(),
-    };
     let mut pilot: Box<dyn Pilot + '_> = match (&table, mode) {
         (Some(q), _) => {
             let map = match crate::learn::StateMap::new(&rig.signal_names) {
@@ -133,48 +125,70 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         (None, Mode::Supervisor) => Box::new(Supervised::new(allowed)),
         (None, _) => Box::new(Fixed(0)),
     };
-    if let Err(e) = std::fs::create_dir_all(a.out_dir) {
-        eprintln!("error: cannot create \"{}\": {e}", a.out_dir);
-        return 2;
-    }
     let mut runner = Runner::new(&rig);
-    let mut simulator = Sim::new(&world);
-    let episodes = simulator.run_starts(&starts, &mut runner, pilot.as_mut(), a.seed, true);
-    for e in &episodes {
-        out(&format!("{}\n", episode::summary_line(e)));
-    }
-    let dir = std::path::Path::new(a.out_dir);
-    for e in &episodes {
-        let path = dir.join(format!("start_{}.csv", e.start));
-        if let Err(err) = write_atomic(&path.to_string_lossy(), episode::to_csv(e).as_bytes()) {
+    let several = worlds.len() > 1;
+    for world in &worlds {
+        let starts: Vec<usize> = match a.start {
+            Some(n) if n < world.starts.len() => vec![n],
+            Some(n) => {
+                eprintln!(
+                    "error: --start {n}: the world has {} starts, numbered from 0",
+                    world.starts.len()
+                );
+                return 2;
+            }
+            None => (0..world.starts.len()).collect(),
+        };
+        // Several worlds: a line prefix and a folder of files each.
+        let (prefix, dir) = if several {
+            (
+                format!("{}: ", world.name),
+                std::path::Path::new(a.out_dir).join(&world.name),
+            )
+        } else {
+            (String::new(), std::path::PathBuf::from(a.out_dir))
+        };
+        if let Err(e) = std::fs::create_dir_all(&dir) {
+            eprintln!("error: cannot create \"{}\": {e}", dir.display());
+            return 2;
+        }
+        let mut simulator = Sim::new(world);
+        let episodes = simulator.run_starts(&starts, &mut runner, pilot.as_mut(), a.seed, true);
+        for e in &episodes {
+            out(&format!("{prefix}{}\n", episode::summary_line(e)));
+        }
+        for e in &episodes {
+            let path = dir.join(format!("start_{}.csv", e.start));
+            if let Err(err) = write_atomic(&path.to_string_lossy(), episode::to_csv(e).as_bytes()) {
+                eprintln!("error: cannot write \"{}\": {err}", path.display());
+                return 2;
+            }
+        }
+        let title = format!(
+            "{}: {}",
+            if world.name.is_empty() {
+                a.world
+            } else {
+                &world.name
+            },
+            file
+        );
+        let svg = match figure::draw(&[figure::Panel {
+            title,
+            world,
+            episodes: &episodes,
+        }]) {
+            Ok(s) => s,
+            Err(why) => {
+                eprintln!("error: {why}");
+                return 1;
+            }
+        };
+        let path = dir.join("world.svg");
+        if let Err(err) = write_atomic(&path.to_string_lossy(), svg.as_bytes()) {
             eprintln!("error: cannot write \"{}\": {err}", path.display());
             return 2;
         }
-    }
-    let title = format!(
-        "{}: {}",
-        if world.name.is_empty() {
-            a.world
-        } else {
-            &world.name
-        },
-        file
-    );
-    let svg = match figure::draw(&[figure::Panel {
-        title,
-        world: &world,
-        episodes: &episodes,
-    }]) {
-        Ok(s) => s,
-        Err(why) => {
-            eprintln!("error: {why}");
-            return 1;
-        }
-    };
-    let path = dir.join("world.svg");
-    if let Err(err) = write_atomic(&path.to_string_lossy(), svg.as_bytes()) {
-        eprintln!("error: cannot write \"{}\": {err}", path.display());
-        return 2;
     }
     0
 }

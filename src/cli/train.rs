@@ -6,7 +6,7 @@ use std::io::IsTerminal;
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use super::sim::load_world;
+use super::sim::load_worlds;
 use super::{compile_or_report, out, read_text, write_atomic};
 use crate::learn::qtable::{hash, RuleFile};
 use crate::learn::{self, Config, QTable};
@@ -97,8 +97,16 @@ pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> R
 }
 
 pub(super) fn run(a: Args<'_>) -> u8 {
-    let world = match load_world(a.world) {
-        Ok(w) => w,
+    let world = match load_worlds(a.world) {
+        Ok(w) if w.len() == 1 => w.into_iter().next().expect("one world"),
+        Ok(w) => {
+            eprintln!(
+                "error: {} holds {} worlds; train learns on one world file of one world",
+                a.world,
+                w.len()
+            );
+            return 2;
+        }
         Err(c) => return c,
     };
     let config = match load_config(a.config) {

@@ -13,8 +13,10 @@ use super::robot::{Robot, DT};
 pub const DISTANCE: usize = 0;
 /// Index of `theta_error` in [`Rig::signal_names`] (and in [`SIGNALS`]).
 pub const THETA_ERROR: usize = 1;
+/// Index of `path_error` in [`Rig::signal_names`] (and in [`SIGNALS`]).
+pub const PATH_ERROR: usize = 2;
 /// Index of the first sensor group in [`Rig::signal_names`].
-pub const FIRST_GROUP: usize = 2;
+pub const FIRST_GROUP: usize = 3;
 
 #[derive(Debug, Clone, Copy)]
 enum Source {
@@ -30,6 +32,9 @@ struct Binding {
     /// `steering` (output index, factor to degrees of heading change) and `velocity`
     /// (output index, factor to m/s), for behaviours.
     drive: Option<[(usize, f64); 2]>,
+    /// `speed_limit` (output index, factor to m/s), for a behaviour that has it: the
+    /// robot drives no faster than it asks.
+    limit: Option<(usize, f64)>,
     /// Per plan output: its slot in the memory of the previous step, and the factor into
     /// the memory's unit.
     outputs: Vec<(usize, f64)>,
@@ -49,7 +54,7 @@ struct Bound {
 pub struct Rig {
     behaviours: Vec<Bound>,
     supervisor: Option<Bound>,
-    /// `distance`, `theta_error`, then the robot's group names.
+    /// `distance`, `theta_error`, `path_error`, then the robot's group names.
     pub signal_names: Vec<String>,
     /// Every output any plan has: what `prev_<name>` reads.
     memory_names: Vec<String>,
@@ -65,7 +70,7 @@ impl Rig {
         supervisor: Option<Plan>,
         robot: &Robot,
     ) -> Result<Rig, String> {
-        let mut signal_names: Vec<String> = [DISTANCE, THETA_ERROR]
+        let mut signal_names: Vec<String> = [DISTANCE, THETA_ERROR, PATH_ERROR]
             .map(|i| SIGNALS[i].0.to_string())
             .to_vec();
         signal_names.extend(robot.groups.iter().map(|g| g.name.clone()));
@@ -213,23 +218,19 @@ impl Rig {
                     ))
                 }
             };
-            let v_factor = match plan.outputs[v].var.unit {
-                None => 1.0,
-                Some(u) => u.convert(1.0, Unit::MPerS).ok_or_else(|| {
-                    format!(
-                        "`{}`: output `velocity` is in {}, but it must be a speed (m/s)",
-                        plan.name,
-                        u.symbol()
-                    )
-                })?,
-            };
+            let v_factor = speed_factor(plan, v, "velocity")?;
             Some([(s, s_factor), (v, v_factor)])
         } else {
             None
         };
+        let limit = match plan.output_named(SPEED_LIMIT) {
+            Some(i) if drives => Some((i, speed_factor(plan, i, SPEED_LIMIT)?)),
+            _ => None,
+        };
         Ok(Binding {
             inputs,
             drive,
+            limit,
             outputs,
         })
     }
@@ -252,6 +253,24 @@ impl Rig {
             .iter()
             .chain(&self.behaviours)
             .map(|b| &b.plan)
+    }
+}
+
+/// The optional output of a behaviour that caps its own `velocity`, m/s.
+pub const SPEED_LIMIT: &str = "speed_limit";
+
+/// The factor from output `i` (named `name`) of `plan` into m/s; an error unless it is
+/// a speed.
+fn speed_factor(plan: &Plan, i: usize, name: &str) -> Result<f64, String> {
+    match plan.outputs[i].var.unit {
+        None => Ok(1.0),
+        Some(u) => u.convert(1.0, Unit::MPerS).ok_or_else(|| {
+            format!(
+                "`{}`: output `{name}` is in {}, but it must be a speed (m/s)",
+                plan.name,
+                u.symbol()
+            )
+        }),
     }
 }
 
@@ -355,7 +374,15 @@ impl<'r> Runner<'r> {
         );
         let [(s, sf), (v, vf)] = binding.drive.expect("behaviours drive");
         let finite = |x: f64| if x.is_finite() { x } else { 0.0 };
-        (finite(out[s] * sf), finite(out[v] * vf))
+        let mut velocity = finite(out[v] * vf);
+        // A limit that is not a number (no rule concluded it) limits nothing.
+        if let Some((l, lf)) = binding.limit {
+            let limit = out[l] * lf;
+            if limit.is_finite() {
+                velocity = velocity.min(limit.max(0.0));
+            }
+        }
+        (finite(out[s] * sf), velocity)
     }
 
     /// Ends a step: what the plans wrote becomes `prev_`, and an output no plan wrote
@@ -394,6 +421,8 @@ mod tests {
     fn the_rig_signals_begin_as_the_contract_lists_them() {
         assert_eq!(SIGNALS[DISTANCE], ("distance", Unit::M));
         assert_eq!(SIGNALS[THETA_ERROR], ("theta_error", Unit::Deg));
+        assert_eq!(SIGNALS[PATH_ERROR], ("path_error", Unit::Deg));
+        assert_eq!(FIRST_GROUP, PATH_ERROR + 1);
     }
 
     #[test]

@@ -5,7 +5,8 @@ use std::fmt::Write as _;
 
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use super::bind::{Rig, Runner, DISTANCE, FIRST_GROUP, THETA_ERROR};
+use super::bind::{Rig, Runner, DISTANCE, FIRST_GROUP, PATH_ERROR, THETA_ERROR};
+use super::memory::Memory;
 use super::robot::{wrap_deg, State};
 use super::world::World;
 
@@ -186,6 +187,7 @@ pub struct Sim<'w> {
     pub world: &'w World,
     sensed: Sensed,
     near: Vec<u32>,
+    memory: Memory,
 }
 
 impl<'w> Sim<'w> {
@@ -203,6 +205,7 @@ impl<'w> Sim<'w> {
                 rays: vec![0.0; world.robot.rays.len()],
             },
             near: Vec::new(),
+            memory: Memory::new(world.width, world.height, &world.robot),
         }
     }
 
@@ -222,6 +225,16 @@ impl<'w> Sim<'w> {
         s.signals[DISTANCE] = to_goal.norm();
         s.signals[THETA_ERROR] =
             wrap_deg(to_goal.y.atan2(to_goal.x).to_degrees() - s.state.theta.to_degrees());
+        let state = s.state;
+        self.memory.observe(&w.robot, &state, &s.rays);
+        s.signals[PATH_ERROR] =
+            match self
+                .memory
+                .lookahead(&state.position, &w.goal, w.arrival_radius)
+            {
+                Some(bearing) => wrap_deg(bearing.to_degrees() - state.theta.to_degrees()),
+                None => s.signals[THETA_ERROR],
+            };
     }
 
     /// Runs one episode from start `start`.
@@ -241,6 +254,7 @@ impl<'w> Sim<'w> {
             speed: 0.0,
         };
         runner.reset();
+        self.memory.reset();
         pilot.begin();
         let mut rows = Vec::new();
         let mut readings = Vec::new();

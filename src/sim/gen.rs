@@ -1,5 +1,6 @@
-//! Seeded world generators for families of worlds (random fields, corridors, U-traps,
-//! mazes), each checked for solvability, and the grid shortest path that checks it.
+//! Seeded world generators for families of worlds (random fields, baffled and thin-wall
+//! corridors, U-traps, rooms, mazes), each checked for solvability, and the grid shortest
+//! path that checks it.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -16,15 +17,26 @@ use super::world::{Shape, Start, World, DEFAULT_ARRIVAL_RADIUS};
 pub enum Family {
     /// Discs and boxes scattered between the starts and the goal.
     RandomField { obstacles: u32 },
-    /// A corridor with baffles from alternating sides.
+    /// An open arena crossed by baffles from alternating sides.
+    Baffles,
+    /// A straight or L-shaped corridor of thin walls, 0.55 to 1.2 m wide.
     Corridor,
-    /// A U-shaped trap opening toward the start, the goal behind it.
+    /// A U-shaped trap of thin walls opening toward the start, the goal behind it.
     UTrap,
+    /// A grid of 2 × 2 or 3 × 3 rooms of thin walls, joined by 0.7 to 0.9 m doorways.
+    Rooms,
     /// A perfect maze on a grid of cells, start and goal in opposite corners.
     Maze,
 }
 
-pub const FAMILIES: &[&str] = &["random_field", "corridor", "u_trap", "maze"];
+pub const FAMILIES: &[&str] = &[
+    "random_field",
+    "baffles",
+    "corridor",
+    "u_trap",
+    "rooms",
+    "maze",
+];
 
 impl Family {
     /// The family named `name`; `obstacles` is the count for a random field.
@@ -33,8 +45,10 @@ impl Family {
             "random_field" => Family::RandomField {
                 obstacles: obstacles.unwrap_or(20),
             },
+            "baffles" => Family::Baffles,
             "corridor" => Family::Corridor,
             "u_trap" => Family::UTrap,
+            "rooms" => Family::Rooms,
             "maze" => Family::Maze,
             _ => {
                 return Err(format!(
@@ -55,8 +69,10 @@ impl Family {
     pub fn smallest_arena(self) -> (f64, f64) {
         match self {
             Family::RandomField { .. } => (6.0, 3.0),
-            Family::Corridor => (7.0, 2.5),
-            Family::UTrap => (9.0, 5.0),
+            Family::Baffles => (7.0, 2.5),
+            Family::Corridor => (10.0, 8.0),
+            Family::UTrap => (12.0, 8.0),
+            Family::Rooms => (7.0, 7.0),
             Family::Maze => (3.2, 3.2),
         }
     }
@@ -65,8 +81,10 @@ impl Family {
     pub fn label(self) -> String {
         match self {
             Family::RandomField { obstacles } => format!("random_field_{obstacles}"),
+            Family::Baffles => "baffles".into(),
             Family::Corridor => "corridor".into(),
             Family::UTrap => "u_trap".into(),
+            Family::Rooms => "rooms".into(),
             Family::Maze => "maze".into(),
         }
     }
@@ -132,8 +150,10 @@ pub fn generate_with_paths(p: &Params) -> Result<(World, Vec<f64>), String> {
         );
         let layout = match p.family {
             Family::RandomField { obstacles } => random_field(&mut rng, p, obstacles),
+            Family::Baffles => baffles(&mut rng, p),
             Family::Corridor => corridor(&mut rng, p),
             Family::UTrap => u_trap(&mut rng, p),
+            Family::Rooms => rooms(&mut rng, p),
             Family::Maze => maze(&mut rng, p),
         };
         let Some((size, obstacles, goal, starts)) = layout else {
@@ -248,7 +268,7 @@ fn random_field(rng: &mut Xoshiro256PlusPlus, p: &Params, n: u32) -> Option<Layo
     Some(((w, h), obstacles, goal, starts))
 }
 
-fn corridor(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
+fn baffles(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
     let (w, h) = p.size.unwrap_or((12.0, 4.0));
     let mut obstacles = Vec::new();
     let baffles = rng.random_range(2..=4);
@@ -280,51 +300,225 @@ fn corridor(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
     Some(((w, h), obstacles, goal, starts))
 }
 
-fn u_trap(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
-    let (w, h) = p.size.unwrap_or((10.0, 10.0));
-    let cy = h / 2.0 + rng.random_range(-1.0..1.0);
-    let depth = rng.random_range(1.2..2.0);
-    let width = rng.random_range(1.4..2.2);
-    let back_x = w / 2.0 + rng.random_range(-0.5..0.5);
-    let t = 0.2;
-    // The opening faces −x, toward the starts; the goal lies beyond the back.
-    let obstacles = vec![
-        Shape::Box {
-            centre: Point2::new(back_x, cy),
-            size: Vector2::new(t, width + t),
-            angle: 0.0,
-        },
-        Shape::Box {
-            centre: Point2::new(back_x - depth / 2.0, cy + width / 2.0),
-            size: Vector2::new(depth, t),
-            angle: 0.0,
-        },
-        Shape::Box {
-            centre: Point2::new(back_x - depth / 2.0, cy - width / 2.0),
-            size: Vector2::new(depth, t),
-            angle: 0.0,
-        },
-    ];
-    let goal = Point2::new(
-        (back_x + rng.random_range(1.5..3.0)).min(w - 0.6),
-        cy + rng.random_range(-0.5..0.5),
-    );
-    let x0 = (back_x - depth - 3.0).max(0.6);
-    let starts = starts_in(
-        rng,
-        p.starts,
-        ([x0, x0 + 1.0], [cy - 0.5, cy + 0.5]),
-        &obstacles,
-        p.robot.radius + 0.3,
-    )?;
-    // Point the robot at the trap's mouth: the trap works when the goal pulls it in.
-    let starts = starts
+/// A thin wall from `a` to `b`.
+fn wall(a: (f64, f64), b: (f64, f64)) -> Shape {
+    Shape::Segment {
+        from: Point2::new(a.0, a.1),
+        to: Point2::new(b.0, b.1),
+    }
+}
+
+/// Points the starts at the goal.
+fn facing(starts: Vec<Start>, goal: Point2<f64>) -> Vec<Start> {
+    starts
         .into_iter()
         .map(|s| Start {
             heading: (goal - s.position).y.atan2((goal - s.position).x),
             ..s
         })
-        .collect();
+        .collect()
+}
+
+fn corridor(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
+    let (w, h) = p.size.unwrap_or((12.0, 8.0));
+    let width = rng.random_range(0.55..1.2);
+    let half = width / 2.0;
+    let x0: f64 = rng.random_range(1.0..2.5);
+    let bent = rng.random_bool(0.5);
+    let mut obstacles = Vec::new();
+    let (goal, start_area);
+    if bent {
+        // Along +x, then up or down to the goal.
+        let up = rng.random_bool(0.5);
+        let y0 = if up {
+            rng.random_range(1.0..h * 0.4)
+        } else {
+            rng.random_range(h * 0.6..h - 1.0)
+        };
+        let xc = rng.random_range((x0 + 3.0).min(w - 1.5)..(w - 1.5));
+        let (sy, y_end) = if up { (1.0, h - 0.6) } else { (-1.0, 0.6) };
+        let leg = (y_end - y0).abs();
+        let y2 = y0 + sy * rng.random_range(leg * 0.6..leg);
+        // The outer wall runs below (or above) the first leg and outside the second.
+        obstacles.push(wall((x0, y0 - sy * half), (xc + half, y0 - sy * half)));
+        obstacles.push(wall((xc + half, y0 - sy * half), (xc + half, y2)));
+        obstacles.push(wall((x0, y0 + sy * half), (xc - half, y0 + sy * half)));
+        obstacles.push(wall((xc - half, y0 + sy * half), (xc - half, y2)));
+        goal = Point2::new(xc, y2 - sy * rng.random_range(0.4..1.0));
+        start_area = ([x0 - 0.8, x0 + 0.6], [y0 - 0.05, y0 + 0.05]);
+    } else {
+        let y0 = rng.random_range(1.0..h - 1.0);
+        let x1 = rng.random_range((x0 + 4.0).min(w - 1.0)..(w - 0.8));
+        obstacles.push(wall((x0, y0 - half), (x1, y0 - half)));
+        obstacles.push(wall((x0, y0 + half), (x1, y0 + half)));
+        goal = Point2::new(
+            x1 - rng.random_range(-0.3f64..1.0).min(x1 - x0 - 1.0),
+            y0 + rng.random_range(-0.05..0.05),
+        );
+        start_area = ([x0 - 0.8, x0 + 0.6], [y0 - 0.05, y0 + 0.05]);
+    }
+    if goal.x >= w - 0.3 || goal.x <= 0.3 {
+        return None;
+    }
+    let clear = p.robot.radius + 0.05;
+    let starts = starts_in(rng, p.starts, start_area, &[], 0.0)?
+        .into_iter()
+        .filter(|s| {
+            obstacles
+                .iter()
+                .all(|o| segment_clearance(o, &s.position) > clear)
+        })
+        .collect::<Vec<_>>();
+    if starts.len() < p.starts as usize {
+        return None;
+    }
+    // Headings are random: the robot may start facing a wall.
+    Some(((w, h), obstacles, goal, starts))
+}
+
+/// The distance from `q` to a thin wall (other shapes: their bounding circle).
+fn segment_clearance(shape: &Shape, q: &Point2<f64>) -> f64 {
+    match shape {
+        Shape::Segment { from, to } => {
+            let d = to - from;
+            let t = ((q - from).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+            (q - (from + d * t)).norm()
+        }
+        _ => {
+            let (c, r) = shape.bounding_circle();
+            (q - c).norm() - r
+        }
+    }
+}
+
+fn u_trap(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
+    let (w, h) = p.size.unwrap_or((12.0, 10.0));
+    let width = rng.random_range(1.0..(h - 2.0).min(3.5));
+    let depth = rng.random_range(1.0..3.0);
+    let cy = h / 2.0 + rng.random_range(-0.5..0.5) * (h - 2.0 - width).max(0.0);
+    let back_x = w / 2.0 + rng.random_range(-1.0..1.5);
+    let (top, bottom) = (cy + width / 2.0, cy - width / 2.0);
+    // The opening faces −x, toward the starts; the goal lies beyond the back.
+    let obstacles = vec![
+        wall((back_x, bottom), (back_x, top)),
+        wall((back_x - depth, top), (back_x, top)),
+        wall((back_x - depth, bottom), (back_x, bottom)),
+    ];
+    let goal = Point2::new(
+        (back_x + rng.random_range(0.8..3.0)).min(w - 0.6),
+        cy + rng.random_range(-0.4..0.4) * width,
+    );
+    let x0 = (back_x - depth - rng.random_range(0.8..3.0)).max(0.6);
+    let spread = (width / 2.0 - 0.3).max(0.05);
+    let starts = starts_in(
+        rng,
+        p.starts,
+        ([x0, x0 + 0.5], [cy - spread, cy + spread]),
+        &[],
+        0.0,
+    )?;
+    let clear = p.robot.radius + 0.05;
+    if !starts.iter().all(|s| {
+        obstacles
+            .iter()
+            .all(|o| segment_clearance(o, &s.position) > clear)
+    }) {
+        return None;
+    }
+    // Point the robot at the trap: the trap works when the goal pulls it in.
+    Some(((w, h), obstacles, goal, facing(starts, goal)))
+}
+
+fn rooms(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
+    let n = if rng.random_bool(0.5) { 2 } else { 3 };
+    let side = rng.random_range(2.3..3.4);
+    let (w, h) = p.size.unwrap_or((n as f64 * side, n as f64 * side));
+    let (cw, ch) = (w / n as f64, h / n as f64);
+    // A spanning tree of doors between rooms, then a few more doors.
+    let room = |r: usize, c: usize| r * n + c;
+    let mut door_right = vec![false; n * n];
+    let mut door_up = vec![false; n * n];
+    let mut seen = vec![false; n * n];
+    let mut stack = vec![(0usize, 0usize)];
+    seen[0] = true;
+    while let Some(&(r, c)) = stack.last() {
+        let mut next = Vec::new();
+        for (dr, dc) in [(1isize, 0isize), (-1, 0), (0, 1), (0, -1)] {
+            let (nr, nc) = (r as isize + dr, c as isize + dc);
+            let inside = nr >= 0 && nc >= 0 && (nr as usize) < n && (nc as usize) < n;
+            if inside && !seen[room(nr as usize, nc as usize)] {
+                next.push((nr as usize, nc as usize));
+            }
+        }
+        if next.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let (nr, nc) = next[rng.random_range(0..next.len())];
+        match (nr as isize - r as isize, nc as isize - c as isize) {
+            (1, 0) => door_up[room(r, c)] = true,
+            (-1, 0) => door_up[room(nr, nc)] = true,
+            (0, 1) => door_right[room(r, c)] = true,
+            _ => door_right[room(nr, nc)] = true,
+        }
+        seen[room(nr, nc)] = true;
+        stack.push((nr, nc));
+    }
+    for k in 0..n * n {
+        door_right[k] |= rng.random_bool(0.25);
+        door_up[k] |= rng.random_bool(0.25);
+    }
+    let mut obstacles = Vec::new();
+    // A wall from `a` to `b` along one axis, with a doorway somewhere along it.
+    let split = |a: f64, b: f64, door: bool, rng: &mut Xoshiro256PlusPlus| -> Vec<(f64, f64)> {
+        if !door {
+            return vec![(a, b)];
+        }
+        let gap = rng.random_range(0.7..0.9);
+        let at = rng.random_range(a + 0.3..b - 0.3 - gap);
+        vec![(a, at), (at + gap, b)]
+    };
+    for r in 0..n {
+        for c in 0..n {
+            let k = room(r, c);
+            if c + 1 < n {
+                let x = (c + 1) as f64 * cw;
+                let (y0, y1) = (r as f64 * ch, (r + 1) as f64 * ch);
+                for (a, b) in split(y0, y1, door_right[k], rng) {
+                    obstacles.push(wall((x, a), (x, b)));
+                }
+            }
+            if r + 1 < n {
+                let y = (r + 1) as f64 * ch;
+                let (x0, x1) = (c as f64 * cw, (c + 1) as f64 * cw);
+                for (a, b) in split(x0, x1, door_up[k], rng) {
+                    obstacles.push(wall((a, y), (b, y)));
+                }
+            }
+        }
+    }
+    let goal = Point2::new(
+        w - cw * rng.random_range(0.25..0.75),
+        h - ch * rng.random_range(0.25..0.75),
+    );
+    let starts = starts_in(
+        rng,
+        p.starts,
+        ([cw * 0.2, cw * 0.8], [ch * 0.2, ch * 0.8]),
+        &[],
+        0.0,
+    )?;
+    let clear = p.robot.radius + 0.1;
+    let clear_of = |q: &Point2<f64>| {
+        obstacles.iter().all(|o| segment_clearance(o, q) > clear)
+            && q.x > clear
+            && q.y > clear
+            && q.x < w - clear
+            && q.y < h - clear
+    };
+    if !starts.iter().all(|s| clear_of(&s.position)) || !clear_of(&goal) {
+        return None;
+    }
     Some(((w, h), obstacles, goal, starts))
 }
 
@@ -526,8 +720,10 @@ mod tests {
     fn every_family_generates_solvable_worlds_and_repeats_them_by_seed() {
         for family in [
             Family::RandomField { obstacles: 20 },
+            Family::Baffles,
             Family::Corridor,
             Family::UTrap,
+            Family::Rooms,
             Family::Maze,
         ] {
             for seed in 0..2 {

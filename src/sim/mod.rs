@@ -9,6 +9,7 @@ pub mod episode;
 pub mod figure;
 pub mod gen;
 pub mod geom;
+pub mod memory;
 pub mod robot;
 pub mod world;
 

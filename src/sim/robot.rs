@@ -108,6 +108,13 @@ impl Robot {
         self.radius + self.range.1
     }
 
+    /// The unit direction of ray `i` in the world frame at `state`.
+    pub fn ray_direction(&self, state: &State, i: usize) -> Vector2<f64> {
+        let (s, c) = state.theta.sin_cos();
+        let (bs, bc) = self.ray_dirs[i];
+        Vector2::new(c * bc - s * bs, s * bc + c * bs)
+    }
+
     /// Applies one control period of `steering` (heading change asked for, deg, + =
     /// left) and `velocity` (m/s) within the limits; returns the distance travelled.
     pub fn drive(&self, state: &mut State, steering: f64, velocity: f64) -> f64 {
@@ -139,9 +146,8 @@ impl Robot {
     ) {
         let (lo, hi) = self.range;
         scene.near(&state.position, self.reach(), near);
-        let (s, c) = state.theta.sin_cos();
-        for (reading, &(bs, bc)) in rays.iter_mut().zip(&self.ray_dirs) {
-            let dir = Vector2::new(c * bc - s * bs, s * bc + c * bs);
+        for (i, reading) in rays.iter_mut().enumerate() {
+            let dir = self.ray_direction(state, i);
             let ray = Ray::new(state.position + dir * self.radius, dir);
             let mut r = scene.cast(near, &ray, hi);
             if self.noise > 0.0 {

@@ -375,6 +375,8 @@ struct GenerateSpec {
     seed: u64,
     obstacles: Option<u32>,
     starts: Option<u32>,
+    /// How many worlds: seeds `seed` to `seed + count - 1`.
+    count: Option<u32>,
 }
 
 fn pt(p: [f64; 2]) -> Point2<f64> {
@@ -480,13 +482,17 @@ impl RobotSpec {
     }
 }
 
-/// Reads a world from the bytes of a file: its text (for rendering an error) and the
-/// world. Bytes that are not UTF-8 are an error at the first bad one.
-pub fn parse_bytes(bytes: Vec<u8>) -> (String, Result<World, Error>) {
+/// The most worlds one generated world file stands for (`count`).
+pub const MAX_COUNT: u32 = 1000;
+
+/// Reads the worlds of a file from its bytes: its text (for rendering an error) and the
+/// worlds (one, or `count` generated ones). Bytes that are not UTF-8 are an error at the
+/// first bad one.
+pub fn parse_bytes(bytes: Vec<u8>) -> (String, Result<Vec<World>, Error>) {
     match String::from_utf8(bytes) {
         Ok(text) => {
-            let world = parse(&text);
-            (text, world)
+            let worlds = parse_all(&text);
+            (text, worlds)
         }
         Err(e) => {
             let offset = e.utf8_error().valid_up_to();
@@ -497,8 +503,13 @@ pub fn parse_bytes(bytes: Vec<u8>) -> (String, Result<World, Error>) {
     }
 }
 
-/// Reads a world from its TOML text.
+/// Reads a world from its TOML text: the first, where a generated world has a `count`.
 pub fn parse(text: &str) -> Result<World, Error> {
+    parse_all(text).map(|mut worlds| worlds.swap_remove(0))
+}
+
+/// Reads every world of a TOML text: one, or `count` generated ones.
+pub fn parse_all(text: &str) -> Result<Vec<World>, Error> {
     let file: WorldFile = toml::from_str(text).map_err(|e| {
         let (offset, message) = toml_error(&e);
         Error { offset, message }
@@ -536,21 +547,40 @@ pub fn parse(text: &str) -> Result<World, Error> {
             }
             let family = Family::parse(&spec.family, spec.obstacles)
                 .map_err(|m| at(spans.generate.clone(), m))?;
-            let size = file.arena.as_ref().map(|a| (a.width, a.height));
-            let params = gen::Params {
-                family,
-                seed: spec.seed,
-                starts: spec.starts.unwrap_or(1),
-                size,
-                max_steps,
-                robot: robot.clone(),
-            };
-            let generated = gen::generate(&params).map_err(|m| at(spans.generate.clone(), m))?;
-            // Its own name, unless the file gives one.
-            match name {
-                Some(name) => World { name, ..generated },
-                None => generated,
+            let count = spec.count.unwrap_or(1);
+            if !(1..=MAX_COUNT).contains(&count) {
+                return Err(at(
+                    spans.generate.clone(),
+                    format!("a generated world takes a count of 1 to {MAX_COUNT}, not {count}"),
+                ));
             }
+            let size = file.arena.as_ref().map(|a| (a.width, a.height));
+            let mut worlds = Vec::new();
+            for k in 0..count {
+                let params = gen::Params {
+                    family,
+                    seed: spec.seed.wrapping_add(k as u64),
+                    starts: spec.starts.unwrap_or(1),
+                    size,
+                    max_steps,
+                    robot: robot.clone(),
+                };
+                let generated =
+                    gen::generate(&params).map_err(|m| at(spans.generate.clone(), m))?;
+                // Its own name, unless the file gives one (with the seed, for several).
+                worlds.push(match &name {
+                    Some(name) if count == 1 => World {
+                        name: name.clone(),
+                        ..generated
+                    },
+                    Some(name) => World {
+                        name: format!("{name}-{}", params.seed),
+                        ..generated
+                    },
+                    None => generated,
+                });
+            }
+            worlds
         }
         None => {
             let arena = file.arena.as_ref().ok_or_else(|| Error {
@@ -561,7 +591,7 @@ pub fn parse(text: &str) -> Result<World, Error> {
                 offset: 0,
                 message: "the world has no [goal] (position, and optionally radius, in m)".into(),
             })?;
-            World::new(
+            vec![World::new(
                 name.unwrap_or_default(),
                 (arena.width, arena.height),
                 file.obstacle.iter().map(|o| o.get_ref().shape()).collect(),
@@ -577,7 +607,7 @@ pub fn parse(text: &str) -> Result<World, Error> {
                 max_steps,
                 robot,
             )
-            .map_err(|p| at(spans.of_item(p.item), p.message))?
+            .map_err(|p| at(spans.of_item(p.item), p.message))?]
         }
     })
 }

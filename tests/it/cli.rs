@@ -154,7 +154,7 @@ fn plot_writes_svg_figures() {
         "--x",
         "distance",
         "--y",
-        "theta_error",
+        "path_error",
     ];
     assert_eq!(code(&fzc(&cmd)), 0);
     let first = std::fs::read(&surface).unwrap();
@@ -201,14 +201,14 @@ fn fll_reads_from_standard_input_too() {
             "--input",
             "distance=2",
             "--input",
-            "theta_error=-30",
+            "path_error=-30",
         ],
         &fll,
     );
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(
-        text.starts_with("distance theta_error steering velocity\n"),
+        text.starts_with("distance path_error steering velocity speed_limit\n"),
         "{text}"
     );
 }
@@ -221,7 +221,7 @@ fn eval_arguments_are_checked() {
         "--input",
         "distance=1",
         "--input",
-        "theta_error=1",
+        "path_error=1",
     ];
     let with = |extra: &[&str]| {
         let mut v: Vec<&str> = base.to_vec();
@@ -252,7 +252,7 @@ fn bench_reads_data_as_eval_does() {
         p.to_string_lossy().into_owned()
     };
     let bench = |d: &str| fzc(&["bench", "rules/goal.fz", "--data", d]);
-    let swapped = data("swapped.fld", b"theta_error distance\n0 2\n30 1\n");
+    let swapped = data("swapped.fld", b"path_error distance\n0 2\n30 1\n");
     let o = bench(&swapped);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let last = String::from_utf8_lossy(&o.stdout)
@@ -264,7 +264,7 @@ fn bench_reads_data_as_eval_does() {
     let refused: [(&str, &[u8], &str); 2] = [
         (
             "missing.fld",
-            b"theta_error\n0\n",
+            b"path_error\n0\n",
             "no column for input `distance`",
         ),
         (
@@ -299,7 +299,7 @@ fn a_closed_pipe_is_a_quiet_end() {
     let rows: String = (0..200_000)
         .map(|i| format!("{} {}\n", (i % 50) as f64 / 10.0, (i % 360) as f64 - 180.0))
         .collect();
-    std::fs::write(&data, format!("distance theta_error\n{rows}")).unwrap();
+    std::fs::write(&data, format!("distance path_error\n{rows}")).unwrap();
     let commands: [&[&str]; 2] = [
         &["eval", "rules/goal.fz", "--data", data.to_str().unwrap()],
         &["explain", "W004"],

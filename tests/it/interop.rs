@@ -94,8 +94,8 @@ fn the_shipped_goal_fll_is_the_export_of_goal_fz() {
     let (text, notes) = write::to_fll(c.model.as_ref().unwrap(), None).unwrap();
     assert_eq!(
         notes.len(),
-        2,
-        "both outputs are exact centroids, written at resolution 100"
+        3,
+        "the three outputs are exact centroids, written at resolution 100"
     );
     let shipped = std::fs::read_to_string(root().join("rules/goal.fll")).unwrap();
     assert_eq!(

@@ -39,7 +39,8 @@ fn plan_json_holds_the_listing() {
     let p = plan("rules/goal.fz").unwrap();
     let v: serde_json::Value = serde_json::to_value(&p).unwrap();
     assert_eq!(v["name"], "goal_reaching");
-    assert_eq!(v["rules"].as_array().unwrap().len(), 15);
+    // Table 1's 15 rules and the speed limit's 2.
+    assert_eq!(v["rules"].as_array().unwrap().len(), 17);
     assert_eq!(v["inputs"][0]["name"], "distance");
     assert_eq!(v["ops"].as_array().unwrap().len(), p.ops.len());
 }

@@ -52,11 +52,13 @@ fn goal_reaching_is_table_1() {
     let m = c.model.expect("goal.fz checks");
     assert_eq!(m.name, "goal_reaching");
     let names: Vec<&str> = m.inputs.iter().map(|v| v.name.as_str()).collect();
-    assert_eq!(names, ["distance", "theta_error"]);
+    assert_eq!(names, ["distance", "path_error"]);
     let outs: Vec<&str> = m.outputs.iter().map(|o| o.var.name.as_str()).collect();
-    assert_eq!(outs, ["steering", "velocity"]);
+    assert_eq!(outs, ["steering", "velocity", "speed_limit"]);
     let mut found = Vec::new();
-    for rule in m.blocks.iter().flat_map(|b| &b.rules) {
+    // The first block is the table; the second, the speed limit.
+    assert_eq!(m.blocks.len(), 2);
+    for rule in &m.blocks[0].rules {
         let Condition::And(a, b) = &rule.condition else {
             panic!("a Table 1 rule tests two inputs: {:?}", rule.condition)
         };
@@ -149,6 +151,16 @@ fn goal_reaching_behaves_as_table_1() {
         let (s, _) = at(d, 120.0);
         assert!(s > 30.0, "goal far left: L, got {s}");
     }
+    // The speed limit: on the spot while the path lies far to a side, free otherwise.
+    let mut limit = |d: f64, t: f64| e.eval(&[d, t])[2];
+    for d in [0.8, 2.0] {
+        assert!(limit(d, 120.0) < 0.05 && limit(d, -120.0) < 0.05);
+        assert!(limit(d, 0.0) > 0.35 && limit(d, 20.0) > 0.35);
+    }
+    let mut at = |d: f64, t: f64| {
+        let v = e.eval(&[d, t]);
+        (v[0], v[1])
+    };
     // Near the goal the speed is Z whatever the bearing; steering still turns.
     for t in [-120.0, -20.0, 0.0, 20.0, 120.0] {
         let (s, v) = at(0.1, t);

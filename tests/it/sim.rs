@@ -76,21 +76,18 @@ fn the_supervisor_passes_the_wall_the_trap_and_the_crowded_room() {
         let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
         let episodes = run_all(&w, &rig, &mut pilot, 0);
         assert_all_arrive(&episodes, name);
-        let used = |b: &str| {
-            episodes
-                .iter()
-                .flat_map(|e| &e.rows)
-                .filter(|r| rig.behaviour_names().nth(r.choice) == Some(b))
-                .count()
-        };
-        match name {
-            "fig5_wall.toml" => assert!(used("wall_following") > 20, "follows the wall"),
-            "fig6_utrap.toml" => {
-                assert!(used("emergency") > 0, "turns round in the trap");
-                assert!(used("wall_following") > 20, "follows the trap out");
-            }
-            _ => assert!(used("emergency") > 0, "start 1 is an emergency"),
-        }
+        // The wall and the trap are seen and planned around: goal reaching, following
+        // the path, drives nearly all the way.
+        let total: usize = episodes.iter().map(|e| e.rows.len()).sum();
+        let goal = episodes
+            .iter()
+            .flat_map(|e| &e.rows)
+            .filter(|r| rig.behaviour_names().nth(r.choice) == Some("goal_reaching"))
+            .count();
+        assert!(
+            goal * 10 > total * 9,
+            "{name}: goal reaching {goal} of {total} steps"
+        );
     }
 }
 
@@ -158,7 +155,7 @@ fn fzc_sim_prints_a_line_per_start_and_writes_its_files() {
     let csv = std::fs::read_to_string(a.join("start_0.csv")).unwrap();
     assert!(csv.starts_with("step,t,x,y,theta,behaviour,steering,velocity,FL,FR,LU,RU,LD,RD\n"));
     let svg = std::fs::read_to_string(a.join("world.svg")).unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains("wall_following"));
+    assert!(svg.starts_with("<svg") && svg.contains("goal_reaching"));
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -684,4 +681,39 @@ fn damaged_worlds_never_panic() {
             }
         }
     }
+}
+
+/// The shipped supervisor on generated worlds of every family, seeds the rules were not
+/// tuned on, with sensor noise and dropout: every start arrives, none collides. (The
+/// full measurement, 20 worlds a family, is in the demo's table; this keeps a small
+/// sample of it true.)
+#[test]
+fn the_supervisor_navigates_generated_worlds_of_every_family() {
+    let mut failures = Vec::new();
+    let families = [
+        ("random_field", Some(30)),
+        ("baffles", None),
+        ("corridor", None),
+        ("u_trap", None),
+        ("rooms", None),
+        ("maze", None),
+    ];
+    for (family, obstacles) in families {
+        let text = format!(
+            "version = 1\nmax_steps = 2000\n[robot]\nnoise = 0.01\ndropout = 0.02\n[generate]\nfamily = \"{family}\"\nseed = 9100\ncount = 3\n{}",
+            obstacles.map(|n| format!("obstacles = {n}\n")).unwrap_or_default()
+        );
+        let worlds = sim::world::parse_all(&text).unwrap();
+        assert_eq!(worlds.len(), 3);
+        let rig = supervisor(&worlds[0]);
+        for w in &worlds {
+            let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
+            for e in run_all(w, &rig, &mut pilot, 0) {
+                if e.outcome != Outcome::Arrived {
+                    failures.push(format!("{}: {}", w.name, episode::summary_line(&e)));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
 }

@@ -1,0 +1,453 @@
+//! The robot's memory of what its rays hit, and the path it plans over that memory.
+//!
+//! Every ray that sees a surface marks the 5 cm cell of its hit point. The memory is
+//! kept in the odometry frame, which the simulator's exact odometry makes the world
+//! frame. Over the cells it keeps, for each, the distance to the nearest remembered hit
+//! (up to [`SOFT`]); a cell nearer a hit than the robot's radius cannot hold the robot's
+//! centre. Toward the goal, A* finds the cheapest path over the cells, where what was
+//! never seen is free (an optimistic plan, as D* Lite and TangentBug plan), and a cell
+//! costs more the closer it is to a hit, so that the path keeps to the middle of a
+//! passage. The plan is made again only when a new hit blocks a cell of the path, or
+//! the robot strays from it.
+//!
+//! What the behaviours read is [`Memory::path_error`]: the bearing of a point a short
+//! way along the path, less the heading. Where the remembered hits leave no path to the
+//! goal, there is no plan, and the signal falls back to the goal's own bearing.
+//!
+//! Architecture Invariant: after [`Memory::new`], nothing here allocates.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+use nalgebra::Point2;
+
+use super::robot::{Robot, State};
+
+/// The side of a cell, m.
+pub const CELL: f64 = 0.05;
+/// How far a remembered hit makes cells dearer, m.
+pub const SOFT: f64 = 0.5;
+/// How much dearer a cell next to the robot's reach of a hit is than a free one.
+const NEAR_COST: f32 = 4.0;
+/// How far along the path the steered-for point lies, m.
+pub const LOOKAHEAD: f64 = 0.3;
+/// The room beyond the robot's radius a planned cell keeps from every hit, m: the
+/// distances are from cell centres, so a little more than the radius.
+const BLOCK_MARGIN: f64 = 0.02;
+/// The room beyond the robot's radius a straight line to the steered-for point keeps, m.
+const CLEAR_MARGIN: f32 = 0.05;
+/// How far from the path the robot may stray before the plan is made again, m.
+const STRAY: f64 = 0.2;
+/// Two hits nearer each other than this are one surface: the robot's diameter, less a
+/// margin for noise, m.
+const JOIN: f64 = 0.35;
+/// A reading this close to the top of the sensor range may be noise on "nothing seen".
+const NOTHING_MARGIN: f64 = 0.05;
+
+/// An open cell of the A* search: its estimate as ordered bits, then its index.
+type Open = Reverse<(u32, u32)>;
+
+/// The memory and the planner's scratch, sized once for an arena.
+#[derive(Debug, Clone)]
+pub struct Memory {
+    nx: usize,
+    ny: usize,
+    /// The robot's radius: a cell nearer a hit cannot hold its centre.
+    block: f32,
+    occupied: Vec<bool>,
+    /// Per cell, the distance from its centre to the nearest remembered hit, at most SOFT.
+    near: Vec<f32>,
+    g: Vec<f32>,
+    parent: Vec<u32>,
+    /// The search a cell's `g` and `parent` belong to.
+    seen: Vec<u32>,
+    search: u32,
+    heap: BinaryHeap<Open>,
+    /// Cells from the robot to the goal; empty when there is no plan.
+    path: Vec<u32>,
+    /// Whether a cell is on the current path.
+    on_path: Vec<bool>,
+    /// Where along the path the robot was last.
+    along: usize,
+    replan: bool,
+    /// No path exists over what is remembered: none will while nothing is forgotten.
+    unreachable: bool,
+    /// Per ray, this step's hit and the last step's.
+    hits: Vec<Option<Point2<f64>>>,
+    last: Vec<Option<Point2<f64>>>,
+    /// The rays in order of bearing: neighbours see neighbouring surfaces.
+    order: Vec<usize>,
+}
+
+impl Memory {
+    /// A memory for an arena of `width` × `height` m and `robot`.
+    pub fn new(width: f64, height: f64, robot: &Robot) -> Memory {
+        let radius = robot.radius;
+        let mut order: Vec<usize> = (0..robot.rays.len()).collect();
+        order.sort_by(|&a, &b| robot.rays[a].total_cmp(&robot.rays[b]));
+        let nx = ((width / CELL).ceil() as usize).max(1);
+        let ny = ((height / CELL).ceil() as usize).max(1);
+        let n = nx * ny;
+        Memory {
+            nx,
+            ny,
+            block: (radius + BLOCK_MARGIN) as f32,
+            occupied: vec![false; n],
+            near: vec![SOFT as f32; n],
+            g: vec![0.0; n],
+            parent: vec![0; n],
+            seen: vec![0; n],
+            search: 0,
+            heap: BinaryHeap::with_capacity(n),
+            path: Vec::with_capacity(n),
+            on_path: vec![false; n],
+            along: 0,
+            replan: true,
+            unreachable: false,
+            hits: vec![None; robot.rays.len()],
+            last: vec![None; robot.rays.len()],
+            order,
+        }
+    }
+
+    /// Forgets everything: a new episode.
+    pub fn reset(&mut self) {
+        self.occupied.fill(false);
+        self.near.fill(SOFT as f32);
+        self.clear_path();
+        self.replan = true;
+        self.unreachable = false;
+        self.hits.fill(None);
+        self.last.fill(None);
+    }
+
+    fn clear_path(&mut self) {
+        for &k in &self.path {
+            self.on_path[k as usize] = false;
+        }
+        self.path.clear();
+        self.along = 0;
+    }
+
+    fn cell_of(&self, p: &Point2<f64>) -> Option<usize> {
+        let (x, y) = (p.x / CELL, p.y / CELL);
+        if !(x >= 0.0 && y >= 0.0) {
+            return None;
+        }
+        let (ix, iy) = (x as usize, y as usize);
+        (ix < self.nx && iy < self.ny).then_some(iy * self.nx + ix)
+    }
+
+    fn centre(&self, k: usize) -> Point2<f64> {
+        Point2::new(
+            ((k % self.nx) as f64 + 0.5) * CELL,
+            ((k / self.nx) as f64 + 0.5) * CELL,
+        )
+    }
+
+    /// Remembers the hits of one step's rays (`readings`, m from the body edge) from
+    /// the robot at `state`. Two hits close enough that the robot could not pass between
+    /// them are joined by a line of hits, so that the memory holds surfaces, not points:
+    /// the hits of rays next to each other, and each ray's hit and its hit of the step
+    /// before.
+    pub fn observe(&mut self, robot: &Robot, state: &State, readings: &[f64]) {
+        let top = robot.range.1;
+        for (i, &reading) in readings.iter().enumerate() {
+            let hit = (reading < top - NOTHING_MARGIN)
+                .then(|| state.position + robot.ray_direction(state, i) * (robot.radius + reading));
+            if let Some(p) = hit {
+                self.mark(&p);
+                if let Some(q) = self.last[i] {
+                    self.join(&q, &p);
+                }
+            }
+            self.hits[i] = hit;
+        }
+        for w in 0..self.order.len() {
+            let (i, j) = (self.order[w], self.order[(w + 1) % self.order.len()]);
+            if let (Some(p), Some(q)) = (self.hits[i], self.hits[j]) {
+                self.join(&p, &q);
+            }
+        }
+        std::mem::swap(&mut self.last, &mut self.hits);
+    }
+
+    /// Marks the line from `p` to `q` as hits, where the robot could not pass between.
+    fn join(&mut self, p: &Point2<f64>, q: &Point2<f64>) {
+        let d = q - p;
+        let len = d.norm();
+        if !(CELL..JOIN).contains(&len) {
+            return;
+        }
+        let steps = (len / (CELL / 2.0)).ceil() as usize;
+        for k in 1..steps {
+            self.mark(&(p + d * (k as f64 / steps as f64)));
+        }
+    }
+
+    fn mark(&mut self, p: &Point2<f64>) {
+        if let Some(k) = self.cell_of(p) {
+            if !self.occupied[k] {
+                self.occupied[k] = true;
+                self.stamp(p);
+            }
+        }
+    }
+
+    /// Lowers the distance-to-hit of the cells around a new hit at `p`.
+    fn stamp(&mut self, p: &Point2<f64>) {
+        let reach = (SOFT / CELL).ceil() as isize;
+        let (cx, cy) = ((p.x / CELL) as isize, (p.y / CELL) as isize);
+        let block = self.block;
+        for iy in (cy - reach).max(0)..=(cy + reach).min(self.ny as isize - 1) {
+            for ix in (cx - reach).max(0)..=(cx + reach).min(self.nx as isize - 1) {
+                let k = iy as usize * self.nx + ix as usize;
+                let c = self.centre(k);
+                let d = (c - p).norm() as f32;
+                if d < self.near[k] {
+                    if d < block && self.near[k] >= block && self.on_path[k] {
+                        self.replan = true;
+                    }
+                    self.near[k] = d;
+                }
+            }
+        }
+    }
+
+    /// What a step into cell `k` costs, per metre; `None` where the robot cannot be.
+    fn cost(&self, k: usize) -> Option<f32> {
+        let d = self.near[k];
+        if d < self.block {
+            return None;
+        }
+        let soft = SOFT as f32;
+        Some(1.0 + NEAR_COST * ((soft - d) / (soft - self.block)).max(0.0))
+    }
+
+    /// Plans from `from` to within `radius` of `goal`; false when no path exists over
+    /// what is remembered.
+    fn plan(&mut self, from: &Point2<f64>, goal: &Point2<f64>, radius: f64) -> bool {
+        self.clear_path();
+        let Some(start) = self.cell_of(from) else {
+            return false;
+        };
+        self.search = self.search.wrapping_add(1);
+        if self.search == 0 {
+            self.seen.fill(0);
+            self.search = 1;
+        }
+        let search = self.search;
+        self.heap.clear();
+        // The goal region: cells whose centre is within the arrival radius, less a
+        // margin for the cell's own size.
+        let target = (radius - CELL).max(CELL / 2.0);
+        let h = |c: Point2<f64>| (((c - goal).norm() - target).max(0.0)) as f32;
+        self.g[start] = 0.0;
+        self.parent[start] = start as u32;
+        self.seen[start] = search;
+        self.heap
+            .push(Reverse((h(self.centre(start)).to_bits(), start as u32)));
+        let diag = std::f64::consts::SQRT_2 as f32 * CELL as f32;
+        let straight = CELL as f32;
+        let mut reached = None;
+        while let Some(Reverse((f_bits, k))) = self.heap.pop() {
+            let k = k as usize;
+            let c = self.centre(k);
+            let g = self.g[k];
+            if f32::from_bits(f_bits) > g + h(c) + 1e-6 {
+                continue;
+            }
+            if (c - goal).norm() <= target {
+                reached = Some(k);
+                break;
+            }
+            let (ix, iy) = ((k % self.nx) as isize, (k / self.nx) as isize);
+            for (dx, dy) in [
+                (1, 0),
+                (-1, 0),
+                (0, 1),
+                (0, -1),
+                (1, 1),
+                (1, -1),
+                (-1, 1),
+                (-1, -1),
+            ] {
+                let (jx, jy) = (ix + dx, iy + dy);
+                if jx < 0 || jy < 0 || jx >= self.nx as isize || jy >= self.ny as isize {
+                    continue;
+                }
+                let j = jy as usize * self.nx + jx as usize;
+                // The robot's own cell and its neighbours may be near a hit: it is
+                // there, so it can leave.
+                let cost = match self.cost(j) {
+                    Some(c) => c,
+                    None if (self.centre(j) - from).norm() < 2.0 * CELL => 1.0 + NEAR_COST,
+                    None => continue,
+                };
+                let step = if dx != 0 && dy != 0 { diag } else { straight };
+                let ng = g + step * cost;
+                if self.seen[j] != search || ng < self.g[j] {
+                    self.seen[j] = search;
+                    self.g[j] = ng;
+                    self.parent[j] = k as u32;
+                    self.heap
+                        .push(Reverse(((ng + h(self.centre(j))).to_bits(), j as u32)));
+                }
+            }
+        }
+        let Some(mut k) = reached else {
+            return false;
+        };
+        loop {
+            self.path.push(k as u32);
+            self.on_path[k] = true;
+            if k == start {
+                break;
+            }
+            k = self.parent[k] as usize;
+        }
+        self.path.reverse();
+        true
+    }
+
+    /// The bearing (rad, world frame) from `position` of the point [`LOOKAHEAD`] along
+    /// the path to the goal, planning again first where needed; `None` without a plan.
+    pub fn lookahead(
+        &mut self,
+        position: &Point2<f64>,
+        goal: &Point2<f64>,
+        radius: f64,
+    ) -> Option<f64> {
+        if !self.replan && !self.path.is_empty() {
+            // Where along the path the robot is now: the nearest of the next few cells.
+            let window = (self.along..(self.along + 40).min(self.path.len())).map(|i| {
+                let c = self.centre(self.path[i] as usize);
+                (i, (c - position).norm())
+            });
+            let (i, d) = window.fold((self.along, f64::INFINITY), |best, x| {
+                if x.1 < best.1 {
+                    x
+                } else {
+                    best
+                }
+            });
+            if d > STRAY {
+                self.replan = true;
+            } else {
+                self.along = i;
+            }
+        }
+        if self.replan && !self.unreachable {
+            self.replan = false;
+            if !self.plan(position, goal, radius) {
+                self.unreachable = true;
+            }
+        }
+        if self.path.is_empty() {
+            return None;
+        }
+        // The farthest point within the lookahead that the robot sees in a straight line
+        // with room to spare: steering for a point past a corner would cut the corner.
+        // At least a few cells on, so that the bearing is not that of the robot's own
+        // cell.
+        let first = (self.along + 3).min(self.path.len() - 1);
+        let mut ahead = self.centre(self.path[first] as usize);
+        for &k in &self.path[first + 1..] {
+            let c = self.centre(k as usize);
+            if (c - position).norm() > LOOKAHEAD || !self.clear_line(position, &c) {
+                break;
+            }
+            ahead = c;
+        }
+        if self.path.len() - self.along <= 1 {
+            ahead = *goal;
+        }
+        let v = ahead - position;
+        Some(v.y.atan2(v.x))
+    }
+
+    /// Whether every cell on the straight line from `a` to `b` keeps the robot's radius
+    /// and a margin from every remembered hit.
+    fn clear_line(&self, a: &Point2<f64>, b: &Point2<f64>) -> bool {
+        let d = b - a;
+        let steps = (d.norm() / (CELL / 2.0)).ceil().max(1.0) as usize;
+        // Near a surface already, the line need only keep the room the robot has.
+        let here = self.cell_of(a).map_or(SOFT as f32, |k| self.near[k]);
+        let need = (self.block + CLEAR_MARGIN).min(here).max(self.block);
+        (1..=steps).all(|i| {
+            let p = a + d * (i as f64 / steps as f64);
+            self.cell_of(&p).is_none_or(|k| self.near[k] >= need)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn robot_at(x: f64, y: f64, theta: f64) -> State {
+        State {
+            position: Point2::new(x, y),
+            theta,
+            speed: 0.0,
+        }
+    }
+
+    /// Readings of a lone ray straight ahead (the others see nothing).
+    fn ahead(robot: &Robot, reading: f64) -> Vec<f64> {
+        let mut r = vec![robot.range.1; robot.rays.len()];
+        let front = robot.rays.iter().position(|&b| b == 10.0).unwrap();
+        r[front] = reading;
+        r
+    }
+
+    /// Hits along a wall from (3, 0) to (3, 4) in a 6 × 6 arena, seen from the left.
+    fn walled() -> Memory {
+        let robot = Robot::default();
+        let mut m = Memory::new(6.0, 6.0, &robot);
+        for i in 0..=80 {
+            let y = i as f64 * 0.05;
+            let s = robot_at(2.5, y, -10f64.to_radians());
+            m.observe(&robot, &s, &ahead(&robot, 0.3));
+        }
+        m
+    }
+
+    #[test]
+    fn the_path_goes_around_what_was_seen() {
+        let mut m = walled();
+        let from = Point2::new(1.0, 2.0);
+        let goal = Point2::new(5.0, 2.0);
+        let bearing = m.lookahead(&from, &goal, 0.3).unwrap();
+        // The wall ends at y = 4: the way round is up, to the left of the goal's bearing.
+        assert!(bearing > 0.3, "{bearing}");
+        let top = m
+            .path
+            .iter()
+            .map(|&k| m.centre(k as usize).y)
+            .fold(0.0, f64::max);
+        assert!(top > 4.2, "{top}");
+        // Every cell of the path keeps the robot's radius from every hit.
+        assert!(m.path.iter().all(|&k| m.near[k as usize] >= 0.2));
+    }
+
+    #[test]
+    fn without_hits_the_path_is_straight_and_a_closed_goal_has_none() {
+        let mut m = Memory::new(6.0, 6.0, &Robot::default());
+        let b = m
+            .lookahead(&Point2::new(1.0, 1.0), &Point2::new(5.0, 5.0), 0.3)
+            .unwrap();
+        assert!((b - std::f64::consts::FRAC_PI_4).abs() < 0.2, "{b}");
+        // A ring of hits around the goal, seen from the goal by a robot turning there.
+        let robot = Robot::default();
+        let mut m = Memory::new(6.0, 6.0, &robot);
+        for i in 0..400 {
+            let s = robot_at(4.0, 4.0, i as f64 * std::f64::consts::TAU / 400.0);
+            m.observe(&robot, &s, &ahead(&robot, 0.4));
+        }
+        assert_eq!(
+            m.lookahead(&Point2::new(1.0, 1.0), &Point2::new(4.0, 4.0), 0.3),
+            None
+        );
+    }
+}
