@@ -228,7 +228,7 @@ impl Score {
                 }
             }
             Outcome::Collided => self.collided += 1,
-            Outcome::Timeout => {}
+            Outcome::Timeout | Outcome::Stalled => {}
         }
     }
 

@@ -194,8 +194,8 @@ impl<'q> Core<'q> {
         });
     }
 
-    /// The end of an episode: no bootstrap from `arrived` or `collided`; a timeout is a
-    /// truncation and bootstraps from where the robot stopped.
+    /// The end of an episode: no bootstrap from `arrived` or `collided`; a timeout or a
+    /// stall is a truncation and bootstraps from where the robot stopped.
     fn end(&mut self, outcome: Outcome, s: &Sensed) {
         let progress = self.progress(s);
         let Some(p) = self.pending.take() else { return };
@@ -207,7 +207,7 @@ impl<'q> Core<'q> {
                 let r = p.reward + progress - c.collision_penalty;
                 (r, r)
             }
-            Outcome::Timeout => {
+            Outcome::Timeout | Outcome::Stalled => {
                 let r = p.reward + progress;
                 (r, r + c.gamma * self.q().max(self.map.state(s, c)))
             }

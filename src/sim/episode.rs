@@ -15,8 +15,18 @@ use super::world::World;
 pub enum Outcome {
     Arrived,
     Collided,
+    /// `max_steps` steps without arriving.
     Timeout,
+    /// No progress: the best distance to the goal has not improved by [`PROGRESS`] m for
+    /// [`STALL_STEPS`] steps (a walled-in goal, a robot circling).
+    Stalled,
 }
+
+/// The time without progress that ends an episode `stalled`: 90 s of steps, as exploring
+/// the dead ends of a maze can lead away from the goal for a minute.
+pub const STALL_STEPS: u32 = 900;
+/// How much nearer the goal counts as progress, m.
+pub const PROGRESS: f64 = 0.05;
 
 impl Outcome {
     pub fn name(self) -> &'static str {
@@ -24,6 +34,7 @@ impl Outcome {
             Outcome::Arrived => "arrived",
             Outcome::Collided => "collided",
             Outcome::Timeout => "timeout",
+            Outcome::Stalled => "stalled",
         }
     }
 }
@@ -268,6 +279,7 @@ impl<'w> Sim<'w> {
         } else {
             Outcome::Timeout
         };
+        let (mut best, mut best_at) = (self.sensed.distance(), 0);
         while outcome == Outcome::Timeout && steps < w.max_steps {
             let act = pilot.act(runner, &self.sensed, rng);
             if record {
@@ -297,6 +309,10 @@ impl<'w> Sim<'w> {
             min_clearance = min_clearance.min(clearance);
             if arrived(&self.sensed) {
                 outcome = Outcome::Arrived;
+            } else if self.sensed.distance() < best - PROGRESS {
+                (best, best_at) = (self.sensed.distance(), steps);
+            } else if steps - best_at >= STALL_STEPS {
+                outcome = Outcome::Stalled;
             }
         }
         pilot.end(outcome, &self.sensed);

@@ -12,7 +12,7 @@
 //!
 //! What the behaviours read is [`Memory::path_error`]: the bearing of a point a short
 //! way along the path, less the heading. Where the remembered hits leave no path to the
-//! goal, there is no plan, and the signal falls back to the goal's own bearing.
+//! goal, there is no plan, and the signal reads 180: the robot turns on the spot.
 //!
 //! Architecture Invariant: after [`Memory::new`], nothing here allocates.
 
@@ -41,6 +41,14 @@ const STRAY: f64 = 0.2;
 /// Two hits nearer each other than this are one surface: the robot's diameter, less a
 /// margin for noise, m.
 const JOIN: f64 = 0.35;
+/// How much the A* estimate weighs the straight distance left: above 1, fewer cells are
+/// searched for a path that may cost up to this factor more than the cheapest.
+const HEURISTIC_WEIGHT: f32 = 1.3;
+/// A blocked cell of the path fewer than this many cells ahead of the robot calls for a
+/// new plan at once.
+const SOON: usize = 20;
+/// A blocked cell of the path farther ahead calls for a new plan within this many steps.
+const REPLAN_EVERY: u32 = 10;
 /// A reading this close to the top of the sensor range may be noise on "nothing seen".
 const NOTHING_MARGIN: f64 = 0.05;
 
@@ -65,11 +73,15 @@ pub struct Memory {
     heap: BinaryHeap<Open>,
     /// Cells from the robot to the goal; empty when there is no plan.
     path: Vec<u32>,
-    /// Whether a cell is on the current path.
-    on_path: Vec<bool>,
+    /// Per cell, 1 + its index on the current path, or 0 off it.
+    on_path: Vec<u32>,
     /// Where along the path the robot was last.
     along: usize,
     replan: bool,
+    /// A cell of the path far ahead became blocked: plan again soon.
+    stale: bool,
+    /// Steps since the last plan.
+    since: u32,
     /// No path exists over what is remembered: none will while nothing is forgotten.
     unreachable: bool,
     /// Per ray, this step's hit and the last step's.
@@ -100,9 +112,11 @@ impl Memory {
             search: 0,
             heap: BinaryHeap::with_capacity(n),
             path: Vec::with_capacity(n),
-            on_path: vec![false; n],
+            on_path: vec![0; n],
             along: 0,
             replan: true,
+            stale: false,
+            since: 0,
             unreachable: false,
             hits: vec![None; robot.rays.len()],
             last: vec![None; robot.rays.len()],
@@ -116,6 +130,8 @@ impl Memory {
         self.near.fill(SOFT as f32);
         self.clear_path();
         self.replan = true;
+        self.stale = false;
+        self.since = 0;
         self.unreachable = false;
         self.hits.fill(None);
         self.last.fill(None);
@@ -123,7 +139,7 @@ impl Memory {
 
     fn clear_path(&mut self) {
         for &k in &self.path {
-            self.on_path[k as usize] = false;
+            self.on_path[k as usize] = 0;
         }
         self.path.clear();
         self.along = 0;
@@ -194,19 +210,30 @@ impl Memory {
         }
     }
 
-    /// Lowers the distance-to-hit of the cells around a new hit at `p`.
+    /// Lowers the distance-to-hit of the cells around a new hit at `p`. A cell of the
+    /// path that becomes blocked calls for a new plan: at once where the robot is about
+    /// to reach it, at the next [`REPLAN_EVERY`] steps otherwise.
     fn stamp(&mut self, p: &Point2<f64>) {
         let reach = (SOFT / CELL).ceil() as isize;
         let (cx, cy) = ((p.x / CELL) as isize, (p.y / CELL) as isize);
         let block = self.block;
+        let (x0, x1) = ((cx - reach).max(0), (cx + reach).min(self.nx as isize - 1));
         for iy in (cy - reach).max(0)..=(cy + reach).min(self.ny as isize - 1) {
-            for ix in (cx - reach).max(0)..=(cx + reach).min(self.nx as isize - 1) {
-                let k = iy as usize * self.nx + ix as usize;
-                let c = self.centre(k);
-                let d = (c - p).norm() as f32;
-                if d < self.near[k] {
-                    if d < block && self.near[k] >= block && self.on_path[k] {
-                        self.replan = true;
+            let dy = (iy as f64 + 0.5) * CELL - p.y;
+            let row = iy as usize * self.nx;
+            for ix in x0..=x1 {
+                let k = row + ix as usize;
+                let dx = (ix as f64 + 0.5) * CELL - p.x;
+                let d2 = (dx * dx + dy * dy) as f32;
+                let near = self.near[k];
+                if d2 < near * near {
+                    let d = d2.sqrt();
+                    if d < block && near >= block {
+                        match self.on_path[k] {
+                            0 => {}
+                            i if (i as usize) < self.along + SOON => self.replan = true,
+                            _ => self.stale = true,
+                        }
                     }
                     self.near[k] = d;
                 }
@@ -241,7 +268,9 @@ impl Memory {
         // The goal region: cells whose centre is within the arrival radius, less a
         // margin for the cell's own size.
         let target = (radius - CELL).max(CELL / 2.0);
-        let h = |c: Point2<f64>| (((c - goal).norm() - target).max(0.0)) as f32;
+        // The straight distance left, weighted: the search goes for the goal rather than
+        // proving its path the cheapest (a path within HEURISTIC_WEIGHT of it).
+        let h = |c: Point2<f64>| (((c - goal).norm() - target).max(0.0)) as f32 * HEURISTIC_WEIGHT;
         self.g[start] = 0.0;
         self.parent[start] = start as u32;
         self.seen[start] = search;
@@ -300,13 +329,15 @@ impl Memory {
         };
         loop {
             self.path.push(k as u32);
-            self.on_path[k] = true;
             if k == start {
                 break;
             }
             k = self.parent[k] as usize;
         }
         self.path.reverse();
+        for (i, &k) in self.path.iter().enumerate() {
+            self.on_path[k as usize] = i as u32 + 1;
+        }
         true
     }
 
@@ -337,8 +368,14 @@ impl Memory {
                 self.along = i;
             }
         }
+        self.since += 1;
+        if self.stale && self.since >= REPLAN_EVERY {
+            self.replan = true;
+        }
         if self.replan && !self.unreachable {
             self.replan = false;
+            self.stale = false;
+            self.since = 0;
             if !self.plan(position, goal, radius) {
                 self.unreachable = true;
             }

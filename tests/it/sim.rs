@@ -644,6 +644,12 @@ fn episodes_keep_their_invariants_in_generated_worlds() {
                         assert!(e.final_distance <= w.arrival_radius, "{line}")
                     }
                     Outcome::Timeout => assert_eq!(e.steps, w.max_steps, "{line}"),
+                    Outcome::Stalled => {
+                        assert!(
+                            e.steps >= episode::STALL_STEPS && e.steps < w.max_steps,
+                            "{line}"
+                        )
+                    }
                 }
             }
         }
@@ -716,4 +722,28 @@ fn the_supervisor_navigates_generated_worlds_of_every_family() {
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// A robot that makes no progress toward its goal (here one that only turns on the
+/// spot) ends `stalled` after the stated time, long before a huge step limit.
+#[test]
+fn no_progress_ends_stalled() {
+    let text = "version = 1\nmax_steps = 1000000000\n[arena]\nwidth = 8.0\nheight = 6.0\n[goal]\nposition = [6.0, 3.0]\n[[start]]\nposition = [1.0, 3.0]\n";
+    let w = sim::world::parse(text).unwrap();
+    let mut loader = fzc::check::MemoryLoader::new();
+    let spin = "behaviour spin\ninput distance: 0 .. 20 m { far = ramp(0, 1) }\noutput steering: -45 .. 45 deg { L = triangle(15, 45, 45) }\noutput velocity: -0.1 .. 0.5 m/s { Z = triangle(-0.1, 0, 0.1) }\nrules { if distance is far then steering is L and velocity is Z }\n";
+    loader
+        .files
+        .insert("spin.fz".into(), spin.as_bytes().to_vec());
+    let c = fzc::compile("spin.fz", &mut loader).unwrap_or_else(|_| panic!("spin.fz compiles"));
+    let rig = sim::behaviour_rig("spin.fz", c, &w.robot).unwrap();
+    let e = &run_all(&w, &rig, &mut Fixed(0), 0)[0];
+    assert_eq!(e.outcome, Outcome::Stalled, "{}", episode::summary_line(e));
+    assert_eq!(
+        e.steps,
+        episode::STALL_STEPS,
+        "{}",
+        episode::summary_line(e)
+    );
+    assert!(episode::summary_line(e).contains(": stalled steps="));
 }
