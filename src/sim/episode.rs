@@ -244,7 +244,9 @@ impl<'w> Sim<'w> {
                 .lookahead(&state.position, &w.goal, w.arrival_radius)
             {
                 Some(bearing) => wrap_deg(bearing.to_degrees() - state.theta.to_degrees()),
-                None => s.signals[THETA_ERROR],
+                // No way to the goal over what was seen: the path lies behind, and goal
+                // reaching turns on the spot rather than drive into what blocks it.
+                None => 180.0,
             };
     }
 

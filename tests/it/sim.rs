@@ -747,3 +747,31 @@ fn no_progress_ends_stalled() {
     );
     assert!(episode::summary_line(e).contains(": stalled steps="));
 }
+
+/// A goal walled in on every side cannot be reached: once the robot has seen the walls
+/// all round, it has no path, turns on the spot and ends `stalled`, without touching a
+/// wall and long before a huge step limit.
+#[test]
+fn a_walled_in_goal_ends_stalled() {
+    let mut text = String::from(
+        "version = 1\nmax_steps = 1000000000\n[arena]\nwidth = 8.0\nheight = 6.0\n[goal]\nposition = [6.0, 3.0]\n[[start]]\nposition = [1.0, 3.0]\n",
+    );
+    let corners = [(5.0, 2.0), (7.0, 2.0), (7.0, 4.0), (5.0, 4.0)];
+    for i in 0..4 {
+        let (a, b) = (corners[i], corners[(i + 1) % 4]);
+        text += &format!(
+            "[[obstacle]]\nkind = \"segment\"\nfrom = [{}, {}]\nto = [{}, {}]\n",
+            a.0, a.1, b.0, b.1
+        );
+    }
+    let w = sim::world::parse(&text).unwrap();
+    let rig = supervisor(&w);
+    let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
+    let e = &run_all(&w, &rig, &mut pilot, 0)[0];
+    assert_eq!(e.outcome, Outcome::Stalled, "{}", episode::summary_line(e));
+    assert!(
+        e.min_clearance > 0.0 && e.steps < 5000,
+        "{}",
+        episode::summary_line(e)
+    );
+}
