@@ -33,9 +33,12 @@ const NEAR_COST: f32 = 4.0;
 pub const LOOKAHEAD: f64 = 0.3;
 /// The room beyond the robot's radius a planned cell keeps from every hit, m: the
 /// distances are from cell centres, so a little more than the radius.
-const BLOCK_MARGIN: f64 = 0.02;
+const BLOCK_MARGIN: f64 = 0.04;
 /// The room beyond the robot's radius a straight line to the steered-for point keeps, m.
 const CLEAR_MARGIN: f32 = 0.05;
+/// How far from the robot the straight line to the steered-for point may keep less than
+/// the full margin, when the robot is nearer a surface than that already, m.
+const NEAR_START: f64 = 0.1;
 /// How far from the path the robot may stray before the plan is made again, m.
 const STRAY: f64 = 0.2;
 /// Two hits nearer each other than this are one surface: the robot's diameter, less a
@@ -408,11 +411,18 @@ impl Memory {
     fn clear_line(&self, a: &Point2<f64>, b: &Point2<f64>) -> bool {
         let d = b - a;
         let steps = (d.norm() / (CELL / 2.0)).ceil().max(1.0) as usize;
-        // Near a surface already, the line need only keep the room the robot has.
+        // Near a surface already, the line's first stretch need only keep the room the
+        // robot has; beyond, the margin too.
         let here = self.cell_of(a).map_or(SOFT as f32, |k| self.near[k]);
-        let need = (self.block + CLEAR_MARGIN).min(here).max(self.block);
+        let full = self.block + CLEAR_MARGIN;
+        let start = full.min(here).max(self.block);
         (1..=steps).all(|i| {
             let p = a + d * (i as f64 / steps as f64);
+            let need = if (p - a).norm() < NEAR_START {
+                start
+            } else {
+                full
+            };
             self.cell_of(&p).is_none_or(|k| self.near[k] >= need)
         })
     }
