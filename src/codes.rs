@@ -27,6 +27,7 @@ pub enum Code {
     InvalidValue,
     WrongRole,
     MissingTerm,
+    RobotBinding,
     TableIncomplete,
     TableContradiction,
     TableArity,
@@ -67,6 +68,7 @@ impl Code {
         Code::InvalidValue,
         Code::WrongRole,
         Code::MissingTerm,
+        Code::RobotBinding,
         Code::TableIncomplete,
         Code::TableContradiction,
         Code::TableArity,
@@ -134,6 +136,7 @@ impl Code {
             Code::InvalidValue => ("E025", "invalid value", E025),
             Code::WrongRole => ("E026", "a name used in the wrong place", E026),
             Code::MissingTerm => ("E027", "a proposition without a term", E027),
+            Code::RobotBinding => ("E028", "not what the robot reads or drives", E028),
             Code::TableIncomplete => ("E030", "table leaves combinations out", E030),
             Code::TableContradiction => ("E031", "table contradicts itself", E031),
             Code::TableArity => ("E032", "table row of the wrong length", E032),
@@ -374,6 +377,22 @@ Example:
     if distance is very then velocity is Z
 
 Fix: name the term: `distance is very near`."#;
+
+const E028: &str = r#"A behaviour runs on the robot: each of its inputs reads a robot signal by name
+(`distance`, `theta_error`, `path_error`, the sensor groups FL FR LU RU LD RD, or
+`prev_X` for an output X), and it drives the robot with its outputs `steering` (an
+angle, or a turn rate) and `velocity` (a speed), and optionally `speed_limit` (a
+speed). A supervisor's inputs read the same signals. An input that is no signal, a
+missing `steering` or `velocity`, and a driving output of the wrong kind are found when
+the file is checked, not when a run starts.
+
+Example:
+
+    behaviour demo
+    input heading_error: -180 .. 180 deg { ... }
+
+Fix: name the input after the signal it reads (`theta_error`), or, for a controller
+that is not for the robot, write `engine demo` instead of `behaviour demo`."#;
 
 const E030: &str = r#"A table leaves combinations of its input terms without a row. In those
 situations no rule of the table fires. The message lists the missing

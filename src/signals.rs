@@ -16,6 +16,12 @@ pub const SIGNALS: &[(&str, Unit)] = &[
     ("RD", Unit::M),
 ];
 
+/// The outputs a behaviour drives the robot with: the heading change and the speed.
+pub const STEERING: &str = "steering";
+pub const VELOCITY: &str = "velocity";
+/// The optional output of a behaviour that caps its own `velocity`, m/s.
+pub const SPEED_LIMIT: &str = "speed_limit";
+
 /// The prefix of memory signals: `prev_steering` is the previous step's `steering`.
 pub const PREV_PREFIX: &str = "prev_";
 

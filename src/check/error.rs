@@ -90,6 +90,14 @@ pub enum Error {
         span: Span,
         label: String,
     },
+    /// An input that is no robot signal, or a behaviour that cannot drive the robot.
+    RobotBinding {
+        message: String,
+        span: Span,
+        label: String,
+        help: Option<String>,
+        note: Option<String>,
+    },
     WrongRole {
         message: String,
         span: Span,
@@ -315,6 +323,22 @@ impl From<Error> for Diagnostic {
                 span,
                 label,
             } => Diagnostic::new(Code::InvalidValue, span, message).with_label(label),
+            Error::RobotBinding {
+                message,
+                span,
+                label,
+                help,
+                note,
+            } => {
+                let mut d = Diagnostic::new(Code::RobotBinding, span, message).with_label(label);
+                if let Some(n) = note {
+                    d = d.with_note(n);
+                }
+                if let Some(h) = help {
+                    d = d.with_help(h);
+                }
+                d
+            }
             Error::WrongRole {
                 message,
                 span,

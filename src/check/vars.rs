@@ -751,6 +751,28 @@ impl<'s> FileChecker<'s, '_> {
                     }
                 }
             } else {
+                let mut names: Vec<String> = signals::SIGNALS
+                    .iter()
+                    .map(|(n, _)| n.to_string())
+                    .collect();
+                let help =
+                    super::suggest::best(&v.name, &names).map(|b| format!("did you mean `{b}`?"));
+                names.push(format!("{}<output>", signals::PREV_PREFIX));
+                errors.push(Error::RobotBinding {
+                    message: format!("input `{}` is no robot signal", v.name),
+                    span: v.span,
+                    label: "the robot provides no signal of this name".into(),
+                    help,
+                    note: Some(format!(
+                        "a {} reads the signals {}; a controller that is not for the robot is an `engine`",
+                        if self.file.kind == ast::FileKind::Behaviour {
+                            "behaviour"
+                        } else {
+                            "supervisor"
+                        },
+                        names.join(", ")
+                    )),
+                });
                 continue;
             };
             let Some(unit) = v.unit else { continue };
@@ -773,9 +795,68 @@ impl<'s> FileChecker<'s, '_> {
                 });
             }
         }
+        if self.file.kind == ast::FileKind::Behaviour {
+            errors.extend(self.drive_outputs());
+        }
         for e in errors {
             self.error(e);
         }
+    }
+
+    /// A behaviour's outputs `steering` and `velocity` (and `speed_limit`, where it has
+    /// one) must be what the robot is driven by.
+    fn drive_outputs(&self) -> Vec<Error> {
+        use crate::units::Dimension;
+        let mut errors = Vec::new();
+        let drives: [(&str, &[Dimension], &str); 3] = [
+            (
+                signals::STEERING,
+                &[Dimension::Angle, Dimension::TurnRate],
+                "an angle (deg) or a turn rate (deg/s)",
+            ),
+            (signals::VELOCITY, &[Dimension::Speed], "a speed (m/s)"),
+            (signals::SPEED_LIMIT, &[Dimension::Speed], "a speed (m/s)"),
+        ];
+        for (name, dims, what) in drives {
+            let found = self.outputs.iter().find(|o| o.var.name == name);
+            match found {
+                // A failed `use` may be what holds it: that error is reported already.
+                None if name != signals::SPEED_LIMIT && !self.use_failed => {
+                    errors.push(Error::RobotBinding {
+                        message: format!(
+                            "behaviour `{}` has no output `{name}`",
+                            self.file.name.name
+                        ),
+                        span: self.file.name.span,
+                        label: format!(
+                            "the robot is driven by `steering` and `velocity`; `{name}` is missing"
+                        ),
+                        help: Some(format!(
+                            "declare an output `{name}`, {what}, or `use` a module that has one"
+                        )),
+                        note: None,
+                    })
+                }
+                Some(o) => {
+                    if let Some(u) = o.var.unit {
+                        if !dims.contains(&u.dimension()) {
+                            errors.push(Error::UnitMismatch {
+                                message: format!(
+                                    "output `{name}` is in {} ({}), but the robot takes it as {what}",
+                                    u.symbol(),
+                                    u.dimension().name()
+                                ),
+                                span: o.var.span,
+                                label: format!("expected {what}"),
+                                other: None,
+                            });
+                        }
+                    }
+                }
+                None => {}
+            }
+        }
+        errors
     }
 }
 

@@ -4,7 +4,7 @@
 
 use crate::eval::Evaluator;
 use crate::plan::Plan;
-use crate::signals::{signal_unit, PREV_PREFIX, SIGNALS};
+use crate::signals::{signal_unit, PREV_PREFIX, SIGNALS, SPEED_LIMIT};
 use crate::units::{Dimension, Unit};
 
 use super::robot::{Robot, DT};
@@ -255,9 +255,6 @@ impl Rig {
             .map(|b| &b.plan)
     }
 }
-
-/// The optional output of a behaviour that caps its own `velocity`, m/s.
-pub const SPEED_LIMIT: &str = "speed_limit";
 
 /// The factor from output `i` (named `name`) of `plan` into m/s; an error unless it is
 /// a speed.

@@ -75,7 +75,9 @@ fn whole_file_examples_in_the_reference_check_clean() {
             "module ",
             "engine ",
         ];
-        if !header.iter().any(|h| first.starts_with(h)) || block.contains("use \"") {
+        // A header alone shows the syntax of the first line, not a whole file.
+        let lines = block.lines().filter(|l| !l.trim().is_empty()).count();
+        if !header.iter().any(|h| first.starts_with(h)) || block.contains("use \"") || lines < 2 {
             continue;
         }
         let c = fzc::check::check_text("example.fz", block, &mut fzc::check::MemoryLoader::new());

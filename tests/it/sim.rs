@@ -235,9 +235,27 @@ fn a_generated_world_is_read_from_its_generate_table() {
 #[test]
 fn plans_that_do_not_fit_the_robot_fail_when_bound() {
     let robot = sim::Robot::default();
+    // What does not fit is found when checking (E028, E024), and again by the rig of a
+    // plan that was not checked as a behaviour.
     let bind = |text: &str| {
         let loader = &mut fzc::check::MemoryLoader::new().with("b.fz", text);
-        let c = fzc::compile("b.fz", loader).expect("compiles");
+        let c = match fzc::compile("b.fz", loader) {
+            Ok(c) => c,
+            Err(fzc::Failure::Invalid(checked)) => {
+                let codes: Vec<&str> = checked
+                    .diagnostics
+                    .iter()
+                    .map(|d| d.code.as_str())
+                    .collect();
+                let messages: Vec<&str> = checked
+                    .diagnostics
+                    .iter()
+                    .map(|d| d.message.as_str())
+                    .collect();
+                return Err(format!("{codes:?} {messages:?}"));
+            }
+            Err(e) => panic!("{e:?}"),
+        };
         sim::behaviour_rig("b.fz", c, &robot).map(|_| ())
     };
     let motion =
@@ -247,16 +265,22 @@ fn plans_that_do_not_fit_the_robot_fail_when_bound() {
     assert_eq!(bind(&ok), Ok(()));
     let unknown = ok.replace("distance", "altitude");
     let e = bind(&unknown).unwrap_err();
-    assert!(e.contains("`altitude` is not a robot signal"), "{e}");
+    assert!(
+        e.contains("E028") && e.contains("`altitude` is no robot signal"),
+        "{e}"
+    );
     let no_velocity = format!(
         "behaviour b\ninput distance: 0 .. 10 m {{ far = ramp(0, 10) }}\n{}rules {{ if distance is far then steering is L }}\n",
         motion.lines().next().unwrap().to_string() + "\n"
     );
     let e = bind(&no_velocity).unwrap_err();
-    assert!(e.contains("no output `velocity`"), "{e}");
+    assert!(
+        e.contains("E028") && e.contains("no output `velocity`"),
+        "{e}"
+    );
     let metres = ok.replace("-45 .. 45 deg", "-45 .. 45 m");
     let e = bind(&metres).unwrap_err();
-    assert!(e.contains("steering"), "{e}");
+    assert!(e.contains("E024") && e.contains("steering"), "{e}");
 }
 
 #[test]
