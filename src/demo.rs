@@ -140,7 +140,7 @@ fn train_seeds(
         let curve = if primitive {
             let mut p = Primitive::new(Table::Learn(&mut q), config, map);
             learn::train_pilot(
-                &mut s,
+                std::slice::from_mut(&mut s),
                 &mut runner,
                 &mut p,
                 config,
@@ -150,7 +150,7 @@ fn train_seeds(
             )
         } else {
             learn::train(
-                &mut s,
+                std::slice::from_mut(&mut s),
                 &mut runner,
                 &mut q,
                 config,

@@ -185,9 +185,10 @@ enum Command {
     },
     /// Learn which behaviour to activate in each state (Q-learning) in a world.
     Train {
-        /// A world .toml file.
-        world: String,
-        /// Episodes to learn, cycling through the world's starts.
+        /// World .toml files: one or more, each one world or a generated `count`.
+        #[arg(required = true)]
+        worlds: Vec<String>,
+        /// Episodes to learn, cycling through the starts of every world.
         #[arg(long, default_value_t = 200)]
         episodes: u32,
         /// Seed of exploration, sensor noise and dropout: the same seed, the same bytes.
@@ -318,7 +319,7 @@ pub fn main() -> ExitCode {
             color,
         }),
         Command::Train {
-            world,
+            worlds,
             episodes,
             seed,
             config,
@@ -326,7 +327,7 @@ pub fn main() -> ExitCode {
             output,
             curve,
         } => train::run(train::Args {
-            world: &world,
+            worlds: &worlds,
             episodes,
             seed,
             config: config.as_deref(),

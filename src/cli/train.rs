@@ -13,7 +13,7 @@ use crate::learn::{self, Config, QTable};
 use crate::sim::{self, Rig, Runner, Sim};
 
 pub(super) struct Args<'a> {
-    pub world: &'a str,
+    pub worlds: &'a [String],
     pub episodes: u32,
     pub seed: u64,
     pub config: Option<&'a str>,
@@ -97,23 +97,27 @@ pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> R
 }
 
 pub(super) fn run(a: Args<'_>) -> u8 {
-    let world = match load_worlds(a.world) {
-        Ok(w) if w.len() == 1 => w.into_iter().next().expect("one world"),
-        Ok(w) => {
-            eprintln!(
-                "error: {} holds {} worlds; train learns on one world file of one world",
-                a.world,
-                w.len()
-            );
-            return 2;
+    let mut worlds = Vec::new();
+    for path in a.worlds {
+        match load_worlds(path) {
+            Ok(w) => worlds.extend(w),
+            Err(c) => return c,
         }
-        Err(c) => return c,
-    };
+    }
+    // One rig drives every world: their robots must be one robot.
+    if let Some(other) = worlds.iter().position(|w| w.robot != worlds[0].robot) {
+        eprintln!(
+            "error: world `{}` has another robot than `{}`; train learns for one robot",
+            worlds[other].name, worlds[0].name
+        );
+        return 2;
+    }
+    let world = &worlds[0];
     let config = match load_config(a.config) {
         Ok(c) => c,
         Err(c) => return c,
     };
-    let (rig, rules) = match supervisor(&config.supervisor, &world, a.color) {
+    let (rig, rules) = match supervisor(&config.supervisor, world, a.color) {
         Ok(r) => r,
         Err(c) => return c,
     };
@@ -152,10 +156,10 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         b
     });
     let mut runner = Runner::new(&rig);
-    let mut s = Sim::new(&world);
+    let mut sims: Vec<Sim<'_>> = worlds.iter().map(Sim::new).collect();
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(a.seed);
     let curve = learn::train(
-        &mut s,
+        &mut sims,
         &mut runner,
         &mut q,
         &config,

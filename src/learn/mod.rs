@@ -313,7 +313,7 @@ pub struct CurveRow {
 /// starts; the curve. ε follows the schedule from the table's own episode count, so a
 /// resumed table goes on where it stopped.
 pub fn train(
-    sim: &mut Sim<'_>,
+    sims: &mut [Sim<'_>],
     runner: &mut Runner<'_>,
     q: &mut QTable,
     config: &Config,
@@ -325,7 +325,7 @@ pub fn train(
     let learned = q.episodes;
     let mut learner = Learner::new(Table::Learn(q), config, map);
     let curve = train_pilot(
-        sim,
+        sims,
         runner,
         &mut learner,
         config,
@@ -338,10 +338,11 @@ pub fn train(
 }
 
 /// Runs `episodes.1` learning episodes of any learner after the `episodes.0` it has
-/// already learned, ε following `config`'s schedule, episode k (from 1) from start
-/// (k − 1) mod n; the curve.
+/// already learned, ε following `config`'s schedule; the curve. The starts of every
+/// world, in order (the first world's, then the next's), are taken in turn: episode k
+/// (from 1) runs start (k − 1) mod n of them, and its row's `start` is that index.
 pub fn train_pilot<'q>(
-    sim: &mut Sim<'_>,
+    sims: &mut [Sim<'_>],
     runner: &mut Runner<'_>,
     learner: &mut impl Learning<'q>,
     config: &Config,
@@ -349,13 +350,18 @@ pub fn train_pilot<'q>(
     rng: &mut Xoshiro256PlusPlus,
     mut progress: impl FnMut(u32),
 ) -> Vec<CurveRow> {
-    let starts = sim.world.starts.len();
+    let pairs: Vec<(usize, usize)> = sims
+        .iter()
+        .enumerate()
+        .flat_map(|(w, s)| (0..s.world.starts.len()).map(move |i| (w, i)))
+        .collect();
     let mut curve = Vec::new();
     for k in 0..episodes {
         let epsilon = config.epsilon_at(learned.saturating_add(k));
         learner.core().epsilon = epsilon;
-        let start = k as usize % starts;
-        let e = sim.run(start, runner, learner, rng, false);
+        let start = k as usize % pairs.len();
+        let (w, i) = pairs[start];
+        let e = sims[w].run(i, runner, learner, rng, false);
         let t = learner.core().tally;
         curve.push(CurveRow {
             episode: k + 1,

@@ -799,3 +799,52 @@ fn a_walled_in_goal_ends_stalled() {
         episode::summary_line(e)
     );
 }
+
+/// `fzc train` learns on several world files, each one world or a generated `count`,
+/// taking every start of every world in turn; `fzc sim` runs every world of a count.
+#[test]
+fn fzc_train_learns_on_several_worlds() {
+    let dir = scratch_dir("train-many");
+    let p = |f: &str| dir.join(f).to_string_lossy().into_owned();
+    std::fs::write(
+        dir.join("rooms.toml"),
+        "version = 1\nmax_steps = 400\n[generate]\nfamily = \"rooms\"\nseed = 3\ncount = 2\n",
+    )
+    .unwrap();
+    let o = fzc(&[
+        "train",
+        &p("rooms.toml"),
+        "examples/worlds/fig4_goal.toml",
+        "--episodes",
+        "12",
+        "-o",
+        &p("q.json"),
+        "--curve",
+        &p("curve.csv"),
+    ]);
+    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    // Two rooms worlds of one start each, then fig4's eight starts: ten in turn.
+    let curve = std::fs::read_to_string(dir.join("curve.csv")).unwrap();
+    let starts: Vec<&str> = curve
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap())
+        .collect();
+    assert_eq!(
+        starts,
+        ["0", "1", "2", "3", "4", "5", "6", "7", "8", "9", "0", "1"]
+    );
+    let o = fzc(&[
+        "sim",
+        &p("rooms.toml"),
+        "--q",
+        &p("q.json"),
+        "--out",
+        &p("sim"),
+    ]);
+    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let names: Vec<&str> = out.lines().map(|l| l.split(':').next().unwrap()).collect();
+    assert_eq!(names, ["rooms-3", "rooms-4"], "{out}");
+    assert!(dir.join("sim/rooms-3/start_0.csv").exists());
+}
