@@ -74,8 +74,10 @@ const FAMILIES: &[Family] = &[
     Family::RandomField { obstacles: 10 },
     Family::RandomField { obstacles: 20 },
     Family::RandomField { obstacles: 30 },
+    Family::Baffles,
     Family::Corridor,
     Family::UTrap,
+    Family::Rooms,
     Family::Maze,
 ];
 const HELD_OUT_SEED: u64 = 10_000;
@@ -294,10 +296,11 @@ fn evaluate(
     rig: &Rig,
     who: Who,
     t: &Tables<'_>,
-    score: &mut Score,
-    steps: &mut u64,
-) -> Result<(), String> {
+    (score, steps): (&mut Score, &mut u64),
+    record: bool,
+) -> Result<Vec<Episode>, String> {
     let map = StateMap::new(&rig.signal_names)?;
+    let mut kept = Vec::new();
     // A learner runs once per training seed's table; the fixed coordinators once.
     let tables = match who {
         Who::Learned => &t.learned,
@@ -315,13 +318,28 @@ fn evaluate(
             (Who::Random, _) => Box::new(RandomPilot),
             _ => Box::new(Supervised::new(vec![true; rig.behaviour_count()])),
         };
-        let episodes = Sim::new(w).run_all(&mut Runner::new(rig), pilot.as_mut(), 7, false);
+        let episodes = Sim::new(w).run_all(&mut Runner::new(rig), pilot.as_mut(), 7, record);
         for (e, &best) in episodes.iter().zip(shortest) {
             *steps += e.steps as u64;
             score.add(e, best);
         }
+        if record {
+            kept.extend(episodes);
+        }
     }
-    Ok(())
+    Ok(kept)
+}
+
+/// How bad a run is, for picking the worst: a collision, then a run that did not
+/// arrive, then the longest path over the shortest.
+fn badness(e: &Episode, shortest: Option<f64>) -> f64 {
+    match e.outcome {
+        Outcome::Collided => 3e9,
+        Outcome::Stalled | Outcome::Timeout => 2e9,
+        Outcome::Arrived => shortest
+            .filter(|s| *s > 0.0)
+            .map_or(1.0, |s| e.path_length / s),
+    }
 }
 
 /// Runs the demo.
@@ -498,7 +516,15 @@ pub fn run(
         let shortest = shortest_paths(w);
         for &(who, label) in WHO {
             let mut sc = Score::default();
-            evaluate(w, &shortest, &rig, who, &tables, &mut sc, &mut steps)?;
+            evaluate(
+                w,
+                &shortest,
+                &rig,
+                who,
+                &tables,
+                (&mut sc, &mut steps),
+                false,
+            )?;
             sections.push_str(&sc.row(label, &stable_col(who)));
         }
     }
@@ -507,6 +533,8 @@ pub fn run(
     let mut held_out = vec![Score::default(); WHO.len()];
     for &family in FAMILIES {
         let mut scores = vec![Score::default(); WHO.len()];
+        // The learned coordinator's worst run of the family, drawn below.
+        let mut worst: Option<(f64, World, Episode)> = None;
         for k in 0..o.worlds {
             let (w, paths) = gen::generate_with_paths(&gen::Params {
                 family,
@@ -518,16 +546,36 @@ pub fn run(
             })?;
             let shortest: Vec<Option<f64>> = paths.into_iter().map(Some).collect();
             for (i, &(who, _)) in WHO.iter().enumerate() {
-                evaluate(
+                let runs = evaluate(
                     &w,
                     &shortest,
                     &rig,
                     who,
                     &tables,
-                    &mut scores[i],
-                    &mut steps,
+                    (&mut scores[i], &mut steps),
+                    who == Who::Learned,
                 )?;
+                for e in runs {
+                    let bad = badness(&e, shortest[e.start]);
+                    if worst.as_ref().is_none_or(|(b, _, _)| bad > *b) {
+                        worst = Some((bad, w.clone(), e));
+                    }
+                }
             }
+        }
+        if let Some((_, w, e)) = worst {
+            files.push((
+                format!("worst_{}.svg", family.label()),
+                figure::draw(&[figure::Panel {
+                    title: format!(
+                        "{}: the learned coordinator's worst held-out run ({})",
+                        w.name,
+                        e.outcome.name()
+                    ),
+                    world: &w,
+                    episodes: std::slice::from_ref(&e),
+                }])?,
+            ));
         }
         let _ = writeln!(
             sections,

@@ -384,17 +384,29 @@ fn the_demo_writes_every_figure_and_the_summary() {
     let mut loader = fzc::embedded::rules_loader();
     let made = fzc::demo::run(&o, &mut loader, "rules", &mut |_| {}).unwrap();
     let names: Vec<&str> = made.files.iter().map(|(n, _)| n.as_str()).collect();
-    assert_eq!(
-        names,
-        [
-            "fig4_goal.svg",
-            "fig5_wall.svg",
-            "fig6_utrap.svg",
-            "fig9_learning.svg",
-            "fig10_crowded.svg",
-            "summary.md"
-        ]
-    );
+    let families = [
+        "random_field_10",
+        "random_field_20",
+        "random_field_30",
+        "baffles",
+        "corridor",
+        "u_trap",
+        "rooms",
+        "maze",
+    ];
+    let mut expected: Vec<String> = [
+        "fig4_goal.svg",
+        "fig5_wall.svg",
+        "fig6_utrap.svg",
+        "fig9_learning.svg",
+        "fig10_crowded.svg",
+    ]
+    .map(String::from)
+    .to_vec();
+    // The learned coordinator's worst held-out run of each family.
+    expected.extend(families.iter().map(|f| format!("worst_{f}.svg")));
+    expected.push("summary.md".into());
+    assert_eq!(names, expected);
     for (name, text) in &made.files {
         if name.ends_with(".svg") {
             assert!(
@@ -403,15 +415,8 @@ fn the_demo_writes_every_figure_and_the_summary() {
             );
         }
     }
-    let summary = &made.files[5].1;
-    for family in [
-        "random_field_10",
-        "random_field_20",
-        "random_field_30",
-        "corridor",
-        "u_trap",
-        "maze",
-    ] {
+    let summary = &made.files.last().unwrap().1;
+    for family in families {
         assert!(
             summary.contains(&format!("### {family} (1 worlds, held out)")),
             "{family}"
