@@ -269,6 +269,8 @@ enum Who {
     Fusion,
     Random,
     Primitive,
+    /// A baseline of [`sim::pilots`], by name.
+    Baseline(&'static str),
 }
 
 const WHO: &[(Who, &str)] = &[
@@ -278,6 +280,9 @@ const WHO: &[(Who, &str)] = &[
     (Who::Fusion, "weighted fusion"),
     (Who::Random, "random behaviour"),
     (Who::Primitive, "Q over primitive actions"),
+    (Who::Baseline("bug2"), "Bug2 (baseline)"),
+    (Who::Baseline("vfh"), "VFH+-style (baseline)"),
+    (Who::Baseline("astar"), "A* on the full map (upper bound)"),
 ];
 
 /// The learners' tables, one per training seed, and their configurations.
@@ -316,6 +321,9 @@ fn evaluate(
             (Who::Primitive, Some(q)) => Box::new(Primitive::new(q, t.no_oracle, map)),
             (Who::Fusion, _) => Box::new(Fusion::new(rig.behaviour_count())),
             (Who::Random, _) => Box::new(RandomPilot),
+            (Who::Baseline(name), _) => {
+                sim::pilots::by_name(name, w).ok_or_else(|| format!("no baseline {name}"))?
+            }
             _ => Box::new(Supervised::new(vec![true; rig.behaviour_count()])),
         };
         let episodes = Sim::new(w).run_all(&mut Runner::new(rig), pilot.as_mut(), 7, record);

@@ -170,6 +170,10 @@ enum Command {
         /// Run a learned coordinator: each step the best-valued behaviour of a Q-table.
         #[arg(long, value_name = "Q.json", conflicts_with = "behaviour")]
         q: Option<String>,
+        /// Drive with a baseline instead of fuzzy rules: bug2, vfh or astar (A* over the
+        /// whole map, an upper bound).
+        #[arg(long, value_name = "NAME", conflicts_with_all = ["behaviour", "supervisor", "q"])]
+        pilot: Option<String>,
         /// Take a behaviour out of the supervisor's (or the Q-table's) choice; repeat for more.
         #[arg(long, value_name = "BEHAVIOUR")]
         without: Vec<String>,
@@ -303,6 +307,7 @@ pub fn main() -> ExitCode {
             behaviour,
             supervisor,
             q,
+            pilot,
             without,
             start,
             seed,
@@ -312,6 +317,7 @@ pub fn main() -> ExitCode {
             behaviour: behaviour.as_deref(),
             supervisor: supervisor.as_deref(),
             q: q.as_deref(),
+            pilot: pilot.as_deref(),
             without: &without,
             start,
             seed,

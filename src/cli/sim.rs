@@ -9,6 +9,7 @@ pub(super) struct Args<'a> {
     pub behaviour: Option<&'a str>,
     pub supervisor: Option<&'a str>,
     pub q: Option<&'a str>,
+    pub pilot: Option<&'a str>,
     pub without: &'a [String],
     pub start: Option<usize>,
     pub seed: u64,
@@ -31,6 +32,7 @@ enum Mode {
     Behaviour,
     Supervisor,
     Learned,
+    Baseline,
 }
 
 pub(super) fn run(a: Args<'_>) -> u8 {
@@ -40,16 +42,26 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     };
     // The worlds of one file share one robot: the rig binds to the first's.
     let world = &worlds[0];
-    let (file, mode) = match (a.behaviour, a.supervisor, a.q) {
-        (Some(f), None, None) => (f, Mode::Behaviour),
-        (None, Some(f), None) => (f, Mode::Supervisor),
-        (None, None, Some(f)) => (f, Mode::Learned),
+    let (file, mode) = match (a.behaviour, a.supervisor, a.q, a.pilot) {
+        (Some(f), None, None, None) => (f, Mode::Behaviour),
+        (None, Some(f), None, None) => (f, Mode::Supervisor),
+        (None, None, Some(f), None) => (f, Mode::Learned),
+        (None, None, None, Some(p)) => {
+            if !sim::pilots::PILOTS.contains(&p) {
+                eprintln!(
+                    "error: --pilot {p}: no such baseline; the baselines are {}",
+                    sim::pilots::PILOTS.join(", ")
+                );
+                return 2;
+            }
+            (p, Mode::Baseline)
+        }
         _ => {
-            eprintln!("error: give one of --behaviour FILE, --supervisor FILE or --q Q.json");
+            eprintln!("error: give one of --behaviour FILE, --supervisor FILE, --q Q.json or --pilot NAME");
             return 2;
         }
     };
-    if mode == Mode::Behaviour && !a.without.is_empty() {
+    if matches!(mode, Mode::Behaviour | Mode::Baseline) && !a.without.is_empty() {
         eprintln!("error: --without takes behaviours out of a supervisor's choice; it needs --supervisor or --q");
         return 2;
     }
@@ -71,6 +83,8 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             table = Some(q);
             Ok(rig)
         }
+        // A baseline drives the robot itself: no plan is bound.
+        Mode::Baseline => sim::Rig::new(Vec::new(), None, &world.robot),
         _ => {
             let compiled = match compile_or_report(file, a.color) {
                 Ok(c) => c,
@@ -90,7 +104,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             return 1;
         }
     };
-    let mut allowed = vec![true; rig.behaviour_count()];
+    let mut allowed = vec![true; rig.behaviour_count().max(1)];
     for b in a.without {
         match rig.behaviour_named(b) {
             Some(i) => allowed[i] = false,
@@ -128,6 +142,10 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     let mut runner = Runner::new(&rig);
     let several = worlds.len() > 1;
     for world in &worlds {
+        // A baseline is made for its world (A* knows the whole map).
+        if mode == Mode::Baseline {
+            pilot = sim::pilots::by_name(file, world).expect("a known baseline");
+        }
         let starts: Vec<usize> = match a.start {
             Some(n) if n < world.starts.len() => vec![n],
             Some(n) => {

@@ -131,13 +131,30 @@ impl Memory {
     pub fn reset(&mut self) {
         self.occupied.fill(false);
         self.near.fill(SOFT as f32);
+        self.forget_path();
+        self.hits.fill(None);
+        self.last.fill(None);
+    }
+
+    /// Remembers every surface of `scene`, as if every cell had been seen: the map an
+    /// upper-bound planner starts with.
+    pub fn remember_world(&mut self, scene: &super::geom::Scene) {
+        let near = CELL * std::f64::consts::FRAC_1_SQRT_2;
+        for k in 0..self.nx * self.ny {
+            let c = self.centre(k);
+            if scene.clearance(&c) <= near {
+                self.mark(&c);
+            }
+        }
+    }
+
+    /// Forgets the path but not the hits: a new episode in a world already known.
+    pub fn forget_path(&mut self) {
         self.clear_path();
         self.replan = true;
         self.stale = false;
         self.since = 0;
         self.unreachable = false;
-        self.hits.fill(None);
-        self.last.fill(None);
     }
 
     fn clear_path(&mut self) {

@@ -10,6 +10,7 @@ pub mod figure;
 pub mod gen;
 pub mod geom;
 pub mod memory;
+pub mod pilots;
 pub mod robot;
 pub mod world;
 

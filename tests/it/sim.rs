@@ -853,3 +853,38 @@ fn fzc_train_learns_on_several_worlds() {
     assert_eq!(names, ["rooms-3", "rooms-4"], "{out}");
     assert!(dir.join("sim/rooms-3/start_0.csv").exists());
 }
+
+/// The baselines drive in the same simulator: `fzc sim --pilot NAME` prints the same
+/// lines; A* over the whole map (the upper bound) reaches the goal round the wall of
+/// fig5 without touching it; an unknown name is a usage error.
+#[test]
+fn baselines_run_as_pilots() {
+    let dir = scratch_dir("pilots");
+    for pilot in ["bug2", "vfh", "astar"] {
+        let out = dir.join(pilot).to_string_lossy().into_owned();
+        let o = fzc(&[
+            "sim",
+            "examples/worlds/fig5_wall.toml",
+            "--pilot",
+            pilot,
+            "--out",
+            &out,
+        ]);
+        assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+        let line = String::from_utf8_lossy(&o.stdout).into_owned();
+        assert!(line.starts_with("start 0: "), "{pilot}: {line}");
+        if pilot == "astar" {
+            assert!(line.contains(": arrived "), "{line}");
+        }
+        let csv = std::fs::read_to_string(dir.join(pilot).join("start_0.csv")).unwrap();
+        assert!(csv.lines().nth(1).unwrap().contains(&format!(",{pilot},")));
+    }
+    let o = fzc(&[
+        "sim",
+        "examples/worlds/fig5_wall.toml",
+        "--pilot",
+        "dijkstra",
+    ]);
+    assert_eq!(code(&o), 2);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("bug2, vfh, astar"));
+}
