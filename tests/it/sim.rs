@@ -888,3 +888,12 @@ fn baselines_run_as_pilots() {
     assert_eq!(code(&o), 2);
     assert!(String::from_utf8_lossy(&o.stderr).contains("bug2, vfh, astar"));
 }
+
+/// `examples/experiments/paper.toml` is the paper's experiment: every value the default
+/// that `fzc train` runs without `--config`.
+#[test]
+fn the_paper_experiment_file_is_the_default() {
+    let text = std::fs::read_to_string(root().join("examples/experiments/paper.toml")).unwrap();
+    let c = fzc::learn::Config::parse(&text).unwrap();
+    assert_eq!(c, fzc::learn::Config::default());
+}
