@@ -127,43 +127,51 @@ fn train_seeds(
     primitive: bool,
     steps: &mut u64,
 ) -> Result<Vec<(QTable, Vec<CurveRow>)>, String> {
+    use rayon::prelude::*;
     let map = StateMap::new(&rig.signal_names)?;
-    let mut out = Vec::new();
-    for seed in 0..o.seeds {
-        let decisions: Vec<String> = if primitive {
-            learn::PRIMITIVES.iter().map(|p| p.0.to_string()).collect()
-        } else {
-            rig.behaviour_names().map(String::from).collect()
-        };
-        let mut q = QTable::new(decisions, config.clone(), Vec::new());
-        let mut runner = Runner::new(rig);
-        let mut s = Sim::new(w);
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed as u64);
-        let curve = if primitive {
-            let mut p = Primitive::new(Table::Learn(&mut q), config, map);
-            learn::train_pilot(
-                std::slice::from_mut(&mut s),
-                &mut runner,
-                &mut p,
-                config,
-                (0, o.episodes),
-                &mut rng,
-                |_| {},
-            )
-        } else {
-            learn::train(
-                std::slice::from_mut(&mut s),
-                &mut runner,
-                &mut q,
-                config,
-                o.episodes,
-                &mut rng,
-                |_| {},
-            )?
-        };
-        *steps += curve.iter().map(|r| r.steps as u64).sum::<u64>();
-        out.push((q, curve));
-    }
+    // Each seed learns on its own, in parallel; the tables come back in seed order.
+    let out: Vec<(QTable, Vec<CurveRow>)> = (0..o.seeds)
+        .into_par_iter()
+        .map(|seed| -> Result<(QTable, Vec<CurveRow>), String> {
+            let decisions: Vec<String> = if primitive {
+                learn::PRIMITIVES.iter().map(|p| p.0.to_string()).collect()
+            } else {
+                rig.behaviour_names().map(String::from).collect()
+            };
+            let mut q = QTable::new(decisions, config.clone(), Vec::new());
+            let mut runner = Runner::new(rig);
+            let mut s = Sim::new(w);
+            let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed as u64);
+            let curve = if primitive {
+                let mut p = Primitive::new(Table::Learn(&mut q), config, map);
+                learn::train_pilot(
+                    std::slice::from_mut(&mut s),
+                    &mut runner,
+                    &mut p,
+                    config,
+                    (0, o.episodes),
+                    &mut rng,
+                    |_| {},
+                )
+            } else {
+                learn::train(
+                    std::slice::from_mut(&mut s),
+                    &mut runner,
+                    &mut q,
+                    config,
+                    o.episodes,
+                    &mut rng,
+                    |_| {},
+                )?
+            };
+            Ok((q, curve))
+        })
+        .collect::<Result<_, _>>()?;
+    *steps += out
+        .iter()
+        .flat_map(|(_, c)| c)
+        .map(|r| r.steps as u64)
+        .sum::<u64>();
     Ok(out)
 }
 
@@ -536,38 +544,57 @@ pub fn run(
             sections.push_str(&sc.row(label, &stable_col(who)));
         }
     }
+    use rayon::prelude::*;
     let robot = sim::Robot::default();
     // Every held-out run, per coordinator, for the answers below the tables.
     let mut held_out = vec![Score::default(); WHO.len()];
     for &family in FAMILIES {
+        // Each held-out world runs every coordinator, the worlds in parallel; the
+        // results are merged in world order, so the numbers do not depend on the
+        // threads.
+        type WorldRuns = (World, Vec<Score>, Vec<Episode>, Vec<Option<f64>>, u64);
+        let runs: Vec<WorldRuns> = (0..o.worlds)
+            .into_par_iter()
+            .map(|k| -> Result<WorldRuns, String> {
+                let (w, paths) = gen::generate_with_paths(&gen::Params {
+                    family,
+                    seed: HELD_OUT_SEED + k as u64,
+                    starts: 1,
+                    size: None,
+                    max_steps: 1500,
+                    robot: robot.clone(),
+                })?;
+                let shortest: Vec<Option<f64>> = paths.into_iter().map(Some).collect();
+                let mut scores = vec![Score::default(); WHO.len()];
+                let mut learned = Vec::new();
+                let mut steps = 0;
+                for (i, &(who, _)) in WHO.iter().enumerate() {
+                    let runs = evaluate(
+                        &w,
+                        &shortest,
+                        &rig,
+                        who,
+                        &tables,
+                        (&mut scores[i], &mut steps),
+                        who == Who::Learned,
+                    )?;
+                    learned.extend(runs);
+                }
+                Ok((w, scores, learned, shortest, steps))
+            })
+            .collect::<Result<_, String>>()?;
         let mut scores = vec![Score::default(); WHO.len()];
         // The learned coordinator's worst run of the family, drawn below.
         let mut worst: Option<(f64, World, Episode)> = None;
-        for k in 0..o.worlds {
-            let (w, paths) = gen::generate_with_paths(&gen::Params {
-                family,
-                seed: HELD_OUT_SEED + k as u64,
-                starts: 1,
-                size: None,
-                max_steps: 1500,
-                robot: robot.clone(),
-            })?;
-            let shortest: Vec<Option<f64>> = paths.into_iter().map(Some).collect();
-            for (i, &(who, _)) in WHO.iter().enumerate() {
-                let runs = evaluate(
-                    &w,
-                    &shortest,
-                    &rig,
-                    who,
-                    &tables,
-                    (&mut scores[i], &mut steps),
-                    who == Who::Learned,
-                )?;
-                for e in runs {
-                    let bad = badness(&e, shortest[e.start]);
-                    if worst.as_ref().is_none_or(|(b, _, _)| bad > *b) {
-                        worst = Some((bad, w.clone(), e));
-                    }
+        for (w, world_scores, learned, shortest, world_steps) in runs {
+            steps += world_steps;
+            for (total, s) in scores.iter_mut().zip(&world_scores) {
+                total.merge(s);
+            }
+            for e in learned {
+                let bad = badness(&e, shortest[e.start]);
+                if worst.as_ref().is_none_or(|(b, _, _)| bad > *b) {
+                    worst = Some((bad, w.clone(), e));
                 }
             }
         }

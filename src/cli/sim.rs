@@ -122,31 +122,33 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         eprintln!("error: --without took out every behaviour");
         return 2;
     }
-    let mut pilot: Box<dyn Pilot + '_> = match (&table, mode) {
-        (Some(q), _) => {
-            let map = match crate::learn::StateMap::new(&rig.signal_names) {
-                Ok(m) => m,
-                Err(why) => {
-                    eprintln!("error: {why}");
-                    return 1;
-                }
-            };
-            let mut l =
-                crate::learn::Learner::new(crate::learn::Table::Fixed(q), &q.parameters, map);
-            l.allowed = allowed;
-            Box::new(l)
-        }
-        (None, Mode::Supervisor) => Box::new(Supervised::new(allowed)),
-        (None, _) => Box::new(Fixed(0)),
+    let map = match &table {
+        Some(_) => match crate::learn::StateMap::new(&rig.signal_names) {
+            Ok(m) => Some(m),
+            Err(why) => {
+                eprintln!("error: {why}");
+                return 1;
+            }
+        },
+        None => None,
     };
-    let mut runner = Runner::new(&rig);
-    let several = worlds.len() > 1;
-    for world in &worlds {
-        // A baseline is made for its world (A* knows the whole map).
-        if mode == Mode::Baseline {
-            pilot = sim::pilots::by_name(file, world).expect("a known baseline");
+    // The pilot of one world (a baseline is made for its world: A* knows the map).
+    let make_pilot = |world: &World| -> Box<dyn Pilot + '_> {
+        match (&table, map, mode) {
+            (Some(q), Some(map), _) => {
+                let mut l =
+                    crate::learn::Learner::new(crate::learn::Table::Fixed(q), &q.parameters, map);
+                l.allowed = allowed.clone();
+                Box::new(l)
+            }
+            (_, _, Mode::Baseline) => sim::pilots::by_name(file, world).expect("a known baseline"),
+            (_, _, Mode::Supervisor) => Box::new(Supervised::new(allowed.clone())),
+            _ => Box::new(Fixed(0)),
         }
-        let starts: Vec<usize> = match a.start {
+    };
+    let mut starts_of = Vec::new();
+    for world in &worlds {
+        starts_of.push(match a.start {
             Some(n) if n < world.starts.len() => vec![n],
             Some(n) => {
                 eprintln!(
@@ -155,8 +157,25 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                 );
                 return 2;
             }
-            None => (0..world.starts.len()).collect(),
-        };
+            None => (0..world.starts.len()).collect::<Vec<usize>>(),
+        });
+    }
+    // The worlds run in parallel, each on its own runner and pilot; every start has its
+    // own random stream, so the bytes do not depend on the threads.
+    let runs: Vec<Vec<sim::Episode>> = {
+        use rayon::prelude::*;
+        worlds
+            .par_iter()
+            .zip(&starts_of)
+            .map(|(world, starts)| {
+                let mut runner = Runner::new(&rig);
+                let mut pilot = make_pilot(world);
+                Sim::new(world).run_starts(starts, &mut runner, pilot.as_mut(), a.seed, true)
+            })
+            .collect()
+    };
+    let several = worlds.len() > 1;
+    for (world, episodes) in worlds.iter().zip(runs) {
         // Several worlds: a line prefix and a folder of files each.
         let (prefix, dir) = if several {
             (
@@ -170,8 +189,6 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             eprintln!("error: cannot create \"{}\": {e}", dir.display());
             return 2;
         }
-        let mut simulator = Sim::new(world);
-        let episodes = simulator.run_starts(&starts, &mut runner, pilot.as_mut(), a.seed, true);
         for e in &episodes {
             out(&format!("{prefix}{}\n", episode::summary_line(e)));
         }

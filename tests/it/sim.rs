@@ -897,3 +897,60 @@ fn the_paper_experiment_file_is_the_default() {
     let c = fzc::learn::Config::parse(&text).unwrap();
     assert_eq!(c, fzc::learn::Config::default());
 }
+
+/// Experiments run their episodes on every core, and merge in a fixed order: the demo's
+/// files and a multi-world `fzc sim` are the same bytes on 1 thread and on 4.
+#[test]
+fn the_bytes_do_not_depend_on_the_threads() {
+    let demo = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let o = fzc::demo::Options {
+                seeds: 2,
+                episodes: 6,
+                worlds: 2,
+            };
+            let mut loader = fzc::embedded::rules_loader();
+            fzc::demo::run(&o, &mut loader, "rules", &mut |_| {})
+                .unwrap()
+                .files
+        })
+    };
+    assert!(
+        demo(1) == demo(4),
+        "the demo's files differ between 1 and 4 threads"
+    );
+    let dir = scratch_dir("threads");
+    let world = dir.join("rooms.toml");
+    std::fs::write(
+        &world,
+        "version = 1\nmax_steps = 300\n[generate]\nfamily = \"rooms\"\nseed = 11\ncount = 4\n",
+    )
+    .unwrap();
+    let run = |threads: &str| {
+        let out = dir.join(format!("out{threads}"));
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_fzc"))
+            .args([
+                "sim",
+                world.to_str().unwrap(),
+                "--supervisor",
+                "rules/supervisor.fz",
+            ])
+            .arg("--out")
+            .arg(&out)
+            .current_dir(root())
+            .env("RAYON_NUM_THREADS", threads)
+            .output()
+            .unwrap();
+        assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+        let csv = std::fs::read(out.join("rooms-13/start_0.csv")).unwrap();
+        (o.stdout, csv)
+    };
+    assert!(
+        run("1") == run("4"),
+        "fzc sim differs between 1 and 4 threads"
+    );
+}
