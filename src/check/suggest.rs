@@ -21,6 +21,12 @@ const SYNONYMS: &[(&str, &str)] = &[
     ("degrees", "deg"),
 ];
 
+/// Names longer than this get no suggestion: no one mistypes a name that long, and the
+/// edit distance grows with the product of the lengths.
+const MAX_NAME: usize = 64;
+/// At most this many candidates are compared (a file of 100,000 terms).
+const MAX_CANDIDATES: usize = 10_000;
+
 /// The candidate closest to `name`, if it is close enough to be a likely typo.
 pub fn best<'a>(name: &str, candidates: &'a [String]) -> Option<&'a str> {
     if let Some((_, to)) = SYNONYMS
@@ -31,10 +37,18 @@ pub fn best<'a>(name: &str, candidates: &'a [String]) -> Option<&'a str> {
             return Some(c.as_str());
         }
     }
-    let limit = (name.chars().count() / 3).max(1);
+    let len = name.chars().count();
+    if len > MAX_NAME {
+        return None;
+    }
+    let limit = (len / 3).max(1);
+    let lower = name.to_lowercase();
     candidates
         .iter()
-        .map(|c| (distance(&name.to_lowercase(), &c.to_lowercase()), c))
+        .take(MAX_CANDIDATES)
+        // Lengths further apart than the limit cannot be within it: no distance needed.
+        .filter(|c| c.chars().count().abs_diff(len) <= limit)
+        .map(|c| (distance(&lower, &c.to_lowercase()), c))
         .filter(|(d, c)| *d <= limit && c.as_str() != name)
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c.as_str())
@@ -97,5 +111,17 @@ mod tests {
             best("triangel", &names(&["triangle", "trapezoid"])),
             Some("triangle")
         );
+    }
+
+    #[test]
+    fn long_names_and_many_candidates_are_bounded() {
+        // A megabyte-long unknown name against a megabyte-long term: no suggestion,
+        // and no quadratic table of their lengths.
+        let long = "a".repeat(1 << 20);
+        let c = vec![format!("{long}b")];
+        assert_eq!(best(&long, &c), None);
+        // Lengths too far apart are not compared; a close one still is.
+        let many: Vec<String> = (0..200_000).map(|i| format!("term_{i}")).collect();
+        assert_eq!(best("term_12x", &many), Some("term_12"));
     }
 }
