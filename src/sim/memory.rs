@@ -23,8 +23,12 @@ use nalgebra::Point2;
 
 use super::robot::{Robot, State};
 
-/// The side of a cell, m.
+/// The side of a cell, m, in an arena of up to [`MAX_CELLS`] such cells.
 pub const CELL: f64 = 0.05;
+/// The most cells a memory holds (100 × 100 m at 5 cm, about 60 MB): a larger arena
+/// gets larger cells, so that no arena a world may have exhausts memory, and no plan:
+/// there `path_error` is the goal's bearing.
+pub const MAX_CELLS: f64 = 4.0e6;
 /// How far a remembered hit makes cells dearer, m.
 pub const SOFT: f64 = 0.5;
 /// How much dearer a cell next to the robot's reach of a hit is than a free one.
@@ -61,6 +65,8 @@ type Open = Reverse<(u32, u32)>;
 /// The memory and the planner's scratch, sized once for an arena.
 #[derive(Debug, Clone)]
 pub struct Memory {
+    /// The side of a cell, m: [`CELL`], or more in a very large arena.
+    cell: f64,
     nx: usize,
     ny: usize,
     /// The robot's radius: a cell nearer a hit cannot hold its centre.
@@ -100,10 +106,12 @@ impl Memory {
         let radius = robot.radius;
         let mut order: Vec<usize> = (0..robot.rays.len()).collect();
         order.sort_by(|&a, &b| robot.rays[a].total_cmp(&robot.rays[b]));
-        let nx = ((width / CELL).ceil() as usize).max(1);
-        let ny = ((height / CELL).ceil() as usize).max(1);
+        let cell = CELL.max((width * height / MAX_CELLS).sqrt());
+        let nx = ((width / cell).ceil() as usize).max(1);
+        let ny = ((height / cell).ceil() as usize).max(1);
         let n = nx * ny;
         Memory {
+            cell,
             nx,
             ny,
             block: (radius + BLOCK_MARGIN) as f32,
@@ -139,7 +147,7 @@ impl Memory {
     /// Remembers every surface of `scene`, as if every cell had been seen: the map an
     /// upper-bound planner starts with.
     pub fn remember_world(&mut self, scene: &super::geom::Scene) {
-        let near = CELL * std::f64::consts::FRAC_1_SQRT_2;
+        let near = self.cell * std::f64::consts::FRAC_1_SQRT_2;
         for k in 0..self.nx * self.ny {
             let c = self.centre(k);
             if scene.clearance(&c) <= near {
@@ -166,7 +174,7 @@ impl Memory {
     }
 
     fn cell_of(&self, p: &Point2<f64>) -> Option<usize> {
-        let (x, y) = (p.x / CELL, p.y / CELL);
+        let (x, y) = (p.x / self.cell, p.y / self.cell);
         if !(x >= 0.0 && y >= 0.0) {
             return None;
         }
@@ -176,8 +184,8 @@ impl Memory {
 
     fn centre(&self, k: usize) -> Point2<f64> {
         Point2::new(
-            ((k % self.nx) as f64 + 0.5) * CELL,
-            ((k / self.nx) as f64 + 0.5) * CELL,
+            ((k % self.nx) as f64 + 0.5) * self.cell,
+            ((k / self.nx) as f64 + 0.5) * self.cell,
         )
     }
 
@@ -212,10 +220,10 @@ impl Memory {
     fn join(&mut self, p: &Point2<f64>, q: &Point2<f64>) {
         let d = q - p;
         let len = d.norm();
-        if !(CELL..JOIN).contains(&len) {
+        if !(self.cell..JOIN).contains(&len) {
             return;
         }
-        let steps = (len / (CELL / 2.0)).ceil() as usize;
+        let steps = (len / (self.cell / 2.0)).ceil() as usize;
         for k in 1..steps {
             self.mark(&(p + d * (k as f64 / steps as f64)));
         }
@@ -234,16 +242,16 @@ impl Memory {
     /// path that becomes blocked calls for a new plan: at once where the robot is about
     /// to reach it, at the next [`REPLAN_EVERY`] steps otherwise.
     fn stamp(&mut self, p: &Point2<f64>) {
-        let reach = (SOFT / CELL).ceil() as isize;
-        let (cx, cy) = ((p.x / CELL) as isize, (p.y / CELL) as isize);
+        let reach = (SOFT / self.cell).ceil() as isize;
+        let (cx, cy) = ((p.x / self.cell) as isize, (p.y / self.cell) as isize);
         let block = self.block;
         let (x0, x1) = ((cx - reach).max(0), (cx + reach).min(self.nx as isize - 1));
         for iy in (cy - reach).max(0)..=(cy + reach).min(self.ny as isize - 1) {
-            let dy = (iy as f64 + 0.5) * CELL - p.y;
+            let dy = (iy as f64 + 0.5) * self.cell - p.y;
             let row = iy as usize * self.nx;
             for ix in x0..=x1 {
                 let k = row + ix as usize;
-                let dx = (ix as f64 + 0.5) * CELL - p.x;
+                let dx = (ix as f64 + 0.5) * self.cell - p.x;
                 let d2 = (dx * dx + dy * dy) as f32;
                 let near = self.near[k];
                 if d2 < near * near {
@@ -287,7 +295,7 @@ impl Memory {
         self.heap.clear();
         // The goal region: cells whose centre is within the arrival radius, less a
         // margin for the cell's own size.
-        let target = (radius - CELL).max(CELL / 2.0);
+        let target = (radius - self.cell).max(self.cell / 2.0);
         // The straight distance left, weighted: the search goes for the goal rather than
         // proving its path the cheapest (a path within HEURISTIC_WEIGHT of it).
         let h = |c: Point2<f64>| (((c - goal).norm() - target).max(0.0)) as f32 * HEURISTIC_WEIGHT;
@@ -296,8 +304,8 @@ impl Memory {
         self.seen[start] = search;
         self.heap
             .push(Reverse((h(self.centre(start)).to_bits(), start as u32)));
-        let diag = std::f64::consts::SQRT_2 as f32 * CELL as f32;
-        let straight = CELL as f32;
+        let diag = std::f64::consts::SQRT_2 as f32 * self.cell as f32;
+        let straight = self.cell as f32;
         let mut reached = None;
         while let Some(Reverse((f_bits, k))) = self.heap.pop() {
             let k = k as usize;
@@ -330,7 +338,7 @@ impl Memory {
                 // there, so it can leave.
                 let cost = match self.cost(j) {
                     Some(c) => c,
-                    None if (self.centre(j) - from).norm() < 2.0 * CELL => 1.0 + NEAR_COST,
+                    None if (self.centre(j) - from).norm() < 2.0 * self.cell => 1.0 + NEAR_COST,
                     None => continue,
                 };
                 let step = if dx != 0 && dy != 0 { diag } else { straight };
@@ -369,6 +377,12 @@ impl Memory {
         goal: &Point2<f64>,
         radius: f64,
     ) -> Option<f64> {
+        if self.cell > CELL {
+            // Cells too coarse to plan through (an arena far over 100 × 100 m): the goal's
+            // own bearing, as without a memory.
+            let v = goal - position;
+            return Some(v.y.atan2(v.x));
+        }
         if !self.replan && !self.path.is_empty() {
             // Where along the path the robot is now: the nearest of the next few cells.
             let window = (self.along..(self.along + 40).min(self.path.len())).map(|i| {
@@ -427,7 +441,7 @@ impl Memory {
     /// and a margin from every remembered hit.
     fn clear_line(&self, a: &Point2<f64>, b: &Point2<f64>) -> bool {
         let d = b - a;
-        let steps = (d.norm() / (CELL / 2.0)).ceil().max(1.0) as usize;
+        let steps = (d.norm() / (self.cell / 2.0)).ceil().max(1.0) as usize;
         // Near a surface already, the line's first stretch need only keep the room the
         // robot has; beyond, the margin too.
         let here = self.cell_of(a).map_or(SOFT as f32, |k| self.near[k]);

@@ -954,3 +954,15 @@ fn the_bytes_do_not_depend_on_the_threads() {
         "fzc sim differs between 1 and 4 threads"
     );
 }
+
+/// The memory of hits is bounded whatever the arena: a 10 km arena gets coarse cells
+/// (and the goal's own bearing for `path_error`), not terabytes.
+#[test]
+fn a_huge_arena_keeps_the_memory_bounded() {
+    let text = "version = 1\n[arena]\nwidth = 10000.0\nheight = 10000.0\n[goal]\nposition = [5000.0, 5000.0]\n[[start]]\nposition = [4990.0, 5000.0]\n";
+    let w = sim::world::parse(text).unwrap();
+    let rig = supervisor(&w);
+    let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
+    let e = &run_all(&w, &rig, &mut pilot, 0)[0];
+    assert_eq!(e.outcome, Outcome::Arrived, "{}", episode::summary_line(e));
+}
