@@ -40,6 +40,9 @@ pub const LOOKAHEAD: f64 = 0.3;
 const BLOCK_MARGIN: f64 = 0.04;
 /// The room beyond the robot's radius a straight line to the steered-for point keeps, m.
 const CLEAR_MARGIN: f32 = 0.05;
+/// Within this much room beyond the blocking distance of a hit, the steered-for point
+/// comes nearer, down to half the lookahead, m.
+const NEAR_ROOM: f64 = 0.1;
 /// How far from the robot the straight line to the steered-for point may keep less than
 /// the full margin, when the robot is nearer a surface than that already, m.
 const NEAR_START: f64 = 0.1;
@@ -56,6 +59,8 @@ const HEURISTIC_WEIGHT: f32 = 1.3;
 const SOON: usize = 20;
 /// A blocked cell of the path farther ahead calls for a new plan within this many steps.
 const REPLAN_EVERY: u32 = 10;
+/// How far past its outermost hits a joined surface is taken to go on, m.
+const EXTEND: f64 = 0.025;
 /// A reading this close to the top of the sensor range may be noise on "nothing seen".
 const NOTHING_MARGIN: f64 = 0.05;
 
@@ -227,6 +232,11 @@ impl Memory {
         for k in 1..steps {
             self.mark(&(p + d * (k as f64 / steps as f64)));
         }
+        // A surface goes on a little past the hits that show it: the end of a thin wall
+        // lies beyond the last hit on it.
+        let u = d / len;
+        self.mark(&(p - u * EXTEND));
+        self.mark(&(q + u * EXTEND));
     }
 
     fn mark(&mut self, p: &Point2<f64>) {
@@ -423,9 +433,13 @@ impl Memory {
         // cell.
         let first = (self.along + 3).min(self.path.len() - 1);
         let mut ahead = self.centre(self.path[first] as usize);
+        // Close to a surface, a nearer point: the robot keeps to the path round a corner.
+        let here = self.cell_of(position).map_or(SOFT as f32, |k| self.near[k]);
+        let room = ((here - self.block) as f64 / NEAR_ROOM).clamp(0.5, 1.0);
+        let reach = LOOKAHEAD * room;
         for &k in &self.path[first + 1..] {
             let c = self.centre(k as usize);
-            if (c - position).norm() > LOOKAHEAD || !self.clear_line(position, &c) {
+            if (c - position).norm() > reach || !self.clear_line(position, &c) {
                 break;
             }
             ahead = c;
