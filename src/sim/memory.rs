@@ -14,7 +14,10 @@
 //! way along the path, less the heading. Where the remembered hits leave no path to the
 //! goal, there is no plan, and the signal reads 180: the robot turns on the spot.
 //!
-//! Architecture Invariant: after [`Memory::new`], nothing here allocates.
+//! Architecture Invariant: nothing here allocates per step. The grids and the path are
+//! sized in [`Memory::new`]; the search's heap starts with a cell's worth of room each
+//! and keeps whatever it grows to, so that a step allocates nothing once episodes are
+//! under way (the allocation test counts it).
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
