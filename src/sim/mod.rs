@@ -29,6 +29,11 @@ pub fn behaviour_rig(path: &str, c: Compiled, robot: &Robot) -> Result<Rig, Stri
             "`{path}` is a supervisor; run it with --supervisor"
         ));
     }
+    if c.plan.kind == FileKind::Module {
+        return Err(format!(
+            "`{path}` is a module: it declares variables for others to `use`, and has no rules to run"
+        ));
+    }
     let name = c.plan.name.clone();
     Rig::new(vec![(name, c.plan)], None, robot)
 }

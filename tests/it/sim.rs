@@ -966,3 +966,17 @@ fn a_huge_arena_keeps_the_memory_bounded() {
     let e = &run_all(&w, &rig, &mut pilot, 0)[0];
     assert_eq!(e.outcome, Outcome::Arrived, "{}", episode::summary_line(e));
 }
+
+/// `--behaviour` runs a behaviour: a module, which has no rules, is refused by name.
+#[test]
+fn a_module_is_no_behaviour_to_run() {
+    let o = fzc(&[
+        "sim",
+        "examples/worlds/fig4_goal.toml",
+        "--behaviour",
+        "rules/motion.fz",
+    ]);
+    assert_eq!(code(&o), 1);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("`rules/motion.fz` is a module"), "{err}");
+}
