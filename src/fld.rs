@@ -49,6 +49,19 @@ pub fn parse(text: &str) -> Result<Table, Error> {
             .collect();
         let parsed: Vec<Option<f64>> = tokens.iter().map(|(_, t)| parse_number(t)).collect();
         if first && parsed.iter().any(|v| v.is_none()) {
+            // A column named twice would leave one of them unread.
+            for (k, (col, name)) in tokens.iter().enumerate() {
+                if let Some((first_col, _)) = tokens[..k].iter().find(|(_, t)| t == name) {
+                    return Err(Error {
+                        line: i + 1,
+                        column: col + 1,
+                        message: format!(
+                            "column `{name}` is named twice in the header (first at column {})",
+                            first_col + 1
+                        ),
+                    });
+                }
+            }
             header = Some(tokens.iter().map(|(_, t)| t.to_string()).collect());
             first = false;
             continue;
@@ -113,6 +126,13 @@ pub fn format_value(v: f64, decimals: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_header_names_each_column_once() {
+        let e = parse("a b a\n1 2 3\n").unwrap_err();
+        assert_eq!((e.line, e.column), (1, 5));
+        assert!(e.message.contains("`a` is named twice"), "{}", e.message);
+    }
 
     #[test]
     fn header_is_optional_and_comments_are_skipped() {
