@@ -247,6 +247,15 @@ impl Rig {
         self.behaviours.iter().position(|b| b.name == name)
     }
 
+    /// Whether any plan of the rig reads signal `i` of [`Rig::signal_names`].
+    pub fn reads(&self, i: usize) -> bool {
+        self.supervisor
+            .iter()
+            .chain(&self.behaviours)
+            .flat_map(|b| &b.binding.inputs)
+            .any(|(source, _)| matches!(source, Source::Signal(j) if *j == i))
+    }
+
     /// Every plan of the rig: the supervisor's, then the behaviours'.
     pub fn plans(&self) -> impl Iterator<Item = &Plan> {
         self.supervisor

@@ -220,8 +220,9 @@ impl<'w> Sim<'w> {
         }
     }
 
-    /// Senses at the current state.
-    fn sense(&mut self, rng: &mut Xoshiro256PlusPlus) {
+    /// Senses at the current state; with `plan`, remembers the hits and plans the path
+    /// that `path_error` reads (otherwise it is `theta_error`: no plan reads it).
+    fn sense(&mut self, rng: &mut Xoshiro256PlusPlus, plan: bool) {
         let w = self.world;
         let s = &mut self.sensed;
         w.robot.sense(
@@ -237,6 +238,10 @@ impl<'w> Sim<'w> {
         s.signals[THETA_ERROR] =
             wrap_deg(to_goal.y.atan2(to_goal.x).to_degrees() - s.state.theta.to_degrees());
         let state = s.state;
+        if !plan {
+            s.signals[PATH_ERROR] = s.signals[THETA_ERROR];
+            return;
+        }
         self.memory.observe(&w.robot, &state, &s.rays);
         s.signals[PATH_ERROR] =
             match self
@@ -267,14 +272,19 @@ impl<'w> Sim<'w> {
             speed: 0.0,
         };
         runner.reset();
-        self.memory.reset();
+        // The memory and its plan serve `path_error` only: a rig that reads it not
+        // (a baseline, the paper's reactive rules) pays for neither.
+        let plan = runner.rig().reads(PATH_ERROR);
+        if plan {
+            self.memory.reset();
+        }
         pilot.begin();
         let mut rows = Vec::new();
         let mut readings = Vec::new();
         let mut path_length = 0.0;
         let mut min_clearance = w.scene.clearance(&s0.position) - w.robot.radius;
         let mut steps = 0;
-        self.sense(rng);
+        self.sense(rng, plan);
         let arrived = |s: &Sensed| s.distance() <= w.arrival_radius;
         let mut outcome = if arrived(&self.sensed) {
             Outcome::Arrived
@@ -298,7 +308,7 @@ impl<'w> Sim<'w> {
                 .drive(&mut self.sensed.state, act.steering, act.velocity);
             runner.end_step();
             steps += 1;
-            self.sense(rng);
+            self.sense(rng, plan);
             let clearance =
                 w.scene
                     .clearance_near(&self.sensed.state.position, &self.near, w.robot.reach())
