@@ -59,13 +59,14 @@ fn act(label: usize, (steering, velocity): (f64, f64)) -> Act {
     }
 }
 
-/// The nearest reading of the rays whose bearings lie in `[lo, hi]` degrees.
-fn nearest(robot: &Robot, rays: &[f64], lo: f64, hi: f64) -> f64 {
+/// The nearest reading of the rays whose bearings lie within `half` degrees of
+/// `centre` (either side of ±180 alike).
+fn nearest(robot: &Robot, rays: &[f64], centre: f64, half: f64) -> f64 {
     robot
         .rays
         .iter()
         .zip(rays)
-        .filter(|(b, _)| (lo..=hi).contains(*b))
+        .filter(|(b, _)| wrap_deg(*b - centre).abs() <= half)
         .map(|(_, &r)| r)
         .fold(robot.range.1, f64::min)
 }
@@ -76,20 +77,16 @@ const TOO_CLOSE: f64 = 0.12;
 
 /// Where something is too close ahead or at a side: turn on the spot away from it.
 fn too_close(robot: &Robot, rays: &[f64]) -> Option<(f64, f64)> {
-    let (mut left, mut right) = (robot.range.1, robot.range.1);
-    for (&b, &x) in robot.rays.iter().zip(rays) {
-        if (0.0..=90.0).contains(&b) {
-            left = left.min(x);
-        } else if (-90.0..0.0).contains(&b) {
-            right = right.min(x);
-        }
-    }
+    let (left, right) = (
+        nearest(robot, rays, 45.0, 45.0),
+        nearest(robot, rays, -45.0, 45.0),
+    );
     if left.min(right) >= TOO_CLOSE {
         return None;
     }
     let turn = robot.max_turn_rate * DT;
     // Edge away where the way ahead is open, so that turning is not all it does.
-    let ahead = nearest(robot, rays, -30.0, 30.0);
+    let ahead = nearest(robot, rays, 0.0, 30.0);
     let speed = if ahead > 0.3 { 0.1 } else { 0.0 };
     Some((if left < right { -turn } else { turn }, speed))
 }
@@ -159,12 +156,12 @@ impl Pilot for Bug2 {
         if let Some(c) = too_close(r, &s.rays) {
             return act(0, c);
         }
-        let front = nearest(r, &s.rays, -35.0, 35.0);
+        let front = nearest(r, &s.rays, 0.0, 35.0);
         let goal_error = s.theta_error();
         let top = r.max_speed * 0.8;
         if let Mode::Boundary { hit } = self.mode {
             self.walked += 1;
-            let toward_goal = nearest(r, &s.rays, goal_error - 35.0, goal_error + 35.0);
+            let toward_goal = nearest(r, &s.rays, goal_error, 35.0);
             let leave = self.walked > 20
                 && self.off_line(&p) < 0.1
                 && s.distance() < hit - 0.1
@@ -187,7 +184,7 @@ impl Pilot for Bug2 {
                     // Blocked ahead: turn left on the spot, keeping the obstacle right.
                     return act(0, (r.max_turn_rate * DT, 0.0));
                 }
-                let right = nearest(r, &s.rays, -110.0, -45.0);
+                let right = nearest(r, &s.rays, -77.5, 32.5);
                 let (steering, velocity) = if right > 2.0 * FOLLOW + 0.2 {
                     // The boundary turned away (a corner): go round it to the right.
                     (-10.0, 0.12)
@@ -261,7 +258,7 @@ impl Pilot for Vfh {
         let command = match best {
             Some((_, d)) => {
                 self.last = d;
-                let front = nearest(r, &s.rays, -50.0, 50.0);
+                let front = nearest(r, &s.rays, 0.0, 50.0);
                 let speed = r.max_speed * 0.8 * (front / r.range.1).clamp(0.25, 1.0);
                 pursue(r, d, speed)
             }
