@@ -104,7 +104,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             return 1;
         }
     };
-    let mut allowed = vec![true; rig.behaviour_count().max(1)];
+    let mut allowed = vec![true; rig.behaviour_count()];
     for b in a.without {
         match rig.behaviour_named(b) {
             Some(i) => allowed[i] = false,
@@ -118,7 +118,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             }
         }
     }
-    if !allowed.iter().any(|&a| a) {
+    if !a.without.is_empty() && !allowed.iter().any(|&a| a) {
         eprintln!("error: --without took out every behaviour");
         return 2;
     }
