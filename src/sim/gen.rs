@@ -363,11 +363,7 @@ fn corridor(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
     let clear = p.robot.radius + 0.05;
     let starts = starts_in(rng, p.starts, start_area, &[], 0.0)?
         .into_iter()
-        .filter(|s| {
-            obstacles
-                .iter()
-                .all(|o| segment_clearance(o, &s.position) > clear)
-        })
+        .filter(|s| clear_of(&obstacles, &s.position, clear))
         .collect::<Vec<_>>();
     if starts.len() < p.starts as usize {
         return None;
@@ -376,19 +372,9 @@ fn corridor(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
     Some(((w, h), obstacles, goal, starts))
 }
 
-/// The distance from `q` to a thin wall (other shapes: their bounding circle).
-fn segment_clearance(shape: &Shape, q: &Point2<f64>) -> f64 {
-    match shape {
-        Shape::Segment { from, to } => {
-            let d = to - from;
-            let t = ((q - from).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-            (q - (from + d * t)).norm()
-        }
-        _ => {
-            let (c, r) = shape.bounding_circle();
-            (q - c).norm() - r
-        }
-    }
+/// Whether `q` is more than `clear` from every obstacle.
+fn clear_of(obstacles: &[Shape], q: &Point2<f64>, clear: f64) -> bool {
+    obstacles.iter().all(|o| o.distance(q) > clear)
 }
 
 fn u_trap(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
@@ -418,11 +404,10 @@ fn u_trap(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
         0.0,
     )?;
     let clear = p.robot.radius + 0.05;
-    if !starts.iter().all(|s| {
-        obstacles
-            .iter()
-            .all(|o| segment_clearance(o, &s.position) > clear)
-    }) {
+    if !starts
+        .iter()
+        .all(|s| clear_of(&obstacles, &s.position, clear))
+    {
         return None;
     }
     // Point the robot at the trap: the trap works when the goal pulls it in.
@@ -509,14 +494,14 @@ fn rooms(rng: &mut Xoshiro256PlusPlus, p: &Params) -> Option<Layout> {
         0.0,
     )?;
     let clear = p.robot.radius + 0.1;
-    let clear_of = |q: &Point2<f64>| {
-        obstacles.iter().all(|o| segment_clearance(o, q) > clear)
+    let inside = |q: &Point2<f64>| {
+        clear_of(&obstacles, q, clear)
             && q.x > clear
             && q.y > clear
             && q.x < w - clear
             && q.y < h - clear
     };
-    if !starts.iter().all(|s| clear_of(&s.position)) || !clear_of(&goal) {
+    if !starts.iter().all(|s| inside(&s.position)) || !inside(&goal) {
         return None;
     }
     Some(((w, h), obstacles, goal, starts))

@@ -55,6 +55,14 @@ impl Shape {
         }
     }
 
+    /// The distance from `q` to the shape's surface; 0 inside it.
+    pub fn distance(&self, q: &Point2<f64>) -> f64 {
+        self.parts()
+            .iter()
+            .map(|p| p.distance(q))
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// The convex parts the shape is made of.
     fn parts(&self) -> Vec<Part> {
         match self {
@@ -505,11 +513,17 @@ pub fn parse_bytes(bytes: Vec<u8>) -> (String, Result<Vec<World>, Error>) {
 
 /// Reads a world from its TOML text: the first, where a generated world has a `count`.
 pub fn parse(text: &str) -> Result<World, Error> {
-    parse_all(text).map(|mut worlds| worlds.swap_remove(0))
+    read(text, 1).map(|mut worlds| worlds.swap_remove(0))
 }
 
 /// Reads every world of a TOML text: one, or `count` generated ones.
 pub fn parse_all(text: &str) -> Result<Vec<World>, Error> {
+    read(text, MAX_COUNT)
+}
+
+/// Reads the first `at_most` worlds of a TOML text (a generated world is made only when
+/// it is asked for).
+fn read(text: &str, at_most: u32) -> Result<Vec<World>, Error> {
     let file: WorldFile = toml::from_str(text).map_err(|e| {
         let (offset, message) = toml_error(&e);
         Error { offset, message }
@@ -556,7 +570,7 @@ pub fn parse_all(text: &str) -> Result<Vec<World>, Error> {
             }
             let size = file.arena.as_ref().map(|a| (a.width, a.height));
             let mut worlds = Vec::new();
-            for k in 0..count {
+            for k in 0..count.min(at_most) {
                 let params = gen::Params {
                     family,
                     seed: spec.seed.wrapping_add(k as u64),
