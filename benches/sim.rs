@@ -43,7 +43,7 @@ fn steps(c: &mut Criterion) {
         config.clone(),
         Vec::new(),
     );
-    let map = StateMap::new(&rig.signal_names).unwrap();
+    let map = StateMap::new(&rig.signal_names, &config, q.decisions.len()).unwrap();
     let mut learner = Learner::new(Table::Learn(&mut q), &config, map);
     learner.core.epsilon = 0.05;
     g.throughput(Throughput::Elements(all_steps(

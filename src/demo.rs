@@ -118,19 +118,18 @@ fn lines(episodes: &[Episode]) -> String {
         .collect()
 }
 
-/// Trains one learner per seed on `w`; the tables and curves.
+/// Trains one learner per seed on the worlds `w`; the tables and curves.
 fn train_seeds(
-    w: &World,
+    w: &[World],
     rig: &Rig,
     config: &Config,
-    o: &Options,
+    (seeds, episodes): (u32, u32),
     primitive: bool,
     steps: &mut u64,
 ) -> Result<Vec<(QTable, Vec<CurveRow>)>, String> {
     use rayon::prelude::*;
-    let map = StateMap::new(&rig.signal_names)?;
     // Each seed learns on its own, in parallel; the tables come back in seed order.
-    let out: Vec<(QTable, Vec<CurveRow>)> = (0..o.seeds)
+    let out: Vec<(QTable, Vec<CurveRow>)> = (0..seeds)
         .into_par_iter()
         .map(|seed| -> Result<(QTable, Vec<CurveRow>), String> {
             let decisions: Vec<String> = if primitive {
@@ -138,28 +137,29 @@ fn train_seeds(
             } else {
                 rig.behaviour_names().map(String::from).collect()
             };
+            let map = StateMap::new(&rig.signal_names, config, decisions.len())?;
             let mut q = QTable::new(decisions, config.clone(), Vec::new());
             let mut runner = Runner::new(rig);
-            let mut s = Sim::new(w);
+            let mut sims: Vec<Sim<'_>> = w.iter().map(Sim::new).collect();
             let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed as u64);
             let curve = if primitive {
                 let mut p = Primitive::new(Table::Learn(&mut q), config, map);
                 learn::train_pilot(
-                    std::slice::from_mut(&mut s),
+                    &mut sims,
                     &mut runner,
                     &mut p,
                     config,
-                    (0, o.episodes),
+                    (0, episodes),
                     &mut rng,
                     |_| {},
                 )
             } else {
                 learn::train(
-                    std::slice::from_mut(&mut s),
+                    &mut sims,
                     &mut runner,
                     &mut q,
                     config,
-                    o.episodes,
+                    episodes,
                     &mut rng,
                     |_| {},
                 )?
@@ -197,9 +197,8 @@ struct Score {
     runs: u32,
     arrived: u32,
     collided: u32,
-    /// Arrivals with a known shortest path, and the sum of their ratios.
-    ratios: u32,
-    ratio_sum: f64,
+    /// Path over shortest, of each arrival with a known shortest path.
+    ratios: Vec<f64>,
     time_sum: f64,
     clearance_sum: f64,
 }
@@ -209,8 +208,7 @@ impl Score {
         self.runs += o.runs;
         self.arrived += o.arrived;
         self.collided += o.collided;
-        self.ratios += o.ratios;
-        self.ratio_sum += o.ratio_sum;
+        self.ratios.extend(&o.ratios);
         self.time_sum += o.time_sum;
         self.clearance_sum += o.clearance_sum;
     }
@@ -233,12 +231,20 @@ impl Score {
                 self.arrived += 1;
                 self.time_sum += e.steps as f64 * sim::robot::DT;
                 if let Some(s) = shortest.filter(|s| *s > 0.0) {
-                    self.ratios += 1;
-                    self.ratio_sum += e.path_length / s;
+                    self.ratios.push(e.path_length / s);
                 }
             }
             Outcome::Collided => self.collided += 1,
             Outcome::Timeout | Outcome::Stalled => {}
+        }
+    }
+
+    /// The median path over shortest of the arrivals, `–` when none.
+    fn median_ratio(&self) -> String {
+        if self.ratios.is_empty() {
+            "–".to_string()
+        } else {
+            format!("{:.2}", learn::median(&mut self.ratios.clone()))
         }
     }
 
@@ -255,7 +261,7 @@ impl Score {
             "| {name} | {:.0} % | {:.0} % | {} | {} | {:.2} | {stable} |\n",
             pct(self.arrived),
             pct(self.collided),
-            mean(self.ratio_sum, self.ratios),
+            self.median_ratio(),
             mean(self.time_sum, self.arrived),
             self.clearance_sum / self.runs.max(1) as f64,
         )
@@ -271,6 +277,10 @@ fn shortest_paths(w: &World) -> Vec<Option<f64>> {
 /// A coordinator of the comparison.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Who {
+    /// Learned with `navigate.toml` on the curriculum.
+    Navigator,
+    /// `rules/supervisor.fz`, which follows the planned path.
+    Navigation,
     Learned,
     OracleFree,
     Supervisor,
@@ -282,10 +292,15 @@ enum Who {
 }
 
 const WHO: &[(Who, &str)] = &[
-    (Who::Learned, "learned coordinator (Q over behaviours)"),
-    (Who::OracleFree, "learned, oracle-free reward"),
-    (Who::Supervisor, "fixed supervisor"),
-    (Who::Fusion, "weighted fusion"),
+    (Who::Navigator, "learned navigator (navigate.toml)"),
+    (Who::Navigation, "navigation supervisor"),
+    (
+        Who::Learned,
+        "paper: learned coordinator (Q over behaviours)",
+    ),
+    (Who::OracleFree, "paper: learned, oracle-free reward"),
+    (Who::Supervisor, "paper: fixed supervisor"),
+    (Who::Fusion, "paper: weighted fusion"),
     (Who::Random, "random behaviour"),
     (Who::Primitive, "Q over primitive actions"),
     (Who::Baseline("bug2"), "Bug2 (baseline)"),
@@ -293,8 +308,13 @@ const WHO: &[(Who, &str)] = &[
     (Who::Baseline("astar"), "A* on the full map (upper bound)"),
 ];
 
-/// The learners' tables, one per training seed, and their configurations.
+/// The learners' tables, one per training seed, their configurations, and the rigs:
+/// the paper's supervisor and the navigation supervisor.
 struct Tables<'a> {
+    paper: &'a Rig,
+    navigation: &'a Rig,
+    navigator: Vec<&'a QTable>,
+    navigate: &'a Config,
     learned: Vec<&'a QTable>,
     oracle_free: Vec<&'a QTable>,
     primitive: Vec<&'a QTable>,
@@ -306,27 +326,46 @@ struct Tables<'a> {
 fn evaluate(
     w: &World,
     shortest: &[Option<f64>],
-    rig: &Rig,
     who: Who,
     t: &Tables<'_>,
     (score, steps): (&mut Score, &mut u64),
     record: bool,
 ) -> Result<Vec<Episode>, String> {
-    let map = StateMap::new(&rig.signal_names)?;
     let mut kept = Vec::new();
+    let rig = match who {
+        Who::Navigator | Who::Navigation => t.navigation,
+        _ => t.paper,
+    };
     // A learner runs once per training seed's table; the fixed coordinators once.
     let tables = match who {
+        Who::Navigator => &t.navigator,
         Who::Learned => &t.learned,
         Who::OracleFree => &t.oracle_free,
         Who::Primitive => &t.primitive,
         _ => &Vec::new(),
     };
     for k in 0..tables.len().max(1) {
-        let q = tables.get(k).map(|q| Table::Fixed(q));
+        let q = tables.get(k).copied();
+        let map = |q: &QTable, c: &Config| StateMap::new(&rig.signal_names, c, q.decisions.len());
         let mut pilot: Box<dyn Pilot + '_> = match (who, q) {
-            (Who::Learned, Some(q)) => Box::new(Learner::new(q, t.config, map)),
-            (Who::OracleFree, Some(q)) => Box::new(Learner::new(q, t.no_oracle, map)),
-            (Who::Primitive, Some(q)) => Box::new(Primitive::new(q, t.no_oracle, map)),
+            (Who::Navigator, Some(q)) => Box::new(Learner::new(
+                Table::Fixed(q),
+                t.navigate,
+                map(q, t.navigate)?,
+            )),
+            (Who::Learned, Some(q)) => {
+                Box::new(Learner::new(Table::Fixed(q), t.config, map(q, t.config)?))
+            }
+            (Who::OracleFree, Some(q)) => Box::new(Learner::new(
+                Table::Fixed(q),
+                t.no_oracle,
+                map(q, t.no_oracle)?,
+            )),
+            (Who::Primitive, Some(q)) => Box::new(Primitive::new(
+                Table::Fixed(q),
+                t.no_oracle,
+                map(q, t.no_oracle)?,
+            )),
             (Who::Fusion, _) => Box::new(Fusion::new(rig.behaviour_count())),
             (Who::Random, _) => Box::new(RandomPilot),
             (Who::Baseline(name), _) => {
@@ -366,8 +405,11 @@ pub fn run(
     progress: &mut dyn FnMut(&str),
 ) -> Result<Made, DemoError> {
     let path = |f: &str| format!("{rules_dir}/{f}");
-    let sup_path = path("supervisor.fz");
-    let goal_path = path("goal.fz");
+    // The paper's figures and learning run the paper's rules; the navigation supervisor
+    // and its learner are compared with them on the held-out worlds.
+    let sup_path = path("paper/supervisor.fz");
+    let goal_path = path("paper/goal.fz");
+    let nav_path = path("supervisor.fz");
     let mut files = Vec::new();
     let mut report = Vec::new();
     let mut steps = 0u64;
@@ -446,13 +488,20 @@ pub fn run(
     progress("learning (Fig. 9)");
     let w10 = world("fig10_crowded.toml")?;
     let config = Config::default();
-    let trained = train_seeds(&w10, &rig, &config, o, false, &mut steps)?;
+    let trained = train_seeds(
+        std::slice::from_ref(&w10),
+        &rig,
+        &config,
+        (o.seeds, o.episodes),
+        false,
+        &mut steps,
+    )?;
     let curves: Vec<&[CurveRow]> = trained.iter().map(|(_, c)| c.as_slice()).collect();
-    let stable_of = |t: &[(QTable, Vec<CurveRow>)]| {
+    let stable_of = |t: &[(QTable, Vec<CurveRow>)], episodes: u32| {
         let c: Vec<&[CurveRow]> = t.iter().map(|(_, c)| c.as_slice()).collect();
-        stability(&c, o.episodes, learn::STABILITY)
+        stability(&c, episodes, learn::STABILITY)
     };
-    let (per_seed, stable) = stable_of(&trained);
+    let (per_seed, stable) = stable_of(&trained, o.episodes);
     let stable_within = |tolerance: f64| {
         let rule = learn::Stability {
             tolerance,
@@ -494,15 +543,52 @@ pub fn run(
         collision_penalty: 1500.0,
         ..Config::default()
     };
-    let free = train_seeds(&w10, &rig, &free_config, o, false, &mut steps)?;
+    let free = train_seeds(
+        std::slice::from_ref(&w10),
+        &rig,
+        &free_config,
+        (o.seeds, o.episodes),
+        false,
+        &mut steps,
+    )?;
     // Primitive actions have no oracle to imitate: the same reward as the oracle-free one.
-    let prim = train_seeds(&w10, &rig, &free_config, o, true, &mut steps)?;
-    let (free_per, free_stable) = stable_of(&free);
-    let (prim_per, prim_stable) = stable_of(&prim);
+    let prim = train_seeds(
+        std::slice::from_ref(&w10),
+        &rig,
+        &free_config,
+        (o.seeds, o.episodes),
+        true,
+        &mut steps,
+    )?;
+    let (free_per, free_stable) = stable_of(&free, o.episodes);
+    let (prim_per, prim_stable) = stable_of(&prim, o.episodes);
+
+    // Navigation: the supervisor that follows the planned path, and a coordinator
+    // learned with navigate.toml on the curriculum.
+    progress("learning to navigate (navigate.toml, the curriculum)");
+    let navigation = sim::supervisor_rig(&nav_path, compile(&nav_path, loader)?, &w10.robot)?;
+    let navigate = Config::parse(crate::embedded::NAVIGATE)
+        .map_err(|(_, m)| format!("examples/experiments/navigate.toml: {m}"))?;
+    let mut curriculum = Vec::new();
+    for (name, text) in crate::embedded::CURRICULUM {
+        curriculum.extend(sim::world::parse_all(text).map_err(|e| e.render(name, text))?);
+    }
+    let navigator = train_seeds(
+        &curriculum,
+        &navigation,
+        &navigate,
+        (o.seeds, navigate.episodes),
+        false,
+        &mut steps,
+    )?;
 
     // The comparison.
     progress("comparison on the paper's worlds and held-out families");
     let tables = Tables {
+        paper: &rig,
+        navigation: &navigation,
+        navigator: navigator.iter().map(|(q, _)| q).collect(),
+        navigate: &navigate,
         learned: trained.iter().map(|(q, _)| q).collect(),
         oracle_free: free.iter().map(|(q, _)| q).collect(),
         primitive: prim.iter().map(|(q, _)| q).collect(),
@@ -532,15 +618,7 @@ pub fn run(
         let shortest = shortest_paths(w);
         for &(who, label) in WHO {
             let mut sc = Score::default();
-            evaluate(
-                w,
-                &shortest,
-                &rig,
-                who,
-                &tables,
-                (&mut sc, &mut steps),
-                false,
-            )?;
+            evaluate(w, &shortest, who, &tables, (&mut sc, &mut steps), false)?;
             sections.push_str(&sc.row(label, &stable_col(who)));
         }
     }
@@ -572,11 +650,10 @@ pub fn run(
                     let runs = evaluate(
                         &w,
                         &shortest,
-                        &rig,
                         who,
                         &tables,
                         (&mut scores[i], &mut steps),
-                        who == Who::Learned,
+                        who == Who::Navigator,
                     )?;
                     learned.extend(runs);
                 }
@@ -603,7 +680,7 @@ pub fn run(
                 format!("worst_{}.svg", family.label()),
                 figure::draw(&[figure::Panel {
                     title: format!(
-                        "{}: the learned coordinator's worst held-out run ({})",
+                        "{}: the learned navigator's worst held-out run ({})",
                         w.name,
                         e.outcome.name()
                     ),
@@ -624,10 +701,11 @@ pub fn run(
             held_out[i].merge(&scores[i]);
         }
     }
-    let success = |who: Who| {
+    let held = |who: Who| {
         let i = WHO.iter().position(|(w, _)| *w == who).expect("listed");
-        held_out[i].outcomes()
+        &held_out[i]
     };
+    let success = |who: Who| held(who).outcomes();
 
     let per = |v: &[Option<u32>]| {
         v.iter()
@@ -656,9 +734,18 @@ pub fn run(
          Episodes to become stable, per seed: Q over behaviours {ps}; oracle-free reward {fp}; Q over primitive actions {pp}. \
          Over all held-out worlds the learners arrive in: Q over behaviours {s_learned}, oracle-free reward \
          {s_free}, primitive actions {s_prim}; the fixed supervisor the first imitates, {s_sup}.\n\n\
+         ## Navigation\n\n\
+         The paper's rules react to what the rays see now. The navigation supervisor (`rules/supervisor.fz`) follows the path \
+         planned over the memory of ray hits (`path_error`); the learned navigator is Q-learning with \
+         `examples/experiments/navigate.toml` ({nav_seeds} seeds × {nav_eps} episodes on the curriculum of {nav_worlds} generated \
+         worlds, `examples/worlds/curriculum/`). Over all held-out worlds they arrive in: the learned navigator {s_nav}, \
+         median path / shortest {r_nav}; the navigation supervisor {s_navsup}, {r_navsup}; Bug2 {s_bug2}, {r_bug2}; the paper's \
+         learned coordinator {s_learned}. The navigator's \"episodes to stable\" is not given: the rule is per start, and a \
+         curriculum runs its later worlds' starts too few times to judge. \
+         `worst_FAMILY.svg` draws the learned navigator's worst held-out run of each family.\n\n\
          ## Comparison\n\n\
-         Path / shortest and time to goal are over the runs that arrived; min clearance over all runs (0 on collision). \
-         The learners run greedily, every training seed's table on every world.\n{sections}",
+         Path / shortest is the median over the runs that arrived, time to goal their mean; min clearance is the mean over all \
+         runs (0 on collision). The learners run greedily, every training seed's table on every world.\n{sections}",
         seeds = o.seeds,
         eps = o.episodes,
         worlds = o.worlds,
@@ -698,6 +785,15 @@ pub fn run(
         s10b = fig10.get(1).map(|e| e.steps).unwrap_or(0),
         fp = per(&free_per),
         s_learned = success(Who::Learned),
+        s_nav = success(Who::Navigator),
+        s_navsup = success(Who::Navigation),
+        s_bug2 = success(Who::Baseline("bug2")),
+        r_nav = held(Who::Navigator).median_ratio(),
+        r_navsup = held(Who::Navigation).median_ratio(),
+        r_bug2 = held(Who::Baseline("bug2")).median_ratio(),
+        nav_seeds = o.seeds,
+        nav_eps = navigate.episodes,
+        nav_worlds = curriculum.len(),
         s_free = success(Who::OracleFree),
         s_prim = success(Who::Primitive),
         s_sup = success(Who::Supervisor),

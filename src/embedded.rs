@@ -12,6 +12,11 @@ pub const RULES: &[(&str, &str)] = &[
     ("wall.fz", include_str!("../rules/wall.fz")),
     ("emergency.fz", include_str!("../rules/emergency.fz")),
     ("supervisor.fz", include_str!("../rules/supervisor.fz")),
+    ("paper/goal.fz", include_str!("../rules/paper/goal.fz")),
+    (
+        "paper/supervisor.fz",
+        include_str!("../rules/paper/supervisor.fz"),
+    ),
 ];
 
 /// The worlds under `examples/worlds/`, by file name.
@@ -33,6 +38,37 @@ pub const WORLDS: &[(&str, &str)] = &[
         include_str!("../examples/worlds/fig10_crowded.toml"),
     ),
 ];
+
+/// The navigation curriculum under `examples/worlds/curriculum/`, easiest first.
+pub const CURRICULUM: &[(&str, &str)] = &[
+    (
+        "1_open.toml",
+        include_str!("../examples/worlds/curriculum/1_open.toml"),
+    ),
+    (
+        "2_crowded.toml",
+        include_str!("../examples/worlds/curriculum/2_crowded.toml"),
+    ),
+    (
+        "3_corridor.toml",
+        include_str!("../examples/worlds/curriculum/3_corridor.toml"),
+    ),
+    (
+        "4_u_trap.toml",
+        include_str!("../examples/worlds/curriculum/4_u_trap.toml"),
+    ),
+    (
+        "5_rooms.toml",
+        include_str!("../examples/worlds/curriculum/5_rooms.toml"),
+    ),
+    (
+        "6_maze.toml",
+        include_str!("../examples/worlds/curriculum/6_maze.toml"),
+    ),
+];
+
+/// `examples/experiments/navigate.toml`.
+pub const NAVIGATE: &str = include_str!("../examples/experiments/navigate.toml");
 
 /// A loader holding the shipped rules as `rules/NAME`.
 pub fn rules_loader() -> MemoryLoader {

@@ -192,9 +192,10 @@ enum Command {
         /// World .toml files: one or more, each one world or a generated `count`.
         #[arg(required = true)]
         worlds: Vec<String>,
-        /// Episodes to learn, cycling through the starts of every world.
-        #[arg(long, default_value_t = 200)]
-        episodes: u32,
+        /// Episodes to learn, through the starts of every world [default: the
+        /// experiment's `episodes`, 200 for the paper's].
+        #[arg(long)]
+        episodes: Option<u32>,
         /// Seed of exploration, sensor noise and dropout: the same seed, the same bytes.
         #[arg(long, default_value_t = 0)]
         seed: u64,
@@ -480,6 +481,29 @@ fn write_atomic(path: &str, bytes: &[u8]) -> std::io::Result<()> {
 }
 
 /// Writes to standard output, ignoring a closed pipe.
+/// `target` (a path from the current directory) as a path from `file`'s directory, so
+/// that a file can name another by where it lies from itself. An absolute `target`
+/// stays absolute when the two share nothing but the root.
+fn relative_to(file: &str, target: &str) -> String {
+    let absolute = |p: &str| -> Option<String> {
+        let p = std::path::absolute(p).ok()?;
+        Some(crate::check::normalize(p.to_str()?))
+    };
+    let (Some(from), Some(to)) = (absolute(file), absolute(target)) else {
+        return target.to_string();
+    };
+    let dir: Vec<&str> = from.split('/').filter(|s| !s.is_empty()).collect();
+    let dir = &dir[..dir.len().saturating_sub(1)];
+    let to: Vec<&str> = to.split('/').filter(|s| !s.is_empty()).collect();
+    let common = dir.iter().zip(&to).take_while(|(a, b)| a == b).count();
+    if common == 0 && target.starts_with('/') {
+        return target.to_string();
+    }
+    let mut parts = vec![".."; dir.len() - common];
+    parts.extend(&to[common..]);
+    parts.join("/")
+}
+
 fn out(text: &str) {
     let mut stdout = std::io::stdout().lock();
     match stdout
@@ -496,5 +520,26 @@ fn out(text: &str) {
             );
             std::process::exit(2);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::relative_to;
+
+    #[test]
+    fn a_path_is_rewritten_from_another_file() {
+        assert_eq!(
+            relative_to("q.json", "rules/supervisor.fz"),
+            "rules/supervisor.fz"
+        );
+        assert_eq!(
+            relative_to("out/q.json", "rules/supervisor.fz"),
+            "../rules/supervisor.fz"
+        );
+        assert_eq!(relative_to("out/deep/q.json", "out/r.fz"), "../r.fz");
+        let here = std::env::current_dir().unwrap();
+        let abs = format!("{}/rules/s.fz", here.display());
+        assert_eq!(relative_to("q.json", &abs), "rules/s.fz");
     }
 }

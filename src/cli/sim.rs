@@ -123,13 +123,15 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         return 2;
     }
     let map = match &table {
-        Some(_) => match crate::learn::StateMap::new(&rig.signal_names) {
-            Ok(m) => Some(m),
-            Err(why) => {
-                eprintln!("error: {why}");
-                return 1;
+        Some(q) => {
+            match crate::learn::StateMap::new(&rig.signal_names, &q.parameters, q.decisions.len()) {
+                Ok(m) => Some(m),
+                Err(why) => {
+                    eprintln!("error: {why}");
+                    return 1;
+                }
             }
-        },
+        }
         None => None,
     };
     // The pilot of one world (a baseline is made for its world: A* knows the map).

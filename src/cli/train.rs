@@ -14,7 +14,7 @@ use crate::sim::{self, Rig, Runner, Sim};
 
 pub(super) struct Args<'a> {
     pub worlds: &'a [String],
-    pub episodes: u32,
+    pub episodes: Option<u32>,
     pub seed: u64,
     pub config: Option<&'a str>,
     pub init: Option<&'a str>,
@@ -23,32 +23,46 @@ pub(super) struct Args<'a> {
     pub color: bool,
 }
 
-/// Reads an experiment file, or the defaults.
+/// Reads an experiment file, or the defaults. The file's supervisor is named from
+/// where the file lies; the result names it from the current directory.
 fn load_config(path: Option<&str>) -> Result<Config, u8> {
     let Some(path) = path else {
         return Ok(Config::default());
     };
     let text = read_text(path)?;
-    Config::parse(&text).map_err(|(offset, message)| {
+    let mut c = Config::parse(&text).map_err(|(offset, message)| {
         eprintln!(
             "{}",
             crate::source::one_line_error(path, &text, offset, &message)
         );
-        1
-    })
+        1u8
+    })?;
+    c.supervisor = crate::check::resolve_path(path, &c.supervisor);
+    Ok(c)
 }
 
-/// The supervisor `path` bound to `world`'s robot, and the rule files it read. The
-/// default path falls back to the shipped rules when it is not on disk.
+/// Whether `path` (from the current directory) is not on disk but names a shipped rule
+/// file (`…/rules/NAME`), whose built-in copy then serves.
+fn shipped(path: &str) -> bool {
+    let path = crate::check::normalize(path);
+    !std::path::Path::new(&path).exists()
+        && crate::embedded::RULES.iter().any(|(name, _)| {
+            path == format!("rules/{name}") || path.ends_with(&format!("/rules/{name}"))
+        })
+}
+
+/// The supervisor `path` bound to `world`'s robot, and the rule files it read. A path of
+/// the shipped rules falls back to their built-in copy when it is not on disk.
 pub(super) fn supervisor(
     path: &str,
     world: &sim::World,
     color: bool,
 ) -> Result<(Rig, Vec<RuleFile>), u8> {
-    let compiled = if std::path::Path::new(path).exists() || path != Config::default().supervisor {
+    let compiled = if !shipped(path) {
         compile_or_report(path, color)?
     } else {
-        crate::compile(path, &mut crate::embedded::rules_loader()).map_err(|_| {
+        let name = &path[path.rfind("rules/").unwrap_or(0)..];
+        crate::compile(name, &mut crate::embedded::rules_loader()).map_err(|_| {
             eprintln!("error: the shipped {path} does not compile");
             1u8
         })?
@@ -69,13 +83,27 @@ pub(super) fn supervisor(
     Ok((rig, rules))
 }
 
-/// Reads a Q-table; a damaged one is a located error.
+/// Reads a Q-table; a damaged one is a located error. The table names its supervisor
+/// from where it lies (version 1: from the current directory); the result names it
+/// from the current directory.
 pub(super) fn load_q(path: &str) -> Result<QTable, u8> {
     let text = read_text(path)?;
-    QTable::parse(&text).map_err(|(line, col, message)| {
+    let mut q = QTable::parse(&text).map_err(|(line, col, message)| {
         eprintln!("{path}:{line}:{col}: error: {message}");
-        1
-    })
+        1u8
+    })?;
+    if q.version >= 2 {
+        q.parameters.supervisor = crate::check::resolve_path(path, &q.parameters.supervisor);
+    }
+    q.version = crate::learn::qtable::QTABLE_VERSION;
+    Ok(q)
+}
+
+/// The table as written to `path`: its supervisor named from there.
+fn saved(q: &QTable, path: &str) -> Vec<u8> {
+    let mut q = q.clone();
+    q.parameters.supervisor = super::relative_to(path, &q.parameters.supervisor);
+    q.to_json().into_bytes()
 }
 
 /// Checks that `q` decides among `rig`'s behaviours, and warns when it was learned
@@ -90,8 +118,14 @@ pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> R
         );
         return Err(1);
     }
-    if q.rules != rules {
-        eprintln!("warning: {q_path} was learned against other rules (their paths or texts differ); using it anyway");
+    // Paths differ from where the command runs; the texts are what matters.
+    if !q
+        .rules
+        .iter()
+        .map(|r| &r.hash)
+        .eq(rules.iter().map(|r| &r.hash))
+    {
+        eprintln!("warning: {q_path} was learned against other rules (their texts differ); using it anyway");
     }
     Ok(())
 }
@@ -117,6 +151,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         Ok(c) => c,
         Err(c) => return c,
     };
+    let episodes = a.episodes.unwrap_or(config.episodes);
     let (rig, rules) = match supervisor(&config.supervisor, world, a.color) {
         Ok(r) => r,
         Err(c) => return c,
@@ -132,8 +167,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             }
             if !q.parameters.same_states(&config) {
                 eprintln!(
-                    "error: {path} was learned with obstacle_split {}, goal_split {} and theta_band {}, which the experiment changes: its states would mean something else",
-                    q.parameters.obstacle_split, q.parameters.goal_split, q.parameters.theta_band
+                    "error: {path} was learned with other states (`states`, `obstacle_split`, `goal_split`, `theta_band` or `path_band`) than the experiment's: its states would mean something else"
                 );
                 return 1;
             }
@@ -148,7 +182,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     };
     q.parameters = config.clone();
     let bar = std::io::stderr().is_terminal().then(|| {
-        let b = indicatif::ProgressBar::new(a.episodes as u64);
+        let b = indicatif::ProgressBar::new(episodes as u64);
         b.set_style(
             indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} episodes {elapsed}")
                 .expect("a valid template"),
@@ -163,7 +197,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         &mut runner,
         &mut q,
         &config,
-        a.episodes,
+        episodes,
         &mut rng,
         |k| {
             if let Some(b) = &bar {
@@ -181,7 +215,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             return 1;
         }
     };
-    if let Err(e) = write_atomic(a.output, q.to_json().as_bytes()) {
+    if let Err(e) = write_atomic(a.output, &saved(&q, a.output)) {
         eprintln!("error: cannot write \"{}\": {e}", a.output);
         return 2;
     }
@@ -200,7 +234,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         .unwrap_or_else(|| "never".into());
     out(&format!(
         "trained {} episodes: {arrived} arrived; stable from episode {stable}\n",
-        a.episodes
+        episodes
     ));
     0
 }

@@ -17,6 +17,41 @@ pub enum Exploration {
     SupervisorGuided,
 }
 
+/// The coordinator's state: what of the robot's situation the table tells apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum States {
+    /// The paper's 96: four sensor groups near or far, the goal near or far, and the
+    /// goal's bearing (`theta_error`) aligned, to the left or to the right.
+    Paper,
+    /// For navigation: the four groups and the goal as in the paper, the planned path's
+    /// bearing (`path_error`, from the memory of hits) in place of the goal's, and the
+    /// previous decision (what the coordinator is in the middle of).
+    Navigate,
+}
+
+impl States {
+    /// The name an experiment file gives it.
+    pub fn name(self) -> &'static str {
+        match self {
+            States::Paper => "paper",
+            States::Navigate => "navigate",
+        }
+    }
+}
+
+/// The order in which training takes the worlds' starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Order {
+    /// Episode k runs start (k − 1) mod n of all the worlds' starts together.
+    Cycle,
+    /// A curriculum: the budget in as many equal stages as there are worlds; stage s
+    /// cycles through the starts of the first s worlds, so each stage adds the next
+    /// world (give them easiest first) and keeps rehearsing the earlier ones.
+    Curriculum,
+}
+
 /// Everything an experiment can set.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -33,6 +68,14 @@ pub struct Config {
     pub goal_split: f64,
     /// |θ-error| below this is the "aligned" band, deg (the paper: 5).
     pub theta_band: f64,
+    /// Which state space the table has.
+    pub states: States,
+    /// Under `states = "navigate"`: |path_error| below this is "ahead", deg.
+    pub path_band: f64,
+    /// Episodes `fzc train` runs unless `--episodes` says otherwise.
+    pub episodes: u32,
+    /// How training goes through the worlds' starts.
+    pub order: Order,
     /// Reward on arriving (the paper: 60000).
     pub goal_reward: f64,
     /// Reward when the decision is the supervisor's best, and when it is not (the
@@ -60,12 +103,16 @@ impl Default for Config {
     fn default() -> Config {
         Config {
             version: CONFIG_VERSION,
-            supervisor: "rules/supervisor.fz".into(),
+            supervisor: "rules/paper/supervisor.fz".into(),
             alpha: 0.2,
             gamma: 0.8,
             obstacle_split: 0.3,
             goal_split: 0.3,
             theta_band: 5.0,
+            states: States::Paper,
+            path_band: 45.0,
+            episodes: 200,
+            order: Order::Cycle,
             goal_reward: 60000.0,
             agree: 1500.0,
             disagree: -1500.0,
@@ -123,6 +170,7 @@ impl Config {
             ("obstacle_split", self.obstacle_split),
             ("goal_split", self.goal_split),
             ("theta_band", self.theta_band),
+            ("path_band", self.path_band),
             ("margin", self.margin),
             ("collision_penalty", self.collision_penalty),
             ("step_cost", self.step_cost),
@@ -144,13 +192,20 @@ impl Config {
                 return Err((key, format!("`{key}` must be a finite number, got {v}")));
             }
         }
+        if self.episodes == 0 {
+            return Err(("episodes", "`episodes` must be 1 or more".into()));
+        }
         Ok(())
     }
 
     /// Whether two configurations split the state space the same way.
     pub fn same_states(&self, other: &Config) -> bool {
-        self.obstacle_split == other.obstacle_split
+        self.states == other.states
+            && self.obstacle_split == other.obstacle_split
             && self.goal_split == other.goal_split
-            && self.theta_band == other.theta_band
+            && match self.states {
+                States::Paper => self.theta_band == other.theta_band,
+                States::Navigate => self.path_band == other.path_band,
+            }
     }
 }

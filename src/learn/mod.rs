@@ -11,23 +11,26 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::sim::{best, Act, Episode, Outcome, Pilot, Rig, Runner, Sensed, Sim};
 
-pub use config::{Config, Exploration};
+pub use config::{Config, Exploration, Order, States};
 pub use qtable::QTable;
 
 /// The four groups of the state, by name, in the paper's order D_ro_1..4.
 pub const STATE_GROUPS: [&str; 4] = ["RU", "FR", "FL", "LU"];
-/// 2⁴ obstacle bits × 2 goal-distance bits × 3 θ-error bands.
+/// The paper's states: 2⁴ obstacle bits × 2 goal-distance bits × 3 θ-error bands.
 pub const STATES: usize = 96;
 
-/// Where the state's signals are in [`Sensed::signals`].
+/// Where the state's signals are in [`Sensed::signals`], and how many states there are.
 #[derive(Debug, Clone, Copy)]
 pub struct StateMap {
     groups: [usize; 4],
+    states: States,
+    decisions: usize,
 }
 
 impl StateMap {
-    /// The state's groups among `signal_names`; an error names a missing one.
-    pub fn new(signal_names: &[String]) -> Result<StateMap, String> {
+    /// The state of a coordinator deciding among `decisions` behaviours, its groups found
+    /// among `signal_names`; an error names a missing one.
+    pub fn new(signal_names: &[String], c: &Config, decisions: usize) -> Result<StateMap, String> {
         let mut groups = [0; 4];
         for (slot, name) in groups.iter_mut().zip(STATE_GROUPS) {
             *slot = signal_names.iter().position(|s| s == name).ok_or_else(|| {
@@ -36,12 +39,26 @@ impl StateMap {
                 )
             })?;
         }
-        Ok(StateMap { groups })
+        Ok(StateMap {
+            groups,
+            states: c.states,
+            decisions: decisions.max(1),
+        })
+    }
+
+    /// How many states there are: 96 for the paper's, 96 × the decisions for navigation.
+    pub fn count(&self) -> usize {
+        match self.states {
+            States::Paper => STATES,
+            States::Navigate => STATES * self.decisions,
+        }
     }
 
     /// The state index: obstacle bits (near = 1) RU, FR, FL, LU, then the goal bit
-    /// (near = 1), then the θ band (0: |θ| < band, 1: θ > 0, 2: θ < 0).
-    pub fn state(&self, s: &Sensed, c: &Config) -> usize {
+    /// (near = 1), then the bearing's band (0: |θ| < band, 1: θ > 0, 2: θ < 0), the
+    /// bearing being the goal's (`paper`) or the path's (`navigate`); for navigation,
+    /// then the previous decision (`previous`, 0 at an episode's first step).
+    pub fn state(&self, s: &Sensed, c: &Config, previous: usize) -> usize {
         let mut k = 0;
         for (bit, &g) in self.groups.iter().enumerate() {
             if s.signals[g] <= c.obstacle_split {
@@ -49,20 +66,39 @@ impl StateMap {
             }
         }
         let near = usize::from(s.distance() <= c.goal_split);
-        let t = s.theta_error();
-        let band = if t.abs() < c.theta_band {
+        let (t, width) = match self.states {
+            States::Paper => (s.theta_error(), c.theta_band),
+            States::Navigate => (s.path_error(), c.path_band),
+        };
+        let band = if t.abs() < width {
             0
         } else if t > 0.0 {
             1
         } else {
             2
         };
-        (k * 2 + near) * 3 + band
+        let paper = (k * 2 + near) * 3 + band;
+        match self.states {
+            States::Paper => paper,
+            States::Navigate => previous.min(self.decisions - 1) * STATES + paper,
+        }
     }
 }
 
-/// The label of state `k`, as the Q-table writes it: `RU=N FR=F FL=F LU=F D=F T=0`.
-pub fn state_label(k: usize) -> String {
+/// The labels of every state, as the Q-table writes them: `RU=N FR=F FL=F LU=F D=F T=0`
+/// for the paper's; for navigation `… D=F P=0 prev=goal_reaching` (P: the path's band).
+pub fn state_labels(c: &Config, decisions: &[String]) -> Vec<String> {
+    match c.states {
+        States::Paper => (0..STATES).map(|k| paper_label(k, "T")).collect(),
+        States::Navigate => decisions
+            .iter()
+            .flat_map(|d| (0..STATES).map(move |k| format!("{} prev={d}", paper_label(k, "P"))))
+            .collect(),
+    }
+}
+
+/// The label of the paper's state `k`, its bearing's band named `bearing`.
+fn paper_label(k: usize, bearing: &str) -> String {
     let band = ["0", "+", "-"][k % 3];
     let near = (k / 3) % 2 == 1;
     let bits = k / 6;
@@ -71,7 +107,10 @@ pub fn state_label(k: usize) -> String {
         let n = bits & (1 << bit) != 0;
         out.push_str(&format!("{name}={} ", if n { "N" } else { "F" }));
     }
-    out.push_str(&format!("D={} T={band}", if near { "N" } else { "F" }));
+    out.push_str(&format!(
+        "D={} {bearing}={band}",
+        if near { "N" } else { "F" }
+    ));
     out
 }
 
@@ -116,6 +155,8 @@ pub struct Core<'q> {
     /// The chance this episode of exploring.
     pub epsilon: f64,
     pending: Option<Pending>,
+    /// The decision of the last step (0 before the first), for the navigation state.
+    previous: usize,
     last_distance: f64,
     pub tally: Tally,
 }
@@ -128,6 +169,7 @@ impl<'q> Core<'q> {
             map,
             epsilon: 0.0,
             pending: None,
+            previous: 0,
             last_distance: f64::NAN,
             tally: Tally::default(),
         }
@@ -135,6 +177,7 @@ impl<'q> Core<'q> {
 
     fn begin(&mut self) {
         self.pending = None;
+        self.previous = 0;
         self.last_distance = f64::NAN;
         self.tally = Tally::default();
     }
@@ -169,7 +212,7 @@ impl<'q> Core<'q> {
 
     /// At a new step: the state, after settling the last step's transition with it.
     fn observe(&mut self, s: &Sensed) -> usize {
-        let state = self.map.state(s, self.config);
+        let state = self.map.state(s, self.config, self.previous);
         let progress = self.progress(s);
         if let Some(p) = self.pending.take() {
             let reward = p.reward + progress;
@@ -187,6 +230,7 @@ impl<'q> Core<'q> {
     /// Records this step's decision and its reward so far (the step's progress is added
     /// when the next state is seen).
     fn decided(&mut self, state: usize, decision: usize, reward: f64) {
+        self.previous = decision;
         self.pending = Some(Pending {
             state,
             decision,
@@ -209,7 +253,10 @@ impl<'q> Core<'q> {
             }
             Outcome::Timeout | Outcome::Stalled => {
                 let r = p.reward + progress;
-                (r, r + c.gamma * self.q().max(self.map.state(s, c)))
+                (
+                    r,
+                    r + c.gamma * self.q().max(self.map.state(s, c, self.previous)),
+                )
             }
         };
         self.tally.reward += reward;
@@ -321,7 +368,7 @@ pub fn train(
     rng: &mut Xoshiro256PlusPlus,
     progress: impl FnMut(u32),
 ) -> Result<Vec<CurveRow>, String> {
-    let map = StateMap::new(&runner.rig().signal_names)?;
+    let map = StateMap::new(&runner.rig().signal_names, config, q.decisions.len())?;
     let learned = q.episodes;
     let mut learner = Learner::new(Table::Learn(q), config, map);
     let curve = train_pilot(
@@ -339,8 +386,9 @@ pub fn train(
 
 /// Runs `episodes.1` learning episodes of any learner after the `episodes.0` it has
 /// already learned, ε following `config`'s schedule; the curve. The starts of every
-/// world, in order (the first world's, then the next's), are taken in turn: episode k
-/// (from 1) runs start (k − 1) mod n of them, and its row's `start` is that index.
+/// world, in order (the first world's, then the next's), are taken as `config.order`
+/// says: in turn (episode k, from 1, runs start (k − 1) mod n), or as a curriculum
+/// (see [`Order::Curriculum`]). A row's `start` is the index among all of them.
 pub fn train_pilot<'q>(
     sims: &mut [Sim<'_>],
     runner: &mut Runner<'_>,
@@ -359,7 +407,7 @@ pub fn train_pilot<'q>(
     for k in 0..episodes {
         let epsilon = config.epsilon_at(learned.saturating_add(k));
         learner.core().epsilon = epsilon;
-        let start = k as usize % pairs.len();
+        let start = start_of(config.order, &pairs, sims.len(), k, episodes);
         let (w, i) = pairs[start];
         let e = sims[w].run(i, runner, learner, rng, false);
         let t = learner.core().tally;
@@ -381,6 +429,27 @@ pub fn train_pilot<'q>(
         progress(k + 1);
     }
     curve
+}
+
+/// The index among `pairs` (every world's starts, world by world) that episode `k` (from
+/// 0) of `episodes` runs, in `order` over `worlds` worlds.
+fn start_of(order: Order, pairs: &[(usize, usize)], worlds: usize, k: u32, episodes: u32) -> usize {
+    let k = k as usize;
+    match order {
+        Order::Cycle => k % pairs.len(),
+        Order::Curriculum => {
+            // Stage s (from 0) spans episodes [s·E/W, (s+1)·E/W) and draws on the
+            // starts of worlds 0..=s, which come first among the pairs.
+            let (e, w) = (episodes.max(1) as usize, worlds.max(1));
+            let stage = (k * w / e).min(w - 1);
+            let first = (stage * e).div_ceil(w);
+            let pool = pairs
+                .iter()
+                .take_while(|(world, _)| *world <= stage)
+                .count();
+            (k - first) % pool.max(1)
+        }
+    }
 }
 
 /// The curve as CSV (section 9 of the design).
@@ -424,7 +493,8 @@ pub const STABILITY: Stability = Stability {
     tolerance: 0.05,
 };
 
-fn median(v: &mut [f64]) -> f64 {
+/// The median of `v` (the upper one of an even count), sorting it.
+pub fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
 }
@@ -486,7 +556,7 @@ pub fn test_runs(
     seed: u64,
     record: bool,
 ) -> Result<Vec<Episode>, String> {
-    let map = StateMap::new(&runner.rig().signal_names)?;
+    let map = StateMap::new(&runner.rig().signal_names, config, q.decisions.len())?;
     let mut learner = Learner::new(Table::Fixed(q), config, map);
     Ok(sim.run_all(runner, &mut learner, seed, record))
 }
@@ -628,10 +698,77 @@ mod tests {
 
     #[test]
     fn there_are_96_distinct_state_labels() {
-        let labels: std::collections::BTreeSet<String> = (0..STATES).map(state_label).collect();
+        let paper = state_labels(&Config::default(), &[]);
+        let labels: std::collections::BTreeSet<&String> = paper.iter().collect();
         assert_eq!(labels.len(), STATES);
-        assert_eq!(state_label(0), "RU=F FR=F FL=F LU=F D=F T=0");
-        assert_eq!(state_label(STATES - 1), "RU=N FR=N FL=N LU=N D=N T=-");
+        assert_eq!(paper[0], "RU=F FR=F FL=F LU=F D=F T=0");
+        assert_eq!(paper[STATES - 1], "RU=N FR=N FL=N LU=N D=N T=-");
+    }
+
+    #[test]
+    fn navigation_states_add_the_previous_decision() {
+        let c = Config {
+            states: States::Navigate,
+            ..Config::default()
+        };
+        let decisions = ["a".to_string(), "b".to_string()];
+        let labels = state_labels(&c, &decisions);
+        assert_eq!(labels.len(), 2 * STATES);
+        assert_eq!(
+            labels
+                .iter()
+                .collect::<std::collections::BTreeSet<_>>()
+                .len(),
+            2 * STATES
+        );
+        assert_eq!(labels[0], "RU=F FR=F FL=F LU=F D=F P=0 prev=a");
+        assert_eq!(labels[2 * STATES - 1], "RU=N FR=N FL=N LU=N D=N P=- prev=b");
+        let names: Vec<String> = [
+            "distance",
+            "theta_error",
+            "path_error",
+            "FL",
+            "FR",
+            "LU",
+            "RU",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        let map = StateMap::new(&names, &c, 2).unwrap();
+        assert_eq!(map.count(), labels.len());
+        // Far from everything, the goal far, the path 60° to the right, after `b`: the
+        // state whose label says so.
+        let s = Sensed {
+            state: Default::default(),
+            signals: vec![2.0, 10.0, -60.0, 0.8, 0.8, 0.8, 0.8],
+            rays: Vec::new(),
+        };
+        assert_eq!(
+            labels[map.state(&s, &c, 1)],
+            "RU=F FR=F FL=F LU=F D=F P=- prev=b"
+        );
+        // The paper's state reads the goal's bearing instead, and no previous decision.
+        let paper = StateMap::new(&names, &Config::default(), 2).unwrap();
+        let k = paper.state(&s, &Config::default(), 1);
+        assert_eq!(
+            state_labels(&Config::default(), &[])[k],
+            "RU=F FR=F FL=F LU=F D=F T=+"
+        );
+    }
+
+    #[test]
+    fn a_curriculum_adds_a_world_per_stage() {
+        // Two worlds of two starts and one of one: pairs 0, 1 | 2, 3 | 4.
+        let pairs = [(0, 0), (0, 1), (1, 0), (1, 1), (2, 0)];
+        let seq: Vec<usize> = (0..9)
+            .map(|k| start_of(Order::Curriculum, &pairs, 3, k, 9))
+            .collect();
+        assert_eq!(seq, [0, 1, 0, 0, 1, 2, 0, 1, 2]);
+        let seq: Vec<usize> = (0..7)
+            .map(|k| start_of(Order::Cycle, &pairs, 3, k, 7))
+            .collect();
+        assert_eq!(seq, [0, 1, 2, 3, 4, 0, 1]);
     }
 
     fn row(episode: u32, steps: u32, outcome: Outcome) -> CurveRow {

@@ -3,10 +3,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{state_label, Config, STATES};
+use super::{state_labels, Config};
 
 pub const FORMAT: &str = "fzc-qtable";
-pub const QTABLE_VERSION: u32 = 1;
+/// Version 2 names the supervisor from the table's own file; version 1 (still read)
+/// named it from the current directory.
+pub const QTABLE_VERSION: u32 = 2;
 
 /// A rule file a table was learned against.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -17,7 +19,8 @@ pub struct RuleFile {
     pub hash: String,
 }
 
-/// Q(s, d) for the paper's 96 states and a set of decisions.
+/// Q(s, d) over an experiment's states (the paper's 96, or the navigation states) and a
+/// set of decisions.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct QTable {
@@ -47,15 +50,16 @@ impl QTable {
     /// A table of zeros.
     pub fn new(decisions: Vec<String>, parameters: Config, rules: Vec<RuleFile>) -> QTable {
         let n = decisions.len();
+        let states = state_labels(&parameters, &decisions);
         QTable {
             format: FORMAT.into(),
             version: QTABLE_VERSION,
-            states: (0..STATES).map(state_label).collect(),
+            values: vec![vec![0.0; n]; states.len()],
+            states,
             decisions,
             parameters,
             rules,
             episodes: 0,
-            values: vec![vec![0.0; n]; STATES],
         }
     }
 
@@ -106,29 +110,32 @@ impl QTable {
                 t.format
             )));
         }
-        if t.version != QTABLE_VERSION {
+        if !(1..=QTABLE_VERSION).contains(&t.version) {
             return Err(at_start(format!(
                 "Q-table version {} is not known to this fzc, which reads version {QTABLE_VERSION}",
                 t.version
             )));
         }
-        let labels: Vec<String> = (0..STATES).map(state_label).collect();
-        if t.states != labels {
-            return Err(at_start(format!(
-                "the table's states are not the {STATES} states of this coordinator"
-            )));
-        }
         if t.decisions.is_empty() {
             return Err(at_start("the table has no decisions".into()));
         }
-        if t.values.len() != STATES {
-            return Err(at_start(format!(
-                "the table has {} rows of values, expected {STATES}",
-                t.values.len()
-            )));
-        }
         if let Err((key, m)) = t.parameters.validate() {
             return Err(at_start(format!("parameters: {m} (`{key}`)")));
+        }
+        let labels = state_labels(&t.parameters, &t.decisions);
+        if t.states != labels {
+            return Err(at_start(format!(
+                "the table's states are not the {} states its parameters (`states = \"{}\"`) and decisions make",
+                labels.len(),
+                t.parameters.states.name()
+            )));
+        }
+        if t.values.len() != labels.len() {
+            return Err(at_start(format!(
+                "the table has {} rows of values, expected {}",
+                t.values.len(),
+                labels.len()
+            )));
         }
         for (i, row) in t.values.iter().enumerate() {
             if row.len() != t.decisions.len() || row.iter().any(|v| !v.is_finite()) {
@@ -162,7 +169,7 @@ mod tests {
         let cut = &json[..json.len() / 2];
         let (line, _, msg) = QTable::parse(cut).unwrap_err();
         assert!(line > 1, "{msg}");
-        let wrong = json.replace("\"version\": 1", "\"version\": 7");
+        let wrong = json.replace("\"version\": 2", "\"version\": 7");
         assert!(QTable::parse(&wrong).unwrap_err().2.contains("version 7"));
         assert!(QTable::parse("[]").is_err());
         assert!(QTable::parse("").is_err());

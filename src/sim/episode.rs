@@ -43,7 +43,7 @@ impl Outcome {
 #[derive(Debug, Clone)]
 pub struct Sensed {
     pub state: State,
-    /// `distance` (m), `theta_error` (deg), then each group's reading (m), in the
+    /// `distance` (m), `theta_error` and `path_error` (deg), then each group's reading (m), in the
     /// order of [`super::bind::Rig::signal_names`].
     pub signals: Vec<f64>,
     /// Each ray's reading, m.
@@ -57,6 +57,11 @@ impl Sensed {
 
     pub fn theta_error(&self) -> f64 {
         self.signals[THETA_ERROR]
+    }
+
+    /// The planned path's bearing minus the heading (the goal's when nothing plans).
+    pub fn path_error(&self) -> f64 {
+        self.signals[PATH_ERROR]
     }
 
     /// The readings of the sensor groups, m.

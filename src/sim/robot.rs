@@ -165,7 +165,7 @@ impl Robot {
 }
 
 /// The robot's pose and speed.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct State {
     pub position: Point2<f64>,
     /// Heading, radians, counter-clockwise from +x, in (−π, π].

@@ -138,7 +138,7 @@ fn a_simulation_step_allocates_nothing() {
         config.clone(),
         Vec::new(),
     );
-    let map = StateMap::new(&rig.signal_names).unwrap();
+    let map = StateMap::new(&rig.signal_names, &config, q.decisions.len()).unwrap();
     let mut runner = Runner::new(&rig);
     let mut supervised = Supervised::new(vec![true; 4]);
     let mut learner = Learner::new(Table::Learn(&mut q), &config, map);

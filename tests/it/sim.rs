@@ -285,16 +285,26 @@ fn plans_that_do_not_fit_the_robot_fail_when_bound() {
 
 #[test]
 fn every_shipped_rule_file_and_world_is_embedded() {
-    use fzc::embedded::{RULES, WORLDS};
+    use fzc::embedded::{CURRICULUM, RULES, WORLDS};
+    // Names under `dir`, subfolders' as `sub/name`, except those listed apart.
+    fn files(dir: &std::path::Path, prefix: &str, ext: &str, out: &mut Vec<String>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let e = e.unwrap();
+            let name = format!("{prefix}{}", e.file_name().to_string_lossy());
+            if e.file_type().unwrap().is_dir() && name != "curriculum" {
+                files(&e.path(), &format!("{name}/"), ext, out);
+            } else if name.ends_with(ext) {
+                out.push(name);
+            }
+        }
+    }
     for (dir, list, ext) in [
         ("rules", RULES, ".fz"),
         ("examples/worlds", WORLDS, ".toml"),
+        ("examples/worlds/curriculum", CURRICULUM, ".toml"),
     ] {
-        let mut on_disk: Vec<String> = std::fs::read_dir(root().join(dir))
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .filter(|n| n.ends_with(ext))
-            .collect();
+        let mut on_disk = Vec::new();
+        files(&root().join(dir), "", ext, &mut on_disk);
         on_disk.sort();
         let mut embedded: Vec<String> = list.iter().map(|(n, _)| n.to_string()).collect();
         embedded.sort();
@@ -304,6 +314,9 @@ fn every_shipped_rule_file_and_world_is_embedded() {
             assert_eq!(&file, text, "{dir}/{name}");
         }
     }
+    let navigate =
+        std::fs::read_to_string(root().join("examples/experiments/navigate.toml")).unwrap();
+    assert_eq!(navigate, fzc::embedded::NAVIGATE);
 }
 
 #[test]
@@ -893,8 +906,11 @@ fn baselines_run_as_pilots() {
 /// that `fzc train` runs without `--config`.
 #[test]
 fn the_paper_experiment_file_is_the_default() {
-    let text = std::fs::read_to_string(root().join("examples/experiments/paper.toml")).unwrap();
-    let c = fzc::learn::Config::parse(&text).unwrap();
+    let path = "examples/experiments/paper.toml";
+    let text = std::fs::read_to_string(root().join(path)).unwrap();
+    let mut c = fzc::learn::Config::parse(&text).unwrap();
+    // The file names its supervisor from where it lies.
+    c.supervisor = fzc::check::resolve_path(path, &c.supervisor);
     assert_eq!(c, fzc::learn::Config::default());
 }
 
