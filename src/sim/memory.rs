@@ -67,6 +67,9 @@ const EXTEND: f64 = 0.025;
 /// A reading this close to the top of the sensor range may be noise on "nothing seen".
 const NOTHING_MARGIN: f64 = 0.05;
 
+/// The most columns a hit's stamp spans: 2 ⌈SOFT / CELL⌉ + 1 (cells are never smaller).
+const STAMP_WIDTH: usize = 2 * (SOFT / CELL) as usize + 3;
+
 /// An open cell of the A* search: its estimate as ordered bits, then its index.
 type Open = Reverse<(u32, u32)>;
 
@@ -80,8 +83,9 @@ pub struct Memory {
     /// The robot's radius: a cell nearer a hit cannot hold its centre.
     block: f32,
     occupied: Vec<bool>,
-    /// Per cell, the distance from its centre to the nearest remembered hit, at most SOFT.
-    near: Vec<f32>,
+    /// Per cell, the squared distance from its centre to the nearest remembered hit, at
+    /// most SOFT²: squares, so that a new hit lowers them without a square root.
+    near2: Vec<f32>,
     g: Vec<f32>,
     parent: Vec<u32>,
     /// The search a cell's `g` and `parent` belong to.
@@ -124,7 +128,7 @@ impl Memory {
             ny,
             block: (radius + BLOCK_MARGIN) as f32,
             occupied: vec![false; n],
-            near: vec![SOFT as f32; n],
+            near2: vec![(SOFT * SOFT) as f32; n],
             g: vec![0.0; n],
             parent: vec![0; n],
             seen: vec![0; n],
@@ -146,7 +150,7 @@ impl Memory {
     /// Forgets everything: a new episode.
     pub fn reset(&mut self) {
         self.occupied.fill(false);
-        self.near.fill(SOFT as f32);
+        self.near2.fill((SOFT * SOFT) as f32);
         self.forget_path();
         self.hits.fill(None);
         self.last.fill(None);
@@ -188,6 +192,11 @@ impl Memory {
         }
         let (ix, iy) = (x as usize, y as usize);
         (ix < self.nx && iy < self.ny).then_some(iy * self.nx + ix)
+    }
+
+    /// The distance from cell `k`'s centre to the nearest remembered hit, at most SOFT.
+    fn near(&self, k: usize) -> f32 {
+        self.near2[k].sqrt()
     }
 
     fn centre(&self, k: usize) -> Point2<f64> {
@@ -255,36 +264,51 @@ impl Memory {
     /// path that becomes blocked calls for a new plan: at once where the robot is about
     /// to reach it, at the next [`REPLAN_EVERY`] steps otherwise.
     fn stamp(&mut self, p: &Point2<f64>) {
-        let reach = (SOFT / self.cell).ceil() as isize;
-        let (cx, cy) = ((p.x / self.cell) as isize, (p.y / self.cell) as isize);
-        let block = self.block;
+        let cell = self.cell;
+        let reach = (SOFT / cell).ceil() as isize;
+        let (cx, cy) = ((p.x / cell) as isize, (p.y / cell) as isize);
+        let block2 = self.block * self.block;
         let (x0, x1) = ((cx - reach).max(0), (cx + reach).min(self.nx as isize - 1));
+        // The cells the hit blocks lie within the robot's radius of it: only their rows
+        // and columns are looked up on the path.
+        let inner = (self.block as f64 / cell).ceil() as isize + 1;
+        let (b0, b1) = ((cx - inner).max(x0), (cx + inner).min(x1));
+        let (x0, x1) = (x0 as usize, x1 as usize);
+        // The squared x-distances of the columns, the same on every row.
+        let mut dx2 = [0.0f64; STAMP_WIDTH];
+        let width = (x1 - x0 + 1).min(STAMP_WIDTH);
+        for (j, v) in dx2[..width].iter_mut().enumerate() {
+            let dx = ((x0 + j) as f64 + 0.5) * cell - p.x;
+            *v = dx * dx;
+        }
         for iy in (cy - reach).max(0)..=(cy + reach).min(self.ny as isize - 1) {
-            let dy = (iy as f64 + 0.5) * self.cell - p.y;
+            let dy = (iy as f64 + 0.5) * cell - p.y;
+            let dy2 = dy * dy;
             let row = iy as usize * self.nx;
-            for ix in x0..=x1 {
-                let k = row + ix as usize;
-                let dx = (ix as f64 + 0.5) * self.cell - p.x;
-                let d2 = (dx * dx + dy * dy) as f32;
-                let near = self.near[k];
-                if d2 < near * near {
-                    let d = d2.sqrt();
-                    if d < block && near >= block {
+            let d2 = |ix: usize| (dx2[ix - x0] + dy2) as f32;
+            if (iy - cy).abs() <= inner && b0 <= b1 {
+                for ix in b0 as usize..=b1 as usize {
+                    let k = row + ix;
+                    if d2(ix) < block2 && self.near2[k] >= block2 {
                         match self.on_path[k] {
                             0 => {}
                             i if (i as usize) < self.along + SOON => self.replan = true,
                             _ => self.stale = true,
                         }
                     }
-                    self.near[k] = d;
                 }
+            }
+            // No branch: the compiler makes this a vector loop.
+            let cells = &mut self.near2[row + x0..row + x0 + width];
+            for (near2, dx2) in cells.iter_mut().zip(&dx2[..width]) {
+                *near2 = near2.min((dx2 + dy2) as f32);
             }
         }
     }
 
     /// What a step into cell `k` costs, per metre; `None` where the robot cannot be.
     fn cost(&self, k: usize) -> Option<f32> {
-        let d = self.near[k];
+        let d = self.near(k);
         if d < self.block {
             return None;
         }
@@ -437,7 +461,7 @@ impl Memory {
         let first = (self.along + 3).min(self.path.len() - 1);
         let mut ahead = self.centre(self.path[first] as usize);
         // Close to a surface, a nearer point: the robot keeps to the path round a corner.
-        let here = self.cell_of(position).map_or(SOFT as f32, |k| self.near[k]);
+        let here = self.cell_of(position).map_or(SOFT as f32, |k| self.near(k));
         let room = ((here - self.block) as f64 / NEAR_ROOM).clamp(0.5, 1.0);
         let reach = LOOKAHEAD * room;
         for &k in &self.path[first + 1..] {
@@ -461,7 +485,7 @@ impl Memory {
         let steps = (d.norm() / (self.cell / 2.0)).ceil().max(1.0) as usize;
         // Near a surface already, the line's first stretch need only keep the room the
         // robot has; beyond, the margin too.
-        let here = self.cell_of(a).map_or(SOFT as f32, |k| self.near[k]);
+        let here = self.cell_of(a).map_or(SOFT as f32, |k| self.near(k));
         let full = self.block + CLEAR_MARGIN;
         let start = full.min(here).max(self.block);
         (1..=steps).all(|i| {
@@ -471,7 +495,7 @@ impl Memory {
             } else {
                 full
             };
-            self.cell_of(&p).is_none_or(|k| self.near[k] >= need)
+            self.cell_of(&p).is_none_or(|k| self.near(k) >= need)
         })
     }
 }
@@ -523,7 +547,7 @@ mod tests {
             .fold(0.0, f64::max);
         assert!(top > 4.2, "{top}");
         // Every cell of the path keeps the robot's radius from every hit.
-        assert!(m.path.iter().all(|&k| m.near[k as usize] >= 0.2));
+        assert!(m.path.iter().all(|&k| m.near(k as usize) >= 0.2));
     }
 
     #[test]

@@ -996,3 +996,77 @@ fn a_module_is_no_behaviour_to_run() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("`rules/motion.fz` is a module"), "{err}");
 }
+
+/// Run from anywhere: the experiment names its supervisor from where it lies, the
+/// table from where it is written, and `fzc sim --q` finds the rules from the table
+/// alone, in another directory, with no warning. The navigation states are the
+/// paper's 96 for each of the four behaviours.
+#[test]
+fn a_navigation_table_finds_its_rules_from_anywhere() {
+    let tmp = crate::support::scratch_dir("navtable");
+    let run = |dir: &std::path::Path, args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_fzc"))
+            .args(args)
+            .current_dir(dir)
+            .output()
+            .unwrap()
+    };
+    let at = |p: &str| root().join(p).to_string_lossy().into_owned();
+    std::fs::create_dir(tmp.as_path().join("out")).unwrap();
+    let o = run(
+        tmp.as_path(),
+        &[
+            "train",
+            &at("examples/worlds/curriculum/1_open.toml"),
+            &at("examples/worlds/curriculum/3_corridor.toml"),
+            "--config",
+            &at("examples/experiments/navigate.toml"),
+            "--episodes",
+            "16",
+            "-o",
+            "out/q.json",
+        ],
+    );
+    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("trained 16 episodes"));
+    let q = fzc::learn::QTable::parse(
+        &std::fs::read_to_string(tmp.as_path().join("out/q.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(q.states.len(), 4 * fzc::learn::STATES);
+    assert_eq!(q.parameters.states, fzc::learn::States::Navigate);
+    // From the table's folder (here absolute: the two share only the root).
+    let sup = std::path::Path::new(&q.parameters.supervisor);
+    assert_eq!(
+        tmp.as_path().join("out").join(sup).canonicalize().unwrap(),
+        root().join("rules/supervisor.fz").canonicalize().unwrap()
+    );
+    // From the table's own folder, and from the crate root.
+    let q_path = tmp
+        .as_path()
+        .join("out/q.json")
+        .to_string_lossy()
+        .into_owned();
+    for dir in [tmp.join("out"), root()] {
+        let o = run(
+            &dir,
+            &[
+                "sim",
+                &at("examples/worlds/fig4_goal.toml"),
+                "--q",
+                &q_path,
+                "--start",
+                "0",
+                "--out",
+                &tmp.as_path().join("sim").to_string_lossy(),
+            ],
+        );
+        assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            o.stderr.is_empty(),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(String::from_utf8_lossy(&o.stdout).contains("start 0: arrived"));
+    }
+}
