@@ -39,6 +39,22 @@ pub(crate) fn err<E: std::fmt::Display>(e: E) -> String {
     format!("cannot draw the figure: {e}")
 }
 
+/// The widest universe an axis draws: beyond, the width of the axis or of its ticks
+/// overflows.
+const MAX_WIDTH: f64 = 1e300;
+
+/// `v`'s universe as an axis, or why it cannot be one.
+fn axis(v: &PlanVar) -> Result<(f64, f64), String> {
+    let width = v.hi - v.lo;
+    if !(width.is_finite() && width <= MAX_WIDTH) {
+        return Err(format!(
+            "`{}`'s universe {:e} .. {:e} is too wide to plot (at most {MAX_WIDTH:e} wide)",
+            v.name, v.lo, v.hi
+        ));
+    }
+    Ok((v.lo, v.hi))
+}
+
 /// The membership functions of the input or output named `name`.
 pub fn memberships(plan: &Plan, name: &str) -> Result<String, String> {
     let var = plan
@@ -56,7 +72,7 @@ pub fn memberships(plan: &Plan, name: &str) -> Result<String, String> {
             format!("no variable `{name}` (variables: {})", names.join(", "))
         })?;
     let tol = Tol::of(plan.profile);
-    let (lo, hi) = (var.lo, var.hi);
+    let (lo, hi) = axis(var)?;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
@@ -151,6 +167,9 @@ pub fn surface(
         None => 0,
     };
     let (xv, yv, ov) = (&plan.inputs[xi], &plan.inputs[yi], &plan.outputs[oi].var);
+    for v in [xv, yv, ov] {
+        axis(v)?;
+    }
     let mut eval = Evaluator::new(plan);
     let mut row: Vec<f64> = plan.inputs.iter().map(|v| 0.5 * (v.lo + v.hi)).collect();
     let mut grid = vec![f64::NAN; n * n];

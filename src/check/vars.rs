@@ -226,6 +226,15 @@ impl<'s> FileChecker<'s, '_> {
                         ast::ShapeArg::Point(x, y, _) => {
                             for e in [x, y] {
                                 match consts::eval(e, "a point coordinate") {
+                                    Ok(v) if v.is_nan() => {
+                                        self.error(Error::InvalidValue {
+                                            message: "a point coordinate must be a number, not nan"
+                                                .into(),
+                                            span: e.span,
+                                            label: "nan".into(),
+                                        });
+                                        ok = false;
+                                    }
                                     Ok(v) => p.push(v),
                                     Err(err) => {
                                         self.error(err);

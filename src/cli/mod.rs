@@ -368,13 +368,13 @@ fn use_color(choice: Color) -> bool {
 fn explain(code: &str) -> u8 {
     match crate::codes::Code::parse(code) {
         Some(c) => {
-            println!(
-                "{} ({}): {}\n\n{}",
+            out(&format!(
+                "{} ({}): {}\n\n{}\n",
                 c.as_str(),
                 c.severity().as_str(),
                 c.title(),
                 c.explanation()
-            );
+            ));
             0
         }
         None => {
@@ -396,15 +396,30 @@ impl Loader for FsLoader {
             if let Some(b) = &self.stdin {
                 return Ok(b.clone());
             }
-            let mut buf = Vec::new();
-            std::io::stdin()
-                .read_to_end(&mut buf)
-                .map_err(|e| e.to_string())?;
+            let buf = read_bounded(std::io::stdin().lock())?;
             self.stdin = Some(buf.clone());
             return Ok(buf);
         }
-        std::fs::read(path).map_err(|e| crate::check::io_reason(&e))
+        let f = std::fs::File::open(path).map_err(|e| crate::check::io_reason(&e))?;
+        read_bounded(f)
     }
+}
+
+/// Reads at most [`MAX_FILE_SIZE`] bytes, stopping there: a larger input (`/dev/zero`)
+/// is an error after that much, not after all of it.
+fn read_bounded(r: impl Read) -> Result<Vec<u8>, String> {
+    let limit = crate::syntax::MAX_FILE_SIZE;
+    let mut buf = Vec::new();
+    r.take(limit as u64 + 1)
+        .read_to_end(&mut buf)
+        .map_err(|e| crate::check::io_reason(&e))?;
+    if buf.len() > limit {
+        return Err(format!(
+            "it is larger than {} MiB, the most fzc reads",
+            limit >> 20
+        ));
+    }
+    Ok(buf)
 }
 
 /// Compiles a file, printing its diagnostics (warnings too) to standard error; on
@@ -480,7 +495,6 @@ fn write_atomic(path: &str, bytes: &[u8]) -> std::io::Result<()> {
     })
 }
 
-/// Writes to standard output, ignoring a closed pipe.
 /// `target` (a path from the current directory) as a path from `file`'s directory, so
 /// that a file can name another by where it lies from itself. An absolute `target`
 /// stays absolute when the two share nothing but the root.
@@ -504,6 +518,8 @@ fn relative_to(file: &str, target: &str) -> String {
     parts.join("/")
 }
 
+/// Writes to standard output, ignoring a closed pipe; another failure (a full disk) is
+/// exit 2.
 fn out(text: &str) {
     let mut stdout = std::io::stdout().lock();
     match stdout

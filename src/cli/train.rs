@@ -215,6 +215,14 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             return 1;
         }
     };
+    // The experiment's bounds keep values finite; a table that is not is never written.
+    if q.values.iter().flatten().any(|v| !v.is_finite()) {
+        eprintln!(
+            "error: the learned values overflowed; nothing written to \"{}\"",
+            a.output
+        );
+        return 1;
+    }
     if let Err(e) = write_atomic(a.output, &saved(&q, a.output)) {
         eprintln!("error: cannot write \"{}\": {e}", a.output);
         return 2;

@@ -3,6 +3,11 @@
 
 use serde::{Deserialize, Serialize};
 
+/// The largest magnitude of a reward or penalty: the values learned stay finite (a
+/// step's target is at most this over 1 − γ, or this times the steps when γ = 1), so a
+/// table is always written with numbers its reader accepts.
+pub const MAX_REWARD: f64 = 1e12;
+
 /// The schema version of experiment files.
 pub const CONFIG_VERSION: u32 = 1;
 
@@ -192,6 +197,21 @@ impl Config {
                 return Err((key, format!("`{key}` must be a finite number, got {v}")));
             }
         }
+        for (key, v) in [
+            ("goal_reward", self.goal_reward),
+            ("agree", self.agree),
+            ("disagree", self.disagree),
+            ("progress", self.progress),
+            ("collision_penalty", self.collision_penalty),
+            ("step_cost", self.step_cost),
+        ] {
+            if v.abs() > MAX_REWARD {
+                return Err((
+                    key,
+                    format!("`{key}` must be within ±{MAX_REWARD:e}, so that the values learned stay finite; got {v:e}"),
+                ));
+            }
+        }
         if self.episodes == 0 {
             return Err(("episodes", "`episodes` must be 1 or more".into()));
         }
@@ -207,5 +227,21 @@ impl Config {
                 States::Paper => self.theta_band == other.theta_band,
                 States::Navigate => self.path_band == other.path_band,
             }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rewards_that_could_overflow_the_values_are_refused_at_their_key() {
+        let (at, m) = Config::parse("version = 1\n\nagree = 1e308\n").unwrap_err();
+        assert_eq!(at, "version = 1\n\n".len());
+        assert!(m.contains("agree") && m.contains("1e308"), "{m}");
+        let (_, m) = Config::parse("collision_penalty = 2e12").unwrap_err();
+        assert!(m.contains("collision_penalty"), "{m}");
+        assert!(Config::parse("goal_reward = -1e12").is_ok());
+        assert!(Config::parse("episodes = 0").is_err());
     }
 }

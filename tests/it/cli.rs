@@ -332,3 +332,57 @@ fn a_closed_pipe_is_a_quiet_end() {
         }
     }
 }
+
+/// Inputs and outputs at their limits: a read stops at 16 MiB however long the input
+/// is, a full disk on standard output is exit 2, and a universe too wide to draw is an
+/// error, not a plot that never ends.
+#[cfg(target_os = "linux")]
+#[test]
+fn reads_writes_and_plots_stop_at_their_limits() {
+    let started = std::time::Instant::now();
+    let o = fzc(&["eval", "rules/goal.fz", "--data", "/dev/zero"]);
+    assert_eq!(code(&o), 2);
+    assert!(stderr(&o).contains("larger than 16 MiB"), "{}", stderr(&o));
+    let dir = scratch_dir("limits");
+    let used = dir.join("uses_zero.fz");
+    std::fs::write(&used, "engine z\nuse \"/dev/zero\"\n").unwrap();
+    let o = fzc(&["check", &used.to_string_lossy()]);
+    assert_eq!(code(&o), 1);
+    assert!(stderr(&o).contains("larger than 16 MiB"), "{}", stderr(&o));
+    assert!(started.elapsed().as_secs() < 20);
+
+    let full = std::fs::File::create("/dev/full").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_fzc"))
+        .args(["explain", "E011"])
+        .stdout(full)
+        .output()
+        .unwrap();
+    assert_eq!(code(&o), 2);
+    assert!(
+        stderr(&o).contains("cannot write to standard output"),
+        "{}",
+        stderr(&o)
+    );
+
+    let wide = dir.join("wide.fz");
+    std::fs::write(
+        &wide,
+        "engine h\ninput x: -1e308 .. 1e308 {\n    a = triangle(-1e308, 0, 1e308)\n}\n\
+         input z: 0 .. 1 {\n    c = triangle(0, 0.5, 1)\n}\n\
+         output y: 0 .. 1 {\n    b = triangle(0, 0.5, 1)\n}\n\
+         rules {\n    if x is a and z is c then y is b\n}\n",
+    )
+    .unwrap();
+    let svg = dir.join("wide.svg").to_string_lossy().into_owned();
+    let wide = wide.to_string_lossy().into_owned();
+    for args in [
+        &["plot", &wide, "--var", "x", "-o", &svg][..],
+        &["plot", &wide, "--surface", &svg, "--x", "x", "--y", "z"][..],
+    ] {
+        let o = fzc(args);
+        assert_eq!(code(&o), 2, "{args:?}");
+        assert!(stderr(&o).contains("too wide to plot"), "{}", stderr(&o));
+    }
+    let o = fzc(&["plot", &wide, "--var", "z", "-o", &svg]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+}
