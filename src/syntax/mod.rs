@@ -21,8 +21,12 @@ struct FzParser;
 /// The deepest nesting of parentheses and braces a file may have.
 pub const MAX_DEPTH: usize = 64;
 
-/// The most `and`/`or` operators one condition may have.
-pub const MAX_CONDITION_OPERATORS: usize = 256;
+/// The most propositions one condition may join with `and` and `or`.
+pub const MAX_PROPOSITIONS: usize = 256;
+
+/// The most binary operators (`+ - * / % ^`) in one expression: each is a level of the
+/// expression tree that checking and lowering walk.
+pub const MAX_EXPRESSION_OPERATORS: usize = 1024;
 
 /// The largest .fz file fzc reads, in bytes.
 pub const MAX_FILE_SIZE: usize = 16 * 1024 * 1024;
