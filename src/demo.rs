@@ -8,13 +8,13 @@ use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::check::Loader;
+use crate::figures::{self, err, PALETTE};
 use crate::learn::{
     self, Config, CurveRow, Fusion, Learner, Primitive, QTable, RandomPilot, StateMap, Table,
 };
-use crate::plot::{err, PALETTE};
 use crate::sim::gen::{self, Family, PathField};
 use crate::sim::{
-    self, episode, figure, Episode, Fixed, Outcome, Pilot, Rig, Runner, Sim, Supervised, World,
+    self, episode, Episode, Fixed, Outcome, Pilot, Rig, Runner, Sim, Supervised, World,
 };
 
 /// How much the demo runs.
@@ -422,7 +422,7 @@ pub fn run(
     let fig4 = run_starts(&w4, &goal_rig, &mut Fixed(0), true, &mut steps);
     files.push((
         "fig4_goal.svg".to_string(),
-        figure::draw(&[figure::Panel {
+        figures::world::draw(&[figures::world::Panel {
             title: "Fig. 4: goal reaching alone".into(),
             world: &w4,
             episodes: &fig4,
@@ -447,13 +447,13 @@ pub fn run(
     let without = run_starts(&w5, &rig, &mut Supervised::new(allowed), true, &mut steps);
     files.push((
         "fig5_wall.svg".to_string(),
-        figure::draw(&[
-            figure::Panel {
+        figures::world::draw(&[
+            figures::world::Panel {
                 title: "Fig. 5: with wall following".into(),
                 world: &w5,
                 episodes: &with,
             },
-            figure::Panel {
+            figures::world::Panel {
                 title: "Fig. 5: without wall following".into(),
                 world: &w5,
                 episodes: &without,
@@ -476,7 +476,7 @@ pub fn run(
     );
     files.push((
         "fig6_utrap.svg".to_string(),
-        figure::draw(&[figure::Panel {
+        figures::world::draw(&[figures::world::Panel {
             title: "Fig. 6: out of a U-trap (fixed supervisor)".into(),
             world: &w6,
             episodes: &fig6,
@@ -524,7 +524,7 @@ pub fn run(
     };
     files.push((
         "fig10_crowded.svg".to_string(),
-        figure::draw(&[figure::Panel {
+        figures::world::draw(&[figures::world::Panel {
             title: "Fig. 10: the crowded world after learning".into(),
             world: &w10,
             episodes: &fig10,
@@ -678,7 +678,7 @@ pub fn run(
         if let Some((_, w, e)) = worst {
             files.push((
                 format!("worst_{}.svg", family.label()),
-                figure::draw(&[figure::Panel {
+                figures::world::draw(&[figures::world::Panel {
                     title: format!(
                         "{}: the learned navigator's worst held-out run ({})",
                         w.name,

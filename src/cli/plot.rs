@@ -26,14 +26,17 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                 eprintln!("error: --var needs -o OUT.svg");
                 return 2;
             };
-            (crate::plot::memberships(plan, var), path)
+            (crate::figures::rules::memberships(plan, var), path)
         }
         (None, Some(path)) => {
             let (Some(x), Some(y)) = (a.x, a.y) else {
                 eprintln!("error: --surface needs --x INPUT and --y INPUT");
                 return 2;
             };
-            (crate::plot::surface(plan, x, y, a.output, 60), path)
+            (
+                crate::figures::rules::surface(plan, x, y, a.output, 60),
+                path,
+            )
         }
         _ => {
             eprintln!("error: give --var NAME -o OUT.svg, or --surface OUT.svg --x IN1 --y IN2");

@@ -2,7 +2,8 @@
 //! [--seed S] [--out DIR]`
 
 use super::{compile_or_report, out, read_input, write_atomic};
-use crate::sim::{self, episode, figure, Fixed, Pilot, Runner, Sim, Supervised, World};
+use crate::figures::world as figure;
+use crate::sim::{self, episode, Fixed, Pilot, Runner, Sim, Supervised, World};
 
 pub(super) struct Args<'a> {
     pub world: &'a str,

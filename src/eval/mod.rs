@@ -11,12 +11,11 @@
 pub(crate) mod defuzz;
 pub mod terms;
 
+use crate::fuzzy::{self, Tol};
 use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm};
 use crate::plan::{FormulaOp, Op, Plan, PlanRule, RuleIndex, Target};
-use terms::Tol;
 
-/// fuzzylite's tolerance for comparisons, used under the `fuzzylite6` profile.
-pub const FUZZYLITE_TOLERANCE: f64 = 1e-6;
+pub use crate::fuzzy::FUZZYLITE_TOLERANCE;
 
 const NO_ENTRY: u32 = u32::MAX;
 
@@ -501,7 +500,7 @@ impl<'p> Evaluator<'p> {
             else {
                 continue;
             };
-            trie_walk(index, &self.slots, terms::fmin, &mut stack, |rules, run| {
+            trie_walk(index, &self.slots, fuzzy::fmin, &mut stack, |rules, run| {
                 for &r in rules {
                     degrees[r as usize] = self.plan.rules[r as usize].weight * run;
                 }
@@ -558,7 +557,7 @@ impl<'p> Evaluator<'p> {
                 let first = self.plan.outputs[o].var.terms.start;
                 match self.plan.outputs[o].aggregation {
                     Some(n) if self.live[o] & 1 << (term - first) != 0 => {
-                        terms::snorm(n, 0.0, self.term_degree[term as usize], self.tol)
+                        fuzzy::snorm(n, 0.0, self.term_degree[term as usize], self.tol)
                     }
                     _ => 0.0,
                 }
@@ -569,7 +568,7 @@ impl<'p> Evaluator<'p> {
                 for a in &self.activated[output as usize] {
                     if a.term == term {
                         r = match agg {
-                            Some(n) => terms::snorm(n, r, a.degree, self.tol),
+                            Some(n) => fuzzy::snorm(n, r, a.degree, self.tol),
                             None => r + a.degree,
                         };
                     }
@@ -577,12 +576,12 @@ impl<'p> Evaluator<'p> {
                 r
             }
             Op::Const { value, .. } => value,
-            Op::Hedge { hedge, arg, .. } => terms::hedge(hedge, s[arg as usize], self.tol),
+            Op::Hedge { hedge, arg, .. } => fuzzy::hedge(hedge, s[arg as usize], self.tol),
             Op::Complement { arg, .. } => 1.0 - s[arg as usize],
             Op::And { norm, a, b, .. } => {
-                terms::tnorm(norm, s[a as usize], s[b as usize], self.tol)
+                fuzzy::tnorm(norm, s[a as usize], s[b as usize], self.tol)
             }
-            Op::Or { norm, a, b, .. } => terms::snorm(norm, s[a as usize], s[b as usize], self.tol),
+            Op::Or { norm, a, b, .. } => fuzzy::snorm(norm, s[a as usize], s[b as usize], self.tol),
         }
     }
 
@@ -608,7 +607,7 @@ impl<'p> Evaluator<'p> {
                 Some(f) => self.formula(f, x),
                 None => f64::NAN,
             },
-            shape => terms::membership(shape, p, term.height, x, self.tol),
+            shape => fuzzy::membership(shape, p, term.height, x, self.tol),
         }
     }
 
@@ -671,7 +670,7 @@ impl<'p> Evaluator<'p> {
                     // following conclusions of the rule receive; `exact` does not.
                     let mut d = if self.exact { degree } else { running };
                     for h in hedges.iter().rev() {
-                        d = terms::hedge(*h, d, self.tol);
+                        d = fuzzy::hedge(*h, d, self.tol);
                     }
                     running = d;
                     if self.merge[o as usize] {
@@ -687,7 +686,7 @@ impl<'p> Evaluator<'p> {
                 }
                 Target::Behaviour(b) => {
                     let s = &mut self.strengths[b as usize];
-                    *s = terms::fmax(*s, degree);
+                    *s = fuzzy::fmax(*s, degree);
                 }
             }
         }
@@ -734,7 +733,7 @@ impl<'p> Evaluator<'p> {
         let entries = &mut self.activated[o];
         if let Some(e) = entries.get_mut(at as usize) {
             if e.implication == implication {
-                e.degree = terms::fmax(e.degree, d);
+                e.degree = fuzzy::fmax(e.degree, d);
                 return;
             }
         }
@@ -743,7 +742,7 @@ impl<'p> Evaluator<'p> {
             .find(|e| e.term == term && e.implication == implication)
         {
             // Another block's implication took the index: search.
-            e.degree = terms::fmax(e.degree, d);
+            e.degree = fuzzy::fmax(e.degree, d);
             return;
         }
         if at == NO_ENTRY {
@@ -804,12 +803,12 @@ impl<'p> Evaluator<'p> {
         reached.clear();
         let visit = |rules: &[u32], run: f64| reached.extend(rules.iter().map(|&r| (r, run)));
         match norm {
-            TNorm::Minimum => trie_walk(index, slots, terms::fmin, stack, visit),
+            TNorm::Minimum => trie_walk(index, slots, fuzzy::fmin, stack, visit),
             TNorm::AlgebraicProduct => trie_walk(index, slots, |x, y| x * y, stack, visit),
             n => trie_walk(
                 index,
                 slots,
-                |x, y| terms::tnorm(n, x, y, tol),
+                |x, y| fuzzy::tnorm(n, x, y, tol),
                 stack,
                 visit,
             ),
@@ -852,7 +851,7 @@ impl<'p> Evaluator<'p> {
             ..
         } = self;
         let index = plan.blocks[b].index.as_ref().expect("a kernel block");
-        trie_walk(index, slots, terms::fmin, kernel_walk, |rules, run| {
+        trie_walk(index, slots, fuzzy::fmin, kernel_walk, |rules, run| {
             for &r in rules {
                 let rule = &plan.rules[r as usize];
                 fire_lean(fire, term_degree, live, *tol, rule, rule.weight * run);
@@ -989,7 +988,7 @@ impl<'p> Evaluator<'p> {
                         }
                         _ => {
                             let p = self.plan.term_params(a.term);
-                            terms::tsukamoto(term.shape, p, term.height, w, lo, hi, self.tol)
+                            fuzzy::tsukamoto(term.shape, p, term.height, w, lo, hi, self.tol)
                         }
                     };
                     sum += w * z;
@@ -1046,7 +1045,7 @@ fn fire_lean(
 #[inline(always)]
 fn raise(term_degree: &mut [f64], live: &mut [u64], f: &Fire, d: f64) {
     let t = &mut term_degree[f.term as usize];
-    *t = terms::fmax(*t, d);
+    *t = fuzzy::fmax(*t, d);
     live[f.output as usize] |= f.bit;
 }
 

@@ -12,7 +12,8 @@ use std::ops::Range;
 
 use serde::Serialize;
 
-use crate::eval::terms::Tol;
+pub use crate::fuzzy::LaneShape;
+use crate::fuzzy::{self, Tol};
 use crate::model::*;
 use crate::source::SourceMap;
 use crate::units::Unit;
@@ -64,7 +65,7 @@ pub struct Plan {
     pub term_triples: Vec<u64>,
     /// Per term of an exact centroid's output, `[top, ∫, ∫ x]`: its moments at any
     /// degree at or above `top`, which clips nothing
-    /// ([`crate::eval::defuzz::unclipped_moments`]); see [`TermPairs`].
+    /// ([`fuzzy::unclipped_moments`]); see [`TermPairs`].
     pub term_unclipped: Vec<[f64; 3]>,
     /// Memberships of inputs: computed once per evaluation, before any rule.
     pub prelude: Vec<Op>,
@@ -142,7 +143,7 @@ pub struct TermPair {
     pub mask: u64,
     pub polyline: Range<u32>,
     /// Its moments where a degree clips nothing
-    /// ([`crate::eval::defuzz::unclipped_moments`]).
+    /// ([`fuzzy::unclipped_moments`]).
     pub unclipped: [f64; 3],
 }
 
@@ -243,42 +244,6 @@ pub struct Lanes {
     pub params: [[f64; 4]; 4],
     pub height: [f64; 4],
     pub sign: [f64; 4],
-}
-
-impl Lanes {
-    /// A term's lane: its shape, parameters and sign, for a triangle, trapezoid or ramp
-    /// with finite parameters and height (a ramp's ends apart under `tol`).
-    pub fn lane(
-        shape: ShapeKind,
-        p: &[f64],
-        height: f64,
-        tol: Tol,
-    ) -> Option<(LaneShape, [f64; 4], f64)> {
-        if !(height.is_finite() && p.iter().all(|v| v.is_finite())) {
-            return None;
-        }
-        match (shape, p.len()) {
-            (ShapeKind::Triangle, 3) => Some((LaneShape::Triangle, [p[0], p[1], p[2], 0.0], 1.0)),
-            (ShapeKind::Trapezoid, 4) => {
-                Some((LaneShape::Trapezoid, [p[0], p[1], p[2], p[3]], 1.0))
-            }
-            (ShapeKind::Ramp, 2) if tol.lt(p[0], p[1]) => {
-                Some((LaneShape::Ramp, [p[0], p[1], 0.0, 0.0], 1.0))
-            }
-            (ShapeKind::Ramp, 2) if tol.gt(p[0], p[1]) => {
-                Some((LaneShape::Ramp, [-p[0], -p[1], 0.0, 0.0], -1.0))
-            }
-            _ => None,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum LaneShape {
-    Triangle,
-    Trapezoid,
-    /// Rising: 0 up to the start, 1 from the end.
-    Ramp,
 }
 
 /// The most sample values a plan tabulates for one output.
@@ -768,7 +733,7 @@ impl Plan {
                             let p = self
                                 .params
                                 .get(t.params.start as usize..t.params.end as usize)?;
-                            Some((i, Lanes::lane(t.shape, p, t.height, tol), t.height))
+                            Some((i, LaneShape::of(t.shape, p, t.height, tol), t.height))
                         }
                         _ => None,
                     });
@@ -1033,7 +998,7 @@ impl Lowering<'_> {
         for (input, term) in used {
             let t = &self.plan.terms[term as usize];
             let p = &self.plan.params[t.params.start as usize..t.params.end as usize];
-            match Lanes::lane(t.shape, p, t.height, tol) {
+            match LaneShape::of(t.shape, p, t.height, tol) {
                 Some((shape, params, sign)) => {
                     groups[shape as usize].push((input, term, params, t.height, sign))
                 }
@@ -1128,7 +1093,7 @@ impl Lowering<'_> {
             for i in 0..n {
                 // The sample point exactly as the defuzzifiers compute it.
                 let x = lo + (i as f64 + 0.5) * dx;
-                let v = crate::eval::terms::membership(term.shape, p, term.height, x, tol);
+                let v = fuzzy::membership(term.shape, p, term.height, x, tol);
                 self.plan.sample_values.push(v);
             }
             // 0 is the identity of every s-norm and absorbs in every t-norm: samples
@@ -1250,7 +1215,7 @@ impl Lowering<'_> {
             lines.push(v);
         }
         let (lo, hi) = (out.var.lo, out.var.hi);
-        let unclipped = |v: &[[f64; 2]]| crate::eval::defuzz::unclipped_moments(v, lo, hi);
+        let unclipped = |v: &[[f64; 2]]| fuzzy::unclipped_moments(v, lo, hi);
         let first_term = plan.term_unclipped.len() as u32;
         plan.term_unclipped
             .extend(lines.iter().map(|v| unclipped(v)));

@@ -6,7 +6,6 @@
 
 pub mod bind;
 pub mod episode;
-pub mod figure;
 pub mod gen;
 pub mod geom;
 pub mod memory;

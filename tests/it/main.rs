@@ -7,6 +7,7 @@ mod conformance;
 mod docs;
 mod fixtures;
 mod interop;
+mod layers;
 mod mutate;
 mod plans;
 mod rules;

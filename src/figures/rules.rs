@@ -5,38 +5,22 @@
 
 use plotters::prelude::*;
 
-use crate::eval::terms::{self, Tol};
 use crate::eval::Evaluator;
+use crate::fuzzy::{self, Tol};
 use crate::model::ShapeKind;
 use crate::plan::{Plan, PlanVar};
+
+use super::{err, PALETTE};
 
 const WIDTH: u32 = 720;
 const HEIGHT: u32 = 420;
 const SAMPLES: usize = 600;
-
-/// Colours for terms (and the figures' behaviours and starts), in order; they repeat
-/// after the last.
-pub(crate) const PALETTE: &[RGBColor] = &[
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-];
 
 fn axis_label(v: &PlanVar) -> String {
     match v.unit {
         Some(u) => format!("{} ({})", v.name, u.symbol()),
         None => v.name.clone(),
     }
-}
-
-/// A drawing error, as every figure reports it.
-pub(crate) fn err<E: std::fmt::Display>(e: E) -> String {
-    format!("cannot draw the figure: {e}")
 }
 
 /// The widest universe an axis draws: beyond, the width of the axis or of its ticks
@@ -109,7 +93,7 @@ pub fn memberships(plan: &Plan, name: &str) -> Result<String, String> {
                     let x = lo + (hi - lo) * i as f64 / SAMPLES as f64;
                     (
                         x,
-                        terms::membership(term.shape, p, term.height, x, tol).clamp(0.0, 1.0),
+                        fuzzy::membership(term.shape, p, term.height, x, tol).clamp(0.0, 1.0),
                     )
                 })
                 .collect();

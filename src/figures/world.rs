@@ -5,9 +5,9 @@
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::episode::Episode;
-use super::world::{Shape, World};
-use crate::plot::{err, PALETTE};
+use super::{err, PALETTE};
+use crate::sim::world::{Shape, World};
+use crate::sim::Episode;
 
 /// One panel: a world and the episodes run in it.
 pub struct Panel<'a> {
@@ -227,7 +227,7 @@ fn draw_path(chart: &mut Chart<'_, '_>, w: &World, e: &Episode) -> Result<(), St
     }
     let end = (e.final_state.position.x, e.final_state.position.y);
     let marker = match e.outcome {
-        super::episode::Outcome::Collided => Cross::new(end, 5, RED.stroke_width(2)),
+        crate::sim::Outcome::Collided => Cross::new(end, 5, RED.stroke_width(2)),
         _ => Cross::new(end, 3, BLACK.stroke_width(1)),
     };
     chart.draw_series(std::iter::once(marker)).map_err(err)?;

@@ -1,0 +1,13 @@
+//! The vocabulary and the maths every layer shares: tolerant comparisons, norms and
+//! hedges, membership functions and their inverses, polylines and their moments. Below
+//! `plan`, `eval`, `plot` and every back end; it imports nothing of theirs.
+
+mod norms;
+mod polyline;
+mod shapes;
+mod tol;
+
+pub use norms::{hedge, snorm, tnorm};
+pub use polyline::{clipped_moments, moments_at, piece_moments, unclipped_moments};
+pub use shapes::{is_piecewise_linear, membership, tsukamoto, LaneShape};
+pub use tol::{fmax, fmin, Tol, FUZZYLITE_TOLERANCE};
