@@ -4,8 +4,9 @@
 //! - `reference_tables`: our own engines with tables fuzzylite computed
 //!   (`scripts/references.sh` regenerates them); runs in every `cargo test`.
 //! - The live suites run fuzzylite itself: every example engine of Debian's package, and
-//!   random engines. They run when `FZC_FUZZYLITE=1`, and then fail, not skip, if the
-//!   `fuzzylite` binary is missing. `.ci/run` installs the package and sets it.
+//!   random engines. They are ignored tests (`needs fuzzylite`): `cargo test` lists them
+//!   as ignored, `cargo test -- --ignored` runs them, and then they fail, not skip, if
+//!   the `fuzzylite` binary is missing. `.ci/run` installs the package and runs them.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -15,12 +16,7 @@ use fzc::eval::Evaluator;
 
 use crate::support::{root, scratch_dir};
 
-const LIVE: &str = "FZC_FUZZYLITE";
 const EXAMPLES: &str = "/usr/share/doc/fuzzylite/examples";
-
-fn live() -> bool {
-    std::env::var_os(LIVE).is_some_and(|v| !v.is_empty() && v != "0")
-}
 
 fn close(a: f64, b: f64) -> bool {
     within(a, b, 1e-9)
@@ -115,7 +111,7 @@ fn fuzzylite(fll: &Path, data: &Path, rows: usize) -> Vec<Vec<f64>> {
         .args(["-decimals", "17", "-dheader", "false"])
         .output()
         .unwrap_or_else(|e| {
-            panic!("{LIVE} is set but fuzzylite cannot run ({e}): apt-get install fuzzylite")
+            panic!("fuzzylite cannot run ({e}): apt-get install fuzzylite")
         });
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -195,14 +191,12 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 #[test]
+#[ignore = "needs fuzzylite"]
 fn live_every_fuzzylite_example() {
-    if !live() {
-        return;
-    }
     let files = example_files();
     assert!(
         files.len() >= 20,
-        "{LIVE} is set but {EXAMPLES} has {} engines: apt-get install fuzzylite",
+        "{EXAMPLES} has {} engines: apt-get install fuzzylite",
         files.len()
     );
     for (k, fll) in files.iter().enumerate() {
@@ -220,10 +214,8 @@ fn live_every_fuzzylite_example() {
 }
 
 #[test]
+#[ignore = "needs fuzzylite"]
 fn live_random_engines() {
-    if !live() {
-        return;
-    }
     for seed in 0..300u64 {
         let (fll, data) = fzc::synth::random_fll(seed);
         let rows = parse_rows(&data);
@@ -312,10 +304,8 @@ fn exact_defuzzifiers_agree_with_dense_sampling() {
 /// Exact mode against fuzzylite sampling at resolution 10^6, within 1e-6 of the output
 /// range, on the shipped goal-reaching behaviour and random engines.
 #[test]
+#[ignore = "needs fuzzylite"]
 fn live_exact_against_fuzzylite_at_high_resolution() {
-    if !live() {
-        return;
-    }
     let goal = crate::support::check("rules/goal.fz");
     let goal_model = goal.model.as_ref().unwrap();
     let mut cases: Vec<(String, String)> = vec![(
@@ -466,10 +456,8 @@ fn the_rule_index_changes_nothing() {
 
 /// The generated complete tables (up to 625 rules) against fuzzylite.
 #[test]
+#[ignore = "needs fuzzylite"]
 fn live_large_tables() {
-    if !live() {
-        return;
-    }
     for k in 2..=4usize {
         let text = fzc::synth::table_engine(k, 5);
         let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
