@@ -6,7 +6,6 @@
 
 pub mod check;
 pub mod cli;
-pub mod codes;
 mod compile;
 pub mod demo;
 pub mod diag;

@@ -366,7 +366,7 @@ fn use_color(choice: Color) -> bool {
 }
 
 fn explain(code: &str) -> u8 {
-    match crate::codes::Code::parse(code) {
+    match crate::diag::Code::parse(code) {
         Some(c) => {
             out(&format!(
                 "{} ({}): {}\n\n{}\n",

@@ -108,7 +108,7 @@ fn colour_follows_the_flag_and_no_color() {
 
 #[test]
 fn explain_prints_every_code() {
-    for c in fzc::codes::Code::ALL {
+    for c in fzc::diag::Code::ALL {
         let o = fzc(&["explain", c.as_str()]);
         assert_eq!(code(&o), 0);
         let out = String::from_utf8(o.stdout).unwrap();

@@ -1,7 +1,7 @@
-//! The language reference lists every diagnostic code, generated from `src/codes.rs`, so
+//! The language reference lists every diagnostic code, generated from `src/diag/codes.rs`, so
 //! the two cannot drift. `FZC_UPDATE_DOCS=1 cargo test` rewrites the section.
 
-use fzc::codes::Code;
+use fzc::diag::Code;
 
 use crate::support::root;
 

@@ -2,7 +2,7 @@
 //! at least the one its name starts with; the rendered output of each `err` file is
 //! snapshotted together with its source.
 
-use fzc::codes::Code;
+use fzc::diag::Code;
 
 use crate::support::{check, fz_files, relative, rendered};
 

@@ -163,7 +163,7 @@ fn deep_nesting_is_a_diagnostic_not_a_stack_overflow() {
         );
         let c = check_text("deep.fz", &text, &mut MemoryLoader::new());
         assert_eq!(c.diagnostics.len(), 1, "depth {depth}");
-        assert_eq!(c.diagnostics[0].code, fzc::codes::Code::TooDeep);
+        assert_eq!(c.diagnostics[0].code, fzc::diag::Code::TooDeep);
     }
     // Within the limit, it parses.
     let ok = format!(

@@ -42,7 +42,7 @@ pub enum Code {
     UnusedBehaviour,
 }
 
-use crate::diag::Severity;
+use super::Severity;
 
 impl Code {
     /// Every code, in order.

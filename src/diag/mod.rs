@@ -6,7 +6,9 @@
 use codespan_reporting::diagnostic as cs;
 use codespan_reporting::term;
 
-pub use crate::codes::Code;
+pub mod codes;
+
+pub use codes::Code;
 use crate::source::{SourceMap, Span};
 
 /// How bad a problem is.
