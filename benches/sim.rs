@@ -18,7 +18,8 @@ fn all_steps(s: &mut Sim<'_>, runner: &mut Runner<'_>, pilot: &mut dyn Pilot) ->
 }
 
 fn steps(c: &mut Criterion) {
-    let world = sim::world::parse(fzc::embedded::world("fig10_crowded.toml").unwrap()).unwrap();
+    let world =
+        sim::world::file::parse(fzc::embedded::world("fig10_crowded.toml").unwrap()).unwrap();
     let compiled = fzc::compile("rules/supervisor.fz", &mut fzc::embedded::rules_loader())
         .expect("supervisor.fz compiles");
     let rig = sim::supervisor_rig("rules/supervisor.fz", compiled, &world.robot).unwrap();

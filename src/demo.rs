@@ -84,7 +84,7 @@ const HELD_OUT_SEED: u64 = 10_000;
 
 fn world(name: &str) -> Result<World, String> {
     let text = crate::embedded::world(name).ok_or_else(|| format!("no shipped world {name}"))?;
-    sim::world::parse(text).map_err(|e| e.render(name, text))
+    sim::world::file::parse(text).map_err(|e| e.render(name, text))
 }
 
 fn compile(path: &str, loader: &mut dyn Loader) -> Result<crate::Compiled, DemoError> {
@@ -571,7 +571,7 @@ pub fn run(
         .map_err(|(_, m)| format!("examples/experiments/navigate.toml: {m}"))?;
     let mut curriculum = Vec::new();
     for (name, text) in crate::embedded::CURRICULUM {
-        curriculum.extend(sim::world::parse_all(text).map_err(|e| e.render(name, text))?);
+        curriculum.extend(sim::world::file::parse_all(text).map_err(|e| e.render(name, text))?);
     }
     let navigator = train_seeds(
         &curriculum,

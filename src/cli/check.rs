@@ -79,7 +79,7 @@ fn check_world(path: &str, loader: &mut FsLoader, json: bool) -> WorldCheck {
             return WorldCheck::Unreadable;
         }
     };
-    let (text, world) = crate::sim::world::parse_bytes(bytes);
+    let (text, world) = crate::sim::world::file::parse_bytes(bytes);
     let Err(e) = world else {
         return WorldCheck::Clean;
     };

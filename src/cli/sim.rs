@@ -21,7 +21,7 @@ pub(super) struct Args<'a> {
 /// Reads and checks a world file (one world, or a generated world's `count`); prints
 /// its error and gives the exit code otherwise.
 pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, u8> {
-    let (text, worlds) = sim::world::parse_bytes(read_input(path)?);
+    let (text, worlds) = sim::world::file::parse_bytes(read_input(path)?);
     worlds.map_err(|e| {
         eprintln!("{}", e.render(path, &text));
         1

@@ -8,8 +8,8 @@ use codespan_reporting::term;
 
 pub mod codes;
 
-pub use codes::Code;
 use crate::source::{SourceMap, Span};
+pub use codes::Code;
 
 /// How bad a problem is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]

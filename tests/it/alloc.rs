@@ -126,7 +126,7 @@ fn a_simulation_step_allocates_nothing() {
     use fzc::sim::{self, Pilot, Runner, Sim, Supervised};
 
     let text = fzc::embedded::world("fig10_crowded.toml").unwrap();
-    let mut world = sim::world::parse(text).unwrap();
+    let mut world = sim::world::file::parse(text).unwrap();
     // Noise and dropout draw every step too.
     world.robot.noise = 0.01;
     world.robot.dropout = 0.01;

@@ -110,9 +110,7 @@ fn fuzzylite(fll: &Path, data: &Path, rows: usize) -> Vec<Vec<f64>> {
         .arg(data)
         .args(["-decimals", "17", "-dheader", "false"])
         .output()
-        .unwrap_or_else(|e| {
-            panic!("fuzzylite cannot run ({e}): apt-get install fuzzylite")
-        });
+        .unwrap_or_else(|e| panic!("fuzzylite cannot run ({e}): apt-get install fuzzylite"));
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     // fuzzylite exits 0 even on errors, and prints them among the data.

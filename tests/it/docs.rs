@@ -114,11 +114,11 @@ fn the_world_schema_examples_are_valid_worlds() {
     let worlds = blocks("docs/worlds.md", "toml");
     assert_eq!(worlds.len(), 2);
     for w in &worlds {
-        if let Err(e) = fzc::sim::world::parse(w) {
+        if let Err(e) = fzc::sim::world::file::parse(w) {
             panic!("{}\n{w}", e.render("docs/worlds.md", w));
         }
     }
-    let full = fzc::sim::world::parse(&worlds[0]).unwrap();
+    let full = fzc::sim::world::file::parse(&worlds[0]).unwrap();
     assert_eq!(full.robot.max_accel, Some(1.0));
     assert_eq!(full.robot.rays.len(), 15);
     assert_eq!(full.obstacles.len(), 4);

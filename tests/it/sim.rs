@@ -7,7 +7,7 @@ use crate::support::{code, fzc, root, scratch_dir, DiskLoader};
 
 fn world(name: &str) -> sim::World {
     let text = std::fs::read_to_string(root().join("examples/worlds").join(name)).unwrap();
-    sim::world::parse(&text).unwrap_or_else(|e| panic!("{}", e.render(name, &text)))
+    sim::world::file::parse(&text).unwrap_or_else(|e| panic!("{}", e.render(name, &text)))
 }
 
 fn compiled(path: &str) -> fzc::Compiled {
@@ -190,13 +190,13 @@ fn malformed_worlds_are_errors_at_their_line() {
     let text = std::fs::read_to_string(root().join("examples/worlds/fig6_utrap.toml")).unwrap();
     // Cut inside an obstacle table.
     let cut = &text[..text.find("size = [2.0").unwrap() + 8];
-    let e = sim::world::parse(cut).unwrap_err();
+    let e = sim::world::file::parse(cut).unwrap_err();
     let line = e.render("fig6_utrap.toml", cut);
     assert!(line.starts_with("fig6_utrap.toml:"), "{line}");
     assert!(line.contains(": error: "), "{line}");
     // A start inside an obstacle names the start and its line.
     let inside = text.replace("position = [1.5, 5.0]", "position = [6.0, 5.0]");
-    let e = sim::world::parse(&inside).unwrap_err();
+    let e = sim::world::file::parse(&inside).unwrap_err();
     let at = inside.find("[[start]]").unwrap();
     assert_eq!(e.offset, at, "{}", e.message);
     assert!(e.message.contains("start 0"), "{}", e.message);
@@ -210,7 +210,7 @@ fn malformed_worlds_are_errors_at_their_line() {
         ),
         (format!("{text}\n[robot]\ndropout = 2\n"), "dropout"),
     ] {
-        let e = sim::world::parse(&bad).unwrap_err();
+        let e = sim::world::file::parse(&bad).unwrap_err();
         assert!(e.message.contains(says), "{says}: {}", e.message);
     }
     let o = fzc(&[
@@ -223,12 +223,13 @@ fn malformed_worlds_are_errors_at_their_line() {
 
 #[test]
 fn a_generated_world_is_read_from_its_generate_table() {
-    let w =
-        sim::world::parse("version = 1\n[generate]\nfamily = \"u_trap\"\nseed = 4\nstarts = 3\n")
-            .unwrap();
+    let w = sim::world::file::parse(
+        "version = 1\n[generate]\nfamily = \"u_trap\"\nseed = 4\nstarts = 3\n",
+    )
+    .unwrap();
     assert_eq!(w.starts.len(), 3);
     assert_eq!(w.obstacles.len(), 3);
-    let e = sim::world::parse("version = 1\n[generate]\nfamily = \"cave\"\n").unwrap_err();
+    let e = sim::world::file::parse("version = 1\n[generate]\nfamily = \"cave\"\n").unwrap_err();
     assert!(e.message.contains("random_field"), "{}", e.message);
 }
 
@@ -452,7 +453,11 @@ fn the_demo_writes_every_figure_and_the_summary() {
 
 #[test]
 fn odd_worlds_are_errors_not_panics() {
-    let parse = |t: &str| sim::world::parse(t).map(|_| ()).map_err(|e| e.message);
+    let parse = |t: &str| {
+        sim::world::file::parse(t)
+            .map(|_| ())
+            .map_err(|e| e.message)
+    };
     let base = "version = 1\n[arena]\nwidth = 6\nheight = 6\n[goal]\nposition = [5, 5]\n[[start]]\nposition = [1, 1]\n";
     // Dotted keys and a sub-table without its parent's header are TOML too.
     let dotted_robot = base.replace("version = 1\n", "version = 1\nrobot.radius = 0.25\n");
@@ -496,7 +501,7 @@ fn odd_worlds_are_errors_not_panics() {
     }
     // A problem in a table points at its line.
     let text = format!("{base}\n[robot]\nmax_speed = 5.0\n");
-    let e = sim::world::parse(&text).unwrap_err();
+    let e = sim::world::file::parse(&text).unwrap_err();
     assert!(e.render("w.toml", &text).starts_with("w.toml:10:1: error:"));
 }
 
@@ -723,7 +728,7 @@ fn damaged_worlds_never_panic() {
             }
         }
         for case in &cases {
-            if let Err(e) = sim::world::parse(case) {
+            if let Err(e) = sim::world::file::parse(case) {
                 assert!(e.offset <= case.len(), "{name}: {e:?}");
                 let _ = e.render(name, case);
             }
@@ -751,7 +756,7 @@ fn the_supervisor_navigates_generated_worlds_of_every_family() {
             "version = 1\nmax_steps = 2000\n[robot]\nnoise = 0.01\ndropout = 0.02\n[generate]\nfamily = \"{family}\"\nseed = 9100\ncount = 3\n{}",
             obstacles.map(|n| format!("obstacles = {n}\n")).unwrap_or_default()
         );
-        let worlds = sim::world::parse_all(&text).unwrap();
+        let worlds = sim::world::file::parse_all(&text).unwrap();
         assert_eq!(worlds.len(), 3);
         let rig = supervisor(&worlds[0]);
         for w in &worlds {
@@ -771,7 +776,7 @@ fn the_supervisor_navigates_generated_worlds_of_every_family() {
 #[test]
 fn no_progress_ends_stalled() {
     let text = "version = 1\nmax_steps = 1000000000\n[arena]\nwidth = 8.0\nheight = 6.0\n[goal]\nposition = [6.0, 3.0]\n[[start]]\nposition = [1.0, 3.0]\n";
-    let w = sim::world::parse(text).unwrap();
+    let w = sim::world::file::parse(text).unwrap();
     let mut loader = fzc::check::MemoryLoader::new();
     let spin = "behaviour spin\ninput distance: 0 .. 20 m { far = ramp(0, 1) }\noutput steering: -45 .. 45 deg { L = triangle(15, 45, 45) }\noutput velocity: -0.1 .. 0.5 m/s { Z = triangle(-0.1, 0, 0.1) }\nrules { if distance is far then steering is L and velocity is Z }\n";
     loader
@@ -806,7 +811,7 @@ fn a_walled_in_goal_ends_stalled() {
             a.0, a.1, b.0, b.1
         );
     }
-    let w = sim::world::parse(&text).unwrap();
+    let w = sim::world::file::parse(&text).unwrap();
     let rig = supervisor(&w);
     let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
     let e = &run_all(&w, &rig, &mut pilot, 0)[0];
@@ -976,7 +981,7 @@ fn the_bytes_do_not_depend_on_the_threads() {
 #[test]
 fn a_huge_arena_keeps_the_memory_bounded() {
     let text = "version = 1\n[arena]\nwidth = 10000.0\nheight = 10000.0\n[goal]\nposition = [5000.0, 5000.0]\n[[start]]\nposition = [4990.0, 5000.0]\n";
-    let w = sim::world::parse(text).unwrap();
+    let w = sim::world::file::parse(text).unwrap();
     let rig = supervisor(&w);
     let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
     let e = &run_all(&w, &rig, &mut pilot, 0)[0];
