@@ -10,6 +10,7 @@ mod check;
 mod convert;
 mod demo;
 mod eval;
+mod load;
 mod plan;
 mod plot;
 mod sim;

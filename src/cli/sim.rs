@@ -1,7 +1,7 @@
 //! `fzc sim WORLD (--behaviour FILE | --supervisor FILE | --q Q.json) [--without B]… [--start N]
 //! [--seed S] [--out DIR]`
 
-use super::{compile_or_report, out, read_input, write_atomic};
+use super::{compile_or_report, out, write_atomic};
 use crate::figures::world as figure;
 use crate::sim::{self, episode, Fixed, Pilot, Runner, Sim, Supervised, World};
 
@@ -18,16 +18,6 @@ pub(super) struct Args<'a> {
     pub color: bool,
 }
 
-/// Reads and checks a world file (one world, or a generated world's `count`); prints
-/// its error and gives the exit code otherwise.
-pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, u8> {
-    let (text, worlds) = sim::world::file::parse_bytes(read_input(path)?);
-    worlds.map_err(|e| {
-        eprintln!("{}", e.render(path, &text));
-        1
-    })
-}
-
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Mode {
     Behaviour,
@@ -37,7 +27,7 @@ enum Mode {
 }
 
 pub(super) fn run(a: Args<'_>) -> u8 {
-    let worlds = match load_worlds(a.world) {
+    let worlds = match super::load::load_worlds(a.world) {
         Ok(w) => w,
         Err(code) => return code,
     };
@@ -69,16 +59,16 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     let mut table: Option<crate::learn::QTable> = None;
     let rig = match mode {
         Mode::Learned => {
-            let q = match super::train::load_q(file) {
+            let q = match super::load::load_q(file) {
                 Ok(q) => q,
                 Err(code) => return code,
             };
             let (rig, rules) =
-                match super::train::supervisor(&q.parameters.supervisor, world, a.color) {
+                match super::load::supervisor(&q.parameters.supervisor, world, a.color) {
                     Ok(r) => r,
                     Err(code) => return code,
                 };
-            if let Err(code) = super::train::fits(&q, file, &rig, &rules) {
+            if let Err(code) = super::load::fits(&q, file, &rig, &rules) {
                 return code;
             }
             table = Some(q);

@@ -1,0 +1,100 @@
+//! What several commands load: worlds, supervisors (with the built-in copy of the
+//! shipped rules), Q-tables, and whether a table fits a supervisor. Each prints its
+//! error and gives the exit code.
+
+use super::{compile_or_report, read_input, read_text};
+use crate::learn::qtable::{hash, RuleFile};
+use crate::learn::QTable;
+use crate::sim::{self, Rig, World};
+
+/// Reads and checks a world file (one world, or a generated world's `count`); prints
+/// its error and gives the exit code otherwise.
+pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, u8> {
+    let (text, worlds) = sim::world::file::parse_bytes(read_input(path)?);
+    worlds.map_err(|e| {
+        eprintln!("{}", e.render(path, &text));
+        1
+    })
+}
+
+/// Whether `path` (from the current directory) is not on disk but names a shipped rule
+/// file (`…/rules/NAME`), whose built-in copy then serves.
+fn shipped(path: &str) -> bool {
+    let path = crate::check::normalize(path);
+    !std::path::Path::new(&path).exists()
+        && crate::embedded::RULES.iter().any(|(name, _)| {
+            path == format!("rules/{name}") || path.ends_with(&format!("/rules/{name}"))
+        })
+}
+
+/// The supervisor `path` bound to `world`'s robot, and the rule files it read. A path of
+/// the shipped rules falls back to their built-in copy when it is not on disk.
+pub(super) fn supervisor(
+    path: &str,
+    world: &sim::World,
+    color: bool,
+) -> Result<(Rig, Vec<RuleFile>), u8> {
+    let compiled = if !shipped(path) {
+        compile_or_report(path, color)?
+    } else {
+        let name = &path[path.rfind("rules/").unwrap_or(0)..];
+        crate::compile(name, &mut crate::embedded::rules_loader()).map_err(|_| {
+            eprintln!("error: the shipped {path} does not compile");
+            1u8
+        })?
+    };
+    let rules = compiled
+        .checked
+        .sources
+        .files()
+        .map(|(_, f)| RuleFile {
+            path: f.path.clone(),
+            hash: hash(&f.text),
+        })
+        .collect();
+    let rig = sim::supervisor_rig(path, compiled, &world.robot).map_err(|why| {
+        eprintln!("error: {why}");
+        1u8
+    })?;
+    Ok((rig, rules))
+}
+
+/// Reads a Q-table; a damaged one is a located error. The table names its supervisor
+/// from where it lies (version 1: from the current directory); the result names it
+/// from the current directory.
+pub(super) fn load_q(path: &str) -> Result<QTable, u8> {
+    let text = read_text(path)?;
+    let mut q = QTable::parse(&text).map_err(|(line, col, message)| {
+        eprintln!("{path}:{line}:{col}: error: {message}");
+        1u8
+    })?;
+    if q.version >= 2 {
+        q.parameters.supervisor = crate::check::resolve_path(path, &q.parameters.supervisor);
+    }
+    q.version = crate::learn::qtable::QTABLE_VERSION;
+    Ok(q)
+}
+
+/// Checks that `q` decides among `rig`'s behaviours, and warns when it was learned
+/// against other rule texts.
+pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> Result<(), u8> {
+    let names: Vec<&str> = rig.behaviour_names().collect();
+    if q.decisions != names {
+        eprintln!(
+            "error: {q_path}: the table decides among {}, but the supervisor's behaviours are {}",
+            q.decisions.join(", "),
+            names.join(", ")
+        );
+        return Err(1);
+    }
+    // Paths differ from where the command runs; the texts are what matters.
+    if !q
+        .rules
+        .iter()
+        .map(|r| &r.hash)
+        .eq(rules.iter().map(|r| &r.hash))
+    {
+        eprintln!("warning: {q_path} was learned against other rules (their texts differ); using it anyway");
+    }
+    Ok(())
+}
