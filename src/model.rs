@@ -4,8 +4,8 @@
 
 use serde::Serialize;
 
+pub use crate::front::fz::ast::{BinOp, FileKind, Hedge};
 use crate::source::Span;
-pub use crate::syntax::ast::{BinOp, FileKind, Hedge};
 use crate::units::Unit;
 
 /// An input variable's index in [`Model::inputs`].

@@ -1,8 +1,8 @@
 //! Constant arithmetic (parameters, bounds, weights) and `function` formulas.
 
 use super::error::{Error, NameKind};
+use crate::front::fz::ast::{Expr, ExprKind};
 use crate::model::{apply_binop, Formula, Func};
-use crate::syntax::ast::{Expr, ExprKind};
 
 /// Named constants every expression may use.
 pub const CONSTANTS: &[(&str, f64)] = &[

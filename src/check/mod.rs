@@ -16,9 +16,9 @@ use std::collections::{HashMap, HashSet};
 use std::rc::Rc;
 
 use crate::diag::{self, Code, Diagnostic, Severity};
+use crate::front::fz::ast;
 use crate::model::*;
 use crate::source::{FileId, SourceMap, Span};
-use crate::syntax::ast;
 pub use error::Error;
 
 /// The most diagnostics one check reports; the last says how many more there were.
@@ -265,7 +265,7 @@ impl Session<'_> {
             }
         };
         let id = self.sources.add(path, text);
-        let parsed = crate::interop::parse_source(id, path, &self.sources.get(id).text);
+        let parsed = crate::front::parse_source(id, path, &self.sources.get(id).text);
         let file = match parsed {
             Ok(f) => f,
             Err(ds) => {

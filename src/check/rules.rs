@@ -5,9 +5,9 @@ use std::collections::{HashMap, HashSet};
 use super::consts;
 use super::error::{Error, NameKind};
 use super::{Binding, FileChecker};
+use crate::front::fz::ast;
 use crate::model::*;
 use crate::source::Span;
-use crate::syntax::ast;
 
 /// A table row that checked: per input, `None` for `*` or the cell's hedges and term;
 /// then its conclusions.

@@ -11,7 +11,7 @@ impl FileChecker<'_, '_> {
     pub(super) fn report_unused(&mut self) {
         let unused = self.errors == 0
             && !self.use_failed
-            && self.file.kind != crate::syntax::ast::FileKind::Module;
+            && self.file.kind != crate::front::fz::ast::FileKind::Module;
         let mut problems = Vec::new();
         let refs = (0..self.inputs.len())
             .map(|i| VarRef::Input(InputId(i as u32)))

@@ -3,10 +3,10 @@
 use super::consts;
 use super::error::{Error, NameKind};
 use super::{Binding, FileChecker};
+use crate::front::fz::ast;
 use crate::model::*;
 use crate::signals;
 use crate::source::Span;
-use crate::syntax::ast;
 use crate::units::Unit;
 
 impl<'s> FileChecker<'s, '_> {

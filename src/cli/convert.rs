@@ -1,7 +1,7 @@
 //! `fzc import FILE.fll -o OUT.fz` and `fzc export FILE.fz --to fll [-o OUT] [--resolution N]`
 
 use super::{compile_or_report, out};
-use crate::interop::write;
+use crate::back as write;
 
 fn write_out(path: Option<&str>, text: &str) -> u8 {
     match path {

@@ -409,7 +409,7 @@ impl Loader for FsLoader {
 /// Reads at most [`MAX_FILE_SIZE`] bytes, stopping there: a larger input (`/dev/zero`)
 /// is an error after that much, not after all of it.
 fn read_bounded(r: impl Read) -> Result<Vec<u8>, String> {
-    let limit = crate::syntax::MAX_FILE_SIZE;
+    let limit = crate::front::fz::MAX_FILE_SIZE;
     let mut buf = Vec::new();
     r.take(limit as u64 + 1)
         .read_to_end(&mut buf)

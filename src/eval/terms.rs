@@ -4,7 +4,7 @@
 use crate::fuzzy::{LaneShape, Tol};
 use crate::plan::Lanes;
 
-/// Four memberships at once (see [`Lanes`]): on each lane [`membership`]'s comparisons
+/// Four memberships at once (see [`Lanes`]): on each lane [`crate::fuzzy::membership`]'s comparisons
 /// and arithmetic, chosen by selects instead of branches, so the same numbers. `x` is
 /// each lane's signed input; the parameters are finite.
 #[inline(always)]

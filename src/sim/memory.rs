@@ -10,7 +10,7 @@
 //! passage. The plan is made again only when a new hit blocks a cell of the path, or
 //! the robot strays from it.
 //!
-//! What the behaviours read is [`Memory::path_error`]: the bearing of a point a short
+//! What the behaviours read is `path_error`, from [`Memory::lookahead`]: the bearing of a point a short
 //! way along the path, less the heading. Where the remembered hits leave no path to the
 //! goal, there is no plan, and the signal reads 180: the robot turns on the spot.
 //!

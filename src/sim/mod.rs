@@ -2,7 +2,7 @@
 //! groups, worlds from TOML or generators, binding plans to signals, episodes, figures.
 //!
 //! Architecture Invariant: nothing here does IO or reads the clock; files come in as
-//! text through a [`Loader`] or a string, and go out as strings.
+//! text through a [`Loader`](crate::check::Loader) or a string, and go out as strings.
 
 pub mod bind;
 pub mod episode;

@@ -236,7 +236,7 @@ fn live_random_engines() {
 fn exact_variant(seed: u64, resolution: Option<u32>) -> Option<String> {
     let (fll, _) = fzc::synth::random_fll(seed);
     let c = fzc::check::check_text("r.fll", &fll, &mut MemoryLoader::new());
-    let fz = fzc::interop::write::to_fz(c.model.as_ref()?).ok()?;
+    let fz = fzc::back::to_fz(c.model.as_ref()?).ok()?;
     let mut out = String::new();
     let mut integral = false;
     for line in fz.lines() {
@@ -307,14 +307,14 @@ fn live_exact_against_fuzzylite_at_high_resolution() {
     let goal = crate::support::check("rules/goal.fz");
     let goal_model = goal.model.as_ref().unwrap();
     let mut cases: Vec<(String, String)> = vec![(
-        fzc::interop::write::to_fll(goal_model, None).unwrap().0,
-        fzc::interop::write::to_fz(goal_model).unwrap(),
+        fzc::back::to_fll(goal_model, None).unwrap().0,
+        fzc::back::to_fz(goal_model).unwrap(),
     )];
     for seed in 0..12u64 {
         if let Some(fz) = exact_variant(seed, None) {
             let c = fzc::check::check_text("e.fz", &fz, &mut MemoryLoader::new());
             let m = c.model.unwrap();
-            cases.push((fzc::interop::write::to_fll(&m, None).unwrap().0, fz));
+            cases.push((fzc::back::to_fll(&m, None).unwrap().0, fz));
         }
     }
     let (mut compared, mut skipped) = (0usize, 0usize);
@@ -459,7 +459,7 @@ fn live_large_tables() {
     for k in 2..=4usize {
         let text = fzc::synth::table_engine(k, 5);
         let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
-        let (fll, _) = fzc::interop::write::to_fll(c.model.as_ref().unwrap(), Some(100)).unwrap();
+        let (fll, _) = fzc::back::to_fll(c.model.as_ref().unwrap(), Some(100)).unwrap();
         let fll_path = scratch(&format!("table{k}.fll"));
         std::fs::write(&fll_path, &fll).unwrap();
         let plan = fzc::plan::Plan::lower(c.model.as_ref().unwrap(), &c.sources);

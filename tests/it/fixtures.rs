@@ -74,7 +74,7 @@ fn every_code_has_a_fixture() {
 #[test]
 fn too_large() {
     let mut text = String::from("engine big\n");
-    text.push_str(&"// padding\n".repeat(fzc::syntax::MAX_FILE_SIZE / 11 + 1));
+    text.push_str(&"// padding\n".repeat(fzc::front::fz::MAX_FILE_SIZE / 11 + 1));
     let c = fzc::check::check_text("big.fz", &text, &mut fzc::check::MemoryLoader::new());
     assert_eq!(c.diagnostics.len(), 1);
     assert_eq!(c.diagnostics[0].code, Code::TooLarge);

@@ -1,9 +1,9 @@
 //! FLL in and out: importing and exporting keep every number, and `rules/goal.fll` is
 //! the current export of `rules/goal.fz`.
 
+use fzc::back as write;
 use fzc::check::{check_text, MemoryLoader};
 use fzc::eval::Evaluator;
-use fzc::interop::write;
 use fzc::plan::Plan;
 
 use crate::support::{check, root};

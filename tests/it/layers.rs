@@ -8,21 +8,42 @@ const RULES: &[(&str, &[&str])] = &[
     (
         "fuzzy",
         &[
-            "syntax", "check", "plan", "eval", "interop", "figures", "sim", "learn", "demo", "cli",
+            "front", "check", "plan", "eval", "back", "figures", "sim", "learn", "demo", "cli",
+        ],
+    ),
+    (
+        "front",
+        &[
+            "check", "plan", "eval", "back", "figures", "sim", "learn", "demo", "cli",
+        ],
+    ),
+    (
+        "check",
+        &[
+            "plan", "eval", "back", "figures", "sim", "learn", "demo", "cli",
         ],
     ),
     (
         "plan",
-        &["eval", "interop", "figures", "sim", "learn", "demo", "cli"],
+        &[
+            "front", "check", "eval", "back", "figures", "sim", "learn", "demo", "cli",
+        ],
     ),
     (
         "eval",
         &[
-            "syntax", "check", "interop", "figures", "sim", "learn", "demo", "cli",
+            "front", "check", "back", "figures", "sim", "learn", "demo", "cli",
         ],
     ),
-    ("sim", &["learn", "demo", "cli", "figures"]),
-    ("learn", &["demo", "cli", "figures"]),
+    (
+        "back",
+        &[
+            "check", "plan", "eval", "figures", "sim", "learn", "demo", "cli",
+        ],
+    ),
+    ("sim", &["learn", "figures", "demo", "cli"]),
+    ("learn", &["figures", "demo", "cli"]),
+    ("figures", &["demo", "cli"]),
 ];
 
 /// Every `.rs` file under `dir`, or `dir.rs` itself.

@@ -7,10 +7,10 @@
 //! conjunction has `conjunction none`, as fuzzylite reads it.
 
 use crate::diag::{Code, Diagnostic};
+use crate::front::fz::ast::*;
+use crate::front::fz::{self, is_ident};
 use crate::model::{Defuzzifier, SNorm, ShapeKind, TNorm, WeightedKind};
 use crate::source::{FileId, Span};
-use crate::syntax::ast::*;
-use crate::syntax::{self, is_ident};
 
 /// A piece of the FLL text with its byte offset.
 #[derive(Clone, Copy)]
@@ -465,7 +465,7 @@ impl<'a> Reader<'a> {
                 let end = last.at + last.text.len();
                 // fuzzylite writes negation as `~` (same length, so spans hold).
                 let formula = self.src[start..end].replace('~', "-");
-                match syntax::parse_expr(self.file, start, &formula) {
+                match fz::parse_expr(self.file, start, &formula) {
                     Ok(e) => args.push(ShapeArg::Expr(e)),
                     Err(d) => {
                         self.diags.push(d);
@@ -517,7 +517,7 @@ impl<'a> Reader<'a> {
             }
             "rule" => {
                 // `rule:` text is a .fz rule; its spans point into the FLL file.
-                match syntax::parse_rule(self.file, value.at, value.text) {
+                match fz::parse_rule(self.file, value.at, value.text) {
                     Ok(r) => b.rules.push(RuleItem::Rule(r)),
                     Err(d) => self.diags.push(d),
                 }

@@ -1,12 +1,13 @@
-//! Other formats in and out: FLL (fuzzylite's) is read into the same AST as `.fz` text,
-//! so every reader of `.fz` accepts `.fll` too.
+//! The readers: `.fz` text (`fz/`, where the pest grammar lives) and FLL (fuzzylite's,
+//! `fll.rs`), both into the same AST, so every command that reads `.fz` reads `.fll`
+//! too. The writers are in `back`.
 
 pub mod fll;
-pub mod write;
+pub mod fz;
 
 use crate::diag::Diagnostic;
 use crate::source::FileId;
-use crate::syntax::{self, ast};
+use fz::ast;
 
 /// Parses a source file into an AST, choosing the reader by the file's extension:
 /// `.fll` is FLL, `.fz` is `.fz`; text without either (standard input) is FLL when its
@@ -17,7 +18,7 @@ pub fn parse_source(file: FileId, path: &str, text: &str) -> Result<ast::File, V
     if fll {
         fll::parse(file, text)
     } else {
-        syntax::parse(file, text).map_err(|d| vec![d])
+        fz::parse(file, text).map_err(|d| vec![d])
     }
 }
 
