@@ -474,26 +474,64 @@ fn read_text(path: &str) -> Result<String, u8> {
     })
 }
 
-/// Writes a file whole or not at all: a temporary file beside it, then a rename.
+/// Writes a file whole or not at all: a temporary file beside it, then a rename; `-` is
+/// standard output. Only a regular file is replaced, keeping its permissions; a symbolic
+/// link is followed (the file it names is replaced, the link stays); a directory, device
+/// or pipe is refused. The temporary file is removed on every failure.
 fn write_atomic(path: &str, bytes: &[u8]) -> std::io::Result<()> {
-    let target = std::path::Path::new(path);
+    use std::path::{Path, PathBuf};
+    if path == "-" {
+        let mut stdout = std::io::stdout().lock();
+        return stdout.write_all(bytes).and_then(|()| stdout.flush());
+    }
+    let mut target = PathBuf::from(path);
+    // Follow links (a chain of them too, up to a bound), relative ones from their folder.
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&target) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let to = std::fs::read_link(&target)?;
+                target = match target.parent() {
+                    Some(dir) if to.is_relative() => dir.join(to),
+                    _ => to,
+                };
+            }
+            _ => break,
+        }
+    }
+    let existing = match std::fs::metadata(&target) {
+        Ok(m) if !m.is_file() => {
+            return Err(std::io::Error::other(
+                "it is not a regular file (a directory, device or pipe); fzc replaces only regular files",
+            ))
+        }
+        Ok(m) => Some(m.permissions()),
+        Err(_) => None,
+    };
     let dir = target
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(std::path::Path::new("."));
+        .unwrap_or(Path::new("."));
     let name = target
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
     let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    {
-        let mut f = std::fs::File::create(&tmp)?;
+    let written = (|| {
+        let mut f = std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)?;
         f.write_all(bytes)?;
+        if let Some(p) = existing {
+            f.set_permissions(p)?;
+        }
         f.sync_all()?;
-    }
-    std::fs::rename(&tmp, target).inspect_err(|_| {
+        std::fs::rename(&tmp, &target)
+    })();
+    if written.is_err() {
         let _ = std::fs::remove_file(&tmp);
-    })
+    }
+    written
 }
 
 /// `target` (a path from the current directory) as a path from `file`'s directory, so

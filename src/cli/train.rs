@@ -157,9 +157,15 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     let stable = learn::stable_episode(&curve, learn::STABILITY)
         .map(|e| e.to_string())
         .unwrap_or_else(|| "never".into());
-    out(&format!(
+    let line = format!(
         "trained {} episodes: {arrived} arrived; stable from episode {stable}\n",
         episodes
-    ));
+    );
+    // The table itself may be standard output (`-o -`): then the summary is not.
+    if a.output == "-" {
+        eprint!("{line}");
+    } else {
+        out(&line);
+    }
     0
 }

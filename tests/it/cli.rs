@@ -386,3 +386,68 @@ fn reads_writes_and_plots_stop_at_their_limits() {
     let o = fzc(&["plot", &wide, "--var", "z", "-o", &svg]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
 }
+
+/// `-o` replaces only what is a file of the user's: a link is followed and stays a link,
+/// a 0600 file stays 0600, a pipe or a directory is refused (exit 2), nothing temporary
+/// is left behind, and `-o -` is standard output.
+#[cfg(unix)]
+#[test]
+fn writes_respect_what_is_there() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = scratch_dir("writes");
+    let real = dir.join("real.fz");
+    let link = dir.join("link.fz");
+    std::fs::write(&real, "old").unwrap();
+    std::fs::set_permissions(&real, std::fs::Permissions::from_mode(0o600)).unwrap();
+    let _ = std::fs::remove_file(&link);
+    std::os::unix::fs::symlink("real.fz", &link).unwrap();
+    let o = fzc(&["import", "rules/goal.fll", "-o", &link.to_string_lossy()]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    let text = std::fs::read_to_string(&real).unwrap();
+    assert!(text.contains("engine goal_reaching"), "{text}");
+    let mode = std::fs::metadata(&real).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode, 0o600);
+
+    let pipe = dir.join("pipe");
+    let _ = std::fs::remove_file(&pipe);
+    assert!(Command::new("mkfifo")
+        .arg(&pipe)
+        .status()
+        .unwrap()
+        .success());
+    for target in [pipe.clone(), dir.clone()] {
+        let o = fzc(&["import", "rules/goal.fll", "-o", &target.to_string_lossy()]);
+        assert_eq!(code(&o), 2);
+        assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    }
+    use std::os::unix::fs::FileTypeExt;
+    assert!(std::fs::metadata(&pipe).unwrap().file_type().is_fifo());
+    let left: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".tmp"))
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+
+    let o = fzc(&[
+        "train",
+        "examples/worlds/fig4_goal.toml",
+        "--episodes",
+        "2",
+        "-o",
+        "-",
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    // The table alone on standard output; the summary goes to standard error.
+    let q = fzc::learn::QTable::parse(&String::from_utf8_lossy(&o.stdout)).unwrap();
+    assert_eq!(q.episodes, 2);
+    assert!(
+        stderr(&o).starts_with("trained 2 episodes"),
+        "{}",
+        stderr(&o)
+    );
+}
