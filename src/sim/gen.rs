@@ -601,9 +601,31 @@ impl PathField {
             ((world.width / CELL).ceil() as usize).max(1),
             ((world.height / CELL).ceil() as usize).max(1),
         );
-        let free: Vec<bool> = (0..nx * ny)
-            .map(|k| world.scene.clearance(&cell_centre(k % nx, k / nx)) > world.robot.radius)
-            .collect();
+        // A cell is free when its centre is more than the robot's radius from every part:
+        // each part blocks the cells of its box grown by the radius that are that near,
+        // so the cost grows with the parts' areas, not with cells times parts.
+        let r = world.robot.radius;
+        let mut free = vec![true; nx * ny];
+        let span = |lo: f64, hi: f64, n: usize| -> Option<(usize, usize)> {
+            let first = ((lo - r) / CELL - 0.5).floor().max(0.0);
+            let last = ((hi + r) / CELL - 0.5).ceil();
+            (last >= 0.0 && first < n as f64).then(|| (first as usize, (last as usize).min(n - 1)))
+        };
+        for part in &world.scene.parts {
+            let (lo, hi) = part.aabb();
+            let (Some((x0, x1)), Some((y0, y1))) = (span(lo.x, hi.x, nx), span(lo.y, hi.y, ny))
+            else {
+                continue;
+            };
+            for iy in y0..=y1 {
+                for ix in x0..=x1 {
+                    let k = iy * nx + ix;
+                    if free[k] && part.distance(&cell_centre(ix, iy)) <= r {
+                        free[k] = false;
+                    }
+                }
+            }
+        }
         let mut dist = vec![f64::INFINITY; nx * ny];
         let mut heap = BinaryHeap::new();
         for k in 0..nx * ny {

@@ -110,6 +110,17 @@ impl Part {
     pub fn distance_bound(&self, p: &Point2<f64>) -> f64 {
         (p - self.centre).norm() - self.bound
     }
+
+    /// The corners of the smallest axis-aligned box holding the part.
+    pub fn aabb(&self) -> (Point2<f64>, Point2<f64>) {
+        let b = match &self.solid {
+            Solid::Disc(s) => s.aabb(&self.pose),
+            Solid::Box(s) => s.aabb(&self.pose),
+            Solid::Segment(s) => s.aabb(&self.pose),
+            Solid::Convex(s) => s.aabb(&self.pose),
+        };
+        (b.mins, b.maxs)
+    }
 }
 
 /// A ray against a segment in closed form (parry's general support-map cast is several
@@ -193,7 +204,7 @@ impl Scene {
 /// Splits a simple polygon (either orientation) into convex pieces, each counter-
 /// clockwise: the polygon itself when convex, else triangles by ear clipping.
 pub fn convex_pieces(points: &[Point2<f64>]) -> Vec<Vec<Point2<f64>>> {
-    let mut pts: Vec<Point2<f64>> = points.to_vec();
+    let mut pts = without_straight_vertices(points);
     if signed_area(&pts) < 0.0 {
         pts.reverse();
     }
@@ -202,9 +213,11 @@ pub fn convex_pieces(points: &[Point2<f64>]) -> Vec<Vec<Point2<f64>>> {
     }
     let mut out = Vec::new();
     let mut idx: Vec<usize> = (0..pts.len()).collect();
+    // Where the last ear was: the next is usually next to it, so the search starts there.
+    let mut from = 0;
     while idx.len() > 3 {
         let n = idx.len();
-        let ear = (0..n).find(|&i| {
+        let ear = (0..n).map(|k| (from + k) % n).find(|&i| {
             let (a, b, c) = (
                 pts[idx[(i + n - 1) % n]],
                 pts[idx[i]],
@@ -224,11 +237,32 @@ pub fn convex_pieces(points: &[Point2<f64>]) -> Vec<Vec<Point2<f64>>> {
             pts[idx[(i + 1) % n]],
         ]);
         idx.remove(i);
+        from = i.saturating_sub(1);
     }
     if idx.len() == 3 {
         out.push(idx.iter().map(|&i| pts[i]).collect());
     }
     out
+}
+
+/// The polygon without the vertices that lie on the straight line between their
+/// neighbours (the same region, fewer vertices: a circle written with rounded
+/// coordinates stays convex).
+fn without_straight_vertices(points: &[Point2<f64>]) -> Vec<Point2<f64>> {
+    let n = points.len();
+    let straight = |i: usize| {
+        let (a, b, c) = (points[(i + n - 1) % n], points[i], points[(i + 1) % n]);
+        cross(a, b, c) == 0.0 && (b - a).dot(&(c - b)) > 0.0
+    };
+    let kept: Vec<Point2<f64>> = (0..n)
+        .filter(|&i| !straight(i))
+        .map(|i| points[i])
+        .collect();
+    if kept.len() >= 3 {
+        kept
+    } else {
+        points.to_vec()
+    }
 }
 
 /// The signed area: positive for counter-clockwise vertices.
@@ -275,20 +309,56 @@ pub fn segments_meet(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>, d: Point2<f
 }
 
 /// Whether a polygon's edges cross one another (other than neighbours at their shared
-/// vertex).
+/// vertex). Edges are sorted into a grid of about one cell per edge over the polygon's
+/// box, and only edges sharing a cell are compared: about linear for the polygons
+/// people draw, however many their vertices.
 pub fn self_intersects(pts: &[Point2<f64>]) -> bool {
     let n = pts.len();
+    let edge = |i: usize| (pts[i], pts[(i + 1) % n]);
+    let neighbours = |i: usize, j: usize| j == i + 1 || (i == 0 && j == n - 1);
+    if n <= 32 {
+        return (0..n).any(|i| {
+            (i + 1..n).any(|j| {
+                let ((a, b), (c, d)) = (edge(i), edge(j));
+                !neighbours(i, j) && segments_meet(a, b, c, d)
+            })
+        });
+    }
+    let (mut lo, mut hi) = (pts[0], pts[0]);
+    for p in pts {
+        lo = Point2::new(lo.x.min(p.x), lo.y.min(p.y));
+        hi = Point2::new(hi.x.max(p.x), hi.y.max(p.y));
+    }
+    let side = ((n as f64).sqrt().ceil() as usize).max(1);
+    let (w, h) = (
+        (hi.x - lo.x).max(f64::MIN_POSITIVE),
+        (hi.y - lo.y).max(f64::MIN_POSITIVE),
+    );
+    let cell_of = |p: Point2<f64>| {
+        let cx = (((p.x - lo.x) / w * side as f64) as usize).min(side - 1);
+        let cy = (((p.y - lo.y) / h * side as f64) as usize).min(side - 1);
+        (cx, cy)
+    };
+    let mut cells: Vec<Vec<u32>> = vec![Vec::new(); side * side];
     for i in 0..n {
-        for j in i + 1..n {
-            if j == i + 1 || (i == 0 && j == n - 1) {
-                continue;
-            }
-            if segments_meet(pts[i], pts[(i + 1) % n], pts[j], pts[(j + 1) % n]) {
-                return true;
+        let (a, b) = edge(i);
+        let (ax, ay) = cell_of(a);
+        let (bx, by) = cell_of(b);
+        for cy in ay.min(by)..=ay.max(by) {
+            for cx in ax.min(bx)..=ax.max(bx) {
+                cells[cy * side + cx].push(i as u32);
             }
         }
     }
-    false
+    cells.iter().any(|edges| {
+        edges.iter().enumerate().any(|(k, &i)| {
+            edges[k + 1..].iter().any(|&j| {
+                let (i, j) = (i.min(j) as usize, i.max(j) as usize);
+                let ((a, b), (c, d)) = (edge(i), edge(j));
+                !neighbours(i, j) && segments_meet(a, b, c, d)
+            })
+        })
+    })
 }
 
 #[cfg(test)]
@@ -373,5 +443,46 @@ mod tests {
         let bow = [p(0.0, 0.0), p(1.0, 1.0), p(1.0, 0.0), p(0.0, 1.0)];
         assert!(self_intersects(&bow));
         assert!(!self_intersects(&[p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0)]));
+    }
+
+    /// The grid finds what comparing every pair finds: on star-shaped polygons (simple)
+    /// and on the same with vertices moved at random (mostly crossing), 33 to 300
+    /// vertices, a few edges long enough to span the grid.
+    #[test]
+    fn the_grid_test_of_crossings_is_the_pairwise_one() {
+        use rand::{Rng, SeedableRng};
+        let pairwise = |pts: &[Point2<f64>]| {
+            let n = pts.len();
+            (0..n).any(|i| {
+                (i + 1..n).any(|j| {
+                    !(j == i + 1 || (i == 0 && j == n - 1))
+                        && segments_meet(pts[i], pts[(i + 1) % n], pts[j], pts[(j + 1) % n])
+                })
+            })
+        };
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(4);
+        let (mut simple, mut crossing) = (0, 0);
+        for case in 0..400 {
+            let n = rng.random_range(33..300);
+            let mut pts: Vec<Point2<f64>> = (0..n)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * k as f64 / n as f64;
+                    let r = rng.random_range(1.0..3.0);
+                    p(r * a.cos(), r * a.sin())
+                })
+                .collect();
+            for _ in 0..case % 4 {
+                let k = rng.random_range(0..n);
+                pts[k] = p(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0));
+            }
+            let want = pairwise(&pts);
+            assert_eq!(self_intersects(&pts), want, "case {case}");
+            if want {
+                crossing += 1;
+            } else {
+                simple += 1;
+            }
+        }
+        assert!(simple > 50 && crossing > 50, "{simple} {crossing}");
     }
 }

@@ -1075,3 +1075,49 @@ fn a_navigation_table_finds_its_rules_from_anywhere() {
         assert!(String::from_utf8_lossy(&o.stdout).contains("start 0: arrived"));
     }
 }
+
+/// Polygons at their limits: a ring written closed is the polygon it closes, and one of
+/// more than 10,000 points is an error at its obstacle, while one of 10,000 is accepted.
+#[test]
+fn polygons_closed_and_at_their_limit() {
+    let dir = crate::support::scratch_dir("polygons");
+    let world = |points: &str| {
+        format!(
+            "version = 1\n[arena]\nwidth = 40\nheight = 40\n[goal]\nposition = [38, 38]\n\
+             [[start]]\nposition = [2, 2]\nheading = 0\n[[obstacle]]\nkind = \"polygon\"\npoints = [{points}]\n"
+        )
+    };
+    let ring = |n: usize| {
+        (0..n)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / n as f64;
+                let r = if k % 2 == 0 { 5.0 } else { 4.0 };
+                format!("[{:.6}, {:.6}]", 20.0 + r * a.cos(), 20.0 + r * a.sin())
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let check = |name: &str, text: String| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        fzc(&["check", &path.to_string_lossy()])
+    };
+    let closed = check(
+        "closed.toml",
+        world("[10, 10], [14, 10], [12, 13], [10, 10]"),
+    );
+    assert_eq!(
+        code(&closed),
+        0,
+        "{}",
+        String::from_utf8_lossy(&closed.stderr)
+    );
+    assert_eq!(code(&check("ten_thousand.toml", world(&ring(10_000)))), 0);
+    let over = check("too_many.toml", world(&ring(10_002)));
+    assert_eq!(code(&over), 1);
+    let err = String::from_utf8_lossy(&over.stderr);
+    assert!(
+        err.contains("too_many.toml:10:1") && err.contains("at most 10000 points"),
+        "{err}"
+    );
+}

@@ -140,9 +140,15 @@ impl ObstacleSpec {
                 from: pt(*from),
                 to: pt(*to),
             },
-            ObstacleSpec::Polygon { points } => Shape::Polygon {
-                points: points.iter().map(|p| pt(*p)).collect(),
-            },
+            ObstacleSpec::Polygon { points } => {
+                // A ring written closed (the first point again at the end) is the same
+                // polygon.
+                let closed = points.len() > 3 && points.first() == points.last();
+                let points = &points[..points.len() - usize::from(closed)];
+                Shape::Polygon {
+                    points: points.iter().map(|p| pt(*p)).collect(),
+                }
+            }
         }
     }
 }

@@ -15,6 +15,9 @@ pub const WORLD_VERSION: u32 = 1;
 pub const DEFAULT_MAX_STEPS: u32 = 1000;
 /// The largest arena side a world may have, m.
 pub const MAX_SIDE: f64 = 10_000.0;
+/// The most points one polygon may have: a non-convex one is cut into triangles, in
+/// time that grows with the square of its points.
+pub const MAX_POLYGON_POINTS: usize = 10_000;
 /// The paper's "distance near": an episode arrives within it.
 pub const DEFAULT_ARRIVAL_RADIUS: f64 = 0.3;
 
@@ -114,6 +117,12 @@ impl Shape {
                 if points.len() < 3 || !points.iter().all(finite) {
                     return Some(format!(
                         "a polygon needs at least 3 finite points, got {}",
+                        points.len()
+                    ));
+                }
+                if points.len() > MAX_POLYGON_POINTS {
+                    return Some(format!(
+                        "a polygon has at most {MAX_POLYGON_POINTS} points, got {}",
                         points.len()
                     ));
                 }
