@@ -140,6 +140,10 @@ pub enum Error {
         reason: String,
         span: Span,
     },
+    /// A `use` (or a behaviour's file) that would be file `MAX_USE_DEPTH + 1` of a chain.
+    UseTooDeep {
+        span: Span,
+    },
     UseCycle {
         chain: Vec<String>,
         span: Span,
@@ -435,6 +439,13 @@ impl From<Error> for Diagnostic {
             )
             .with_label("named here")
             .with_note("paths are relative to the file that names them"),
+            Error::UseTooDeep { span } => Diagnostic::new(
+                Code::TooDeep,
+                span,
+                format!("`use` chains more than {} files deep", super::MAX_USE_DEPTH),
+            )
+            .with_label("this file would be one too many")
+            .with_help("use the deepest modules from a shallower file"),
             Error::UseCycle {
                 chain,
                 span,

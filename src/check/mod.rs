@@ -188,6 +188,10 @@ pub fn normalize(path: &str) -> String {
     }
 }
 
+/// The most files one chain of `use`s (and behaviours' files) may hold, the first
+/// included.
+pub const MAX_USE_DEPTH: usize = 256;
+
 /// State shared by the files of one check.
 struct Session<'a> {
     loader: &'a mut dyn Loader,
@@ -209,6 +213,11 @@ impl Session<'_> {
     /// Checks a file named at `at` by a `use` or a `behaviours` entry, once per path.
     fn check_named(&mut self, path: &str, at: Span) -> Option<Rc<Model>> {
         let key = normalize(path);
+        // Each file of a chain is a level of recursion here.
+        if self.stack.len() >= MAX_USE_DEPTH {
+            self.error(Error::UseTooDeep { span: at });
+            return None;
+        }
         if let Some(i) = self.stack.iter().position(|p| *p == key) {
             let mut chain = self.stack[i..].to_vec();
             chain.push(key);

@@ -173,8 +173,9 @@ Example: a file saved as Latin-1 containing `input d: 0 .. 5 m { près = ... }`.
 Fix: save the file as UTF-8; names themselves are ASCII letters, digits and `_`."#;
 
 const E003: &str = r#"Parentheses, braces and prefix operators (`not`, a sign, `^`) nest deeper than
-64 levels, a condition joins more than 256 propositions with `and` and `or`, or an
-expression has more than 1024 binary operators. fzc refuses such input rather than risk exhausting the stack; no hand-written
+64 levels, a condition joins more than 256 propositions with `and` and `or`, an
+expression has more than 1024 binary operators, or `use` chains more than 256 files.
+fzc refuses such input rather than risk exhausting the stack; no hand-written
 rule needs it.
 
 Example:

@@ -226,3 +226,39 @@ fn goal_reaching_exact_centroids_match_fine_sampling() {
         "{single} single, {several} several"
     );
 }
+
+/// A chain of 256 `use`d files is checked whole; one file more is E003 at the `use`
+/// that would add it, never a false error somewhere down the chain.
+#[test]
+fn use_chains_are_checked_to_their_documented_depth() {
+    let dir = crate::support::scratch_dir("chain");
+    let n = 300;
+    for i in 0..n {
+        let next = if i + 1 < n {
+            format!("use \"m{}.fz\"\n", i + 1)
+        } else {
+            String::new()
+        };
+        let text =
+            format!("module m{i}\n{next}input x{i}: 0 .. 1 {{\n    a = triangle(0, 0.5, 1)\n}}\n");
+        std::fs::write(dir.join(format!("m{i}.fz")), text).unwrap();
+    }
+    let check =
+        |i: usize| crate::support::fzc(&["check", &dir.join(format!("m{i}.fz")).to_string_lossy()]);
+    let o = check(n - 256);
+    assert_eq!(
+        crate::support::code(&o),
+        0,
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let o = check(n - 257);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(crate::support::code(&o), 1);
+    assert!(
+        err.contains("error[E003]") && err.contains("more than 256 files"),
+        "{err}"
+    );
+    assert!(err.contains(&format!("m{}.fz:2:5", n - 2)), "{err}");
+    assert_eq!(err.matches("error[").count(), 1, "{err}");
+}
