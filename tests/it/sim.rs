@@ -478,6 +478,14 @@ fn odd_worlds_are_errors_not_panics() {
         (format!("{base}[robot]\nmax_speed = 5.0\n"), "max_speed"),
         (format!("max_steps = 0\n{base}"), "max_steps"),
         (
+            format!("max_steps = 1000000000\n{base}"),
+            "from 1 to 864000",
+        ),
+        (
+            "version = 1\nmax_steps = 864001\n[generate]\nfamily = \"maze\"\n".into(),
+            "from 1 to 864000",
+        ),
+        (
             "version = 1\n[generate]\nfamily = \"random_field\"\n[arena]\nwidth = 3\nheight = 3\n"
                 .into(),
             "arena",
@@ -775,7 +783,7 @@ fn the_supervisor_navigates_generated_worlds_of_every_family() {
 /// spot) ends `stalled` after the stated time, long before a huge step limit.
 #[test]
 fn no_progress_ends_stalled() {
-    let text = "version = 1\nmax_steps = 1000000000\n[arena]\nwidth = 8.0\nheight = 6.0\n[goal]\nposition = [6.0, 3.0]\n[[start]]\nposition = [1.0, 3.0]\n";
+    let text = "version = 1\nmax_steps = 864000\n[arena]\nwidth = 8.0\nheight = 6.0\n[goal]\nposition = [6.0, 3.0]\n[[start]]\nposition = [1.0, 3.0]\n";
     let w = sim::world::file::parse(text).unwrap();
     let mut loader = fzc::check::MemoryLoader::new();
     let spin = "behaviour spin\ninput distance: 0 .. 20 m { far = ramp(0, 1) }\noutput steering: -45 .. 45 deg { L = triangle(15, 45, 45) }\noutput velocity: -0.1 .. 0.5 m/s { Z = triangle(-0.1, 0, 0.1) }\nrules { if distance is far then steering is L and velocity is Z }\n";
@@ -797,11 +805,11 @@ fn no_progress_ends_stalled() {
 
 /// A goal walled in on every side cannot be reached: once the robot has seen the walls
 /// all round, it has no path, turns on the spot and ends `stalled`, without touching a
-/// wall and long before a huge step limit.
+/// wall and long before the largest step limit.
 #[test]
 fn a_walled_in_goal_ends_stalled() {
     let mut text = String::from(
-        "version = 1\nmax_steps = 1000000000\n[arena]\nwidth = 8.0\nheight = 6.0\n[goal]\nposition = [6.0, 3.0]\n[[start]]\nposition = [1.0, 3.0]\n",
+        "version = 1\nmax_steps = 864000\n[arena]\nwidth = 8.0\nheight = 6.0\n[goal]\nposition = [6.0, 3.0]\n[[start]]\nposition = [1.0, 3.0]\n",
     );
     let corners = [(5.0, 2.0), (7.0, 2.0), (7.0, 4.0), (5.0, 4.0)];
     for i in 0..4 {

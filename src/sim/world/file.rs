@@ -8,7 +8,9 @@ use nalgebra::{Point2, Vector2};
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::{Item, Shape, Start, World, DEFAULT_ARRIVAL_RADIUS, DEFAULT_MAX_STEPS, WORLD_VERSION};
+use super::{
+    Item, Shape, Start, World, DEFAULT_ARRIVAL_RADIUS, DEFAULT_MAX_STEPS, MAX_STEPS, WORLD_VERSION,
+};
 use crate::sim::gen::{self, Family};
 use crate::sim::robot::{wrap_deg, Robot, DEFAULT_GROUPS};
 use crate::source::{key_offset, toml_error};
@@ -284,6 +286,12 @@ fn read(text: &str, at_most: u32) -> Result<Vec<World>, Error> {
         None => Robot::default(),
     };
     let max_steps = file.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
+    if !(1..=MAX_STEPS).contains(&max_steps) {
+        return Err(at(
+            spans.max_steps.clone(),
+            format!("max_steps must be from 1 to {MAX_STEPS} (a day of simulated time), got {max_steps}"),
+        ));
+    }
     let name = file.name.clone();
     Ok(match &file.generate {
         Some(spec) => {

@@ -15,6 +15,9 @@ pub const WORLD_VERSION: u32 = 1;
 pub const DEFAULT_MAX_STEPS: u32 = 1000;
 /// The largest arena side a world may have, m.
 pub const MAX_SIDE: f64 = 10_000.0;
+/// The most steps an episode may take: a day of simulated time at 0.1 s a step, so that
+/// an episode's record stays within memory.
+pub const MAX_STEPS: u32 = 864_000;
 /// The most points one polygon may have: a non-convex one is cut into triangles, in
 /// time that grows with the square of its points.
 pub const MAX_POLYGON_POINTS: usize = 10_000;
@@ -271,8 +274,11 @@ impl World {
                 );
             }
         }
-        if max_steps == 0 {
-            return problem(Item::MaxSteps, "max_steps must be at least 1".into());
+        if !(1..=MAX_STEPS).contains(&max_steps) {
+            return problem(
+                Item::MaxSteps,
+                format!("max_steps must be from 1 to {MAX_STEPS} (a day of simulated time), got {max_steps}"),
+            );
         }
         Ok(World {
             name,
