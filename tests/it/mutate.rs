@@ -23,7 +23,7 @@ fn rule_files() -> Vec<(String, Vec<u8>)> {
 }
 
 #[derive(Debug, Clone)]
-enum Mutation {
+pub(crate) enum Mutation {
     Truncate(usize),
     Flip(usize, u8),
     SwapTokens(usize, usize),
@@ -31,7 +31,7 @@ enum Mutation {
     Insert(usize, String),
 }
 
-fn mutation() -> impl Strategy<Value = Mutation> {
+pub(crate) fn mutation() -> impl Strategy<Value = Mutation> {
     let token = prop_oneof![
         Just("{".to_string()),
         Just("}".to_string()),
@@ -67,7 +67,7 @@ fn mutation() -> impl Strategy<Value = Mutation> {
     ]
 }
 
-fn apply(m: &Mutation, src: &[u8]) -> Vec<u8> {
+pub(crate) fn apply(m: &Mutation, src: &[u8]) -> Vec<u8> {
     let n = src.len().max(1);
     match m {
         Mutation::Truncate(i) => src[..i % n].to_vec(),

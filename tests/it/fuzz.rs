@@ -1,0 +1,176 @@
+//! A fuzzing harness on the stable toolchain: seeded mutations (those of `mutate.rs`)
+//! of a corpus per reader — `.fll` engines (then planned and evaluated), FLD tables,
+//! world TOML, experiment TOML and Q-tables — each of which must end without a panic,
+//! within a hang guard, with an error located inside the text it read.
+//!
+//! `cargo test` runs a few cases per reader; `FZC_FUZZ_CASES=N` runs N (`.ci/run` sets
+//! a budget). A failing case is kept by proptest under `tests/data/fuzz/` and replayed
+//! first on every later run.
+
+use std::sync::mpsc;
+use std::time::Duration;
+
+use proptest::prelude::*;
+use proptest::test_runner::{Config, FileFailurePersistence};
+
+use crate::mutate::{apply, mutation, Mutation};
+use crate::support::root;
+
+fn cases() -> u32 {
+    std::env::var("FZC_FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(48)
+}
+
+fn config(name: &'static str) -> Config {
+    Config {
+        cases: cases(),
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(name))),
+        ..Config::default()
+    }
+}
+
+/// The files under `dir` (from the crate root) whose names end with `ext`.
+fn corpus(dir: &str, ext: &str) -> Vec<(String, Vec<u8>)> {
+    let mut out: Vec<(String, Vec<u8>)> = std::fs::read_dir(root().join(dir))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.to_string_lossy().ends_with(ext))
+        .map(|p| {
+            let bytes = std::fs::read(&p).unwrap();
+            (crate::support::relative(&p), bytes)
+        })
+        .collect();
+    out.sort();
+    assert!(!out.is_empty(), "no {ext} under {dir}");
+    out
+}
+
+/// Runs `f` on its own thread: a panic is a failure, and so is not ending in 20 s (a
+/// hang guard, not a speed claim).
+fn guarded<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> Result<T, TestCaseError> {
+    let (tx, rx) = mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    rx.recv_timeout(Duration::from_secs(20))
+        .map_err(|_| TestCaseError::fail("panicked or did not finish"))
+}
+
+/// The mutated text of corpus entry `which`, after two mutations.
+fn mutated(
+    corpus: &[(String, Vec<u8>)],
+    which: usize,
+    m: &Mutation,
+    m2: &Mutation,
+) -> (String, String) {
+    let (path, src) = &corpus[which % corpus.len()];
+    let bytes = apply(m2, &apply(m, src));
+    (path.clone(), String::from_utf8_lossy(&bytes).into_owned())
+}
+
+/// An error offset inside the text (its end included).
+fn inside(offset: usize, text: &str, what: &str) -> Result<(), TestCaseError> {
+    if offset > text.len() || !text.is_char_boundary(offset) {
+        return Err(TestCaseError::fail(format!(
+            "{what}: offset {offset} outside the text"
+        )));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config("tests/data/fuzz/fll.txt"))]
+    /// Engines: check, plan, evaluate on inputs at and beyond their universes.
+    #[test]
+    fn fuzz_fll_engines(which in any::<usize>(), m in mutation(), m2 in mutation()) {
+        let mut engines = corpus("tests/data/conformance", ".fll");
+        engines.push(("rules/goal.fll".into(), std::fs::read(root().join("rules/goal.fll")).unwrap()));
+        let (path, text) = mutated(&engines, which, &m, &m2);
+        let checked = guarded(move || {
+            let c = fzc::check::check_text(&path, &text, &mut fzc::check::MemoryLoader::new());
+            let mut outs = Vec::new();
+            if let Some(model) = &c.model {
+                let plan = fzc::plan::Plan::lower(model, &c.sources);
+                let mut e = fzc::eval::Evaluator::new(&plan);
+                for v in [f64::NAN, -1e300, 0.0, 0.5, 1e300] {
+                    let row: Vec<f64> = plan.inputs.iter().map(|i| if v == 0.5 { 0.5 * (i.lo + i.hi) } else { v }).collect();
+                    outs.push(e.eval(&row).to_vec());
+                }
+            }
+            c
+        })?;
+        for d in &checked.diagnostics {
+            let span = d.primary_span().ok_or_else(|| TestCaseError::fail(format!("no location: {}", d.message)))?;
+            inside(span.end as usize, &checked.sources.get(span.file).text, &d.message)?;
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config("tests/data/fuzz/fld.txt"))]
+    #[test]
+    fn fuzz_fld_tables(which in any::<usize>(), m in mutation(), m2 in mutation()) {
+        let tables = corpus("tests/data/conformance", ".fld");
+        let (_, text) = mutated(&tables, which, &m, &m2);
+        let t = text.clone();
+        let result = guarded(move || fzc::fld::parse(&t).err())?;
+        if let Some(e) = result {
+            prop_assert!(e.line >= 1 && e.line <= text.lines().count().max(1) + 1, "line {} of {}", e.line, text.lines().count());
+            prop_assert!(e.column >= 1, "column {}", e.column);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config("tests/data/fuzz/world.txt"))]
+    #[test]
+    fn fuzz_world_files(which in any::<usize>(), m in mutation(), m2 in mutation()) {
+        let mut worlds = corpus("examples/worlds", ".toml");
+        worlds.extend(corpus("examples/worlds/curriculum", ".toml"));
+        let (_, text) = mutated(&worlds, which, &m, &m2);
+        let t = text.clone();
+        // The first world only: a count of large generated worlds is slow, not wrong.
+        let result = guarded(move || fzc::sim::world::file::parse(&t).err())?;
+        if let Some(e) = result {
+            inside(e.offset, &text, &e.message)?;
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config("tests/data/fuzz/experiment.txt"))]
+    #[test]
+    fn fuzz_experiment_files(which in any::<usize>(), m in mutation(), m2 in mutation()) {
+        let experiments = corpus("examples/experiments", ".toml");
+        let (_, text) = mutated(&experiments, which, &m, &m2);
+        let t = text.clone();
+        let result = guarded(move || fzc::learn::Config::parse(&t).err())?;
+        if let Some((offset, message)) = result {
+            inside(offset, &text, &message)?;
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config("tests/data/fuzz/qtable.txt"))]
+    #[test]
+    fn fuzz_q_tables(m in mutation(), m2 in mutation(), navigate in any::<bool>()) {
+        let config = fzc::learn::Config {
+            states: if navigate { fzc::learn::States::Navigate } else { fzc::learn::States::Paper },
+            ..fzc::learn::Config::default()
+        };
+        let decisions = ["goal_reaching", "obstacle_avoidance", "wall_following", "emergency"];
+        let mut q = fzc::learn::QTable::new(decisions.iter().map(|d| d.to_string()).collect(), config, Vec::new());
+        q.values[3][1] = -1234.5;
+        let json = q.to_json();
+        let (_, text) = mutated(&[("q.json".into(), json.into_bytes())], 0, &m, &m2);
+        let t = text.clone();
+        let result = guarded(move || fzc::learn::QTable::parse(&t).err())?;
+        if let Some((line, column, _)) = result {
+            prop_assert!(line >= 1 && line <= text.lines().count().max(1) + 1);
+            prop_assert!(column >= 1);
+        }
+    }
+}
