@@ -149,7 +149,7 @@ pub(super) fn read_data(file: &str, data: &str) -> Result<String, u8> {
 pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f64>>, u8> {
     let table = fld::parse(text).map_err(|e| {
         eprintln!("{path}:{}:{}: error: {}", e.line, e.column, e.message);
-        2u8
+        1u8
     })?;
     // With a header, columns are matched by name; without, the first n are the inputs.
     let columns: Vec<usize> = match &table.header {
@@ -174,7 +174,7 @@ pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f
                             "{path}:1:1: error: the header has no column for input `{}`{hint}",
                             v.name
                         );
-                        return Err(2);
+                        return Err(1);
                     }
                 }
             }
@@ -196,7 +196,7 @@ pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f
                         values.len(),
                         plan.inputs[i].name
                     );
-                    return Err(2);
+                    return Err(1);
                 }
             }
         }

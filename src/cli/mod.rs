@@ -460,7 +460,8 @@ fn read_input(path: &str) -> Result<Vec<u8>, u8> {
 }
 
 /// Reads a text file (`-`: standard input); bytes that are not UTF-8 are an error at
-/// the first bad one. Exit code 2 either way.
+/// the first bad one: a content error (1), as in every reader; a file that cannot be
+/// read is 2.
 fn read_text(path: &str) -> Result<String, u8> {
     String::from_utf8(read_input(path)?).map_err(|e| {
         let at = e.utf8_error().valid_up_to();
@@ -470,7 +471,7 @@ fn read_text(path: &str) -> Result<String, u8> {
             "{}",
             crate::source::one_line_error(path, &text, at, message)
         );
-        2
+        1
     })
 }
 

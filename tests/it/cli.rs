@@ -273,9 +273,10 @@ fn bench_reads_data_as_eval_does() {
             "bad.fld:2:1: error: the file is not valid UTF-8",
         ),
     ];
+    // Content errors are 1, as in every reader.
     for (name, text, message) in refused {
         let o = bench(&data(name, text));
-        assert_eq!(code(&o), 2, "{name}");
+        assert_eq!(code(&o), 1, "{name}");
         assert!(stderr(&o).contains(message), "{name}: {}", stderr(&o));
     }
     for cmd in ["bench", "eval"] {
@@ -450,4 +451,140 @@ fn writes_respect_what_is_there() {
         "{}",
         stderr(&o)
     );
+}
+
+/// The exit codes of README's table, the same for every reader: a file whose content is
+/// wrong (not UTF-8 included) is 1, one that cannot be read is 2, and so is a usage
+/// error.
+#[test]
+fn every_reader_exits_as_documented() {
+    let dir = scratch_dir("exits");
+    let file = |name: &str, bytes: &[u8]| {
+        let p = dir.join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p.to_string_lossy().into_owned()
+    };
+    let bad_utf8 = b"\xff\xfe not text\n";
+    let world = "examples/worlds/fig4_goal.toml";
+    let cases: Vec<(Vec<String>, i32)> = vec![
+        // .fz, .fll, world: content, then not UTF-8.
+        (vec!["check".into(), file("bad.fz", b"behaviour {\n")], 1),
+        (vec!["check".into(), file("utf.fz", bad_utf8)], 1),
+        (
+            vec![
+                "check".into(),
+                file("bad.fll", b"Engine: x\nInputVariable: \n  range: a b\n"),
+            ],
+            1,
+        ),
+        (
+            vec![
+                "check".into(),
+                file("bad.toml", b"version = 1\n[arena]\nwidth = -1\n"),
+            ],
+            1,
+        ),
+        (vec!["check".into(), file("utf.toml", bad_utf8)], 1),
+        // FLD data.
+        (
+            vec![
+                "eval".into(),
+                "rules/goal.fz".into(),
+                "--data".into(),
+                file("bad.fld", b"distance path_error\n1 x\n"),
+            ],
+            1,
+        ),
+        (
+            vec![
+                "eval".into(),
+                "rules/goal.fz".into(),
+                "--data".into(),
+                file("utf.fld", bad_utf8),
+            ],
+            1,
+        ),
+        // Q-tables and experiments.
+        (
+            vec![
+                "sim".into(),
+                world.into(),
+                "--q".into(),
+                file("bad.json", b"{\"format\": 3}"),
+            ],
+            1,
+        ),
+        (
+            vec![
+                "sim".into(),
+                world.into(),
+                "--q".into(),
+                file("utf.json", bad_utf8),
+            ],
+            1,
+        ),
+        (
+            vec![
+                "train".into(),
+                world.into(),
+                "--config".into(),
+                file("bad_exp.toml", b"alpha = 7\n"),
+                "-o".into(),
+                dir.join("q.json").to_string_lossy().into_owned(),
+            ],
+            1,
+        ),
+        (
+            vec![
+                "train".into(),
+                world.into(),
+                "--config".into(),
+                file("utf_exp.toml", bad_utf8),
+                "-o".into(),
+                dir.join("q.json").to_string_lossy().into_owned(),
+            ],
+            1,
+        ),
+        // Unreadable files and usage.
+        (
+            vec![
+                "check".into(),
+                dir.join("absent.fz").to_string_lossy().into_owned(),
+            ],
+            2,
+        ),
+        (
+            vec![
+                "eval".into(),
+                "rules/goal.fz".into(),
+                "--data".into(),
+                dir.join("absent.fld").to_string_lossy().into_owned(),
+            ],
+            2,
+        ),
+        (
+            vec![
+                "sim".into(),
+                world.into(),
+                "--q".into(),
+                dir.join("absent.json").to_string_lossy().into_owned(),
+            ],
+            2,
+        ),
+        (
+            vec![
+                "eval".into(),
+                "rules/goal.fz".into(),
+                "--input".into(),
+                "nothing".into(),
+            ],
+            2,
+        ),
+    ];
+    for (args, want) in cases {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = fzc(&args);
+        assert_eq!(code(&o), want, "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).is_empty(), "{args:?} says why");
+    }
 }
