@@ -63,6 +63,9 @@ pub struct FuzzySet<'a> {
 /// Relative accuracy of exact quadrature where no closed form applies.
 const QUADRATURE_TOLERANCE: f64 = 1e-13;
 const MAX_QUADRATURE_DEPTH: u32 = 40;
+/// The most Gauss–Kronrod cells one integral refines into: a set that will not settle
+/// (a pole of a norm fed degrees above 1) ends with the estimate it has, in bounded time.
+const MAX_QUADRATURE_SPLITS: u32 = 1 << 16;
 const QUADRATURE_CELLS: f64 = 256.0;
 
 impl FuzzySet<'_> {
@@ -659,6 +662,7 @@ impl FuzzySet<'_> {
         let n = cells as u32;
         let h = (b - a) / cells;
         let (mut m0, mut m1) = (0.0, 0.0);
+        let mut budget = MAX_QUADRATURE_SPLITS;
         for i in 0..n {
             let x0 = a + i as f64 * h;
             let x1 = if i + 1 == n {
@@ -666,7 +670,7 @@ impl FuzzySet<'_> {
             } else {
                 a + (i + 1) as f64 * h
             };
-            let (p, q) = self.gk_adaptive(x0, x1, MAX_QUADRATURE_DEPTH);
+            let (p, q) = self.gk_adaptive(x0, x1, MAX_QUADRATURE_DEPTH, &mut budget);
             m0 += p;
             m1 += q;
         }
@@ -674,24 +678,30 @@ impl FuzzySet<'_> {
     }
 
     /// Adaptive Gauss–Kronrod. The error is measured against the largest area the set
-    /// could have on this cell (membership 1), so that near-zero tails do not make the
-    /// recursion chase relative accuracy; a NaN stops it.
-    fn gk_adaptive(&self, a: f64, b: f64, depth: u32) -> (f64, f64) {
-        let (k0, k1, g0, g1) = self.gk15(a, b);
+    /// could have on this cell (its height, at least 1, times the width), so that
+    /// near-zero tails do not make the recursion chase relative accuracy, nor degrees
+    /// above 1 an accuracy their size rules out; a NaN, the depth or `budget` (cells
+    /// left to split) stops it.
+    fn gk_adaptive(&self, a: f64, b: f64, depth: u32, budget: &mut u32) -> (f64, f64) {
+        let (k0, k1, g0, g1, top) = self.gk15(a, b);
         let x_scale = a.abs().max(b.abs()).max(1.0);
         let err = (k0 - g0).abs().max((k1 - g1).abs() / x_scale);
-        let allowed = QUADRATURE_TOLERANCE * (b - a).abs().max(1e-300).max(1e-3 * k0.abs());
-        if depth == 0 || err.is_nan() || err <= allowed {
+        let allowed =
+            QUADRATURE_TOLERANCE * (b - a).abs().max(1e-300).max(1e-3 * k0.abs()) * top.max(1.0);
+        if depth == 0 || *budget == 0 || err.is_nan() || err <= allowed {
             return (k0, k1);
         }
+        *budget -= 1;
         let m = 0.5 * (a + b);
-        let (l0, l1) = self.gk_adaptive(a, m, depth - 1);
-        let (r0, r1) = self.gk_adaptive(m, b, depth - 1);
+        let (l0, l1) = self.gk_adaptive(a, m, depth - 1, budget);
+        let (r0, r1) = self.gk_adaptive(m, b, depth - 1, budget);
         (l0 + r0, l1 + r1)
     }
 
     #[allow(clippy::excessive_precision)]
-    fn gk15(&self, a: f64, b: f64) -> (f64, f64, f64, f64) {
+    /// The Kronrod and Gauss estimates of ∫ μ and ∫ x μ on [a, b], and the largest |μ|
+    /// met.
+    fn gk15(&self, a: f64, b: f64) -> (f64, f64, f64, f64, f64) {
         const XK: [f64; 8] = [
             0.991455371120812639206854697526329,
             0.949107912342758524526189684047851,
@@ -720,12 +730,13 @@ impl FuzzySet<'_> {
         ];
         let c = 0.5 * (a + b);
         let h = 0.5 * (b - a);
-        let (mut k0, mut k1, mut g0, mut g1) = (0.0, 0.0, 0.0, 0.0);
+        let (mut k0, mut k1, mut g0, mut g1, mut top) = (0.0, 0.0, 0.0, 0.0, 0.0f64);
         for (i, (&x, &w)) in XK.iter().zip(&WK).enumerate() {
             let pts: [f64; 2] = [c - h * x, c + h * x];
             let n = if x == 0.0 { 1 } else { 2 };
             for &p in &pts[..n] {
                 let y = self.membership(p);
+                top = top.max(y.abs());
                 k0 += w * y;
                 k1 += w * y * p;
                 if i % 2 == 1 {
@@ -735,7 +746,7 @@ impl FuzzySet<'_> {
                 }
             }
         }
-        (k0 * h, k1 * h, g0 * h, g1 * h)
+        (k0 * h, k1 * h, g0 * h, g1 * h, top)
     }
 }
 

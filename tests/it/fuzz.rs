@@ -24,8 +24,13 @@ fn cases() -> u32 {
 }
 
 fn config(name: &'static str) -> Config {
+    scaled(name, 1)
+}
+
+/// [`config`] with a `divisor`-th of the cases, for a target whose case costs more.
+fn scaled(name: &'static str, divisor: u32) -> Config {
     Config {
-        cases: cases(),
+        cases: (cases() / divisor).max(16),
         failure_persistence: Some(Box::new(FileFailurePersistence::Direct(name))),
         ..Config::default()
     }
@@ -172,5 +177,44 @@ proptest! {
             prop_assert!(line >= 1 && line <= text.lines().count().max(1) + 1);
             prop_assert!(column >= 1);
         }
+    }
+}
+
+proptest! {
+    #![proptest_config(scaled("tests/data/fuzz/degrees.txt", 25))]
+    /// Exact and fuzzylite6 evaluation is total: degrees up to 1e6 (a `function` term),
+    /// every implication and aggregation, centroids and bisectors exact and sampled,
+    /// return, whatever number they give.
+    #[test]
+    fn fuzz_degrees_above_one_return(
+        scale in prop_oneof![Just(1.0), Just(3.0), Just(1e3), Just(1e6)],
+        implication in 0usize..6,
+        aggregation in 0usize..7,
+        defuzzifier in 0usize..4,
+        fuzzylite in any::<bool>(),
+        width in prop_oneof![Just(0.5), Just(1e-3), Just(1e-6)],
+        xs in proptest::collection::vec(0.0f64..1.0, 3),
+    ) {
+        let tnorms = ["minimum", "algebraic_product", "einstein_product", "hamacher_product", "drastic_product", "nilpotent_minimum"];
+        let snorms = ["maximum", "unbounded_sum", "hamacher_sum", "einstein_sum", "algebraic_sum", "bounded_sum", "normalized_sum"];
+        let defuzz = ["centroid", "bisector", "centroid(100)", "bisector(1000)"];
+        let text = format!(
+            "engine degrees\nprofile {}\ninput x: 0 .. 1 {{\n    a = function({scale} * x)\n    b = function({scale} * (1 - x))\n}}\n\
+             output y: 0 .. 1 {{\n    p = triangle(0, 0.3, 0.6)\n    q = spike(0.7, {width})\n    aggregate {}\n    defuzzify {}\n}}\n\
+             rules {{\n    implication {}\n    if x is a then y is p\n    if x is b then y is q\n    if x is a then y is q\n}}\n",
+            if fuzzylite { "fuzzylite6" } else { "exact" },
+            snorms[aggregation],
+            defuzz[defuzzifier],
+            tnorms[implication],
+        );
+        let checked = text.clone();
+        let outs = guarded(move || {
+            let c = fzc::check::check_text("degrees.fz", &checked, &mut fzc::check::MemoryLoader::new());
+            let model = c.model.as_ref()?;
+            let plan = fzc::plan::Plan::lower(model, &c.sources);
+            let mut e = fzc::eval::Evaluator::new(&plan);
+            Some(xs.iter().map(|&x| e.eval(&[x])[0]).collect::<Vec<f64>>())
+        })?;
+        prop_assert!(outs.is_some(), "does not check:\n{text}");
     }
 }
