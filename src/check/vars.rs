@@ -1,5 +1,7 @@
 //! Variables: universes, units, terms and output options.
 
+use std::collections::HashMap;
+
 use super::consts;
 use super::error::{Error, NameKind};
 use super::{Binding, FileChecker};
@@ -25,9 +27,11 @@ impl<'s> FileChecker<'s, '_> {
         let mut terms: Vec<Term> = Vec::new();
         let mut pending = Vec::new();
         let mut broken = false;
+        // Each name's term, to find a redefinition without comparing every pair.
+        let mut by_name: HashMap<&str, usize> = HashMap::new();
         for t in &decl.terms {
-            if let Some(prev) = terms.iter().find(|p| p.name == t.name.name) {
-                let previous = prev.span;
+            if let Some(&prev) = by_name.get(t.name.name.as_str()) {
+                let previous = terms[prev].span;
                 self.error(Error::Redefinition {
                     what: "term",
                     name: t.name.name.clone(),
@@ -36,6 +40,7 @@ impl<'s> FileChecker<'s, '_> {
                 });
                 continue;
             }
+            by_name.insert(&t.name.name, terms.len());
             match self.term(t, lo, hi, universe_ok) {
                 Some((term, extra)) => {
                     pending.push((TermId(terms.len() as u32), extra));
