@@ -488,14 +488,18 @@ pub fn run(
     progress("learning (Fig. 9)");
     let w10 = world("fig10_crowded.toml")?;
     let config = Config::default();
-    let trained = train_seeds(
-        std::slice::from_ref(&w10),
-        &rig,
-        &config,
-        (o.seeds, o.episodes),
-        false,
-        &mut steps,
-    )?;
+    // The paper's learners train on the crowded world, each seed's table on its own.
+    let on_w10 = |config: &Config, primitive: bool, steps: &mut u64| {
+        train_seeds(
+            std::slice::from_ref(&w10),
+            &rig,
+            config,
+            (o.seeds, o.episodes),
+            primitive,
+            steps,
+        )
+    };
+    let trained = on_w10(&config, false, &mut steps)?;
     let curves: Vec<&[CurveRow]> = trained.iter().map(|(_, c)| c.as_slice()).collect();
     let stable_of = |t: &[(QTable, Vec<CurveRow>)], episodes: u32| {
         let c: Vec<&[CurveRow]> = t.iter().map(|(_, c)| c.as_slice()).collect();
@@ -543,23 +547,9 @@ pub fn run(
         collision_penalty: 1500.0,
         ..Config::default()
     };
-    let free = train_seeds(
-        std::slice::from_ref(&w10),
-        &rig,
-        &free_config,
-        (o.seeds, o.episodes),
-        false,
-        &mut steps,
-    )?;
+    let free = on_w10(&free_config, false, &mut steps)?;
     // Primitive actions have no oracle to imitate: the same reward as the oracle-free one.
-    let prim = train_seeds(
-        std::slice::from_ref(&w10),
-        &rig,
-        &free_config,
-        (o.seeds, o.episodes),
-        true,
-        &mut steps,
-    )?;
+    let prim = on_w10(&free_config, true, &mut steps)?;
     let (free_per, free_stable) = stable_of(&free, o.episodes);
     let (prim_per, prim_stable) = stable_of(&prim, o.episodes);
 
