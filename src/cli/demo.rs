@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use super::{out, write_atomic, FsLoader};
+use super::{out, write_set, FsLoader};
 use crate::check::Loader;
 use crate::demo::{self, Options};
 
@@ -31,12 +31,26 @@ pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&
         eprintln!("error: cannot create \"{out_dir}\": {e}");
         return 2;
     }
-    for (name, text) in &made.files {
-        let path = std::path::Path::new(out_dir).join(name);
-        if let Err(e) = write_atomic(&path.to_string_lossy(), text.as_bytes()) {
-            eprintln!("error: cannot write \"{}\": {e}", path.display());
-            return 2;
-        }
+    // The whole set or none of it: a reader never sees figures of one run beside the
+    // summary of another.
+    let paths: Vec<String> = made
+        .files
+        .iter()
+        .map(|(name, _)| {
+            std::path::Path::new(out_dir)
+                .join(name)
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    let set: Vec<(&str, &[u8])> = paths
+        .iter()
+        .zip(&made.files)
+        .map(|(p, (_, text))| (p.as_str(), text.as_bytes()))
+        .collect();
+    if let Err((path, e)) = write_set(&set) {
+        eprintln!("error: cannot write \"{path}\": {e}; no file of this run was written");
+        return 2;
     }
     let secs = began.elapsed().as_secs_f64();
     let mut text: String = made.report.iter().map(|l| format!("{l}\n")).collect();

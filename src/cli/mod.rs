@@ -480,59 +480,111 @@ fn read_text(path: &str) -> Result<String, u8> {
 /// link is followed (the file it names is replaced, the link stays); a directory, device
 /// or pipe is refused. The temporary file is removed on every failure.
 fn write_atomic(path: &str, bytes: &[u8]) -> std::io::Result<()> {
-    use std::path::{Path, PathBuf};
-    if path == "-" {
-        let mut stdout = std::io::stdout().lock();
-        return stdout.write_all(bytes).and_then(|()| stdout.flush());
-    }
-    let mut target = PathBuf::from(path);
-    // Follow links (a chain of them too, up to a bound), relative ones from their folder.
-    for _ in 0..40 {
-        match std::fs::symlink_metadata(&target) {
-            Ok(m) if m.file_type().is_symlink() => {
-                let to = std::fs::read_link(&target)?;
-                target = match target.parent() {
-                    Some(dir) if to.is_relative() => dir.join(to),
-                    _ => to,
-                };
+    write_set(&[(path, bytes)]).map_err(|(_, e)| e)
+}
+
+/// Writes several files as one: every one to its temporary file first, and only when
+/// all are written, each renamed over its target, so that a failure (a full disk, an
+/// unwritable target) leaves every old file as it was; on failure, the path that failed
+/// and why.
+fn write_set(files: &[(&str, &[u8])]) -> Result<(), (String, std::io::Error)> {
+    let mut staged: Vec<Staged> = Vec::new();
+    for &(path, bytes) in files {
+        if path == "-" {
+            continue;
+        }
+        match Staged::write(path, bytes) {
+            Ok(s) => staged.push(s),
+            Err(e) => {
+                for s in &staged {
+                    let _ = std::fs::remove_file(&s.tmp);
+                }
+                return Err((path.to_string(), e));
             }
-            _ => break,
         }
     }
-    let existing = match std::fs::metadata(&target) {
-        Ok(m) if !m.is_file() => {
-            return Err(std::io::Error::other(
-                "it is not a regular file (a directory, device or pipe); fzc replaces only regular files",
-            ))
+    for &(path, bytes) in files {
+        if path == "-" {
+            let mut stdout = std::io::stdout().lock();
+            stdout
+                .write_all(bytes)
+                .and_then(|()| stdout.flush())
+                .map_err(|e| (path.to_string(), e))?;
         }
-        Ok(m) => Some(m.permissions()),
-        Err(_) => None,
-    };
-    let dir = target
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = target
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    let written = (|| {
-        let mut f = std::fs::OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(&tmp)?;
-        f.write_all(bytes)?;
-        if let Some(p) = existing {
-            f.set_permissions(p)?;
-        }
-        f.sync_all()?;
-        std::fs::rename(&tmp, &target)
-    })();
-    if written.is_err() {
-        let _ = std::fs::remove_file(&tmp);
     }
-    written
+    for (renamed, s) in staged.iter().enumerate() {
+        if let Err(e) = std::fs::rename(&s.tmp, &s.target) {
+            for s in &staged[renamed..] {
+                let _ = std::fs::remove_file(&s.tmp);
+            }
+            return Err((s.target.to_string_lossy().into_owned(), e));
+        }
+    }
+    Ok(())
+}
+
+/// A file written beside its target, waiting to be renamed over it.
+struct Staged {
+    tmp: std::path::PathBuf,
+    target: std::path::PathBuf,
+}
+
+impl Staged {
+    /// Writes `bytes` to a temporary file beside `path` (links followed, only a regular
+    /// file or nothing there), with the permissions of the file it will replace.
+    fn write(path: &str, bytes: &[u8]) -> std::io::Result<Staged> {
+        use std::path::{Path, PathBuf};
+        let mut target = PathBuf::from(path);
+        // Follow links (a chain of them too, up to a bound), relative ones from their folder.
+        for _ in 0..40 {
+            match std::fs::symlink_metadata(&target) {
+                Ok(m) if m.file_type().is_symlink() => {
+                    let to = std::fs::read_link(&target)?;
+                    target = match target.parent() {
+                        Some(dir) if to.is_relative() => dir.join(to),
+                        _ => to,
+                    };
+                }
+                _ => break,
+            }
+        }
+        let existing = match std::fs::metadata(&target) {
+            Ok(m) if !m.is_file() => {
+                return Err(std::io::Error::other(
+                    "it is not a regular file (a directory, device or pipe); fzc replaces only regular files",
+                ))
+            }
+            Ok(m) => Some(m.permissions()),
+            Err(_) => None,
+        };
+        let dir = target
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        let name = target
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+        let written = (|| {
+            let mut f = std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&tmp)?;
+            f.write_all(bytes)?;
+            if let Some(p) = existing {
+                f.set_permissions(p)?;
+            }
+            f.sync_all()
+        })();
+        match written {
+            Ok(()) => Ok(Staged { tmp, target }),
+            Err(e) => {
+                let _ = std::fs::remove_file(&tmp);
+                Err(e)
+            }
+        }
+    }
 }
 
 /// `target` (a path from the current directory) as a path from `file`'s directory, so

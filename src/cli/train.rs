@@ -7,7 +7,7 @@ use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::load::{fits, load_q, load_worlds, supervisor};
-use super::{out, read_text, write_atomic};
+use super::{out, read_text, write_set};
 use crate::learn::{self, Config, QTable};
 use crate::sim::{self, Runner, Sim};
 
@@ -140,15 +140,17 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         );
         return 1;
     }
-    if let Err(e) = write_atomic(a.output, &saved(&q, a.output)) {
-        eprintln!("error: cannot write \"{}\": {e}", a.output);
-        return 2;
+    // The table and its curve as one: never the table of one run beside the curve of
+    // another.
+    let table = saved(&q, a.output);
+    let csv = a.curve.map(|path| (path, learn::curve_csv(&curve)));
+    let mut set: Vec<(&str, &[u8])> = vec![(a.output, &table)];
+    if let Some((path, text)) = &csv {
+        set.push((path, text.as_bytes()));
     }
-    if let Some(path) = a.curve {
-        if let Err(e) = write_atomic(path, learn::curve_csv(&curve).as_bytes()) {
-            eprintln!("error: cannot write \"{path}\": {e}");
-            return 2;
-        }
+    if let Err((path, e)) = write_set(&set) {
+        eprintln!("error: cannot write \"{path}\": {e}; nothing of this run was written");
+        return 2;
     }
     let arrived = curve
         .iter()

@@ -588,3 +588,38 @@ fn every_reader_exits_as_documented() {
         assert!(!stderr(&o).is_empty(), "{args:?} says why");
     }
 }
+
+/// A run's files are written as one: when one of them cannot be written, none is, and
+/// the files of the run before stay as they were.
+#[test]
+fn a_run_writes_all_its_files_or_none() {
+    let dir = scratch_dir("set");
+    let q = dir.join("q.json");
+    std::fs::write(&q, "old table").unwrap();
+    let curve = dir.join("curve.csv");
+    let _ = std::fs::remove_file(&curve);
+    std::fs::create_dir_all(&curve).unwrap();
+    let o = fzc(&[
+        "train",
+        "examples/worlds/fig4_goal.toml",
+        "--episodes",
+        "2",
+        "-o",
+        &q.to_string_lossy(),
+        "--curve",
+        &curve.to_string_lossy(),
+    ]);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("nothing of this run was written"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(std::fs::read_to_string(&q).unwrap(), "old table");
+    let left: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".tmp"))
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+}
