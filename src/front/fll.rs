@@ -140,6 +140,11 @@ impl<'a> Reader<'a> {
         for raw in src.split_inclusive('\n') {
             let at = offset;
             offset += raw.len();
+            // A byte-order mark before the first line is no text (as in `.fz`).
+            let (raw, at) = match raw.strip_prefix('\u{feff}') {
+                Some(rest) if at == 0 => (rest, at + '\u{feff}'.len_utf8()),
+                _ => (raw, at),
+            };
             let line = raw.split('#').next().unwrap_or("");
             let trimmed = line.trim();
             if trimmed.is_empty() {

@@ -168,3 +168,24 @@ fn export_resolution_only_replaces_exact_integration() {
         );
     }
 }
+
+/// A byte-order mark before an FLL file's first line is no text, as in `.fz`.
+#[test]
+fn an_fll_file_may_start_with_a_byte_order_mark() {
+    let text = std::fs::read_to_string(crate::support::root().join("rules/goal.fll")).unwrap();
+    let plain = check_text("goal.fll", &text, &mut MemoryLoader::new());
+    let marked = check_text(
+        "goal.fll",
+        &format!("\u{feff}{text}"),
+        &mut MemoryLoader::new(),
+    );
+    assert!(
+        !marked.has_errors(),
+        "{}",
+        crate::support::rendered(&marked)
+    );
+    assert_eq!(
+        marked.model.map(|m| m.inputs.len()),
+        plain.model.map(|m| m.inputs.len())
+    );
+}

@@ -486,6 +486,14 @@ fn odd_worlds_are_errors_not_panics() {
             "from 1 to 864000",
         ),
         (
+            base.replace("position = [5, 5]", "position = [5, 5, 3, 4]"),
+            "expected two numbers [x, y], found 4",
+        ),
+        (
+            format!("{base}heading = inf\n"),
+            "heading must be a finite number",
+        ),
+        (
             "version = 1\n[generate]\nfamily = \"random_field\"\n[arena]\nwidth = 3\nheight = 3\n"
                 .into(),
             "arena",

@@ -57,14 +57,14 @@ struct ArenaSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct GoalSpec {
-    position: [f64; 2],
+    position: XY,
     radius: Option<f64>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct StartSpec {
-    position: [f64; 2],
+    position: XY,
     /// Degrees, counter-clockwise from +x.
     #[serde(default)]
     heading: f64,
@@ -74,21 +74,21 @@ struct StartSpec {
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 enum ObstacleSpec {
     Disc {
-        center: [f64; 2],
+        center: XY,
         radius: f64,
     },
     Box {
-        center: [f64; 2],
-        size: [f64; 2],
+        center: XY,
+        size: XY,
         #[serde(default)]
         angle: f64,
     },
     Segment {
-        from: [f64; 2],
-        to: [f64; 2],
+        from: XY,
+        to: XY,
     },
     Polygon {
-        points: Vec<[f64; 2]>,
+        points: Vec<XY>,
     },
 }
 
@@ -99,7 +99,7 @@ struct RobotSpec {
     max_speed: Option<f64>,
     max_turn_rate: Option<f64>,
     max_accel: Option<f64>,
-    sensor_range: Option<[f64; 2]>,
+    sensor_range: Option<XY>,
     noise: Option<f64>,
     dropout: Option<f64>,
     /// Group name → ray bearings in degrees.
@@ -118,7 +118,31 @@ struct GenerateSpec {
     count: Option<u32>,
 }
 
-fn pt(p: [f64; 2]) -> Point2<f64> {
+/// Two numbers `[x, y]`, exactly two.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct XY([f64; 2]);
+
+impl std::ops::Index<usize> for XY {
+    type Output = f64;
+    fn index(&self, i: usize) -> &f64 {
+        &self.0[i]
+    }
+}
+
+impl<'de> Deserialize<'de> for XY {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<XY, D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        match v.as_slice() {
+            &[x, y] => Ok(XY([x, y])),
+            _ => Err(serde::de::Error::custom(format!(
+                "expected two numbers [x, y], found {}",
+                v.len()
+            ))),
+        }
+    }
+}
+
+fn pt(p: XY) -> Point2<f64> {
     Point2::new(p[0], p[1])
 }
 
@@ -203,7 +227,7 @@ impl RobotSpec {
             positive("max_accel", Some(a), &mut v)?;
             robot.max_accel = Some(v);
         }
-        if let Some([lo, hi]) = self.sensor_range {
+        if let Some(XY([lo, hi])) = self.sensor_range {
             if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi) {
                 return Err(format!(
                     "`sensor_range` must be [low, high] with 0 ≤ low < high, got [{lo}, {hi}]"

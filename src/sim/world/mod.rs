@@ -257,7 +257,13 @@ impl World {
         }
         for (i, s) in starts.iter().enumerate() {
             let p = s.position;
-            if !(p.x.is_finite() && p.y.is_finite() && s.heading.is_finite() && inside(&p)) {
+            if !s.heading.is_finite() {
+                return problem(
+                    Item::Start(i),
+                    format!("start {i}'s heading must be a finite number of degrees"),
+                );
+            }
+            if !(p.x.is_finite() && p.y.is_finite() && inside(&p)) {
                 return problem(
                     Item::Start(i),
                     format!("start {i} at ({}, {}) is outside the arena", p.x, p.y),
