@@ -1,4 +1,5 @@
-//! The coordinator: Q-learning over the paper's 96 states and four behaviours, with the
+//! The coordinator: Q-learning over behaviours, on the paper's 96 states or the
+//! navigation states (the planned path's bearing and the previous decision), with the
 //! paper's reward (the supervisor as oracle), and the baselines it is compared with.
 //!
 //! Architecture Invariant: no IO and no clock; tables and curves go out as strings.
