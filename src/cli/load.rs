@@ -17,14 +17,17 @@ pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, u8> {
     })
 }
 
-/// Whether `path` (from the current directory) is not on disk but names a shipped rule
-/// file (`…/rules/NAME`), whose built-in copy then serves.
-fn shipped(path: &str) -> bool {
+/// When `path` (from the current directory) is not on disk but names a shipped rule
+/// file (`…/rules/NAME`), the name its built-in copy has (`rules/NAME`).
+fn shipped(path: &str) -> Option<String> {
     let path = crate::check::normalize(path);
-    !std::path::Path::new(&path).exists()
-        && crate::embedded::RULES.iter().any(|(name, _)| {
-            path == format!("rules/{name}") || path.ends_with(&format!("/rules/{name}"))
-        })
+    if std::path::Path::new(&path).exists() {
+        return None;
+    }
+    crate::embedded::RULES
+        .iter()
+        .map(|(name, _)| format!("rules/{name}"))
+        .find(|key| path == *key || path.ends_with(&format!("/{key}")))
 }
 
 /// The supervisor `path` bound to `world`'s robot, and the rule files it read. A path of
@@ -34,14 +37,17 @@ pub(super) fn supervisor(
     world: &sim::World,
     color: bool,
 ) -> Result<(Rig, Vec<RuleFile>), u8> {
-    let compiled = if !shipped(path) {
-        compile_or_report(path, color)?
-    } else {
-        let name = &path[path.rfind("rules/").unwrap_or(0)..];
-        crate::compile(name, &mut crate::embedded::rules_loader()).map_err(|_| {
-            eprintln!("error: the shipped {path} does not compile");
-            1u8
-        })?
+    let compiled = match shipped(path) {
+        None => compile_or_report(path, color)?,
+        Some(key) => {
+            if key != path {
+                eprintln!("note: {path} is not on disk; using the built-in copy of {key}");
+            }
+            crate::compile(&key, &mut crate::embedded::rules_loader()).map_err(|_| {
+                eprintln!("error: the shipped {key} does not compile");
+                1u8
+            })?
+        }
     };
     let rules = compiled
         .checked

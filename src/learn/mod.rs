@@ -20,12 +20,18 @@ pub const STATE_GROUPS: [&str; 4] = ["RU", "FR", "FL", "LU"];
 /// The paper's states: 2⁴ obstacle bits × 2 goal-distance bits × 3 θ-error bands.
 pub const STATES: usize = 96;
 
-/// Where the state's signals are in [`Sensed::signals`], and how many states there are.
+/// How a situation becomes a state: where the state's signals are in
+/// [`Sensed::signals`], the splits the experiment gives them, and how many states there
+/// are.
 #[derive(Debug, Clone, Copy)]
 pub struct StateMap {
     groups: [usize; 4],
     states: States,
     decisions: usize,
+    obstacle_split: f64,
+    goal_split: f64,
+    /// The bearing's "aligned" band: `theta_band` or `path_band`, by `states`.
+    band: f64,
 }
 
 impl StateMap {
@@ -44,6 +50,12 @@ impl StateMap {
             groups,
             states: c.states,
             decisions: decisions.max(1),
+            obstacle_split: c.obstacle_split,
+            goal_split: c.goal_split,
+            band: match c.states {
+                States::Paper => c.theta_band,
+                States::Navigate => c.path_band,
+            },
         })
     }
 
@@ -59,19 +71,19 @@ impl StateMap {
     /// (near = 1), then the bearing's band (0: |θ| < band, 1: θ > 0, 2: θ < 0), the
     /// bearing being the goal's (`paper`) or the path's (`navigate`); for navigation,
     /// then the previous decision (`previous`, 0 at an episode's first step).
-    pub fn state(&self, s: &Sensed, c: &Config, previous: usize) -> usize {
+    pub fn state(&self, s: &Sensed, previous: usize) -> usize {
         let mut k = 0;
         for (bit, &g) in self.groups.iter().enumerate() {
-            if s.signals[g] <= c.obstacle_split {
+            if s.signals[g] <= self.obstacle_split {
                 k |= 1 << bit;
             }
         }
-        let near = usize::from(s.distance() <= c.goal_split);
-        let (t, width) = match self.states {
-            States::Paper => (s.theta_error(), c.theta_band),
-            States::Navigate => (s.path_error(), c.path_band),
+        let near = usize::from(s.distance() <= self.goal_split);
+        let t = match self.states {
+            States::Paper => s.theta_error(),
+            States::Navigate => s.path_error(),
         };
-        let band = if t.abs() < width {
+        let band = if t.abs() < self.band {
             0
         } else if t > 0.0 {
             1
@@ -213,7 +225,7 @@ impl<'q> Core<'q> {
 
     /// At a new step: the state, after settling the last step's transition with it.
     fn observe(&mut self, s: &Sensed) -> usize {
-        let state = self.map.state(s, self.config, self.previous);
+        let state = self.map.state(s, self.previous);
         let progress = self.progress(s);
         if let Some(p) = self.pending.take() {
             let reward = p.reward + progress;
@@ -256,7 +268,7 @@ impl<'q> Core<'q> {
                 let r = p.reward + progress;
                 (
                     r,
-                    r + c.gamma * self.q().max(self.map.state(s, c, self.previous)),
+                    r + c.gamma * self.q().max(self.map.state(s, self.previous)),
                 )
             }
         };
@@ -746,12 +758,12 @@ mod tests {
             rays: Vec::new(),
         };
         assert_eq!(
-            labels[map.state(&s, &c, 1)],
+            labels[map.state(&s, 1)],
             "RU=F FR=F FL=F LU=F D=F P=- prev=b"
         );
         // The paper's state reads the goal's bearing instead, and no previous decision.
         let paper = StateMap::new(&names, &Config::default(), 2).unwrap();
-        let k = paper.state(&s, &Config::default(), 1);
+        let k = paper.state(&s, 1);
         assert_eq!(
             state_labels(&Config::default(), &[])[k],
             "RU=F FR=F FL=F LU=F D=F T=+"

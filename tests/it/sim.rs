@@ -1137,3 +1137,39 @@ fn polygons_closed_and_at_their_limit() {
         "{err}"
     );
 }
+
+/// Without `--config` and away from the repository, the paper's shipped supervisor is
+/// its built-in copy; a table learned so runs beside it quietly, and from elsewhere
+/// saying which copy it uses.
+#[test]
+fn the_shipped_supervisor_serves_where_it_is_not_on_disk() {
+    let dir = scratch_dir("shipped");
+    let world = root().join("examples/worlds/fig4_goal.toml");
+    let world = world.to_string_lossy();
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_fzc"))
+            .args(args)
+            .current_dir(&dir)
+            .output()
+            .unwrap()
+    };
+    let o = run(&["train", &world, "--episodes", "2", "-o", "q.json"]);
+    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run(&["sim", &world, "--q", "q.json", "--start", "0", "--out", "o"]);
+    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let q = dir.join("q.json").to_string_lossy().into_owned();
+    let out = dir.join("o").to_string_lossy().into_owned();
+    let o = fzc(&["sim", &world, "--q", &q, "--start", "0", "--out", &out]);
+    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("using the built-in copy of rules/paper/supervisor.fz"),
+        "{err}"
+    );
+    assert!(!err.contains("learned against other rules"), "{err}");
+}
