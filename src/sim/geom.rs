@@ -316,14 +316,6 @@ pub fn self_intersects(pts: &[Point2<f64>]) -> bool {
     let n = pts.len();
     let edge = |i: usize| (pts[i], pts[(i + 1) % n]);
     let neighbours = |i: usize, j: usize| j == i + 1 || (i == 0 && j == n - 1);
-    if n <= 32 {
-        return (0..n).any(|i| {
-            (i + 1..n).any(|j| {
-                let ((a, b), (c, d)) = (edge(i), edge(j));
-                !neighbours(i, j) && segments_meet(a, b, c, d)
-            })
-        });
-    }
     let (mut lo, mut hi) = (pts[0], pts[0]);
     for p in pts {
         lo = Point2::new(lo.x.min(p.x), lo.y.min(p.y));
@@ -446,7 +438,7 @@ mod tests {
     }
 
     /// The grid finds what comparing every pair finds: on star-shaped polygons (simple)
-    /// and on the same with vertices moved at random (mostly crossing), 33 to 300
+    /// and on the same with vertices moved at random (mostly crossing), 3 to 300
     /// vertices, a few edges long enough to span the grid.
     #[test]
     fn the_grid_test_of_crossings_is_the_pairwise_one() {
@@ -463,7 +455,7 @@ mod tests {
         let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(4);
         let (mut simple, mut crossing) = (0, 0);
         for case in 0..400 {
-            let n = rng.random_range(33..300);
+            let n = rng.random_range(3..300);
             let mut pts: Vec<Point2<f64>> = (0..n)
                 .map(|k| {
                     let a = std::f64::consts::TAU * k as f64 / n as f64;
