@@ -7,7 +7,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::bind::{Rig, Runner, DISTANCE, FIRST_GROUP, PATH_ERROR, THETA_ERROR};
 use super::memory::Memory;
-use super::robot::{wrap_deg, State};
+use super::robot::{wrap_deg, Sensing, State};
 use super::world::World;
 
 /// How an episode ended.
@@ -202,7 +202,7 @@ pub struct Episode {
 pub struct Sim<'w> {
     pub world: &'w World,
     sensed: Sensed,
-    near: Vec<u32>,
+    sensing: Sensing,
     memory: Memory,
 }
 
@@ -220,7 +220,7 @@ impl<'w> Sim<'w> {
                 signals: vec![0.0; FIRST_GROUP + g],
                 rays: vec![0.0; world.robot.rays.len()],
             },
-            near: Vec::new(),
+            sensing: Sensing::default(),
             memory: Memory::new(world.width, world.height, &world.robot),
         }
     }
@@ -234,7 +234,7 @@ impl<'w> Sim<'w> {
             &w.scene,
             &s.state,
             rng,
-            &mut self.near,
+            &mut self.sensing,
             &mut s.rays,
             &mut s.signals[FIRST_GROUP..],
         );
@@ -314,10 +314,11 @@ impl<'w> Sim<'w> {
             runner.end_step();
             steps += 1;
             self.sense(rng, plan);
-            let clearance =
-                w.scene
-                    .clearance_near(&self.sensed.state.position, &self.near, w.robot.reach())
-                    - w.robot.radius;
+            let clearance = w.scene.clearance_near(
+                &self.sensed.state.position,
+                &self.sensing.near,
+                w.robot.reach(),
+            ) - w.robot.radius;
             if clearance <= 0.0 {
                 min_clearance = 0.0;
                 outcome = Outcome::Collided;

@@ -3,7 +3,7 @@
 //! within reach.
 
 use nalgebra::{Isometry2, Point2, Vector2};
-use parry2d_f64::query::{PointQuery, Ray, RayCast};
+use parry2d_f64::query::{PointQuery, Ray};
 use parry2d_f64::shape::{Ball, ConvexPolygon, Cuboid, Segment};
 
 /// A convex solid in its own frame.
@@ -81,18 +81,27 @@ impl Part {
     /// Where along `ray` (unit direction) it first meets the solid, up to `max`; 0 when
     /// the ray starts inside.
     pub fn cast(&self, ray: &Ray, max: f64) -> Option<f64> {
-        // Cheap rejection against the bounding circle first.
+        if self.missed_by(ray) {
+            return None;
+        }
+        self.cast_solid(ray, max)
+    }
+
+    /// Whether `ray` misses the bounding circle: a cheap rejection before the solid.
+    #[inline(always)]
+    fn missed_by(&self, ray: &Ray) -> bool {
         let to_centre = self.centre - ray.origin;
         let along = to_centre.dot(&ray.dir);
         let off2 = to_centre.norm_squared() - along * along;
-        if off2 > self.bound * self.bound || along + self.bound < 0.0 {
-            return None;
-        }
+        off2 > self.bound * self.bound || along + self.bound < 0.0
+    }
+
+    fn cast_solid(&self, ray: &Ray, max: f64) -> Option<f64> {
         match &self.solid {
-            Solid::Disc(s) => s.cast_ray(&self.pose, ray, max, true),
-            Solid::Box(s) => s.cast_ray(&self.pose, ray, max, true),
+            Solid::Disc(s) => cast_disc(&self.centre, s.radius, ray, max),
+            Solid::Box(s) => cast_box(&self.pose, s, ray, max),
             Solid::Segment(s) => cast_segment(s, ray, max),
-            Solid::Convex(s) => s.cast_ray(&self.pose, ray, max, true),
+            Solid::Convex(s) => cast_convex(s, ray, max),
         }
     }
 
@@ -121,6 +130,73 @@ impl Part {
         };
         (b.mins, b.maxs)
     }
+}
+
+/// A ray against a disc in closed form: 0 from inside.
+fn cast_disc(centre: &Point2<f64>, radius: f64, ray: &Ray, max: f64) -> Option<f64> {
+    let o = ray.origin - centre;
+    let c = o.norm_squared() - radius * radius;
+    if c <= 0.0 {
+        return Some(0.0);
+    }
+    let b = o.dot(&ray.dir);
+    let disc = b * b - c;
+    if b >= 0.0 || disc < 0.0 {
+        return None;
+    }
+    let t = -b - disc.sqrt();
+    (t <= max).then_some(t.max(0.0))
+}
+
+/// A ray against a box by its slabs, in the box's frame: 0 from inside.
+fn cast_box(pose: &Isometry2<f64>, s: &Cuboid, ray: &Ray, max: f64) -> Option<f64> {
+    let o = pose.inverse_transform_point(&ray.origin);
+    let d = pose.rotation.inverse_transform_vector(&ray.dir);
+    let (mut t0, mut t1) = (0.0f64, max);
+    for i in 0..2 {
+        let h = s.half_extents[i];
+        if d[i].abs() < 1e-15 {
+            if o[i].abs() > h {
+                return None;
+            }
+            continue;
+        }
+        let (a, b) = ((-h - o[i]) / d[i], (h - o[i]) / d[i]);
+        let (near, far) = if a < b { (a, b) } else { (b, a) };
+        t0 = t0.max(near);
+        t1 = t1.min(far);
+        if t0 > t1 {
+            return None;
+        }
+    }
+    Some(t0)
+}
+
+/// A ray against a convex polygon by clipping it to each edge's half-plane
+/// (Cyrus–Beck): 0 from inside.
+fn cast_convex(s: &ConvexPolygon, ray: &Ray, max: f64) -> Option<f64> {
+    let (mut t0, mut t1) = (0.0f64, max);
+    for (v, n) in s.points().iter().zip(s.normals()) {
+        // Inside the edge's half-plane where n · (x − v) ≤ 0.
+        let num = n.dot(&(v - ray.origin));
+        let den = n.dot(&ray.dir);
+        if den.abs() < 1e-15 {
+            if num < 0.0 {
+                return None;
+            }
+            continue;
+        }
+        let t = num / den;
+        if den < 0.0 {
+            t0 = t0.max(t);
+        } else {
+            t1 = t1.min(t);
+        }
+        if t0 > t1 {
+            return None;
+        }
+    }
+    Some(t0)
 }
 
 /// A ray against a segment in closed form (parry's general support-map cast is several
@@ -158,21 +234,29 @@ impl Scene {
     pub fn near(&self, p: &Point2<f64>, reach: f64, out: &mut Vec<u32>) {
         out.clear();
         for (i, part) in self.parts.iter().enumerate() {
-            if part.distance_bound(p) <= reach {
+            let r = reach + part.bound;
+            if (p - part.centre).norm_squared() <= r * r {
                 out.push(i as u32);
             }
         }
     }
 
-    /// The nearest hit of `ray` among `candidates`, or `max` when none is closer.
-    pub fn cast(&self, candidates: &[u32], ray: &Ray, max: f64) -> f64 {
-        let mut best = max;
+    /// The nearest hit of each of `rays` among `candidates` into `out`, or `max` where
+    /// none is closer. Part by part, each against every ray: a part's bounding circle is
+    /// read once for all of them.
+    pub fn cast(&self, candidates: &[u32], rays: &[Ray], max: f64, out: &mut [f64]) {
+        out.fill(max);
         for &i in candidates {
-            if let Some(t) = self.parts[i as usize].cast(ray, best) {
-                best = best.min(t);
+            let part = &self.parts[i as usize];
+            for (ray, best) in rays.iter().zip(out.iter_mut()) {
+                if part.missed_by(ray) {
+                    continue;
+                }
+                if let Some(t) = part.cast_solid(ray, *best) {
+                    *best = best.min(t);
+                }
             }
         }
-        best
     }
 
     /// [`Scene::clearance`] knowing `near`, the parts within `reach` of `p` by
@@ -356,6 +440,7 @@ pub fn self_intersects(pts: &[Point2<f64>]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use parry2d_f64::query::RayCast;
 
     fn p(x: f64, y: f64) -> Point2<f64> {
         Point2::new(x, y)
@@ -391,6 +476,28 @@ mod tests {
         }
         let tri = Part::convex(&[p(4.0, -1.0), p(5.0, 0.0), p(4.0, 1.0)]).unwrap();
         assert!((tri.cast(&ray, 10.0).unwrap() - 4.0).abs() < 1e-12);
+        // The closed forms agree with parry's casts, from outside and inside, at every
+        // bearing.
+        let turned = Part::cuboid(p(2.0, 1.0), Vector2::new(1.0, 0.4), 0.7);
+        let parts = [&disc, &boxed, &turned, &tri];
+        for (x, y) in [(0.0, 0.0), (2.0, 1.1), (3.0, -0.5), (4.2, 0.1), (6.0, 2.05)] {
+            for k in 0..72 {
+                let a = k as f64 * 5f64.to_radians();
+                let r = Ray::new(p(x, y), Vector2::new(a.cos(), a.sin()));
+                for part in parts {
+                    let theirs = match &part.solid {
+                        Solid::Disc(s) => s.cast_ray(&part.pose, &r, 3.0, true),
+                        Solid::Box(s) => s.cast_ray(&part.pose, &r, 3.0, true),
+                        Solid::Convex(s) => s.cast_ray(&part.pose, &r, 3.0, true),
+                        Solid::Segment(_) => unreachable!(),
+                    };
+                    match (part.cast(&r, 3.0), theirs) {
+                        (Some(a), Some(b)) => assert!((a - b).abs() < 1e-9, "{x},{y} {k}: {a} {b}"),
+                        (a, b) => assert_eq!(a.is_some(), b.is_some(), "{x},{y} {k}: {a:?} {b:?}"),
+                    }
+                }
+            }
+        }
         // Out of range, behind, or beside: no hit.
         assert_eq!(disc.cast(&ray, 1.0), None);
         assert_eq!(Part::disc(p(-2.0, 0.0), 0.5).cast(&ray, 10.0), None);

@@ -67,8 +67,9 @@ const EXTEND: f64 = 0.025;
 /// A reading this close to the top of the sensor range may be noise on "nothing seen".
 const NOTHING_MARGIN: f64 = 0.05;
 
-/// The most columns a hit's stamp spans: 2 ⌈SOFT / CELL⌉ + 1 (cells are never smaller).
-const STAMP_WIDTH: usize = 2 * (SOFT / CELL) as usize + 3;
+/// The most columns a hit's stamp spans, 2 ⌈SOFT / CELL⌉ + 1 (cells are never smaller),
+/// rounded up to a multiple of 8.
+const STAMP_WIDTH: usize = (2 * (SOFT / CELL) as usize + 3).div_ceil(8) * 8;
 
 /// An open cell of the A* search: its estimate as ordered bits, then its index.
 type Open = Reverse<(u32, u32)>;
@@ -78,8 +79,16 @@ type Open = Reverse<(u32, u32)>;
 pub struct Memory {
     /// The side of a cell, m: [`CELL`], or more in a very large arena.
     cell: f64,
+    /// Cells per metre, 1 / `cell`: a product where a quotient would be slower.
+    per_m: f64,
+    /// How many cells a hit's stamp reaches on each side, ⌈SOFT / cell⌉, and how many
+    /// of them the robot's radius (and one) covers.
+    reach: isize,
+    inner: isize,
     nx: usize,
     ny: usize,
+    /// `nx` and `ny` as numbers, to compare a position's cell coordinates with.
+    extent: (f64, f64),
     /// The robot's radius: a cell nearer a hit cannot hold its centre.
     block: f32,
     occupied: Vec<bool>,
@@ -90,10 +99,14 @@ pub struct Memory {
     parent: Vec<u32>,
     /// The search a cell's `g` and `parent` belong to.
     seen: Vec<u32>,
+    /// The search that expanded the cell.
+    closed: Vec<u32>,
     search: u32,
     heap: BinaryHeap<Open>,
     /// Cells from the robot to the goal; empty when there is no plan.
     path: Vec<u32>,
+    /// The centre of each cell of the path.
+    path_at: Vec<Point2<f64>>,
     /// Per cell, 1 + its index on the current path, or 0 off it.
     on_path: Vec<u32>,
     /// Where along the path the robot was last.
@@ -122,19 +135,26 @@ impl Memory {
         let nx = ((width / cell).ceil() as usize).max(1);
         let ny = ((height / cell).ceil() as usize).max(1);
         let n = nx * ny;
+        let block = radius + BLOCK_MARGIN;
         Memory {
             cell,
+            per_m: 1.0 / cell,
+            reach: (SOFT / cell).ceil() as isize,
+            inner: (block / cell).ceil() as isize + 1,
             nx,
             ny,
-            block: (radius + BLOCK_MARGIN) as f32,
+            extent: (nx as f64, ny as f64),
+            block: block as f32,
             occupied: vec![false; n],
             near2: vec![(SOFT * SOFT) as f32; n],
             g: vec![0.0; n],
             parent: vec![0; n],
             seen: vec![0; n],
+            closed: vec![0; n],
             search: 0,
             heap: BinaryHeap::with_capacity(n),
             path: Vec::with_capacity(n),
+            path_at: Vec::with_capacity(n),
             on_path: vec![0; n],
             along: 0,
             replan: true,
@@ -182,16 +202,25 @@ impl Memory {
             self.on_path[k as usize] = 0;
         }
         self.path.clear();
+        self.path_at.clear();
         self.along = 0;
     }
 
     fn cell_of(&self, p: &Point2<f64>) -> Option<usize> {
-        let (x, y) = (p.x / self.cell, p.y / self.cell);
-        if !(x >= 0.0 && y >= 0.0) {
+        let (x, y) = (p.x * self.per_m, p.y * self.per_m);
+        if !(x >= 0.0 && y >= 0.0 && x < self.extent.0 && y < self.extent.1) {
             return None;
         }
-        let (ix, iy) = (x as usize, y as usize);
-        (ix < self.nx && iy < self.ny).then_some(iy * self.nx + ix)
+        // SAFETY: both are finite and in 0..nx and 0..ny (checked above), which fit a
+        // u32: the truncation is exact and skips `as`'s saturation checks, which cost
+        // more than the rest of a lookup on the hottest path of a step.
+        let (ix, iy) = unsafe {
+            (
+                x.to_int_unchecked::<u32>() as usize,
+                y.to_int_unchecked::<u32>() as usize,
+            )
+        };
+        Some(iy * self.nx + ix)
     }
 
     /// The distance from cell `k`'s centre to the nearest remembered hit, at most SOFT.
@@ -240,7 +269,7 @@ impl Memory {
         if !(self.cell..JOIN).contains(&len) {
             return;
         }
-        let steps = (len / (self.cell / 2.0)).ceil() as usize;
+        let steps = (len * 2.0 * self.per_m).ceil() as usize;
         for k in 1..steps {
             self.mark(&(p + d * (k as f64 / steps as f64)));
         }
@@ -264,60 +293,83 @@ impl Memory {
     /// path that becomes blocked calls for a new plan: at once where the robot is about
     /// to reach it, at the next [`REPLAN_EVERY`] steps otherwise.
     fn stamp(&mut self, p: &Point2<f64>) {
-        let cell = self.cell;
-        let reach = (SOFT / cell).ceil() as isize;
-        let (cx, cy) = ((p.x / cell) as isize, (p.y / cell) as isize);
+        let (cell, reach, inner) = (self.cell, self.reach, self.inner);
+        let (cx, cy) = ((p.x * self.per_m) as isize, (p.y * self.per_m) as isize);
         let block2 = self.block * self.block;
+        let soft2 = (SOFT * SOFT) as f32;
         let (x0, x1) = ((cx - reach).max(0), (cx + reach).min(self.nx as isize - 1));
+        if x0 > x1 {
+            return;
+        }
         // The cells the hit blocks lie within the robot's radius of it: only their rows
         // and columns are looked up on the path.
-        let inner = (self.block as f64 / cell).ceil() as isize + 1;
-        let (b0, b1) = ((cx - inner).max(x0), (cx + inner).min(x1));
+        let (b0, b1) = ((cx - inner).max(x0) as usize, (cx + inner).min(x1) as usize);
         let (x0, x1) = (x0 as usize, x1 as usize);
         // The squared x-distances of the columns, the same on every row.
-        let mut dx2 = [0.0f64; STAMP_WIDTH];
+        let mut dx2 = [f32::INFINITY; STAMP_WIDTH];
         let width = (x1 - x0 + 1).min(STAMP_WIDTH);
         for (j, v) in dx2[..width].iter_mut().enumerate() {
             let dx = ((x0 + j) as f64 + 0.5) * cell - p.x;
-            *v = dx * dx;
+            *v = (dx * dx) as f32;
         }
+        let planned = !self.path.is_empty();
         for iy in (cy - reach).max(0)..=(cy + reach).min(self.ny as isize - 1) {
             let dy = (iy as f64 + 0.5) * cell - p.y;
-            let dy2 = dy * dy;
+            let dy2 = (dy * dy) as f32;
+            if dy2 >= soft2 {
+                // Every cell of the row is as far as the memory looks, or farther.
+                continue;
+            }
             let row = iy as usize * self.nx;
-            let d2 = |ix: usize| (dx2[ix - x0] + dy2) as f32;
-            if (iy - cy).abs() <= inner && b0 <= b1 {
-                for ix in b0 as usize..=b1 as usize {
+            if planned
+                && (iy - cy).abs() <= inner
+                && self.on_path[row + b0..=row + b1]
+                    .iter()
+                    .fold(0, |any, &i| any | i)
+                    != 0
+            {
+                for ix in b0..=b1 {
                     let k = row + ix;
-                    if d2(ix) < block2 && self.near2[k] >= block2 {
-                        match self.on_path[k] {
-                            0 => {}
-                            i if (i as usize) < self.along + SOON => self.replan = true,
-                            _ => self.stale = true,
+                    if self.on_path[k] != 0
+                        && dx2[ix - x0] + dy2 < block2
+                        && self.near2[k] >= block2
+                    {
+                        if (self.on_path[k] as usize) < self.along + SOON {
+                            self.replan = true;
+                        } else {
+                            self.stale = true;
                         }
                     }
                 }
             }
-            // No branch: the compiler makes this a vector loop.
-            let cells = &mut self.near2[row + x0..row + x0 + width];
-            for (near2, dx2) in cells.iter_mut().zip(&dx2[..width]) {
-                *near2 = near2.min((dx2 + dy2) as f32);
+            // A select rather than `f32::min` (no distance here is NaN), over a row of a
+            // fixed width where it fits (the columns past the stamp's are infinitely far
+            // and change nothing): the compiler makes this a vector loop.
+            let lower = |near2: &mut f32, dx2: f32| {
+                let d2 = dx2 + dy2;
+                *near2 = if d2 < *near2 { d2 } else { *near2 };
+            };
+            if let Some(cells) = self
+                .near2
+                .get_mut(row + x0..row + x0 + STAMP_WIDTH)
+                .filter(|_| x0 + STAMP_WIDTH <= self.nx)
+            {
+                let cells: &mut [f32; STAMP_WIDTH] = cells.try_into().expect("the stamp's width");
+                for (c, &d) in cells.iter_mut().zip(&dx2) {
+                    lower(c, d);
+                }
+            } else {
+                let cells = &mut self.near2[row + x0..row + x0 + width];
+                for (c, &d) in cells.iter_mut().zip(&dx2[..width]) {
+                    lower(c, d);
+                }
             }
         }
     }
 
-    /// What a step into cell `k` costs, per metre; `None` where the robot cannot be.
-    fn cost(&self, k: usize) -> Option<f32> {
-        let d = self.near(k);
-        if d < self.block {
-            return None;
-        }
-        let soft = SOFT as f32;
-        Some(1.0 + NEAR_COST * ((soft - d) / (soft - self.block)).max(0.0))
-    }
-
     /// Plans from `from` to within `radius` of `goal`; false when no path exists over
     /// what is remembered.
+    #[inline(never)]
     fn plan(&mut self, from: &Point2<f64>, goal: &Point2<f64>, radius: f64) -> bool {
         self.clear_path();
         let Some(start) = self.cell_of(from) else {
@@ -326,36 +378,50 @@ impl Memory {
         self.search = self.search.wrapping_add(1);
         if self.search == 0 {
             self.seen.fill(0);
+            self.closed.fill(0);
             self.search = 1;
         }
         let search = self.search;
         self.heap.clear();
+        let cell = self.cell;
         // The goal region: cells whose centre is within the arrival radius, less a
         // margin for the cell's own size.
-        let target = (radius - self.cell).max(self.cell / 2.0);
+        let target = (radius - cell).max(cell / 2.0);
+        // Positions in cells, where cell (ix, iy) has its centre at (ix, iy): the goal's,
+        // and the start's.
+        let per_m = self.per_m;
+        let at = |p: &Point2<f64>| ((p.x * per_m - 0.5) as f32, (p.y * per_m - 0.5) as f32);
+        let ((gx, gy), (fx, fy)) = (at(goal), at(from));
+        let (target_cells, cell32) = ((target / cell) as f32, cell as f32);
+        let target2 = target_cells * target_cells;
         // The straight distance left, weighted: the search goes for the goal rather than
         // proving its path the cheapest (a path within HEURISTIC_WEIGHT of it).
-        let h = |c: Point2<f64>| (((c - goal).norm() - target).max(0.0)) as f32 * HEURISTIC_WEIGHT;
+        let h = |ix: usize, iy: usize| {
+            let (dx, dy) = (ix as f32 - gx, iy as f32 - gy);
+            ((dx * dx + dy * dy).sqrt() - target_cells).max(0.0) * cell32 * HEURISTIC_WEIGHT
+        };
+        let (block2, soft, soft2) = (self.block * self.block, SOFT as f32, (SOFT * SOFT) as f32);
+        let near_scale = NEAR_COST / (soft - self.block);
+        let (sx, sy) = (start % self.nx, start / self.nx);
         self.g[start] = 0.0;
         self.parent[start] = start as u32;
         self.seen[start] = search;
-        self.heap
-            .push(Reverse((h(self.centre(start)).to_bits(), start as u32)));
-        let diag = std::f64::consts::SQRT_2 as f32 * self.cell as f32;
-        let straight = self.cell as f32;
+        self.heap.push(Reverse((h(sx, sy).to_bits(), start as u32)));
+        let diag = std::f64::consts::SQRT_2 as f32 * cell32;
         let mut reached = None;
-        while let Some(Reverse((f_bits, k))) = self.heap.pop() {
+        while let Some(Reverse((_, k))) = self.heap.pop() {
             let k = k as usize;
-            let c = self.centre(k);
-            let g = self.g[k];
-            if f32::from_bits(f_bits) > g + h(c) + 1e-6 {
+            if self.closed[k] == search {
                 continue;
             }
-            if (c - goal).norm() <= target {
+            self.closed[k] = search;
+            let (ix, iy) = (k % self.nx, k / self.nx);
+            let (dgx, dgy) = (ix as f32 - gx, iy as f32 - gy);
+            if dgx * dgx + dgy * dgy <= target2 {
                 reached = Some(k);
                 break;
             }
-            let (ix, iy) = ((k % self.nx) as isize, (k / self.nx) as isize);
+            let g = self.g[k];
             for (dx, dy) in [
                 (1, 0),
                 (-1, 0),
@@ -366,26 +432,37 @@ impl Memory {
                 (-1, 1),
                 (-1, -1),
             ] {
-                let (jx, jy) = (ix + dx, iy + dy);
-                if jx < 0 || jy < 0 || jx >= self.nx as isize || jy >= self.ny as isize {
+                let (jx, jy) = (ix.wrapping_add_signed(dx), iy.wrapping_add_signed(dy));
+                if jx >= self.nx || jy >= self.ny {
                     continue;
                 }
-                let j = jy as usize * self.nx + jx as usize;
-                // The robot's own cell and its neighbours may be near a hit: it is
-                // there, so it can leave.
-                let cost = match self.cost(j) {
-                    Some(c) => c,
-                    None if (self.centre(j) - from).norm() < 2.0 * self.cell => 1.0 + NEAR_COST,
-                    None => continue,
+                let j = jy * self.nx + jx;
+                if self.closed[j] == search {
+                    continue;
+                }
+                // What a step into the cell costs, per metre: more the nearer a hit. The
+                // robot's own cell and its neighbours may be nearer a hit than it may
+                // come: it is there, so it can leave.
+                let near2 = self.near2[j];
+                let cost = if near2 >= soft2 {
+                    1.0
+                } else if near2 >= block2 {
+                    1.0 + (soft - near2.sqrt()) * near_scale
+                } else {
+                    let (ex, ey) = (jx as f32 - fx, jy as f32 - fy);
+                    if ex * ex + ey * ey >= 4.0 {
+                        continue;
+                    }
+                    1.0 + NEAR_COST
                 };
-                let step = if dx != 0 && dy != 0 { diag } else { straight };
+                let step = if dx != 0 && dy != 0 { diag } else { cell32 };
                 let ng = g + step * cost;
                 if self.seen[j] != search || ng < self.g[j] {
                     self.seen[j] = search;
                     self.g[j] = ng;
                     self.parent[j] = k as u32;
                     self.heap
-                        .push(Reverse(((ng + h(self.centre(j))).to_bits(), j as u32)));
+                        .push(Reverse(((ng + h(jx, jy)).to_bits(), j as u32)));
                 }
             }
         }
@@ -402,6 +479,7 @@ impl Memory {
         self.path.reverse();
         for (i, &k) in self.path.iter().enumerate() {
             self.on_path[k as usize] = i as u32 + 1;
+            self.path_at.push(self.centre(k as usize));
         }
         true
     }
@@ -422,18 +500,19 @@ impl Memory {
         }
         if !self.replan && !self.path.is_empty() {
             // Where along the path the robot is now: the nearest of the next few cells.
-            let window = (self.along..(self.along + 40).min(self.path.len())).map(|i| {
-                let c = self.centre(self.path[i] as usize);
-                (i, (c - position).norm())
-            });
-            let (i, d) = window.fold((self.along, f64::INFINITY), |best, x| {
+            let end = (self.along + 40).min(self.path.len());
+            let window = self.path_at[self.along..end]
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (self.along + i, (c - position).norm_squared()));
+            let (i, d2) = window.fold((self.along, f64::INFINITY), |best, x| {
                 if x.1 < best.1 {
                     x
                 } else {
                     best
                 }
             });
-            if d > STRAY {
+            if d2 > STRAY * STRAY {
                 self.replan = true;
             } else {
                 self.along = i;
@@ -459,17 +538,16 @@ impl Memory {
         // At least a few cells on, so that the bearing is not that of the robot's own
         // cell.
         let first = (self.along + 3).min(self.path.len() - 1);
-        let mut ahead = self.centre(self.path[first] as usize);
+        let mut ahead = self.path_at[first];
         // Close to a surface, a nearer point: the robot keeps to the path round a corner.
         let here = self.cell_of(position).map_or(SOFT as f32, |k| self.near(k));
         let room = ((here - self.block) as f64 / NEAR_ROOM).clamp(0.5, 1.0);
         let reach = LOOKAHEAD * room;
-        for &k in &self.path[first + 1..] {
-            let c = self.centre(k as usize);
-            if (c - position).norm() > reach || !self.clear_line(position, &c) {
+        for c in &self.path_at[first + 1..] {
+            if (c - position).norm_squared() > reach * reach || !self.clear_line(position, c) {
                 break;
             }
-            ahead = c;
+            ahead = *c;
         }
         if self.path.len() - self.along <= 1 {
             ahead = *goal;
@@ -480,22 +558,22 @@ impl Memory {
 
     /// Whether every cell on the straight line from `a` to `b` keeps the robot's radius
     /// and a margin from every remembered hit.
+    #[inline(never)]
     fn clear_line(&self, a: &Point2<f64>, b: &Point2<f64>) -> bool {
         let d = b - a;
-        let steps = (d.norm() / (self.cell / 2.0)).ceil().max(1.0) as usize;
+        let len = d.norm();
+        let steps = (len * 2.0 * self.per_m).ceil().max(1.0) as usize;
         // Near a surface already, the line's first stretch need only keep the room the
-        // robot has; beyond, the margin too.
+        // robot has; beyond, the margin too. Squares, as the memory keeps them.
         let here = self.cell_of(a).map_or(SOFT as f32, |k| self.near(k));
         let full = self.block + CLEAR_MARGIN;
         let start = full.min(here).max(self.block);
+        let (start2, full2) = (start * start, full * full);
         (1..=steps).all(|i| {
-            let p = a + d * (i as f64 / steps as f64);
-            let need = if (p - a).norm() < NEAR_START {
-                start
-            } else {
-                full
-            };
-            self.cell_of(&p).is_none_or(|k| self.near(k) >= need)
+            let t = i as f64 / steps as f64;
+            let need2 = if t * len < NEAR_START { start2 } else { full2 };
+            self.cell_of(&(a + d * t))
+                .is_none_or(|k| self.near2[k] >= need2)
         })
     }
 }

@@ -133,23 +133,27 @@ impl Robot {
         step.abs()
     }
 
-    /// Reads every ray at `state` into `rays` and every group into `groups`. `near` is
-    /// scratch for the parts within reach.
+    /// Reads every ray at `state` into `rays` and every group into `groups`, with the
+    /// scratch of `scratch`.
     pub fn sense(
         &self,
         scene: &Scene,
         state: &State,
         rng: &mut Xoshiro256PlusPlus,
-        near: &mut Vec<u32>,
+        scratch: &mut Sensing,
         rays: &mut [f64],
         groups: &mut [f64],
     ) {
         let (lo, hi) = self.range;
-        scene.near(&state.position, self.reach(), near);
-        for (i, reading) in rays.iter_mut().enumerate() {
+        scene.near(&state.position, self.reach(), &mut scratch.near);
+        scratch.rays.clear();
+        scratch.rays.extend((0..rays.len()).map(|i| {
             let dir = self.ray_direction(state, i);
-            let ray = Ray::new(state.position + dir * self.radius, dir);
-            let mut r = scene.cast(near, &ray, hi);
+            Ray::new(state.position + dir * self.radius, dir)
+        }));
+        scene.cast(&scratch.near, &scratch.rays, hi, rays);
+        for reading in rays.iter_mut() {
+            let mut r = *reading;
             if self.noise > 0.0 {
                 r += self.noise * gaussian(rng);
             }
@@ -162,6 +166,15 @@ impl Robot {
             *out = g.rays.iter().map(|&i| rays[i]).fold(hi, f64::min);
         }
     }
+}
+
+/// What sensing keeps between steps, so that a step allocates nothing.
+#[derive(Debug, Clone, Default)]
+pub struct Sensing {
+    /// The parts within the robot's reach, by [`Scene::near`].
+    pub near: Vec<u32>,
+    /// Each ray, from the body edge.
+    rays: Vec<Ray>,
 }
 
 /// The robot's pose and speed.
@@ -236,7 +249,7 @@ mod tests {
             &scene,
             &state,
             &mut rng,
-            &mut Vec::new(),
+            &mut Sensing::default(),
             &mut rays,
             &mut groups,
         );
@@ -257,7 +270,7 @@ mod tests {
             &close,
             &state,
             &mut rng,
-            &mut Vec::new(),
+            &mut Sensing::default(),
             &mut rays,
             &mut groups,
         );
