@@ -235,7 +235,11 @@ impl Scene {
         out.clear();
         for (i, part) in self.parts.iter().enumerate() {
             let r = reach + part.bound;
-            if (p - part.centre).norm_squared() <= r * r {
+            // A segment's circle is loose (a wall's spans the arena): its own distance,
+            // which is cheap, keeps out the walls far from `p`.
+            let within = (p - part.centre).norm_squared() <= r * r
+                && !matches!(&part.solid, Solid::Segment(_) if part.distance(p) > reach);
+            if within {
                 out.push(i as u32);
             }
         }

@@ -71,8 +71,26 @@ const NOTHING_MARGIN: f64 = 0.05;
 /// rounded up to a multiple of 8.
 const STAMP_WIDTH: usize = (2 * (SOFT / CELL) as usize + 3).div_ceil(8) * 8;
 
-/// An open cell of the A* search: its estimate as ordered bits, then its index.
-type Open = Reverse<(u32, u32)>;
+/// An open cell of the A* search, as [`open`] packs it.
+type Open = Reverse<u64>;
+
+/// An open cell as one number: its estimate's bits (a positive `f32`'s bits order as
+/// the number does) above its index, so that the heap compares once.
+fn open(f: f32, k: usize) -> Open {
+    Reverse((u64::from(f.to_bits()) << 32) | k as u64)
+}
+
+/// A cell as the A* search knows it.
+#[derive(Debug, Clone, Copy, Default)]
+struct Node {
+    /// The cheapest cost from the start found so far, and the cell it came from.
+    g: f32,
+    parent: u32,
+    /// The search `g` and `parent` belong to.
+    seen: u32,
+    /// The search that expanded the cell.
+    closed: u32,
+}
 
 /// The memory and the planner's scratch, sized once for an arena.
 #[derive(Debug, Clone)]
@@ -95,12 +113,8 @@ pub struct Memory {
     /// Per cell, the squared distance from its centre to the nearest remembered hit, at
     /// most SOFT²: squares, so that a new hit lowers them without a square root.
     near2: Vec<f32>,
-    g: Vec<f32>,
-    parent: Vec<u32>,
-    /// The search a cell's `g` and `parent` belong to.
-    seen: Vec<u32>,
-    /// The search that expanded the cell.
-    closed: Vec<u32>,
+    /// The search's record of each cell, side by side for the neighbours it reads.
+    nodes: Vec<Node>,
     search: u32,
     heap: BinaryHeap<Open>,
     /// Cells from the robot to the goal; empty when there is no plan.
@@ -147,10 +161,7 @@ impl Memory {
             block: block as f32,
             occupied: vec![false; n],
             near2: vec![(SOFT * SOFT) as f32; n],
-            g: vec![0.0; n],
-            parent: vec![0; n],
-            seen: vec![0; n],
-            closed: vec![0; n],
+            nodes: vec![Node::default(); n],
             search: 0,
             heap: BinaryHeap::with_capacity(n),
             path: Vec::with_capacity(n),
@@ -292,6 +303,7 @@ impl Memory {
     /// Lowers the distance-to-hit of the cells around a new hit at `p`. A cell of the
     /// path that becomes blocked calls for a new plan: at once where the robot is about
     /// to reach it, at the next [`REPLAN_EVERY`] steps otherwise.
+    #[inline(never)]
     fn stamp(&mut self, p: &Point2<f64>) {
         let (cell, reach, inner) = (self.cell, self.reach, self.inner);
         let (cx, cy) = ((p.x * self.per_m) as isize, (p.y * self.per_m) as isize);
@@ -308,9 +320,10 @@ impl Memory {
         // The squared x-distances of the columns, the same on every row.
         let mut dx2 = [f32::INFINITY; STAMP_WIDTH];
         let width = (x1 - x0 + 1).min(STAMP_WIDTH);
+        let (dx0, cell32) = ((((x0 as f64) + 0.5) * cell - p.x) as f32, cell as f32);
         for (j, v) in dx2[..width].iter_mut().enumerate() {
-            let dx = ((x0 + j) as f64 + 0.5) * cell - p.x;
-            *v = (dx * dx) as f32;
+            let dx = dx0 + j as f32 * cell32;
+            *v = dx * dx;
         }
         let planned = !self.path.is_empty();
         for iy in (cy - reach).max(0)..=(cy + reach).min(self.ny as isize - 1) {
@@ -377,8 +390,7 @@ impl Memory {
         };
         self.search = self.search.wrapping_add(1);
         if self.search == 0 {
-            self.seen.fill(0);
-            self.closed.fill(0);
+            self.nodes.fill(Node::default());
             self.search = 1;
         }
         let search = self.search;
@@ -403,25 +415,28 @@ impl Memory {
         let (block2, soft, soft2) = (self.block * self.block, SOFT as f32, (SOFT * SOFT) as f32);
         let near_scale = NEAR_COST / (soft - self.block);
         let (sx, sy) = (start % self.nx, start / self.nx);
-        self.g[start] = 0.0;
-        self.parent[start] = start as u32;
-        self.seen[start] = search;
-        self.heap.push(Reverse((h(sx, sy).to_bits(), start as u32)));
+        self.nodes[start] = Node {
+            g: 0.0,
+            parent: start as u32,
+            seen: search,
+            closed: 0,
+        };
+        self.heap.push(open(h(sx, sy), start));
         let diag = std::f64::consts::SQRT_2 as f32 * cell32;
         let mut reached = None;
-        while let Some(Reverse((_, k))) = self.heap.pop() {
-            let k = k as usize;
-            if self.closed[k] == search {
+        while let Some(Reverse(entry)) = self.heap.pop() {
+            let k = (entry & u64::from(u32::MAX)) as usize;
+            if self.nodes[k].closed == search {
                 continue;
             }
-            self.closed[k] = search;
+            self.nodes[k].closed = search;
             let (ix, iy) = (k % self.nx, k / self.nx);
             let (dgx, dgy) = (ix as f32 - gx, iy as f32 - gy);
             if dgx * dgx + dgy * dgy <= target2 {
                 reached = Some(k);
                 break;
             }
-            let g = self.g[k];
+            let g = self.nodes[k].g;
             for (dx, dy) in [
                 (1, 0),
                 (-1, 0),
@@ -437,7 +452,7 @@ impl Memory {
                     continue;
                 }
                 let j = jy * self.nx + jx;
-                if self.closed[j] == search {
+                if self.nodes[j].closed == search {
                     continue;
                 }
                 // What a step into the cell costs, per metre: more the nearer a hit. The
@@ -457,12 +472,12 @@ impl Memory {
                 };
                 let step = if dx != 0 && dy != 0 { diag } else { cell32 };
                 let ng = g + step * cost;
-                if self.seen[j] != search || ng < self.g[j] {
-                    self.seen[j] = search;
-                    self.g[j] = ng;
-                    self.parent[j] = k as u32;
-                    self.heap
-                        .push(Reverse(((ng + h(jx, jy)).to_bits(), j as u32)));
+                let node = &mut self.nodes[j];
+                if node.seen != search || ng < node.g {
+                    node.seen = search;
+                    node.g = ng;
+                    node.parent = k as u32;
+                    self.heap.push(open(ng + h(jx, jy), j));
                 }
             }
         }
@@ -474,7 +489,7 @@ impl Memory {
             if k == start {
                 break;
             }
-            k = self.parent[k] as usize;
+            k = self.nodes[k].parent as usize;
         }
         self.path.reverse();
         for (i, &k) in self.path.iter().enumerate() {
