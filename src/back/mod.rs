@@ -1,6 +1,9 @@
 //! Writers: a Model as FLL (`fzc export`) and as `.fz` (`fzc import`). Numbers are
 //! written at full precision (the shortest text that reads back as the same `f64`), so
-//! a round trip keeps every number.
+//! a round trip keeps every number. `fmt` lays out `.fz` text itself (`fzc fmt`),
+//! comments and all.
+
+pub mod fmt;
 
 use std::fmt::Write;
 

@@ -10,6 +10,7 @@ mod check;
 mod convert;
 mod demo;
 mod eval;
+mod fmt;
 mod load;
 mod plan;
 mod plot;
@@ -71,6 +72,16 @@ enum Command {
         /// `json`: one diagnostic object per line on standard output.
         #[arg(long, value_enum, default_value_t = MessageFormat::Human)]
         message_format: MessageFormat,
+    },
+    /// Rewrite .fz files in their canonical layout, in place; every comment is kept.
+    Fmt {
+        /// Files to format; `-` reads standard input and writes standard output.
+        #[arg(required = true)]
+        files: Vec<String>,
+        /// Write nothing: print the name of each file that would change, and exit 1 if any
+        /// would.
+        #[arg(long)]
+        check: bool,
     },
     /// Print the evaluation plan of a file: a numbered listing, or JSON.
     Plan {
@@ -256,6 +267,7 @@ pub fn main() -> ExitCode {
             message_format == MessageFormat::Json,
             color,
         ),
+        Command::Fmt { files, check } => fmt::run(&files, check, color),
         Command::Plan { file, format } => plan::run(&file, format == PlanFormat::Json, color),
         Command::Eval {
             file,

@@ -5,7 +5,7 @@ use std::process::{Command, Output, Stdio};
 
 use crate::support::{code, fzc, root, scratch_dir};
 
-fn fzc_stdin(args: &[&str], input: &[u8]) -> Output {
+pub(crate) fn fzc_stdin(args: &[&str], input: &[u8]) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_fzc"))
         .args(args)
         .current_dir(root())

@@ -6,6 +6,7 @@ mod cli;
 mod conformance;
 mod docs;
 mod fixtures;
+mod format;
 mod fuzz;
 mod interop;
 mod layers;

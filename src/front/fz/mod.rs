@@ -5,6 +5,7 @@
 //! [`ast::File`] and [`Diagnostic`].
 
 pub mod ast;
+pub mod layout;
 mod limits;
 mod lower;
 mod names;
@@ -33,6 +34,19 @@ pub const MAX_FILE_SIZE: usize = 16 * 1024 * 1024;
 
 /// Parses one file. A file has at most one syntax error: pest stops at the first.
 pub fn parse(file: FileId, text: &str) -> Result<ast::File, Diagnostic> {
+    let pair = parse_file(file, text)?;
+    Ok(lower::lower_file(file, pair))
+}
+
+/// Parses one file into its layout (tokens and comments, for `fzc fmt`), with the same
+/// syntax errors as [`parse`].
+pub fn parse_layout(file: FileId, text: &str) -> Result<layout::Layout, Diagnostic> {
+    let pair = parse_file(file, text)?;
+    layout::build(file, text, pair)
+}
+
+/// Runs the grammar's `file` rule, after the limits on size and nesting.
+fn parse_file(file: FileId, text: &str) -> Result<pest::iterators::Pair<'_, Rule>, Diagnostic> {
     if text.len() > MAX_FILE_SIZE {
         return Err(Diagnostic::new(
             Code::TooLarge,
@@ -46,8 +60,7 @@ pub fn parse(file: FileId, text: &str) -> Result<ast::File, Diagnostic> {
     }
     limits::check(file, text)?;
     let pairs = FzParser::parse(Rule::file, text).map_err(|e| syntax_error(file, text, e))?;
-    let file_pair = pairs.into_iter().next().expect("the file rule matched");
-    Ok(lower::lower_file(file, file_pair))
+    Ok(pairs.into_iter().next().expect("the file rule matched"))
 }
 
 /// Parses one rule written inside another format's text; `offset` is where `text` starts
