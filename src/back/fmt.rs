@@ -70,20 +70,28 @@ enum Sep {
     Column(usize),
     /// A line break. `lead`: an empty line before what comes first (the first comment
     /// on a line of its own, or the token) is kept; `token`: an empty line between the
-    /// comments and the token is kept.
-    Line { lead: bool, token: bool },
+    /// comments and the token is kept; `share`: the token may follow a block comment on
+    /// that comment's line.
+    Line {
+        lead: bool,
+        token: bool,
+        share: bool,
+    },
 }
 
 /// An item, or an entry after the first of a block: empty lines before it are kept.
 const ENTRY: Sep = Sep::Line {
     lead: true,
     token: true,
+    share: true,
 };
 
-/// A closing brace: empty lines before the comments above it are kept, not before it.
+/// A closing brace: empty lines before the comments above it are kept, not before it;
+/// it stands on a line of its own.
 const CLOSE: Sep = Sep::Line {
     lead: true,
     token: false,
+    share: false,
 };
 
 #[derive(Default)]
@@ -140,9 +148,9 @@ impl Printer {
     /// on lines of their own are at `comment_level` when the token starts a line (a
     /// closing brace's comments are one level deeper than the brace).
     fn before(&mut self, t: &Token, sep: Sep, comment_level: usize) {
-        let (line, lead, token_blank) = match sep {
-            Sep::Line { lead, token } => (true, lead, token),
-            _ => (false, false, false),
+        let (line, lead, token_blank, share) = match sep {
+            Sep::Line { lead, token, share } => (true, lead, token, share),
+            _ => (false, false, false, false),
         };
         let continued = self.indent + 1;
         let mut after_comment = false;
@@ -167,7 +175,7 @@ impl Printer {
                 self.newline(blank);
                 self.at_level(if line { comment_level } else { continued });
             } else {
-                self.write(" ");
+                self.write(if c.line { "  " } else { " " });
             }
             self.write(&c.text);
             self.must_break = c.line;
@@ -175,7 +183,7 @@ impl Printer {
             after_comment = true;
         }
         if line {
-            if broke && !self.must_break && !t.own_line {
+            if share && broke && !self.must_break && !t.own_line {
                 self.write(" ");
             } else {
                 let blank = token_blank && t.blank_before && (lead || broke);
@@ -220,6 +228,7 @@ impl Printer {
             let sep = Sep::Line {
                 lead: i > 0,
                 token: true,
+                share: true,
             };
             match e {
                 Entry::Line(tokens) => self.line(tokens, sep),
@@ -259,6 +268,7 @@ impl Printer {
             let sep = Sep::Line {
                 lead: i > 0,
                 token: true,
+                share: true,
             };
             self.before(&row.inputs[0][0], sep, self.indent);
             self.write(text);

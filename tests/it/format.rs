@@ -218,7 +218,7 @@ fn cases() -> u32 {
 proptest! {
     #![proptest_config(Config {
         cases: cases(),
-        failure_persistence: Some(Box::new(FileFailurePersistence::Direct("tests/data/fuzz/fmt.txt"))),
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct("tests/data/fuzz/fmt_layout.txt"))),
         ..Config::default()
     })]
     #[test]
@@ -307,6 +307,12 @@ fn a_file_that_does_not_parse_is_reported_and_left_alone() {
     let o = fzc(&["fmt", &bad, &messy]);
     assert_eq!(code(&o), 1);
     assert_eq!(code(&fzc(&["fmt", "--check", &messy])), 0);
+    // Bytes that are not UTF-8 are content, as in every reader.
+    let utf = dir.join("utf.fz");
+    std::fs::write(&utf, b"behaviour \xff\n").unwrap();
+    let o = fzc(&["fmt", &utf.to_string_lossy()]);
+    assert_eq!(code(&o), 1);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("error[E002]"));
     // A missing file is IO, and wins.
     assert_eq!(code(&fzc(&["fmt", &bad, "no/such/file.fz"])), 2);
     assert_eq!(code(&fzc(&["fmt", "rules/goal.fll"])), 2);

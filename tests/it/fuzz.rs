@@ -1,6 +1,6 @@
 //! A fuzzing harness on the stable toolchain: seeded mutations (those of `mutate.rs`)
 //! of a corpus per reader — `.fll` engines (then planned and evaluated), FLD tables,
-//! world TOML, experiment TOML and Q-tables — each of which must end without a panic,
+//! world TOML, experiment TOML, Q-tables and `.fz` files through `fzc fmt` — each of which must end without a panic,
 //! within a hang guard, with an error located inside the text it read.
 //!
 //! `cargo test` runs a few cases per reader; `FZC_FUZZ_CASES=N` runs N (`.ci/run` sets
@@ -216,5 +216,31 @@ proptest! {
             Some(xs.iter().map(|&x| e.eval(&[x])[0]).collect::<Vec<f64>>())
         })?;
         prop_assert!(outs.is_some(), "does not check:\n{text}");
+    }
+}
+
+proptest! {
+    #![proptest_config(config("tests/data/fuzz/fmt.txt"))]
+    /// fmt: a mutated .fz file is formatted, or refused with an error inside it; what is
+    /// formatted is its own formatting.
+    #[test]
+    fn fuzz_fmt(which in any::<usize>(), m in mutation(), m2 in mutation()) {
+        let mut files = corpus("rules", ".fz");
+        files.extend(corpus("tests/data/check/ok", ".fz"));
+        let (_, text) = mutated(&files, which, &m, &m2);
+        let (text, once, twice) = guarded(move || {
+            let id = fzc::source::FileId(0);
+            let once = fzc::back::fmt::format_text(id, &text);
+            let twice = once.as_ref().ok().map(|f| fzc::back::fmt::format_text(id, f));
+            (text, once, twice)
+        })?;
+        match (once, twice) {
+            (Err(d), _) => {
+                let span = d.primary_span().ok_or_else(|| TestCaseError::fail("no location"))?;
+                inside(span.end as usize, &text, &d.message)?;
+            }
+            (Ok(f), Some(Ok(g))) => prop_assert_eq!(f, g, "not idempotent"),
+            (Ok(f), _) => return Err(TestCaseError::fail(format!("its formatting is refused:\n{f}"))),
+        }
     }
 }
