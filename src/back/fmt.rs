@@ -9,6 +9,8 @@
 //! separators `,` and `;` are left out. A comment stays before or after the token it
 //! was written beside: on a line of its own above it, or at the end of the line. A line
 //! comment inside a rule ends that line; the rule goes on, one level deeper, on the next.
+//! A rule is otherwise one line, however long. A byte-order mark and carriage returns
+//! are white space to the grammar: the output has neither.
 
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz::layout::{Entry, Item, Layout, Row, Token, TokenKind};
@@ -20,7 +22,8 @@ const INDENT: usize = 4;
 
 /// Lays out the .fz text of file `file`; a file that does not parse is its syntax
 /// error. The result is checked: it must parse again into the same tokens and
-/// comments, in the same order, or the file is refused as it is.
+/// comments, in the same order and the same items, entries and rows, or the file is
+/// refused as it is.
 pub fn format_text(file: FileId, text: &str) -> Result<String, Diagnostic> {
     let layout = parse_layout(file, text)?;
     let formatted = format(&layout);

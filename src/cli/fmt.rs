@@ -14,7 +14,12 @@ pub(super) fn run(files: &[String], check: bool, color: bool) -> u8 {
     let (mut io_failed, mut invalid) = (false, false);
     let mut writes: Vec<(&str, String)> = Vec::new();
     let mut would_change: Vec<&str> = Vec::new();
+    let mut seen = std::collections::HashSet::new();
     for path in files {
+        // A file named twice is formatted once.
+        if !seen.insert(path.as_str()) {
+            continue;
+        }
         if path.to_ascii_lowercase().ends_with(".fll") {
             eprintln!("error: cannot format \"{path}\": fzc fmt formats .fz files, not FLL");
             io_failed = true;

@@ -111,34 +111,66 @@ pub struct Comment {
     pub blank_before: bool,
 }
 
+/// One step of a walk over a layout, in text order.
+#[derive(Debug, Clone, Copy)]
+pub enum Piece<'a> {
+    Token(&'a Token),
+    /// The end of an item, of a block's entry or of a table row.
+    End,
+}
+
 impl Layout {
-    /// Every token's and comment's text in order: what a layout may not change.
+    /// Every token's and comment's text in order, with a `;` where each item, entry and
+    /// row ends: what a layout may not change.
     pub fn words(&self) -> Vec<&str> {
         let mut out = Vec::new();
-        for t in self.tokens() {
-            out.extend(t.comments.iter().map(|c| c.text.as_str()));
-            if !t.text.is_empty() {
-                out.push(t.text.as_str());
+        for piece in self.pieces() {
+            match piece {
+                Piece::Token(t) => {
+                    out.extend(t.comments.iter().map(|c| c.text.as_str()));
+                    if !t.text.is_empty() {
+                        out.push(t.text.as_str());
+                    }
+                }
+                // No token is `;`: the separators are left out of the layout.
+                Piece::End => out.push(";"),
             }
         }
         out
     }
 
-    /// Every token in order, `end` last.
-    pub fn tokens(&self) -> Vec<&Token> {
-        let mut out: Vec<&Token> = self.header.iter().collect();
+    /// Every comment's text in order.
+    pub fn comments(&self) -> Vec<&str> {
+        self.pieces()
+            .into_iter()
+            .filter_map(|p| match p {
+                Piece::Token(t) => Some(t.comments.iter().map(|c| c.text.as_str())),
+                Piece::End => None,
+            })
+            .flatten()
+            .collect()
+    }
+
+    /// Every token in order, `end` last, and where each item, entry and row ends.
+    pub fn pieces(&self) -> Vec<Piece<'_>> {
+        let mut out = Vec::new();
+        fn all<'a>(ts: impl IntoIterator<Item = &'a Token>, out: &mut Vec<Piece<'a>>) {
+            out.extend(ts.into_iter().map(Piece::Token));
+        }
+        all(&self.header, &mut out);
+        out.push(Piece::End);
         for item in &self.items {
             match item {
-                Item::Line(ts) => out.extend(ts),
+                Item::Line(ts) => all(ts, &mut out),
                 Item::Block(b) => {
-                    out.extend(&b.head);
-                    out.push(&b.open);
+                    all(&b.head, &mut out);
+                    out.push(Piece::Token(&b.open));
                     for e in &b.entries {
                         match e {
-                            Entry::Line(ts) => out.extend(ts),
+                            Entry::Line(ts) => all(ts, &mut out),
                             Entry::Named { name, rest } => {
-                                out.push(name);
-                                out.extend(rest);
+                                out.push(Piece::Token(name));
+                                all(rest, &mut out);
                             }
                             Entry::Table {
                                 head,
@@ -146,32 +178,27 @@ impl Layout {
                                 rows,
                                 close,
                             } => {
-                                out.extend(head);
-                                out.push(open);
+                                all(head, &mut out);
+                                out.push(Piece::Token(open));
                                 for r in rows {
-                                    out.extend(r.inputs.iter().flatten());
-                                    out.push(&r.arrow);
-                                    out.extend(r.outputs.iter().flatten());
-                                    out.extend(&r.weight);
+                                    all(r.inputs.iter().flatten(), &mut out);
+                                    out.push(Piece::Token(&r.arrow));
+                                    all(r.outputs.iter().flatten(), &mut out);
+                                    all(&r.weight, &mut out);
+                                    out.push(Piece::End);
                                 }
-                                out.push(close);
+                                out.push(Piece::Token(close));
                             }
                         }
+                        out.push(Piece::End);
                     }
-                    out.push(&b.close);
+                    out.push(Piece::Token(&b.close));
                 }
             }
+            out.push(Piece::End);
         }
-        out.push(&self.end);
+        out.push(Piece::Token(&self.end));
         out
-    }
-
-    /// Every comment's text in order.
-    pub fn comments(&self) -> Vec<&str> {
-        self.tokens()
-            .into_iter()
-            .flat_map(|t| t.comments.iter().map(|c| c.text.as_str()))
-            .collect()
     }
 }
 
