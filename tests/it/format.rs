@@ -82,6 +82,19 @@ fn every_file_formats_keeping_its_plan_and_comments() {
     }
 }
 
+#[test]
+fn the_shipped_rules_are_formatted() {
+    let mut files = fz_files("rules");
+    files.extend(fz_files("rules/paper"));
+    for path in files {
+        let text = read(&path);
+        assert!(
+            format_text(FileId(0), &text).unwrap() == text,
+            "{path} is not as fzc fmt lays it out: run `fzc fmt {path}`"
+        );
+    }
+}
+
 /// A small deterministic generator, so that one proptest seed is one scrambled layout.
 struct Rng(u64);
 
@@ -273,7 +286,7 @@ fn check_names_the_files_that_would_change() {
         "--check writes nothing"
     );
     // Rewritten in place, the file then passes the check.
-    let o = fzc(&["fmt", &messy, &tidy]);
+    let o = fzc(&["fmt", &messy, &tidy, &messy]);
     assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
     assert!(o.stdout.is_empty());
     let after = std::fs::read_to_string(&messy).unwrap();
