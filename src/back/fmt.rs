@@ -4,7 +4,9 @@
 //! row per line; one space between tokens, none inside parentheses, before `,` and `:`,
 //! after a unary sign or between a function's name and its `(`; the `=` of a variable's
 //! terms (and of a supervisor's behaviours) in one column; a table's cells in columns
-//! two spaces apart, `=>` between them, and the comments after its rows in one column.
+//! two spaces apart, `=>` between them, and the comments after its rows in one column;
+//! comments at the ends of consecutive lines of one indentation in one column, two
+//! spaces past the longest.
 //! An empty line between items and entries is kept, several become one; the optional
 //! separators `,` and `;` are left out. A comment stays before or after the token it
 //! was written beside: on a line of its own above it, or at the end of the line. A line
@@ -55,11 +57,44 @@ pub fn format(layout: &Layout) -> String {
         }
     }
     p.before(&layout.end, CLOSE, 0);
-    while p.out.ends_with('\n') || p.out.ends_with(' ') {
-        p.out.pop();
+    let mut out = align_trailing(&p.out, &p.trailing);
+    while out.ends_with('\n') || out.ends_with(' ') {
+        out.pop();
     }
-    p.out.push('\n');
-    p.out
+    out.push('\n');
+    out
+}
+
+/// Puts the comments at the ends of consecutive lines of one indentation in one
+/// column: the rightmost at which one of them was written.
+fn align_trailing(out: &str, marks: &[Trailing]) -> String {
+    let indent = |m: &Trailing| {
+        let line = &out[out[..m.code_end].rfind('\n').map_or(0, |i| i + 1)..];
+        line.len() - line.trim_start_matches(' ').len()
+    };
+    let mut cols = vec![0; marks.len()];
+    let mut i = 0;
+    while i < marks.len() {
+        let mut j = i + 1;
+        while j < marks.len()
+            && marks[j].line == marks[j - 1].line + 1
+            && indent(&marks[j]) == indent(&marks[i])
+        {
+            j += 1;
+        }
+        let col = marks[i..j].iter().map(|m| m.start_col).max().unwrap_or(0);
+        cols[i..j].fill(col);
+        i = j;
+    }
+    let mut aligned = String::with_capacity(out.len());
+    let mut at = 0;
+    for (m, col) in marks.iter().zip(cols) {
+        aligned.push_str(&out[at..m.code_end]);
+        aligned.push_str(&" ".repeat(col - m.code_col));
+        at = m.start;
+    }
+    aligned.push_str(&out[at..]);
+    aligned
 }
 
 /// What comes between a token and the one before it.
@@ -108,11 +143,28 @@ struct Printer {
     must_break: bool,
     /// The column of the comments at the end of the rows of a table.
     comment_col: Option<usize>,
+    /// Lines written.
+    line: usize,
+    /// Every comment written at the end of a line of text, in order.
+    trailing: Vec<Trailing>,
+}
+
+/// A line comment at the end of a line of text: comments on consecutive lines of one
+/// indentation are put in one column.
+struct Trailing {
+    line: usize,
+    /// Where the text before the comment ends, in bytes of the output, and its column.
+    code_end: usize,
+    code_col: usize,
+    /// Where the comment starts, in bytes of the output, and its column.
+    start: usize,
+    start_col: usize,
 }
 
 impl Printer {
     fn write(&mut self, s: &str) {
         self.out.push_str(s);
+        self.line += s.matches('\n').count();
         match s.rfind('\n') {
             Some(i) => self.col = s[i + 1..].chars().count(),
             None => self.col += s.chars().count(),
@@ -126,8 +178,10 @@ impl Printer {
             return;
         }
         self.out.push('\n');
+        self.line += 1;
         if blank {
             self.out.push('\n');
+            self.line += 1;
         }
         self.col = 0;
     }
@@ -161,9 +215,19 @@ impl Printer {
         // Comments on the line of the text before.
         while let Some(c) = comments.next_if(|c| !c.own_line) {
             if self.col > 0 {
+                let (code_end, code_col) = (self.out.len(), self.col);
                 match self.comment_col {
                     Some(col) if c.line && self.col + 2 <= col => self.pad_to(col),
                     _ => self.write(if c.line { "  " } else { " " }),
+                }
+                if c.line {
+                    self.trailing.push(Trailing {
+                        line: self.line,
+                        code_end,
+                        code_col,
+                        start: self.out.len(),
+                        start_col: self.col,
+                    });
                 }
             }
             self.write(&c.text);
