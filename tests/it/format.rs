@@ -253,6 +253,42 @@ fn a_messy_file_is_laid_out() {
     assert_formats(path, &text, &text).unwrap();
 }
 
+/// Each case: a text, and its formatting.
+const CASES: &[(&str, &str)] = &[
+    // A byte-order mark and carriage returns go; empty blocks stay on one line; a comment
+    // before the header keeps its line.
+    (
+        "\u{feff}/* c */ behaviour x\r\ninput a: 0 .. 1 {}\r\nrules {} // e\r\n",
+        "/* c */ behaviour x\ninput a: 0 .. 1 {}\nrules {}  // e\n",
+    ),
+    // No empty line after `{`; one between comments; a comment after the last entry
+    // stays inside the block, and `}` has a line of its own.
+    (
+        "engine x\ninput a: 0..1 {\n\n\n // c1\n\n\n // c2\n lo = ramp(1, 0) /* x */\n /* tail */ }",
+        "engine x\ninput a: 0 .. 1 {\n    // c1\n\n    // c2\n    lo = ramp(1, 0) /* x */\n    /* tail */\n}\n",
+    ),
+    // Inside a rule, a comment on a line of its own, or a line comment, moves the rest
+    // of the rule one level deeper; a block comment over lines is kept as written.
+    (
+        "engine x\nrules {\n if a /* x\n y */ is lo\n // own\n then b is z with 0.5 // t\n}",
+        "engine x\nrules {\n    if a /* x\n y */ is lo\n        // own\n        then b is z with 0.5  // t\n}\n",
+    ),
+    // Rows ended by `;` go one per line; the comments after rows line up.
+    (
+        "engine x\nrules { table a => b { lo => z // low\n hi => very z; // high\n } }",
+        "engine x\nrules {\n    table a => b {\n        lo  =>  z       // low\n        hi  =>  very z  // high\n    }\n}\n",
+    ),
+];
+
+#[test]
+fn small_layouts() {
+    for (text, expected) in CASES {
+        let formatted = format_text(FileId(0), text).unwrap();
+        assert_eq!(formatted, *expected, "{text:?}");
+        assert_eq!(format_text(FileId(0), &formatted).unwrap(), formatted);
+    }
+}
+
 /// The files fmt rewrites in these tests, copied into a scratch directory.
 fn scratch_copy(name: &str, files: &[(&str, &str)]) -> std::path::PathBuf {
     let dir = scratch_dir(name);
