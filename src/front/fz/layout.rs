@@ -114,6 +114,7 @@ pub struct Comment {
 /// One step of a walk over a layout, in text order.
 #[derive(Debug, Clone, Copy)]
 pub enum Piece<'a> {
+    /// A token, with its comments.
     Token(&'a Token),
     /// The end of an item, of a block's entry or of a table row.
     End,
@@ -153,10 +154,10 @@ impl Layout {
 
     /// Every token in order, `end` last, and where each item, entry and row ends.
     pub fn pieces(&self) -> Vec<Piece<'_>> {
-        let mut out = Vec::new();
         fn all<'a>(ts: impl IntoIterator<Item = &'a Token>, out: &mut Vec<Piece<'a>>) {
             out.extend(ts.into_iter().map(Piece::Token));
         }
+        let mut out = Vec::new();
         all(&self.header, &mut out);
         out.push(Piece::End);
         for item in &self.items {
