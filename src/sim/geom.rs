@@ -109,8 +109,21 @@ impl Part {
     pub fn distance(&self, p: &Point2<f64>) -> f64 {
         match &self.solid {
             Solid::Disc(s) => ((p - self.centre).norm() - s.radius).max(0.0),
-            Solid::Box(s) => s.distance_to_point(&self.pose, p, true),
-            Solid::Segment(s) => s.distance_to_point(&self.pose, p, true),
+            Solid::Box(s) => {
+                let local = self.pose.inverse_transform_point(p);
+                let out = local.coords.abs() - s.half_extents;
+                out.sup(&Vector2::zeros()).norm()
+            }
+            Solid::Segment(s) => {
+                let e = s.b - s.a;
+                let t = ((p - s.a).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
+                if t.is_nan() {
+                    // A segment of no length: a point.
+                    (p - s.a).norm()
+                } else {
+                    (p - (s.a + e * t)).norm()
+                }
+            }
             Solid::Convex(s) => s.distance_to_point(&self.pose, p, true),
         }
     }
@@ -506,6 +519,27 @@ mod tests {
         assert_eq!(disc.cast(&ray, 1.0), None);
         assert_eq!(Part::disc(p(-2.0, 0.0), 0.5).cast(&ray, 10.0), None);
         assert_eq!(Part::disc(p(2.0, 0.6), 0.5).cast(&ray, 10.0), None);
+    }
+
+    #[test]
+    fn distances_in_closed_form_are_parrys() {
+        let parts = [
+            Part::cuboid(p(2.0, 1.0), Vector2::new(1.0, 0.4), 0.7),
+            Part::cuboid(p(-1.0, 0.0), Vector2::new(0.3, 2.0), 0.0),
+            Part::segment(p(1.0, -2.0), p(3.0, 1.0)),
+            Part::segment(p(0.5, 0.5), p(0.5, 0.5)),
+        ];
+        for i in 0..400 {
+            let q = p((i % 20) as f64 * 0.3 - 2.5, (i / 20) as f64 * 0.3 - 3.0);
+            for part in &parts {
+                let theirs = match &part.solid {
+                    Solid::Box(s) => s.distance_to_point(&part.pose, &q, true),
+                    Solid::Segment(s) => s.distance_to_point(&part.pose, &q, true),
+                    _ => unreachable!(),
+                };
+                assert!((part.distance(&q) - theirs).abs() < 1e-12, "{q}: {theirs}");
+            }
+        }
     }
 
     #[test]

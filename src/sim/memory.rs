@@ -80,16 +80,14 @@ fn open(f: f32, k: usize) -> Open {
     Reverse((u64::from(f.to_bits()) << 32) | k as u64)
 }
 
-/// A cell as the A* search knows it.
+/// A cell as the A* search knows it, in 8 bytes so that the neighbours it reads share
+/// cache lines.
 #[derive(Debug, Clone, Copy, Default)]
 struct Node {
-    /// The cheapest cost from the start found so far, and the cell it came from.
+    /// The cheapest cost from the start found so far.
     g: f32,
-    parent: u32,
-    /// The search `g` and `parent` belong to.
-    seen: u32,
-    /// The search that expanded the cell.
-    closed: u32,
+    /// Twice the search `g` belongs to, plus 1 once that search expanded the cell.
+    tag: u32,
 }
 
 /// The memory and the planner's scratch, sized once for an arena.
@@ -115,6 +113,8 @@ pub struct Memory {
     near2: Vec<f32>,
     /// The search's record of each cell, side by side for the neighbours it reads.
     nodes: Vec<Node>,
+    /// Per cell, the cell its cheapest known path came from, in the search of its node.
+    parent: Vec<u32>,
     search: u32,
     heap: BinaryHeap<Open>,
     /// Cells from the robot to the goal; empty when there is no plan.
@@ -162,6 +162,7 @@ impl Memory {
             occupied: vec![false; n],
             near2: vec![(SOFT * SOFT) as f32; n],
             nodes: vec![Node::default(); n],
+            parent: vec![0; n],
             search: 0,
             heap: BinaryHeap::with_capacity(n),
             path: Vec::with_capacity(n),
@@ -388,12 +389,12 @@ impl Memory {
         let Some(start) = self.cell_of(from) else {
             return false;
         };
-        self.search = self.search.wrapping_add(1);
-        if self.search == 0 {
+        self.search += 1;
+        if self.search > u32::MAX / 2 {
             self.nodes.fill(Node::default());
             self.search = 1;
         }
-        let search = self.search;
+        let (seen, closed) = (2 * self.search, 2 * self.search + 1);
         self.heap.clear();
         let cell = self.cell;
         // The goal region: cells whose centre is within the arrival radius, less a
@@ -415,21 +416,17 @@ impl Memory {
         let (block2, soft, soft2) = (self.block * self.block, SOFT as f32, (SOFT * SOFT) as f32);
         let near_scale = NEAR_COST / (soft - self.block);
         let (sx, sy) = (start % self.nx, start / self.nx);
-        self.nodes[start] = Node {
-            g: 0.0,
-            parent: start as u32,
-            seen: search,
-            closed: 0,
-        };
+        self.nodes[start] = Node { g: 0.0, tag: seen };
+        self.parent[start] = start as u32;
         self.heap.push(open(h(sx, sy), start));
         let diag = std::f64::consts::SQRT_2 as f32 * cell32;
         let mut reached = None;
         while let Some(Reverse(entry)) = self.heap.pop() {
             let k = (entry & u64::from(u32::MAX)) as usize;
-            if self.nodes[k].closed == search {
+            if self.nodes[k].tag == closed {
                 continue;
             }
-            self.nodes[k].closed = search;
+            self.nodes[k].tag = closed;
             let (ix, iy) = (k % self.nx, k / self.nx);
             let (dgx, dgy) = (ix as f32 - gx, iy as f32 - gy);
             if dgx * dgx + dgy * dgy <= target2 {
@@ -452,7 +449,8 @@ impl Memory {
                     continue;
                 }
                 let j = jy * self.nx + jx;
-                if self.nodes[j].closed == search {
+                let tag = self.nodes[j].tag;
+                if tag == closed {
                     continue;
                 }
                 // What a step into the cell costs, per metre: more the nearer a hit. The
@@ -472,11 +470,9 @@ impl Memory {
                 };
                 let step = if dx != 0 && dy != 0 { diag } else { cell32 };
                 let ng = g + step * cost;
-                let node = &mut self.nodes[j];
-                if node.seen != search || ng < node.g {
-                    node.seen = search;
-                    node.g = ng;
-                    node.parent = k as u32;
+                if tag != seen || ng < self.nodes[j].g {
+                    self.nodes[j] = Node { g: ng, tag: seen };
+                    self.parent[j] = k as u32;
                     self.heap.push(open(ng + h(jx, jy), j));
                 }
             }
@@ -489,7 +485,7 @@ impl Memory {
             if k == start {
                 break;
             }
-            k = self.nodes[k].parent as usize;
+            k = self.parent[k] as usize;
         }
         self.path.reverse();
         for (i, &k) in self.path.iter().enumerate() {
