@@ -13,7 +13,7 @@ pub mod terms;
 
 use crate::fuzzy::{self, Tol};
 use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm};
-use crate::plan::{FormulaOp, Op, Plan, PlanRule, RuleIndex, Target};
+use crate::plan::{Closed, Fire, FormulaOp, Op, Plan, PlanRule, RuleIndex, Target};
 
 pub use crate::fuzzy::FUZZYLITE_TOLERANCE;
 
@@ -34,22 +34,6 @@ pub struct Activated {
     pub implication: Option<TNorm>,
 }
 
-/// How a dense output's centroid is computed in closed form: tabulated (under product
-/// implication or not), or exact from its terms' pairs.
-#[derive(Debug, Clone, Copy)]
-enum Closed {
-    Sampled { product: bool },
-    Exact,
-}
-
-/// Where a lean rule's conclusion goes (see `Evaluator::fire`).
-#[derive(Debug, Clone, Copy, Default)]
-struct Fire {
-    output: u32,
-    term: u32,
-    bit: u64,
-}
-
 /// The evaluation state of one plan.
 #[derive(Debug, Clone)]
 pub struct Evaluator<'p> {
@@ -57,8 +41,6 @@ pub struct Evaluator<'p> {
     tol: Tol,
     exact: bool,
     inputs: Vec<f64>,
-    /// Whether some input locks its range (a plain copy of the inputs serves if not).
-    lock_inputs: bool,
     values: Vec<f64>,
     previous: Vec<f64>,
     slots: Vec<f64>,
@@ -70,17 +52,6 @@ pub struct Evaluator<'p> {
     activated: Vec<Vec<Activated>>,
     /// Whether some output's `activated` may hold entries.
     filled: bool,
-    /// Per output: whether its entries are kept dense, as a degree per term. True for a
-    /// merging output with at most 64 terms whose conclusions all come under one
-    /// implication (`implication`).
-    dense: Vec<bool>,
-    implication: Vec<Option<TNorm>>,
-    /// Per output: how its centroid is computed in closed form, for a dense output with a
-    /// tabulated centroid ([`crate::plan::SampleMoments`]) or an exact one from its
-    /// terms' pairs ([`crate::plan::TermPairs`]).
-    closed: Vec<Option<Closed>>,
-    /// The dense outputs without a closed form, whose defuzzifiers read entries.
-    listed: Vec<u32>,
     /// Per output: the terms that have an entry (bit `k`: the output's term `k`).
     live: Vec<u64>,
     /// Per global term of a dense output: its entry's degree, NaN for none (which
@@ -94,14 +65,6 @@ pub struct Evaluator<'p> {
     candidates: Vec<u32>,
     /// Per block, the rules the last evaluation evaluated (indexed blocks).
     evaluated: Vec<Vec<u32>>,
-    /// Per output: whether entries of one term merge (maximum aggregation, an integral
-    /// defuzzifier).
-    merge: Vec<bool>,
-    /// Per block: whether its trie computes its rules' degrees itself. True for an
-    /// indexed block under general activation whose every conclusion goes to an output
-    /// that merges entries, or to a behaviour: the maximum is exact and commutative, so
-    /// the order the trie reaches its rules in cannot change a number.
-    kernel: Vec<bool>,
     /// The trie walk of an indexed block: node and the t-norm of its path so far.
     kernel_walk: Vec<(u32, f64)>,
     /// The rules the walk reached, with their paths' t-norms.
@@ -109,204 +72,46 @@ pub struct Evaluator<'p> {
     /// Per term of a merging output (global term index): the index of its entry in its
     /// output's `activated`, or `NO_ENTRY`.
     entry_of: Vec<u32>,
-    /// Per rule: whether every conclusion is plain (no hedge) and goes to a merging,
-    /// enabled output, so that a kernel block adds them without `trigger`'s cases.
-    simple: Vec<bool>,
-    /// Per rule: whether it is simple and every conclusion goes to a dense output, so
-    /// that a kernel block adds them as `fire` says.
-    lean: Vec<bool>,
-    /// Per block: a kernel block under the minimum whose rules are all lean and in its
-    /// trie (see `activate_minimal`).
-    minimal: Vec<bool>,
-    /// Per conclusion (as [`Plan::conclusions`]) to a dense output: its output, global
-    /// term, and the term's bit in `live`.
-    fire: Vec<Fire>,
     scratch: defuzz::Scratch,
 }
 
 impl<'p> Evaluator<'p> {
+    /// An evaluator of `plan`: its scratch, sized by the plan's analysis.
     pub fn new(plan: &'p Plan) -> Evaluator<'p> {
-        let mut per_output = vec![0usize; plan.outputs.len()];
-        for c in &plan.conclusions {
-            if let Target::Output(o) = c.target {
-                per_output[o as usize] += 1;
-            }
-        }
-        let max_formula = plan.formulas.iter().map(|f| f.len()).max().unwrap_or(0);
-        let max_params = plan
-            .outputs
-            .iter()
-            .flat_map(|o| o.var.terms.clone())
-            .map(|t| plan.terms[t as usize].params.len())
-            .max()
-            .unwrap_or(0);
-        let max_entries = per_output.iter().copied().max().unwrap_or(0);
-        let most_rules = plan.blocks.iter().map(|b| b.rules.len()).max().unwrap_or(0);
-        let fuzzylite = plan.profile == Profile::Fuzzylite6;
-        // The most trie nodes a walk can hold.
-        let max_nodes = plan
-            .blocks
-            .iter()
-            .filter_map(|b| b.index.as_ref())
-            .map(|i| i.nodes.len())
-            .max()
-            .unwrap_or(0);
-        let merge: Vec<bool> = plan
-            .outputs
-            .iter()
-            .map(|o| {
-                o.aggregation == Some(crate::model::SNorm::Maximum)
-                    && o.defuzzifier.is_some_and(|d| d.is_integral())
-            })
-            .collect();
-        // The implication each output's conclusions come under, and whether they come
-        // under more than one.
-        let mut implication: Vec<Option<Option<TNorm>>> = vec![None; plan.outputs.len()];
-        let mut mixed = vec![false; plan.outputs.len()];
-        for r in &plan.rules {
-            let i = plan.blocks[r.block as usize].implication;
-            for c in plan.conclusions_of(r) {
-                if let Target::Output(o) = c.target {
-                    let o = o as usize;
-                    mixed[o] |= implication[o].is_some_and(|j| j != i);
-                    implication[o] = Some(i);
-                }
-            }
-        }
-        let dense: Vec<bool> = (0..plan.outputs.len())
-            .map(|o| merge[o] && !mixed[o] && plan.outputs[o].var.terms.len() <= 64)
-            .collect();
-        let simple: Vec<bool> = plan
-            .rules
-            .iter()
-            .map(|r| {
-                plan.conclusions_of(r).iter().all(|c| {
-                    c.hedges.is_empty()
-                        && matches!(c.target, Target::Output(o)
-                                if merge[o as usize] && plan.outputs[o as usize].var.enabled)
-                })
-            })
-            .collect();
-        let fire: Vec<Fire> = plan
-            .conclusions
-            .iter()
-            .map(|c| match c.target {
-                Target::Output(o) if dense[o as usize] => Fire {
-                    output: o,
-                    term: c.term,
-                    bit: 1 << (c.term - plan.outputs[o as usize].var.terms.start),
-                },
-                _ => Fire::default(),
-            })
-            .collect();
-        let lean: Vec<bool> = plan
-            .rules
-            .iter()
-            .enumerate()
-            .map(|(r, rule)| {
-                simple[r]
-                    && plan
-                        .conclusions_of(rule)
-                        .iter()
-                        .all(|c| matches!(c.target, Target::Output(o) if dense[o as usize]))
-            })
-            .collect();
-        let closed: Vec<Option<Closed>> = plan
-            .outputs
-            .iter()
-            .enumerate()
-            .map(|(o, out)| {
-                let centroid = matches!(out.defuzzifier, Some(Defuzzifier::Centroid { .. }));
-                if !(dense[o] && centroid) {
-                    return None;
-                }
-                let tabulated = out.samples.is_some_and(|t| t.moments.is_some());
-                match (
-                    implication[o].flatten().unwrap_or(TNorm::Minimum),
-                    tabulated,
-                ) {
-                    (TNorm::Minimum, true) => Some(Closed::Sampled { product: false }),
-                    (TNorm::AlgebraicProduct, true) => Some(Closed::Sampled { product: true }),
-                    (TNorm::Minimum, false) if out.pairs.is_some() => Some(Closed::Exact),
-                    _ => None,
-                }
-            })
-            .collect();
-        let kernel: Vec<bool> = plan
-            .blocks
-            .iter()
-            .map(|b| {
-                b.index.is_some()
-                    && b.activation == Activation::General
-                    && b.conjunction.is_some()
-                    && plan.rules[b.rules.start as usize..b.rules.end as usize]
-                        .iter()
-                        .flat_map(|r| plan.conclusions_of(r))
-                        .all(|c| match c.target {
-                            Target::Output(o) => merge[o as usize],
-                            Target::Behaviour(_) => true,
-                        })
-            })
-            .collect();
-        let minimal = plan
-            .blocks
-            .iter()
-            .enumerate()
-            .map(|(b, block)| {
-                kernel[b]
-                    && block.conjunction == Some(TNorm::Minimum)
-                    && block.index.as_ref().is_some_and(|i| i.others.is_empty())
-                    && block.rules.clone().all(|r| lean[r as usize])
-            })
-            .collect();
-        let listed = (0..plan.outputs.len() as u32)
-            .filter(|&o| dense[o as usize] && closed[o as usize].is_none())
-            .collect();
+        let a = &plan.analysis;
         Evaluator {
             plan,
-            listed,
-            minimal,
-            closed,
-            fire,
-            lean,
-            dense,
-            implication: implication.iter().map(|i| i.flatten()).collect(),
             live: vec![0; plan.outputs.len()],
             term_degree: vec![f64::NAN; plan.terms.len()],
             tol: Tol::of(plan.profile),
-            exact: !fuzzylite,
+            exact: plan.profile != Profile::Fuzzylite6,
             inputs: vec![f64::NAN; plan.inputs.len()],
-            lock_inputs: plan.inputs.iter().any(|v| v.lock_range),
             values: vec![f64::NAN; plan.outputs.len()],
             previous: vec![f64::NAN; plan.outputs.len()],
             slots: vec![0.0; plan.slots as usize],
             degrees: vec![0.0; plan.rules.len()],
             filled: false,
-            activated: per_output.iter().map(|n| Vec::with_capacity(*n)).collect(),
+            activated: a
+                .outputs
+                .iter()
+                .map(|o| Vec::with_capacity(o.entries))
+                .collect(),
             strengths: vec![0.0; plan.behaviours.len()],
             heap: Vec::with_capacity(plan.rules.len()),
-            candidates: Vec::with_capacity(most_rules),
+            candidates: Vec::with_capacity(a.sizes.block_rules),
             evaluated: plan
                 .blocks
                 .iter()
                 .map(|b| Vec::with_capacity(if b.index.is_some() { b.rules.len() } else { 0 }))
                 .collect(),
-            merge,
-            kernel,
-            simple,
             entry_of: vec![NO_ENTRY; plan.terms.len()],
-            kernel_walk: Vec::with_capacity(max_nodes),
-            reached: Vec::with_capacity(most_rules),
-            stack: Vec::with_capacity(max_formula),
+            kernel_walk: Vec::with_capacity(a.sizes.trie_nodes),
+            reached: Vec::with_capacity(a.sizes.block_rules),
+            stack: Vec::with_capacity(a.sizes.formula),
             scratch: defuzz::Scratch::new(
-                max_entries,
-                max_params,
-                plan.outputs
-                    .iter()
-                    .filter_map(|o| o.samples)
-                    .map(|t| t.n as usize)
-                    .max()
-                    .unwrap_or(0),
+                a.outputs.iter().map(|o| o.entries).max().unwrap_or(0),
+                a.sizes.params,
+                a.sizes.samples,
             ),
         }
     }
@@ -347,7 +152,7 @@ impl<'p> Evaluator<'p> {
     /// returns the output values.
     pub fn eval(&mut self, inputs: &[f64]) -> &[f64] {
         let n = self.inputs.len();
-        if !self.lock_inputs && inputs.len() >= n {
+        if !self.plan.analysis.lock_inputs && inputs.len() >= n {
             self.inputs.copy_from_slice(&inputs[..n]);
         } else {
             for (i, v) in self.plan.inputs.iter().enumerate() {
@@ -387,9 +192,9 @@ impl<'p> Evaluator<'p> {
             if !self.plan.blocks[b].enabled {
                 continue;
             }
-            if self.minimal[b] {
+            if self.plan.analysis.blocks[b].minimal {
                 self.activate_minimal(b);
-            } else if self.kernel[b] {
+            } else if self.plan.analysis.blocks[b].kernel {
                 self.activate_kernel(b);
             } else {
                 self.activate_rules(b);
@@ -397,8 +202,9 @@ impl<'p> Evaluator<'p> {
         }
         // The entries of dense outputs whose defuzzifier reads entries, made before any
         // output is defuzzified.
-        for k in 0..self.listed.len() {
-            self.materialize(self.listed[k] as usize);
+        let plan = self.plan;
+        for &o in &plan.analysis.listed {
+            self.materialize(o as usize);
         }
         for o in 0..self.plan.outputs.len() {
             if !self.closed_form(o) {
@@ -412,7 +218,7 @@ impl<'p> Evaluator<'p> {
     /// (see [`Self::defuzzify`] for the rest); whether it did.
     #[inline(always)]
     fn closed_form(&mut self, o: usize) -> bool {
-        let (Some(closed), live) = (self.closed[o], self.live[o]) else {
+        let (Some(closed), live) = (self.plan.analysis.outputs[o].closed, self.live[o]) else {
             return false;
         };
         if live == 0 {
@@ -496,7 +302,7 @@ impl<'p> Evaluator<'p> {
             let Some(index) = block
                 .index
                 .as_ref()
-                .filter(|_| self.minimal[b] && block.enabled)
+                .filter(|_| self.plan.analysis.blocks[b].minimal && block.enabled)
             else {
                 continue;
             };
@@ -513,7 +319,7 @@ impl<'p> Evaluator<'p> {
     /// where entries of one term merge (maximum aggregation, an integral defuzzifier),
     /// one per term, in an order that changes no number.
     pub fn activated(&self, o: usize) -> Vec<Activated> {
-        if self.dense[o] {
+        if self.plan.analysis.outputs[o].dense {
             let mut v = Vec::new();
             self.dense_entries(o, &mut v);
             v
@@ -540,7 +346,7 @@ impl<'p> Evaluator<'p> {
             out.push(Activated {
                 term,
                 degree: self.term_degree[term as usize],
-                implication: self.implication[o],
+                implication: self.plan.analysis.outputs[o].implication,
             });
         }
     }
@@ -551,7 +357,9 @@ impl<'p> Evaluator<'p> {
             Op::Fuzzify { input, term, .. } => {
                 self.term_membership(term, self.inputs[input as usize])
             }
-            Op::OutputDegree { output, term, .. } if self.dense[output as usize] => {
+            Op::OutputDegree { output, term, .. }
+                if self.plan.analysis.outputs[output as usize].dense =>
+            {
                 // One entry per term, if any.
                 let o = output as usize;
                 let first = self.plan.outputs[o].var.terms.start;
@@ -673,7 +481,7 @@ impl<'p> Evaluator<'p> {
                         d = fuzzy::hedge(*h, d, self.tol);
                     }
                     running = d;
-                    if self.merge[o as usize] {
+                    if self.plan.analysis.outputs[o as usize].merge {
                         self.add_merged(o as usize, c.term, implication, d);
                     } else {
                         self.filled = true;
@@ -720,7 +528,7 @@ impl<'p> Evaluator<'p> {
     /// per term and implication then serves.
     #[inline]
     fn add_merged(&mut self, o: usize, term: u32, implication: Option<TNorm>, d: f64) {
-        if self.dense[o] {
+        if self.plan.analysis.outputs[o].dense {
             let f = Fire {
                 output: o as u32,
                 term,
@@ -764,17 +572,17 @@ impl<'p> Evaluator<'p> {
         let d = rule.weight * run;
         self.degrees[r as usize] = d;
         self.evaluated[b].push(r);
-        if self.lean[r as usize] {
+        if self.plan.analysis.rules[r as usize].lean {
             let tol = self.tol;
             fire_lean(
-                &self.fire,
+                &self.plan.analysis.fire,
                 &mut self.term_degree,
                 &mut self.live,
                 tol,
                 rule,
                 d,
             );
-        } else if self.simple[r as usize] {
+        } else if self.plan.analysis.rules[r as usize].simple {
             if self.tol.positive(d) {
                 let implication = plan.blocks[b].implication;
                 for c in plan.conclusions_of(rule) {
@@ -844,7 +652,6 @@ impl<'p> Evaluator<'p> {
             plan,
             slots,
             kernel_walk,
-            fire,
             term_degree,
             live,
             tol,
@@ -854,7 +661,14 @@ impl<'p> Evaluator<'p> {
         trie_walk(index, slots, fuzzy::fmin, kernel_walk, |rules, run| {
             for &r in rules {
                 let rule = &plan.rules[r as usize];
-                fire_lean(fire, term_degree, live, *tol, rule, rule.weight * run);
+                fire_lean(
+                    &plan.analysis.fire,
+                    term_degree,
+                    live,
+                    *tol,
+                    rule,
+                    rule.weight * run,
+                );
             }
         });
     }
@@ -966,7 +780,7 @@ impl<'p> Evaluator<'p> {
     }
 
     fn defuzzify_with(&mut self, o: usize, d: Defuzzifier) -> f64 {
-        if self.dense[o] && self.activated[o].is_empty() {
+        if self.plan.analysis.outputs[o].dense && self.activated[o].is_empty() {
             // The defuzzifiers below read entries (a closed form that did not apply).
             self.materialize(o);
         }

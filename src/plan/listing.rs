@@ -191,6 +191,59 @@ impl Display for Plan {
                 with_comment(f, &line, &self.locations[r.location as usize])?;
             }
         }
+        self.analysis_text(f)
+    }
+}
+
+impl Plan {
+    /// The analysis: how each output keeps its entries and finds its value, and which
+    /// paths each block and its rules take.
+    fn analysis_text(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = &self.analysis;
+        writeln!(f, "analysis")?;
+        if a.lock_inputs {
+            writeln!(f, "  inputs: some lock their range")?;
+        }
+        for (i, (o, c)) in self.outputs.iter().zip(&a.outputs).enumerate() {
+            let mut words = Vec::new();
+            if c.merge {
+                words.push("merges entries".to_string());
+            }
+            if c.dense {
+                let imp = c.implication.map(|t| t.name()).unwrap_or("none");
+                words.push(format!("dense under implication {imp}"));
+            }
+            match c.closed {
+                Some(Closed::Sampled { product: false }) => {
+                    words.push("closed centroid, tabulated".into())
+                }
+                Some(Closed::Sampled { product: true }) => {
+                    words.push("closed centroid, tabulated under product".into())
+                }
+                Some(Closed::Exact) => words.push("closed centroid, exact by pairs".into()),
+                None if a.listed.contains(&(i as u32)) => words.push("listed".into()),
+                None => {}
+            }
+            if words.is_empty() {
+                words.push("general".into());
+            }
+            writeln!(f, "  output {i} {}: {}", o.var.name, words.join(", "))?;
+        }
+        for (bi, (b, c)) in self.blocks.iter().zip(&a.blocks).enumerate() {
+            let rules = &a.rules[b.rules.start as usize..b.rules.end as usize];
+            let path = match (c.kernel, c.minimal) {
+                (_, true) => "kernel, minimal",
+                (true, false) => "kernel",
+                _ => "general",
+            };
+            writeln!(
+                f,
+                "  block {bi}: {path}; of {} rules {} simple, {} lean",
+                rules.len(),
+                rules.iter().filter(|r| r.simple).count(),
+                rules.iter().filter(|r| r.lean).count()
+            )?;
+        }
         Ok(())
     }
 }

@@ -5,9 +5,12 @@
 //! holds a pointer, a string or a trait object. [`Plan::validate`] checks the first;
 //! lowering runs it in debug builds and the tests run it on every plan.
 
+mod analysis;
 mod listing;
 mod lower;
 mod validate;
+
+pub use analysis::{Analysis, BlockClass, Closed, Fire, OutputClass, RuleClass, Sizes};
 
 use std::ops::Range;
 
@@ -85,6 +88,8 @@ pub struct Plan {
     pub slots: u32,
     /// The side table of source locations: `file:line` of each term and rule.
     pub locations: Vec<String>,
+    /// What the evaluator needs to know beyond the ops, computed from the rest.
+    pub analysis: Analysis,
 }
 
 /// A variable's universe and options.

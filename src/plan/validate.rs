@@ -1,11 +1,11 @@
-//! [`Plan::validate`]: every op reads only slots written before it, and every index is in
-//! range. Lowering runs it in debug builds; the tests run it on every plan.
+//! [`Plan::validate`]: every op reads only slots written before it, every index is in
+//! range, and the analysis is the plan's own. Lowering runs it in debug builds; the tests run it on every plan.
 
 use super::*;
 
 impl Plan {
-    /// Checks that every op reads only slots written before it, and that every index is
-    /// in range.
+    /// Checks that every op reads only slots written before it, that every index is in
+    /// range, and that the analysis is what [`Analysis::of`] makes of the rest.
     pub fn validate(&self) -> Result<(), String> {
         let mut written = vec![false; self.slots as usize];
         let check_op = |op: &Op, written: &mut Vec<bool>, at: &str| -> Result<(), String> {
@@ -281,6 +281,10 @@ impl Plan {
                     return Err(format!("term {}: no formula {f}", t.name));
                 }
             }
+        }
+        // Last, as it reads what the checks above hold in range.
+        if Analysis::of(self) != self.analysis {
+            return Err("the analysis is not the plan's own".into());
         }
         Ok(())
     }

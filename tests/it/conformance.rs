@@ -424,6 +424,7 @@ fn the_rule_index_changes_nothing() {
             assert_eq!(indexed.validate(), Ok(()));
             let mut plain = indexed.clone();
             plain.blocks[0].index = None;
+            plain.reanalyse();
             let mut rows = grid_rows(&indexed, 300, k as u64);
             // NaN and infinities, which the trie's pruning and the folded t-norm must
             // treat as the rule's own ops do.
@@ -515,6 +516,8 @@ fn tabulated_centroids_agree_with_the_sampling_loop() {
             }
             direct.outputs[o].samples = None;
         }
+        looped.reanalyse();
+        direct.reanalyse();
         assert_eq!(looped.validate(), Ok(()));
         let rows = grid_rows(&plan, 200, 11);
         let (mut a, mut b, mut d) = (
@@ -630,6 +633,7 @@ fn pair_centroids_agree_with_the_envelope() {
         for o in &mut envelope.outputs {
             paired += o.pairs.take().is_some() as u32;
         }
+        envelope.reanalyse();
         let rows = grid_rows(&plan, 200, 13);
         let (mut a, mut b) = (Evaluator::new(&plan), Evaluator::new(&envelope));
         for r in &rows {

@@ -1,7 +1,8 @@
 //! Model to Plan, as passes over one [`Lowering`]: the prelude of memberships
 //! (`prelude.rs`), each block's rules and conditions (`rules.rs`) and its rule index
 //! (`index.rs`), each output's sample tables and moments (`samples.rs`), and the term
-//! polylines and their pairwise overlaps that exact centroids use (`pairs.rs`).
+//! polylines and their pairwise overlaps that exact centroids use (`pairs.rs`); last,
+//! the evaluator's classifications of the whole ([`super::analysis`]).
 
 mod index;
 mod pairs;
@@ -50,6 +51,7 @@ impl Plan {
                 blocks: Vec::new(),
                 slots: 0,
                 locations: Vec::new(),
+                analysis: Analysis::default(),
             },
             sources,
             fuzzified: HashMap::new(),
@@ -92,7 +94,8 @@ impl Plan {
         if let Some(c) = &model.contexts {
             l.block(c);
         }
-        let plan = l.plan;
+        let mut plan = l.plan;
+        plan.analysis = Analysis::of(&plan);
         debug_assert_eq!(plan.validate(), Ok(()));
         plan
     }

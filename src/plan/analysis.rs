@@ -1,0 +1,251 @@
+//! What the evaluator needs to know of a plan beyond its ops: which outputs merge their
+//! entries, keep them dense or have a closed-form centroid, which rules and blocks take
+//! the evaluator's shorter paths, and how much scratch an evaluation needs. It depends
+//! on the plan alone, so lowering computes it once ([`Analysis::of`], the last pass),
+//! the listing shows it, and [`Plan::validate`] computes it again and compares.
+
+use serde::Serialize;
+
+use super::*;
+
+/// The plan's classifications: side tables parallel to its outputs, rules, blocks and
+/// conclusions.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Analysis {
+    pub outputs: Vec<OutputClass>,
+    pub rules: Vec<RuleClass>,
+    pub blocks: Vec<BlockClass>,
+    /// Per conclusion (as [`Plan::conclusions`]) to a dense output: where a lean rule's
+    /// conclusion goes; the default for any other.
+    pub fire: Vec<Fire>,
+    /// The dense outputs without a closed form, whose defuzzifiers read entries.
+    pub listed: Vec<u32>,
+    /// Whether some input locks its range (a plain copy of the inputs serves if not).
+    pub lock_inputs: bool,
+    /// The scratch an evaluation needs.
+    pub sizes: Sizes,
+}
+
+/// How an output's conclusions are kept and its value computed.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct OutputClass {
+    /// Entries of one term merge: maximum aggregation and an integral defuzzifier.
+    pub merge: bool,
+    /// Its entries are kept dense, as a degree per term: a merging output of at most
+    /// 64 terms whose conclusions all come under one implication, `implication`.
+    pub dense: bool,
+    /// The implication its conclusions come under, when one (or none) is shared.
+    pub implication: Option<TNorm>,
+    /// How a dense output's centroid is computed in closed form, if it is.
+    pub closed: Option<Closed>,
+    /// The conclusions that may add an entry to it.
+    pub entries: usize,
+}
+
+/// How a dense output's centroid is computed in closed form: tabulated
+/// ([`SampleMoments`], under product implication or minimum), or exact from its terms'
+/// pairs ([`TermPairs`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Closed {
+    Sampled { product: bool },
+    Exact,
+}
+
+/// The paths a rule's conclusions may take.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct RuleClass {
+    /// Every conclusion is plain (no hedge) and goes to a merging, enabled output, so
+    /// that a kernel block adds them without the general trigger's cases.
+    pub simple: bool,
+    /// Simple, and every conclusion goes to a dense output (see [`Fire`]).
+    pub lean: bool,
+}
+
+/// The paths a block may take.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct BlockClass {
+    /// Its trie computes its rules' degrees itself: an indexed block under general
+    /// activation with a conjunction, whose every conclusion goes to a merging output or
+    /// to a behaviour. The maximum is exact and commutative, so the order the trie
+    /// reaches its rules in cannot change a number.
+    pub kernel: bool,
+    /// A kernel block under the minimum whose rules are all lean and all in its trie.
+    pub minimal: bool,
+}
+
+/// Where a lean rule's conclusion goes: its output, the global term, and the term's
+/// bit among the output's terms.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Fire {
+    pub output: u32,
+    pub term: u32,
+    pub bit: u64,
+}
+
+/// The largest of each kind of scratch an evaluation uses.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Sizes {
+    /// The longest formula: its evaluation stack.
+    pub formula: usize,
+    /// The most parameters of an output term.
+    pub params: usize,
+    /// The most rules of a block.
+    pub block_rules: usize,
+    /// The most nodes of a block's trie.
+    pub trie_nodes: usize,
+    /// The most samples of an output's table.
+    pub samples: usize,
+}
+
+impl Plan {
+    /// Computes the analysis again, after a change to the plan's tables (as a
+    /// comparison of a plan with and without its index, sums or pairs makes).
+    pub fn reanalyse(&mut self) {
+        self.analysis = Analysis::of(self);
+    }
+}
+
+impl Analysis {
+    /// The analysis of `plan`, from everything but its own `analysis`.
+    pub fn of(plan: &Plan) -> Analysis {
+        let n_out = plan.outputs.len();
+        let mut entries = vec![0usize; n_out];
+        for c in &plan.conclusions {
+            if let Target::Output(o) = c.target {
+                entries[o as usize] += 1;
+            }
+        }
+        let merge: Vec<bool> = plan
+            .outputs
+            .iter()
+            .map(|o| {
+                o.aggregation == Some(SNorm::Maximum)
+                    && o.defuzzifier.is_some_and(|d| d.is_integral())
+            })
+            .collect();
+        // The implication each output's conclusions come under, and whether they come
+        // under more than one.
+        let mut implication: Vec<Option<Option<TNorm>>> = vec![None; n_out];
+        let mut mixed = vec![false; n_out];
+        for r in &plan.rules {
+            let i = plan.blocks[r.block as usize].implication;
+            for c in plan.conclusions_of(r) {
+                if let Target::Output(o) = c.target {
+                    let o = o as usize;
+                    mixed[o] |= implication[o].is_some_and(|j| j != i);
+                    implication[o] = Some(i);
+                }
+            }
+        }
+        let outputs: Vec<OutputClass> = (0..n_out)
+            .map(|o| {
+                let out = &plan.outputs[o];
+                let dense = merge[o] && !mixed[o] && out.var.terms.len() <= 64;
+                let implication = implication[o].flatten();
+                let centroid = matches!(out.defuzzifier, Some(Defuzzifier::Centroid { .. }));
+                let tabulated = out.samples.is_some_and(|t| t.moments.is_some());
+                let closed = if !(dense && centroid) {
+                    None
+                } else {
+                    match (implication.unwrap_or(TNorm::Minimum), tabulated) {
+                        (TNorm::Minimum, true) => Some(Closed::Sampled { product: false }),
+                        (TNorm::AlgebraicProduct, true) => Some(Closed::Sampled { product: true }),
+                        (TNorm::Minimum, false) if out.pairs.is_some() => Some(Closed::Exact),
+                        _ => None,
+                    }
+                };
+                OutputClass {
+                    merge: merge[o],
+                    dense,
+                    implication,
+                    closed,
+                    entries: entries[o],
+                }
+            })
+            .collect();
+        let to_output = |c: &PlanConclusion, f: &dyn Fn(usize) -> bool| matches!(c.target, Target::Output(o) if f(o as usize));
+        let rules: Vec<RuleClass> = plan
+            .rules
+            .iter()
+            .map(|r| {
+                let cs = plan.conclusions_of(r);
+                let simple = cs.iter().all(|c| {
+                    c.hedges.is_empty()
+                        && to_output(c, &|o| outputs[o].merge && plan.outputs[o].var.enabled)
+                });
+                let lean = simple && cs.iter().all(|c| to_output(c, &|o| outputs[o].dense));
+                RuleClass { simple, lean }
+            })
+            .collect();
+        let fire = plan
+            .conclusions
+            .iter()
+            .map(|c| match c.target {
+                Target::Output(o) if outputs[o as usize].dense => Fire {
+                    output: o,
+                    term: c.term,
+                    bit: 1 << (c.term - plan.outputs[o as usize].var.terms.start),
+                },
+                _ => Fire::default(),
+            })
+            .collect();
+        let blocks = plan
+            .blocks
+            .iter()
+            .map(|b| {
+                let kernel = b.index.is_some()
+                    && b.activation == Activation::General
+                    && b.conjunction.is_some()
+                    && plan.rules[b.rules.start as usize..b.rules.end as usize]
+                        .iter()
+                        .flat_map(|r| plan.conclusions_of(r))
+                        .all(|c| match c.target {
+                            Target::Output(o) => outputs[o as usize].merge,
+                            Target::Behaviour(_) => true,
+                        });
+                let minimal = kernel
+                    && b.conjunction == Some(TNorm::Minimum)
+                    && b.index.as_ref().is_some_and(|i| i.others.is_empty())
+                    && b.rules.clone().all(|r| rules[r as usize].lean);
+                BlockClass { kernel, minimal }
+            })
+            .collect();
+        let listed = (0..n_out as u32)
+            .filter(|&o| outputs[o as usize].dense && outputs[o as usize].closed.is_none())
+            .collect();
+        let sizes = Sizes {
+            formula: plan.formulas.iter().map(|f| f.len()).max().unwrap_or(0),
+            params: plan
+                .outputs
+                .iter()
+                .flat_map(|o| o.var.terms.clone())
+                .map(|t| plan.terms[t as usize].params.len())
+                .max()
+                .unwrap_or(0),
+            block_rules: plan.blocks.iter().map(|b| b.rules.len()).max().unwrap_or(0),
+            trie_nodes: plan
+                .blocks
+                .iter()
+                .filter_map(|b| b.index.as_ref())
+                .map(|i| i.nodes.len())
+                .max()
+                .unwrap_or(0),
+            samples: plan
+                .outputs
+                .iter()
+                .filter_map(|o| o.samples)
+                .map(|t| t.n as usize)
+                .max()
+                .unwrap_or(0),
+        };
+        Analysis {
+            outputs,
+            rules,
+            blocks,
+            fire,
+            listed,
+            lock_inputs: plan.inputs.iter().any(|v| v.lock_range),
+            sizes,
+        }
+    }
+}
