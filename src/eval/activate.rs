@@ -1,0 +1,459 @@
+//! Rule blocks by activation method: the general path (fuzzylite's order, its heap order
+//! for highest and lowest, its trigger threshold), and the shorter paths of kernel and
+//! minimal blocks and lean rules that the plan's analysis names.
+
+use super::*;
+
+impl Evaluator<'_> {
+    /// A rule's activation degree: its weight times its condition.
+    fn rule_degree(&mut self, r: usize) -> f64 {
+        let rule = &self.plan.rules[r];
+        for i in rule.ops.clone() {
+            let op = &self.plan.ops[i as usize];
+            let v = self.op(op);
+            self.slots[op.out() as usize] = v;
+        }
+        let d = rule.weight * self.slots[rule.condition as usize];
+        self.degrees[r] = d;
+        d
+    }
+
+    /// Adds a fired rule's conclusions; a degree below the trigger threshold adds none.
+    #[inline(never)]
+    fn trigger(&mut self, r: usize, degree: f64) {
+        if !self.tol.positive(degree) {
+            return;
+        }
+        let rule = &self.plan.rules[r];
+        let implication = self.plan.blocks[rule.block as usize].implication;
+        let mut running = degree;
+        for c in self.plan.conclusions_of(rule) {
+            let hedges = &self.plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
+            match c.target {
+                Target::Output(o) => {
+                    if !self.plan.outputs[o as usize].var.enabled {
+                        continue;
+                    }
+                    // fuzzylite 6.0 lets a conclusion's hedges change the degree the
+                    // following conclusions of the rule receive; `exact` does not.
+                    let mut d = if self.exact { degree } else { running };
+                    for h in hedges.iter().rev() {
+                        d = fuzzy::hedge(*h, d, self.tol);
+                    }
+                    running = d;
+                    if self.plan.analysis.outputs[o as usize].merge {
+                        self.add_merged(o as usize, c.term, implication, d);
+                    } else {
+                        self.filled = true;
+                        self.activated[o as usize].push(Activated {
+                            term: c.term,
+                            degree: d,
+                            implication,
+                        });
+                    }
+                }
+                Target::Behaviour(b) => {
+                    let s = &mut self.strengths[b as usize];
+                    *s = fuzzy::fmax(*s, degree);
+                }
+            }
+        }
+    }
+
+    /// The rules of block `b` that may fire, in rule order, into `candidates`: all of
+    /// them, or for an indexed block those its trie reaches and its other rules.
+    fn gather(&mut self, b: usize) {
+        let block = &self.plan.blocks[b];
+        self.candidates.clear();
+        let Some(index) = &block.index else {
+            self.candidates.extend(block.rules.clone());
+            return;
+        };
+        // The walk's fold is not needed: the rules run their own ops.
+        let (slots, stack, candidates) = (&self.slots, &mut self.kernel_walk, &mut self.candidates);
+        trie_walk(
+            index,
+            slots,
+            |_, _| 0.0,
+            stack,
+            |rules, _| candidates.extend_from_slice(rules),
+        );
+        self.candidates.extend_from_slice(&index.others);
+        self.candidates.sort_unstable();
+    }
+
+    /// Adds degree `d` of global term `term` to merging output `o`. Under maximum
+    /// aggregation an integral defuzzifier sees only the highest degree of each term:
+    /// T(μ, d₁) ∨ T(μ, d₂) = T(μ, d₁ ∨ d₂) for any t-norm T, which is monotonic. One entry
+    /// per term and implication then serves.
+    #[inline]
+    fn add_merged(&mut self, o: usize, term: u32, implication: Option<TNorm>, d: f64) {
+        if self.plan.analysis.outputs[o].dense {
+            let f = Fire {
+                output: o as u32,
+                term,
+                bit: 1 << (term - self.plan.outputs[o].var.terms.start),
+            };
+            raise(&mut self.term_degree, &mut self.live, &f, d);
+            return;
+        }
+        let at = self.entry_of[term as usize];
+        let entries = &mut self.activated[o];
+        if let Some(e) = entries.get_mut(at as usize) {
+            if e.implication == implication {
+                e.degree = fuzzy::fmax(e.degree, d);
+                return;
+            }
+        }
+        if let Some(e) = entries
+            .iter_mut()
+            .find(|e| e.term == term && e.implication == implication)
+        {
+            // Another block's implication took the index: search.
+            e.degree = fuzzy::fmax(e.degree, d);
+            return;
+        }
+        if at == NO_ENTRY {
+            self.entry_of[term as usize] = entries.len() as u32;
+        }
+        self.filled = true;
+        entries.push(Activated {
+            term,
+            degree: d,
+            implication,
+        });
+    }
+
+    /// A rule of a kernel block the walk reached, whose path folds to `run`.
+    #[inline(always)]
+    fn kernel_rule(&mut self, b: usize, r: u32, run: f64) {
+        let plan = self.plan;
+        let rule = &plan.rules[r as usize];
+        let d = rule.weight * run;
+        self.degrees[r as usize] = d;
+        self.evaluated[b].push(r);
+        if self.plan.analysis.rules[r as usize].lean {
+            let tol = self.tol;
+            fire_lean(
+                &self.plan.analysis.fire,
+                &mut self.term_degree,
+                &mut self.live,
+                tol,
+                rule,
+                d,
+            );
+        } else if self.plan.analysis.rules[r as usize].simple {
+            if self.tol.positive(d) {
+                let implication = plan.blocks[b].implication;
+                for c in plan.conclusions_of(rule) {
+                    if let Target::Output(o) = c.target {
+                        self.add_merged(o as usize, c.term, implication, d);
+                    }
+                }
+            }
+        } else {
+            self.trigger(r as usize, d);
+        }
+    }
+
+    /// A kernel block: the trie walk computes each reached rule's degree as the t-norm
+    /// folded along its path (the rule's own ops, in their order), then the block's
+    /// other rules run as usual.
+    pub(super) fn activate_kernel(&mut self, b: usize) {
+        let plan = self.plan;
+        let block = &plan.blocks[b];
+        let index = block.index.as_ref().expect("a kernel block is indexed");
+        let norm = block.conjunction.expect("a kernel block has a conjunction");
+        self.forget_degrees(b);
+        // The t-norm chosen once, not per node.
+        let tol = self.tol;
+        let (slots, stack, reached) = (&self.slots, &mut self.kernel_walk, &mut self.reached);
+        reached.clear();
+        let visit = |rules: &[u32], run: f64| reached.extend(rules.iter().map(|&r| (r, run)));
+        match norm {
+            TNorm::Minimum => trie_walk(index, slots, fuzzy::fmin, stack, visit),
+            TNorm::AlgebraicProduct => trie_walk(index, slots, |x, y| x * y, stack, visit),
+            n => trie_walk(
+                index,
+                slots,
+                |x, y| fuzzy::tnorm(n, x, y, tol),
+                stack,
+                visit,
+            ),
+        }
+        for k in 0..self.reached.len() {
+            let (r, run) = self.reached[k];
+            self.kernel_rule(b, r, run);
+        }
+        for &r in &index.others {
+            let d = self.rule_degree(r as usize);
+            self.evaluated[b].push(r);
+            self.trigger(r as usize, d);
+        }
+    }
+
+    /// Sets to 0 the degrees the last evaluation of indexed block `b` set (rules it does
+    /// not reach keep 0).
+    #[inline(always)]
+    fn forget_degrees(&mut self, b: usize) {
+        for k in 0..self.evaluated[b].len() {
+            let r = self.evaluated[b][k];
+            self.degrees[r as usize] = 0.0;
+        }
+        self.evaluated[b].clear();
+    }
+
+    /// A kernel block under the minimum whose rules are all lean and all in its trie:
+    /// the common case, its walk in line. Its rules' degrees are not kept:
+    /// [`Self::degrees`] walks the trie again when asked.
+    #[inline(always)]
+    pub(super) fn activate_minimal(&mut self, b: usize) {
+        let Evaluator {
+            plan,
+            slots,
+            kernel_walk,
+            term_degree,
+            live,
+            tol,
+            ..
+        } = self;
+        let index = plan.blocks[b].index.as_ref().expect("a kernel block");
+        trie_walk(index, slots, fuzzy::fmin, kernel_walk, |rules, run| {
+            for &r in rules {
+                let rule = &plan.rules[r as usize];
+                fire_lean(
+                    &plan.analysis.fire,
+                    term_degree,
+                    live,
+                    *tol,
+                    rule,
+                    rule.weight * run,
+                );
+            }
+        });
+    }
+
+    /// A block that is not a kernel: its rules one by one, as its activation method
+    /// says. Kept out of line, so that the kernel's code stays together.
+    #[inline(never)]
+    pub(super) fn activate_rules(&mut self, b: usize) {
+        let block = &self.plan.blocks[b];
+        // Rules not evaluated keep degree 0: reset what the last evaluation set.
+        if block.index.is_some() {
+            self.forget_degrees(b);
+        } else {
+            for r in block.rules.clone() {
+                self.degrees[r as usize] = 0.0;
+            }
+        }
+        self.gather(b);
+        if block.index.is_some() {
+            self.evaluated[b].extend_from_slice(&self.candidates);
+        }
+        let n_candidates = self.candidates.len();
+        let t = self.tol;
+        match block.activation {
+            Activation::General => {
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
+                    let d = self.rule_degree(r);
+                    self.trigger(r, d);
+                }
+            }
+            Activation::First { n, threshold } | Activation::Last { n, threshold } => {
+                let first = matches!(block.activation, Activation::First { .. });
+                let mut fired = 0u32;
+                for k in 0..n_candidates {
+                    let r = self.candidates[if first { k } else { n_candidates - 1 - k }] as usize;
+                    let d = self.rule_degree(r);
+                    if fired < n && t.gt(d, 0.0) && t.ge(d, threshold) {
+                        self.trigger(r, d);
+                        fired += 1;
+                    }
+                }
+            }
+            Activation::Highest { n } | Activation::Lowest { n } => {
+                let highest = matches!(block.activation, Activation::Highest { .. });
+                self.heap.clear();
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
+                    let d = self.rule_degree(r);
+                    if t.gt(d, 0.0) {
+                        heap_push(&mut self.heap, r as u32, &self.degrees, highest);
+                    }
+                }
+                for _ in 0..n {
+                    let Some(r) = heap_pop(&mut self.heap, &self.degrees, highest) else {
+                        break;
+                    };
+                    let d = self.degrees[r as usize];
+                    self.trigger(r as usize, d);
+                }
+            }
+            Activation::Proportional => {
+                let mut sum = 0.0;
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
+                    sum += self.rule_degree(r);
+                }
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
+                    let d = self.degrees[r] / sum;
+                    self.degrees[r] = d;
+                    self.trigger(r, d);
+                }
+            }
+            Activation::Threshold {
+                comparison,
+                threshold,
+            } => {
+                for k in 0..n_candidates {
+                    let r = self.candidates[k] as usize;
+                    let d = self.rule_degree(r);
+                    let pass = match comparison {
+                        Comparison::Lt => t.lt(d, threshold),
+                        Comparison::Le => t.le(d, threshold),
+                        Comparison::Eq => t.eq(d, threshold),
+                        Comparison::Ne => !t.eq(d, threshold),
+                        Comparison::Ge => t.ge(d, threshold),
+                        Comparison::Gt => t.gt(d, threshold),
+                    };
+                    if pass {
+                        self.trigger(r, d);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// A lean rule of degree `d`: where it fires, its terms' degrees raised as `fire` lists
+/// them.
+#[inline(always)]
+fn fire_lean(
+    fire: &[Fire],
+    term_degree: &mut [f64],
+    live: &mut [u64],
+    tol: Tol,
+    rule: &PlanRule,
+    d: f64,
+) {
+    if tol.positive(d) {
+        for f in &fire[rule.conclusions.start as usize..rule.conclusions.end as usize] {
+            raise(term_degree, live, f, d);
+        }
+    }
+}
+
+/// Raises dense term `f` to degree `d`: the maximum with its entry's degree (NaN for
+/// none, which fuzzylite's maximum ignores), and its bit in `live`.
+#[inline(always)]
+fn raise(term_degree: &mut [f64], live: &mut [u64], f: &Fire, d: f64) {
+    let t = &mut term_degree[f.term as usize];
+    *t = fuzzy::fmax(*t, d);
+    live[f.output as usize] |= f.bit;
+}
+
+/// The walk of a kernel block's trie over `slots`: depth first from each open root in
+/// turn, `visit(rules, run)` for the rules ending at each node whose factors are all
+/// open, with `run` its path's factors folded by `and`. Leaves are visited in place.
+#[inline(always)]
+pub(super) fn trie_walk(
+    index: &RuleIndex,
+    slots: &[f64],
+    and: impl Fn(f64, f64) -> f64 + Copy,
+    stack: &mut Vec<(u32, f64)>,
+    mut visit: impl FnMut(&[u32], f64),
+) {
+    stack.clear();
+    for n in index.roots.clone() {
+        let v = slots[index.nodes[n as usize].slot as usize];
+        if !open(v) {
+            continue;
+        }
+        stack.push((n, v));
+        while let Some((n, run)) = stack.pop() {
+            let node = &index.nodes[n as usize];
+            if !node.rules.is_empty() {
+                visit(index.rules_of(node), run);
+            }
+            for c in node.children.clone() {
+                let child = &index.nodes[c as usize];
+                let v = slots[child.slot as usize];
+                if open(v) {
+                    let next = and(run, v);
+                    if child.children.is_empty() {
+                        visit(index.rules_of(child), next);
+                    } else {
+                        stack.push((c, next));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// libstdc++'s `priority_queue` push, so that ties pop in fuzzylite's order.
+/// The heap's order: for `highest`, a rule of lower degree is "less".
+fn heap_less(deg: &[f64], highest: bool) -> impl Fn(u32, u32) -> bool + '_ {
+    move |a, b| {
+        if highest {
+            deg[a as usize] < deg[b as usize]
+        } else {
+            deg[a as usize] > deg[b as usize]
+        }
+    }
+}
+
+fn heap_push(h: &mut Vec<u32>, v: u32, deg: &[f64], highest: bool) {
+    h.push(v);
+    let hole = h.len() - 1;
+    sift_up(h, hole, v, &heap_less(deg, highest));
+}
+
+/// Moves `v` up from `hole` while its parent is less, then writes it there.
+fn sift_up(h: &mut [u32], mut hole: usize, v: u32, less: &impl Fn(u32, u32) -> bool) {
+    while hole > 0 {
+        let parent = (hole - 1) / 2;
+        if less(h[parent], v) {
+            h[hole] = h[parent];
+            hole = parent;
+        } else {
+            break;
+        }
+    }
+    h[hole] = v;
+}
+
+/// libstdc++'s `priority_queue` pop.
+fn heap_pop(h: &mut Vec<u32>, deg: &[f64], highest: bool) -> Option<u32> {
+    let less = heap_less(deg, highest);
+    let n = h.len();
+    if n == 0 {
+        return None;
+    }
+    let top = h[0];
+    if n > 1 {
+        let v = h[n - 1];
+        h[n - 1] = h[0];
+        let len = n - 1;
+        let mut hole = 0usize;
+        let mut child = 0usize;
+        while len > 0 && child < (len - 1) / 2 {
+            child = 2 * (child + 1);
+            if less(h[child], h[child - 1]) {
+                child -= 1;
+            }
+            h[hole] = h[child];
+            hole = child;
+        }
+        if len % 2 == 0 && len >= 2 && child == (len - 2) / 2 {
+            child = 2 * (child + 1);
+            h[hole] = h[child - 1];
+            hole = child - 1;
+        }
+        sift_up(h, hole, v, &less);
+    }
+    h.pop();
+    Some(top)
+}
