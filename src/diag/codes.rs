@@ -34,6 +34,8 @@ pub enum Code {
     MissingFile,
     UseCycle,
     BehaviourName,
+    FisRule,
+    FisCount,
     UnusedTerm,
     UnusedVariable,
     OutsideUniverse,
@@ -75,6 +77,8 @@ impl Code {
         Code::MissingFile,
         Code::UseCycle,
         Code::BehaviourName,
+        Code::FisRule,
+        Code::FisCount,
         Code::UnusedTerm,
         Code::UnusedVariable,
         Code::OutsideUniverse,
@@ -143,6 +147,8 @@ impl Code {
             Code::MissingFile => ("E040", "missing file", E040),
             Code::UseCycle => ("E041", "`use` cycle", E041),
             Code::BehaviourName => ("E042", "behaviour name does not match its file", E042),
+            Code::FisRule => ("E050", "a .fis rule that does not fit its variables", E050),
+            Code::FisCount => ("E051", "a .fis section or term numbered out of order", E051),
             Code::UnusedTerm => ("W001", "unused term", W001),
             Code::UnusedVariable => ("W002", "unused variable", W002),
             Code::OutsideUniverse => ("W003", "parameter outside the universe", W003),
@@ -451,6 +457,37 @@ Example:
     behaviours { goal_reaching = "avoid.fz" }   // avoid.fz: behaviour obstacle_avoidance
 
 Fix: point the name at the right file, or rename one of them."#;
+
+const E050: &str = r#"A rule of a MATLAB .fis file gives one term index per input, a comma, one
+per output, the weight in parentheses and the connective: `1 -2, 3 (0.5) : 1`. This
+rule does not fit the file's variables: it has the wrong number of indices, an index
+names a term the variable does not have, a fraction stands for no hedge (.01 seldom,
+.05 somewhat, .2 very, .3 extremely, .4 very very, .99 any), every index is 0, or the
+connective is neither 1 (and) nor 2 (or).
+
+Example, for a file with one input of two terms and one output:
+
+    [Rules]
+    3, 1 (1) : 1      % the input has no third term
+
+Fix: give each variable an index between 1 and its number of terms (0 leaves it out,
+a minus sign negates it)."#;
+
+const E051: &str = r#"The sections `[Input1]`, `[Input2]` … and `[Output1]` … of a MATLAB .fis file,
+and the terms `MF1`, `MF2` … of each, are numbered from 1 in the order they are
+written; rules name terms and variables by these numbers. Here a number is missing or
+out of order. (The counts `NumInputs`, `NumOutputs`, `NumRules` and `NumMFs` are not
+compared with what follows: fuzzylite reads a file without them.)
+
+Example:
+
+    [Input1]
+    Name='service'
+    Range=[0 10]
+    MF1='poor':'gaussmf',[1.5 0]
+    MF3='good':'gaussmf',[1.5 5]
+
+Fix: number the sections and terms 1, 2, 3 … in order."#;
 
 const W001: &str = r#"A term of a variable defined in this file is used by no rule, table cell or
 formula.

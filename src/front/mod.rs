@@ -1,7 +1,8 @@
-//! The readers: `.fz` text (`fz/`, where the pest grammar lives) and FLL (fuzzylite's,
-//! `fll.rs`), both into the same AST, so every command that reads `.fz` reads `.fll`
-//! too. The writers are in `back`.
+//! The readers: `.fz` text (`fz/`, where the pest grammar lives), FLL (fuzzylite's,
+//! `fll.rs`) and MATLAB's FIS (`fis.rs`), all into the same AST, so every command that
+//! reads `.fz` reads `.fll` and `.fis` too. The writers are in `back`.
 
+pub mod fis;
 pub mod fll;
 pub mod fz;
 
@@ -10,16 +11,29 @@ use crate::source::FileId;
 use fz::ast;
 
 /// Parses a source file into an AST, choosing the reader by the file's extension:
-/// `.fll` is FLL, `.fz` is `.fz`; text without either (standard input) is FLL when its
-/// first line that is not a comment is an FLL key.
+/// `.fll` is FLL, `.fis` is FIS, `.fz` is `.fz`; text without any of them (standard
+/// input) is FIS when its first line that is not a comment is `[System]`, FLL when it is
+/// an FLL key.
 pub fn parse_source(file: FileId, path: &str, text: &str) -> Result<ast::File, Vec<Diagnostic>> {
     let lower = path.to_ascii_lowercase();
+    let known = [".fz", ".fll", ".fis"].iter().any(|e| lower.ends_with(e));
+    if lower.ends_with(".fis") || (!known && looks_like_fis(text)) {
+        return fis::parse(file, text);
+    }
     let fll = lower.ends_with(".fll") || (!lower.ends_with(".fz") && looks_like_fll(text));
     if fll {
         fll::parse(file, text)
     } else {
         fz::parse(file, text).map_err(|d| vec![d])
     }
+}
+
+/// Whether the first line that is neither blank nor a `#` or `%` comment is `[System]`.
+fn looks_like_fis(text: &str) -> bool {
+    text.lines()
+        .map(|l| l.trim().trim_start_matches('\u{feff}'))
+        .find(|l| !l.is_empty() && !l.starts_with(['#', '%']))
+        .is_some_and(|l| l == "[System]")
 }
 
 /// Whether the first line that is neither blank nor a `#` comment starts with an FLL

@@ -103,10 +103,15 @@ fn reference_tables() {
 
 /// Runs fuzzylite on an engine and data file; panics on any error it prints.
 fn fuzzylite(fll: &Path, data: &Path, rows: usize) -> Vec<Vec<f64>> {
+    fuzzylite_as(fll, "fll", data, rows)
+}
+
+/// Runs fuzzylite on an engine in `format` (`fll`, `fis`) and a data file.
+fn fuzzylite_as(fll: &Path, format: &str, data: &Path, rows: usize) -> Vec<Vec<f64>> {
     let out = Command::new("fuzzylite")
         .args(["-i"])
         .arg(fll)
-        .args(["-of", "fld", "-d"])
+        .args(["-if", format, "-of", "fld", "-d"])
         .arg(data)
         .args(["-decimals", "17", "-dheader", "false"])
         .output()
@@ -132,21 +137,26 @@ fn fuzzylite(fll: &Path, data: &Path, rows: usize) -> Vec<Vec<f64>> {
 }
 
 fn example_files() -> Vec<PathBuf> {
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+    example_files_of("fll")
+}
+
+/// Every example fuzzylite ships with extension `ext`, sorted.
+fn example_files_of(ext: &str) -> Vec<PathBuf> {
+    fn walk(dir: &Path, ext: &str, out: &mut Vec<PathBuf>) {
         let Ok(rd) = std::fs::read_dir(dir) else {
             return;
         };
         for e in rd.flatten() {
             let p = e.path();
             if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|x| x == "fll") {
+                walk(&p, ext, out);
+            } else if p.extension().is_some_and(|x| x == ext) {
                 out.push(p);
             }
         }
     }
     let mut v = Vec::new();
-    walk(Path::new(EXAMPLES), &mut v);
+    walk(Path::new(EXAMPLES), ext, &mut v);
     v.sort();
     v
 }
@@ -209,6 +219,70 @@ fn live_every_fuzzylite_example() {
         let theirs = fuzzylite(fll, &data, rows.len());
         compare(&path, &rows, &ours(&path, &text, &rows), &theirs);
     }
+}
+
+/// The examples fzc refuses, each for a rule whose every input index is 0: fuzzylite
+/// writes a condition on an output so, and then never fires the rule (E050).
+const REFUSED_FIS: &[&str] = &[
+    "mamdani/Laundry.fis",
+    "mamdani/SimpleDimmerChained.fis",
+    "mamdani/SimpleDimmerInverse.fis",
+];
+
+/// Every `.fis` example fuzzylite ships, read by fzc and by fuzzylite, evaluated on the
+/// same inputs.
+#[test]
+#[ignore = "needs fuzzylite"]
+fn live_every_fuzzylite_fis_example() {
+    let files = example_files_of("fis");
+    assert!(
+        files.len() >= 20,
+        "{EXAMPLES} has {} .fis engines: apt-get install fuzzylite",
+        files.len()
+    );
+    let (mut agreed, mut largest) = (0, 0.0f64);
+    for (k, fis) in files.iter().enumerate() {
+        let text = std::fs::read_to_string(fis).unwrap();
+        let path = fis.to_string_lossy().to_string();
+        let c = fzc::check::check_text(&path, &text, &mut MemoryLoader::new());
+        let rel = path
+            .strip_prefix(EXAMPLES)
+            .unwrap_or(&path)
+            .trim_start_matches('/');
+        if REFUSED_FIS.contains(&rel) {
+            assert!(
+                c.model.is_none()
+                    && c.diagnostics
+                        .iter()
+                        .all(|d| d.code == fzc::diag::Code::FisRule
+                            || d.severity == fzc::diag::Severity::Warning),
+                "{path} should be refused with E050 only:\n{}",
+                crate::support::rendered(&c)
+            );
+            continue;
+        }
+        let model = c
+            .model
+            .as_ref()
+            .unwrap_or_else(|| panic!("{path} does not check:\n{}", crate::support::rendered(&c)));
+        let plan = fzc::plan::Plan::lower(model, &c.sources);
+        let rows = grid_rows(&plan, 400, 1000 + k as u64);
+        let data = scratch(&format!("fis{k}.fld"));
+        write_rows(&data, &rows);
+        let theirs = fuzzylite_as(fis, "fis", &data, rows.len());
+        let got = ours(&path, &text, &rows);
+        compare(&path, &rows, &got, &theirs);
+        for (o, t) in got.iter().zip(&theirs) {
+            for (a, b) in o.iter().zip(&t[t.len() - o.len()..]) {
+                if a.is_finite() && b.is_finite() {
+                    largest = largest.max((a - b).abs());
+                }
+            }
+        }
+        agreed += 1;
+    }
+    assert_eq!(agreed + REFUSED_FIS.len(), files.len());
+    eprintln!("{agreed} .fis examples agree with fuzzylite; largest difference {largest:e}");
 }
 
 #[test]

@@ -1,14 +1,14 @@
-//! Fixture folders are contracts: `ok/*.fz` must give no diagnostic at all, `err/*.fz`
-//! at least the one its name starts with; the rendered output of each `err` file is
-//! snapshotted together with its source.
+//! Fixture folders are contracts: `ok/*.fz` (and `.fis`) must give no diagnostic at all,
+//! `err/*.fz` (and `.fis`) at least the one its name starts with; the rendered output of
+//! each `err` file is snapshotted together with its source.
 
 use fzc::diag::Code;
 
-use crate::support::{check, fz_files, relative, rendered};
+use crate::support::{check, fixture_files, relative, rendered};
 
 #[test]
 fn ok_fixtures_give_no_diagnostics() {
-    let files = fz_files("tests/data/check/ok");
+    let files = fixture_files("tests/data/check/ok");
     assert!(
         files.len() >= 5,
         "expected the ok fixtures, found {files:?}"
@@ -26,7 +26,7 @@ fn ok_fixtures_give_no_diagnostics() {
 
 #[test]
 fn err_fixtures_give_their_code() {
-    insta::glob!("../data/check/err", "*.fz", |path| {
+    insta::glob!("../data/check/err", "*.{fz,fis}", |path| {
         let rel = relative(path);
         let name = path.file_name().unwrap().to_string_lossy().to_string();
         let code =
@@ -54,7 +54,7 @@ fn err_fixtures_give_their_code() {
 
 #[test]
 fn every_code_has_a_fixture() {
-    let names: Vec<String> = fz_files("tests/data/check/err")
+    let names: Vec<String> = fixture_files("tests/data/check/err")
         .iter()
         .map(|f| f.rsplit('/').next().unwrap().to_string())
         .collect();
@@ -65,7 +65,7 @@ fn every_code_has_a_fixture() {
         }
         assert!(
             names.iter().any(|n| n.starts_with(code.as_str())),
-            "no fixture tests/data/check/err/{}_*.fz",
+            "no fixture tests/data/check/err/{}_*.fz or .fis",
             code.as_str()
         );
     }

@@ -1,5 +1,5 @@
 //! A fuzzing harness on the stable toolchain: seeded mutations (those of `mutate.rs`)
-//! of a corpus per reader — `.fll` engines (then planned and evaluated), FLD tables,
+//! of a corpus per reader — `.fll` and `.fis` engines (then planned and evaluated), FLD tables,
 //! world TOML, experiment TOML and Q-tables — each of which must end without a panic,
 //! within a hang guard, with an error located inside the text it read.
 //!
@@ -102,6 +102,33 @@ proptest! {
                 for v in [f64::NAN, -1e300, 0.0, 0.5, 1e300] {
                     let row: Vec<f64> = plan.inputs.iter().map(|i| if v == 0.5 { 0.5 * (i.lo + i.hi) } else { v }).collect();
                     outs.push(e.eval(&row).to_vec());
+                }
+            }
+            c
+        })?;
+        for d in &checked.diagnostics {
+            let span = d.primary_span().ok_or_else(|| TestCaseError::fail(format!("no location: {}", d.message)))?;
+            inside(span.end as usize, &checked.sources.get(span.file).text, &d.message)?;
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config("tests/data/fuzz/fis.txt"))]
+    /// MATLAB FIS engines: check, plan, evaluate on inputs at and beyond their universes.
+    #[test]
+    fn fuzz_fis_engines(which in any::<usize>(), m in mutation(), m2 in mutation()) {
+        let mut engines = corpus("tests/data/check/ok", ".fis");
+        engines.extend(corpus("tests/data/check/err", ".fis"));
+        let (path, text) = mutated(&engines, which, &m, &m2);
+        let checked = guarded(move || {
+            let c = fzc::check::check_text(&path, &text, &mut fzc::check::MemoryLoader::new());
+            if let Some(model) = &c.model {
+                let plan = fzc::plan::Plan::lower(model, &c.sources);
+                let mut e = fzc::eval::Evaluator::new(&plan);
+                for v in [f64::NAN, -1e300, 0.0, 0.5, 1e300] {
+                    let row: Vec<f64> = plan.inputs.iter().map(|i| if v == 0.5 { 0.5 * (i.lo + i.hi) } else { v }).collect();
+                    e.eval(&row);
                 }
             }
             c

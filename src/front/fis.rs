@@ -1,0 +1,1182 @@
+//! MATLAB's FIS text format (version 2.0, and what Octave's fuzzy-logic-toolkit and
+//! fuzzylite write) read into our AST with spans into the FIS text, so that a malformed
+//! file gets located diagnostics as a `.fz` file does.
+//!
+//! A file is sections: `[System]` (the name, type and operators), `[Input1]` …,
+//! `[Output1]` … (a name, a range, and `MF1='name':'trimf',[a b c]` terms), and
+//! `[Rules]`, one rule a line: `1 -2, 3 (0.5) : 1` gives a term index per input (0: not
+//! used, negative: `not`, a fraction: a hedge), a term index per output after the comma,
+//! the weight in parentheses, and the connective (1 `and`, 2 `or`).
+//!
+//! The file is read as fuzzylite 6.0 reads it ([`DIALECT`] is the one place that says
+//! so): MATLAB's parameter orders become fuzzylite's (`gaussmf [sigma c]` is
+//! `gaussian(c, sigma)`), an operator the file does not name is `none`, and every
+//! imported file carries `profile fuzzylite6`.
+
+use crate::diag::{Code, Diagnostic};
+use crate::front::fz::ast::*;
+use crate::front::fz::{self, is_ident};
+use crate::model::{Params, ShapeKind};
+use crate::source::{FileId, Span};
+
+/// How a FIS file's meaning is read where readers differ.
+#[derive(Debug, Clone, Copy)]
+pub struct Dialect {
+    /// The profile every imported file carries.
+    pub profile: &'static str,
+    /// Rule weights rounded to this many decimals (fuzzylite 6.0 writes the weight
+    /// into its rule text with 3), or kept whole.
+    pub weight_decimals: Option<usize>,
+    /// Whether `NumInputs`, `NumOutputs`, `NumRules` and `NumMFs` must match what
+    /// follows (fuzzylite ignores them).
+    pub counts_checked: bool,
+}
+
+/// The dialect `.fis` files are read in: fuzzylite 6.0's.
+pub const DIALECT: Dialect = Dialect {
+    profile: "fuzzylite6",
+    weight_decimals: Some(3),
+    counts_checked: false,
+};
+
+/// MATLAB's membership functions, their shapes, and where each of fuzzylite's
+/// parameters comes from in MATLAB's order (`[1, 0]`: the second, then the first).
+const SHAPES: &[(&str, ShapeKind, &[usize])] = &[
+    ("trimf", ShapeKind::Triangle, &[]),
+    ("trapmf", ShapeKind::Trapezoid, &[]),
+    ("gaussmf", ShapeKind::Gaussian, &[1, 0]),
+    ("gauss2mf", ShapeKind::GaussianProduct, &[1, 0, 3, 2]),
+    ("gbellmf", ShapeKind::Bell, &[2, 0, 1]),
+    ("sigmf", ShapeKind::Sigmoid, &[1, 0]),
+    ("dsigmf", ShapeKind::SigmoidDifference, &[1, 0, 2, 3]),
+    ("psigmf", ShapeKind::SigmoidProduct, &[1, 0, 2, 3]),
+    ("zmf", ShapeKind::ZShape, &[]),
+    ("smf", ShapeKind::SShape, &[]),
+    ("pimf", ShapeKind::PiShape, &[]),
+    ("constant", ShapeKind::Constant, &[]),
+    ("linear", ShapeKind::Linear, &[]),
+    // fuzzylite's own names for its other shapes.
+    ("rampmf", ShapeKind::Ramp, &[]),
+    ("rectmf", ShapeKind::Rectangle, &[]),
+    ("concavemf", ShapeKind::Concave, &[]),
+    ("cosinemf", ShapeKind::Cosine, &[]),
+    ("spikemf", ShapeKind::Spike, &[]),
+    ("binarymf", ShapeKind::Binary, &[]),
+    ("discretemf", ShapeKind::Discrete, &[]),
+    ("function", ShapeKind::Function, &[]),
+];
+
+/// The FIS name of `shape` and its parameter order, for the writer.
+pub fn shape_entry(shape: ShapeKind) -> Option<(&'static str, &'static [usize])> {
+    SHAPES.iter().find(|e| e.1 == shape).map(|e| (e.0, e.2))
+}
+
+/// FIS t-norm names and their `.fz` names.
+pub const TNORMS: &[(&str, &str)] = &[
+    ("min", "minimum"),
+    ("prod", "algebraic_product"),
+    ("bounded_difference", "bounded_difference"),
+    ("drastic_product", "drastic_product"),
+    ("einstein_product", "einstein_product"),
+    ("hamacher_product", "hamacher_product"),
+    ("nilpotent_minimum", "nilpotent_minimum"),
+];
+
+/// FIS s-norm names and their `.fz` names.
+pub const SNORMS: &[(&str, &str)] = &[
+    ("max", "maximum"),
+    ("probor", "algebraic_sum"),
+    ("sum", "unbounded_sum"),
+    ("bounded_sum", "bounded_sum"),
+    ("drastic_sum", "drastic_sum"),
+    ("einstein_sum", "einstein_sum"),
+    ("hamacher_sum", "hamacher_sum"),
+    ("nilpotent_maximum", "nilpotent_maximum"),
+    ("normalized_sum", "normalized_sum"),
+];
+
+/// FIS defuzzification methods and their `.fz` names.
+pub const DEFUZZIFIERS: &[(&str, &str)] = &[
+    ("centroid", "centroid"),
+    ("bisector", "bisector"),
+    ("mom", "mean_of_maximum"),
+    ("som", "smallest_of_maximum"),
+    ("lom", "largest_of_maximum"),
+    ("wtaver", "weighted_average"),
+    ("wtsum", "weighted_sum"),
+];
+
+/// The hedges a rule index's fraction stands for, as fuzzylite writes them.
+pub const HEDGE_CODES: &[(f64, &[Hedge])] = &[
+    (0.01, &[Hedge::Seldom]),
+    (0.05, &[Hedge::Somewhat]),
+    (0.2, &[Hedge::Very]),
+    (0.3, &[Hedge::Extremely]),
+    (0.4, &[Hedge::Very, Hedge::Very]),
+    (0.99, &[Hedge::Any]),
+];
+
+/// A piece of the FIS text with its byte offset.
+#[derive(Clone, Copy, Debug)]
+struct Tok<'a> {
+    text: &'a str,
+    at: usize,
+}
+
+impl<'a> Tok<'a> {
+    fn trim(self) -> Tok<'a> {
+        let lead = self.text.len() - self.text.trim_start().len();
+        Tok {
+            text: self.text.trim(),
+            at: self.at + lead,
+        }
+    }
+
+    /// The parts before and after the first `c`.
+    fn split_once(self, c: char) -> Option<(Tok<'a>, Tok<'a>)> {
+        let i = self.text.find(c)?;
+        Some((
+            Tok {
+                text: &self.text[..i],
+                at: self.at,
+            },
+            Tok {
+                text: &self.text[i + c.len_utf8()..],
+                at: self.at + i + c.len_utf8(),
+            },
+        ))
+    }
+
+    fn words(self) -> Vec<Tok<'a>> {
+        let mut out = Vec::new();
+        let mut start = None;
+        for (i, c) in self.text.char_indices() {
+            if c.is_whitespace() {
+                if let Some(s) = start.take() {
+                    out.push(Tok {
+                        text: &self.text[s..i],
+                        at: self.at + s,
+                    });
+                }
+            } else if start.is_none() {
+                start = Some(i);
+            }
+        }
+        if let Some(s) = start {
+            out.push(Tok {
+                text: &self.text[s..],
+                at: self.at + s,
+            });
+        }
+        out
+    }
+}
+
+/// A `[Input1]` or `[Output1]` section as read.
+struct Var<'a> {
+    role: VarRole,
+    header: Tok<'a>,
+    name: Option<Ident>,
+    universe: Option<Universe>,
+    num_mfs: Option<(usize, Tok<'a>)>,
+    /// Every term's name, those whose definition has an error too (so that rules
+    /// naming them are not reported a second time).
+    term_names: Vec<String>,
+    terms: Vec<TermDef>,
+    options: Vec<VarOption>,
+}
+
+/// The `[System]` section's values.
+#[derive(Default)]
+struct System<'a> {
+    name: Option<Tok<'a>>,
+    and: Option<Tok<'a>>,
+    or: Option<Tok<'a>>,
+    imp: Option<Tok<'a>>,
+    agg: Option<Tok<'a>>,
+    defuzz: Option<Tok<'a>>,
+    num_inputs: Option<(usize, Tok<'a>)>,
+    num_outputs: Option<(usize, Tok<'a>)>,
+    num_rules: Option<(usize, Tok<'a>)>,
+}
+
+enum Section<'a> {
+    None,
+    System,
+    Var(Box<Var<'a>>),
+    Rules,
+}
+
+struct Reader<'a> {
+    file: FileId,
+    diags: Vec<Diagnostic>,
+    system: System<'a>,
+    system_seen: bool,
+    vars: Vec<Var<'a>>,
+    rules: Vec<Tok<'a>>,
+    rules_header: Option<Tok<'a>>,
+}
+
+/// Parses FIS text into a `.fz` AST (an `engine` with the dialect's profile).
+pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
+    let mut r = Reader {
+        file,
+        diags: Vec::new(),
+        system: System::default(),
+        system_seen: false,
+        vars: Vec::new(),
+        rules: Vec::new(),
+        rules_header: None,
+    };
+    r.sections(text);
+    let f = r.file();
+    if r.diags.is_empty() {
+        Ok(f)
+    } else {
+        Err(r.diags)
+    }
+}
+
+/// A name as fuzzylite makes it valid: letters, digits, `_` and `.` kept, the rest
+/// dropped (`'Low Risk'` is `LowRisk`).
+pub fn valid_name(name: &str) -> String {
+    name.chars()
+        .filter(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == '.')
+        .collect()
+}
+
+impl<'a> Reader<'a> {
+    fn span(&self, t: Tok<'_>) -> Span {
+        Span::new(self.file, t.at, t.at + t.text.len())
+    }
+
+    fn error(&mut self, code: Code, t: Tok<'_>, message: impl Into<String>, label: &str) {
+        let d = Diagnostic::new(code, self.span(t), message).with_label(label.to_string());
+        self.diags.push(d);
+    }
+
+    fn sections(&mut self, src: &'a str) {
+        let mut section = Section::None;
+        let mut offset = 0;
+        for raw in src.split_inclusive('\n') {
+            let mut at = offset;
+            offset += raw.len();
+            let mut raw = raw;
+            // A byte-order mark before the first line is no text (as in `.fz`).
+            if at == 0 {
+                if let Some(rest) = raw.strip_prefix('\u{feff}') {
+                    raw = rest;
+                    at += '\u{feff}'.len_utf8();
+                }
+            }
+            let line = Tok { text: raw, at }.trim();
+            // MATLAB comments with `%`, Octave and fuzzylite with `#`.
+            if line.text.is_empty() || line.text.starts_with(['%', '#']) {
+                continue;
+            }
+            if line.text.starts_with('[') {
+                self.close(&mut section);
+                section = self.header(line);
+                continue;
+            }
+            match &mut section {
+                Section::Rules => self.rules.push(line),
+                Section::None => self.error(
+                    Code::Syntax,
+                    line,
+                    "expected a section such as `[System]` first",
+                    "outside a section",
+                ),
+                _ => {
+                    let Some((key, value)) = line.split_once('=') else {
+                        self.error(
+                            Code::Syntax,
+                            line,
+                            "expected `Key=value`",
+                            "no `=` on this line",
+                        );
+                        continue;
+                    };
+                    let (key, value) = (key.trim(), value.trim());
+                    match &mut section {
+                        Section::System => self.system_key(key, value),
+                        Section::Var(v) => self.var_key(v, key, value),
+                        Section::None | Section::Rules => {}
+                    }
+                }
+            }
+        }
+        self.close(&mut section);
+    }
+
+    fn close(&mut self, section: &mut Section<'a>) {
+        if let Section::Var(v) = std::mem::replace(section, Section::None) {
+            self.vars.push(*v);
+        }
+    }
+
+    fn header(&mut self, line: Tok<'a>) -> Section<'a> {
+        let Some(inner) = line
+            .text
+            .strip_prefix('[')
+            .and_then(|s| s.strip_suffix(']'))
+        else {
+            self.error(
+                Code::Syntax,
+                line,
+                "expected `]` at the end of the section header",
+                "unclosed header",
+            );
+            return Section::None;
+        };
+        let numbered = |prefix: &str| -> Option<usize> {
+            inner.strip_prefix(prefix).and_then(|n| n.parse().ok())
+        };
+        if inner == "System" {
+            if self.system_seen {
+                self.error(
+                    Code::Duplicate,
+                    line,
+                    "`[System]` is given twice",
+                    "second `[System]`",
+                );
+            }
+            self.system_seen = true;
+            Section::System
+        } else if inner == "Rules" {
+            if self.rules_header.is_some() {
+                self.error(
+                    Code::Duplicate,
+                    line,
+                    "`[Rules]` is given twice",
+                    "second `[Rules]`",
+                );
+            }
+            self.rules_header = Some(line);
+            Section::Rules
+        } else if let Some((role, n)) = numbered("Input")
+            .map(|n| (VarRole::Input, n))
+            .or_else(|| numbered("Output").map(|n| (VarRole::Output, n)))
+        {
+            let before = self.vars.iter().filter(|v| v.role == role).count();
+            if n != before + 1 {
+                self.error(
+                    Code::FisCount,
+                    line,
+                    format!(
+                        "expected `[{}{}]` here: sections are numbered from 1 in order",
+                        if role == VarRole::Input {
+                            "Input"
+                        } else {
+                            "Output"
+                        },
+                        before + 1
+                    ),
+                    "out of order",
+                );
+            }
+            Section::Var(Box::new(Var {
+                role,
+                header: line,
+                name: None,
+                universe: None,
+                num_mfs: None,
+                term_names: Vec::new(),
+                terms: Vec::new(),
+                options: Vec::new(),
+            }))
+        } else {
+            self.error(
+                Code::Syntax,
+                line,
+                format!("unknown section `{}`", line.text),
+                "expected [System], [InputN], [OutputN] or [Rules]",
+            );
+            Section::None
+        }
+    }
+
+    /// A quoted string's contents (`'mamdani'`), or the text as it is.
+    fn unquote(t: Tok<'a>) -> Tok<'a> {
+        match t.text.strip_prefix('\'').and_then(|s| s.strip_suffix('\'')) {
+            Some(inner) => Tok {
+                text: inner,
+                at: t.at + 1,
+            },
+            None => t,
+        }
+    }
+
+    fn count(&mut self, value: Tok<'a>) -> Option<(usize, Tok<'a>)> {
+        match value.text.parse::<usize>() {
+            Ok(n) => Some((n, value)),
+            Err(_) => {
+                self.error(
+                    Code::Syntax,
+                    value,
+                    format!("expected a count, found `{}`", value.text),
+                    "not a whole number",
+                );
+                None
+            }
+        }
+    }
+
+    fn system_key(&mut self, key: Tok<'a>, value: Tok<'a>) {
+        let s = Self::unquote(value);
+        match key.text {
+            "Name" => self.system.name = Some(s),
+            // The type decides nothing the methods do not: fuzzylite reads `mamdani`,
+            // `sugeno`, `tsukamoto` and `hybrid` files alike.
+            "Type" | "Version" | "NumMFs" => {}
+            "NumInputs" => self.system.num_inputs = self.count(value),
+            "NumOutputs" => self.system.num_outputs = self.count(value),
+            "NumRules" => self.system.num_rules = self.count(value),
+            "AndMethod" => self.system.and = Some(s),
+            "OrMethod" => self.system.or = Some(s),
+            "ImpMethod" => self.system.imp = Some(s),
+            "AggMethod" => self.system.agg = Some(s),
+            "DefuzzMethod" => self.system.defuzz = Some(s),
+            _ => self.unknown_key(key, SYSTEM_KEYS),
+        }
+    }
+
+    fn unknown_key(&mut self, key: Tok<'_>, known: &[&str]) {
+        let d = Diagnostic::new(
+            Code::Syntax,
+            self.span(key),
+            format!("unknown FIS key `{}`", key.text),
+        )
+        .with_label("not a key of this section")
+        .with_note(format!("the keys here: {}", known.join(", ")));
+        self.diags.push(d);
+    }
+
+    fn number(&mut self, t: Tok<'_>) -> Expr {
+        let v = crate::fld::parse_number(t.text).unwrap_or_else(|| {
+            self.error(
+                Code::Syntax,
+                t,
+                format!("expected a number, found `{}`", t.text),
+                "not a number",
+            );
+            f64::NAN
+        });
+        Expr {
+            kind: ExprKind::Number(v),
+            span: self.span(t),
+        }
+    }
+
+    /// `0` or `1`, as fuzzylite writes flags.
+    fn flag(&mut self, t: Tok<'_>) -> bool {
+        match t.text {
+            "1" => true,
+            "0" => false,
+            _ => {
+                self.error(
+                    Code::Syntax,
+                    t,
+                    format!("expected 0 or 1, found `{}`", t.text),
+                    "not a flag",
+                );
+                false
+            }
+        }
+    }
+
+    /// A name, made valid as fuzzylite makes it; an error if `.fz` still cannot write it.
+    fn ident(&mut self, t: Tok<'_>, what: &str) -> Ident {
+        let name = valid_name(t.text);
+        if !is_ident(&name) {
+            self.error(
+                Code::Syntax,
+                t,
+                format!("the {what} name `{}` cannot be written in .fz", t.text),
+                "a name is a letter or `_`, then letters, digits and `_`, and no keyword",
+            );
+        }
+        Ident {
+            name,
+            span: self.span(t),
+        }
+    }
+
+    /// `[lo hi]`: the contents between the brackets, or an error.
+    fn bracketed(&mut self, value: Tok<'a>, what: &str) -> Option<Tok<'a>> {
+        let inner = value
+            .text
+            .strip_prefix('[')
+            .and_then(|s| s.strip_suffix(']'));
+        match inner {
+            Some(text) => Some(Tok {
+                text,
+                at: value.at + 1,
+            }),
+            None => {
+                self.error(
+                    Code::Syntax,
+                    value,
+                    format!("expected {what} in brackets: `[...]`"),
+                    "no brackets",
+                );
+                None
+            }
+        }
+    }
+
+    fn var_key(&mut self, v: &mut Var<'a>, key: Tok<'a>, value: Tok<'a>) {
+        let output = v.role == VarRole::Output;
+        let span = self.span(value);
+        match key.text {
+            "Name" => v.name = Some(self.ident(Self::unquote(value), "variable")),
+            "Range" => {
+                let Some(inner) = self.bracketed(value, "the range") else {
+                    return;
+                };
+                let w = inner.words();
+                if w.len() != 2 {
+                    self.error(
+                        Code::Syntax,
+                        value,
+                        "expected `Range=[MIN MAX]`",
+                        "two numbers",
+                    );
+                    return;
+                }
+                v.universe = Some(Universe {
+                    lo: self.number(w[0]),
+                    hi: self.number(w[1]),
+                    span,
+                });
+            }
+            "NumMFs" => v.num_mfs = self.count(value),
+            "Enabled" => {
+                if !self.flag(value) {
+                    v.options.push(VarOption::Enabled(false, span));
+                }
+            }
+            "LockRange" => {
+                if self.flag(value) {
+                    v.options.push(VarOption::LockRange(span));
+                }
+            }
+            "Default" if output => {
+                let e = self.number(value);
+                v.options.push(VarOption::Default(e));
+            }
+            "LockPrevious" | "LockValid" if output => {
+                if self.flag(value) {
+                    v.options.push(VarOption::LockPrevious(span));
+                }
+            }
+            k if k.starts_with("MF") => {
+                let n = v.terms.len() + 1;
+                if k[2..].parse::<usize>().ok() != Some(n) {
+                    self.error(
+                        Code::FisCount,
+                        key,
+                        format!("expected `MF{n}` here: terms are numbered from 1 in order"),
+                        "out of order",
+                    );
+                }
+                let (name, term) = self.term(value);
+                v.term_names.extend(name);
+                v.terms.extend(term);
+            }
+            _ => self.unknown_key(key, if output { OUTPUT_KEYS } else { INPUT_KEYS }),
+        }
+    }
+
+    /// `'name':'trimf',[a b c]`: the term's name when it has one, and the term when it
+    /// has no error.
+    fn term(&mut self, value: Tok<'a>) -> (Option<String>, Option<TermDef>) {
+        let mut name = None;
+        let term = self.term_def(value, &mut name);
+        (name, term)
+    }
+
+    fn term_def(&mut self, value: Tok<'a>, named: &mut Option<String>) -> Option<TermDef> {
+        let span = self.span(value);
+        let expected = "expected `'NAME':'TYPE',[PARAMETERS]`";
+        let Some((name, rest)) = value.split_once(':') else {
+            self.error(Code::Syntax, value, expected, "no `:` after the name");
+            return None;
+        };
+        let Some((class, params)) = rest.split_once(',') else {
+            self.error(Code::Syntax, rest, expected, "no `,` after the type");
+            return None;
+        };
+        let name = self.ident(Self::unquote(name.trim()), "term");
+        *named = Some(name.name.clone());
+        let class = Self::unquote(class.trim());
+        let entry = SHAPES
+            .iter()
+            .find(|e| e.0 == class.text)
+            .map(|e| (e.1, e.2));
+        // fuzzylite also takes its own class names (`'Triangle'`).
+        let entry = entry.or_else(|| ShapeKind::from_fll_name(class.text).map(|k| (k, &[][..])));
+        let Some((shape, order)) = entry else {
+            let known: Vec<&str> = SHAPES.iter().map(|e| e.0).collect();
+            let d = Diagnostic::new(
+                Code::UnknownShape,
+                self.span(class),
+                format!("unknown membership function `{}`", class.text),
+            )
+            .with_label("not a FIS membership function")
+            .with_note(format!("the known types: {}", known.join(", ")));
+            self.diags.push(d);
+            return None;
+        };
+        let inner = self.bracketed(params.trim(), "the parameters")?;
+        let shape_ident = Ident {
+            name: shape.name().to_string(),
+            span: self.span(class),
+        };
+        let mut words = inner.words();
+        // MATLAB's order to fuzzylite's; with too few parameters, as written (the
+        // checker counts them).
+        if !order.is_empty() && words.len() >= order.len() {
+            let reordered: Vec<Tok<'a>> = order.iter().map(|i| words[*i]).collect();
+            words.splice(..order.len(), reordered);
+        }
+        let args_span = self.span(inner.trim());
+        let mut height = None;
+        let mut args = Vec::new();
+        match shape.params() {
+            Params::Fixed(names) => {
+                let n = names.len();
+                for p in words.iter().take(n) {
+                    args.push(ShapeArg::Expr(self.number(*p)));
+                }
+                if words.len() > n {
+                    height = Some(self.number(words[n]));
+                }
+                if words.len() > n + 1 {
+                    self.error(
+                        Code::ParameterCount,
+                        words[n + 1],
+                        format!(
+                            "`{}` takes {n} parameters and a height, found {}",
+                            class.text,
+                            words.len()
+                        ),
+                        "one too many",
+                    );
+                }
+            }
+            Params::Points => {
+                for pair in words.chunks(2) {
+                    match pair {
+                        [x, y] => {
+                            let s = Span::new(self.file, x.at, y.at + y.text.len());
+                            args.push(ShapeArg::Point(self.number(*x), self.number(*y), s));
+                        }
+                        [h] => height = Some(self.number(*h)),
+                        _ => {}
+                    }
+                }
+            }
+            Params::Coefficients => {
+                for p in &words {
+                    args.push(ShapeArg::Expr(self.number(*p)));
+                }
+            }
+            Params::Formula => {
+                if inner.text.trim().is_empty() {
+                    self.error(
+                        Code::Syntax,
+                        value,
+                        "a function term needs a formula",
+                        "no formula",
+                    );
+                    return None;
+                }
+                match fz::parse_expr(self.file, inner.at, inner.text) {
+                    Ok(e) => args.push(ShapeArg::Expr(e)),
+                    Err(d) => {
+                        self.diags.push(d);
+                        return None;
+                    }
+                }
+            }
+        }
+        Some(TermDef {
+            name,
+            shape: shape_ident,
+            args,
+            args_span,
+            height,
+            span,
+        })
+    }
+
+    /// An operator's FIS name to its `.fz` name; `none` when the file names none.
+    fn operator(
+        &mut self,
+        value: Option<Tok<'_>>,
+        names: &[(&str, &str)],
+        at: Span,
+        what: &str,
+    ) -> Ident {
+        let Some(value) = value.filter(|v| !v.text.trim().is_empty()) else {
+            return Ident {
+                name: "none".into(),
+                span: at,
+            };
+        };
+        let span = self.span(value);
+        // fuzzylite also takes the other names it knows: ours are its own in snake case.
+        let found = names
+            .iter()
+            .find(|(fis, fz)| *fis == value.text || *fz == value.text)
+            .map(|(_, fz)| fz.to_string());
+        let name = found.unwrap_or_else(|| {
+            let known: Vec<&str> = names.iter().map(|(f, _)| *f).collect();
+            let d = Diagnostic::new(
+                Code::UnknownOperator,
+                span,
+                format!("unknown {what} `{}`", value.text),
+            )
+            .with_label("not a FIS method name")
+            .with_note(format!("the known names: {}", known.join(", ")));
+            self.diags.push(d);
+            "none".into()
+        });
+        Ident { name, span }
+    }
+
+    fn file(&mut self) -> File {
+        let start = Span::new(self.file, 0, 0);
+        if !self.system_seen {
+            self.diags.push(
+                Diagnostic::new(Code::Syntax, start, "expected a `[System]` section")
+                    .with_label("the file has none"),
+            );
+        }
+        // The engine's name is only a name: what `.fz` cannot write becomes `_`.
+        let name = match self.system.name {
+            Some(t) => {
+                let mut n: String = t
+                    .text
+                    .chars()
+                    .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+                    .collect();
+                if !is_ident(&n) {
+                    n.insert(0, '_');
+                }
+                if !is_ident(&n) {
+                    n = "imported".into();
+                }
+                Ident {
+                    name: n,
+                    span: self.span(t),
+                }
+            }
+            None => Ident {
+                name: "imported".into(),
+                span: start,
+            },
+        };
+        let mut items = vec![Item::Profile(Ident {
+            name: DIALECT.profile.into(),
+            span: start,
+        })];
+        let counts = [
+            (
+                self.system.num_inputs,
+                VarRole::Input,
+                "NumInputs",
+                "[Input",
+            ),
+            (
+                self.system.num_outputs,
+                VarRole::Output,
+                "NumOutputs",
+                "[Output",
+            ),
+        ];
+        for (count, role, key, section) in counts {
+            let found = self.vars.iter().filter(|v| v.role == role).count();
+            if let Some((n, t)) = count.filter(|_| DIALECT.counts_checked) {
+                if n != found {
+                    self.error(
+                        Code::FisCount,
+                        t,
+                        format!("{key}={n}, but the file has {found} `{section}N]` sections"),
+                        "does not match the sections",
+                    );
+                }
+            }
+        }
+        let agg_at = self.system.agg.map(|t| self.span(t)).unwrap_or(start);
+        let vars = std::mem::take(&mut self.vars);
+        let mut inputs = Vec::new();
+        let mut outputs = Vec::new();
+        for v in &vars {
+            if let Some((n, t)) = v.num_mfs.filter(|_| DIALECT.counts_checked) {
+                if n != v.terms.len() {
+                    self.error(
+                        Code::FisCount,
+                        t,
+                        format!("NumMFs={n}, but the section has {} terms", v.terms.len()),
+                        "does not match the terms",
+                    );
+                }
+            }
+            let header = self.span(v.header);
+            let name = v.name.clone().unwrap_or_else(|| {
+                self.diags.push(
+                    Diagnostic::new(Code::Syntax, header, "this section has no `Name=`")
+                        .with_label("a variable needs a name"),
+                );
+                Ident {
+                    name: "unnamed".into(),
+                    span: header,
+                }
+            });
+            let universe = v.universe.clone().unwrap_or_else(|| {
+                self.diags.push(
+                    Diagnostic::new(
+                        Code::Syntax,
+                        header,
+                        "this section has no `Range=[MIN MAX]`",
+                    )
+                    .with_label("a variable needs a range"),
+                );
+                Universe {
+                    lo: num_expr(f64::NEG_INFINITY, header),
+                    hi: num_expr(f64::INFINITY, header),
+                    span: header,
+                }
+            });
+            let mut options = v.options.clone();
+            if v.role == VarRole::Output {
+                let agg = self.operator(self.system.agg, SNORMS, agg_at, "aggregation");
+                let defuzz_at = self.system.defuzz.map(|t| self.span(t)).unwrap_or(start);
+                let d = self.operator(
+                    self.system.defuzz,
+                    DEFUZZIFIERS,
+                    defuzz_at,
+                    "defuzzification method",
+                );
+                options.insert(0, VarOption::Aggregate(agg));
+                options.insert(
+                    1,
+                    VarOption::Defuzzify {
+                        span: d.span,
+                        name: d,
+                        args: Vec::new(),
+                    },
+                );
+            }
+            let decl = VarDecl {
+                role: v.role,
+                memory: None,
+                names: vec![name.clone()],
+                universe,
+                unit: None,
+                terms: v.terms.clone(),
+                options,
+                span: header,
+            };
+            match v.role {
+                VarRole::Input => inputs.push((name, v.term_names.clone())),
+                VarRole::Output => outputs.push((name, v.term_names.clone())),
+            }
+            items.push(Item::Variable(Box::new(decl)));
+        }
+        let block_at = self.rules_header.map(|t| self.span(t)).unwrap_or(start);
+        let and = self.operator(self.system.and, TNORMS, block_at, "conjunction");
+        let or = self.operator(self.system.or, SNORMS, block_at, "disjunction");
+        let imp = self.operator(self.system.imp, TNORMS, block_at, "implication");
+        let mut block = RuleBlock {
+            name: None,
+            keyword: block_at,
+            options: vec![
+                BlockOption::Conjunction(and),
+                BlockOption::Disjunction(or),
+                BlockOption::Implication(imp),
+            ],
+            rules: Vec::new(),
+            span: block_at,
+        };
+        let lines = std::mem::take(&mut self.rules);
+        if let Some((n, t)) = self.system.num_rules.filter(|_| DIALECT.counts_checked) {
+            if n != lines.len() {
+                self.error(
+                    Code::FisCount,
+                    t,
+                    format!("NumRules={n}, but `[Rules]` has {} rules", lines.len()),
+                    "does not match the rules",
+                );
+            }
+        }
+        for line in lines {
+            if let Some(r) = self.rule(line, &inputs, &outputs) {
+                block.rules.push(RuleItem::Rule(r));
+            }
+        }
+        items.push(Item::Rules(block));
+        File {
+            kind: FileKind::Engine,
+            kind_span: start,
+            name,
+            items,
+        }
+    }
+
+    /// `1 -2, 3 (0.5) : 1`
+    fn rule(
+        &mut self,
+        line: Tok<'a>,
+        inputs: &[(Ident, Vec<String>)],
+        outputs: &[(Ident, Vec<String>)],
+    ) -> Option<Rule> {
+        let span = self.span(line);
+        let shape = "expected a rule `INPUT-INDICES, OUTPUT-INDICES (WEIGHT) : CONNECTIVE`";
+        let Some((ante, rest)) = line.split_once(',') else {
+            self.error(Code::Syntax, line, shape, "no `,` after the input indices");
+            return None;
+        };
+        let Some((cons, rest)) = rest.split_once('(') else {
+            self.error(Code::Syntax, rest, shape, "no `(WEIGHT)`");
+            return None;
+        };
+        let Some((weight, rest)) = rest.split_once(')') else {
+            self.error(Code::Syntax, rest, shape, "no `)` after the weight");
+            return None;
+        };
+        let Some((gap, connective)) = rest.split_once(':') else {
+            self.error(Code::Syntax, rest, shape, "no `: CONNECTIVE`");
+            return None;
+        };
+        if !gap.text.trim().is_empty() {
+            self.error(
+                Code::Syntax,
+                gap.trim(),
+                shape,
+                "unexpected text before `:`",
+            );
+            return None;
+        }
+        let connective = connective.trim();
+        let or = match connective.text {
+            "1" => false,
+            "2" => true,
+            _ => {
+                self.error(
+                    Code::FisRule,
+                    connective,
+                    format!(
+                        "expected the connective 1 (and) or 2 (or), found `{}`",
+                        connective.text
+                    ),
+                    "not a connective",
+                );
+                return None;
+            }
+        };
+        let ante_codes = ante.words();
+        let cons_codes = cons.words();
+        let mut ok = true;
+        for (codes, vars, what, at) in [
+            (&ante_codes, inputs, "input", ante),
+            (&cons_codes, outputs, "output", cons),
+        ] {
+            if codes.len() != vars.len() {
+                let at = if codes.is_empty() { at } else { at.trim() };
+                self.error(
+                    Code::FisRule,
+                    at,
+                    format!(
+                        "expected {} {what} {}, one per {what} variable, found {}",
+                        vars.len(),
+                        if vars.len() == 1 { "index" } else { "indices" },
+                        codes.len()
+                    ),
+                    "wrong number of indices",
+                );
+                ok = false;
+            }
+        }
+        let w = self.number(weight.trim());
+        if !ok {
+            return None;
+        }
+        let mut antecedent: Option<Antecedent> = None;
+        for (code, (var, terms)) in ante_codes.iter().zip(inputs) {
+            let Some((hedges, term)) = self.code(*code, var, terms)? else {
+                continue;
+            };
+            let p = Antecedent::Prop(Proposition {
+                var: Ident {
+                    name: var.name.clone(),
+                    span: self.span(*code),
+                },
+                hedges,
+                term,
+                span: self.span(*code),
+            });
+            antecedent = Some(match antecedent {
+                None => p,
+                Some(a) if or => Antecedent::Or(Box::new(a), Box::new(p)),
+                Some(a) => Antecedent::And(Box::new(a), Box::new(p)),
+            });
+        }
+        let mut consequents = Vec::new();
+        for (code, (var, terms)) in cons_codes.iter().zip(outputs) {
+            let Some((hedges, term)) = self.code(*code, var, terms)? else {
+                continue;
+            };
+            consequents.push(Consequent {
+                target: Ident {
+                    name: var.name.clone(),
+                    span: self.span(*code),
+                },
+                hedges,
+                term,
+                span: self.span(*code),
+            });
+        }
+        let Some(antecedent) = antecedent else {
+            let d = Diagnostic::new(Code::FisRule, self.span(ante.trim()), "a rule must use at least one input")
+                .with_label("every index is 0")
+                .with_note("fuzzylite writes a condition on an output so, which FIS cannot express, and never fires the rule");
+            self.diags.push(d);
+            return None;
+        };
+        if consequents.is_empty() {
+            self.error(
+                Code::FisRule,
+                cons.trim(),
+                "a rule must set at least one output",
+                "every index is 0",
+            );
+            return None;
+        }
+        let weight = match (&w.kind, DIALECT.weight_decimals) {
+            (ExprKind::Number(v), Some(d)) if v.is_finite() => Expr {
+                kind: ExprKind::Number(format!("{v:.d$}").parse().unwrap_or(*v)),
+                span: w.span,
+            },
+            _ => w,
+        };
+        Some(Rule {
+            antecedent,
+            consequents,
+            weight: Some(weight),
+            span,
+        })
+    }
+
+    /// A rule index: `None` for 0 (the variable is not used), else its hedges and term.
+    /// `None` from the outer option is an error already reported.
+    #[allow(clippy::type_complexity)]
+    fn code(
+        &mut self,
+        t: Tok<'_>,
+        var: &Ident,
+        terms: &[String],
+    ) -> Option<Option<(Vec<HedgeName>, Option<Ident>)>> {
+        let Some(v) = crate::fld::parse_number(t.text).filter(|v| v.is_finite()) else {
+            self.error(
+                Code::Syntax,
+                t,
+                format!("expected a term index, found `{}`", t.text),
+                "not a number",
+            );
+            return None;
+        };
+        if v == 0.0 {
+            return Some(None);
+        }
+        let span = self.span(t);
+        let whole = v.abs().floor();
+        let fraction = v.abs() - whole;
+        let hedge = |h: Hedge| HedgeName { hedge: h, span };
+        let mut hedges = Vec::new();
+        if v < 0.0 {
+            hedges.push(hedge(Hedge::Not));
+        }
+        if fraction.abs() > 1e-6 {
+            match HEDGE_CODES
+                .iter()
+                .find(|(f, _)| (fraction - f).abs() < 1e-6)
+            {
+                Some((_, hs)) => hedges.extend(hs.iter().map(|h| hedge(*h))),
+                None => {
+                    self.error(
+                        Code::FisRule,
+                        t,
+                        format!("`{}` has a fraction that stands for no hedge", t.text),
+                        "expected .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very or .99 any",
+                    );
+                    return None;
+                }
+            }
+        }
+        let any = hedges.last().is_some_and(|h| h.hedge == Hedge::Any);
+        if whole < 1.0 || whole > terms.len() as f64 {
+            if any && whole < 1.0 {
+                return Some(Some((hedges, None)));
+            }
+            self.error(
+                Code::FisRule,
+                t,
+                format!(
+                    "`{}` names term {whole} of `{}`, which has {}",
+                    t.text,
+                    var.name,
+                    match terms.len() {
+                        1 => "1 term".to_string(),
+                        n => format!("{n} terms"),
+                    }
+                ),
+                "no such term",
+            );
+            return None;
+        }
+        if any {
+            // `any` stands for every term, so the term it names is not needed.
+            return Some(Some((hedges, None)));
+        }
+        let term = Ident {
+            name: terms[whole as usize - 1].clone(),
+            span,
+        };
+        Some(Some((hedges, Some(term))))
+    }
+}
+
+const SYSTEM_KEYS: &[&str] = &[
+    "Name",
+    "Type",
+    "Version",
+    "NumInputs",
+    "NumOutputs",
+    "NumRules",
+    "AndMethod",
+    "OrMethod",
+    "ImpMethod",
+    "AggMethod",
+    "DefuzzMethod",
+];
+const INPUT_KEYS: &[&str] = &["Name", "Range", "NumMFs", "MF1…", "Enabled", "LockRange"];
+const OUTPUT_KEYS: &[&str] = &[
+    "Name",
+    "Range",
+    "NumMFs",
+    "MF1…",
+    "Enabled",
+    "LockRange",
+    "Default",
+    "LockPrevious",
+];
+
+fn num_expr(v: f64, span: Span) -> Expr {
+    Expr {
+        kind: ExprKind::Number(v),
+        span,
+    }
+}
