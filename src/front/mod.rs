@@ -1,5 +1,5 @@
 //! The readers: `.fz` text (`fz/`, where the pest grammar lives), FLL (fuzzylite's,
-//! `fll.rs`) and MATLAB's FIS (`fis.rs`), all into the same AST, so every command that
+//! `fll.rs`) and MATLAB's FIS (`fis/`), all into the same AST, so every command that
 //! reads `.fz` reads `.fll` and `.fis` too. The writers are in `back`.
 
 pub mod fis;

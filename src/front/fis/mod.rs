@@ -15,9 +15,12 @@
 
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz::ast::*;
-use crate::front::fz::{self, is_ident};
-use crate::model::{Params, ShapeKind};
+use crate::front::fz::is_ident;
+use crate::model::ShapeKind;
 use crate::source::{FileId, Span};
+
+mod rules;
+mod terms;
 
 /// How a FIS file's meaning is read where readers differ.
 #[derive(Debug, Clone, Copy)]
@@ -556,7 +559,8 @@ impl<'a> Reader<'a> {
                     v.options.push(VarOption::Enabled(false, span));
                 }
             }
-            "LockRange" => {
+            // fuzzylite reads `LockRange` in an output's section only.
+            "LockRange" if output => {
                 if self.flag(value) {
                     v.options.push(VarOption::LockRange(span));
                 }
@@ -586,129 +590,6 @@ impl<'a> Reader<'a> {
             }
             _ => self.unknown_key(key, if output { OUTPUT_KEYS } else { INPUT_KEYS }),
         }
-    }
-
-    /// `'name':'trimf',[a b c]`: the term's name when it has one, and the term when it
-    /// has no error.
-    fn term(&mut self, value: Tok<'a>) -> (Option<String>, Option<TermDef>) {
-        let mut name = None;
-        let term = self.term_def(value, &mut name);
-        (name, term)
-    }
-
-    fn term_def(&mut self, value: Tok<'a>, named: &mut Option<String>) -> Option<TermDef> {
-        let span = self.span(value);
-        let expected = "expected `'NAME':'TYPE',[PARAMETERS]`";
-        let Some((name, rest)) = value.split_once(':') else {
-            self.error(Code::Syntax, value, expected, "no `:` after the name");
-            return None;
-        };
-        let Some((class, params)) = rest.split_once(',') else {
-            self.error(Code::Syntax, rest, expected, "no `,` after the type");
-            return None;
-        };
-        let name = self.ident(Self::unquote(name.trim()), "term");
-        *named = Some(name.name.clone());
-        let class = Self::unquote(class.trim());
-        let entry = SHAPES
-            .iter()
-            .find(|e| e.0 == class.text)
-            .map(|e| (e.1, e.2));
-        // fuzzylite also takes its own class names (`'Triangle'`).
-        let entry = entry.or_else(|| ShapeKind::from_fll_name(class.text).map(|k| (k, &[][..])));
-        let Some((shape, order)) = entry else {
-            let known: Vec<&str> = SHAPES.iter().map(|e| e.0).collect();
-            let d = Diagnostic::new(
-                Code::UnknownShape,
-                self.span(class),
-                format!("unknown membership function `{}`", class.text),
-            )
-            .with_label("not a FIS membership function")
-            .with_note(format!("the known types: {}", known.join(", ")));
-            self.diags.push(d);
-            return None;
-        };
-        let inner = self.bracketed(params.trim(), "the parameters")?;
-        let shape_ident = Ident {
-            name: shape.name().to_string(),
-            span: self.span(class),
-        };
-        let mut words = inner.words();
-        // MATLAB's order to fuzzylite's; with too few parameters, as written (the
-        // checker counts them).
-        if !order.is_empty() && words.len() >= order.len() {
-            let reordered: Vec<Tok<'a>> = order.iter().map(|i| words[*i]).collect();
-            words.splice(..order.len(), reordered);
-        }
-        let args_span = self.span(inner.trim());
-        let mut height = None;
-        let mut args = Vec::new();
-        match shape.params() {
-            Params::Fixed(names) => {
-                let n = names.len();
-                for p in words.iter().take(n) {
-                    args.push(ShapeArg::Expr(self.number(*p)));
-                }
-                if words.len() > n {
-                    height = Some(self.number(words[n]));
-                }
-                if words.len() > n + 1 {
-                    self.error(
-                        Code::ParameterCount,
-                        words[n + 1],
-                        format!(
-                            "`{}` takes {n} parameters and a height, found {}",
-                            class.text,
-                            words.len()
-                        ),
-                        "one too many",
-                    );
-                }
-            }
-            Params::Points => {
-                for pair in words.chunks(2) {
-                    match pair {
-                        [x, y] => {
-                            let s = Span::new(self.file, x.at, y.at + y.text.len());
-                            args.push(ShapeArg::Point(self.number(*x), self.number(*y), s));
-                        }
-                        [h] => height = Some(self.number(*h)),
-                        _ => {}
-                    }
-                }
-            }
-            Params::Coefficients => {
-                for p in &words {
-                    args.push(ShapeArg::Expr(self.number(*p)));
-                }
-            }
-            Params::Formula => {
-                if inner.text.trim().is_empty() {
-                    self.error(
-                        Code::Syntax,
-                        value,
-                        "a function term needs a formula",
-                        "no formula",
-                    );
-                    return None;
-                }
-                match fz::parse_expr(self.file, inner.at, inner.text) {
-                    Ok(e) => args.push(ShapeArg::Expr(e)),
-                    Err(d) => {
-                        self.diags.push(d);
-                        return None;
-                    }
-                }
-            }
-        }
-        Some(TermDef {
-            name,
-            shape: shape_ident,
-            args,
-            args_span,
-            height,
-            span,
-        })
     }
 
     /// An operator's FIS name to its `.fz` name; `none` when the file names none.
@@ -925,228 +806,6 @@ impl<'a> Reader<'a> {
             items,
         }
     }
-
-    /// `1 -2, 3 (0.5) : 1`
-    fn rule(
-        &mut self,
-        line: Tok<'a>,
-        inputs: &[(Ident, Vec<String>)],
-        outputs: &[(Ident, Vec<String>)],
-    ) -> Option<Rule> {
-        let span = self.span(line);
-        let shape = "expected a rule `INPUT-INDICES, OUTPUT-INDICES (WEIGHT) : CONNECTIVE`";
-        let Some((ante, rest)) = line.split_once(',') else {
-            self.error(Code::Syntax, line, shape, "no `,` after the input indices");
-            return None;
-        };
-        let Some((cons, rest)) = rest.split_once('(') else {
-            self.error(Code::Syntax, rest, shape, "no `(WEIGHT)`");
-            return None;
-        };
-        let Some((weight, rest)) = rest.split_once(')') else {
-            self.error(Code::Syntax, rest, shape, "no `)` after the weight");
-            return None;
-        };
-        let Some((gap, connective)) = rest.split_once(':') else {
-            self.error(Code::Syntax, rest, shape, "no `: CONNECTIVE`");
-            return None;
-        };
-        if !gap.text.trim().is_empty() {
-            self.error(
-                Code::Syntax,
-                gap.trim(),
-                shape,
-                "unexpected text before `:`",
-            );
-            return None;
-        }
-        let connective = connective.trim();
-        let or = match connective.text {
-            "1" => false,
-            "2" => true,
-            _ => {
-                self.error(
-                    Code::FisRule,
-                    connective,
-                    format!(
-                        "expected the connective 1 (and) or 2 (or), found `{}`",
-                        connective.text
-                    ),
-                    "not a connective",
-                );
-                return None;
-            }
-        };
-        let ante_codes = ante.words();
-        let cons_codes = cons.words();
-        let mut ok = true;
-        for (codes, vars, what, at) in [
-            (&ante_codes, inputs, "input", ante),
-            (&cons_codes, outputs, "output", cons),
-        ] {
-            if codes.len() != vars.len() {
-                let at = if codes.is_empty() { at } else { at.trim() };
-                self.error(
-                    Code::FisRule,
-                    at,
-                    format!(
-                        "expected {} {what} {}, one per {what} variable, found {}",
-                        vars.len(),
-                        if vars.len() == 1 { "index" } else { "indices" },
-                        codes.len()
-                    ),
-                    "wrong number of indices",
-                );
-                ok = false;
-            }
-        }
-        let w = self.number(weight.trim());
-        if !ok {
-            return None;
-        }
-        let mut antecedent: Option<Antecedent> = None;
-        for (code, (var, terms)) in ante_codes.iter().zip(inputs) {
-            let Some((hedges, term)) = self.code(*code, var, terms)? else {
-                continue;
-            };
-            let p = Antecedent::Prop(Proposition {
-                var: Ident {
-                    name: var.name.clone(),
-                    span: self.span(*code),
-                },
-                hedges,
-                term,
-                span: self.span(*code),
-            });
-            antecedent = Some(match antecedent {
-                None => p,
-                Some(a) if or => Antecedent::Or(Box::new(a), Box::new(p)),
-                Some(a) => Antecedent::And(Box::new(a), Box::new(p)),
-            });
-        }
-        let mut consequents = Vec::new();
-        for (code, (var, terms)) in cons_codes.iter().zip(outputs) {
-            let Some((hedges, term)) = self.code(*code, var, terms)? else {
-                continue;
-            };
-            consequents.push(Consequent {
-                target: Ident {
-                    name: var.name.clone(),
-                    span: self.span(*code),
-                },
-                hedges,
-                term,
-                span: self.span(*code),
-            });
-        }
-        let Some(antecedent) = antecedent else {
-            let d = Diagnostic::new(Code::FisRule, self.span(ante.trim()), "a rule must use at least one input")
-                .with_label("every index is 0")
-                .with_note("fuzzylite writes a condition on an output so, which FIS cannot express, and never fires the rule");
-            self.diags.push(d);
-            return None;
-        };
-        if consequents.is_empty() {
-            self.error(
-                Code::FisRule,
-                cons.trim(),
-                "a rule must set at least one output",
-                "every index is 0",
-            );
-            return None;
-        }
-        let weight = match (&w.kind, DIALECT.weight_decimals) {
-            (ExprKind::Number(v), Some(d)) if v.is_finite() => Expr {
-                kind: ExprKind::Number(format!("{v:.d$}").parse().unwrap_or(*v)),
-                span: w.span,
-            },
-            _ => w,
-        };
-        Some(Rule {
-            antecedent,
-            consequents,
-            weight: Some(weight),
-            span,
-        })
-    }
-
-    /// A rule index: `None` for 0 (the variable is not used), else its hedges and term.
-    /// `None` from the outer option is an error already reported.
-    #[allow(clippy::type_complexity)]
-    fn code(
-        &mut self,
-        t: Tok<'_>,
-        var: &Ident,
-        terms: &[String],
-    ) -> Option<Option<(Vec<HedgeName>, Option<Ident>)>> {
-        let Some(v) = crate::fld::parse_number(t.text).filter(|v| v.is_finite()) else {
-            self.error(
-                Code::Syntax,
-                t,
-                format!("expected a term index, found `{}`", t.text),
-                "not a number",
-            );
-            return None;
-        };
-        if v == 0.0 {
-            return Some(None);
-        }
-        let span = self.span(t);
-        let whole = v.abs().floor();
-        let fraction = v.abs() - whole;
-        let hedge = |h: Hedge| HedgeName { hedge: h, span };
-        let mut hedges = Vec::new();
-        if v < 0.0 {
-            hedges.push(hedge(Hedge::Not));
-        }
-        if fraction.abs() > 1e-6 {
-            match HEDGE_CODES
-                .iter()
-                .find(|(f, _)| (fraction - f).abs() < 1e-6)
-            {
-                Some((_, hs)) => hedges.extend(hs.iter().map(|h| hedge(*h))),
-                None => {
-                    self.error(
-                        Code::FisRule,
-                        t,
-                        format!("`{}` has a fraction that stands for no hedge", t.text),
-                        "expected .01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very or .99 any",
-                    );
-                    return None;
-                }
-            }
-        }
-        let any = hedges.last().is_some_and(|h| h.hedge == Hedge::Any);
-        if whole < 1.0 || whole > terms.len() as f64 {
-            if any && whole < 1.0 {
-                return Some(Some((hedges, None)));
-            }
-            self.error(
-                Code::FisRule,
-                t,
-                format!(
-                    "`{}` names term {whole} of `{}`, which has {}",
-                    t.text,
-                    var.name,
-                    match terms.len() {
-                        1 => "1 term".to_string(),
-                        n => format!("{n} terms"),
-                    }
-                ),
-                "no such term",
-            );
-            return None;
-        }
-        if any {
-            // `any` stands for every term, so the term it names is not needed.
-            return Some(Some((hedges, None)));
-        }
-        let term = Ident {
-            name: terms[whole as usize - 1].clone(),
-            span,
-        };
-        Some(Some((hedges, Some(term))))
-    }
 }
 
 const SYSTEM_KEYS: &[&str] = &[
@@ -1162,7 +821,7 @@ const SYSTEM_KEYS: &[&str] = &[
     "AggMethod",
     "DefuzzMethod",
 ];
-const INPUT_KEYS: &[&str] = &["Name", "Range", "NumMFs", "MF1…", "Enabled", "LockRange"];
+const INPUT_KEYS: &[&str] = &["Name", "Range", "NumMFs", "MF1…", "Enabled"];
 const OUTPUT_KEYS: &[&str] = &[
     "Name",
     "Range",
