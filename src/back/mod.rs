@@ -1,8 +1,12 @@
-//! Writers: a Model as FLL (`fzc export`) and as `.fz` (`fzc import`). Numbers are
-//! written at full precision (the shortest text that reads back as the same `f64`), so
-//! a round trip keeps every number.
+//! Writers: a Model as FLL or MATLAB's FIS (`fzc export`, FIS in `fis.rs`) and as `.fz`
+//! (`fzc import`). Numbers are written at full precision (the shortest text that reads
+//! back as the same `f64`), so a round trip keeps every number.
+
+mod fis;
 
 use std::fmt::Write;
+
+pub use fis::to_fis;
 
 use crate::model::*;
 

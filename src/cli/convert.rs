@@ -1,4 +1,4 @@
-//! `fzc import FILE.fll -o OUT.fz` and `fzc export FILE.fz --to fll [-o OUT] [--resolution N]`
+//! `fzc import FILE.fll|FILE.fis -o OUT.fz` and `fzc export FILE.fz --to fll|fis [-o OUT] [--resolution N]`
 
 use super::{compile_or_report, out};
 use crate::back as write;
@@ -34,13 +34,29 @@ pub(super) fn import(file: &str, output: Option<&str>, color: bool) -> u8 {
     }
 }
 
-pub(super) fn export(file: &str, output: Option<&str>, resolution: Option<u32>, color: bool) -> u8 {
+pub(super) fn export(
+    file: &str,
+    to: super::ExportFormat,
+    output: Option<&str>,
+    resolution: Option<u32>,
+    color: bool,
+) -> u8 {
     let compiled = match compile_or_report(file, color) {
         Ok(c) => c,
         Err(code) => return code,
     };
     let model = compiled.checked.model.as_ref().expect("compiled");
-    match write::to_fll(model, resolution) {
+    let (written, format) = match to {
+        super::ExportFormat::Fll => (write::to_fll(model, resolution), "FLL"),
+        super::ExportFormat::Fis => {
+            if resolution.is_some() {
+                eprintln!("error: --resolution is for FLL; FIS has no resolution");
+                return 2;
+            }
+            (write::to_fis(model, &compiled.checked.sources), "FIS")
+        }
+    };
+    match written {
         Ok((text, notes)) => {
             for write::Note(n) in notes {
                 eprintln!("warning: {n}");
@@ -48,7 +64,7 @@ pub(super) fn export(file: &str, output: Option<&str>, resolution: Option<u32>, 
             write_out(output, &text)
         }
         Err(write::Unsupported(why)) => {
-            eprintln!("error: cannot export {file} to FLL: {why}");
+            eprintln!("error: cannot export {file} to {format}: {why}");
             1
         }
     }

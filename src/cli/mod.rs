@@ -48,8 +48,11 @@ enum MessageFormat {
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
-enum ExportFormat {
+pub(crate) enum ExportFormat {
+    /// fuzzylite's FLL.
     Fll,
+    /// MATLAB's FIS (version 2.0).
+    Fis,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -136,17 +139,17 @@ enum Command {
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
         resolution: Option<u32>,
     },
-    /// Read an FLL engine and write it as .fz (profile fuzzylite6, every number kept).
+    /// Read an FLL or FIS engine and write it as .fz (profile fuzzylite6, every number kept).
     Import {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll or .fis file; `-` reads standard input.
         file: String,
         /// The .fz file to write; `-` or none: standard output.
         #[arg(short = 'o', long = "output")]
         output: Option<String>,
     },
-    /// Write a .fz file as FLL, for fuzzylite.
+    /// Write a .fz file as FLL, for fuzzylite, or as FIS, for MATLAB and Octave.
     Export {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll or .fis file; `-` reads standard input.
         file: String,
         /// The format to write.
         #[arg(long, value_enum, default_value_t = ExportFormat::Fll)]
@@ -154,7 +157,7 @@ enum Command {
         /// The file to write; `-` or none: standard output.
         #[arg(short = 'o', long = "output")]
         output: Option<String>,
-        /// The resolution for exact centroids and bisectors, which FLL samples.
+        /// The resolution for exact centroids and bisectors, which FLL samples (FLL only).
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
         resolution: Option<u32>,
     },
@@ -300,10 +303,10 @@ pub fn main() -> ExitCode {
         Command::Import { file, output } => convert::import(&file, output.as_deref(), color),
         Command::Export {
             file,
-            to: ExportFormat::Fll,
+            to,
             output,
             resolution,
-        } => convert::export(&file, output.as_deref(), resolution, color),
+        } => convert::export(&file, to, output.as_deref(), resolution, color),
         Command::Sim {
             world,
             behaviour,

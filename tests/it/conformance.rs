@@ -272,6 +272,13 @@ fn live_every_fuzzylite_fis_example() {
         let theirs = fuzzylite_as(fis, "fis", &data, rows.len());
         let got = ours(&path, &text, &rows);
         compare(&path, &rows, &got, &theirs);
+        // Written back as FIS by fzc, fuzzylite reads the same engine.
+        let (fis, _) = fzc::back::to_fis(model, &c.sources)
+            .unwrap_or_else(|e| panic!("{path} does not write back as FIS: {}", e.0));
+        let written = scratch(&format!("fis{k}.fis"));
+        std::fs::write(&written, &fis).unwrap();
+        let again = fuzzylite_as(&written, "fis", &data, rows.len());
+        compare(&format!("{path} written by fzc"), &rows, &got, &again);
         for (o, t) in got.iter().zip(&theirs) {
             for (a, b) in o.iter().zip(&t[t.len() - o.len()..]) {
                 if a.is_finite() && b.is_finite() {
@@ -283,6 +290,32 @@ fn live_every_fuzzylite_fis_example() {
     }
     assert_eq!(agreed + REFUSED_FIS.len(), files.len());
     eprintln!("{agreed} .fis examples agree with fuzzylite; largest difference {largest:e}");
+}
+
+/// Random engines that FIS expresses, written as FIS by fzc: fuzzylite's evaluation of
+/// the FIS against fzc's of the `.fz`.
+#[test]
+#[ignore = "needs fuzzylite"]
+fn live_random_engines_exported_to_fis() {
+    for seed in 0..100u64 {
+        let fz = crate::interop::random_fis_engine(seed);
+        let c = fzc::check::check_text("random.fz", &fz, &mut MemoryLoader::new());
+        let model = c.model.as_ref().expect("the random engine checks");
+        let (fis, _) = fzc::back::to_fis(model, &c.sources).expect("FIS expresses it");
+        let plan = fzc::plan::Plan::lower(model, &c.sources);
+        let rows = grid_rows(&plan, 100, seed);
+        let fis_path = scratch(&format!("random{seed}.fis"));
+        let data_path = scratch(&format!("random_fis{seed}.fld"));
+        std::fs::write(&fis_path, &fis).unwrap();
+        write_rows(&data_path, &rows);
+        let theirs = fuzzylite_as(&fis_path, "fis", &data_path, rows.len());
+        compare(
+            &format!("random FIS engine {seed}:\n{fis}"),
+            &rows,
+            &ours("random.fz", &fz, &rows),
+            &theirs,
+        );
+    }
 }
 
 #[test]

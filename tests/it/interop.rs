@@ -1,4 +1,4 @@
-//! FLL in and out: importing and exporting keep every number, and `rules/goal.fll` is
+//! FLL and FIS in and out: importing and exporting keep every number, and `rules/goal.fll` is
 //! the current export of `rules/goal.fz`.
 
 use fzc::back as write;
@@ -187,5 +187,233 @@ fn an_fll_file_may_start_with_a_byte_order_mark() {
     assert_eq!(
         marked.model.map(|m| m.inputs.len()),
         plain.model.map(|m| m.inputs.len())
+    );
+}
+
+/// `.fz` → `.fis` → `.fz` of `text`: the Model as `.fz` before and after, and the notes.
+fn fis_round_trip(path: &str, text: &str) -> Result<(String, String, Vec<String>), String> {
+    let c = check_text(path, text, &mut MemoryLoader::new());
+    let model = c.model.as_ref().expect("the engine checks");
+    let (fis, notes) = write::to_fis(model, &c.sources).map_err(|e| e.0)?;
+    let back = check_text("exported.fis", &fis, &mut MemoryLoader::new());
+    assert!(
+        !back.has_errors(),
+        "the exported FIS does not read back:\n{}\n{fis}",
+        crate::support::rendered(&back)
+    );
+    let before = write::to_fz(model).unwrap();
+    let after = write::to_fz(back.model.as_ref().unwrap()).unwrap();
+    Ok((
+        before,
+        after,
+        notes.into_iter().map(|write::Note(n)| n).collect(),
+    ))
+}
+
+#[test]
+fn fis_round_trip_keeps_every_number() {
+    let path = "tests/data/interop/every_fis_shape.fz";
+    let text = std::fs::read_to_string(root().join(path)).unwrap();
+    let (before, after, notes) = fis_round_trip(path, &text).expect("FIS expresses it");
+    assert_eq!(notes, Vec::<String>::new());
+    assert_eq!(before, after, "the .fz of the FIS differs");
+    let (direct, _) = plan_of(path, &text);
+    let (back, _) = plan_of("back.fz", &after);
+    let input = rows(&direct);
+    same(&outputs(&back, &input), &outputs(&direct, &input), path);
+}
+
+/// A random engine that FIS expresses (profile fuzzylite6): every shape FIS has, with
+/// parameters at full precision, heights, rules of one proposition per input with the
+/// hedges FIS codes, and weights of 3 decimals.
+pub fn random_fis_engine(seed: u64) -> String {
+    use rand::{Rng, SeedableRng};
+    use std::fmt::Write;
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+    let mut s = format!("engine random{seed}\nprofile fuzzylite6\n");
+    let n_in = rng.random_range(1..=3);
+    let n_out = rng.random_range(1..=2);
+    let mut terms = Vec::new();
+    for v in 0..n_in + n_out {
+        let output = v >= n_in;
+        let _ = writeln!(
+            s,
+            "{} v{v}: 0 .. 1 {{",
+            if output { "output" } else { "input" }
+        );
+        let n = rng.random_range(2..=4);
+        for t in 0..n {
+            let mut p = |k: usize| {
+                let mut v: Vec<f64> = (0..k).map(|_| rng.random_range(0.0..1.0)).collect();
+                v.sort_by(f64::total_cmp);
+                v.iter()
+                    .map(|x| x.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            let shape = match (output, t % 3) {
+                (true, 0) => format!("triangle({})", p(3)),
+                (true, 1) => format!("trapezoid({})", p(4)),
+                (true, _) => format!("gaussian({}, 0.{})", p(1), 1 + t),
+                _ => match (seed as usize + v * 5 + t) % 16 {
+                    0 => format!("triangle({})", p(3)),
+                    1 => format!("trapezoid({})", p(4)),
+                    2 => format!(
+                        "gaussian({}, {})",
+                        p(1),
+                        0.05 + p(1).parse::<f64>().unwrap()
+                    ),
+                    3 => format!("gaussian_product({}, 0.2, {}, 0.3)", p(1), p(1)),
+                    4 => format!(
+                        "bell({}, 0.25, {})",
+                        p(1),
+                        1.0 + p(1).parse::<f64>().unwrap()
+                    ),
+                    5 => format!("pi_shape({})", p(4)),
+                    6 => format!("s_shape({})", p(2)),
+                    7 => format!("z_shape({})", p(2)),
+                    8 => format!("sigmoid({}, 12.5)", p(1)),
+                    9 => format!("sigmoid_difference({}, 10, 20, 0.9)", p(1)),
+                    10 => format!("sigmoid_product({}, 10, -20, 0.9)", p(1)),
+                    11 => format!("cosine({}, 0.6)", p(1)),
+                    12 => format!("concave({})", p(2)),
+                    13 => format!("spike({}, 0.4)", p(1)),
+                    14 => format!("rectangle({})", p(2)),
+                    _ => {
+                        let x: Vec<String> = p(3).split(", ").map(String::from).collect();
+                        format!("discrete(({}, 0), ({}, 1), ({}, 0.25))", x[0], x[1], x[2])
+                    }
+                },
+            };
+            let height = if rng.random_bool(0.25) {
+                format!(" height {}", rng.random_range(0.5..1.0))
+            } else {
+                String::new()
+            };
+            let _ = writeln!(s, "    t{t} = {shape}{height}");
+        }
+        if output {
+            let _ = writeln!(
+                s,
+                "    aggregate maximum\n    defuzzify centroid\n    default nan"
+            );
+        }
+        s.push_str("}\n");
+        terms.push(n);
+    }
+    let hedges = [
+        "",
+        "not ",
+        "very ",
+        "somewhat ",
+        "seldom ",
+        "extremely ",
+        "very very ",
+        "not very ",
+    ];
+    s.push_str(
+        "rules {\n    conjunction minimum\n    disjunction maximum\n    implication minimum\n",
+    );
+    for _ in 0..rng.random_range(2..8) {
+        let or = rng.random_bool(0.3);
+        let mut props = Vec::new();
+        for (v, n) in terms.iter().enumerate().take(n_in) {
+            if props.is_empty() || rng.random_bool(0.7) {
+                let h = hedges[rng.random_range(0..hedges.len())];
+                props.push(format!("v{v} is {h}t{}", rng.random_range(0..*n)));
+            }
+        }
+        let mut concl = Vec::new();
+        for (v, n) in terms.iter().enumerate().skip(n_in) {
+            if concl.is_empty() || rng.random_bool(0.5) {
+                concl.push(format!("v{v} is t{}", rng.random_range(0..*n)));
+            }
+        }
+        let weight = (rng.random_range(1..=1000) as f64) / 1000.0;
+        let _ = writeln!(
+            s,
+            "    if {} then {} with {weight}",
+            props.join(if or { " or " } else { " and " }),
+            concl.join(" and ")
+        );
+    }
+    s.push_str("}\n");
+    s
+}
+
+#[test]
+fn random_engines_that_fis_expresses_keep_every_number() {
+    for seed in 0..200u64 {
+        let fz = random_fis_engine(seed);
+        let (before, after, notes) = fis_round_trip("random.fz", &fz)
+            .unwrap_or_else(|why| panic!("seed {seed}: {why}\n{fz}"));
+        assert_eq!(notes, Vec::<String>::new(), "seed {seed}");
+        assert_eq!(before, after, "seed {seed}:\n{fz}");
+        let (direct, _) = plan_of("random.fz", &fz);
+        let (back, _) = plan_of("back.fz", &after);
+        let input = rows(&direct);
+        same(
+            &outputs(&back, &input),
+            &outputs(&direct, &input),
+            &format!("seed {seed}"),
+        );
+    }
+}
+
+#[test]
+fn a_weight_fis_reads_rounded_is_a_note() {
+    let text = std::fs::read_to_string(root().join("tests/data/interop/every_fis_shape.fz"))
+        .unwrap()
+        .replace("with 0.25", "with 0.2504");
+    let (before, after, notes) = fis_round_trip("w.fz", &text).unwrap();
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.contains("w.fz:") && n.contains("0.2504") && n.contains("0.25 ")),
+        "{notes:?}"
+    );
+    assert_eq!(before.replace("with 0.2504", "with 0.25"), after);
+}
+
+#[test]
+fn what_fis_cannot_express_is_an_error_naming_the_rule() {
+    let o = crate::support::fzc(&["export", "rules/emergency.fz", "--to", "fis"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(crate::support::code(&o), 1, "{err}");
+    assert!(
+        err.contains("rules/emergency.fz:28:") && err.contains("mixes `and` and `or`"),
+        "{err}"
+    );
+    assert!(o.stdout.is_empty());
+    let o = crate::support::fzc(&[
+        "export",
+        "tests/data/interop/every_fis_shape.fz",
+        "--to",
+        "fis",
+        "--resolution",
+        "200",
+    ]);
+    assert_eq!(crate::support::code(&o), 2);
+}
+
+#[test]
+fn a_fis_file_imports_as_fz() {
+    let o = crate::support::fzc(&["import", "tests/data/check/ok/octave_tipper.fis"]);
+    assert_eq!(crate::support::code(&o), 0);
+    let fz = String::from_utf8_lossy(&o.stdout);
+    assert!(fz.contains("excellent = bell(10, 2, 4)"), "{fz}");
+    assert!(
+        fz.contains("if service is not very poor then tip is somewhat average"),
+        "{fz}"
+    );
+    let (imported, _) = plan_of("imported.fz", &fz);
+    let text =
+        std::fs::read_to_string(root().join("tests/data/check/ok/octave_tipper.fis")).unwrap();
+    let (direct, _) = plan_of("octave_tipper.fis", &text);
+    let input = rows(&direct);
+    same(
+        &outputs(&imported, &input),
+        &outputs(&direct, &input),
+        "octave_tipper",
     );
 }
