@@ -1,5 +1,6 @@
 //! FLD, fuzzylite's data format: whitespace-separated numbers, one row per line, an
-//! optional header of names on the first line, `#` comments.
+//! optional header of names on the first line, `#` comments. CSV (`parse_csv`) gives the
+//! same table from comma-separated rows.
 
 /// A parsed FLD table.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,6 +86,116 @@ pub fn parse(text: &str) -> Result<Table, Error> {
     Ok(Table { header, rows })
 }
 
+/// Parses comma-separated rows: a header of names on the first line (optional, as in
+/// FLD: a first line of numbers is a row), cells trimmed of spaces, names in double
+/// quotes unquoted, lines starting with `#` skipped. Every row has as many cells as
+/// the first line.
+pub fn parse_csv(text: &str) -> Result<Table, Error> {
+    let mut header: Option<Vec<String>> = None;
+    let mut rows = Vec::new();
+    let mut width = None;
+    for (i, raw) in text.lines().enumerate() {
+        let raw = if i == 0 {
+            raw.trim_start_matches('\u{feff}')
+        } else {
+            raw
+        };
+        let trimmed = raw.trim();
+        if trimmed.is_empty() || trimmed.starts_with('#') {
+            continue;
+        }
+        let cells = cells(raw);
+        let line = i + 1;
+        match width {
+            None => width = Some(cells.len()),
+            Some(w) if w != cells.len() => {
+                return Err(Error {
+                    line,
+                    column: 1,
+                    message: format!(
+                        "expected {w} comma-separated values, as on the first line, found {}",
+                        cells.len()
+                    ),
+                })
+            }
+            Some(_) => {}
+        }
+        let parsed: Vec<Option<f64>> = cells.iter().map(|(_, c)| parse_number(c)).collect();
+        if header.is_none() && rows.is_empty() && parsed.iter().any(|v| v.is_none()) {
+            let names: Vec<String> = cells
+                .iter()
+                .map(|(_, c)| c.trim_matches('"').to_string())
+                .collect();
+            for (k, (col, _)) in cells.iter().enumerate() {
+                let name = &names[k];
+                if name.is_empty() {
+                    return Err(Error {
+                        line,
+                        column: col + 1,
+                        message: "a column of the header has no name".into(),
+                    });
+                }
+                if let Some(first) = names[..k].iter().position(|n| n == name) {
+                    return Err(Error {
+                        line,
+                        column: col + 1,
+                        message: format!(
+                            "column `{name}` is named twice in the header (first at column {})",
+                            cells[first].0 + 1
+                        ),
+                    });
+                }
+            }
+            header = Some(names);
+            continue;
+        }
+        let mut values = Vec::with_capacity(cells.len());
+        for ((col, cell), v) in cells.iter().zip(parsed) {
+            match v {
+                Some(v) => values.push(v),
+                None if cell.is_empty() => {
+                    return Err(Error {
+                        line,
+                        column: col + 1,
+                        message: "expected a number, found an empty cell".into(),
+                    })
+                }
+                None => {
+                    return Err(Error {
+                        line,
+                        column: col + 1,
+                        message: format!("expected a number, found `{cell}`"),
+                    })
+                }
+            }
+        }
+        rows.push((line, values));
+    }
+    Ok(Table { header, rows })
+}
+
+/// Whether `text` reads as CSV: its first line that is neither blank nor a comment
+/// has a comma.
+pub fn looks_like_csv(text: &str) -> bool {
+    text.lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with('#'))
+        .is_some_and(|l| l.contains(','))
+}
+
+/// The comma-separated cells of a line, trimmed, with the 0-based character column of
+/// each cell's first character (of its comma's position when it is empty).
+fn cells(line: &str) -> Vec<(usize, &str)> {
+    let mut out = Vec::new();
+    let mut col = 0;
+    for part in line.split(',') {
+        let lead = part.chars().take_while(|c| c.is_whitespace()).count();
+        out.push((col + lead, part.trim()));
+        col += part.chars().count() + 1;
+    }
+    out
+}
+
 /// Whitespace-separated tokens with their 0-based character columns.
 fn tokens(line: &str) -> Vec<(usize, &str)> {
     let mut out = Vec::new();
@@ -145,6 +256,28 @@ mod tests {
         assert_eq!(t.header, None);
         let e = parse("0 1\n2 x\n").unwrap_err();
         assert_eq!((e.line, e.column), (2, 3));
+    }
+
+    #[test]
+    fn csv_has_a_header_and_rows_of_the_same_width() {
+        let t = parse_csv("# data\n\"a\", b\n0.5, nan\n1,-inf\n").unwrap();
+        assert_eq!(t.header, Some(vec!["a".into(), "b".into()]));
+        assert_eq!(t.rows.len(), 2);
+        assert_eq!(t.rows[1], (4, vec![1.0, f64::NEG_INFINITY]));
+        assert!(t.rows[0].1[1].is_nan());
+        let t = parse_csv("3,8\n").unwrap();
+        assert_eq!((t.header, t.rows), (None, vec![(1, vec![3.0, 8.0])]));
+        let e = parse_csv("a,b\n1,2,3\n").unwrap_err();
+        assert_eq!(e.line, 2);
+        assert!(e.message.contains("expected 2"), "{}", e.message);
+        let e = parse_csv("a,b\n1, x\n").unwrap_err();
+        assert_eq!((e.line, e.column), (2, 4));
+        let e = parse_csv("a,b\n1,\n").unwrap_err();
+        assert_eq!((e.line, e.column), (2, 3));
+        assert!(e.message.contains("empty cell"));
+        let e = parse_csv("a,b,a\n").unwrap_err();
+        assert_eq!((e.line, e.column), (1, 5));
+        assert!(looks_like_csv("# c\n3,8\n") && !looks_like_csv("3 8\n"));
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! `fzc eval FILE (--input NAME=VALUE … | --data IN.fld) [--decimals N] [--explain [--row N]]`
+//! `fzc eval FILE (--input NAME=VALUE … | --data IN.fld|IN.csv) [--format fld|csv] [--decimals N] [--explain [--row N]]`
 
 use std::fmt::Write;
 
@@ -12,6 +12,8 @@ pub(super) struct Args<'a> {
     pub inputs: &'a [String],
     pub data: Option<&'a str>,
     pub decimals: usize,
+    /// Comma-separated output (a header, then rows) instead of FLD.
+    pub csv: bool,
     pub explain: bool,
     pub row: usize,
     pub color: bool,
@@ -58,7 +60,8 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         .map(|i| plan.inputs[*i].name.as_str())
         .chain(plan.outputs.iter().map(|o| o.var.name.as_str()))
         .collect();
-    text.push_str(&header.join(" "));
+    let sep = if a.csv { "," } else { " " };
+    text.push_str(&header.join(sep));
     text.push('\n');
     for (k, row) in rows.iter().enumerate() {
         let values = eval.eval(row);
@@ -68,7 +71,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             .chain(values.iter().copied())
             .map(|v| fld::format_value(v, a.decimals))
             .collect();
-        text.push_str(&cells.join(" "));
+        text.push_str(&cells.join(sep));
         text.push('\n');
         if a.explain && k + 1 == a.row {
             eprint!("{}", trace(&eval, row, k + 1));
@@ -144,10 +147,17 @@ pub(super) fn read_data(file: &str, data: &str) -> Result<String, u8> {
     read_text(data)
 }
 
-/// The rows of FLD `text` as input vectors of `plan`: with a header, columns matched
-/// by name; without, the first n are the inputs.
+/// The rows of FLD or CSV `text` as input vectors of `plan`: with a header, columns
+/// matched by name; without, the first n are the inputs. CSV is a `.csv` file, or text
+/// whose first line has a comma.
 pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f64>>, u8> {
-    let table = fld::parse(text).map_err(|e| {
+    let csv = path.to_ascii_lowercase().ends_with(".csv") || fld::looks_like_csv(text);
+    let parsed = if csv {
+        fld::parse_csv(text)
+    } else {
+        fld::parse(text)
+    };
+    let table = parsed.map_err(|e| {
         eprintln!("{path}:{}:{}: error: {}", e.line, e.column, e.message);
         1u8
     })?;
@@ -166,7 +176,7 @@ pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f
                             .filter(|n| crate::fld::parse_number(n).is_some())
                             .count();
                         let hint = if numeric > 0 {
-                            format!(" (the first line, `{}`, was read as a header because not all of it is numbers)", names.join(" "))
+                            format!(" (the first line, `{}`, was read as a header because not all of it is numbers)", names.join(if csv { "," } else { " " }))
                         } else {
                             String::new()
                         };

@@ -56,6 +56,14 @@ pub(crate) enum ExportFormat {
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum DataFormat {
+    /// fuzzylite's FLD: values separated by one space.
+    Fld,
+    /// Comma-separated values.
+    Csv,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 enum PlanFormat {
     Text,
     Json,
@@ -63,7 +71,7 @@ enum PlanFormat {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Check .fz and .fll files (and the modules and behaviours they name), and world .toml files.
+    /// Check .fz, .fll and .fis files (and the modules and behaviours they name), and world .toml files.
     Check {
         /// Files to check; `-` reads standard input.
         #[arg(required = true)]
@@ -77,21 +85,26 @@ enum Command {
     },
     /// Print the evaluation plan of a file: a numbered listing, or JSON.
     Plan {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll or .fis file; `-` reads standard input.
         file: String,
         #[arg(long, value_enum, default_value_t = PlanFormat::Text)]
         format: PlanFormat,
     },
-    /// Evaluate a file on inputs; prints FLD (a header, then one row per input row).
+    /// Evaluate a file on inputs; prints FLD or CSV (a header, then one row per input row).
     Eval {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll or .fis file; `-` reads standard input.
         file: String,
         /// An input value, NAME=VALUE in the variable's unit; repeat for each input.
         #[arg(long = "input", value_name = "NAME=VALUE")]
         inputs: Vec<String>,
-        /// Rows of inputs in FLD (optional header of names; `-` is standard input).
-        #[arg(long, value_name = "IN.fld")]
+        /// Rows of inputs in FLD (whitespace-separated) or CSV (comma-separated: a .csv
+        /// file, or a first line with a comma); an optional header of names; `-` is
+        /// standard input.
+        #[arg(long, value_name = "IN.fld|IN.csv")]
         data: Option<String>,
+        /// The output: FLD (space-separated) or CSV (comma-separated), each with a header.
+        #[arg(long, value_enum, default_value_t = DataFormat::Fld)]
+        format: DataFormat,
         /// Digits after the decimal point (0 to 60).
         #[arg(long, default_value_t = 9, value_parser = clap::value_parser!(u16).range(0..=60))]
         decimals: u16,
@@ -104,7 +117,7 @@ enum Command {
     },
     /// Draw a variable's membership functions, or a control surface, as SVG.
     Plot {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll or .fis file; `-` reads standard input.
         file: String,
         /// The variable whose membership functions to draw (with -o).
         #[arg(long)]
@@ -127,9 +140,9 @@ enum Command {
     },
     /// Time the evaluation of a file on rows of inputs, in process.
     Bench {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll or .fis file; `-` reads standard input.
         file: String,
-        /// Rows of inputs in FLD.
+        /// Rows of inputs in FLD or CSV, read as `fzc eval --data` reads them.
         #[arg(long, value_name = "IN.fld")]
         data: String,
         /// Evaluate under this profile instead of the file's: exact or fuzzylite6.
@@ -264,6 +277,7 @@ pub fn main() -> ExitCode {
             file,
             inputs,
             data,
+            format,
             decimals,
             explain,
             row,
@@ -272,6 +286,7 @@ pub fn main() -> ExitCode {
             inputs: &inputs,
             data: data.as_deref(),
             decimals: decimals as usize,
+            csv: format == DataFormat::Csv,
             explain,
             row: row as usize,
             color,

@@ -623,3 +623,87 @@ fn a_run_writes_all_its_files_or_none() {
         .collect();
     assert!(left.is_empty(), "{left:?}");
 }
+
+/// `--data` reads CSV (a header naming the inputs, in any order, comma-separated rows)
+/// to the same numbers as FLD; `--format csv` writes the same table with commas.
+#[test]
+fn eval_reads_and_writes_csv() {
+    let dir = scratch_dir("csv");
+    let write = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_string_lossy().into_owned()
+    };
+    let fld = write("rows.fld", "distance path_error\n2 -30\n0.2 10\n4.5 170\n");
+    let csv = write(
+        "rows.csv",
+        "path_error, distance\n-30,2\n10 , 0.2\n170,4.5\n",
+    );
+    // A comma on the first line makes CSV of a file with another extension.
+    let txt = write("rows.txt", "distance,path_error\n2,-30\n0.2,10\n4.5,170\n");
+    let eval = |d: &str, format: &str| {
+        let o = fzc(&["eval", "rules/goal.fz", "--data", d, "--format", format]);
+        assert_eq!(code(&o), 0, "{d}: {}", stderr(&o));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let from_fld = eval(&fld, "fld");
+    assert_eq!(eval(&csv, "fld"), from_fld);
+    assert_eq!(eval(&txt, "fld"), from_fld);
+    let as_csv = eval(&csv, "csv");
+    let header = as_csv.lines().next().unwrap();
+    assert_eq!(header, "distance,path_error,steering,velocity,speed_limit");
+    assert_eq!(as_csv.replace(',', " "), from_fld);
+    assert_eq!(as_csv.lines().count(), 4);
+    // Each CSV row is evaluated: the values are fzc's, not copies of the inputs.
+    let first: Vec<f64> = as_csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let direct = fzc(&[
+        "eval",
+        "rules/goal.fz",
+        "--input",
+        "distance=2",
+        "--input",
+        "path_error=-30",
+    ]);
+    let direct: Vec<f64> = String::from_utf8_lossy(&direct.stdout)
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(' ')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert_eq!(first, direct);
+    // Content errors are located and exit 1.
+    let refused = [
+        (
+            "short.csv",
+            "distance,path_error\n2\n",
+            "short.csv:2:1: error: expected 2 comma-separated values",
+        ),
+        (
+            "word.csv",
+            "distance,path_error\n2,west\n",
+            "word.csv:2:3: error: expected a number, found `west`",
+        ),
+        (
+            "empty.csv",
+            "distance,path_error\n2,\n",
+            "empty.csv:2:3: error: expected a number, found an empty cell",
+        ),
+        (
+            "missing.csv",
+            "distance,heading\n2,1\n",
+            "no column for input `path_error`",
+        ),
+    ];
+    for (name, text, message) in refused {
+        let o = fzc(&["eval", "rules/goal.fz", "--data", &write(name, text)]);
+        assert_eq!(code(&o), 1, "{name}");
+        assert!(stderr(&o).contains(message), "{name}: {}", stderr(&o));
+    }
+}

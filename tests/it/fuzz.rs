@@ -1,5 +1,5 @@
 //! A fuzzing harness on the stable toolchain: seeded mutations (those of `mutate.rs`)
-//! of a corpus per reader — `.fll` and `.fis` engines (then planned and evaluated), FLD tables,
+//! of a corpus per reader — `.fll` and `.fis` engines (then planned and evaluated), FLD and CSV tables,
 //! world TOML, experiment TOML and Q-tables — each of which must end without a panic,
 //! within a hang guard, with an error located inside the text it read.
 //!
@@ -146,11 +146,15 @@ proptest! {
     fn fuzz_fld_tables(which in any::<usize>(), m in mutation(), m2 in mutation()) {
         let tables = corpus("tests/data/conformance", ".fld");
         let (_, text) = mutated(&tables, which, &m, &m2);
-        let t = text.clone();
-        let result = guarded(move || fzc::fld::parse(&t).err())?;
-        if let Some(e) = result {
-            prop_assert!(e.line >= 1 && e.line <= text.lines().count().max(1) + 1, "line {} of {}", e.line, text.lines().count());
-            prop_assert!(e.column >= 1, "column {}", e.column);
+        // The same rows comma-separated feed the CSV reader.
+        let csv = text.replace(' ', ",");
+        let (t, c) = (text.clone(), csv.clone());
+        let results = guarded(move || [fzc::fld::parse(&t).err(), fzc::fld::parse_csv(&c).err()])?;
+        for (e, text) in results.iter().zip([&text, &csv]) {
+            if let Some(e) = e {
+                prop_assert!(e.line >= 1 && e.line <= text.lines().count().max(1) + 1, "line {} of {}", e.line, text.lines().count());
+                prop_assert!(e.column >= 1 && e.column <= text.lines().nth(e.line - 1).map_or(0, |l| l.chars().count()) + 1, "column {} of line {}", e.column, e.line);
+            }
         }
     }
 }
