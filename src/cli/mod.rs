@@ -71,7 +71,7 @@ enum PlanFormat {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Check .fz, .fll and .fis files (and the modules and behaviours they name), and world .toml files.
+    /// Check .fz, .fll, .fis and .fcl files (and the modules and behaviours they name), and world .toml files.
     Check {
         /// Files to check; `-` reads standard input.
         #[arg(required = true)]
@@ -85,14 +85,14 @@ enum Command {
     },
     /// Print the evaluation plan of a file: a numbered listing, or JSON.
     Plan {
-        /// A .fz, .fll or .fis file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         #[arg(long, value_enum, default_value_t = PlanFormat::Text)]
         format: PlanFormat,
     },
     /// Evaluate a file on inputs; prints FLD or CSV (a header, then one row per input row).
     Eval {
-        /// A .fz, .fll or .fis file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         /// An input value, NAME=VALUE in the variable's unit; repeat for each input.
         #[arg(long = "input", value_name = "NAME=VALUE")]
@@ -117,7 +117,7 @@ enum Command {
     },
     /// Draw a variable's membership functions, or a control surface, as SVG.
     Plot {
-        /// A .fz, .fll or .fis file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         /// The variable whose membership functions to draw (with -o).
         #[arg(long)]
@@ -140,7 +140,7 @@ enum Command {
     },
     /// Time the evaluation of a file on rows of inputs, in process.
     Bench {
-        /// A .fz, .fll or .fis file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         /// Rows of inputs in FLD or CSV, read as `fzc eval --data` reads them.
         #[arg(long, value_name = "IN.fld")]
@@ -152,9 +152,9 @@ enum Command {
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
         resolution: Option<u32>,
     },
-    /// Read an FLL or FIS engine and write it as .fz (profile fuzzylite6, every number kept).
+    /// Read an FLL, FIS or FCL engine and write it as .fz (profile fuzzylite6, every number kept).
     Import {
-        /// A .fz, .fll or .fis file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         /// The .fz file to write; `-` or none: standard output.
         #[arg(short = 'o', long = "output")]
@@ -162,7 +162,7 @@ enum Command {
     },
     /// Write a .fz file as FLL, for fuzzylite, or as FIS, for MATLAB and Octave.
     Export {
-        /// A .fz, .fll or .fis file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         /// The format to write.
         #[arg(long, value_enum, default_value_t = ExportFormat::Fll)]

@@ -421,14 +421,26 @@ impl<'a> Reader<'a> {
             self.diags.push(d);
             return None;
         };
+        self.term_of(name, span, shape, w[1], &w[2..])
+    }
+
+    /// A term whose name and shape are read: its parameters as FLL gives them (a
+    /// height after the shape's own; a formula from the first to the last).
+    fn term_of(
+        &mut self,
+        name: Ident,
+        span: Span,
+        shape: ShapeKind,
+        class: Tok<'_>,
+        params: &[Tok<'_>],
+    ) -> Option<TermDef> {
         let shape_ident = Ident {
             name: shape.name().to_string(),
-            span: self.span(w[1]),
+            span: self.span(class),
         };
-        let params = &w[2..];
         let args_span = match (params.first(), params.last()) {
             (Some(a), Some(b)) => Span::new(self.file, a.at, b.at + b.text.len()),
-            _ => self.span(w[1]),
+            _ => self.span(class),
         };
         let mut height = None;
         let mut args = Vec::new();
@@ -463,7 +475,7 @@ impl<'a> Reader<'a> {
             }
             crate::model::Params::Formula => {
                 let (Some(first), Some(last)) = (params.first(), params.last()) else {
-                    self.error(w[1], "a Function term needs a formula", "no formula");
+                    self.error(class, "a Function term needs a formula", "no formula");
                     return None;
                 };
                 let start = first.at;
@@ -568,6 +580,35 @@ impl<'a> Reader<'a> {
             args,
             span,
         })
+    }
+}
+
+/// A term written as FLL writes its class and parameters, for the readers of formats
+/// that write terms so (FCL): `name` and `span` as read, the class at `class` and the
+/// parameters at `params` (byte ranges of `src`, in fuzzylite's order).
+pub(super) fn term_of(
+    file: FileId,
+    src: &str,
+    name: Ident,
+    span: Span,
+    shape: ShapeKind,
+    class: std::ops::Range<usize>,
+    params: &[std::ops::Range<usize>],
+) -> Result<TermDef, Vec<Diagnostic>> {
+    let mut r = Reader {
+        file,
+        src,
+        diags: Vec::new(),
+    };
+    let tok = |range: &std::ops::Range<usize>| Tok {
+        text: &src[range.clone()],
+        at: range.start,
+    };
+    let params: Vec<Tok<'_>> = params.iter().map(tok).collect();
+    let term = r.term_of(name, span, shape, tok(&class), &params);
+    match term {
+        Some(t) if r.diags.is_empty() => Ok(t),
+        _ => Err(r.diags),
     }
 }
 

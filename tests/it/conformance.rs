@@ -230,26 +230,40 @@ const REFUSED_FIS: &[&str] = &[
 ];
 
 /// Every `.fis` example fuzzylite ships, read by fzc and by fuzzylite, evaluated on the
-/// same inputs.
+/// same inputs; each written back as FIS by fzc and read by fuzzylite again.
 #[test]
 #[ignore = "needs fuzzylite"]
 fn live_every_fuzzylite_fis_example() {
-    let files = example_files_of("fis");
+    live_examples_in("fis", REFUSED_FIS);
+}
+
+/// Every `.fcl` example fuzzylite ships, read by fzc and by fuzzylite, evaluated on the
+/// same inputs.
+#[test]
+#[ignore = "needs fuzzylite"]
+fn live_every_fuzzylite_fcl_example() {
+    live_examples_in("fcl", &[]);
+}
+
+/// The examples of extension `ext` (`fis`, `fcl`) against fuzzylite; `refused` are
+/// those fzc refuses with E050 only.
+fn live_examples_in(ext: &str, refused: &[&str]) {
+    let files = example_files_of(ext);
     assert!(
-        files.len() >= 20,
-        "{EXAMPLES} has {} .fis engines: apt-get install fuzzylite",
+        files.len() >= 15,
+        "{EXAMPLES} has {} .{ext} engines: apt-get install fuzzylite",
         files.len()
     );
     let (mut agreed, mut largest) = (0, 0.0f64);
-    for (k, fis) in files.iter().enumerate() {
-        let text = std::fs::read_to_string(fis).unwrap();
-        let path = fis.to_string_lossy().to_string();
+    for (k, file) in files.iter().enumerate() {
+        let text = std::fs::read_to_string(file).unwrap();
+        let path = file.to_string_lossy().to_string();
         let c = fzc::check::check_text(&path, &text, &mut MemoryLoader::new());
         let rel = path
             .strip_prefix(EXAMPLES)
             .unwrap_or(&path)
             .trim_start_matches('/');
-        if REFUSED_FIS.contains(&rel) {
+        if refused.contains(&rel) {
             assert!(
                 c.model.is_none()
                     && c.diagnostics
@@ -267,18 +281,20 @@ fn live_every_fuzzylite_fis_example() {
             .unwrap_or_else(|| panic!("{path} does not check:\n{}", crate::support::rendered(&c)));
         let plan = fzc::plan::Plan::lower(model, &c.sources);
         let rows = grid_rows(&plan, 400, 1000 + k as u64);
-        let data = scratch(&format!("fis{k}.fld"));
+        let data = scratch(&format!("{ext}{k}.fld"));
         write_rows(&data, &rows);
-        let theirs = fuzzylite_as(fis, "fis", &data, rows.len());
+        let theirs = fuzzylite_as(file, ext, &data, rows.len());
         let got = ours(&path, &text, &rows);
         compare(&path, &rows, &got, &theirs);
-        // Written back as FIS by fzc, fuzzylite reads the same engine.
-        let (fis, _) = fzc::back::to_fis(model, &c.sources)
-            .unwrap_or_else(|e| panic!("{path} does not write back as FIS: {}", e.0));
-        let written = scratch(&format!("fis{k}.fis"));
-        std::fs::write(&written, &fis).unwrap();
-        let again = fuzzylite_as(&written, "fis", &data, rows.len());
-        compare(&format!("{path} written by fzc"), &rows, &got, &again);
+        if ext == "fis" {
+            // Written back as FIS by fzc, fuzzylite reads the same engine.
+            let (fis, _) = fzc::back::to_fis(model, &c.sources)
+                .unwrap_or_else(|e| panic!("{path} does not write back as FIS: {}", e.0));
+            let written = scratch(&format!("fis{k}.fis"));
+            std::fs::write(&written, &fis).unwrap();
+            let again = fuzzylite_as(&written, "fis", &data, rows.len());
+            compare(&format!("{path} written by fzc"), &rows, &got, &again);
+        }
         for (o, t) in got.iter().zip(&theirs) {
             for (a, b) in o.iter().zip(&t[t.len() - o.len()..]) {
                 if a.is_finite() && b.is_finite() {
@@ -288,8 +304,8 @@ fn live_every_fuzzylite_fis_example() {
         }
         agreed += 1;
     }
-    assert_eq!(agreed + REFUSED_FIS.len(), files.len());
-    eprintln!("{agreed} .fis examples agree with fuzzylite; largest difference {largest:e}");
+    assert_eq!(agreed + refused.len(), files.len());
+    eprintln!("{agreed} .{ext} examples agree with fuzzylite; largest difference {largest:e}");
 }
 
 /// Random engines that FIS expresses, written as FIS by fzc: fuzzylite's evaluation of

@@ -1,6 +1,6 @@
-//! Fixture folders are contracts: `ok/*.fz` (and `.fis`) must give no diagnostic at all,
-//! `err/*.fz` (and `.fis`) at least the one its name starts with; the rendered output of
-//! each `err` file is snapshotted together with its source.
+//! Fixture folders are contracts: `ok/*.fz` (and `.fis`, `.fcl`) must give no diagnostic
+//! at all, `err/*.fz` (and `.fis`, `.fcl`) at least the one its name starts with; the
+//! rendered output of each `err` file is snapshotted together with its source.
 
 use fzc::diag::Code;
 
@@ -26,7 +26,7 @@ fn ok_fixtures_give_no_diagnostics() {
 
 #[test]
 fn err_fixtures_give_their_code() {
-    insta::glob!("../data/check/err", "*.{fz,fis}", |path| {
+    insta::glob!("../data/check/err", "*.{fz,fis,fcl}", |path| {
         let rel = relative(path);
         let name = path.file_name().unwrap().to_string_lossy().to_string();
         let code =

@@ -1,5 +1,5 @@
 //! A fuzzing harness on the stable toolchain: seeded mutations (those of `mutate.rs`)
-//! of a corpus per reader — `.fll` and `.fis` engines (then planned and evaluated), FLD and CSV tables,
+//! of a corpus per reader — `.fll`, `.fis` and `.fcl` engines (then planned and evaluated), FLD and CSV tables,
 //! world TOML, experiment TOML and Q-tables — each of which must end without a panic,
 //! within a hang guard, with an error located inside the text it read.
 //!
@@ -115,11 +115,14 @@ proptest! {
 
 proptest! {
     #![proptest_config(config("tests/data/fuzz/fis.txt"))]
-    /// MATLAB FIS engines: check, plan, evaluate on inputs at and beyond their universes.
+    /// MATLAB FIS and IEC FCL engines: check, plan, evaluate on inputs at and beyond
+    /// their universes.
     #[test]
     fn fuzz_fis_engines(which in any::<usize>(), m in mutation(), m2 in mutation()) {
         let mut engines = corpus("tests/data/check/ok", ".fis");
         engines.extend(corpus("tests/data/check/err", ".fis"));
+        engines.extend(corpus("tests/data/check/ok", ".fcl"));
+        engines.extend(corpus("tests/data/check/err", ".fcl"));
         let (path, text) = mutated(&engines, which, &m, &m2);
         let checked = guarded(move || {
             let c = fzc::check::check_text(&path, &text, &mut fzc::check::MemoryLoader::new());

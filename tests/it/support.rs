@@ -54,12 +54,15 @@ pub fn fz_files(dir: &str) -> Vec<String> {
     v
 }
 
-/// Every `.fz` and `.fis` file directly in `dir` (relative to the crate root), sorted.
+/// Every `.fz`, `.fis` and `.fcl` file directly in `dir` (relative to the crate root), sorted.
 pub fn fixture_files(dir: &str) -> Vec<String> {
     let mut v: Vec<String> = std::fs::read_dir(root().join(dir))
         .unwrap_or_else(|e| panic!("{dir}: {e}"))
         .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "fz" || x == "fis"))
+        .filter(|p| {
+            p.extension()
+                .is_some_and(|x| x == "fz" || x == "fis" || x == "fcl")
+        })
         .map(|p| relative(&p))
         .collect();
     v.sort();

@@ -1,0 +1,773 @@
+//! IEC 61131-7's Fuzzy Control Language (FCL), with jFuzzyLogic's common extensions
+//! and fuzzylite's term classes, read into our AST with spans into the FCL text.
+//!
+//! A file is one `FUNCTION_BLOCK`: `VAR_INPUT` and `VAR_OUTPUT` declare the variables,
+//! a `FUZZIFY` block gives an input its `RANGE` and `TERM`s, a `DEFUZZIFY` block an
+//! output's too with `METHOD`, `ACCU`, `DEFAULT` and `LOCK`, and each `RULEBLOCK` its
+//! operators (`AND`, `OR`, `ACT`, and `ACCU` for the outputs without their own) and
+//! `RULE n : if … then … ;` lines. A term is fuzzylite's class and parameters
+//! (`Triangle 0 1 2`), one of jFuzzyLogic's (`trian`, `trape`, `gauss`, `gbell`,
+//! `sigm`), points `(x, y) …` (a discrete term) or a number (a constant). Comments are
+//! `//` to the end of the line and `(* … *)`.
+//!
+//! The file is read as fuzzylite 6.0 reads it: an operator the file does not name is
+//! `none`, `DEFAULT := v | NC` is the default v and `lock previous`, `LOCK` names every
+//! lock the variable has, and every imported file carries `profile fuzzylite6`. Keywords in rules may be upper case, as IEC writes them.
+
+use crate::diag::{Code, Diagnostic};
+use crate::front::fz::ast::*;
+use crate::front::fz::{self, is_ident};
+use crate::model::ShapeKind;
+use crate::source::{FileId, Span};
+
+mod terms;
+
+/// FCL's t-norm names and their `.fz` names.
+pub const TNORMS: &[(&str, &str)] = &[
+    ("MIN", "minimum"),
+    ("PROD", "algebraic_product"),
+    ("BDIF", "bounded_difference"),
+    ("DPROD", "drastic_product"),
+    ("EPROD", "einstein_product"),
+    ("HPROD", "hamacher_product"),
+    ("NMIN", "nilpotent_minimum"),
+];
+
+/// FCL's s-norm names and their `.fz` names.
+pub const SNORMS: &[(&str, &str)] = &[
+    ("MAX", "maximum"),
+    ("ASUM", "algebraic_sum"),
+    ("BSUM", "bounded_sum"),
+    ("DSUM", "drastic_sum"),
+    ("ESUM", "einstein_sum"),
+    ("HSUM", "hamacher_sum"),
+    ("NMAX", "nilpotent_maximum"),
+    ("NSUM", "normalized_sum"),
+    ("SUM", "unbounded_sum"),
+];
+
+/// FCL's defuzzification methods and their `.fz` names.
+pub const METHODS: &[(&str, &str)] = &[
+    ("COG", "centroid"),
+    ("COA", "bisector"),
+    ("COGS", "weighted_average"),
+    ("MM", "mean_of_maximum"),
+    ("LM", "smallest_of_maximum"),
+    ("RM", "largest_of_maximum"),
+];
+
+/// jFuzzyLogic's membership functions, their shapes, and where each of fuzzylite's
+/// parameters comes from in jFuzzyLogic's order.
+const JFUZZY: &[(&str, ShapeKind, &[usize])] = &[
+    ("trian", ShapeKind::Triangle, &[]),
+    ("trape", ShapeKind::Trapezoid, &[]),
+    ("gauss", ShapeKind::Gaussian, &[]),
+    ("gbell", ShapeKind::Bell, &[2, 0, 1]),
+    ("sigm", ShapeKind::Sigmoid, &[1, 0]),
+];
+
+/// The words of rules that FCL writes in upper case.
+const RULE_KEYWORDS: &[&str] = &["IF", "IS", "THEN", "AND", "OR", "NOT", "WITH"];
+
+#[derive(Clone, Copy, Debug)]
+struct Tok<'a> {
+    text: &'a str,
+    at: usize,
+}
+
+impl<'a> Tok<'a> {
+    fn trim(self) -> Tok<'a> {
+        let lead = self.text.len() - self.text.trim_start().len();
+        Tok {
+            text: self.text.trim(),
+            at: self.at + lead,
+        }
+    }
+
+    fn split_once(self, pat: &str) -> Option<(Tok<'a>, Tok<'a>)> {
+        let i = self.text.find(pat)?;
+        Some((
+            Tok {
+                text: &self.text[..i],
+                at: self.at,
+            },
+            Tok {
+                text: &self.text[i + pat.len()..],
+                at: self.at + i + pat.len(),
+            },
+        ))
+    }
+
+    fn words(self) -> Vec<Tok<'a>> {
+        let mut out = Vec::new();
+        let mut start = None;
+        for (i, c) in self.text.char_indices() {
+            if c.is_whitespace() {
+                if let Some(s) = start.take() {
+                    out.push(Tok {
+                        text: &self.text[s..i],
+                        at: self.at + s,
+                    });
+                }
+            } else if start.is_none() {
+                start = Some(i);
+            }
+        }
+        if let Some(s) = start {
+            out.push(Tok {
+                text: &self.text[s..],
+                at: self.at + s,
+            });
+        }
+        out
+    }
+
+    /// Without a `;` at its end.
+    fn statement(self) -> Tok<'a> {
+        let t = self.trim();
+        Tok {
+            text: t.text.strip_suffix(';').unwrap_or(t.text).trim_end(),
+            at: t.at,
+        }
+    }
+}
+
+/// A declared variable and what its block gave it.
+struct Var {
+    decl: VarDecl,
+    /// Whether a `FUZZIFY` or `DEFUZZIFY` block gave it its terms.
+    defined: bool,
+    /// Whether its block names an `ACCU`.
+    accu: bool,
+}
+
+enum Block {
+    None,
+    /// A block already reported (it names no declared variable): its lines are skipped.
+    Skip,
+    Vars(VarRole),
+    Var(usize),
+    Rules(RuleBlock, Option<Ident>),
+}
+
+struct Reader<'a> {
+    file: FileId,
+    src: &'a str,
+    diags: Vec<Diagnostic>,
+    vars: Vec<Var>,
+    blocks: Vec<(RuleBlock, Option<Ident>)>,
+}
+
+/// Parses FCL text into a `.fz` AST (an `engine` with `profile fuzzylite6`).
+pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
+    let (clean, unclosed) = uncommented(text);
+    let mut r = Reader {
+        file,
+        src: text,
+        diags: Vec::new(),
+        vars: Vec::new(),
+        blocks: Vec::new(),
+    };
+    if let Some(at) = unclosed {
+        r.diags.push(
+            Diagnostic::new(
+                Code::Syntax,
+                Span::new(file, at, at + 2),
+                "this comment is never closed",
+            )
+            .with_label("expected `*)` after it"),
+        );
+    }
+    let f = r.file(&clean);
+    if r.diags.is_empty() {
+        Ok(f)
+    } else {
+        Err(r.diags)
+    }
+}
+
+/// `text` with its comments blanked out byte for byte, so that offsets stay, and where
+/// a `(*` is never closed.
+fn uncommented(text: &str) -> (String, Option<usize>) {
+    let bytes = text.as_bytes();
+    let mut out = bytes.to_vec();
+    let mut unclosed = None;
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i..].starts_with(b"//") {
+            while i < bytes.len() && bytes[i] != b'\n' {
+                out[i] = b' ';
+                i += 1;
+            }
+        } else if bytes[i..].starts_with(b"(*") {
+            let open = i;
+            while i < bytes.len() && !bytes[i..].starts_with(b"*)") {
+                if bytes[i] != b'\n' {
+                    out[i] = b' ';
+                }
+                i += 1;
+            }
+            if i >= bytes.len() {
+                unclosed = Some(open);
+            }
+            for _ in 0..2 {
+                if i < bytes.len() {
+                    out[i] = b' ';
+                    i += 1;
+                }
+            }
+        } else {
+            i += 1;
+        }
+    }
+    // Whole characters were blanked (comments start and end at ASCII), so this is UTF-8;
+    // a comment left open blanks to the end, which is also whole characters.
+    let clean = String::from_utf8(out)
+        .unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned());
+    (clean, unclosed)
+}
+
+impl<'a> Reader<'a> {
+    fn span(&self, t: Tok<'_>) -> Span {
+        Span::new(self.file, t.at, t.at + t.text.len())
+    }
+
+    fn error(&mut self, code: Code, t: Tok<'_>, message: impl Into<String>, label: &str) {
+        let d = Diagnostic::new(code, self.span(t), message).with_label(label.to_string());
+        self.diags.push(d);
+    }
+
+    fn ident(&mut self, t: Tok<'_>, what: &str) -> Ident {
+        if !is_ident(t.text) {
+            self.error(
+                Code::Syntax,
+                t,
+                format!("the {what} name `{}` cannot be written in .fz", t.text),
+                "a name is a letter or `_`, then letters, digits and `_`, and no keyword",
+            );
+        }
+        Ident {
+            name: t.text.to_string(),
+            span: self.span(t),
+        }
+    }
+
+    fn number(&mut self, t: Tok<'_>) -> Expr {
+        let v = crate::fld::parse_number(t.text).unwrap_or_else(|| {
+            self.error(
+                Code::Syntax,
+                t,
+                format!("expected a number, found `{}`", t.text),
+                "not a number",
+            );
+            f64::NAN
+        });
+        Expr {
+            kind: ExprKind::Number(v),
+            span: self.span(t),
+        }
+    }
+
+    fn file(&mut self, clean: &str) -> File {
+        let start = Span::new(self.file, 0, 0);
+        let mut name = Ident {
+            name: "imported".into(),
+            span: start,
+        };
+        let mut block = Block::None;
+        let mut offset = 0;
+        for raw in clean.split_inclusive('\n') {
+            let at = offset;
+            offset += raw.len();
+            let raw = if at == 0 {
+                raw.trim_start_matches('\u{feff}')
+            } else {
+                raw
+            };
+            let line = Tok {
+                text: raw,
+                at: at + (offset - at - raw.len()),
+            }
+            .trim();
+            if line.text.is_empty() {
+                continue;
+            }
+            let words = line.words();
+            let head = words[0];
+            let rest = Tok {
+                text: &line.text[head.text.len()..],
+                at: head.at + head.text.len(),
+            }
+            .statement();
+            match head.text {
+                "FUNCTION_BLOCK" => {
+                    if let Some(n) = rest.words().first() {
+                        name = self.ident(*n, "function block");
+                    }
+                }
+                "END_FUNCTION_BLOCK" => {}
+                "VAR_INPUT" => block = Block::Vars(VarRole::Input),
+                "VAR_OUTPUT" => block = Block::Vars(VarRole::Output),
+                "END_VAR" | "END_FUZZIFY" | "END_DEFUZZIFY" => block = Block::None,
+                "FUZZIFY" | "DEFUZZIFY" => {
+                    let role = if head.text == "FUZZIFY" {
+                        VarRole::Input
+                    } else {
+                        VarRole::Output
+                    };
+                    block = match self.var_block(rest, role) {
+                        Some(i) => Block::Var(i),
+                        None => Block::Skip,
+                    };
+                }
+                "RULEBLOCK" => {
+                    let bname = rest.words().first().map(|n| self.ident(*n, "rule block"));
+                    let keyword = self.span(head);
+                    let none = |s| Ident {
+                        name: "none".into(),
+                        span: s,
+                    };
+                    let b = RuleBlock {
+                        name: bname,
+                        keyword,
+                        options: vec![
+                            BlockOption::Conjunction(none(keyword)),
+                            BlockOption::Disjunction(none(keyword)),
+                            BlockOption::Implication(none(keyword)),
+                        ],
+                        rules: Vec::new(),
+                        span: keyword,
+                    };
+                    block = Block::Rules(b, None);
+                }
+                "END_RULEBLOCK" => {
+                    if let Block::Rules(b, accu) = std::mem::replace(&mut block, Block::None) {
+                        self.blocks.push((b, accu));
+                    }
+                }
+                _ => match &mut block {
+                    Block::Vars(role) => {
+                        let role = *role;
+                        self.declare(line.statement(), role);
+                    }
+                    Block::Var(i) => {
+                        let i = *i;
+                        self.var_statement(i, line.statement());
+                    }
+                    Block::Rules(b, accu) => {
+                        let (mut b2, mut a2) = (std::mem::replace(b, empty_block()), accu.take());
+                        self.rule_statement(&mut b2, &mut a2, line.statement());
+                        *b = b2;
+                        *accu = a2;
+                    }
+                    Block::Skip => {}
+                    Block::None => self.error(
+                        Code::Syntax,
+                        head,
+                        format!("unexpected `{}` outside a block", head.text),
+                        "expected VAR_INPUT, VAR_OUTPUT, FUZZIFY, DEFUZZIFY or RULEBLOCK",
+                    ),
+                },
+            }
+        }
+        if let Block::Rules(b, accu) = block {
+            self.blocks.push((b, accu));
+        }
+        self.assemble(name, start)
+    }
+
+    /// `name : REAL;` in `VAR_INPUT` or `VAR_OUTPUT`.
+    fn declare(&mut self, line: Tok<'_>, role: VarRole) {
+        let Some((n, _ty)) = line.split_once(":") else {
+            self.error(
+                Code::Syntax,
+                line,
+                "expected `NAME : REAL;`",
+                "no `:` in the declaration",
+            );
+            return;
+        };
+        let name = self.ident(n.trim(), "variable");
+        if let Some(v) = self.vars.iter().find(|v| v.decl.names[0].name == name.name) {
+            let d = Diagnostic::new(
+                Code::Duplicate,
+                name.span,
+                format!("`{}` is declared twice", name.name),
+            )
+            .with_label("declared again here");
+            let d = d.with_secondary(v.decl.names[0].span, "first declared here");
+            self.diags.push(d);
+            return;
+        }
+        let span = name.span;
+        self.vars.push(Var {
+            decl: VarDecl {
+                role,
+                memory: None,
+                names: vec![name],
+                universe: Universe {
+                    lo: num_expr(f64::NEG_INFINITY, span),
+                    hi: num_expr(f64::INFINITY, span),
+                    span,
+                },
+                unit: None,
+                terms: Vec::new(),
+                options: Vec::new(),
+                span,
+            },
+            defined: false,
+            accu: false,
+        });
+    }
+
+    /// `FUZZIFY name` or `DEFUZZIFY name`: the declared variable's index.
+    fn var_block(&mut self, rest: Tok<'_>, role: VarRole) -> Option<usize> {
+        let Some(n) = rest.words().first().copied() else {
+            self.error(
+                Code::Syntax,
+                rest,
+                "expected the variable's name",
+                "no name",
+            );
+            return None;
+        };
+        let found = self
+            .vars
+            .iter()
+            .position(|v| v.decl.names[0].name == n.text && v.decl.role == role);
+        if found.is_none() {
+            let (decl, other) = match role {
+                VarRole::Input => ("VAR_INPUT", "FUZZIFY"),
+                VarRole::Output => ("VAR_OUTPUT", "DEFUZZIFY"),
+            };
+            self.error(
+                Code::UnknownVariable,
+                n,
+                format!("`{}` is not declared in {decl}", n.text),
+                &format!("a {other} block needs a declared variable"),
+            );
+        }
+        if let Some(i) = found {
+            self.vars[i].defined = true;
+        }
+        found
+    }
+
+    fn var_statement(&mut self, i: usize, line: Tok<'_>) {
+        let output = self.vars[i].decl.role == VarRole::Output;
+        let words = line.words();
+        let Some(head) = words.first().copied() else {
+            return;
+        };
+        let value = |sep: &str| line.split_once(sep).map(|(_, v)| v.trim());
+        match head.text {
+            "RANGE" => {
+                let range = value(":=").and_then(|v| {
+                    let inner = v.text.strip_prefix('(')?.strip_suffix(')')?;
+                    let (lo, hi) = inner.split_once("..")?;
+                    let at = v.at + 1;
+                    Some((
+                        Tok { text: lo, at }.trim(),
+                        Tok {
+                            text: hi,
+                            at: at + lo.len() + 2,
+                        }
+                        .trim(),
+                    ))
+                });
+                let Some((lo, hi)) = range else {
+                    self.error(
+                        Code::Syntax,
+                        line,
+                        "expected `RANGE := (MIN .. MAX);`",
+                        "not a range",
+                    );
+                    return;
+                };
+                let universe = Universe {
+                    lo: self.number(lo),
+                    hi: self.number(hi),
+                    span: self.span(line),
+                };
+                self.vars[i].decl.universe = universe;
+            }
+            "TERM" => {
+                if let Some(t) = self.term(line) {
+                    self.vars[i].decl.terms.push(t);
+                }
+            }
+            "METHOD" if output => {
+                let Some(v) = value(":") else {
+                    return self.error(Code::Syntax, line, "expected `METHOD : NAME;`", "no `:`");
+                };
+                let n = self.operator(v, METHODS, "defuzzification method");
+                let span = n.span;
+                self.vars[i].decl.options.push(VarOption::Defuzzify {
+                    name: n,
+                    args: Vec::new(),
+                    span,
+                });
+            }
+            "ACCU" if output => {
+                let Some(v) = value(":") else {
+                    return self.error(Code::Syntax, line, "expected `ACCU : NAME;`", "no `:`");
+                };
+                let n = self.operator(v, SNORMS, "accumulation");
+                self.vars[i].decl.options.push(VarOption::Aggregate(n));
+                self.vars[i].accu = true;
+            }
+            "DEFAULT" if output => {
+                let Some(v) = value(":=") else {
+                    return self.error(
+                        Code::Syntax,
+                        line,
+                        "expected `DEFAULT := VALUE;`",
+                        "no `:=`",
+                    );
+                };
+                // `| NC` (no change): the previous value when no rule fires.
+                let (v, nc) = match v.split_once("|") {
+                    Some((a, b)) => (a.trim(), Some(b.trim())),
+                    None => (v, None),
+                };
+                let e = self.number(v);
+                self.vars[i].decl.options.push(VarOption::Default(e));
+                if let Some(nc) = nc {
+                    if nc.text == "NC" {
+                        let span = self.span(nc);
+                        self.vars[i]
+                            .decl
+                            .options
+                            .push(VarOption::LockPrevious(span));
+                    } else {
+                        self.error(
+                            Code::Syntax,
+                            nc,
+                            format!("expected `NC`, found `{}`", nc.text),
+                            "after `|`",
+                        );
+                    }
+                }
+            }
+            "LOCK" => {
+                let Some(v) = value(":") else {
+                    return self.error(
+                        Code::Syntax,
+                        line,
+                        "expected `LOCK : PREVIOUS, RANGE;`",
+                        "no `:`",
+                    );
+                };
+                // As in fuzzylite, `LOCK` says both locks: what it does not name is off.
+                self.vars[i]
+                    .decl
+                    .options
+                    .retain(|o| !matches!(o, VarOption::LockPrevious(_) | VarOption::LockRange(_)));
+                for w in v.words() {
+                    let w = Tok {
+                        text: w.text.trim_end_matches(','),
+                        at: w.at,
+                    };
+                    let span = self.span(w);
+                    match w.text {
+                        "RANGE" => self.vars[i].decl.options.push(VarOption::LockRange(span)),
+                        "PREVIOUS" | "VALID" if output => self.vars[i]
+                            .decl
+                            .options
+                            .push(VarOption::LockPrevious(span)),
+                        "" => {}
+                        _ => self.error(
+                            Code::Syntax,
+                            w,
+                            format!("unknown lock `{}`", w.text),
+                            if output {
+                                "expected PREVIOUS or RANGE"
+                            } else {
+                                "expected RANGE"
+                            },
+                        ),
+                    }
+                }
+            }
+            "ENABLED" => {
+                if let Some(v) = value(":") {
+                    if v.text.eq_ignore_ascii_case("FALSE") {
+                        let span = self.span(v);
+                        self.vars[i]
+                            .decl
+                            .options
+                            .push(VarOption::Enabled(false, span));
+                    }
+                }
+            }
+            _ => self.error(
+                Code::Syntax,
+                head,
+                format!("unknown statement `{}`", head.text),
+                if output {
+                    "expected RANGE, TERM, METHOD, ACCU, DEFAULT, LOCK or ENABLED"
+                } else {
+                    "expected RANGE, TERM, LOCK or ENABLED"
+                },
+            ),
+        }
+    }
+
+    fn operator(&mut self, value: Tok<'_>, names: &[(&str, &str)], what: &str) -> Ident {
+        let span = self.span(value);
+        let found = names
+            .iter()
+            .find(|(fcl, _)| fcl.eq_ignore_ascii_case(value.text))
+            .map(|(_, fz)| fz.to_string());
+        let name = found.unwrap_or_else(|| {
+            let known: Vec<&str> = names.iter().map(|(f, _)| *f).collect();
+            let d = Diagnostic::new(
+                Code::UnknownOperator,
+                span,
+                format!("unknown {what} `{}`", value.text),
+            )
+            .with_label("not an FCL name")
+            .with_note(format!("the known names: {}", known.join(", ")));
+            self.diags.push(d);
+            "none".into()
+        });
+        Ident { name, span }
+    }
+
+    fn rule_statement(&mut self, b: &mut RuleBlock, accu: &mut Option<Ident>, line: Tok<'_>) {
+        let words = line.words();
+        let Some(head) = words.first().copied() else {
+            return;
+        };
+        let value = line.split_once(":").map(|(_, v)| v.trim());
+        let set = |b: &mut RuleBlock, opt: BlockOption| {
+            let same = |o: &BlockOption| std::mem::discriminant(o) == std::mem::discriminant(&opt);
+            b.options.retain(|o| !same(o));
+            b.options.push(opt);
+        };
+        let Some(value) = value else {
+            self.error(Code::Syntax, line, "expected `KEY : VALUE;`", "no `:`");
+            return;
+        };
+        match head.text {
+            "AND" => {
+                let n = self.operator(value, TNORMS, "conjunction");
+                set(b, BlockOption::Conjunction(n));
+            }
+            "OR" => {
+                let n = self.operator(value, SNORMS, "disjunction");
+                set(b, BlockOption::Disjunction(n));
+            }
+            "ACT" => {
+                let n = self.operator(value, TNORMS, "activation (implication)");
+                set(b, BlockOption::Implication(n));
+            }
+            "ACCU" => *accu = Some(self.operator(value, SNORMS, "accumulation")),
+            "ENABLED" => {
+                if value.text.eq_ignore_ascii_case("FALSE") {
+                    let span = self.span(value);
+                    set(b, BlockOption::Enabled(false, span));
+                }
+            }
+            "RULE" => {
+                // IEC writes keywords in upper case; the .fz grammar reads them in lower
+                // case, and the same length keeps the spans.
+                let text: Vec<String> = value
+                    .text
+                    .split(' ')
+                    .map(|w| match RULE_KEYWORDS.contains(&w) {
+                        true => w.to_ascii_lowercase(),
+                        false => w.to_string(),
+                    })
+                    .collect();
+                match fz::parse_rule(self.file, value.at, &text.join(" ")) {
+                    Ok(r) => b.rules.push(RuleItem::Rule(r)),
+                    Err(d) => self.diags.push(d),
+                }
+            }
+            _ => self.error(
+                Code::Syntax,
+                head,
+                format!("unknown statement `{}`", head.text),
+                "expected AND, OR, ACT, ACCU, ENABLED or RULE",
+            ),
+        }
+    }
+
+    fn assemble(&mut self, name: Ident, start: Span) -> File {
+        let mut items = vec![Item::Profile(Ident {
+            name: "fuzzylite6".into(),
+            span: start,
+        })];
+        // A rule block's ACCU is the accumulation of the outputs without their own.
+        let block_accu = self.blocks.iter().find_map(|(_, a)| a.clone());
+        let vars = std::mem::take(&mut self.vars);
+        for mut v in vars {
+            if !v.defined {
+                let (what, block) = match v.decl.role {
+                    VarRole::Input => ("input", "FUZZIFY"),
+                    VarRole::Output => ("output", "DEFUZZIFY"),
+                };
+                let d = Diagnostic::new(
+                    Code::Syntax,
+                    v.decl.span,
+                    format!("the {what} `{}` has no {block} block", v.decl.names[0].name),
+                )
+                .with_label("declared here, never defined");
+                self.diags.push(d);
+            }
+            if v.decl.role == VarRole::Output && !v.accu {
+                let agg = block_accu.clone().unwrap_or(Ident {
+                    name: "none".into(),
+                    span: v.decl.span,
+                });
+                v.decl.options.insert(0, VarOption::Aggregate(agg));
+            }
+            if v.decl.role == VarRole::Output
+                && !v
+                    .decl
+                    .options
+                    .iter()
+                    .any(|o| matches!(o, VarOption::Defuzzify { .. }))
+            {
+                let span = v.decl.span;
+                v.decl.options.push(VarOption::Defuzzify {
+                    name: Ident {
+                        name: "none".into(),
+                        span,
+                    },
+                    args: Vec::new(),
+                    span,
+                });
+            }
+            items.push(Item::Variable(Box::new(v.decl)));
+        }
+        for (b, _) in std::mem::take(&mut self.blocks) {
+            items.push(Item::Rules(b));
+        }
+        File {
+            kind: FileKind::Engine,
+            kind_span: start,
+            name,
+            items,
+        }
+    }
+}
+
+fn empty_block() -> RuleBlock {
+    let s = Span::new(FileId(0), 0, 0);
+    RuleBlock {
+        name: None,
+        keyword: s,
+        options: Vec::new(),
+        rules: Vec::new(),
+        span: s,
+    }
+}
+
+fn num_expr(v: f64, span: Span) -> Expr {
+    Expr {
+        kind: ExprKind::Number(v),
+        span,
+    }
+}
