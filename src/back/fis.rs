@@ -144,6 +144,13 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
         fis_name(DEFUZZIFIERS, defuzz.map(|d| d.name()))
     );
     for (i, v) in model.inputs.iter().enumerate() {
+        if v.lock_range {
+            return Err(Unsupported(format!(
+                "{}: `{}` locks its range, which a FIS input cannot (fuzzylite reads `LockRange` of outputs only)",
+                at(v.span),
+                v.name
+            )));
+        }
         let _ = writeln!(s, "\n[Input{}]", i + 1);
         variable(&mut s, v, model, &mut notes)?;
     }
@@ -191,12 +198,6 @@ fn variable(
         let _ = writeln!(s, "Enabled=0");
     }
     if v.lock_range {
-        if model.input_named(&v.name).is_some() {
-            return Err(Unsupported(format!(
-                "`{}` locks its range, which a FIS input cannot (fuzzylite reads `LockRange` of outputs only)",
-                v.name
-            )));
-        }
         let _ = writeln!(s, "LockRange=1");
     }
     if let Some(u) = v.unit {

@@ -1,11 +1,13 @@
-//! Writers: a Model as FLL or MATLAB's FIS (`fzc export`, FIS in `fis.rs`) and as `.fz`
-//! (`fzc import`). Numbers are written at full precision (the shortest text that reads
+//! Writers: a Model as FLL, MATLAB's FIS or IEC's FCL (`fzc export`, FIS in `fis.rs`,
+//! FCL in `fcl.rs`) and as `.fz` (`fzc import`). Numbers are written at full precision (the shortest text that reads
 //! back as the same `f64`), so a round trip keeps every number.
 
+mod fcl;
 mod fis;
 
 use std::fmt::Write;
 
+pub use fcl::to_fcl;
 pub use fis::to_fis;
 
 use crate::model::*;

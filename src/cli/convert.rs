@@ -1,4 +1,4 @@
-//! `fzc import FILE.fll|FILE.fis -o OUT.fz` and `fzc export FILE.fz --to fll|fis [-o OUT] [--resolution N]`
+//! `fzc import FILE.fll|FILE.fis|FILE.fcl -o OUT.fz` and `fzc export FILE.fz --to fll|fis|fcl [-o OUT] [--resolution N]`
 
 use super::{compile_or_report, out};
 use crate::back as write;
@@ -48,13 +48,12 @@ pub(super) fn export(
     let model = compiled.checked.model.as_ref().expect("compiled");
     let (written, format) = match to {
         super::ExportFormat::Fll => (write::to_fll(model, resolution), "FLL"),
-        super::ExportFormat::Fis => {
-            if resolution.is_some() {
-                eprintln!("error: --resolution is for FLL; FIS has no resolution");
-                return 2;
-            }
-            (write::to_fis(model, &compiled.checked.sources), "FIS")
+        super::ExportFormat::Fis | super::ExportFormat::Fcl if resolution.is_some() => {
+            eprintln!("error: --resolution is for FLL; FIS and FCL have no resolution");
+            return 2;
         }
+        super::ExportFormat::Fis => (write::to_fis(model, &compiled.checked.sources), "FIS"),
+        super::ExportFormat::Fcl => (write::to_fcl(model, &compiled.checked.sources), "FCL"),
     };
     match written {
         Ok((text, notes)) => {

@@ -53,6 +53,8 @@ pub(crate) enum ExportFormat {
     Fll,
     /// MATLAB's FIS (version 2.0).
     Fis,
+    /// IEC 61131-7's FCL, as fuzzylite writes it.
+    Fcl,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -160,7 +162,7 @@ enum Command {
         #[arg(short = 'o', long = "output")]
         output: Option<String>,
     },
-    /// Write a .fz file as FLL, for fuzzylite, or as FIS, for MATLAB and Octave.
+    /// Write a .fz file as FLL, for fuzzylite, as FIS, for MATLAB and Octave, or as FCL.
     Export {
         /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,

@@ -238,7 +238,7 @@ fn live_every_fuzzylite_fis_example() {
 }
 
 /// Every `.fcl` example fuzzylite ships, read by fzc and by fuzzylite, evaluated on the
-/// same inputs.
+/// same inputs; each written back as FCL by fzc and read by fuzzylite again.
 #[test]
 #[ignore = "needs fuzzylite"]
 fn live_every_fuzzylite_fcl_example() {
@@ -286,15 +286,17 @@ fn live_examples_in(ext: &str, refused: &[&str]) {
         let theirs = fuzzylite_as(file, ext, &data, rows.len());
         let got = ours(&path, &text, &rows);
         compare(&path, &rows, &got, &theirs);
-        if ext == "fis" {
-            // Written back as FIS by fzc, fuzzylite reads the same engine.
-            let (fis, _) = fzc::back::to_fis(model, &c.sources)
-                .unwrap_or_else(|e| panic!("{path} does not write back as FIS: {}", e.0));
-            let written = scratch(&format!("fis{k}.fis"));
-            std::fs::write(&written, &fis).unwrap();
-            let again = fuzzylite_as(&written, "fis", &data, rows.len());
-            compare(&format!("{path} written by fzc"), &rows, &got, &again);
-        }
+        // Written back in its format by fzc, fuzzylite reads the same engine.
+        let back = match ext {
+            "fis" => fzc::back::to_fis(model, &c.sources),
+            _ => fzc::back::to_fcl(model, &c.sources),
+        };
+        let (written_text, _) =
+            back.unwrap_or_else(|e| panic!("{path} does not write back as .{ext}: {}", e.0));
+        let written = scratch(&format!("back{k}.{ext}"));
+        std::fs::write(&written, &written_text).unwrap();
+        let again = fuzzylite_as(&written, ext, &data, rows.len());
+        compare(&format!("{path} written by fzc"), &rows, &got, &again);
         for (o, t) in got.iter().zip(&theirs) {
             for (a, b) in o.iter().zip(&t[t.len() - o.len()..]) {
                 if a.is_finite() && b.is_finite() {
@@ -308,8 +310,8 @@ fn live_examples_in(ext: &str, refused: &[&str]) {
     eprintln!("{agreed} .{ext} examples agree with fuzzylite; largest difference {largest:e}");
 }
 
-/// Random engines that FIS expresses, written as FIS by fzc: fuzzylite's evaluation of
-/// the FIS against fzc's of the `.fz`.
+/// Random engines that FIS expresses, written as FIS and as FCL by fzc: fuzzylite's
+/// evaluation of each against fzc's of the `.fz`.
 #[test]
 #[ignore = "needs fuzzylite"]
 fn live_random_engines_exported_to_fis() {
@@ -325,10 +327,21 @@ fn live_random_engines_exported_to_fis() {
         std::fs::write(&fis_path, &fis).unwrap();
         write_rows(&data_path, &rows);
         let theirs = fuzzylite_as(&fis_path, "fis", &data_path, rows.len());
+        let got = ours("random.fz", &fz, &rows);
         compare(
             &format!("random FIS engine {seed}:\n{fis}"),
             &rows,
-            &ours("random.fz", &fz, &rows),
+            &got,
+            &theirs,
+        );
+        let (fcl, _) = fzc::back::to_fcl(model, &c.sources).expect("FCL expresses it");
+        let fcl_path = scratch(&format!("random{seed}.fcl"));
+        std::fs::write(&fcl_path, &fcl).unwrap();
+        let theirs = fuzzylite_as(&fcl_path, "fcl", &data_path, rows.len());
+        compare(
+            &format!("random FCL engine {seed}:\n{fcl}"),
+            &rows,
+            &got,
             &theirs,
         );
     }

@@ -1,4 +1,4 @@
-//! FLL and FIS in and out: importing and exporting keep every number, and `rules/goal.fll` is
+//! FLL, FIS and FCL in and out: importing and exporting keep every number, and `rules/goal.fll` is
 //! the current export of `rules/goal.fz`.
 
 use fzc::back as write;
@@ -416,4 +416,55 @@ fn a_fis_file_imports_as_fz() {
         &outputs(&direct, &input),
         "octave_tipper",
     );
+}
+
+/// `.fz` → `.fcl` → `.fz` of `text`: the Model as `.fz` before and after, and the notes.
+fn fcl_round_trip(path: &str, text: &str) -> Result<(String, String, Vec<String>), String> {
+    let c = check_text(path, text, &mut MemoryLoader::new());
+    let model = c.model.as_ref().expect("the engine checks");
+    let (fcl, notes) = write::to_fcl(model, &c.sources).map_err(|e| e.0)?;
+    let back = check_text("exported.fcl", &fcl, &mut MemoryLoader::new());
+    assert!(
+        !back.has_errors(),
+        "the exported FCL does not read back:\n{}\n{fcl}",
+        crate::support::rendered(&back)
+    );
+    Ok((
+        write::to_fz(model).unwrap(),
+        write::to_fz(back.model.as_ref().unwrap()).unwrap(),
+        notes.into_iter().map(|write::Note(n)| n).collect(),
+    ))
+}
+
+#[test]
+fn fcl_round_trip_keeps_every_number() {
+    let path = "tests/data/interop/every_fis_shape.fz";
+    let text = std::fs::read_to_string(root().join(path)).unwrap();
+    let mut engines = vec![(path.to_string(), text)];
+    engines.extend((0..100).map(|seed| (format!("random{seed}.fz"), random_fis_engine(seed))));
+    for (path, text) in engines {
+        let (before, after, notes) =
+            fcl_round_trip(&path, &text).unwrap_or_else(|why| panic!("{path}: {why}"));
+        assert_eq!(notes, Vec::<String>::new(), "{path}");
+        assert_eq!(before, after, "{path}: the .fz of the FCL differs");
+        let (direct, _) = plan_of(&path, &text);
+        let (back, _) = plan_of("back.fz", &after);
+        let input = rows(&direct);
+        same(&outputs(&back, &input), &outputs(&direct, &input), &path);
+    }
+}
+
+#[test]
+fn what_fcl_cannot_express_is_an_error_naming_the_block() {
+    let o = crate::support::fzc(&["export", "tests/data/check/ok/activation.fz", "--to", "fcl"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(crate::support::code(&o), 1, "{err}");
+    assert!(
+        err.contains("tests/data/check/ok/activation.fz:12:") && err.contains("activation first"),
+        "{err}"
+    );
+    let o = crate::support::fzc(&["export", "rules/wall.fz", "--to", "fcl"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(crate::support::code(&o), 1, "{err}");
+    assert!(err.contains("rules/wall.fz:30:"), "{err}");
 }

@@ -51,6 +51,7 @@ pub const METHODS: &[(&str, &str)] = &[
     ("COG", "centroid"),
     ("COA", "bisector"),
     ("COGS", "weighted_average"),
+    ("COGSS", "weighted_sum"),
     ("MM", "mean_of_maximum"),
     ("LM", "smallest_of_maximum"),
     ("RM", "largest_of_maximum"),
@@ -549,7 +550,8 @@ impl<'a> Reader<'a> {
                     }
                 }
             }
-            "LOCK" => {
+            // fuzzylite reads `LOCK` in a DEFUZZIFY block only.
+            "LOCK" if output => {
                 let Some(v) = value(":") else {
                     return self.error(
                         Code::Syntax,
@@ -571,7 +573,7 @@ impl<'a> Reader<'a> {
                     let span = self.span(w);
                     match w.text {
                         "RANGE" => self.vars[i].decl.options.push(VarOption::LockRange(span)),
-                        "PREVIOUS" | "VALID" if output => self.vars[i]
+                        "PREVIOUS" | "VALID" => self.vars[i]
                             .decl
                             .options
                             .push(VarOption::LockPrevious(span)),
@@ -580,11 +582,7 @@ impl<'a> Reader<'a> {
                             Code::Syntax,
                             w,
                             format!("unknown lock `{}`", w.text),
-                            if output {
-                                "expected PREVIOUS or RANGE"
-                            } else {
-                                "expected RANGE"
-                            },
+                            "expected PREVIOUS or RANGE",
                         ),
                     }
                 }
@@ -607,7 +605,7 @@ impl<'a> Reader<'a> {
                 if output {
                     "expected RANGE, TERM, METHOD, ACCU, DEFAULT, LOCK or ENABLED"
                 } else {
-                    "expected RANGE, TERM, LOCK or ENABLED"
+                    "expected RANGE, TERM or ENABLED"
                 },
             ),
         }
