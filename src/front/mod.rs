@@ -24,7 +24,7 @@ pub fn parse_source(file: FileId, path: &str, text: &str) -> Result<ast::File, V
     if lower.ends_with(".fis") || (!known && looks_like_fis(text)) {
         return fis::parse(file, text);
     }
-    if lower.ends_with(".fcl") || (!known && looks_like_fcl(text)) {
+    if lower.ends_with(".fcl") || (!known && fcl::looks_like_fcl(text)) {
         return fcl::parse(file, text);
     }
     let fll = lower.ends_with(".fll") || (!lower.ends_with(".fz") && looks_like_fll(text));
@@ -33,15 +33,6 @@ pub fn parse_source(file: FileId, path: &str, text: &str) -> Result<ast::File, V
     } else {
         fz::parse(file, text).map_err(|d| vec![d])
     }
-}
-
-/// Whether the first line that is neither blank nor a `//` comment starts with
-/// `FUNCTION_BLOCK`.
-fn looks_like_fcl(text: &str) -> bool {
-    text.lines()
-        .map(|l| l.trim().trim_start_matches('\u{feff}'))
-        .find(|l| !l.is_empty() && !l.starts_with("//"))
-        .is_some_and(|l| l.starts_with("FUNCTION_BLOCK"))
 }
 
 /// Whether the first line that is neither blank nor a `#` or `%` comment is `[System]`.

@@ -707,3 +707,22 @@ fn eval_reads_and_writes_csv() {
         assert!(stderr(&o).contains(message), "{name}: {}", stderr(&o));
     }
 }
+
+/// Standard input is FIS when its first line is `[System]` and FCL when it starts with
+/// `FUNCTION_BLOCK` (after comments), so `fzc eval -` reads both.
+#[test]
+fn standard_input_may_be_fis_or_fcl() {
+    for file in [
+        "tests/data/check/ok/octave_tipper.fis",
+        "tests/data/check/ok/jfuzzy_tipper.fcl",
+    ] {
+        let text = std::fs::read(root().join(file)).unwrap();
+        let o = fzc_stdin(
+            &["eval", "-", "--input", "service=3", "--input", "food=7"],
+            &text,
+        );
+        assert_eq!(code(&o), 0, "{file}: {}", stderr(&o));
+        let by_path = fzc(&["eval", file, "--input", "service=3", "--input", "food=7"]);
+        assert_eq!(o.stdout, by_path.stdout, "{file}");
+    }
+}

@@ -187,6 +187,17 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
     }
 }
 
+/// Whether the first line of `text` that is not blank once comments are blanked starts
+/// with `FUNCTION_BLOCK`.
+pub fn looks_like_fcl(text: &str) -> bool {
+    uncommented(text)
+        .0
+        .lines()
+        .map(|l| l.trim().trim_start_matches('\u{feff}'))
+        .find(|l| !l.is_empty())
+        .is_some_and(|l| l.starts_with("FUNCTION_BLOCK"))
+}
+
 /// `text` with its comments blanked out byte for byte, so that offsets stay, and where
 /// a `(*` is never closed.
 fn uncommented(text: &str) -> (String, Option<usize>) {
