@@ -432,6 +432,8 @@ impl<'a> Reader<'a> {
             // The type decides nothing the methods do not: fuzzylite reads `mamdani`,
             // `sugeno`, `tsukamoto` and `hybrid` files alike.
             "Type" | "Version" | "NumMFs" => {}
+            // Newer MATLAB releases write it; it changes nothing in the file's meaning.
+            "DisableStructuralChecks" => {}
             "NumInputs" => self.system.num_inputs = self.count(value),
             "NumOutputs" => self.system.num_outputs = self.count(value),
             "NumRules" => self.system.num_rules = self.count(value),
@@ -820,6 +822,7 @@ const SYSTEM_KEYS: &[&str] = &[
     "ImpMethod",
     "AggMethod",
     "DefuzzMethod",
+    "DisableStructuralChecks",
 ];
 const INPUT_KEYS: &[&str] = &["Name", "Range", "NumMFs", "MF1…", "Enabled"];
 const OUTPUT_KEYS: &[&str] = &[
