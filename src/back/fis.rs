@@ -5,7 +5,8 @@
 //! plain conjunction or disjunction of one proposition per input, and a few hedges.
 //! What it cannot express is an error naming the rule (`file:line`) or the item; what
 //! it expresses only approximately (a resolution, a unit, a weight that fuzzylite reads
-//! to 3 decimals) is a note.
+//! to 3 decimals) is a note, and so is what fuzzylite reads and MATLAB does not (its
+//! other membership functions, heights).
 
 use std::fmt::Write;
 
@@ -13,6 +14,12 @@ use super::{num, Note, Unsupported};
 use crate::front::fis::{self as reader, DEFUZZIFIERS, HEDGE_CODES, SNORMS, TNORMS};
 use crate::model::*;
 use crate::source::{SourceMap, Span};
+
+/// The membership functions MATLAB itself knows; fuzzylite reads more.
+const MATLAB_SHAPES: &[&str] = &[
+    "trimf", "trapmf", "gaussmf", "gauss2mf", "gbellmf", "sigmf", "dsigmf", "psigmf", "zmf", "smf",
+    "pimf", "constant", "linear",
+];
 
 /// The FIS text of `model`; `sources` locate rules in the messages.
 pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>), Unsupported> {
@@ -238,6 +245,17 @@ fn variable(
         if t.shape == ShapeKind::Function && t.height != 1.0 {
             return Err(Unsupported(format!(
                 "the function term `{}` of `{}` has a height, which FIS cannot give a formula",
+                t.name, v.name
+            )));
+        }
+        if !MATLAB_SHAPES.contains(&class) {
+            notes.push(Note(format!(
+                "the term `{}` of `{}` is written as `{class}`, which fuzzylite reads and MATLAB does not",
+                t.name, v.name
+            )));
+        } else if t.height != 1.0 {
+            notes.push(Note(format!(
+                "the term `{}` of `{}` has a height, written as a last parameter, which fuzzylite reads and MATLAB does not",
                 t.name, v.name
             )));
         }

@@ -215,7 +215,14 @@ fn fis_round_trip_keeps_every_number() {
     let path = "tests/data/interop/every_fis_shape.fz";
     let text = std::fs::read_to_string(root().join(path)).unwrap();
     let (before, after, notes) = fis_round_trip(path, &text).expect("FIS expresses it");
-    assert_eq!(notes, Vec::<String>::new());
+    // Only fuzzylite's own shapes and heights, which MATLAB does not read, are noted.
+    assert!(
+        notes
+            .iter()
+            .all(|n| n.ends_with("which fuzzylite reads and MATLAB does not")),
+        "{notes:?}"
+    );
+    assert!(notes.iter().any(|n| n.contains("`rampmf`")), "{notes:?}");
     assert_eq!(before, after, "the .fz of the FIS differs");
     let (direct, _) = plan_of(path, &text);
     let (back, _) = plan_of("back.fz", &after);
@@ -347,7 +354,12 @@ fn random_engines_that_fis_expresses_keep_every_number() {
         let fz = random_fis_engine(seed);
         let (before, after, notes) = fis_round_trip("random.fz", &fz)
             .unwrap_or_else(|why| panic!("seed {seed}: {why}\n{fz}"));
-        assert_eq!(notes, Vec::<String>::new(), "seed {seed}");
+        assert!(
+            notes
+                .iter()
+                .all(|n| n.ends_with("which fuzzylite reads and MATLAB does not")),
+            "seed {seed}: {notes:?}"
+        );
         assert_eq!(before, after, "seed {seed}:\n{fz}");
         let (direct, _) = plan_of("random.fz", &fz);
         let (back, _) = plan_of("back.fz", &after);
