@@ -1,11 +1,16 @@
-//! Writers: a Model as FLL (`fzc export`) and as `.fz` (`fzc import`). Numbers are
-//! written at full precision (the shortest text that reads back as the same `f64`), so
-//! a round trip keeps every number. `fmt` lays out `.fz` text itself (`fzc fmt`),
-//! comments and all.
+//! Writers: a Model as FLL, MATLAB's FIS (`fis.rs`) or IEC's FCL (`fcl.rs`) for
+//! `fzc export`, and as `.fz` (`fzc import`). Numbers are written at full precision (the
+//! shortest text that reads back as the same `f64`), so a round trip keeps every number.
+//! `fmt` lays out `.fz` text itself (`fzc fmt`), comments and all.
 
+mod fcl;
+mod fis;
 pub mod fmt;
 
 use std::fmt::Write;
+
+pub use fcl::to_fcl;
+pub use fis::to_fis;
 
 use crate::model::*;
 

@@ -49,8 +49,21 @@ enum MessageFormat {
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
-enum ExportFormat {
+pub(crate) enum ExportFormat {
+    /// fuzzylite's FLL.
     Fll,
+    /// MATLAB's FIS (version 2.0).
+    Fis,
+    /// IEC 61131-7's FCL, as fuzzylite writes it.
+    Fcl,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum DataFormat {
+    /// fuzzylite's FLD: values separated by one space.
+    Fld,
+    /// Comma-separated values.
+    Csv,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -61,7 +74,7 @@ enum PlanFormat {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Check .fz and .fll files (and the modules and behaviours they name), and world .toml files.
+    /// Check .fz, .fll, .fis and .fcl files (and the modules and behaviours they name), and world .toml files.
     Check {
         /// Files to check; `-` reads standard input.
         #[arg(required = true)]
@@ -85,21 +98,26 @@ enum Command {
     },
     /// Print the evaluation plan of a file: a numbered listing, or JSON.
     Plan {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         #[arg(long, value_enum, default_value_t = PlanFormat::Text)]
         format: PlanFormat,
     },
-    /// Evaluate a file on inputs; prints FLD (a header, then one row per input row).
+    /// Evaluate a file on inputs; prints FLD or CSV (a header, then one row per input row).
     Eval {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         /// An input value, NAME=VALUE in the variable's unit; repeat for each input.
         #[arg(long = "input", value_name = "NAME=VALUE")]
         inputs: Vec<String>,
-        /// Rows of inputs in FLD (optional header of names; `-` is standard input).
-        #[arg(long, value_name = "IN.fld")]
+        /// Rows of inputs in FLD (whitespace-separated) or CSV (comma-separated: a .csv
+        /// file, or a first line with a comma); an optional header of names; `-` is
+        /// standard input.
+        #[arg(long, value_name = "IN.fld|IN.csv")]
         data: Option<String>,
+        /// The output: FLD (space-separated) or CSV (comma-separated), each with a header.
+        #[arg(long, value_enum, default_value_t = DataFormat::Fld)]
+        format: DataFormat,
         /// Digits after the decimal point (0 to 60).
         #[arg(long, default_value_t = 9, value_parser = clap::value_parser!(u16).range(0..=60))]
         decimals: u16,
@@ -112,7 +130,7 @@ enum Command {
     },
     /// Draw a variable's membership functions, or a control surface, as SVG.
     Plot {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         /// The variable whose membership functions to draw (with -o).
         #[arg(long)]
@@ -135,9 +153,9 @@ enum Command {
     },
     /// Time the evaluation of a file on rows of inputs, in process.
     Bench {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
-        /// Rows of inputs in FLD.
+        /// Rows of inputs in FLD or CSV, read as `fzc eval --data` reads them.
         #[arg(long, value_name = "IN.fld")]
         data: String,
         /// Evaluate under this profile instead of the file's: exact or fuzzylite6.
@@ -147,17 +165,17 @@ enum Command {
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
         resolution: Option<u32>,
     },
-    /// Read an FLL engine and write it as .fz (profile fuzzylite6, every number kept).
+    /// Read an FLL, FIS or FCL engine and write it as .fz (profile fuzzylite6, every number kept).
     Import {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         /// The .fz file to write; `-` or none: standard output.
         #[arg(short = 'o', long = "output")]
         output: Option<String>,
     },
-    /// Write a .fz file as FLL, for fuzzylite.
+    /// Write a .fz file as FLL, for fuzzylite, as FIS, for MATLAB and Octave, or as FCL.
     Export {
-        /// A .fz or .fll file; `-` reads standard input.
+        /// A .fz, .fll, .fis or .fcl file; `-` reads standard input.
         file: String,
         /// The format to write.
         #[arg(long, value_enum, default_value_t = ExportFormat::Fll)]
@@ -165,7 +183,7 @@ enum Command {
         /// The file to write; `-` or none: standard output.
         #[arg(short = 'o', long = "output")]
         output: Option<String>,
-        /// The resolution for exact centroids and bisectors, which FLL samples.
+        /// The resolution for exact centroids and bisectors, which FLL samples (FLL only).
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
         resolution: Option<u32>,
     },
@@ -273,6 +291,7 @@ pub fn main() -> ExitCode {
             file,
             inputs,
             data,
+            format,
             decimals,
             explain,
             row,
@@ -281,6 +300,7 @@ pub fn main() -> ExitCode {
             inputs: &inputs,
             data: data.as_deref(),
             decimals: decimals as usize,
+            csv: format == DataFormat::Csv,
             explain,
             row: row as usize,
             color,
@@ -312,10 +332,10 @@ pub fn main() -> ExitCode {
         Command::Import { file, output } => convert::import(&file, output.as_deref(), color),
         Command::Export {
             file,
-            to: ExportFormat::Fll,
+            to,
             output,
             resolution,
-        } => convert::export(&file, output.as_deref(), resolution, color),
+        } => convert::export(&file, to, output.as_deref(), resolution, color),
         Command::Sim {
             world,
             behaviour,

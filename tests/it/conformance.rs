@@ -103,10 +103,15 @@ fn reference_tables() {
 
 /// Runs fuzzylite on an engine and data file; panics on any error it prints.
 fn fuzzylite(fll: &Path, data: &Path, rows: usize) -> Vec<Vec<f64>> {
+    fuzzylite_as(fll, "fll", data, rows)
+}
+
+/// Runs fuzzylite on an engine in `format` (`fll`, `fis`) and a data file.
+fn fuzzylite_as(fll: &Path, format: &str, data: &Path, rows: usize) -> Vec<Vec<f64>> {
     let out = Command::new("fuzzylite")
         .args(["-i"])
         .arg(fll)
-        .args(["-of", "fld", "-d"])
+        .args(["-if", format, "-of", "fld", "-d"])
         .arg(data)
         .args(["-decimals", "17", "-dheader", "false"])
         .output()
@@ -132,21 +137,26 @@ fn fuzzylite(fll: &Path, data: &Path, rows: usize) -> Vec<Vec<f64>> {
 }
 
 fn example_files() -> Vec<PathBuf> {
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+    example_files_of("fll")
+}
+
+/// Every example fuzzylite ships with extension `ext`, sorted.
+fn example_files_of(ext: &str) -> Vec<PathBuf> {
+    fn walk(dir: &Path, ext: &str, out: &mut Vec<PathBuf>) {
         let Ok(rd) = std::fs::read_dir(dir) else {
             return;
         };
         for e in rd.flatten() {
             let p = e.path();
             if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|x| x == "fll") {
+                walk(&p, ext, out);
+            } else if p.extension().is_some_and(|x| x == ext) {
                 out.push(p);
             }
         }
     }
     let mut v = Vec::new();
-    walk(Path::new(EXAMPLES), &mut v);
+    walk(Path::new(EXAMPLES), ext, &mut v);
     v.sort();
     v
 }
@@ -208,6 +218,132 @@ fn live_every_fuzzylite_example() {
         write_rows(&data, &rows);
         let theirs = fuzzylite(fll, &data, rows.len());
         compare(&path, &rows, &ours(&path, &text, &rows), &theirs);
+    }
+}
+
+/// The examples fzc refuses, each for a rule whose every input index is 0: fuzzylite
+/// writes a condition on an output so, and then never fires the rule (E050).
+const REFUSED_FIS: &[&str] = &[
+    "mamdani/Laundry.fis",
+    "mamdani/SimpleDimmerChained.fis",
+    "mamdani/SimpleDimmerInverse.fis",
+];
+
+/// Every `.fis` example fuzzylite ships, read by fzc and by fuzzylite, evaluated on the
+/// same inputs; each written back as FIS by fzc and read by fuzzylite again.
+#[test]
+#[ignore = "needs fuzzylite"]
+fn live_every_fuzzylite_fis_example() {
+    live_examples_in("fis", REFUSED_FIS);
+}
+
+/// Every `.fcl` example fuzzylite ships, read by fzc and by fuzzylite, evaluated on the
+/// same inputs; each written back as FCL by fzc and read by fuzzylite again.
+#[test]
+#[ignore = "needs fuzzylite"]
+fn live_every_fuzzylite_fcl_example() {
+    live_examples_in("fcl", &[]);
+}
+
+/// The examples of extension `ext` (`fis`, `fcl`) against fuzzylite; `refused` are
+/// those fzc refuses with E050 only.
+fn live_examples_in(ext: &str, refused: &[&str]) {
+    let files = example_files_of(ext);
+    assert!(
+        files.len() >= 15,
+        "{EXAMPLES} has {} .{ext} engines: apt-get install fuzzylite",
+        files.len()
+    );
+    let (mut agreed, mut largest) = (0, 0.0f64);
+    for (k, file) in files.iter().enumerate() {
+        let text = std::fs::read_to_string(file).unwrap();
+        let path = file.to_string_lossy().to_string();
+        let c = fzc::check::check_text(&path, &text, &mut MemoryLoader::new());
+        let rel = path
+            .strip_prefix(EXAMPLES)
+            .unwrap_or(&path)
+            .trim_start_matches('/');
+        if refused.contains(&rel) {
+            assert!(
+                c.model.is_none()
+                    && c.diagnostics
+                        .iter()
+                        .all(|d| d.code == fzc::diag::Code::FisRule
+                            || d.severity == fzc::diag::Severity::Warning),
+                "{path} should be refused with E050 only:\n{}",
+                crate::support::rendered(&c)
+            );
+            continue;
+        }
+        let model = c
+            .model
+            .as_ref()
+            .unwrap_or_else(|| panic!("{path} does not check:\n{}", crate::support::rendered(&c)));
+        let plan = fzc::plan::Plan::lower(model, &c.sources);
+        let rows = grid_rows(&plan, 400, 1000 + k as u64);
+        let data = scratch(&format!("{ext}{k}.fld"));
+        write_rows(&data, &rows);
+        let theirs = fuzzylite_as(file, ext, &data, rows.len());
+        let got = ours(&path, &text, &rows);
+        compare(&path, &rows, &got, &theirs);
+        // Written back in its format by fzc, fuzzylite reads the same engine.
+        let back = match ext {
+            "fis" => fzc::back::to_fis(model, &c.sources),
+            _ => fzc::back::to_fcl(model, &c.sources),
+        };
+        let (written_text, _) =
+            back.unwrap_or_else(|e| panic!("{path} does not write back as .{ext}: {}", e.0));
+        let written = scratch(&format!("back{k}.{ext}"));
+        std::fs::write(&written, &written_text).unwrap();
+        let again = fuzzylite_as(&written, ext, &data, rows.len());
+        compare(&format!("{path} written by fzc"), &rows, &got, &again);
+        for (o, t) in got.iter().zip(&theirs) {
+            for (a, b) in o.iter().zip(&t[t.len() - o.len()..]) {
+                if a.is_finite() && b.is_finite() {
+                    largest = largest.max((a - b).abs());
+                }
+            }
+        }
+        agreed += 1;
+    }
+    assert_eq!(agreed + refused.len(), files.len());
+    eprintln!("{agreed} .{ext} examples agree with fuzzylite; largest difference {largest:e}");
+}
+
+/// Random engines that FIS expresses, written as FIS and as FCL by fzc: fuzzylite's
+/// evaluation of each against fzc's of the `.fz`.
+#[test]
+#[ignore = "needs fuzzylite"]
+fn live_random_engines_exported_to_fis() {
+    for seed in 0..100u64 {
+        let fz = crate::interop::random_fis_engine(seed);
+        let c = fzc::check::check_text("random.fz", &fz, &mut MemoryLoader::new());
+        let model = c.model.as_ref().expect("the random engine checks");
+        let (fis, _) = fzc::back::to_fis(model, &c.sources).expect("FIS expresses it");
+        let plan = fzc::plan::Plan::lower(model, &c.sources);
+        let rows = grid_rows(&plan, 100, seed);
+        let fis_path = scratch(&format!("random{seed}.fis"));
+        let data_path = scratch(&format!("random_fis{seed}.fld"));
+        std::fs::write(&fis_path, &fis).unwrap();
+        write_rows(&data_path, &rows);
+        let theirs = fuzzylite_as(&fis_path, "fis", &data_path, rows.len());
+        let got = ours("random.fz", &fz, &rows);
+        compare(
+            &format!("random FIS engine {seed}:\n{fis}"),
+            &rows,
+            &got,
+            &theirs,
+        );
+        let (fcl, _) = fzc::back::to_fcl(model, &c.sources).expect("FCL expresses it");
+        let fcl_path = scratch(&format!("random{seed}.fcl"));
+        std::fs::write(&fcl_path, &fcl).unwrap();
+        let theirs = fuzzylite_as(&fcl_path, "fcl", &data_path, rows.len());
+        compare(
+            &format!("random FCL engine {seed}:\n{fcl}"),
+            &rows,
+            &got,
+            &theirs,
+        );
     }
 }
 

@@ -1,6 +1,7 @@
 //! A fuzzing harness on the stable toolchain: seeded mutations (those of `mutate.rs`)
-//! of a corpus per reader — `.fll` engines (then planned and evaluated), FLD tables,
-//! world TOML, experiment TOML, Q-tables and `.fz` files through `fzc fmt` — each of which must end without a panic,
+//! of a corpus per reader — `.fll`, `.fis` and `.fcl` engines (then planned and
+//! evaluated), FLD and CSV tables, world TOML, experiment TOML, Q-tables and `.fz` files
+//! through `fzc fmt` — each of which must end without a panic,
 //! within a hang guard, with an error located inside the text it read.
 //!
 //! `cargo test` runs a few cases per reader; `FZC_FUZZ_CASES=N` runs N (`.ci/run` sets
@@ -114,16 +115,50 @@ proptest! {
 }
 
 proptest! {
+    #![proptest_config(config("tests/data/fuzz/fis.txt"))]
+    /// MATLAB FIS and IEC FCL engines: check, plan, evaluate on inputs at and beyond
+    /// their universes.
+    #[test]
+    fn fuzz_fis_engines(which in any::<usize>(), m in mutation(), m2 in mutation()) {
+        let mut engines = corpus("tests/data/check/ok", ".fis");
+        engines.extend(corpus("tests/data/check/err", ".fis"));
+        engines.extend(corpus("tests/data/check/ok", ".fcl"));
+        engines.extend(corpus("tests/data/check/err", ".fcl"));
+        let (path, text) = mutated(&engines, which, &m, &m2);
+        let checked = guarded(move || {
+            let c = fzc::check::check_text(&path, &text, &mut fzc::check::MemoryLoader::new());
+            if let Some(model) = &c.model {
+                let plan = fzc::plan::Plan::lower(model, &c.sources);
+                let mut e = fzc::eval::Evaluator::new(&plan);
+                for v in [f64::NAN, -1e300, 0.0, 0.5, 1e300] {
+                    let row: Vec<f64> = plan.inputs.iter().map(|i| if v == 0.5 { 0.5 * (i.lo + i.hi) } else { v }).collect();
+                    e.eval(&row);
+                }
+            }
+            c
+        })?;
+        for d in &checked.diagnostics {
+            let span = d.primary_span().ok_or_else(|| TestCaseError::fail(format!("no location: {}", d.message)))?;
+            inside(span.end as usize, &checked.sources.get(span.file).text, &d.message)?;
+        }
+    }
+}
+
+proptest! {
     #![proptest_config(config("tests/data/fuzz/fld.txt"))]
     #[test]
     fn fuzz_fld_tables(which in any::<usize>(), m in mutation(), m2 in mutation()) {
         let tables = corpus("tests/data/conformance", ".fld");
         let (_, text) = mutated(&tables, which, &m, &m2);
-        let t = text.clone();
-        let result = guarded(move || fzc::fld::parse(&t).err())?;
-        if let Some(e) = result {
-            prop_assert!(e.line >= 1 && e.line <= text.lines().count().max(1) + 1, "line {} of {}", e.line, text.lines().count());
-            prop_assert!(e.column >= 1, "column {}", e.column);
+        // The same rows comma-separated feed the CSV reader.
+        let csv = text.replace(' ', ",");
+        let (t, c) = (text.clone(), csv.clone());
+        let results = guarded(move || [fzc::fld::parse(&t).err(), fzc::fld::parse_csv(&c).err()])?;
+        for (e, text) in results.iter().zip([&text, &csv]) {
+            if let Some(e) = e {
+                prop_assert!(e.line >= 1 && e.line <= text.lines().count().max(1) + 1, "line {} of {}", e.line, text.lines().count());
+                prop_assert!(e.column >= 1 && e.column <= text.lines().nth(e.line - 1).map_or(0, |l| l.chars().count()) + 1, "column {} of line {}", e.column, e.line);
+            }
         }
     }
 }
