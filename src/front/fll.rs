@@ -9,44 +9,14 @@
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz::ast::*;
 use crate::front::fz::{self, is_ident};
+use crate::front::tok::Tok;
 use crate::model::{Defuzzifier, SNorm, ShapeKind, TNorm, WeightedKind};
 use crate::source::{FileId, Span};
-
-/// A piece of the FLL text with its byte offset.
-#[derive(Clone, Copy)]
-struct Tok<'a> {
-    text: &'a str,
-    at: usize,
-}
 
 struct Reader<'a> {
     file: FileId,
     src: &'a str,
     diags: Vec<Diagnostic>,
-}
-
-fn words(t: Tok<'_>) -> Vec<Tok<'_>> {
-    let mut out = Vec::new();
-    let mut start = None;
-    for (i, c) in t.text.char_indices() {
-        if c.is_whitespace() {
-            if let Some(s) = start.take() {
-                out.push(Tok {
-                    text: &t.text[s..i],
-                    at: t.at + s,
-                });
-            }
-        } else if start.is_none() {
-            start = Some(i);
-        }
-    }
-    if let Some(s) = start {
-        out.push(Tok {
-            text: &t.text[s..],
-            at: t.at + s,
-        });
-    }
-    out
 }
 
 /// The section an FLL line belongs to.
@@ -263,7 +233,7 @@ impl<'a> Reader<'a> {
                 }
             }
             "range" => {
-                let w = words(value);
+                let w = value.words();
                 if w.len() != 2 {
                     self.error(value, "expected `range: MIN MAX`", "two numbers");
                     return;
@@ -356,7 +326,7 @@ impl<'a> Reader<'a> {
 
     fn defuzzifier(&mut self, value: Tok<'_>) -> Option<VarOption> {
         let span = self.span(value);
-        let w = words(value);
+        let w = value.words();
         let first = *w.first()?;
         let name = self.operator(
             first,
@@ -399,7 +369,7 @@ impl<'a> Reader<'a> {
 
     fn term(&mut self, value: Tok<'_>) -> Option<TermDef> {
         let span = self.span(value);
-        let w = words(value);
+        let w = value.words();
         if w.len() < 2 {
             self.error(
                 value,
@@ -545,7 +515,7 @@ impl<'a> Reader<'a> {
 
     fn activation(&mut self, value: Tok<'_>) -> Option<BlockOption> {
         let span = self.span(value);
-        let w = words(value);
+        let w = value.words();
         let first = *w.first()?;
         let name = match first.text {
             "none" | "General" => "general",

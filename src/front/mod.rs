@@ -7,6 +7,7 @@ pub mod fcl;
 pub mod fis;
 pub mod fll;
 pub mod fz;
+mod tok;
 
 use crate::diag::Diagnostic;
 use crate::source::FileId;

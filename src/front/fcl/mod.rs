@@ -17,6 +17,7 @@
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz::ast::*;
 use crate::front::fz::{self, is_ident};
+use crate::front::tok::Tok;
 use crate::model::ShapeKind;
 use crate::source::{FileId, Span};
 
@@ -70,60 +71,13 @@ const JFUZZY: &[(&str, ShapeKind, &[usize])] = &[
 /// The words of rules that FCL writes in upper case.
 const RULE_KEYWORDS: &[&str] = &["IF", "IS", "THEN", "AND", "OR", "NOT", "WITH"];
 
-#[derive(Clone, Copy, Debug)]
-struct Tok<'a> {
-    text: &'a str,
-    at: usize,
+/// FCL's statements.
+trait Statement<'a> {
+    /// Without a `;` at its end.
+    fn statement(self) -> Tok<'a>;
 }
 
-impl<'a> Tok<'a> {
-    fn trim(self) -> Tok<'a> {
-        let lead = self.text.len() - self.text.trim_start().len();
-        Tok {
-            text: self.text.trim(),
-            at: self.at + lead,
-        }
-    }
-
-    fn split_once(self, pat: &str) -> Option<(Tok<'a>, Tok<'a>)> {
-        let i = self.text.find(pat)?;
-        Some((
-            Tok {
-                text: &self.text[..i],
-                at: self.at,
-            },
-            Tok {
-                text: &self.text[i + pat.len()..],
-                at: self.at + i + pat.len(),
-            },
-        ))
-    }
-
-    fn words(self) -> Vec<Tok<'a>> {
-        let mut out = Vec::new();
-        let mut start = None;
-        for (i, c) in self.text.char_indices() {
-            if c.is_whitespace() {
-                if let Some(s) = start.take() {
-                    out.push(Tok {
-                        text: &self.text[s..i],
-                        at: self.at + s,
-                    });
-                }
-            } else if start.is_none() {
-                start = Some(i);
-            }
-        }
-        if let Some(s) = start {
-            out.push(Tok {
-                text: &self.text[s..],
-                at: self.at + s,
-            });
-        }
-        out
-    }
-
-    /// Without a `;` at its end.
+impl<'a> Statement<'a> for Tok<'a> {
     fn statement(self) -> Tok<'a> {
         let t = self.trim();
         Tok {

@@ -16,6 +16,7 @@
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz::ast::*;
 use crate::front::fz::is_ident;
+use crate::front::tok::Tok;
 use crate::model::ShapeKind;
 use crate::source::{FileId, Span};
 
@@ -118,62 +119,6 @@ pub const HEDGE_CODES: &[(f64, &[Hedge])] = &[
     (0.4, &[Hedge::Very, Hedge::Very]),
     (0.99, &[Hedge::Any]),
 ];
-
-/// A piece of the FIS text with its byte offset.
-#[derive(Clone, Copy, Debug)]
-struct Tok<'a> {
-    text: &'a str,
-    at: usize,
-}
-
-impl<'a> Tok<'a> {
-    fn trim(self) -> Tok<'a> {
-        let lead = self.text.len() - self.text.trim_start().len();
-        Tok {
-            text: self.text.trim(),
-            at: self.at + lead,
-        }
-    }
-
-    /// The parts before and after the first `c`.
-    fn split_once(self, c: char) -> Option<(Tok<'a>, Tok<'a>)> {
-        let i = self.text.find(c)?;
-        Some((
-            Tok {
-                text: &self.text[..i],
-                at: self.at,
-            },
-            Tok {
-                text: &self.text[i + c.len_utf8()..],
-                at: self.at + i + c.len_utf8(),
-            },
-        ))
-    }
-
-    fn words(self) -> Vec<Tok<'a>> {
-        let mut out = Vec::new();
-        let mut start = None;
-        for (i, c) in self.text.char_indices() {
-            if c.is_whitespace() {
-                if let Some(s) = start.take() {
-                    out.push(Tok {
-                        text: &self.text[s..i],
-                        at: self.at + s,
-                    });
-                }
-            } else if start.is_none() {
-                start = Some(i);
-            }
-        }
-        if let Some(s) = start {
-            out.push(Tok {
-                text: &self.text[s..],
-                at: self.at + s,
-            });
-        }
-        out
-    }
-}
 
 /// A `[Input1]` or `[Output1]` section as read.
 struct Var<'a> {
@@ -291,7 +236,7 @@ impl<'a> Reader<'a> {
                     "outside a section",
                 ),
                 _ => {
-                    let Some((key, value)) = line.split_once('=') else {
+                    let Some((key, value)) = line.split_once("=") else {
                         self.error(
                             Code::Syntax,
                             line,

@@ -14,19 +14,19 @@ impl<'a> Reader<'a> {
     ) -> Option<Rule> {
         let span = self.span(line);
         let shape = "expected a rule `INPUT-INDICES, OUTPUT-INDICES (WEIGHT) : CONNECTIVE`";
-        let Some((ante, rest)) = line.split_once(',') else {
+        let Some((ante, rest)) = line.split_once(",") else {
             self.error(Code::Syntax, line, shape, "no `,` after the input indices");
             return None;
         };
-        let Some((cons, rest)) = rest.split_once('(') else {
+        let Some((cons, rest)) = rest.split_once("(") else {
             self.error(Code::Syntax, rest, shape, "no `(WEIGHT)`");
             return None;
         };
-        let Some((weight, rest)) = rest.split_once(')') else {
+        let Some((weight, rest)) = rest.split_once(")") else {
             self.error(Code::Syntax, rest, shape, "no `)` after the weight");
             return None;
         };
-        let Some((gap, connective)) = rest.split_once(':') else {
+        let Some((gap, connective)) = rest.split_once(":") else {
             self.error(Code::Syntax, rest, shape, "no `: CONNECTIVE`");
             return None;
         };

@@ -18,11 +18,11 @@ impl<'a> Reader<'a> {
     fn term_def(&mut self, value: Tok<'a>, named: &mut Option<String>) -> Option<TermDef> {
         let span = self.span(value);
         let expected = "expected `'NAME':'TYPE',[PARAMETERS]`";
-        let Some((name, rest)) = value.split_once(':') else {
+        let Some((name, rest)) = value.split_once(":") else {
             self.error(Code::Syntax, value, expected, "no `:` after the name");
             return None;
         };
-        let Some((class, params)) = rest.split_once(',') else {
+        let Some((class, params)) = rest.split_once(",") else {
             self.error(Code::Syntax, rest, expected, "no `,` after the type");
             return None;
         };
