@@ -151,29 +151,11 @@ fn variable(s: &mut String, v: &Variable, model: &Model, notes: &mut Vec<Note>) 
         )));
     }
     for t in &v.terms {
-        let params = match t.shape {
-            ShapeKind::Function => super::formula_text(
-                model,
-                t.formula.as_ref().unwrap_or(&Formula::Number(f64::NAN)),
-                true,
-            ),
-            _ => t
-                .params
-                .iter()
-                .map(|v| num(*v))
-                .collect::<Vec<_>>()
-                .join(" "),
-        };
-        let height = if t.height != 1.0 {
-            format!(" {}", num(t.height))
-        } else {
-            String::new()
-        };
         let _ = writeln!(
             s,
-            "  TERM {} := {} {params}{height};",
+            "  TERM {} := {};",
             t.name,
-            t.shape.fll_name()
+            super::fll_term_text(t, model)
         );
     }
 }

@@ -141,6 +141,13 @@ fn fll_var(s: &mut String, v: &Variable, model: &Model) {
 }
 
 fn fll_term(s: &mut String, t: &Term, model: &Model) {
+    let _ = writeln!(s, "  term: {} {}", t.name, fll_term_text(t, model));
+}
+
+/// A term's definition as fuzzylite writes it, in FLL and in FCL: its class, its
+/// parameters in fuzzylite's order (a formula in fuzzylite's syntax), and its height
+/// where it is not 1.
+fn fll_term_text(t: &Term, model: &Model) -> String {
     let params = match t.shape {
         ShapeKind::Function => formula_text(
             model,
@@ -159,12 +166,7 @@ fn fll_term(s: &mut String, t: &Term, model: &Model) {
     } else {
         String::new()
     };
-    let _ = writeln!(
-        s,
-        "  term: {} {} {params}{height}",
-        t.name,
-        t.shape.fll_name()
-    );
+    format!("{} {params}{height}", t.shape.fll_name())
 }
 
 /// A formula in fuzzylite's syntax (`~` negates) or ours.
