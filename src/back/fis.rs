@@ -1,8 +1,9 @@
 //! A Model as MATLAB's FIS text (version 2.0), as `front::fis` reads it back: every
 //! number at full precision, MATLAB's parameter orders.
 //!
-//! FIS has one rule block, one set of operators for every output, rules that are a
-//! plain conjunction or disjunction of one proposition per input, and a few hedges.
+//! FIS has one rule list (rule blocks that share their operators are written as one), one
+//! set of operators for every output, rules that are a plain conjunction or disjunction
+//! of one proposition per input, and a few hedges.
 //! What it cannot express is an error naming the rule (`file:line`) or the item; what
 //! it expresses only approximately (a resolution, a unit, a weight that fuzzylite reads
 //! to 3 decimals) is a note, and so is what fuzzylite reads and MATLAB does not (its
@@ -38,17 +39,9 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
             "the file has the exact profile; a .fis file is read as fuzzylite reads it (profile fuzzylite6), so its numbers follow fuzzylite's".into(),
         ));
     }
-    let block = match model.blocks.as_slice() {
-        [] => None,
-        [b] => Some(b),
-        [_, second, ..] => {
-            return Err(Unsupported(format!(
-                "{}: a second rule block; FIS has one",
-                at(second.span)
-            )))
-        }
-    };
-    if let Some(b) = block {
+    // FIS has one rule list under one set of operators: blocks that are all enabled,
+    // activate every rule and share their operators are that list, in order.
+    for b in &model.blocks {
         if !b.enabled {
             return Err(Unsupported(format!(
                 "{}: the rule block is disabled, which FIS cannot express",
@@ -63,6 +56,27 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
             )));
         }
     }
+    let shared = |what: &str, of: &dyn Fn(&RuleBlock) -> Option<&'static str>| {
+        let mut found: Option<(&'static str, &RuleBlock)> = None;
+        for b in &model.blocks {
+            match (of(b), found) {
+                (Some(n), Some((m, first))) if n != m => {
+                    return Err(Unsupported(format!(
+                        "{}: this rule block's {what} is {n} and that of the block at {} is {m}; FIS has one {what} for every rule",
+                        at(b.span),
+                        at(first.span)
+                    )))
+                }
+                (Some(n), None) => found = Some((n, b)),
+                _ => {}
+            }
+        }
+        Ok(found.map(|f| f.0))
+    };
+    let conjunction = shared("conjunction", &|b| b.conjunction.map(|t| t.name()))?;
+    let disjunction = shared("disjunction", &|b| b.disjunction.map(|t| t.name()))?;
+    let implication = shared("implication", &|b| b.implication.map(|t| t.name()))?;
+    let rules: Vec<&Rule> = model.blocks.iter().flat_map(|b| &b.rules).collect();
     // One aggregation and one defuzzifier for every output.
     let first = model.outputs.first();
     for o in model.outputs.iter().skip(1) {
@@ -124,22 +138,10 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
     let _ = writeln!(s, "Version=2.0");
     let _ = writeln!(s, "NumInputs={}", model.inputs.len());
     let _ = writeln!(s, "NumOutputs={}", model.outputs.len());
-    let _ = writeln!(s, "NumRules={}", block.map(|b| b.rules.len()).unwrap_or(0));
-    let _ = writeln!(
-        s,
-        "AndMethod='{}'",
-        fis_name(TNORMS, block.and_then(|b| b.conjunction).map(|t| t.name()))
-    );
-    let _ = writeln!(
-        s,
-        "OrMethod='{}'",
-        fis_name(SNORMS, block.and_then(|b| b.disjunction).map(|t| t.name()))
-    );
-    let _ = writeln!(
-        s,
-        "ImpMethod='{}'",
-        fis_name(TNORMS, block.and_then(|b| b.implication).map(|t| t.name()))
-    );
+    let _ = writeln!(s, "NumRules={}", rules.len());
+    let _ = writeln!(s, "AndMethod='{}'", fis_name(TNORMS, conjunction));
+    let _ = writeln!(s, "OrMethod='{}'", fis_name(SNORMS, disjunction));
+    let _ = writeln!(s, "ImpMethod='{}'", fis_name(TNORMS, implication));
     let _ = writeln!(
         s,
         "AggMethod='{}'",
@@ -172,7 +174,7 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
         }
     }
     let _ = writeln!(s, "\n[Rules]");
-    for r in block.map(|b| b.rules.as_slice()).unwrap_or(&[]) {
+    for r in rules {
         let line = rule(model, r).map_err(|why| {
             Unsupported(format!(
                 "{}: this rule cannot be written in FIS: {why}",

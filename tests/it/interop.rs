@@ -408,6 +408,42 @@ fn what_fis_cannot_express_is_an_error_naming_the_rule() {
     assert_eq!(crate::support::code(&o), 2);
 }
 
+/// The engine of `every_fis_shape.fz` with its rules split into two blocks, the second
+/// under the operators `ops`.
+fn two_blocks(ops: &str) -> String {
+    let text =
+        std::fs::read_to_string(root().join("tests/data/interop/every_fis_shape.fz")).unwrap();
+    text.replacen(
+        "    if tilt is leaning_right then speed is stop\n",
+        &format!("}}\n\nrules {{\n{ops}    if tilt is leaning_right then speed is stop\n"),
+        1,
+    )
+}
+
+#[test]
+fn rule_blocks_that_share_their_operators_are_one_fis_rule_list() {
+    let text = two_blocks("    conjunction algebraic_product\n    implication minimum\n");
+    let (before, after, _) = fis_round_trip("two.fz", &text).expect("FIS expresses it");
+    // Read back, the rules are one block: the same numbers.
+    assert_ne!(before, after);
+    let (direct, _) = plan_of("two.fz", &text);
+    let (back, _) = plan_of("back.fz", &after);
+    let input = rows(&direct);
+    same(
+        &outputs(&back, &input),
+        &outputs(&direct, &input),
+        "two blocks",
+    );
+    // Under another conjunction, the second block is named.
+    let other = two_blocks("    conjunction minimum\n    implication minimum\n");
+    let err = fis_round_trip("two.fz", &other).unwrap_err();
+    assert!(
+        err.contains("two.fz:81:")
+            && err.contains("conjunction is minimum and that of the block at two.fz:66"),
+        "{err}"
+    );
+}
+
 #[test]
 fn a_fis_file_imports_as_fz() {
     let o = crate::support::fzc(&["import", "tests/data/check/ok/octave_tipper.fis"]);
