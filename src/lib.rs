@@ -12,6 +12,7 @@ mod compile;
 pub mod demo;
 pub mod diag;
 pub mod embedded;
+pub mod emit;
 pub mod eval;
 pub mod figures;
 pub mod fld;

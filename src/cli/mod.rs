@@ -9,6 +9,7 @@ mod bench;
 mod check;
 mod convert;
 mod demo;
+mod emit;
 mod eval;
 mod fmt;
 mod load;
@@ -51,6 +52,12 @@ enum MessageFormat {
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 enum ExportFormat {
     Fll,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum EmitLang {
+    C,
+    Rust,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -168,6 +175,20 @@ enum Command {
         /// The resolution for exact centroids and bisectors, which FLL samples.
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
         resolution: Option<u32>,
+    },
+    /// Write a file's engine as C99 (P.h, P.c) or Rust (P.rs) that computes what `fzc eval` does.
+    Emit {
+        /// A .fz or .fll file; `-` reads standard input.
+        file: String,
+        /// The language to write.
+        #[arg(long, value_enum)]
+        to: EmitLang,
+        /// The folder to write into (made if missing).
+        #[arg(short = 'o', long = "output", value_name = "DIR")]
+        output: String,
+        /// The prefix of every emitted name (default: the engine's name).
+        #[arg(long)]
+        prefix: Option<String>,
     },
     /// Run a robot in a world from each start; writes a CSV per start and world.svg.
     Sim {
@@ -316,6 +337,18 @@ pub fn main() -> ExitCode {
             output,
             resolution,
         } => convert::export(&file, output.as_deref(), resolution, color),
+        Command::Emit {
+            file,
+            to,
+            output,
+            prefix,
+        } => {
+            let lang = match to {
+                EmitLang::C => crate::emit::Lang::C,
+                EmitLang::Rust => crate::emit::Lang::Rust,
+            };
+            emit::run(&file, lang, &output, prefix.as_deref(), color)
+        }
         Command::Sim {
             world,
             behaviour,

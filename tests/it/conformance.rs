@@ -549,7 +549,7 @@ fn tabulated_centroids_agree_with_the_sampling_loop() {
 /// (triangles, trapezoids, rectangles, ramps both ways, discrete; some reaching past the
 /// universe, some with a height), under maximum aggregation, minimum implication and
 /// exact centroids, with a complete table concluding random terms.
-fn polyline_engine(seed: u64) -> String {
+pub(crate) fn polyline_engine(seed: u64) -> String {
     let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
     let mut next = move || {
         state ^= state << 13;

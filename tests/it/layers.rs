@@ -41,6 +41,12 @@ const RULES: &[(&str, &[&str])] = &[
             "check", "plan", "eval", "figures", "sim", "learn", "demo", "cli",
         ],
     ),
+    (
+        "emit",
+        &[
+            "front", "check", "eval", "back", "figures", "sim", "learn", "demo", "cli",
+        ],
+    ),
     ("sim", &["learn", "figures", "demo", "cli"]),
     ("learn", &["figures", "demo", "cli"]),
     ("figures", &["demo", "cli"]),

@@ -1,0 +1,52 @@
+//! `fzc emit FILE --to c|rust -o DIR [--prefix P]`
+
+use super::compile_or_report;
+use crate::emit::{self, Lang};
+
+pub(super) fn run(file: &str, lang: Lang, dir: &str, prefix: Option<&str>, color: bool) -> u8 {
+    if let Some(p) = prefix {
+        if !emit::valid_prefix(p) {
+            eprintln!(
+                "error: --prefix {p}: expected an identifier (letters, digits and `_`, not \
+                 starting with a digit)"
+            );
+            return 2;
+        }
+    }
+    let compiled = match compile_or_report(file, color) {
+        Ok(c) => c,
+        Err(code) => return code,
+    };
+    let plan = &compiled.plan;
+    let prefix = prefix.map_or_else(|| emit::default_prefix(&plan.name), str::to_string);
+    let files = match emit::emit(plan, lang, &prefix) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("{}: error: cannot emit: {}", e.location, e.message);
+            return 1;
+        }
+    };
+    let dir_path = std::path::Path::new(dir);
+    if !dir_path.is_dir() {
+        if let Err(e) = std::fs::create_dir_all(dir_path) {
+            eprintln!("error: cannot create \"{dir}\": {e}");
+            return 2;
+        }
+    }
+    let paths: Vec<String> = files
+        .iter()
+        .map(|(name, _)| dir_path.join(name).to_string_lossy().into_owned())
+        .collect();
+    let set: Vec<(&str, &[u8])> = paths
+        .iter()
+        .zip(&files)
+        .map(|(p, (_, text))| (p.as_str(), text.as_bytes()))
+        .collect();
+    match super::write_set(&set) {
+        Ok(()) => 0,
+        Err((p, e)) => {
+            eprintln!("error: cannot write \"{p}\": {e}");
+            2
+        }
+    }
+}

@@ -1,0 +1,1037 @@
+//! The C99 writer: `P.h` (the API) and `P.c` (tables, the runtime, the engine's code).
+
+use std::fmt::Write;
+
+use super::{defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code};
+use super::{Analysis, Closed, Files, Syntax};
+use crate::model::{Activation, Comparison, Defuzzifier, Func, Profile, ShapeKind, WeightedKind};
+use crate::plan::{Op, Plan, Target};
+
+const RUNTIME: &str = include_str!("runtime.c");
+
+/// The types the tables and the runtime share.
+const TYPES: &str = "\
+typedef struct { int shape, p, np; double h; int poly, npoly; } fz_term;
+typedef struct { double value, sum, moment, rest_x; } fz_mrow;
+typedef struct { int rows, levels, len; double scale, max; int below_max; } fz_mterm;
+typedef struct { int first, last; uint64_t mask; int p0, p1; } fz_overlap;
+typedef struct { uint64_t mask; int term; } fz_spair;
+typedef struct { uint64_t mask; int poly, npoly; double unclipped[3]; } fz_tpair;
+typedef struct {
+    double lo, hi;
+    int first, nterms;
+    int t_start, t_n, t_supports, t_mterms, t_ov0, t_ov1;
+    int p0, p1, tr0, tr1, u0;
+} fz_out;
+";
+
+/// The runtime's helpers that need the entry type.
+const ENTRY_HELPERS: &str = "
+/* Output o's tables (which keeps `FZ_OUTS` used where no output reads it). */
+static inline const fz_out *fz_out_of(int o) { return &FZ_OUTS[o]; }
+/* Adds degree d of term t under implication imp to a merging output's entries: the
+   highest degree per term and implication. */
+static inline void fz_add_merged(fz_ent *e, int *n, int t, int imp, double d) {
+    int k;
+    for (k = 0; k < *n; k++) {
+        if (e[k].term == t && e[k].imp == imp) {
+            e[k].deg = fz_max(e[k].deg, d);
+            return;
+        }
+    }
+    e[*n].term = t;
+    e[*n].imp = imp;
+    e[*n].deg = d;
+    *n += 1;
+}
+
+/* libstdc++'s priority_queue, so that ties pop in fuzzylite's order. */
+static inline int fz_heap_less(const double *deg, int highest, int a, int b) {
+    return highest ? deg[a] < deg[b] : deg[a] > deg[b];
+}
+static inline void fz_sift_up(int *h, int hole, int v, const double *deg, int highest) {
+    while (hole > 0) {
+        int parent = (hole - 1) / 2;
+        if (fz_heap_less(deg, highest, h[parent], v)) {
+            h[hole] = h[parent];
+            hole = parent;
+        } else {
+            break;
+        }
+    }
+    h[hole] = v;
+}
+static inline void fz_heap_push(int *h, int *n, int v, const double *deg, int highest) {
+    h[*n] = v;
+    *n += 1;
+    fz_sift_up(h, *n - 1, v, deg, highest);
+}
+static inline int fz_heap_pop(int *h, int *n, const double *deg, int highest) {
+    int top = h[0], len = *n;
+    if (len > 1) {
+        int v = h[len - 1], m = len - 1, hole = 0, child = 0;
+        h[len - 1] = h[0];
+        while (m > 0 && child < (m - 1) / 2) {
+            child = 2 * (child + 1);
+            if (fz_heap_less(deg, highest, h[child], h[child - 1])) child--;
+            h[hole] = h[child];
+            hole = child;
+        }
+        if (m % 2 == 0 && m >= 2 && child == (m - 2) / 2) {
+            child = 2 * (child + 1);
+            h[hole] = h[child - 1];
+            hole = child - 1;
+        }
+        fz_sift_up(h, hole, v, deg, highest);
+    }
+    *n = len - 1;
+    return top;
+}
+";
+
+struct CSyntax;
+
+impl Syntax for CSyntax {
+    fn number(&self, v: f64) -> String {
+        num(v)
+    }
+    fn call(&self, f: Func, a: &str, b: &str) -> String {
+        let name = match f {
+            Func::Abs => "fabs",
+            Func::Sqrt => "sqrt",
+            Func::Exp => "exp",
+            Func::Log => "log",
+            Func::Log10 => "log10",
+            Func::Sin => "sin",
+            Func::Cos => "cos",
+            Func::Tan => "tan",
+            Func::Asin => "asin",
+            Func::Acos => "acos",
+            Func::Atan => "atan",
+            Func::Sinh => "sinh",
+            Func::Cosh => "cosh",
+            Func::Tanh => "tanh",
+            Func::Asinh => "fz_asinh",
+            Func::Acosh => "fz_acosh",
+            Func::Atanh => "fz_atanh",
+            Func::Log1p => "log1p",
+            Func::Floor => "floor",
+            Func::Ceil => "ceil",
+            Func::Round => "round",
+            Func::Atan2 => return format!("atan2({a}, {b})"),
+            Func::Min => return format!("fmin({a}, {b})"),
+            Func::Max => return format!("fmax({a}, {b})"),
+            Func::Pow => return format!("pow({a}, {b})"),
+            Func::Fmod => return format!("fmod({a}, {b})"),
+        };
+        format!("{name}({a})")
+    }
+    fn rem(&self, a: &str, b: &str) -> String {
+        format!("fmod({a}, {b})")
+    }
+    fn pow(&self, a: &str, b: &str) -> String {
+        format!("pow({a}, {b})")
+    }
+    fn input(&self, i: u32) -> String {
+        format!("w->x[{i}]")
+    }
+    fn output(&self, o: u32) -> String {
+        format!("s->values[{o}]")
+    }
+}
+
+/// A number as a C literal that reads back as the same `double`.
+fn num(v: f64) -> String {
+    if v.is_nan() {
+        "NAN".into()
+    } else if v.is_infinite() {
+        if v > 0.0 { "INFINITY" } else { "(-INFINITY)" }.into()
+    } else if v < 0.0 || (v == 0.0 && v.is_sign_negative()) {
+        format!("({v:?})")
+    } else {
+        format!("{v:?}")
+    }
+}
+
+/// The rows of a constant table, and two rows of padding after them: C has no empty
+/// arrays, and compilers that cannot see a loop's bound warn of reads past a short one.
+fn table(out: &mut String, decl: &str, rows: impl Iterator<Item = String>, pad: &str) {
+    let mut rows: Vec<String> = rows.collect();
+    rows.push(pad.to_string());
+    rows.push(pad.to_string());
+    let _ = writeln!(out, "static const {decl}[] = {{");
+    for chunk in rows.chunks(4) {
+        let _ = writeln!(out, "    {},", chunk.join(", "));
+    }
+    out.push_str("};\n");
+}
+
+pub(super) fn emit(plan: &Plan, a: &Analysis, prefix: &str) -> Files {
+    let up = prefix.to_ascii_uppercase();
+    let n_in = plan.inputs.iter().filter(|v| v.enabled).count();
+    let n_out = plan.outputs.len();
+    let mut h = String::new();
+    let _ = writeln!(
+        h,
+        "/* {prefix}.h: the fuzzy engine `{}`, emitted by fzc. */\n#ifndef {up}_H\n#define {up}_H\n",
+        plan.name
+    );
+    let _ = writeln!(h, "/* Inputs and outputs, in the order of `fzc eval`. */");
+    let _ = writeln!(
+        h,
+        "#define {up}_INPUTS {n_in}\n#define {up}_OUTPUTS {n_out}\n"
+    );
+    let _ = writeln!(
+        h,
+        "/* What the engine keeps between evaluations: each output's value and last finite\n   value, and each behaviour's strength in the last evaluation. */"
+    );
+    let _ = writeln!(
+        h,
+        "typedef struct {{\n    double values[{}];\n    double previous[{}];\n    double strengths[{}];\n}} {prefix}_state;\n",
+        n_out.max(1),
+        n_out.max(1),
+        plan.behaviours.len().max(1)
+    );
+    let _ = writeln!(
+        h,
+        "/* Sets the state of a new engine. */\nvoid {prefix}_init({prefix}_state *s);"
+    );
+    let _ = writeln!(
+        h,
+        "/* Evaluates one row: in[{up}_INPUTS] to out[{up}_OUTPUTS]. */\nvoid {prefix}_eval({prefix}_state *s, const double *in, double *out);\n"
+    );
+    let _ = writeln!(
+        h,
+        "extern const char *const {prefix}_input_names[];\nextern const char *const {prefix}_output_names[];\n\n#endif"
+    );
+
+    let mut c = String::new();
+    let _ = writeln!(
+        c,
+        "/* {prefix}.c: the fuzzy engine `{}`, emitted by fzc. */\n#include \"{prefix}.h\"\n#include <math.h>\n#include <stdint.h>\n",
+        plan.name
+    );
+    let tol = if plan.profile == Profile::Fuzzylite6 {
+        crate::fuzzy::FUZZYLITE_TOLERANCE
+    } else {
+        0.0
+    };
+    let _ = writeln!(c, "#define FZ_TOL {}", num(tol));
+    let _ = writeln!(c, "#define FZ_MAX_ENTRIES {}", a.max_entries);
+    let _ = writeln!(c, "#define FZ_MAX_POINTS {}", a.max_points);
+    let _ = writeln!(c, "#define FZ_MAX_VERTS {}", a.max_verts);
+    let _ = writeln!(c, "#define FZ_MAX_CUTS {}", a.max_cuts);
+    let _ = writeln!(c, "#define FZ_MAX_SAMPLES {}\n", a.max_samples);
+    c.push_str(TYPES);
+    tables(&mut c, plan);
+    c.push_str(RUNTIME);
+    c.push_str(ENTRY_HELPERS);
+    c.push_str(MATH);
+    names(&mut c, plan, prefix);
+    Engine { plan, a, prefix }.code(&mut c);
+    vec![(format!("{prefix}.h"), h), (format!("{prefix}.c"), c)]
+}
+
+/// Rust's inverse hyperbolic functions, which are not libm's.
+const MATH: &str = "
+static inline double fz_asinh(double x) {
+    double ax = fabs(x), ix = 1.0 / ax;
+    return copysign(log1p(ax + ax / (hypot(1.0, ix) + ix)), x);
+}
+static inline double fz_acosh(double x) {
+    return x < 1.0 ? NAN : log(x + sqrt(x + 1.0) * sqrt(x - 1.0));
+}
+static inline double fz_atanh(double x) { return 0.5 * log1p((2.0 * x) / (1.0 - x)); }
+";
+
+fn names(c: &mut String, plan: &Plan, prefix: &str) {
+    let q = |s: &str| format!("\"{}\"", s.replace('\\', "\\\\").replace('"', "\\\""));
+    let ins: Vec<String> = plan
+        .inputs
+        .iter()
+        .filter(|v| v.enabled)
+        .map(|v| q(&v.name))
+        .collect();
+    let outs: Vec<String> = plan.outputs.iter().map(|o| q(&o.var.name)).collect();
+    let list = |v: Vec<String>| {
+        if v.is_empty() {
+            "0".to_string()
+        } else {
+            v.join(", ")
+        }
+    };
+    let _ = writeln!(
+        c,
+        "\nconst char *const {prefix}_input_names[] = {{{}}};",
+        list(ins)
+    );
+    let _ = writeln!(
+        c,
+        "const char *const {prefix}_output_names[] = {{{}}};\n",
+        list(outs)
+    );
+}
+
+fn tables(c: &mut String, plan: &Plan) {
+    table(
+        c,
+        "double FZ_PARAMS",
+        plan.params.iter().map(|v| num(*v)),
+        "0.0",
+    );
+    table(
+        c,
+        "fz_term FZ_TERMS",
+        plan.terms.iter().map(|t| {
+            let (poly, npoly) = t
+                .polyline
+                .as_ref()
+                .map_or((-1, 0), |r| (r.start as i64, r.len()));
+            format!(
+                "{{{}, {}, {}, {}, {poly}, {npoly}}}",
+                shape_code(t.shape),
+                t.params.start,
+                t.params.len(),
+                num(t.height)
+            )
+        }),
+        "{0, 0, 0, 0.0, -1, 0}",
+    );
+    table(
+        c,
+        "double FZ_POLY",
+        plan.polylines
+            .iter()
+            .map(|v| format!("{{{}, {}}}", num(v[0]), num(v[1]))),
+        "{0.0, 0.0}",
+    );
+    // `FZ_POLY` is an array of pairs.
+    let fixed = c.replace(
+        "static const double FZ_POLY[]",
+        "static const double FZ_POLY[][2]",
+    );
+    *c = fixed;
+    table(
+        c,
+        "double FZ_SAMPLES",
+        plan.sample_values.iter().map(|v| num(*v)),
+        "0.0",
+    );
+    table(
+        c,
+        "int FZ_SUPPORTS_",
+        plan.sample_supports
+            .iter()
+            .map(|(f, l)| format!("{{{f}, {l}}}")),
+        "{0, 0}",
+    );
+    let fixed = c.replace(
+        "static const int FZ_SUPPORTS_[]",
+        "static const int FZ_SUPPORTS[][2]",
+    );
+    *c = fixed;
+    table(
+        c,
+        "fz_mrow FZ_MROWS",
+        plan.sample_moments.iter().map(|r| {
+            format!(
+                "{{{}, {}, {}, {}}}",
+                num(r.value),
+                num(r.sum),
+                num(r.moment),
+                num(r.rest_x)
+            )
+        }),
+        "{0.0, 0.0, 0.0, 0.0}",
+    );
+    table(
+        c,
+        "fz_mterm FZ_MTERMS",
+        plan.sample_moment_terms.iter().map(|t| {
+            format!(
+                "{{{}, {}, {}, {}, {}, {}}}",
+                t.rows,
+                t.levels,
+                t.len,
+                num(t.scale),
+                num(t.max),
+                t.below_max
+            )
+        }),
+        "{0, 0, 0, 0.0, 0.0, 0}",
+    );
+    table(
+        c,
+        "int FZ_LEVELS",
+        plan.sample_levels.iter().map(|v| v.to_string()),
+        "0",
+    );
+    table(
+        c,
+        "fz_overlap FZ_OVERLAPS",
+        plan.sample_overlaps.iter().map(|o| {
+            format!(
+                "{{{}, {}, {:#x}ULL, {}, {}}}",
+                o.first, o.last, o.mask, o.pairs.0, o.pairs.1
+            )
+        }),
+        "{0, 0, 0ULL, 0, 0}",
+    );
+    table(
+        c,
+        "fz_spair FZ_SPAIRS",
+        plan.sample_pairs
+            .iter()
+            .map(|p| format!("{{{:#x}ULL, {}}}", p.mask, p.term)),
+        "{0ULL, 0}",
+    );
+    table(
+        c,
+        "fz_tpair FZ_TPAIRS",
+        plan.term_pairs.iter().map(|p| {
+            format!(
+                "{{{:#x}ULL, {}, {}, {{{}, {}, {}}}}}",
+                p.mask,
+                p.polyline.start,
+                p.polyline.len(),
+                num(p.unclipped[0]),
+                num(p.unclipped[1]),
+                num(p.unclipped[2])
+            )
+        }),
+        "{0ULL, 0, 0, {0.0, 0.0, 0.0}}",
+    );
+    table(
+        c,
+        "uint64_t FZ_TRIPLES",
+        plan.term_triples.iter().map(|m| format!("{m:#x}ULL")),
+        "0ULL",
+    );
+    table(
+        c,
+        "double FZ_UNCLIPPED_",
+        plan.term_unclipped
+            .iter()
+            .map(|u| format!("{{{}, {}, {}}}", num(u[0]), num(u[1]), num(u[2]))),
+        "{0.0, 0.0, 0.0}",
+    );
+    let fixed = c.replace(
+        "static const double FZ_UNCLIPPED_[]",
+        "static const double FZ_UNCLIPPED[][3]",
+    );
+    *c = fixed;
+    table(
+        c,
+        "fz_out FZ_OUTS",
+        plan.outputs.iter().map(|o| {
+            let t = o.samples;
+            let (t_start, t_n, t_sup) = t.map_or((0, 0, 0), |t| (t.start, t.n, t.supports));
+            let m = t.and_then(|t| t.moments);
+            let (mt, ov0, ov1) = m.map_or((0, 0, 0), |m| (m.terms, m.overlaps.0, m.overlaps.1));
+            let p = o.pairs;
+            let (p0, p1, tr0, tr1, u0) = p.map_or((0, 0, 0, 0, 0), |p| {
+                (p.pairs.0, p.pairs.1, p.triples.0, p.triples.1, p.unclipped.0)
+            });
+            format!(
+                "{{{}, {}, {}, {}, {t_start}, {t_n}, {t_sup}, {mt}, {ov0}, {ov1}, {p0}, {p1}, {tr0}, {tr1}, {u0}}}",
+                num(o.var.lo),
+                num(o.var.hi),
+                o.var.terms.start,
+                o.var.terms.len()
+            )
+        }),
+        "{0.0, 0.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}",
+    );
+}
+
+/// The engine's own code: the work area, its terms, rules and outputs.
+struct Engine<'a> {
+    plan: &'a Plan,
+    a: &'a Analysis,
+    prefix: &'a str,
+}
+
+impl Engine<'_> {
+    fn code(&self, c: &mut String) {
+        let (plan, a, prefix) = (self.plan, self.a, self.prefix);
+        let n_entries: usize = a.entry_cap.iter().sum();
+        let _ = writeln!(
+            c,
+            "/* One evaluation's scratch. */\ntypedef struct {{\n    double x[{}];\n    double m[{}];\n    double deg[{}];\n    double td[{}];\n    uint64_t live[{}];\n    fz_ent ent[{}];\n    int nent[{}];\n}} fz_work;\n",
+            plan.inputs.len().max(1),
+            (plan.slots as usize).max(1),
+            plan.rules.len().max(1),
+            plan.terms.len().max(1),
+            plan.outputs.len().max(1),
+            n_entries.max(1),
+            plan.outputs.len().max(1)
+        );
+        self.term_value(c);
+        self.dynamic_rules(c);
+        let _ = writeln!(c, "void {prefix}_init({prefix}_state *s) {{\n    int k;");
+        let _ = writeln!(
+            c,
+            "    for (k = 0; k < {}; k++) {{\n        s->values[k] = NAN;\n        s->previous[k] = NAN;\n    }}",
+            plan.outputs.len().max(1)
+        );
+        let _ = writeln!(
+            c,
+            "    for (k = 0; k < {}; k++) s->strengths[k] = 0.0;\n}}\n",
+            plan.behaviours.len().max(1)
+        );
+        let _ = writeln!(
+            c,
+            "void {prefix}_eval({prefix}_state *s, const double *in, double *out) {{\n    fz_work work;\n    fz_work *w = &work;\n    double d;\n    (void)d;"
+        );
+        let mut j = 0;
+        for (i, v) in plan.inputs.iter().enumerate() {
+            let x = if v.enabled {
+                j += 1;
+                format!("in[{}]", j - 1)
+            } else {
+                "NAN".into()
+            };
+            if v.lock_range {
+                let _ = writeln!(
+                    c,
+                    "    w->x[{i}] = fz_bound({x}, {}, {});",
+                    num(v.lo),
+                    num(v.hi)
+                );
+            } else {
+                let _ = writeln!(c, "    w->x[{i}] = {x};");
+            }
+        }
+        if plan.inputs.iter().all(|v| !v.enabled) {
+            c.push_str("    (void)in;\n");
+        }
+        for (o, out) in plan.outputs.iter().enumerate() {
+            let _ = writeln!(c, "    w->nent[{o}] = 0;\n    w->live[{o}] = 0;");
+            if a.dense[o] {
+                for t in out.var.terms.clone() {
+                    let _ = writeln!(c, "    w->td[{t}] = NAN;");
+                }
+            }
+        }
+        for b in 0..plan.behaviours.len() {
+            let _ = writeln!(c, "    s->strengths[{b}] = 0.0;");
+        }
+        for op in &plan.prelude {
+            c.push_str(&self.op(op, "    "));
+        }
+        for b in 0..plan.blocks.len() {
+            self.block(c, b);
+        }
+        for o in 0..plan.outputs.len() {
+            self.output(c, o);
+        }
+        for o in 0..plan.outputs.len() {
+            let _ = writeln!(c, "    out[{o}] = s->values[{o}];");
+        }
+        if plan.outputs.is_empty() {
+            c.push_str("    (void)out;\n");
+        }
+        c.push_str("}\n");
+    }
+
+    /// `fz_term_value`: the membership of a term computed from the variables' values
+    /// (`linear`, `function`), or of any other term.
+    fn term_value(&self, c: &mut String) {
+        let plan = self.plan;
+        c.push_str("static inline double fz_term_value(const fz_state_t *s, const fz_work *w, int t, double x) {\n    (void)s;\n    (void)w;\n    switch (t) {\n");
+        let n = plan.inputs.len();
+        for (t, term) in plan.terms.iter().enumerate() {
+            let p = plan.term_params(t as u32);
+            match term.shape {
+                ShapeKind::Linear => {
+                    let _ = writeln!(c, "    case {t}: {{\n        double r = 0.0;");
+                    for (i, coef) in p.iter().enumerate().take(n) {
+                        let _ = writeln!(c, "        r += {} * w->x[{i}];", num(*coef));
+                    }
+                    if p.len() > n {
+                        let _ = writeln!(c, "        r += {};", num(p[p.len() - 1]));
+                    }
+                    c.push_str("        return r;\n    }\n");
+                }
+                ShapeKind::Function => {
+                    let e = match term.formula {
+                        Some(f) => super::formula_expr(&plan.formulas[f as usize], &CSyntax),
+                        None => "NAN".into(),
+                    };
+                    let _ = writeln!(c, "    case {t}: return {e};");
+                }
+                _ => {}
+            }
+        }
+        c.push_str("    default: {\n        const fz_term *tm = &FZ_TERMS[t];\n        return fz_mf(tm->shape, &FZ_PARAMS[tm->p], tm->np, tm->h, x, FZ_TOL);\n    }\n    }\n}\n\n");
+        let fixed = c.replace("fz_state_t", &format!("{}_state", self.prefix));
+        *c = fixed;
+    }
+
+    /// The membership of term `t` at `x` (an expression).
+    fn term_expr(&self, t: u32, x: &str) -> String {
+        let term = &self.plan.terms[t as usize];
+        match term.shape {
+            ShapeKind::Linear | ShapeKind::Function => {
+                format!("fz_term_value(s, w, {t}, {x})")
+            }
+            shape => format!(
+                "fz_mf({}, &FZ_PARAMS[{}], {}, {}, {x}, FZ_TOL)",
+                shape_code(shape),
+                term.params.start,
+                term.params.len(),
+                num(term.height)
+            ),
+        }
+    }
+
+    /// One op as a statement.
+    fn op(&self, op: &Op, ind: &str) -> String {
+        let (plan, a) = (self.plan, self.a);
+        let m = |s: u32| format!("w->m[{s}]");
+        let v = match *op {
+            Op::Fuzzify { input, term, .. } => self.term_expr(term, &format!("w->x[{input}]")),
+            Op::OutputDegree { output, term, out } => {
+                let o = output as usize;
+                let agg = plan.outputs[o].aggregation;
+                if a.dense[o] {
+                    let bit = term - plan.outputs[o].var.terms.start;
+                    match agg {
+                        Some(n) => format!(
+                            "((w->live[{o}] >> {bit}) & 1u) ? fz_snorm({}, 0.0, w->td[{term}], FZ_TOL) : 0.0",
+                            snorm_code(n)
+                        ),
+                        None => "0.0".into(),
+                    }
+                } else {
+                    let at = a.entry_at[o];
+                    let fold = match agg {
+                        Some(n) => format!("fz_snorm({}, r, w->ent[k].deg, FZ_TOL)", snorm_code(n)),
+                        None => "r + w->ent[k].deg".into(),
+                    };
+                    return format!(
+                        "{ind}{{\n{ind}    double r = 0.0;\n{ind}    int k;\n{ind}    for (k = {at}; k < {at} + w->nent[{o}]; k++)\n{ind}        if (w->ent[k].term == {term}) r = {fold};\n{ind}    w->m[{out}] = r;\n{ind}}}\n"
+                    );
+                }
+            }
+            Op::Const { value, .. } => num(value),
+            Op::Hedge { hedge, arg, .. } => {
+                format!("fz_hedge({}, {}, FZ_TOL)", hedge_code(hedge), m(arg))
+            }
+            Op::Complement { arg, .. } => format!("1.0 - {}", m(arg)),
+            Op::And { norm, a, b, .. } => {
+                format!("fz_tnorm({}, {}, {}, FZ_TOL)", tnorm_code(norm), m(a), m(b))
+            }
+            Op::Or { norm, a, b, .. } => {
+                format!("fz_snorm({}, {}, {}, FZ_TOL)", snorm_code(norm), m(a), m(b))
+            }
+        };
+        format!("{ind}w->m[{}] = {v};\n", op.out())
+    }
+
+    /// A rule's ops, then its degree into `d` and `w->deg`.
+    fn degree(&self, r: usize, ind: &str) -> String {
+        let plan = self.plan;
+        let rule = &plan.rules[r];
+        let mut s = String::new();
+        for i in rule.ops.clone() {
+            s.push_str(&self.op(&plan.ops[i as usize], ind));
+        }
+        let _ = writeln!(
+            s,
+            "{ind}d = {} * w->m[{}];\n{ind}w->deg[{r}] = d;",
+            num(rule.weight),
+            rule.condition
+        );
+        s
+    }
+
+    /// A fired rule's conclusions, of degree `d`.
+    fn trigger(&self, r: usize, ind: &str) -> String {
+        let (plan, a) = (self.plan, self.a);
+        let rule = &plan.rules[r];
+        let exact = plan.profile != Profile::Fuzzylite6;
+        let imp = plan.blocks[rule.block as usize]
+            .implication
+            .map_or(-1, |t| tnorm_code(t) as i64);
+        let mut s = format!("{ind}if (fz_positive(FZ_TOL, d)) {{\n");
+        let mut running = "d".to_string();
+        for (k, cn) in plan.conclusions_of(rule).iter().enumerate() {
+            let i2 = format!("{ind}    ");
+            match cn.target {
+                Target::Output(o) => {
+                    let o = o as usize;
+                    if !plan.outputs[o].var.enabled {
+                        continue;
+                    }
+                    let mut dv = if exact {
+                        "d".to_string()
+                    } else {
+                        running.clone()
+                    };
+                    let hedges = &plan.hedges[cn.hedges.start as usize..cn.hedges.end as usize];
+                    if !hedges.is_empty() {
+                        let name = format!("h{k}");
+                        let mut e = dv.clone();
+                        for h in hedges.iter().rev() {
+                            e = format!("fz_hedge({}, {e}, FZ_TOL)", hedge_code(*h));
+                        }
+                        let _ = writeln!(s, "{i2}double {name} = {e};");
+                        dv = name;
+                    }
+                    running = dv.clone();
+                    let t = cn.term;
+                    if a.merge[o] && a.dense[o] {
+                        let bit = t - plan.outputs[o].var.terms.start;
+                        let _ = writeln!(
+                            s,
+                            "{i2}w->td[{t}] = fz_max(w->td[{t}], {dv});\n{i2}w->live[{o}] |= (uint64_t)1 << {bit};"
+                        );
+                    } else if a.merge[o] {
+                        let _ = writeln!(
+                            s,
+                            "{i2}fz_add_merged(&w->ent[{}], &w->nent[{o}], {t}, {imp}, {dv});",
+                            a.entry_at[o]
+                        );
+                    } else {
+                        let _ = writeln!(
+                            s,
+                            "{i2}{{\n{i2}    fz_ent *e = &w->ent[{} + w->nent[{o}]++];\n{i2}    e->term = {t};\n{i2}    e->imp = {imp};\n{i2}    e->deg = {dv};\n{i2}}}",
+                            a.entry_at[o]
+                        );
+                    }
+                }
+                Target::Behaviour(b) => {
+                    let _ = writeln!(s, "{i2}s->strengths[{b}] = fz_max(s->strengths[{b}], d);");
+                }
+            }
+        }
+        let _ = writeln!(s, "{ind}}}");
+        s
+    }
+
+    /// Blocks whose activation picks rules at run time call their rules by number.
+    fn dynamic_rules(&self, c: &mut String) {
+        let plan = self.plan;
+        let dynamic: Vec<usize> = plan
+            .blocks
+            .iter()
+            .filter(|b| b.enabled && b.activation != Activation::General)
+            .flat_map(|b| b.rules.clone().map(|r| r as usize))
+            .collect();
+        if dynamic.is_empty() {
+            return;
+        }
+        let st = format!("{}_state", self.prefix);
+        let _ = writeln!(
+            c,
+            "static inline double fz_rule_degree({st} *s, fz_work *w, int r) {{\n    double d = 0.0;\n    (void)s;\n    switch (r) {{"
+        );
+        for &r in &dynamic {
+            let _ = writeln!(
+                c,
+                "    case {r}:\n{}        break;",
+                self.degree(r, "        ")
+            );
+        }
+        c.push_str("    default: break;\n    }\n    return d;\n}\n\n");
+        let _ = writeln!(
+            c,
+            "static inline void fz_trigger({st} *s, fz_work *w, int r, double d) {{\n    (void)s;\n    (void)w;\n    switch (r) {{"
+        );
+        for &r in &dynamic {
+            let _ = writeln!(
+                c,
+                "    case {r}:\n{}        break;",
+                self.trigger(r, "        ")
+            );
+        }
+        c.push_str("    default: break;\n    }\n}\n\n");
+    }
+
+    fn block(&self, c: &mut String, b: usize) {
+        let (plan, a) = (self.plan, self.a);
+        let block = &plan.blocks[b];
+        if !block.enabled {
+            return;
+        }
+        let _ = writeln!(
+            c,
+            "    /* block {b}: {} */",
+            plan.locations[block.location as usize]
+        );
+        let ind = "    ";
+        if a.kernel[b] {
+            let index = block.index.as_ref().expect("a kernel block is indexed");
+            let norm = block.conjunction.expect("a kernel block has a conjunction");
+            let and = |x: &str, y: &str| match norm {
+                crate::model::TNorm::Minimum => format!("fz_min({x}, {y})"),
+                crate::model::TNorm::AlgebraicProduct => format!("{x} * {y}"),
+                n => format!("fz_tnorm({}, {x}, {y}, FZ_TOL)", tnorm_code(n)),
+            };
+            let depth = std::cell::Cell::new(1usize);
+            let out = std::cell::RefCell::new(String::new());
+            super::walk_trie(
+                index,
+                &mut |slot, var, run| {
+                    let i = "    ".repeat(depth.get());
+                    let v = format!("w->m[{slot}]");
+                    let val = run.map_or(v.clone(), |r| and(r, &v));
+                    let _ = writeln!(
+                        out.borrow_mut(),
+                        "{i}if (fz_open({v})) {{\n{i}    double {var} = {val};"
+                    );
+                    depth.set(depth.get() + 1);
+                },
+                &mut |rules, var| {
+                    let i = "    ".repeat(depth.get());
+                    for &r in rules {
+                        let rule = &plan.rules[r as usize];
+                        let mut o = out.borrow_mut();
+                        let _ = writeln!(
+                            o,
+                            "{i}d = {} * {var};\n{i}w->deg[{r}] = d;",
+                            num(rule.weight)
+                        );
+                        o.push_str(&self.trigger(r as usize, &i));
+                    }
+                },
+                &mut || {
+                    depth.set(depth.get() - 1);
+                    let i = "    ".repeat(depth.get());
+                    let _ = writeln!(out.borrow_mut(), "{i}}}");
+                },
+            );
+            c.push_str(&out.into_inner());
+            for &r in &index.others {
+                c.push_str(&self.degree(r as usize, ind));
+                c.push_str(&self.trigger(r as usize, ind));
+            }
+            return;
+        }
+        // Which rules may fire: all, or those the trie reaches and the others.
+        let rules = block.rules.clone();
+        let first = rules.start as usize;
+        let n = rules.len();
+        if let Some(index) = &block.index {
+            let _ = writeln!(c, "    {{\n    unsigned char cand{b}[{n}] = {{0}};");
+            for &r in &index.others {
+                let _ = writeln!(c, "    cand{b}[{}] = 1;", r as usize - first);
+            }
+            let depth = std::cell::Cell::new(1usize);
+            let out = std::cell::RefCell::new(String::new());
+            super::walk_trie(
+                index,
+                &mut |slot, _var, _run| {
+                    let i = "    ".repeat(depth.get());
+                    let _ = writeln!(out.borrow_mut(), "{i}if (fz_open(w->m[{slot}])) {{");
+                    depth.set(depth.get() + 1);
+                },
+                &mut |rs, _var| {
+                    let i = "    ".repeat(depth.get());
+                    for &r in rs {
+                        let _ =
+                            writeln!(out.borrow_mut(), "{i}cand{b}[{}] = 1;", r as usize - first);
+                    }
+                },
+                &mut || {
+                    depth.set(depth.get() - 1);
+                    let i = "    ".repeat(depth.get());
+                    let _ = writeln!(out.borrow_mut(), "{i}}}");
+                },
+            );
+            c.push_str(&out.into_inner());
+        } else {
+            c.push_str("    {\n");
+        }
+        let cand = |r: usize| -> Option<String> {
+            block
+                .index
+                .as_ref()
+                .map(|_| format!("cand{b}[{}]", r - first))
+        };
+        if block.activation == Activation::General {
+            for r in rules {
+                let r = r as usize;
+                let body = format!(
+                    "{}{}",
+                    self.degree(r, "        "),
+                    self.trigger(r, "        ")
+                );
+                match cand(r) {
+                    Some(f) => {
+                        let _ = writeln!(c, "    if ({f}) {{\n{body}    }}");
+                    }
+                    None => {
+                        let _ = writeln!(c, "    {{\n{body}    }}");
+                    }
+                }
+            }
+            c.push_str("    }\n");
+            return;
+        }
+        // The candidates in rule order, then the activation method over them.
+        let _ = writeln!(c, "    int cl[{n}], nc = 0, k;\n    (void)k;");
+        match &block.index {
+            Some(_) => {
+                let _ = writeln!(
+                    c,
+                    "    for (k = 0; k < {n}; k++)\n        if (cand{b}[k]) cl[nc++] = {first} + k;"
+                );
+            }
+            None => {
+                let _ = writeln!(c, "    for (k = 0; k < {n}; k++) cl[nc++] = {first} + k;");
+            }
+        }
+        match block.activation {
+            Activation::General => unreachable!("general activation is straight-line code"),
+            Activation::First {
+                n: limit,
+                threshold,
+            }
+            | Activation::Last {
+                n: limit,
+                threshold,
+            } => {
+                let pick = if matches!(block.activation, Activation::First { .. }) {
+                    "cl[k]"
+                } else {
+                    "cl[nc - 1 - k]"
+                };
+                let _ = writeln!(
+                    c,
+                    "    {{\n        unsigned long fired = 0;\n        for (k = 0; k < nc; k++) {{\n            int r = {pick};\n            d = fz_rule_degree(s, w, r);\n            if (fired < {limit}UL && fz_gt(FZ_TOL, d, 0.0) && fz_ge(FZ_TOL, d, {})) {{\n                fz_trigger(s, w, r, d);\n                fired++;\n            }}\n        }}\n    }}",
+                    num(threshold)
+                );
+            }
+            Activation::Highest { n: limit } | Activation::Lowest { n: limit } => {
+                let hi = i32::from(matches!(block.activation, Activation::Highest { .. }));
+                let _ = writeln!(
+                    c,
+                    "    {{\n        int heap[{n}], hl = 0;\n        unsigned long i;\n        for (k = 0; k < nc; k++) {{\n            d = fz_rule_degree(s, w, cl[k]);\n            if (fz_gt(FZ_TOL, d, 0.0)) fz_heap_push(heap, &hl, cl[k], w->deg, {hi});\n        }}\n        for (i = 0; i < {limit}UL; i++) {{\n            int r;\n            if (hl == 0) break;\n            r = fz_heap_pop(heap, &hl, w->deg, {hi});\n            fz_trigger(s, w, r, w->deg[r]);\n        }}\n    }}"
+                );
+            }
+            Activation::Proportional => {
+                let _ = writeln!(
+                    c,
+                    "    {{\n        double sum = 0.0;\n        for (k = 0; k < nc; k++) sum += fz_rule_degree(s, w, cl[k]);\n        for (k = 0; k < nc; k++) {{\n            int r = cl[k];\n            d = w->deg[r] / sum;\n            w->deg[r] = d;\n            fz_trigger(s, w, r, d);\n        }}\n    }}"
+                );
+            }
+            Activation::Threshold {
+                comparison,
+                threshold,
+            } => {
+                let t = num(threshold);
+                let test = match comparison {
+                    Comparison::Lt => format!("fz_lt(FZ_TOL, d, {t})"),
+                    Comparison::Le => format!("fz_le(FZ_TOL, d, {t})"),
+                    Comparison::Eq => format!("fz_eq(FZ_TOL, d, {t})"),
+                    Comparison::Ne => format!("!fz_eq(FZ_TOL, d, {t})"),
+                    Comparison::Ge => format!("fz_ge(FZ_TOL, d, {t})"),
+                    Comparison::Gt => format!("fz_gt(FZ_TOL, d, {t})"),
+                };
+                let _ = writeln!(
+                    c,
+                    "    for (k = 0; k < nc; k++) {{\n        d = fz_rule_degree(s, w, cl[k]);\n        if ({test}) fz_trigger(s, w, cl[k], d);\n    }}"
+                );
+            }
+        }
+        c.push_str("    }\n");
+    }
+
+    fn output(&self, c: &mut String, o: usize) {
+        let (plan, a) = (self.plan, self.a);
+        let out = &plan.outputs[o];
+        if !out.var.enabled {
+            return;
+        }
+        let at = a.entry_at[o];
+        let first = out.var.terms.start;
+        let _ = writeln!(
+            c,
+            "    /* output {}: {} */\n    {{\n        double v = 0.0;\n        int has = 0, done = 0;\n        (void)done;",
+            out.var.name, plan.locations[out.var.location as usize]
+        );
+        if let Some(closed) = a.closed[o] {
+            let call = match closed {
+                Closed::Sampled { product } => format!(
+                    "fz_closed_centroid(&FZ_OUTS[{o}], &w->td[{first}], w->live[{o}], {}, &v)",
+                    i32::from(product)
+                ),
+                Closed::Exact => {
+                    format!("fz_pair_centroid(&FZ_OUTS[{o}], &w->td[{first}], w->live[{o}], &v)")
+                }
+            };
+            let _ = writeln!(
+                c,
+                "        if (w->live[{o}] != 0 && {call}) {{\n            has = 1;\n            done = 1;\n        }}"
+            );
+        }
+        let mut body = String::new();
+        if a.dense[o] {
+            // The entries in term order, as the evaluator materializes them.
+            let imp = a.implication[o].map_or(-1, |t| tnorm_code(t) as i64);
+            let _ = writeln!(
+                body,
+                "            int k;\n            for (k = 0; k < {}; k++) {{\n                if ((w->live[{o}] >> k) & 1u) {{\n                    fz_ent *e = &w->ent[{at} + w->nent[{o}]++];\n                    e->term = {first} + k;\n                    e->imp = {imp};\n                    e->deg = w->td[{first} + k];\n                }}\n            }}",
+                out.var.terms.len()
+            );
+        }
+        let has_entries = format!("w->nent[{o}] != 0");
+        match out.defuzzifier {
+            None => {}
+            Some(Defuzzifier::WeightedAverage { kind })
+            | Some(Defuzzifier::WeightedSum { kind }) => {
+                let avg = matches!(out.defuzzifier, Some(Defuzzifier::WeightedAverage { .. }));
+                let tsk = kind == WeightedKind::TakagiSugeno;
+                let _ = writeln!(
+                    body,
+                    "            if ({has_entries}) {{\n                double sum = 0.0, wsum = 0.0;\n                int q;\n                for (q = 0; q < w->nent[{o}]; q++) {{\n                    const fz_ent *e = &w->ent[{at} + q];\n                    const fz_term *tm = &FZ_TERMS[e->term];\n                    double wt = e->deg, z;\n                    if ({} || tm->shape == 18 || tm->shape == 19 || tm->shape == 20)\n                        z = fz_term_value(s, w, e->term, wt);\n                    else\n                        z = fz_tsukamoto(tm->shape, &FZ_PARAMS[tm->p], tm->np, tm->h, wt, {}, {}, FZ_TOL);\n                    sum += wt * z;\n                    wsum += wt;\n                }}\n                v = {};\n                has = 1;\n            }}",
+                    i32::from(tsk),
+                    num(out.var.lo),
+                    num(out.var.hi),
+                    if avg { "sum / wsum" } else { "sum" }
+                );
+            }
+            Some(d) => {
+                let (kind, res) = defuzz_code(d);
+                let agg = out.aggregation.map_or(-1, |n| snorm_code(n) as i64);
+                let call = if out.samples.is_some() {
+                    format!("fz_tabulated(&set, &FZ_OUTS[{o}], {kind}, {res})")
+                } else {
+                    format!("fz_defuzzify(&set, {kind}, {res})")
+                };
+                let _ = writeln!(
+                    body,
+                    "            if ({has_entries}) {{\n                fz_set set;\n                set.e = &w->ent[{at}];\n                set.n = w->nent[{o}];\n                set.agg = {agg};\n                set.t = FZ_TOL;\n                set.lo = {};\n                set.hi = {};\n                v = {call};\n                has = 1;\n            }}",
+                    num(out.var.lo),
+                    num(out.var.hi)
+                );
+            }
+        }
+        let _ = writeln!(c, "        if (!done) {{\n{body}        }}");
+        let result = if out.lock_previous {
+            format!(
+                "has ? v : (!fz_nan(s->previous[{o}]) ? s->previous[{o}] : {})",
+                num(out.default)
+            )
+        } else {
+            format!("has ? v : {}", num(out.default))
+        };
+        let _ = writeln!(
+            c,
+            "        if (isfinite(s->values[{o}])) s->previous[{o}] = s->values[{o}];\n        v = {result};"
+        );
+        if out.var.lock_range {
+            let _ = writeln!(
+                c,
+                "        s->values[{o}] = fz_bound(v, {}, {});",
+                num(out.var.lo),
+                num(out.var.hi)
+            );
+        } else {
+            let _ = writeln!(c, "        s->values[{o}] = v;");
+        }
+        c.push_str("    }\n");
+    }
+}

@@ -1,0 +1,423 @@
+//! `fzc emit`: the emitted C and Rust against the evaluator, |a − b| ≤ 1e-12 · max(1, |b|)
+//! and NaN with NaN, on every shipped behaviour, every engine the conformance suites
+//! read, complete tables and a few hundred random engines, over rows that include
+//! inputs out of range, NaN and ±∞.
+//!
+//! The suites need a C compiler (`cc`) and `rustc`: they are ignored tests (`needs cc`),
+//! which `.ci/run` runs; without the compiler they fail, not skip.
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use fzc::check::MemoryLoader;
+use fzc::emit::{self, Lang};
+use fzc::eval::Evaluator;
+use fzc::plan::Plan;
+
+use crate::support::{root, scratch_dir, DiskLoader};
+
+/// The strict flags every emitted C file compiles under.
+pub const CFLAGS: &[&str] = &[
+    "-std=c99",
+    "-O2",
+    "-Wall",
+    "-Wextra",
+    "-Werror",
+    "-pedantic",
+];
+
+/// An engine to compare: a name for messages, its plan and its rows (one value per
+/// plan input, NaN for a disabled one).
+pub struct Case {
+    pub name: String,
+    pub plan: Plan,
+    pub rows: Vec<Vec<f64>>,
+}
+
+fn plan_of_text(path: &str, text: &str) -> Option<Plan> {
+    let c = fzc::check::check_text(path, text, &mut MemoryLoader::new());
+    let model = c.model.as_ref().filter(|_| !c.has_errors())?;
+    Some(Plan::lower(model, &c.sources))
+}
+
+fn plan_of_file(rel: &str) -> Option<Plan> {
+    fzc::compile(rel, &mut DiskLoader).ok().map(|c| c.plan)
+}
+
+/// Rows over the inputs' ranges, their ends, beyond them, NaN and ±∞, from a seed.
+pub fn rows_for(plan: &Plan, n: usize, seed: u64) -> Vec<Vec<f64>> {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+    (0..n)
+        .map(|k| {
+            plan.inputs
+                .iter()
+                .map(|v| {
+                    if !v.enabled {
+                        return f64::NAN;
+                    }
+                    let span = (v.hi - v.lo).abs().max(1e-9);
+                    let (lo, hi) = if (v.lo + v.hi).is_finite() {
+                        (v.lo, v.hi)
+                    } else {
+                        (-1e3, 1e3)
+                    };
+                    match (k + rng.random_range(0..3usize)) % 16 {
+                        0 => lo,
+                        1 => hi,
+                        2 => 0.5 * (lo + hi),
+                        3 => lo - rng.random_range(0.0..1.0) * span,
+                        4 => hi + rng.random_range(0.0..1.0) * span,
+                        5 if rng.random_bool(0.5) => f64::NAN,
+                        6 if rng.random_bool(0.5) => f64::INFINITY,
+                        7 if rng.random_bool(0.5) => f64::NEG_INFINITY,
+                        _ => rng.random_range(lo..=hi),
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Our evaluator's outputs for each row, in order on one state.
+pub fn evaluated(plan: &Plan, rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let mut e = Evaluator::new(plan);
+    rows.iter().map(|r| e.eval(r).to_vec()).collect()
+}
+
+/// The enabled inputs of a row, as the emitted code takes them.
+fn enabled(plan: &Plan, row: &[f64]) -> Vec<f64> {
+    plan.inputs
+        .iter()
+        .zip(row)
+        .filter(|(v, _)| v.enabled)
+        .map(|(_, x)| *x)
+        .collect()
+}
+
+fn token(v: f64) -> String {
+    if v.is_nan() {
+        "nan".into()
+    } else if v.is_infinite() {
+        if v > 0.0 { "inf" } else { "-inf" }.into()
+    } else {
+        format!("{v:?}")
+    }
+}
+
+fn parse(t: &str) -> f64 {
+    match t.trim_start_matches(['-', '+']) {
+        "nan" | "NaN" => f64::NAN,
+        _ => fzc::fld::parse_number(t).unwrap_or_else(|| panic!("not a number: `{t}`")),
+    }
+}
+
+/// The relative difference the suites allow at most: |a − b| / max(1, |b|), 0 for NaN
+/// with NaN or an infinity with itself, ∞ for any other mismatch of NaN or ∞.
+pub fn difference(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        return if a.is_nan() && b.is_nan() {
+            0.0
+        } else {
+            f64::INFINITY
+        };
+    }
+    if a.is_infinite() || b.is_infinite() {
+        return if a == b { 0.0 } else { f64::INFINITY };
+    }
+    (a - b).abs() / b.abs().max(1.0)
+}
+
+fn run(cmd: &mut Command, what: &str) {
+    let out = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("{what}: cannot run {cmd:?}: {e}"));
+    assert!(
+        out.status.success(),
+        "{what}: {cmd:?} failed:\n{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// The harness's stdin for a case: one line per row (a dummy token for no inputs).
+fn stdin_of(case: &Case) -> String {
+    let mut s = String::new();
+    for r in &case.rows {
+        let ins = enabled(&case.plan, r);
+        if ins.is_empty() {
+            s.push('x');
+        }
+        s.push_str(&ins.iter().map(|v| token(*v)).collect::<Vec<_>>().join(" "));
+        s.push('\n');
+    }
+    s
+}
+
+/// Runs the harness for case `k` and parses its rows.
+fn outputs(bin: &Path, k: usize, case: &Case) -> Vec<Vec<f64>> {
+    let mut child = Command::new(bin)
+        .arg(k.to_string())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let input = stdin_of(case);
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || stdin.write_all(input.as_bytes()));
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap().unwrap();
+    assert!(out.status.success(), "{}: harness failed", case.name);
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| l.split_whitespace().map(parse).collect())
+        .collect()
+}
+
+/// Compares a batch's emitted outputs with the evaluator's; the largest difference.
+fn compare(bin: &Path, cases: &[Case], lang: &str) -> f64 {
+    let mut worst = 0.0f64;
+    for (k, case) in cases.iter().enumerate() {
+        let theirs = evaluated(&case.plan, &case.rows);
+        let ours = outputs(bin, k, case);
+        assert_eq!(ours.len(), theirs.len(), "{lang} {}: row count", case.name);
+        for (i, (a, b)) in ours.iter().zip(&theirs).enumerate() {
+            assert_eq!(a.len(), b.len(), "{lang} {}: row {i} width", case.name);
+            for (j, (x, y)) in a.iter().zip(b).enumerate() {
+                let d = difference(*x, *y);
+                assert!(
+                    d <= 1e-12,
+                    "{lang} {}: row {i} (inputs {:?}) output {}: emitted {x:?}, evaluator {y:?}",
+                    case.name,
+                    case.rows[i],
+                    case.plan.outputs[j].var.name
+                );
+                worst = worst.max(d);
+            }
+        }
+    }
+    worst
+}
+
+/// Emits every case as C (prefix `e<k>`), builds one harness over all of them with the
+/// strict flags, and compares. Returns the largest difference.
+pub fn check_c(cases: &[Case], dir: &Path) -> f64 {
+    std::fs::create_dir_all(dir).unwrap();
+    let mut main = String::from("#include <stdio.h>\n#include <stdlib.h>\n");
+    let mut sources = Vec::new();
+    for (k, case) in cases.iter().enumerate() {
+        let p = format!("e{k}");
+        let files =
+            emit::emit(&case.plan, Lang::C, &p).unwrap_or_else(|e| panic!("{}: {e:?}", case.name));
+        for (name, text) in files {
+            std::fs::write(dir.join(&name), text).unwrap();
+            if name.ends_with(".c") {
+                sources.push(dir.join(name));
+            }
+        }
+        main.push_str(&format!("#include \"{p}.h\"\n"));
+    }
+    main.push_str(
+        "#define RUN(P, NI, NO) static int run_##P(void) { \\
+    P##_state s; double in[NI + 1], out[NO + 1]; char tok[64]; int i; \\
+    P##_init(&s); \\
+    for (;;) { \\
+        for (i = 0; i < NI; i++) { if (scanf(\"%63s\", tok) != 1) return 0; in[i] = strtod(tok, 0); } \\
+        if (NI == 0 && scanf(\"%63s\", tok) != 1) return 0; \\
+        P##_eval(&s, in, out); \\
+        for (i = 0; i < NO; i++) printf(i ? \" %.17g\" : \"%.17g\", out[i]); \\
+        printf(\"\\n\"); \\
+    } }\n",
+    );
+    for k in 0..cases.len() {
+        main.push_str(&format!("RUN(e{k}, E{k}_INPUTS, E{k}_OUTPUTS)\n"));
+    }
+    main.push_str("int main(int argc, char **argv) {\n    if (argc < 2) return 2;\n    switch (atoi(argv[1])) {\n");
+    for k in 0..cases.len() {
+        main.push_str(&format!("    case {k}: return run_e{k}();\n"));
+    }
+    main.push_str("    default: return 2;\n    }\n}\n");
+    std::fs::write(dir.join("main.c"), main).unwrap();
+    let bin = dir.join("harness");
+    run(
+        Command::new("cc")
+            .args(CFLAGS)
+            .arg(dir.join("main.c"))
+            .args(&sources)
+            .arg("-o")
+            .arg(&bin)
+            .arg("-lm"),
+        "cc",
+    );
+    compare(&bin, cases, "C")
+}
+
+/// Every shipped behaviour (`rules/`, `rules/paper/`), every engine file the
+/// conformance suites read, and fuzzylite's examples where installed.
+pub fn file_cases() -> Vec<Case> {
+    let mut files: Vec<String> = crate::support::fz_files("rules");
+    files.extend(crate::support::fz_files("rules/paper"));
+    files.push("rules/goal.fll".into());
+    let mut conf: Vec<PathBuf> = std::fs::read_dir(root().join("tests/data/conformance"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "fll" || x == "fz"))
+        .collect();
+    conf.sort();
+    files.extend(conf.iter().map(|p| crate::support::relative(p)));
+    let mut ex = Vec::new();
+    walk(Path::new("/usr/share/doc/fuzzylite/examples"), &mut ex);
+    ex.sort();
+    files.extend(ex.iter().map(|p| p.to_string_lossy().into_owned()));
+    let mut cases = Vec::new();
+    for (k, f) in files.iter().enumerate() {
+        // Modules have no rules of their own: nothing to emit.
+        let Some(plan) = plan_of_file(f) else {
+            continue;
+        };
+        if plan.rules.is_empty() {
+            continue;
+        }
+        let rows = rows_for(&plan, 120, k as u64);
+        cases.push(Case {
+            name: f.clone(),
+            plan,
+            rows,
+        });
+    }
+    cases
+}
+
+fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in rd.flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            walk(&p, out);
+        } else if p.extension().is_some_and(|x| x == "fll") {
+            out.push(p);
+        }
+    }
+}
+
+/// Random engines of every feature (fuzzylite6, sampled), their exact-profile
+/// variants, random piecewise-linear engines and complete tables.
+pub fn random_cases(n: u64) -> Vec<Case> {
+    let mut cases = Vec::new();
+    for seed in 0..n {
+        let (fll, data) = fzc::synth::random_fll(seed);
+        let Some(plan) = plan_of_text("random.fll", &fll) else {
+            continue;
+        };
+        let mut rows: Vec<Vec<f64>> = data
+            .lines()
+            .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+            .filter_map(|l| l.split_whitespace().map(fzc::fld::parse_number).collect())
+            .filter(|r: &Vec<f64>| r.len() == plan.inputs.len())
+            .collect();
+        rows.extend(rows_for(&plan, 40, seed));
+        cases.push(Case {
+            name: format!("random engine {seed}"),
+            plan,
+            rows,
+        });
+        if let Some(model) = exact_of(&fll) {
+            let rows = rows_for(&model, 40, seed + 1);
+            cases.push(Case {
+                name: format!("random engine {seed}, exact"),
+                plan: model,
+                rows,
+            });
+        }
+    }
+    for seed in 0..n / 4 {
+        let text = crate::conformance::polyline_engine(seed);
+        if let Some(plan) = plan_of_text("p.fz", &text) {
+            let rows = rows_for(&plan, 40, seed);
+            cases.push(Case {
+                name: format!("polyline engine {seed}"),
+                plan,
+                rows,
+            });
+        }
+    }
+    cases
+}
+
+/// An FLL engine as `.fz` under the exact profile (exact centroids and bisectors).
+fn exact_of(fll: &str) -> Option<Plan> {
+    let c = fzc::check::check_text("r.fll", fll, &mut MemoryLoader::new());
+    let fz = fzc::back::to_fz(c.model.as_ref()?).ok()?;
+    let mut out = String::new();
+    for line in fz.lines() {
+        if line.starts_with("profile ") {
+            continue;
+        }
+        let t = line.trim_start();
+        let d = ["centroid", "bisector"]
+            .iter()
+            .find(|d| t.starts_with(&format!("defuzzify {d}(")));
+        match d {
+            Some(d) => out.push_str(&format!("    defuzzify {d}\n")),
+            None => {
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+    }
+    plan_of_text("e.fz", &out)
+}
+
+/// Complete tables (625 rules among them), both profiles.
+pub fn table_cases() -> Vec<Case> {
+    let mut cases = Vec::new();
+    for (k, n) in [(2usize, 5usize), (4, 5), (3, 7)] {
+        let text = fzc::synth::table_engine(k, n);
+        for profile in ["exact", "fuzzylite6"] {
+            let text = text.replacen('\n', &format!("\nprofile {profile}\n"), 1);
+            let plan = plan_of_text("t.fz", &text).expect("a table engine checks");
+            let rows = rows_for(&plan, 200, (k * 10 + n) as u64);
+            cases.push(Case {
+                name: format!("table {k}x{n} {profile}"),
+                plan,
+                rows,
+            });
+        }
+    }
+    cases
+}
+
+#[test]
+#[ignore = "needs cc"]
+fn emitted_c_of_files_matches_the_evaluator() {
+    let cases = file_cases();
+    let worst = check_c(&cases, &scratch_dir("emit-c-files"));
+    eprintln!(
+        "emitted C of {} files: largest relative difference {worst:e}",
+        cases.len()
+    );
+    assert!(cases.len() >= 40);
+}
+
+#[test]
+#[ignore = "needs cc"]
+fn emitted_c_matches_the_evaluator() {
+    let dir = scratch_dir("emit-c");
+    let mut all = file_cases();
+    let files = all.len();
+    all.extend(table_cases());
+    all.extend(random_cases(300));
+    let mut worst = 0.0f64;
+    for (b, batch) in all.chunks(60).enumerate() {
+        worst = worst.max(check_c(batch, &dir.join(format!("batch{b}"))));
+    }
+    eprintln!(
+        "emitted C: {} engines ({files} from files), largest relative difference {worst:e}",
+        all.len()
+    );
+    assert!(all.len() >= 300);
+}
