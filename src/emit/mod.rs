@@ -10,6 +10,7 @@
 //! evaluator decides it when it is made.
 
 mod c;
+mod rust;
 
 use crate::model::{Activation, Defuzzifier, Func, SNorm, ShapeKind, TNorm};
 use crate::plan::{FormulaOp, Plan, Target};
@@ -62,12 +63,7 @@ pub fn emit(plan: &Plan, lang: Lang, prefix: &str) -> Result<Files, Unemitted> {
     let a = Analysis::of(plan)?;
     Ok(match lang {
         Lang::C => c::emit(plan, &a, prefix),
-        Lang::Rust => {
-            return Err(Unemitted {
-                location: plan.locations.first().cloned().unwrap_or_default(),
-                message: "Rust is not yet emitted".into(),
-            })
-        }
+        Lang::Rust => rust::emit(plan, &a, prefix),
     })
 }
 

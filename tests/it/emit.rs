@@ -254,6 +254,62 @@ pub fn check_c(cases: &[Case], dir: &Path) -> f64 {
     compare(&bin, cases, "C")
 }
 
+/// Emits every case as a Rust module (prefix `e<k>`), builds one program over all of
+/// them with `rustc -O`, and compares. Returns the largest difference.
+pub fn check_rust(cases: &[Case], dir: &Path) -> f64 {
+    std::fs::create_dir_all(dir).unwrap();
+    let mut main = String::from(
+        "use std::io::{Read, Write};\n\
+fn parse(t: &str) -> f64 {\n\
+    match t { \"nan\" => f64::NAN, \"inf\" => f64::INFINITY, \"-inf\" => f64::NEG_INFINITY, _ => t.parse().unwrap() }\n\
+}\n\
+macro_rules! run { ($m:ident, $t:ident) => {{\n\
+    let mut text = String::new();\n\
+    std::io::stdin().read_to_string(&mut text).unwrap();\n\
+    let mut e = $m::$t::new();\n\
+    let mut input = [0.0f64; $m::INPUTS];\n\
+    let mut output = [0.0f64; $m::OUTPUTS];\n\
+    let mut out = String::new();\n\
+    for line in text.lines() {\n\
+        let toks: Vec<&str> = line.split_whitespace().collect();\n\
+        for i in 0..$m::INPUTS { input[i] = parse(toks[i]); }\n\
+        e.eval(&input, &mut output);\n\
+        let cells: Vec<String> = output.iter().map(|v| format!(\"{v:?}\")).collect();\n\
+        out.push_str(&cells.join(\" \"));\n\
+        out.push('\\n');\n\
+    }\n\
+    std::io::stdout().write_all(out.as_bytes()).unwrap();\n\
+}}}\n",
+    );
+    for (k, case) in cases.iter().enumerate() {
+        let p = format!("e{k}");
+        for (name, text) in emit::emit(&case.plan, Lang::Rust, &p)
+            .unwrap_or_else(|e| panic!("{}: {e:?}", case.name))
+        {
+            std::fs::write(dir.join(name), text).unwrap();
+        }
+        main.push_str(&format!("mod {p};\n"));
+    }
+    main.push_str(
+        "fn main() {\n    match std::env::args().nth(1).unwrap().parse::<usize>().unwrap() {\n",
+    );
+    for k in 0..cases.len() {
+        main.push_str(&format!("        {k} => run!(e{k}, E{k}),\n"));
+    }
+    main.push_str("        _ => std::process::exit(2),\n    }\n}\n");
+    std::fs::write(dir.join("main.rs"), main).unwrap();
+    let bin = dir.join("harness");
+    run(
+        Command::new("rustc")
+            .args(["--edition", "2021", "-O", "-D", "warnings"])
+            .arg(dir.join("main.rs"))
+            .arg("-o")
+            .arg(&bin),
+        "rustc",
+    );
+    compare(&bin, cases, "Rust")
+}
+
 /// Every shipped behaviour (`rules/`, `rules/paper/`), every engine file the
 /// conformance suites read, and fuzzylite's examples where installed.
 pub fn file_cases() -> Vec<Case> {
@@ -404,6 +460,17 @@ fn emitted_c_of_files_matches_the_evaluator() {
 }
 
 #[test]
+#[ignore = "needs rustc"]
+fn emitted_rust_of_files_matches_the_evaluator() {
+    let cases = file_cases();
+    let worst = check_rust(&cases, &scratch_dir("emit-rust-files"));
+    eprintln!(
+        "emitted Rust of {} files: largest relative difference {worst:e}",
+        cases.len()
+    );
+}
+
+#[test]
 #[ignore = "needs cc"]
 fn emitted_c_matches_the_evaluator() {
     let dir = scratch_dir("emit-c");
@@ -420,4 +487,102 @@ fn emitted_c_matches_the_evaluator() {
         all.len()
     );
     assert!(all.len() >= 300);
+}
+
+#[test]
+#[ignore = "needs rustc"]
+fn emitted_rust_matches_the_evaluator() {
+    let dir = scratch_dir("emit-rust");
+    let mut all = table_cases();
+    all.extend(random_cases(300));
+    let mut worst = 0.0f64;
+    for (b, batch) in all.chunks(60).enumerate() {
+        worst = worst.max(check_rust(batch, &dir.join(format!("batch{b}"))));
+    }
+    eprintln!(
+        "emitted Rust: {} engines, largest relative difference {worst:e}",
+        all.len()
+    );
+    assert!(all.len() >= 300);
+}
+
+/// The code blocks of `lang` in a document.
+fn doc_blocks(doc: &str, lang: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(root().join(doc)).unwrap();
+    let fence = format!("```{lang}\n");
+    let mut out = Vec::new();
+    let mut rest = text.as_str();
+    while let Some(start) = rest.find(&fence) {
+        let body = &rest[start + fence.len()..];
+        let end = body.find("```").expect("a closed code block");
+        out.push(body[..end].to_string());
+        rest = &body[end + 3..];
+    }
+    out
+}
+
+/// Runs a document's example: its program (the block of `lang`, as `file`) and its shell
+/// commands in a scratch folder beside the shipped rules, with `fzc` on the path; what it
+/// prints is the document's last `text` block, and `fzc eval`'s numbers.
+fn run_doc_example(doc: &str, lang: &str, file: &str) {
+    let dir = scratch_dir(&format!("emit-doc-{lang}"));
+    let rules = dir.join("rules");
+    if !rules.exists() {
+        std::os::unix::fs::symlink(root().join("rules"), &rules).unwrap();
+    }
+    let program = doc_blocks(doc, lang).into_iter().next().expect("a program");
+    std::fs::write(dir.join(file), program).unwrap();
+    let script = doc_blocks(doc, "sh")
+        .into_iter()
+        .next()
+        .expect("the commands");
+    let bin_dir = Path::new(env!("CARGO_BIN_EXE_fzc")).parent().unwrap();
+    let path = format!(
+        "{}:{}",
+        bin_dir.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let out = Command::new("bash")
+        .args(["-ec", &script])
+        .current_dir(&dir)
+        .env("PATH", path)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{doc}: the example failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed = String::from_utf8(out.stdout).unwrap();
+    let expected = doc_blocks(doc, "text").pop().expect("the expected output");
+    assert_eq!(printed, expected, "{doc}: what the example prints");
+    let eval = crate::support::fzc(&[
+        "eval",
+        "rules/goal.fz",
+        "--input",
+        "distance=1",
+        "--input",
+        "path_error=30",
+        "--decimals",
+        "6",
+    ]);
+    let rows = String::from_utf8(eval.stdout).unwrap();
+    let values: Vec<&str> = rows.lines().nth(1).unwrap().split_whitespace().collect();
+    let shown: Vec<&str> = printed
+        .lines()
+        .map(|l| l.rsplit(' ').next().unwrap())
+        .collect();
+    assert_eq!(shown, values[2..], "{doc}: the example against fzc eval");
+}
+
+#[test]
+#[ignore = "needs cc"]
+fn the_c_example_of_the_docs_runs() {
+    run_doc_example("docs/emit-c.md", "c", "main.c");
+}
+
+#[test]
+#[ignore = "needs rustc"]
+fn the_rust_example_of_the_docs_runs() {
+    run_doc_example("docs/emit-rust.md", "rust", "main.rs");
 }

@@ -1,0 +1,943 @@
+//! The Rust writer: one `P.rs` module (tables, the runtime, the engine's code). It
+//! needs `std` for the float functions, or, under `#![no_std]`, the `libm` crate and
+//! the cargo feature `libm` of the crate that holds it.
+
+use std::fmt::Write;
+
+use super::{defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code};
+use super::{Analysis, Closed, Files, Syntax};
+use crate::model::{Activation, Comparison, Defuzzifier, Func, Profile, ShapeKind, WeightedKind};
+use crate::plan::{Op, Plan, Target};
+
+const RUNTIME: &str = include_str!("runtime.rs.in");
+
+/// The float functions the runtime calls: std's, or libm's under the `libm` feature.
+const MATH: &str = "
+/// The float functions: std's methods, or the `libm` crate's under the feature `libm`.
+mod m {
+    #[cfg(feature = \"libm\")]
+    pub use libm::{
+        acos, asin, atan, atan2, ceil, copysign, cos, cosh, exp, fabs, floor, fmax, fmin, fmod,
+        hypot, log, log10, log1p, pow, round, sin, sinh, sqrt, tan, tanh,
+    };
+    #[cfg(not(feature = \"libm\"))]
+    mod std_math {
+        pub fn acos(x: f64) -> f64 { x.acos() }
+        pub fn asin(x: f64) -> f64 { x.asin() }
+        pub fn atan(x: f64) -> f64 { x.atan() }
+        pub fn atan2(y: f64, x: f64) -> f64 { y.atan2(x) }
+        pub fn ceil(x: f64) -> f64 { x.ceil() }
+        pub fn copysign(x: f64, y: f64) -> f64 { x.copysign(y) }
+        pub fn cos(x: f64) -> f64 { x.cos() }
+        pub fn cosh(x: f64) -> f64 { x.cosh() }
+        pub fn exp(x: f64) -> f64 { x.exp() }
+        pub fn fabs(x: f64) -> f64 { x.abs() }
+        pub fn floor(x: f64) -> f64 { x.floor() }
+        pub fn fmax(x: f64, y: f64) -> f64 { x.max(y) }
+        pub fn fmin(x: f64, y: f64) -> f64 { x.min(y) }
+        pub fn fmod(x: f64, y: f64) -> f64 { x % y }
+        pub fn hypot(x: f64, y: f64) -> f64 { x.hypot(y) }
+        pub fn log(x: f64) -> f64 { x.ln() }
+        pub fn log10(x: f64) -> f64 { x.log10() }
+        pub fn log1p(x: f64) -> f64 { x.ln_1p() }
+        pub fn pow(x: f64, y: f64) -> f64 { x.powf(y) }
+        pub fn round(x: f64) -> f64 { x.round() }
+        pub fn sin(x: f64) -> f64 { x.sin() }
+        pub fn sinh(x: f64) -> f64 { x.sinh() }
+        pub fn sqrt(x: f64) -> f64 { x.sqrt() }
+        pub fn tan(x: f64) -> f64 { x.tan() }
+        pub fn tanh(x: f64) -> f64 { x.tanh() }
+    }
+    #[cfg(not(feature = \"libm\"))]
+    pub use std_math::*;
+}
+";
+
+struct RSyntax;
+
+impl Syntax for RSyntax {
+    fn number(&self, v: f64) -> String {
+        num(v)
+    }
+    fn call(&self, f: Func, a: &str, b: &str) -> String {
+        let name = match f {
+            Func::Abs => "m::fabs",
+            Func::Sqrt => "m::sqrt",
+            Func::Exp => "m::exp",
+            Func::Log => "m::log",
+            Func::Log10 => "m::log10",
+            Func::Sin => "m::sin",
+            Func::Cos => "m::cos",
+            Func::Tan => "m::tan",
+            Func::Asin => "m::asin",
+            Func::Acos => "m::acos",
+            Func::Atan => "m::atan",
+            Func::Sinh => "m::sinh",
+            Func::Cosh => "m::cosh",
+            Func::Tanh => "m::tanh",
+            Func::Asinh => "fz_asinh",
+            Func::Acosh => "fz_acosh",
+            Func::Atanh => "fz_atanh",
+            Func::Log1p => "m::log1p",
+            Func::Floor => "m::floor",
+            Func::Ceil => "m::ceil",
+            Func::Round => "m::round",
+            Func::Atan2 => return format!("m::atan2({a}, {b})"),
+            Func::Min => return format!("m::fmin({a}, {b})"),
+            Func::Max => return format!("m::fmax({a}, {b})"),
+            Func::Pow => return format!("m::pow({a}, {b})"),
+            Func::Fmod => return format!("m::fmod({a}, {b})"),
+        };
+        format!("{name}({a})")
+    }
+    fn rem(&self, a: &str, b: &str) -> String {
+        format!("m::fmod({a}, {b})")
+    }
+    fn pow(&self, a: &str, b: &str) -> String {
+        format!("m::pow({a}, {b})")
+    }
+    fn input(&self, i: u32) -> String {
+        format!("w.x[{i}]")
+    }
+    fn output(&self, o: u32) -> String {
+        format!("s.values[{o}]")
+    }
+}
+
+/// A number as a Rust literal that reads back as the same `f64`.
+fn num(v: f64) -> String {
+    if v.is_nan() {
+        "f64::NAN".into()
+    } else if v.is_infinite() {
+        if v > 0.0 {
+            "f64::INFINITY"
+        } else {
+            "f64::NEG_INFINITY"
+        }
+        .into()
+    } else if v < 0.0 || (v == 0.0 && v.is_sign_negative()) {
+        format!("({v:?}_f64)")
+    } else {
+        format!("{v:?}_f64")
+    }
+}
+
+/// A constant table.
+fn table(out: &mut String, name: &str, ty: &str, rows: impl Iterator<Item = String>) {
+    let rows: Vec<String> = rows.collect();
+    let _ = writeln!(out, "const {name}: [{ty}; {}] = [", rows.len());
+    for chunk in rows.chunks(4) {
+        let _ = writeln!(out, "    {},", chunk.join(", "));
+    }
+    out.push_str("];\n");
+}
+
+/// `goal_reaching` as `GoalReaching`.
+fn camel(prefix: &str) -> String {
+    let mut s = String::new();
+    let mut up = true;
+    for c in prefix.chars() {
+        if c == '_' {
+            up = true;
+        } else if up {
+            s.extend(c.to_uppercase());
+            up = false;
+        } else {
+            s.push(c);
+        }
+    }
+    if s.is_empty() || s.starts_with(|c: char| c.is_ascii_digit()) {
+        s.insert(0, 'E');
+    }
+    s
+}
+
+pub(super) fn emit(plan: &Plan, a: &Analysis, prefix: &str) -> Files {
+    let ty = camel(prefix);
+    let n_in = plan.inputs.iter().filter(|v| v.enabled).count();
+    let n_out = plan.outputs.len();
+    let mut r = String::new();
+    let _ = writeln!(
+        r,
+        "//! {prefix}.rs: the fuzzy engine `{}`, emitted by fzc.\n#![allow(dead_code, unused_mut, unused_variables, unused_assignments, unused_parens, clippy::all)]\n",
+        plan.name
+    );
+    let q = |s: &str| format!("{s:?}");
+    let ins: Vec<String> = plan
+        .inputs
+        .iter()
+        .filter(|v| v.enabled)
+        .map(|v| q(&v.name))
+        .collect();
+    let outs: Vec<String> = plan.outputs.iter().map(|o| q(&o.var.name)).collect();
+    let _ = writeln!(
+        r,
+        "/// Inputs and outputs, in the order of `fzc eval`.\npub const INPUTS: usize = {n_in};\npub const OUTPUTS: usize = {n_out};\npub const INPUT_NAMES: [&str; {n_in}] = [{}];\npub const OUTPUT_NAMES: [&str; {n_out}] = [{}];\n",
+        ins.join(", "),
+        outs.join(", ")
+    );
+    let tol = if plan.profile == Profile::Fuzzylite6 {
+        crate::fuzzy::FUZZYLITE_TOLERANCE
+    } else {
+        0.0
+    };
+    let _ = writeln!(r, "const TOL: f64 = {};", num(tol));
+    let _ = writeln!(r, "const MAX_ENTRIES: usize = {};", a.max_entries);
+    let _ = writeln!(r, "const MAX_POINTS: usize = {};", a.max_points);
+    let _ = writeln!(r, "const MAX_VERTS: usize = {};", a.max_verts);
+    let _ = writeln!(r, "const MAX_CUTS: usize = {};", a.max_cuts);
+    let _ = writeln!(r, "const MAX_SAMPLES: usize = {};\n", a.max_samples);
+    tables(&mut r, plan);
+    r.push_str(MATH);
+    r.push_str(RUNTIME);
+    Engine { plan, a, ty: &ty }.code(&mut r);
+    vec![(format!("{prefix}.rs"), r)]
+}
+
+fn tables(r: &mut String, plan: &Plan) {
+    table(r, "PARAMS", "f64", plan.params.iter().map(|v| num(*v)));
+    table(
+        r,
+        "TERMS",
+        "Term",
+        plan.terms.iter().map(|t| {
+            let (poly, npoly) = t
+                .polyline
+                .as_ref()
+                .map_or((-1, 0), |r| (r.start as i64, r.len()));
+            format!(
+                "Term {{ shape: {}, p: {}, np: {}, h: {}, poly: {poly}, npoly: {npoly} }}",
+                shape_code(t.shape),
+                t.params.start,
+                t.params.len(),
+                num(t.height)
+            )
+        }),
+    );
+    table(
+        r,
+        "POLY",
+        "[f64; 2]",
+        plan.polylines
+            .iter()
+            .map(|v| format!("[{}, {}]", num(v[0]), num(v[1]))),
+    );
+    table(
+        r,
+        "SAMPLES",
+        "f64",
+        plan.sample_values.iter().map(|v| num(*v)),
+    );
+    table(
+        r,
+        "SUPPORTS",
+        "[usize; 2]",
+        plan.sample_supports
+            .iter()
+            .map(|(f, l)| format!("[{f}, {l}]")),
+    );
+    table(
+        r,
+        "MROWS",
+        "MRow",
+        plan.sample_moments.iter().map(|m| {
+            format!(
+                "MRow {{ value: {}, sum: {}, moment: {}, rest_x: {} }}",
+                num(m.value),
+                num(m.sum),
+                num(m.moment),
+                num(m.rest_x)
+            )
+        }),
+    );
+    table(
+        r,
+        "MTERMS",
+        "MTerm",
+        plan.sample_moment_terms.iter().map(|t| {
+            format!(
+                "MTerm {{ rows: {}, levels: {}, len: {}, scale: {}, max: {}, below_max: {} }}",
+                t.rows,
+                t.levels,
+                t.len,
+                num(t.scale),
+                num(t.max),
+                t.below_max
+            )
+        }),
+    );
+    table(
+        r,
+        "LEVELS",
+        "usize",
+        plan.sample_levels.iter().map(|v| v.to_string()),
+    );
+    table(
+        r,
+        "OVERLAPS",
+        "Overlap",
+        plan.sample_overlaps.iter().map(|o| {
+            format!(
+                "Overlap {{ first: {}, last: {}, mask: {:#x}, p0: {}, p1: {} }}",
+                o.first, o.last, o.mask, o.pairs.0, o.pairs.1
+            )
+        }),
+    );
+    table(
+        r,
+        "SPAIRS",
+        "SPair",
+        plan.sample_pairs
+            .iter()
+            .map(|p| format!("SPair {{ mask: {:#x}, term: {} }}", p.mask, p.term)),
+    );
+    table(
+        r,
+        "TPAIRS",
+        "TPair",
+        plan.term_pairs.iter().map(|p| {
+            format!(
+                "TPair {{ mask: {:#x}, poly: {}, npoly: {}, unclipped: [{}, {}, {}] }}",
+                p.mask,
+                p.polyline.start,
+                p.polyline.len(),
+                num(p.unclipped[0]),
+                num(p.unclipped[1]),
+                num(p.unclipped[2])
+            )
+        }),
+    );
+    table(
+        r,
+        "TRIPLES",
+        "u64",
+        plan.term_triples.iter().map(|m| format!("{m:#x}")),
+    );
+    table(
+        r,
+        "UNCLIPPED",
+        "[f64; 3]",
+        plan.term_unclipped
+            .iter()
+            .map(|u| format!("[{}, {}, {}]", num(u[0]), num(u[1]), num(u[2]))),
+    );
+    table(
+        r,
+        "OUTS",
+        "Out",
+        plan.outputs.iter().map(|o| {
+            let t = o.samples;
+            let (t_start, t_n, t_sup) = t.map_or((0, 0, 0), |t| (t.start, t.n, t.supports));
+            let m = t.and_then(|t| t.moments);
+            let (mt, ov0, ov1) = m.map_or((0, 0, 0), |m| (m.terms, m.overlaps.0, m.overlaps.1));
+            let (p0, p1, tr0, tr1, u0) = o.pairs.map_or((0, 0, 0, 0, 0), |p| {
+                (p.pairs.0, p.pairs.1, p.triples.0, p.triples.1, p.unclipped.0)
+            });
+            format!(
+                "Out {{ lo: {}, hi: {}, first: {}, nterms: {}, t_start: {t_start}, t_n: {t_n}, t_supports: {t_sup}, t_mterms: {mt}, t_ov0: {ov0}, t_ov1: {ov1}, p0: {p0}, p1: {p1}, tr0: {tr0}, tr1: {tr1}, u0: {u0} }}",
+                num(o.var.lo),
+                num(o.var.hi),
+                o.var.terms.start,
+                o.var.terms.len()
+            )
+        }),
+    );
+}
+
+struct Engine<'a> {
+    plan: &'a Plan,
+    a: &'a Analysis,
+    ty: &'a str,
+}
+
+impl Engine<'_> {
+    fn code(&self, r: &mut String) {
+        let (plan, a, ty) = (self.plan, self.a, self.ty);
+        let n_entries: usize = a.entry_cap.iter().sum();
+        let (n_o, n_b) = (plan.outputs.len(), plan.behaviours.len());
+        let _ = writeln!(
+            r,
+            "
+/// What the engine keeps between evaluations: each output's value and last finite
+/// value, and each behaviour's strength in the last evaluation.
+struct State {{
+    values: [f64; {n_o}],
+    previous: [f64; {n_o}],
+    strengths: [f64; {n_b}],
+}}
+
+/// One evaluation's scratch.
+struct Work {{
+    x: [f64; {}],
+    m: [f64; {}],
+    deg: [f64; {}],
+    td: [f64; {}],
+    live: [u64; {n_o}],
+    ent: [Ent; {n_entries}],
+    nent: [usize; {n_o}],
+}}
+
+/// The engine `{}`: its state and scratch.
+pub struct {ty} {{
+    s: State,
+    w: Work,
+}}
+
+impl Default for {ty} {{
+    fn default() -> Self {{
+        Self::new()
+    }}
+}}
+
+impl {ty} {{
+    /// A new engine: every output NaN, as fzc's evaluator starts.
+    pub fn new() -> Self {{
+        {ty} {{
+            s: State {{ values: [f64::NAN; {n_o}], previous: [f64::NAN; {n_o}], strengths: [0.0; {n_b}] }},
+            w: Work {{
+                x: [0.0; {}], m: [0.0; {}], deg: [0.0; {}], td: [f64::NAN; {}],
+                live: [0; {n_o}], ent: [NO_ENT; {n_entries}], nent: [0; {n_o}],
+            }},
+        }}
+    }}
+
+    /// Each behaviour's strength in the last evaluation (a supervisor's contexts).
+    pub fn strengths(&self) -> &[f64] {{
+        &self.s.strengths
+    }}
+
+    /// Evaluates one row.
+    pub fn eval(&mut self, input: &[f64; INPUTS], output: &mut [f64; OUTPUTS]) {{
+        let (s, w) = (&mut self.s, &mut self.w);
+        let mut d: f64 = 0.0;",
+            plan.inputs.len(),
+            plan.slots,
+            plan.rules.len(),
+            plan.terms.len(),
+            plan.name,
+            plan.inputs.len(),
+            plan.slots,
+            plan.rules.len(),
+            plan.terms.len(),
+        );
+        let ind = "        ";
+        let mut j = 0;
+        for (i, v) in plan.inputs.iter().enumerate() {
+            let x = if v.enabled {
+                j += 1;
+                format!("input[{}]", j - 1)
+            } else {
+                "f64::NAN".into()
+            };
+            if v.lock_range {
+                let _ = writeln!(
+                    r,
+                    "{ind}w.x[{i}] = bound({x}, {}, {});",
+                    num(v.lo),
+                    num(v.hi)
+                );
+            } else {
+                let _ = writeln!(r, "{ind}w.x[{i}] = {x};");
+            }
+        }
+        for (o, out) in plan.outputs.iter().enumerate() {
+            let _ = writeln!(r, "{ind}w.nent[{o}] = 0;\n{ind}w.live[{o}] = 0;");
+            if a.dense[o] {
+                for t in out.var.terms.clone() {
+                    let _ = writeln!(r, "{ind}w.td[{t}] = f64::NAN;");
+                }
+            }
+        }
+        for b in 0..plan.behaviours.len() {
+            let _ = writeln!(r, "{ind}s.strengths[{b}] = 0.0;");
+        }
+        for op in &plan.prelude {
+            r.push_str(&self.op(op, ind));
+        }
+        for b in 0..plan.blocks.len() {
+            self.block(r, b);
+        }
+        for o in 0..plan.outputs.len() {
+            self.output(r, o);
+        }
+        for o in 0..plan.outputs.len() {
+            let _ = writeln!(r, "{ind}output[{o}] = s.values[{o}];");
+        }
+        r.push_str("    }\n}\n\n");
+        self.term_value(r);
+        self.dynamic_rules(r);
+    }
+
+    fn term_value(&self, r: &mut String) {
+        let plan = self.plan;
+        r.push_str("/// The membership of term `t` at `x`, `linear` and `function` terms from the\n/// variables' values.\nfn term_value(s: &State, w: &Work, t: usize, x: f64) -> f64 {\n    match t {\n");
+        let n = plan.inputs.len();
+        for (t, term) in plan.terms.iter().enumerate() {
+            let p = plan.term_params(t as u32);
+            match term.shape {
+                ShapeKind::Linear => {
+                    let _ = writeln!(r, "        {t} => {{\n            let mut r = 0.0;");
+                    for (i, coef) in p.iter().enumerate().take(n) {
+                        let _ = writeln!(r, "            r += {} * w.x[{i}];", num(*coef));
+                    }
+                    if p.len() > n {
+                        let _ = writeln!(r, "            r += {};", num(p[p.len() - 1]));
+                    }
+                    r.push_str("            r\n        }\n");
+                }
+                ShapeKind::Function => {
+                    let e = match term.formula {
+                        Some(f) => super::formula_expr(&plan.formulas[f as usize], &RSyntax),
+                        None => "f64::NAN".into(),
+                    };
+                    let _ = writeln!(r, "        {t} => {e},");
+                }
+                _ => {}
+            }
+        }
+        r.push_str("        _ => {\n            let tm = &TERMS[t];\n            mf(tm.shape, params(tm), tm.h, x, TOL)\n        }\n    }\n}\n\n");
+    }
+
+    fn term_expr(&self, t: u32, x: &str) -> String {
+        let term = &self.plan.terms[t as usize];
+        match term.shape {
+            ShapeKind::Linear | ShapeKind::Function => format!("term_value(s, w, {t}, {x})"),
+            shape => format!(
+                "mf({}, &PARAMS[{}..{}], {}, {x}, TOL)",
+                shape_code(shape),
+                term.params.start,
+                term.params.end,
+                num(term.height)
+            ),
+        }
+    }
+
+    fn op(&self, op: &Op, ind: &str) -> String {
+        let (plan, a) = (self.plan, self.a);
+        let m = |s: u32| format!("w.m[{s}]");
+        let v = match *op {
+            Op::Fuzzify { input, term, .. } => self.term_expr(term, &format!("w.x[{input}]")),
+            Op::OutputDegree { output, term, out } => {
+                let o = output as usize;
+                let agg = plan.outputs[o].aggregation;
+                if a.dense[o] {
+                    let bit = term - plan.outputs[o].var.terms.start;
+                    match agg {
+                        Some(n) => format!(
+                            "if (w.live[{o}] >> {bit}) & 1 != 0 {{ snorm({}, 0.0, w.td[{term}], TOL) }} else {{ 0.0 }}",
+                            snorm_code(n)
+                        ),
+                        None => "0.0".into(),
+                    }
+                } else {
+                    let at = a.entry_at[o];
+                    let fold = match agg {
+                        Some(n) => format!("snorm({}, r, e.deg, TOL)", snorm_code(n)),
+                        None => "r + e.deg".into(),
+                    };
+                    return format!(
+                        "{ind}{{\n{ind}    let mut r = 0.0;\n{ind}    for e in &w.ent[{at}..{at} + w.nent[{o}]] {{\n{ind}        if e.term == {term} {{ r = {fold}; }}\n{ind}    }}\n{ind}    w.m[{out}] = r;\n{ind}}}\n"
+                    );
+                }
+            }
+            Op::Const { value, .. } => num(value),
+            Op::Hedge { hedge, arg, .. } => {
+                format!("hedge({}, {}, TOL)", hedge_code(hedge), m(arg))
+            }
+            Op::Complement { arg, .. } => format!("1.0 - {}", m(arg)),
+            Op::And { norm, a, b, .. } => {
+                format!("tnorm({}, {}, {}, TOL)", tnorm_code(norm), m(a), m(b))
+            }
+            Op::Or { norm, a, b, .. } => {
+                format!("snorm({}, {}, {}, TOL)", snorm_code(norm), m(a), m(b))
+            }
+        };
+        format!("{ind}let v = {v};\n{ind}w.m[{}] = v;\n", op.out())
+    }
+
+    fn degree(&self, r: usize, ind: &str) -> String {
+        let plan = self.plan;
+        let rule = &plan.rules[r];
+        let mut s = String::new();
+        for i in rule.ops.clone() {
+            s.push_str(&self.op(&plan.ops[i as usize], ind));
+        }
+        let _ = writeln!(
+            s,
+            "{ind}d = {} * w.m[{}];\n{ind}w.deg[{r}] = d;",
+            num(rule.weight),
+            rule.condition
+        );
+        s
+    }
+
+    fn trigger(&self, r: usize, ind: &str) -> String {
+        let (plan, a) = (self.plan, self.a);
+        let rule = &plan.rules[r];
+        let exact = plan.profile != Profile::Fuzzylite6;
+        let imp = plan.blocks[rule.block as usize]
+            .implication
+            .map_or(-1, |t| tnorm_code(t) as i64);
+        let mut s = format!("{ind}if positive(TOL, d) {{\n");
+        let mut running = "d".to_string();
+        for (k, cn) in plan.conclusions_of(rule).iter().enumerate() {
+            let i2 = format!("{ind}    ");
+            match cn.target {
+                Target::Output(o) => {
+                    let o = o as usize;
+                    if !plan.outputs[o].var.enabled {
+                        continue;
+                    }
+                    let mut dv = if exact {
+                        "d".to_string()
+                    } else {
+                        running.clone()
+                    };
+                    let hedges = &plan.hedges[cn.hedges.start as usize..cn.hedges.end as usize];
+                    if !hedges.is_empty() {
+                        let name = format!("h{k}");
+                        let mut e = dv.clone();
+                        for h in hedges.iter().rev() {
+                            e = format!("hedge({}, {e}, TOL)", hedge_code(*h));
+                        }
+                        let _ = writeln!(s, "{i2}let {name} = {e};");
+                        dv = name;
+                    }
+                    running = dv.clone();
+                    let t = cn.term;
+                    let at = a.entry_at[o];
+                    if a.merge[o] && a.dense[o] {
+                        let bit = t - plan.outputs[o].var.terms.start;
+                        let _ = writeln!(
+                            s,
+                            "{i2}w.td[{t}] = fz_max(w.td[{t}], {dv});\n{i2}w.live[{o}] |= 1u64 << {bit};"
+                        );
+                    } else if a.merge[o] {
+                        let _ = writeln!(
+                            s,
+                            "{i2}add_merged(&mut w.ent[{at}..{}], &mut w.nent[{o}], {t}, {imp}, {dv});",
+                            at + a.entry_cap[o]
+                        );
+                    } else {
+                        let _ = writeln!(
+                            s,
+                            "{i2}w.ent[{at} + w.nent[{o}]] = Ent {{ term: {t}, imp: {imp}, deg: {dv} }};\n{i2}w.nent[{o}] += 1;"
+                        );
+                    }
+                }
+                Target::Behaviour(b) => {
+                    let _ = writeln!(s, "{i2}s.strengths[{b}] = fz_max(s.strengths[{b}], d);");
+                }
+            }
+        }
+        let _ = writeln!(s, "{ind}}}");
+        s
+    }
+
+    fn dynamic_rules(&self, c: &mut String) {
+        let plan = self.plan;
+        let dynamic: Vec<usize> = plan
+            .blocks
+            .iter()
+            .filter(|b| b.enabled && b.activation != Activation::General)
+            .flat_map(|b| b.rules.clone().map(|r| r as usize))
+            .collect();
+        if dynamic.is_empty() {
+            return;
+        }
+        c.push_str("fn rule_degree(s: &mut State, w: &mut Work, r: usize) -> f64 {\n    let mut d = 0.0;\n    match r {\n");
+        for &r in &dynamic {
+            let _ = writeln!(
+                c,
+                "        {r} => {{\n{}        }}",
+                self.degree(r, "            ")
+            );
+        }
+        c.push_str("        _ => {}\n    }\n    d\n}\n\n");
+        c.push_str("fn trigger(s: &mut State, w: &mut Work, r: usize, d: f64) {\n    match r {\n");
+        for &r in &dynamic {
+            let _ = writeln!(
+                c,
+                "        {r} => {{\n{}        }}",
+                self.trigger(r, "            ")
+            );
+        }
+        c.push_str("        _ => {}\n    }\n}\n\n");
+    }
+
+    fn block(&self, c: &mut String, b: usize) {
+        let (plan, a) = (self.plan, self.a);
+        let block = &plan.blocks[b];
+        if !block.enabled {
+            return;
+        }
+        let _ = writeln!(
+            c,
+            "        // block {b}: {}",
+            plan.locations[block.location as usize]
+        );
+        let ind = "        ";
+        if a.kernel[b] {
+            let index = block.index.as_ref().expect("a kernel block is indexed");
+            let norm = block.conjunction.expect("a kernel block has a conjunction");
+            let and = |x: &str, y: &str| match norm {
+                crate::model::TNorm::Minimum => format!("fz_min({x}, {y})"),
+                crate::model::TNorm::AlgebraicProduct => format!("{x} * {y}"),
+                n => format!("tnorm({}, {x}, {y}, TOL)", tnorm_code(n)),
+            };
+            let depth = std::cell::Cell::new(2usize);
+            let out = std::cell::RefCell::new(String::new());
+            super::walk_trie(
+                index,
+                &mut |slot, var, run| {
+                    let i = "    ".repeat(depth.get());
+                    let v = format!("w.m[{slot}]");
+                    let val = run.map_or(v.clone(), |r| and(r, &v));
+                    let _ = writeln!(
+                        out.borrow_mut(),
+                        "{i}if open({v}) {{\n{i}    let {var} = {val};"
+                    );
+                    depth.set(depth.get() + 1);
+                },
+                &mut |rules, var| {
+                    let i = "    ".repeat(depth.get());
+                    for &r in rules {
+                        let rule = &plan.rules[r as usize];
+                        let mut o = out.borrow_mut();
+                        let _ = writeln!(
+                            o,
+                            "{i}d = {} * {var};\n{i}w.deg[{r}] = d;",
+                            num(rule.weight)
+                        );
+                        o.push_str(&self.trigger(r as usize, &i));
+                    }
+                },
+                &mut || {
+                    depth.set(depth.get() - 1);
+                    let i = "    ".repeat(depth.get());
+                    let _ = writeln!(out.borrow_mut(), "{i}}}");
+                },
+            );
+            c.push_str(&out.into_inner());
+            for &r in &index.others {
+                c.push_str(&self.degree(r as usize, ind));
+                c.push_str(&self.trigger(r as usize, ind));
+            }
+            return;
+        }
+        let rules = block.rules.clone();
+        let first = rules.start as usize;
+        let n = rules.len();
+        c.push_str("        {\n");
+        if let Some(index) = &block.index {
+            let _ = writeln!(c, "        let mut cand = [false; {n}];");
+            for &r in &index.others {
+                let _ = writeln!(c, "        cand[{}] = true;", r as usize - first);
+            }
+            let depth = std::cell::Cell::new(2usize);
+            let out = std::cell::RefCell::new(String::new());
+            super::walk_trie(
+                index,
+                &mut |slot, _var, _run| {
+                    let i = "    ".repeat(depth.get());
+                    let _ = writeln!(out.borrow_mut(), "{i}if open(w.m[{slot}]) {{");
+                    depth.set(depth.get() + 1);
+                },
+                &mut |rs, _var| {
+                    let i = "    ".repeat(depth.get());
+                    for &r in rs {
+                        let _ =
+                            writeln!(out.borrow_mut(), "{i}cand[{}] = true;", r as usize - first);
+                    }
+                },
+                &mut || {
+                    depth.set(depth.get() - 1);
+                    let i = "    ".repeat(depth.get());
+                    let _ = writeln!(out.borrow_mut(), "{i}}}");
+                },
+            );
+            c.push_str(&out.into_inner());
+        }
+        let indexed = block.index.is_some();
+        if block.activation == Activation::General {
+            for r in rules {
+                let r = r as usize;
+                let body = format!(
+                    "{}{}",
+                    self.degree(r, "            "),
+                    self.trigger(r, "            ")
+                );
+                if indexed {
+                    let _ = writeln!(c, "        if cand[{}] {{\n{body}        }}", r - first);
+                } else {
+                    let _ = writeln!(c, "        {{\n{body}        }}");
+                }
+            }
+            c.push_str("        }\n");
+            return;
+        }
+        let _ = writeln!(
+            c,
+            "        let mut cl = [0usize; {n}];\n        let mut nc = 0;"
+        );
+        if indexed {
+            let _ = writeln!(
+                c,
+                "        for k in 0..{n} {{ if cand[k] {{ cl[nc] = {first} + k; nc += 1; }} }}"
+            );
+        } else {
+            let _ = writeln!(
+                c,
+                "        for k in 0..{n} {{ cl[nc] = {first} + k; nc += 1; }}"
+            );
+        }
+        match block.activation {
+            Activation::General => unreachable!("general activation is straight-line code"),
+            Activation::First {
+                n: limit,
+                threshold,
+            }
+            | Activation::Last {
+                n: limit,
+                threshold,
+            } => {
+                let pick = if matches!(block.activation, Activation::First { .. }) {
+                    "cl[k]"
+                } else {
+                    "cl[nc - 1 - k]"
+                };
+                let _ = writeln!(
+                    c,
+                    "        let mut fired = 0u64;\n        for k in 0..nc {{\n            let r = {pick};\n            d = rule_degree(s, w, r);\n            if fired < {limit} && gt(TOL, d, 0.0) && ge(TOL, d, {}) {{\n                trigger(s, w, r, d);\n                fired += 1;\n            }}\n        }}",
+                    num(threshold)
+                );
+            }
+            Activation::Highest { n: limit } | Activation::Lowest { n: limit } => {
+                let hi = matches!(block.activation, Activation::Highest { .. });
+                let _ = writeln!(
+                    c,
+                    "        let mut heap = [0usize; {n}];\n        let mut hl = 0;\n        for k in 0..nc {{\n            d = rule_degree(s, w, cl[k]);\n            if gt(TOL, d, 0.0) {{ heap_push(&mut heap, &mut hl, cl[k], &w.deg, {hi}); }}\n        }}\n        for _ in 0..{limit}u64 {{\n            if hl == 0 {{ break; }}\n            let r = heap_pop(&mut heap, &mut hl, &w.deg, {hi});\n            let dr = w.deg[r];\n            trigger(s, w, r, dr);\n        }}"
+                );
+            }
+            Activation::Proportional => {
+                let _ = writeln!(
+                    c,
+                    "        let mut sum = 0.0;\n        for k in 0..nc {{ sum += rule_degree(s, w, cl[k]); }}\n        for k in 0..nc {{\n            let r = cl[k];\n            d = w.deg[r] / sum;\n            w.deg[r] = d;\n            trigger(s, w, r, d);\n        }}"
+                );
+            }
+            Activation::Threshold {
+                comparison,
+                threshold,
+            } => {
+                let t = num(threshold);
+                let test = match comparison {
+                    Comparison::Lt => format!("lt(TOL, d, {t})"),
+                    Comparison::Le => format!("le(TOL, d, {t})"),
+                    Comparison::Eq => format!("eq(TOL, d, {t})"),
+                    Comparison::Ne => format!("!eq(TOL, d, {t})"),
+                    Comparison::Ge => format!("ge(TOL, d, {t})"),
+                    Comparison::Gt => format!("gt(TOL, d, {t})"),
+                };
+                let _ = writeln!(
+                    c,
+                    "        for k in 0..nc {{\n            d = rule_degree(s, w, cl[k]);\n            if {test} {{ trigger(s, w, cl[k], d); }}\n        }}"
+                );
+            }
+        }
+        c.push_str("        }\n");
+    }
+
+    fn output(&self, c: &mut String, o: usize) {
+        let (plan, a) = (self.plan, self.a);
+        let out = &plan.outputs[o];
+        if !out.var.enabled {
+            return;
+        }
+        let at = a.entry_at[o];
+        let first = out.var.terms.start as usize;
+        let k = out.var.terms.len();
+        let _ = writeln!(
+            c,
+            "        // output {}: {}\n        {{\n        let mut v = 0.0;\n        let mut has = false;\n        let mut done = false;",
+            out.var.name, plan.locations[out.var.location as usize]
+        );
+        if let Some(closed) = a.closed[o] {
+            let call = match closed {
+                Closed::Sampled { product } => format!(
+                    "closed_centroid(&OUTS[{o}], &w.td[{first}..{}], w.live[{o}], {product})",
+                    first + k
+                ),
+                Closed::Exact => format!(
+                    "pair_centroid(&OUTS[{o}], &w.td[{first}..{}], w.live[{o}])",
+                    first + k
+                ),
+            };
+            let _ = writeln!(
+                c,
+                "        if w.live[{o}] != 0 {{\n            if let Some(x) = {call} {{\n                v = x;\n                has = true;\n                done = true;\n            }}\n        }}"
+            );
+        }
+        let mut body = String::new();
+        if a.dense[o] {
+            let imp = a.implication[o].map_or(-1, |t| tnorm_code(t) as i64);
+            let _ = writeln!(
+                body,
+                "            for k in 0..{k} {{\n                if (w.live[{o}] >> k) & 1 != 0 {{\n                    w.ent[{at} + w.nent[{o}]] = Ent {{ term: {first} + k, imp: {imp}, deg: w.td[{first} + k] }};\n                    w.nent[{o}] += 1;\n                }}\n            }}"
+            );
+        }
+        match out.defuzzifier {
+            None => {}
+            Some(Defuzzifier::WeightedAverage { kind })
+            | Some(Defuzzifier::WeightedSum { kind }) => {
+                let avg = matches!(out.defuzzifier, Some(Defuzzifier::WeightedAverage { .. }));
+                let tsk = kind == WeightedKind::TakagiSugeno;
+                let _ = writeln!(
+                    body,
+                    "            if w.nent[{o}] != 0 {{\n                let (mut sum, mut wsum) = (0.0, 0.0);\n                for q in 0..w.nent[{o}] {{\n                    let e = w.ent[{at} + q];\n                    let tm = &TERMS[e.term];\n                    let wt = e.deg;\n                    let z = if {tsk} || tm.shape == 18 || tm.shape == 19 || tm.shape == 20 {{\n                        term_value(s, w, e.term, wt)\n                    }} else {{\n                        tsukamoto(tm.shape, params(tm), tm.h, wt, {}, {}, TOL)\n                    }};\n                    sum += wt * z;\n                    wsum += wt;\n                }}\n                v = {};\n                has = true;\n            }}",
+                    num(out.var.lo),
+                    num(out.var.hi),
+                    if avg { "sum / wsum" } else { "sum" }
+                );
+            }
+            Some(d) => {
+                let (kind, res) = defuzz_code(d);
+                let agg = out.aggregation.map_or(-1, |n| snorm_code(n) as i64);
+                let call = if out.samples.is_some() {
+                    format!("set.tabulated(&OUTS[{o}], {kind}, {res})")
+                } else {
+                    format!("set.defuzzify({kind}, {res})")
+                };
+                let _ = writeln!(
+                    body,
+                    "            if w.nent[{o}] != 0 {{\n                let set = Set {{ e: &w.ent[{at}..{at} + w.nent[{o}]], agg: {agg}, t: TOL, lo: {}, hi: {} }};\n                v = {call};\n                has = true;\n            }}",
+                    num(out.var.lo),
+                    num(out.var.hi)
+                );
+            }
+        }
+        let _ = writeln!(c, "        if !done {{\n{body}        }}");
+        let result = if out.lock_previous {
+            format!(
+                "if has {{ v }} else if !s.previous[{o}].is_nan() {{ s.previous[{o}] }} else {{ {} }}",
+                num(out.default)
+            )
+        } else {
+            format!("if has {{ v }} else {{ {} }}", num(out.default))
+        };
+        let _ = writeln!(
+            c,
+            "        if s.values[{o}].is_finite() {{ s.previous[{o}] = s.values[{o}]; }}\n        v = {result};"
+        );
+        if out.var.lock_range {
+            let _ = writeln!(
+                c,
+                "        s.values[{o}] = bound(v, {}, {});",
+                num(out.var.lo),
+                num(out.var.hi)
+            );
+        } else {
+            let _ = writeln!(c, "        s.values[{o}] = v;");
+        }
+        c.push_str("        }\n");
+    }
+}
