@@ -35,25 +35,49 @@ pub fn parse_number(s: &str) -> Option<f64> {
 }
 
 pub fn parse(text: &str) -> Result<Table, Error> {
-    let mut header = None;
+    let mut reader = Reader::default();
     let mut rows = Vec::new();
-    let mut first = true;
     for (i, raw) in text.lines().enumerate() {
+        if let Some(values) = reader.line(raw, i + 1)? {
+            rows.push((i + 1, values));
+        }
+    }
+    Ok(Table {
+        header: reader.header,
+        rows,
+    })
+}
+
+/// FLD read one line at a time, as [`parse`] reads a whole text: the header (when the
+/// first line that is not a comment is one), then rows.
+#[derive(Debug, Clone, Default)]
+pub struct Reader {
+    /// The names of the header, once one was read.
+    pub header: Option<Vec<String>>,
+    /// Whether a line other than a comment was read.
+    started: bool,
+}
+
+impl Reader {
+    /// Line `line` (1-based) of the text: its values when it is a row, None for a
+    /// comment, an empty line or the header.
+    pub fn line(&mut self, raw: &str, line: usize) -> Result<Option<Vec<f64>>, Error> {
         let trimmed = raw.trim();
         if trimmed.is_empty() || trimmed.starts_with('#') {
-            continue;
+            return Ok(None);
         }
         let tokens: Vec<(usize, &str)> = tokens(raw)
             .into_iter()
             .take_while(|(_, t)| !t.starts_with('#'))
             .collect();
         let parsed: Vec<Option<f64>> = tokens.iter().map(|(_, t)| parse_number(t)).collect();
-        if first && parsed.iter().any(|v| v.is_none()) {
+        if !self.started && parsed.iter().any(|v| v.is_none()) {
+            self.started = true;
             // A column named twice would leave one of them unread.
             for (k, (col, name)) in tokens.iter().enumerate() {
                 if let Some((first_col, _)) = tokens[..k].iter().find(|(_, t)| t == name) {
                     return Err(Error {
-                        line: i + 1,
+                        line,
                         column: col + 1,
                         message: format!(
                             "column `{name}` is named twice in the header (first at column {})",
@@ -62,27 +86,25 @@ pub fn parse(text: &str) -> Result<Table, Error> {
                     });
                 }
             }
-            header = Some(tokens.iter().map(|(_, t)| t.to_string()).collect());
-            first = false;
-            continue;
+            self.header = Some(tokens.iter().map(|(_, t)| t.to_string()).collect());
+            return Ok(None);
         }
-        first = false;
+        self.started = true;
         let mut values = Vec::with_capacity(parsed.len());
         for ((col, tok), v) in tokens.iter().zip(parsed) {
             match v {
                 Some(v) => values.push(v),
                 None => {
                     return Err(Error {
-                        line: i + 1,
+                        line,
                         column: col + 1,
                         message: format!("expected a number, found `{tok}`"),
                     })
                 }
             }
         }
-        rows.push((i + 1, values));
+        Ok(Some(values))
     }
-    Ok(Table { header, rows })
 }
 
 /// Whitespace-separated tokens with their 0-based character columns.

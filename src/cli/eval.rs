@@ -18,6 +18,13 @@ pub(super) struct Args<'a> {
 }
 
 pub(super) fn run(a: Args<'_>) -> u8 {
+    if a.data == Some("-") && a.inputs.is_empty() && !a.explain && a.file != "-" {
+        let compiled = match compile_or_report(a.file, a.color) {
+            Ok(c) => c,
+            Err(code) => return code,
+        };
+        return stream(&compiled.plan, a.decimals);
+    }
     let data = match a.data {
         Some(path) => match read_data(a.file, path) {
             Ok(text) => Some((path, text)),
@@ -151,58 +158,159 @@ pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f
         eprintln!("{path}:{}:{}: error: {}", e.line, e.column, e.message);
         1u8
     })?;
-    // With a header, columns are matched by name; without, the first n are the inputs.
-    let columns: Vec<usize> = match &table.header {
-        Some(names) => {
-            let mut cols = Vec::new();
-            for v in &plan.inputs {
-                match names.iter().position(|n| *n == v.name) {
-                    Some(c) => cols.push(c),
-                    None if !v.enabled => cols.push(usize::MAX),
-                    None => {
-                        // A first line of numbers with one typo reads as a header: say so.
-                        let numeric = names
-                            .iter()
-                            .filter(|n| crate::fld::parse_number(n).is_some())
-                            .count();
-                        let hint = if numeric > 0 {
-                            format!(" (the first line, `{}`, was read as a header because not all of it is numbers)", names.join(" "))
-                        } else {
-                            String::new()
-                        };
-                        eprintln!(
-                            "{path}:1:1: error: the header has no column for input `{}`{hint}",
-                            v.name
-                        );
-                        return Err(1);
-                    }
-                }
-            }
-            cols
-        }
+    let columns = match &table.header {
+        Some(names) => columns(plan, path, names)?,
         None => (0..plan.inputs.len()).collect(),
     };
     let mut rows = Vec::with_capacity(table.rows.len());
     for (line, values) in &table.rows {
-        let mut row = Vec::with_capacity(columns.len());
-        for (i, c) in columns.iter().enumerate() {
-            match values.get(*c) {
-                Some(v) => row.push(*v),
-                None if *c == usize::MAX => row.push(f64::NAN),
-                None => {
-                    eprintln!(
-                        "{path}:{line}:1: error: expected {} values, one per input, found {} (no value for `{}`)",
-                        columns.iter().filter(|c| **c != usize::MAX).count(),
-                        values.len(),
-                        plan.inputs[i].name
-                    );
-                    return Err(1);
-                }
-            }
-        }
-        rows.push(row);
+        rows.push(input_of(plan, path, &columns, *line, values)?);
     }
     Ok(rows)
+}
+
+/// Which column holds each input of `plan`, from a header's names (`usize::MAX`: none,
+/// for a disabled input).
+fn columns(plan: &Plan, path: &str, names: &[String]) -> Result<Vec<usize>, u8> {
+    let mut cols = Vec::new();
+    for v in &plan.inputs {
+        match names.iter().position(|n| *n == v.name) {
+            Some(c) => cols.push(c),
+            None if !v.enabled => cols.push(usize::MAX),
+            None => {
+                // A first line of numbers with one typo reads as a header: say so.
+                let numeric = names
+                    .iter()
+                    .filter(|n| crate::fld::parse_number(n).is_some())
+                    .count();
+                let hint = if numeric > 0 {
+                    format!(" (the first line, `{}`, was read as a header because not all of it is numbers)", names.join(" "))
+                } else {
+                    String::new()
+                };
+                eprintln!(
+                    "{path}:1:1: error: the header has no column for input `{}`{hint}",
+                    v.name
+                );
+                return Err(1);
+            }
+        }
+    }
+    Ok(cols)
+}
+
+/// The input vector of the row at `line`.
+fn input_of(
+    plan: &Plan,
+    path: &str,
+    columns: &[usize],
+    line: usize,
+    values: &[f64],
+) -> Result<Vec<f64>, u8> {
+    let mut row = Vec::with_capacity(columns.len());
+    for (i, c) in columns.iter().enumerate() {
+        match values.get(*c) {
+            Some(v) => row.push(*v),
+            None if *c == usize::MAX => row.push(f64::NAN),
+            None => {
+                eprintln!(
+                    "{path}:{line}:1: error: expected {} values, one per input, found {} (no value for `{}`)",
+                    columns.iter().filter(|c| **c != usize::MAX).count(),
+                    values.len(),
+                    plan.inputs[i].name
+                );
+                return Err(1);
+            }
+        }
+    }
+    Ok(row)
+}
+
+/// `--data -`: each row of standard input answered as it arrives, the output flushed
+/// after each row, so that a program can drive the engine through a pipe.
+fn stream(plan: &Plan, decimals: usize) -> u8 {
+    use std::io::{BufRead, Write};
+    let mut eval = Evaluator::new(plan);
+    let enabled: Vec<usize> = (0..plan.inputs.len())
+        .filter(|i| plan.inputs[*i].enabled)
+        .collect();
+    let header: Vec<&str> = enabled
+        .iter()
+        .map(|i| plan.inputs[*i].name.as_str())
+        .chain(plan.outputs.iter().map(|o| o.var.name.as_str()))
+        .collect();
+    let stdout = std::io::stdout();
+    let mut w = stdout.lock();
+    let mut write = |text: &str| -> Result<(), u8> {
+        match w.write_all(text.as_bytes()).and_then(|()| w.flush()) {
+            Ok(()) => Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+            Err(e) => {
+                eprintln!("error: cannot write to standard output: {e}");
+                Err(2)
+            }
+        }
+    };
+    if let Err(code) = write(&format!("{}\n", header.join(" "))) {
+        return code;
+    }
+    let mut reader = fld::Reader::default();
+    let mut columns: Vec<usize> = (0..plan.inputs.len()).collect();
+    let mut read = 0usize;
+    let stdin = std::io::stdin();
+    let mut input = stdin.lock();
+    let mut bytes = Vec::new();
+    for number in 1.. {
+        bytes.clear();
+        match input.read_until(b'\n', &mut bytes) {
+            Ok(0) => break,
+            Ok(n) => read += n,
+            Err(e) => {
+                eprintln!("error: cannot read standard input: {e}");
+                return 2;
+            }
+        }
+        if read > crate::front::fz::MAX_FILE_SIZE {
+            eprintln!("-:{number}:1: error: standard input is larger than 16 MiB");
+            return 1;
+        }
+        let Ok(line) = std::str::from_utf8(&bytes) else {
+            eprintln!("-:{number}:1: error: the line is not valid UTF-8");
+            return 1;
+        };
+        let had_header = reader.header.is_some();
+        let values = match reader.line(line.trim_end_matches(['\n', '\r']), number) {
+            Ok(v) => v,
+            Err(e) => {
+                eprintln!("-:{}:{}: error: {}", e.line, e.column, e.message);
+                return 1;
+            }
+        };
+        if !had_header {
+            if let Some(names) = &reader.header {
+                columns = match self::columns(plan, "-", names) {
+                    Ok(c) => c,
+                    Err(code) => return code,
+                };
+            }
+        }
+        let Some(values) = values else { continue };
+        let row = match input_of(plan, "-", &columns, number, &values) {
+            Ok(r) => r,
+            Err(code) => return code,
+        };
+        let outputs = eval.eval(&row);
+        let cells: Vec<String> = enabled
+            .iter()
+            .map(|i| row[*i])
+            .chain(outputs.iter().copied())
+            .map(|v| fld::format_value(v, decimals))
+            .collect();
+        if let Err(code) = write(&format!("{}\n", cells.join(" "))) {
+            return code;
+        }
+    }
+    0
 }
 
 /// Each rule's degree and each output's activated terms, with their source lines.

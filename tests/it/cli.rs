@@ -623,3 +623,57 @@ fn a_run_writes_all_its_files_or_none() {
         .collect();
     assert!(left.is_empty(), "{left:?}");
 }
+
+/// `fzc eval --data -` answers each row as it arrives: the answer to a row is read
+/// before the next row is written, through a pipe, and equals `fzc eval --input`'s.
+#[test]
+fn eval_answers_each_row_of_standard_input_as_it_arrives() {
+    use std::io::{BufRead, BufReader};
+    use std::sync::mpsc;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fzc"))
+        .args(["eval", "rules/goal.fz", "--data", "-", "--decimals", "12"])
+        .current_dir(root())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let (tx, rx) = mpsc::channel();
+    let stdout = child.stdout.take().unwrap();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines() {
+            if tx.send(line.unwrap()).is_err() {
+                break;
+            }
+        }
+    });
+    let next = |rx: &mpsc::Receiver<String>| {
+        rx.recv_timeout(std::time::Duration::from_secs(20))
+            .expect("an answer before the next row is written")
+    };
+    writeln!(stdin, "# distance and bearing\ndistance path_error").unwrap();
+    stdin.flush().unwrap();
+    assert_eq!(
+        next(&rx),
+        "distance path_error steering velocity speed_limit"
+    );
+    for (d, p) in [(1.0, 30.0), (0.2, -170.0), (4.0, 0.0)] {
+        writeln!(stdin, "{d} {p}").unwrap();
+        stdin.flush().unwrap();
+        let answer = next(&rx);
+        let single = fzc(&[
+            "eval",
+            "rules/goal.fz",
+            "--input",
+            &format!("distance={d}"),
+            "--input",
+            &format!("path_error={p}"),
+            "--decimals",
+            "12",
+        ]);
+        let expected = String::from_utf8(single.stdout).unwrap();
+        assert_eq!(answer, expected.lines().nth(1).unwrap());
+    }
+    drop(stdin);
+    assert!(child.wait().unwrap().success());
+}
