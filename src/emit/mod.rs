@@ -6,14 +6,13 @@
 //! runtime (`runtime.c`, `runtime.rs`) holds the membership functions, norms and
 //! defuzzifiers as `src/fuzzy` and `src/eval/defuzz.rs` compute them. Each output is
 //! defuzzified by the path the evaluator takes for it (the closed forms of dense
-//! outputs where they apply, else the general one), decided here once, as the
-//! evaluator decides it when it is made.
+//! outputs where they apply, else the general one), as the plan's analysis says.
 
 mod c;
 mod rust;
 
-use crate::model::{Activation, Defuzzifier, Func, SNorm, ShapeKind, TNorm};
-use crate::plan::{FormulaOp, Plan, Target};
+use crate::model::{Defuzzifier, Func, SNorm, ShapeKind, TNorm};
+use crate::plan::{FormulaOp, Plan};
 
 /// The languages `fzc emit` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -67,15 +66,10 @@ pub fn emit(plan: &Plan, lang: Lang, prefix: &str) -> Result<Files, Unemitted> {
     })
 }
 
-/// How an output's centroid is computed in closed form (see `eval`'s `Closed`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum Closed {
-    Sampled { product: bool },
-    Exact,
-}
+pub(crate) use crate::plan::Closed;
 
-/// What the evaluator decides about a plan when it is made, and the sizes of the
-/// emitted scratch.
+/// What the evaluator does with a plan, from the plan's own analysis, and the sizes of
+/// the emitted scratch.
 pub(crate) struct Analysis {
     pub merge: Vec<bool>,
     pub dense: Vec<bool>,
@@ -96,68 +90,10 @@ pub(crate) struct Analysis {
 impl Analysis {
     fn of(plan: &Plan) -> Result<Analysis, Unemitted> {
         let n_out = plan.outputs.len();
-        let merge: Vec<bool> = plan
-            .outputs
-            .iter()
-            .map(|o| {
-                o.aggregation == Some(SNorm::Maximum)
-                    && o.defuzzifier.is_some_and(|d| d.is_integral())
-            })
-            .collect();
-        let mut implication: Vec<Option<Option<TNorm>>> = vec![None; n_out];
-        let mut mixed = vec![false; n_out];
-        let mut per_output = vec![0usize; n_out];
-        for r in &plan.rules {
-            let i = plan.blocks[r.block as usize].implication;
-            for c in plan.conclusions_of(r) {
-                if let Target::Output(o) = c.target {
-                    let o = o as usize;
-                    mixed[o] |= implication[o].is_some_and(|j| j != i);
-                    implication[o] = Some(i);
-                    per_output[o] += 1;
-                }
-            }
-        }
-        let dense: Vec<bool> = (0..n_out)
-            .map(|o| merge[o] && !mixed[o] && plan.outputs[o].var.terms.len() <= 64)
-            .collect();
-        let closed = plan
-            .outputs
-            .iter()
-            .enumerate()
-            .map(|(o, out)| {
-                let centroid = matches!(out.defuzzifier, Some(Defuzzifier::Centroid { .. }));
-                if !(dense[o] && centroid) {
-                    return None;
-                }
-                let tabulated = out.samples.is_some_and(|t| t.moments.is_some());
-                match (
-                    implication[o].flatten().unwrap_or(TNorm::Minimum),
-                    tabulated,
-                ) {
-                    (TNorm::Minimum, true) => Some(Closed::Sampled { product: false }),
-                    (TNorm::AlgebraicProduct, true) => Some(Closed::Sampled { product: true }),
-                    (TNorm::Minimum, false) if out.pairs.is_some() => Some(Closed::Exact),
-                    _ => None,
-                }
-            })
-            .collect();
-        let kernel = plan
-            .blocks
-            .iter()
-            .map(|b| {
-                b.index.is_some()
-                    && b.activation == Activation::General
-                    && b.conjunction.is_some()
-                    && plan.rules[b.rules.start as usize..b.rules.end as usize]
-                        .iter()
-                        .flat_map(|r| plan.conclusions_of(r))
-                        .all(|c| match c.target {
-                            Target::Output(o) => merge[o as usize],
-                            Target::Behaviour(_) => true,
-                        })
-            })
-            .collect();
+        let outputs = &plan.analysis.outputs;
+        let merge: Vec<bool> = outputs.iter().map(|o| o.merge).collect();
+        let dense: Vec<bool> = outputs.iter().map(|o| o.dense).collect();
+        let per_output: Vec<usize> = outputs.iter().map(|o| o.entries).collect();
         // Entries: a dense output materializes at most one per term.
         let entry_cap: Vec<usize> = (0..n_out)
             .map(|o| {
@@ -211,9 +147,9 @@ impl Analysis {
         Ok(Analysis {
             merge,
             dense,
-            implication: implication.iter().map(|i| i.flatten()).collect(),
-            closed,
-            kernel,
+            implication: outputs.iter().map(|o| o.implication).collect(),
+            closed: outputs.iter().map(|o| o.closed).collect(),
+            kernel: plan.analysis.blocks.iter().map(|b| b.kernel).collect(),
             entry_at,
             entry_cap,
             max_entries,
