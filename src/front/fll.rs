@@ -7,9 +7,9 @@
 //! conjunction has `conjunction none`, as fuzzylite reads it.
 
 use crate::diag::{Code, Diagnostic};
+use crate::front::fz;
 use crate::front::fz::ast::*;
-use crate::front::fz::{self, is_ident};
-use crate::front::tok::Tok;
+use crate::front::tok::{Reading, Tok};
 use crate::model::{Defuzzifier, SNorm, ShapeKind, TNorm, WeightedKind};
 use crate::source::{FileId, Span};
 
@@ -41,43 +41,24 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
     }
 }
 
-impl<'a> Reader<'a> {
-    fn span(&self, t: Tok<'_>) -> Span {
-        Span::new(self.file, t.at, t.at + t.text.len())
+impl Reading for Reader<'_> {
+    fn file_id(&self) -> FileId {
+        self.file
     }
 
-    fn error(&mut self, t: Tok<'_>, message: impl Into<String>, label: impl Into<String>) {
-        let d = Diagnostic::new(Code::Syntax, self.span(t), message).with_label(label);
-        self.diags.push(d);
+    fn diags(&mut self) -> &mut Vec<Diagnostic> {
+        &mut self.diags
+    }
+}
+
+impl<'a> Reader<'a> {
+    /// A syntax error at `t`.
+    fn syntax(&mut self, t: Tok<'_>, message: impl Into<String>, label: impl Into<String>) {
+        self.error(Code::Syntax, t, message, label);
     }
 
     fn ident(&mut self, t: Tok<'_>, what: &str) -> Ident {
-        if !is_ident(t.text) {
-            self.error(
-                t,
-                format!("the {what} name `{}` cannot be written in .fz", t.text),
-                "a name is a letter or `_`, then letters, digits and `_`, and no keyword",
-            );
-        }
-        Ident {
-            name: t.text.to_string(),
-            span: self.span(t),
-        }
-    }
-
-    fn number(&mut self, t: Tok<'_>) -> Expr {
-        let v = crate::fld::parse_number(t.text).unwrap_or_else(|| {
-            self.error(
-                t,
-                format!("expected a number, found `{}`", t.text),
-                "not a number",
-            );
-            f64::NAN
-        });
-        Expr {
-            kind: ExprKind::Number(v),
-            span: self.span(t),
-        }
+        self.name(t, t.text.to_string(), what)
     }
 
     fn boolean(&mut self, t: Tok<'_>) -> bool {
@@ -85,7 +66,7 @@ impl<'a> Reader<'a> {
             "true" => true,
             "false" => false,
             _ => {
-                self.error(
+                self.syntax(
                     t,
                     format!("expected `true` or `false`, found `{}`", t.text),
                     "not a boolean",
@@ -126,7 +107,7 @@ impl<'a> Reader<'a> {
                 at: at + lead,
             };
             let Some(colon) = trimmed.find(':') else {
-                self.error(tok, "expected `key: value`", "no `:` on this line");
+                self.syntax(tok, "expected `key: value`", "no `:` on this line");
                 continue;
             };
             let key = Tok {
@@ -197,7 +178,7 @@ impl<'a> Reader<'a> {
                 _ => match &mut section {
                     Section::Var(v) => self.var_key(v, key, value),
                     Section::Block(b) => self.block_key(b, key, value),
-                    Section::None => self.error(
+                    Section::None => self.syntax(
                         key,
                         format!("unexpected `{}` before any `InputVariable:`, `OutputVariable:` or `RuleBlock:`", key.text),
                         "outside a section",
@@ -235,7 +216,7 @@ impl<'a> Reader<'a> {
             "range" => {
                 let w = value.words();
                 if w.len() != 2 {
-                    self.error(value, "expected `range: MIN MAX`", "two numbers");
+                    self.syntax(value, "expected `range: MIN MAX`", "two numbers");
                     return;
                 }
                 v.universe = Universe {
@@ -272,19 +253,8 @@ impl<'a> Reader<'a> {
                     v.options.push(VarOption::LockPrevious(span));
                 }
             }
-            _ => self.unknown_key(key, if output { OUTPUT_KEYS } else { INPUT_KEYS }),
+            _ => self.unknown_key("FLL", key, if output { OUTPUT_KEYS } else { INPUT_KEYS }),
         }
-    }
-
-    fn unknown_key(&mut self, key: Tok<'_>, known: &[&str]) {
-        let d = Diagnostic::new(
-            Code::Syntax,
-            self.span(key),
-            format!("unknown FLL key `{}`", key.text),
-        )
-        .with_label("not a key of this section")
-        .with_note(format!("the keys here: {}", known.join(", ")));
-        self.diags.push(d);
     }
 
     /// An operator's FLL class name to its `.fz` name; `none` stays.
@@ -294,34 +264,23 @@ impl<'a> Reader<'a> {
         names: impl Iterator<Item = (&'n str, &'n str)> + Clone,
         what: &str,
     ) -> Ident {
-        let span = self.span(value);
         if value.text == "none" {
             return Ident {
                 name: "none".into(),
-                span,
+                span: self.span(value),
             };
         }
-        match names.clone().find(|(fll, _)| *fll == value.text) {
-            Some((_, fz)) => Ident {
-                name: fz.to_string(),
-                span,
-            },
-            None => {
-                let known: Vec<&str> = names.map(|(f, _)| f).collect();
-                let d = Diagnostic::new(
-                    Code::UnknownOperator,
-                    span,
-                    format!("unknown {what} `{}`", value.text),
-                )
-                .with_label("not an FLL class name")
-                .with_note(format!("the known names: {}", known.join(", ")));
-                self.diags.push(d);
-                Ident {
-                    name: "none".into(),
-                    span,
-                }
-            }
-        }
+        let found = names
+            .clone()
+            .find(|(fll, _)| *fll == value.text)
+            .map(|(_, fz)| fz);
+        self.operator_named(
+            value,
+            found,
+            names.map(|(f, _)| f),
+            what,
+            "not an FLL class name",
+        )
     }
 
     fn defuzzifier(&mut self, value: Tok<'_>) -> Option<VarOption> {
@@ -345,7 +304,7 @@ impl<'a> Reader<'a> {
                         kind: ExprKind::Name(k.to_string()),
                         span: self.span(*p),
                     }),
-                    None => self.error(
+                    None => self.syntax(
                         *p,
                         format!("unknown weighted defuzzifier kind `{}`", p.text),
                         "expected Automatic, TakagiSugeno or Tsukamoto",
@@ -371,7 +330,7 @@ impl<'a> Reader<'a> {
         let span = self.span(value);
         let w = value.words();
         if w.len() < 2 {
-            self.error(
+            self.syntax(
                 value,
                 "expected `term: NAME CLASS PARAMETERS`",
                 "incomplete term",
@@ -445,7 +404,7 @@ impl<'a> Reader<'a> {
             }
             crate::model::Params::Formula => {
                 let (Some(first), Some(last)) = (params.first(), params.last()) else {
-                    self.error(class, "a Function term needs a formula", "no formula");
+                    self.syntax(class, "a Function term needs a formula", "no formula");
                     return None;
                 };
                 let start = first.at;
@@ -509,7 +468,7 @@ impl<'a> Reader<'a> {
                     Err(d) => self.diags.push(d),
                 }
             }
-            _ => self.unknown_key(key, BLOCK_KEYS),
+            _ => self.unknown_key("FLL", key, BLOCK_KEYS),
         }
     }
 
@@ -526,7 +485,7 @@ impl<'a> Reader<'a> {
             "Proportional" => "proportional",
             "Threshold" => "threshold",
             other => {
-                self.error(
+                self.syntax(
                     first,
                     format!("unknown activation method `{other}`"),
                     "expected General, First, Last, Highest, Lowest, Proportional or Threshold",

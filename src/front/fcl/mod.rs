@@ -15,9 +15,9 @@
 //! lock the variable has, and every imported file carries `profile fuzzylite6`. Keywords in rules may be upper case, as IEC writes them.
 
 use crate::diag::{Code, Diagnostic};
+use crate::front::fz;
 use crate::front::fz::ast::*;
-use crate::front::fz::{self, is_ident};
-use crate::front::tok::Tok;
+use crate::front::tok::{Reading, Tok};
 use crate::model::ShapeKind;
 use crate::source::{FileId, Span};
 
@@ -193,45 +193,19 @@ fn uncommented(text: &str) -> (String, Option<usize>) {
     (clean, unclosed)
 }
 
+impl Reading for Reader<'_> {
+    fn file_id(&self) -> FileId {
+        self.file
+    }
+
+    fn diags(&mut self) -> &mut Vec<Diagnostic> {
+        &mut self.diags
+    }
+}
+
 impl<'a> Reader<'a> {
-    fn span(&self, t: Tok<'_>) -> Span {
-        Span::new(self.file, t.at, t.at + t.text.len())
-    }
-
-    fn error(&mut self, code: Code, t: Tok<'_>, message: impl Into<String>, label: &str) {
-        let d = Diagnostic::new(code, self.span(t), message).with_label(label.to_string());
-        self.diags.push(d);
-    }
-
     fn ident(&mut self, t: Tok<'_>, what: &str) -> Ident {
-        if !is_ident(t.text) {
-            self.error(
-                Code::Syntax,
-                t,
-                format!("the {what} name `{}` cannot be written in .fz", t.text),
-                "a name is a letter or `_`, then letters, digits and `_`, and no keyword",
-            );
-        }
-        Ident {
-            name: t.text.to_string(),
-            span: self.span(t),
-        }
-    }
-
-    fn number(&mut self, t: Tok<'_>) -> Expr {
-        let v = crate::fld::parse_number(t.text).unwrap_or_else(|| {
-            self.error(
-                Code::Syntax,
-                t,
-                format!("expected a number, found `{}`", t.text),
-                "not a number",
-            );
-            f64::NAN
-        });
-        Expr {
-            kind: ExprKind::Number(v),
-            span: self.span(t),
-        }
+        self.name(t, t.text.to_string(), what)
     }
 
     fn file(&mut self, clean: &str) -> File {
@@ -410,7 +384,7 @@ impl<'a> Reader<'a> {
                 Code::UnknownVariable,
                 n,
                 format!("`{}` is not declared in {decl}", n.text),
-                &format!("a {other} block needs a declared variable"),
+                format!("a {other} block needs a declared variable"),
             );
         }
         if let Some(i) = found {
@@ -577,24 +551,17 @@ impl<'a> Reader<'a> {
     }
 
     fn operator(&mut self, value: Tok<'_>, names: &[(&str, &str)], what: &str) -> Ident {
-        let span = self.span(value);
         let found = names
             .iter()
             .find(|(fcl, _)| fcl.eq_ignore_ascii_case(value.text))
-            .map(|(_, fz)| fz.to_string());
-        let name = found.unwrap_or_else(|| {
-            let known: Vec<&str> = names.iter().map(|(f, _)| *f).collect();
-            let d = Diagnostic::new(
-                Code::UnknownOperator,
-                span,
-                format!("unknown {what} `{}`", value.text),
-            )
-            .with_label("not an FCL name")
-            .with_note(format!("the known names: {}", known.join(", ")));
-            self.diags.push(d);
-            "none".into()
-        });
-        Ident { name, span }
+            .map(|(_, fz)| *fz);
+        self.operator_named(
+            value,
+            found,
+            names.iter().map(|(f, _)| *f),
+            what,
+            "not an FCL name",
+        )
     }
 
     fn rule_statement(&mut self, b: &mut RuleBlock, accu: &mut Option<Ident>, line: Tok<'_>) {

@@ -4,6 +4,7 @@
 use super::{Reader, Tok, JFUZZY};
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz::ast::*;
+use crate::front::tok::Reading;
 use crate::model::ShapeKind;
 use crate::source::Span;
 

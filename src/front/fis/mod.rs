@@ -16,7 +16,7 @@
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz::ast::*;
 use crate::front::fz::is_ident;
-use crate::front::tok::Tok;
+use crate::front::tok::{Reading, Tok};
 use crate::model::ShapeKind;
 use crate::source::{FileId, Span};
 
@@ -193,16 +193,17 @@ pub fn valid_name(name: &str) -> String {
         .collect()
 }
 
+impl Reading for Reader<'_> {
+    fn file_id(&self) -> FileId {
+        self.file
+    }
+
+    fn diags(&mut self) -> &mut Vec<Diagnostic> {
+        &mut self.diags
+    }
+}
+
 impl<'a> Reader<'a> {
-    fn span(&self, t: Tok<'_>) -> Span {
-        Span::new(self.file, t.at, t.at + t.text.len())
-    }
-
-    fn error(&mut self, code: Code, t: Tok<'_>, message: impl Into<String>, label: &str) {
-        let d = Diagnostic::new(code, self.span(t), message).with_label(label.to_string());
-        self.diags.push(d);
-    }
-
     fn sections(&mut self, src: &'a str) {
         let mut section = Section::None;
         let mut offset = 0;
@@ -387,34 +388,7 @@ impl<'a> Reader<'a> {
             "ImpMethod" => self.system.imp = Some(s),
             "AggMethod" => self.system.agg = Some(s),
             "DefuzzMethod" => self.system.defuzz = Some(s),
-            _ => self.unknown_key(key, SYSTEM_KEYS),
-        }
-    }
-
-    fn unknown_key(&mut self, key: Tok<'_>, known: &[&str]) {
-        let d = Diagnostic::new(
-            Code::Syntax,
-            self.span(key),
-            format!("unknown FIS key `{}`", key.text),
-        )
-        .with_label("not a key of this section")
-        .with_note(format!("the keys here: {}", known.join(", ")));
-        self.diags.push(d);
-    }
-
-    fn number(&mut self, t: Tok<'_>) -> Expr {
-        let v = crate::fld::parse_number(t.text).unwrap_or_else(|| {
-            self.error(
-                Code::Syntax,
-                t,
-                format!("expected a number, found `{}`", t.text),
-                "not a number",
-            );
-            f64::NAN
-        });
-        Expr {
-            kind: ExprKind::Number(v),
-            span: self.span(t),
+            _ => self.unknown_key("FIS", key, SYSTEM_KEYS),
         }
     }
 
@@ -437,19 +411,7 @@ impl<'a> Reader<'a> {
 
     /// A name, made valid as fuzzylite makes it; an error if `.fz` still cannot write it.
     fn ident(&mut self, t: Tok<'_>, what: &str) -> Ident {
-        let name = valid_name(t.text);
-        if !is_ident(&name) {
-            self.error(
-                Code::Syntax,
-                t,
-                format!("the {what} name `{}` cannot be written in .fz", t.text),
-                "a name is a letter or `_`, then letters, digits and `_`, and no keyword",
-            );
-        }
-        Ident {
-            name,
-            span: self.span(t),
-        }
+        self.name(t, valid_name(t.text), what)
     }
 
     /// `[lo hi]`: the contents between the brackets, or an error.
@@ -535,7 +497,7 @@ impl<'a> Reader<'a> {
                 v.term_names.extend(name);
                 v.terms.extend(term);
             }
-            _ => self.unknown_key(key, if output { OUTPUT_KEYS } else { INPUT_KEYS }),
+            _ => self.unknown_key("FIS", key, if output { OUTPUT_KEYS } else { INPUT_KEYS }),
         }
     }
 
@@ -553,25 +515,18 @@ impl<'a> Reader<'a> {
                 span: at,
             };
         };
-        let span = self.span(value);
         // fuzzylite also takes the other names it knows: ours are its own in snake case.
         let found = names
             .iter()
             .find(|(fis, fz)| *fis == value.text || *fz == value.text)
-            .map(|(_, fz)| fz.to_string());
-        let name = found.unwrap_or_else(|| {
-            let known: Vec<&str> = names.iter().map(|(f, _)| *f).collect();
-            let d = Diagnostic::new(
-                Code::UnknownOperator,
-                span,
-                format!("unknown {what} `{}`", value.text),
-            )
-            .with_label("not a FIS method name")
-            .with_note(format!("the known names: {}", known.join(", ")));
-            self.diags.push(d);
-            "none".into()
-        });
-        Ident { name, span }
+            .map(|(_, fz)| *fz);
+        self.operator_named(
+            value,
+            found,
+            names.iter().map(|(f, _)| *f),
+            what,
+            "not a FIS method name",
+        )
     }
 
     fn file(&mut self) -> File {

@@ -3,6 +3,7 @@
 use super::{Reader, Tok, DIALECT, HEDGE_CODES};
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz::ast::*;
+use crate::front::tok::Reading;
 
 impl<'a> Reader<'a> {
     /// `1 -2, 3 (0.5) : 1`

@@ -3,6 +3,7 @@
 use super::{Reader, Tok, SHAPES};
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz::{self, ast::*};
+use crate::front::tok::Reading;
 use crate::model::{Params, ShapeKind};
 use crate::source::Span;
 
