@@ -63,27 +63,8 @@ pub fn to_fcl(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
         variable(&mut s, &o.var, model, &mut notes);
         if let Some(d) = o.defuzzifier {
             let _ = writeln!(s, "  METHOD : {};", fcl(METHODS, d.name()));
-            let r = d.resolved(Profile::Fuzzylite6).resolution().flatten();
-            if r.is_some_and(|r| r != 100)
-                || (d.resolution() == Some(None) && model.profile == Profile::Exact)
-            {
-                notes.push(Note(format!(
-                    "`{}` has {}: FCL has no resolution, so it is read back with 100",
-                    o.var.name,
-                    match d.resolution().flatten() {
-                        Some(r) => format!("resolution {r}"),
-                        None => format!("an exact {}", d.name()),
-                    }
-                )));
-            }
-            if d.kind().is_some_and(|k| k != WeightedKind::Automatic) {
-                notes.push(Note(format!(
-                    "`{}` has a weighted average of kind {}: FCL has no kind, so it is read back as automatic",
-                    o.var.name,
-                    d.kind().map(|k| k.name()).unwrap_or("")
-                )));
-            }
         }
+        super::defuzzifier_notes("FCL", o, model.profile, &mut notes);
         if let Some(a) = o.aggregation {
             let _ = writeln!(s, "  ACCU : {};", fcl(SNORMS, a.name()));
         }
@@ -143,13 +124,7 @@ fn variable(s: &mut String, v: &Variable, model: &Model, notes: &mut Vec<Note>) 
     if !v.enabled {
         let _ = writeln!(s, "  ENABLED : FALSE;");
     }
-    if let Some(u) = v.unit {
-        notes.push(Note(format!(
-            "`{}` is in {1}; FCL has no units: its numbers are written as they are, in {1}, without the unit",
-            v.name,
-            u.symbol()
-        )));
-    }
+    notes.extend(super::unit_note("FCL", v));
     for t in &v.terms {
         let _ = writeln!(
             s,

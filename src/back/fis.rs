@@ -105,29 +105,7 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
     let defuzz = first.and_then(|o| o.defuzzifier);
     let weighted = defuzz.is_some_and(|d| !d.is_integral());
     for o in &model.outputs {
-        if let Some(d) = o.defuzzifier {
-            let r = d.resolved(Profile::Fuzzylite6).resolution().flatten();
-            if r.is_some_and(|r| r != 100)
-                || (d.resolution() == Some(None) && model.profile == Profile::Exact)
-            {
-                notes.push(Note(format!(
-                    "`{}` has {}: FIS has no resolution, so it is read back with 100",
-                    o.var.name,
-                    match d.resolution().flatten() {
-                        Some(r) => format!("resolution {r}"),
-                        None => format!("an exact {}", d.name()),
-                    }
-                )));
-            }
-            if d.kind().is_some_and(|k| k != WeightedKind::Automatic) {
-                notes.push(Note(format!(
-                    "`{}` has {}({}): FIS has no kind, so it is read back as automatic",
-                    o.var.name,
-                    d.name(),
-                    d.kind().map(|k| k.name()).unwrap_or("")
-                )));
-            }
-        }
+        super::defuzzifier_notes("FIS", o, model.profile, &mut notes);
     }
     let mut s = String::new();
     let file = model.path.rsplit('/').next().unwrap_or(&model.path);
@@ -209,13 +187,7 @@ fn variable(
     if v.lock_range {
         let _ = writeln!(s, "LockRange=1");
     }
-    if let Some(u) = v.unit {
-        notes.push(Note(format!(
-            "`{}` is in {1}; FIS has no units: its numbers are written as they are, in {1}, without the unit",
-            v.name,
-            u.symbol()
-        )));
-    }
+    notes.extend(super::unit_note("FIS", v));
     let _ = writeln!(s, "NumMFs={}", v.terms.len());
     for (k, t) in v.terms.iter().enumerate() {
         let (class, order) = reader::shape_entry(t.shape).ok_or_else(|| {

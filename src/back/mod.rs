@@ -22,6 +22,45 @@ pub struct Note(pub String);
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Unsupported(pub String);
 
+/// The note for a variable with a unit, which `format` (FIS, FCL) writes without one.
+fn unit_note(format: &str, v: &Variable) -> Option<Note> {
+    v.unit.map(|u| {
+        Note(format!(
+            "`{}` is in {1}; {format} has no units: its numbers are written as they are, in {1}, without the unit",
+            v.name,
+            u.symbol()
+        ))
+    })
+}
+
+/// The notes for what of output `o`'s defuzzifier `format` (FIS, FCL) cannot keep: a
+/// resolution other than fuzzylite's 100 (or an exact one, under `profile`), and the
+/// kind of a weighted average.
+fn defuzzifier_notes(format: &str, o: &OutputVariable, profile: Profile, notes: &mut Vec<Note>) {
+    let Some(d) = o.defuzzifier else {
+        return;
+    };
+    let r = d.resolved(Profile::Fuzzylite6).resolution().flatten();
+    if r.is_some_and(|r| r != 100) || (d.resolution() == Some(None) && profile == Profile::Exact) {
+        notes.push(Note(format!(
+            "`{}` has {}: {format} has no resolution, so it is read back with 100",
+            o.var.name,
+            match d.resolution().flatten() {
+                Some(r) => format!("resolution {r}"),
+                None => format!("an exact {}", d.name()),
+            }
+        )));
+    }
+    if let Some(k) = d.kind().filter(|k| *k != WeightedKind::Automatic) {
+        notes.push(Note(format!(
+            "`{}` has {}({}): {format} has no kind, so it is read back as automatic",
+            o.var.name,
+            d.name(),
+            k.name()
+        )));
+    }
+}
+
 fn num(v: f64) -> String {
     format_number(v)
 }
