@@ -95,7 +95,7 @@ fn whole_file_examples_in_the_reference_check_clean() {
 }
 
 /// The code blocks of `lang` in a document.
-fn blocks(doc: &str, lang: &str) -> Vec<String> {
+pub fn blocks(doc: &str, lang: &str) -> Vec<String> {
     let text = std::fs::read_to_string(root().join(doc)).unwrap();
     let fence = format!("```{lang}\n");
     let mut out = Vec::new();

@@ -506,21 +506,6 @@ fn emitted_rust_matches_the_evaluator() {
     assert!(all.len() >= 300);
 }
 
-/// The code blocks of `lang` in a document.
-fn doc_blocks(doc: &str, lang: &str) -> Vec<String> {
-    let text = std::fs::read_to_string(root().join(doc)).unwrap();
-    let fence = format!("```{lang}\n");
-    let mut out = Vec::new();
-    let mut rest = text.as_str();
-    while let Some(start) = rest.find(&fence) {
-        let body = &rest[start + fence.len()..];
-        let end = body.find("```").expect("a closed code block");
-        out.push(body[..end].to_string());
-        rest = &body[end + 3..];
-    }
-    out
-}
-
 /// Runs a document's example: its program (the block of `lang`, as `file`) and its shell
 /// commands in a scratch folder beside the shipped rules, with `fzc` on the path; what it
 /// prints is the document's last `text` block, and `fzc eval`'s numbers.
@@ -530,9 +515,12 @@ fn run_doc_example(doc: &str, lang: &str, file: &str) {
     if !rules.exists() {
         std::os::unix::fs::symlink(root().join("rules"), &rules).unwrap();
     }
-    let program = doc_blocks(doc, lang).into_iter().next().expect("a program");
+    let program = crate::docs::blocks(doc, lang)
+        .into_iter()
+        .next()
+        .expect("a program");
     std::fs::write(dir.join(file), program).unwrap();
-    let script = doc_blocks(doc, "sh")
+    let script = crate::docs::blocks(doc, "sh")
         .into_iter()
         .next()
         .expect("the commands");
@@ -554,7 +542,9 @@ fn run_doc_example(doc: &str, lang: &str, file: &str) {
         String::from_utf8_lossy(&out.stderr)
     );
     let printed = String::from_utf8(out.stdout).unwrap();
-    let expected = doc_blocks(doc, "text").pop().expect("the expected output");
+    let expected = crate::docs::blocks(doc, "text")
+        .pop()
+        .expect("the expected output");
     assert_eq!(printed, expected, "{doc}: what the example prints");
     let eval = crate::support::fzc(&[
         "eval",
