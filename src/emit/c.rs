@@ -166,7 +166,7 @@ fn table(out: &mut String, decl: &str, rows: impl Iterator<Item = String>, pad: 
     out.push_str("};\n");
 }
 
-pub(super) fn emit(plan: &Plan, a: &Analysis, prefix: &str) -> Files {
+pub(super) fn emit(plan: &Plan, a: &Analysis<'_>, prefix: &str) -> Files {
     let up = prefix.to_ascii_uppercase();
     let n_in = plan.inputs.iter().filter(|v| v.enabled).count();
     let n_out = plan.outputs.len();
@@ -447,7 +447,7 @@ fn tables(c: &mut String, plan: &Plan) {
 /// The engine's own code: the work area, its terms, rules and outputs.
 struct Engine<'a> {
     plan: &'a Plan,
-    a: &'a Analysis,
+    a: &'a Analysis<'a>,
     prefix: &'a str,
 }
 
@@ -507,7 +507,7 @@ impl Engine<'_> {
         }
         for (o, out) in plan.outputs.iter().enumerate() {
             let _ = writeln!(c, "    w->nent[{o}] = 0;\n    w->live[{o}] = 0;");
-            if a.dense[o] {
+            if a.outputs[o].dense {
                 for t in out.var.terms.clone() {
                     let _ = writeln!(c, "    w->td[{t}] = NAN;");
                 }
@@ -594,7 +594,7 @@ impl Engine<'_> {
             Op::OutputDegree { output, term, out } => {
                 let o = output as usize;
                 let agg = plan.outputs[o].aggregation;
-                if a.dense[o] {
+                if a.outputs[o].dense {
                     let bit = term - plan.outputs[o].var.terms.start;
                     match agg {
                         Some(n) => format!(
@@ -681,13 +681,13 @@ impl Engine<'_> {
                     }
                     running = dv.clone();
                     let t = cn.term;
-                    if a.merge[o] && a.dense[o] {
+                    if a.outputs[o].merge && a.outputs[o].dense {
                         let bit = t - plan.outputs[o].var.terms.start;
                         let _ = writeln!(
                             s,
                             "{i2}w->td[{t}] = fz_max(w->td[{t}], {dv});\n{i2}w->live[{o}] |= (uint64_t)1 << {bit};"
                         );
-                    } else if a.merge[o] {
+                    } else if a.outputs[o].merge {
                         let _ = writeln!(
                             s,
                             "{i2}fz_add_merged(&w->ent[{}], &w->nent[{o}], {t}, {imp}, {dv});",
@@ -761,7 +761,7 @@ impl Engine<'_> {
             plan.locations[block.location as usize]
         );
         let ind = "    ";
-        if a.kernel[b] {
+        if a.blocks[b].kernel {
             let index = block.index.as_ref().expect("a kernel block is indexed");
             let norm = block.conjunction.expect("a kernel block has a conjunction");
             let and = |x: &str, y: &str| match norm {
@@ -952,7 +952,7 @@ impl Engine<'_> {
             "    /* output {}: {} */\n    {{\n        double v = 0.0;\n        int has = 0, done = 0;\n        (void)done;",
             out.var.name, plan.locations[out.var.location as usize]
         );
-        if let Some(closed) = a.closed[o] {
+        if let Some(closed) = a.outputs[o].closed {
             let call = match closed {
                 Closed::Sampled { product } => format!(
                     "fz_closed_centroid(&FZ_OUTS[{o}], &w->td[{first}], w->live[{o}], {}, &v)",
@@ -968,9 +968,11 @@ impl Engine<'_> {
             );
         }
         let mut body = String::new();
-        if a.dense[o] {
+        if a.outputs[o].dense {
             // The entries in term order, as the evaluator materializes them.
-            let imp = a.implication[o].map_or(-1, |t| tnorm_code(t) as i64);
+            let imp = a.outputs[o]
+                .implication
+                .map_or(-1, |t| tnorm_code(t) as i64);
             let _ = writeln!(
                 body,
                 "            int k;\n            for (k = 0; k < {}; k++) {{\n                if ((w->live[{o}] >> k) & 1u) {{\n                    fz_ent *e = &w->ent[{at} + w->nent[{o}]++];\n                    e->term = {first} + k;\n                    e->imp = {imp};\n                    e->deg = w->td[{first} + k];\n                }}\n            }}",

@@ -12,7 +12,7 @@ mod c;
 mod rust;
 
 use crate::model::{Defuzzifier, Func, SNorm, ShapeKind, TNorm};
-use crate::plan::{FormulaOp, Plan};
+use crate::plan::{BlockClass, FormulaOp, OutputClass, Plan};
 
 /// The languages `fzc emit` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,15 +68,11 @@ pub fn emit(plan: &Plan, lang: Lang, prefix: &str) -> Result<Files, Unemitted> {
 
 pub(crate) use crate::plan::Closed;
 
-/// What the evaluator does with a plan, from the plan's own analysis, and the sizes of
-/// the emitted scratch.
-pub(crate) struct Analysis {
-    pub merge: Vec<bool>,
-    pub dense: Vec<bool>,
-    /// Per output, its conclusions' implication (the one of a dense output).
-    pub implication: Vec<Option<TNorm>>,
-    pub closed: Vec<Option<Closed>>,
-    pub kernel: Vec<bool>,
+/// What the evaluator does with a plan (the plan's own analysis), and the sizes of the
+/// emitted scratch.
+pub(crate) struct Analysis<'p> {
+    pub outputs: &'p [OutputClass],
+    pub blocks: &'p [BlockClass],
     /// Per output, where its entries begin in the entry array, and how many it holds.
     pub entry_at: Vec<usize>,
     pub entry_cap: Vec<usize>,
@@ -87,18 +83,18 @@ pub(crate) struct Analysis {
     pub max_samples: usize,
 }
 
-impl Analysis {
-    fn of(plan: &Plan) -> Result<Analysis, Unemitted> {
+impl<'p> Analysis<'p> {
+    fn of(plan: &'p Plan) -> Result<Analysis<'p>, Unemitted> {
         let n_out = plan.outputs.len();
         let outputs = &plan.analysis.outputs;
-        let merge: Vec<bool> = outputs.iter().map(|o| o.merge).collect();
-        let dense: Vec<bool> = outputs.iter().map(|o| o.dense).collect();
-        let per_output: Vec<usize> = outputs.iter().map(|o| o.entries).collect();
         // Entries: a dense output materializes at most one per term.
         let entry_cap: Vec<usize> = (0..n_out)
             .map(|o| {
                 let terms = plan.outputs[o].var.terms.len();
-                per_output[o].max(if dense[o] { terms } else { 0 }).max(1)
+                outputs[o]
+                    .entries
+                    .max(if outputs[o].dense { terms } else { 0 })
+                    .max(1)
             })
             .collect();
         let mut entry_at = Vec::with_capacity(n_out);
@@ -145,11 +141,8 @@ impl Analysis {
             });
         }
         Ok(Analysis {
-            merge,
-            dense,
-            implication: outputs.iter().map(|o| o.implication).collect(),
-            closed: outputs.iter().map(|o| o.closed).collect(),
-            kernel: plan.analysis.blocks.iter().map(|b| b.kernel).collect(),
+            outputs,
+            blocks: &plan.analysis.blocks,
             entry_at,
             entry_cap,
             max_entries,

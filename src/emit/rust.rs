@@ -152,7 +152,7 @@ fn camel(prefix: &str) -> String {
     s
 }
 
-pub(super) fn emit(plan: &Plan, a: &Analysis, prefix: &str) -> Files {
+pub(super) fn emit(plan: &Plan, a: &Analysis<'_>, prefix: &str) -> Files {
     let ty = camel(prefix);
     let n_in = plan.inputs.iter().filter(|v| v.enabled).count();
     let n_out = plan.outputs.len();
@@ -346,7 +346,7 @@ fn tables(r: &mut String, plan: &Plan) {
 
 struct Engine<'a> {
     plan: &'a Plan,
-    a: &'a Analysis,
+    a: &'a Analysis<'a>,
     ty: &'a str,
 }
 
@@ -442,7 +442,7 @@ impl {ty} {{
         }
         for (o, out) in plan.outputs.iter().enumerate() {
             let _ = writeln!(r, "{ind}w.nent[{o}] = 0;\n{ind}w.live[{o}] = 0;");
-            if a.dense[o] {
+            if a.outputs[o].dense {
                 for t in out.var.terms.clone() {
                     let _ = writeln!(r, "{ind}w.td[{t}] = f64::NAN;");
                 }
@@ -520,7 +520,7 @@ impl {ty} {{
             Op::OutputDegree { output, term, out } => {
                 let o = output as usize;
                 let agg = plan.outputs[o].aggregation;
-                if a.dense[o] {
+                if a.outputs[o].dense {
                     let bit = term - plan.outputs[o].var.terms.start;
                     match agg {
                         Some(n) => format!(
@@ -606,13 +606,13 @@ impl {ty} {{
                     running = dv.clone();
                     let t = cn.term;
                     let at = a.entry_at[o];
-                    if a.merge[o] && a.dense[o] {
+                    if a.outputs[o].merge && a.outputs[o].dense {
                         let bit = t - plan.outputs[o].var.terms.start;
                         let _ = writeln!(
                             s,
                             "{i2}w.td[{t}] = fz_max(w.td[{t}], {dv});\n{i2}w.live[{o}] |= 1u64 << {bit};"
                         );
-                    } else if a.merge[o] {
+                    } else if a.outputs[o].merge {
                         let _ = writeln!(
                             s,
                             "{i2}add_merged(&mut w.ent[{at}..{}], &mut w.nent[{o}], {t}, {imp}, {dv});",
@@ -677,7 +677,7 @@ impl {ty} {{
             plan.locations[block.location as usize]
         );
         let ind = "        ";
-        if a.kernel[b] {
+        if a.blocks[b].kernel {
             let index = block.index.as_ref().expect("a kernel block is indexed");
             let norm = block.conjunction.expect("a kernel block has a conjunction");
             let and = |x: &str, y: &str| match norm {
@@ -861,7 +861,7 @@ impl {ty} {{
             "        // output {}: {}\n        {{\n        let mut v = 0.0;\n        let mut has = false;\n        let mut done = false;",
             out.var.name, plan.locations[out.var.location as usize]
         );
-        if let Some(closed) = a.closed[o] {
+        if let Some(closed) = a.outputs[o].closed {
             let call = match closed {
                 Closed::Sampled { product } => format!(
                     "closed_centroid(&OUTS[{o}], &w.td[{first}..{}], w.live[{o}], {product})",
@@ -878,8 +878,10 @@ impl {ty} {{
             );
         }
         let mut body = String::new();
-        if a.dense[o] {
-            let imp = a.implication[o].map_or(-1, |t| tnorm_code(t) as i64);
+        if a.outputs[o].dense {
+            let imp = a.outputs[o]
+                .implication
+                .map_or(-1, |t| tnorm_code(t) as i64);
             let _ = writeln!(
                 body,
                 "            for k in 0..{k} {{\n                if (w.live[{o}] >> k) & 1 != 0 {{\n                    w.ent[{at} + w.nent[{o}]] = Ent {{ term: {first} + k, imp: {imp}, deg: w.td[{first} + k] }};\n                    w.nent[{o}] += 1;\n                }}\n            }}"
