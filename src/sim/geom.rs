@@ -128,6 +128,11 @@ impl Part {
         }
     }
 
+    /// Whether [`Part::distance`] is a closed form (for every solid but a convex polygon).
+    fn distance_is_cheap(&self) -> bool {
+        !matches!(self.solid, Solid::Convex(_))
+    }
+
     /// A lower bound of [`Part::distance`], from the bounding circle.
     pub fn distance_bound(&self, p: &Point2<f64>) -> f64 {
         (p - self.centre).norm() - self.bound
@@ -248,10 +253,10 @@ impl Scene {
         out.clear();
         for (i, part) in self.parts.iter().enumerate() {
             let r = reach + part.bound;
-            // A segment's circle is loose (a wall's spans the arena): its own distance,
-            // which is cheap, keeps out the walls far from `p`.
+            // The circle of a long part is loose (a wall's spans the arena): where its own
+            // distance is a closed form, it keeps out the parts far from `p`.
             let within = (p - part.centre).norm_squared() <= r * r
-                && !matches!(&part.solid, Solid::Segment(_) if part.distance(p) > reach);
+                && !(part.distance_is_cheap() && part.distance(p) > reach);
             if within {
                 out.push(i as u32);
             }
