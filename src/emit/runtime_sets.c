@@ -474,9 +474,15 @@ static inline double fz_defuzzify(const fz_set *s, int kind, int res) {
 /* A tabulated output's defuzzification: the aggregate at its sample points. */
 static inline double fz_tabulated(const fz_set *s, const fz_out *o, int kind, int res) {
     double agg[FZ_MAX_SAMPLES];
-    int n = o->t_n, from, to, k, i, sn = s->agg < 0 ? 0 : s->agg;
+    int n = o->t_n, from, to, k, i, sn = s->agg < 0 ? 0 : s->agg, general = 0;
     const double *xs;
-    if (kind == 0) {
+    /* A degree outside (0, 1] can add to samples outside its term's support. */
+    for (k = 0; k < s->n; k++)
+        if (!(s->e[k].deg > 0.0 && s->e[k].deg <= 1.0)) general = 1;
+    if (general) {
+        from = 0;
+        to = n;
+    } else if (kind == 0) {
         from = n;
         to = 0;
         for (k = 0; k < s->n; k++) {
@@ -495,20 +501,21 @@ static inline double fz_tabulated(const fz_set *s, const fz_out *o, int kind, in
         const fz_ent *e = &s->e[k];
         int tk = e->term - o->first, imp = e->imp < 0 ? 0 : e->imp;
         const int *sp = FZ_SUPPORTS[o->t_supports + tk];
-        int f = sp[0] > from ? sp[0] : from;
-        int l = sp[1] < to ? sp[1] : to;
+        int first = general ? 0 : sp[0], last = general ? n : sp[1];
+        int f = first > from ? first : from;
+        int l = last < to ? last : to;
         const double *row;
         double dg = e->deg, *a;
-        if (l < sp[0]) l = sp[0];
+        if (l < first) l = first;
         if (l < f) l = f;
         row = &FZ_SAMPLES[o->t_start + (1 + tk) * n + f];
         a = &agg[f - from];
-        if (sn == 0 && imp == 0) {
+        if (!general && sn == 0 && imp == 0) {
             for (i = 0; i < l - f; i++) {
                 double m = row[i], v = m < dg ? m : dg;
                 a[i] = v > a[i] ? v : a[i];
             }
-        } else if (sn == 0 && imp == 1) {
+        } else if (!general && sn == 0 && imp == 1) {
             for (i = 0; i < l - f; i++) {
                 double v = row[i] * dg;
                 a[i] = v > a[i] ? v : a[i];

@@ -117,8 +117,22 @@ impl FuzzySet<'_> {
         scratch: &mut Scratch,
     ) -> f64 {
         let n = table.n as usize;
+        // Outside its term's support an entry adds nothing when its degree is in
+        // (0, 1]: a t-norm of 0 and such a degree is 0, and an s-norm of an aggregate
+        // in [0, 1] and 0 is the aggregate. A degree above 1 (an unbounded
+        // disjunction) or NaN (a hedge past its domain) can add something everywhere
+        // (a bounded difference of 0 and 1.5 is 0.5, a product of 0 and NaN is NaN):
+        // then every entry covers every sample, through the general norms.
+        let general = self
+            .entries
+            .iter()
+            .any(|e| !(e.degree > 0.0 && e.degree <= 1.0));
         let support = |e: &Activated| {
-            self.plan.sample_supports[table.supports as usize + (e.term - first_term) as usize]
+            if general {
+                (0, n as u32)
+            } else {
+                self.plan.sample_supports[table.supports as usize + (e.term - first_term) as usize]
+            }
         };
         // A centroid only needs the samples some entry covers (0 adds nothing to its
         // sums); the maxima scan every sample, zeros included.
@@ -148,10 +162,10 @@ impl FuzzySet<'_> {
             let agg = &mut agg[first - from..last.max(first) - from];
             let dg = e.degree;
             // Plain comparisons, which compile to vector min and max, give fuzzylite's
-            // NaN-ignoring results here: the degree and the running maximum are never
-            // NaN, and a NaN membership loses both comparisons.
+            // NaN-ignoring results here: the degree (outside `general`) and the running
+            // maximum are never NaN, and a NaN membership loses both comparisons.
             match (s, e.implication.unwrap_or(TNorm::Minimum)) {
-                (SNorm::Maximum, TNorm::Minimum) => {
+                (SNorm::Maximum, TNorm::Minimum) if !general => {
                     #[cfg(target_arch = "x86_64")]
                     if scratch.avx2 {
                         // SAFETY: the processor has AVX2 (checked when the scratch was made).
@@ -160,7 +174,7 @@ impl FuzzySet<'_> {
                     }
                     max_min(agg, row, dg);
                 }
-                (SNorm::Maximum, TNorm::AlgebraicProduct) => {
+                (SNorm::Maximum, TNorm::AlgebraicProduct) if !general => {
                     for (a, &m) in agg.iter_mut().zip(row) {
                         let v = m * dg;
                         *a = if v > *a { v } else { *a };

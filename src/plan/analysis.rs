@@ -115,11 +115,17 @@ impl Analysis {
                 entries[o as usize] += 1;
             }
         }
+        // Merging entries of one term keeps the largest degree, which is exact while
+        // every implication is monotone in it: so for degrees in [0, 1]. Past 1 the
+        // Einstein product has a pole and the drastic product drops to 0, and a hedge
+        // past its domain gives NaN.
+        let bounded = degrees_bounded(plan);
         let merge: Vec<bool> = plan
             .outputs
             .iter()
             .map(|o| {
-                o.aggregation == Some(SNorm::Maximum)
+                bounded
+                    && o.aggregation == Some(SNorm::Maximum)
                     && o.defuzzifier.is_some_and(|d| d.is_integral())
             })
             .collect();
@@ -248,4 +254,36 @@ impl Analysis {
             sizes,
         }
     }
+}
+
+/// Whether every rule's degree lies in [0, 1] for inputs in their terms' domains: every
+/// term a condition reads has memberships in [0, 1] by its shape and height, no
+/// constant or weight is outside [0, 1], and no disjunction is the unbounded sum (the
+/// other norms, hedges and `not` keep [0, 1]).
+fn degrees_bounded(plan: &Plan) -> bool {
+    let unit = |v: f64| (0.0..=1.0).contains(&v);
+    let term_bounded = |t: u32| {
+        let t = &plan.terms[t as usize];
+        let p = &plan.params[t.params.start as usize..t.params.end as usize];
+        unit(t.height)
+            && match t.shape {
+                ShapeKind::Function | ShapeKind::Linear | ShapeKind::Constant => false,
+                // Points out of order interpolate outside their values.
+                ShapeKind::Discrete => {
+                    p.chunks(2).all(|xy| xy.len() == 2 && unit(xy[1]))
+                        && p.chunks(2)
+                            .zip(p.chunks(2).skip(1))
+                            .all(|(a, b)| a[0] <= b[0])
+                }
+                _ => p.iter().all(|v| !v.is_nan()),
+            }
+    };
+    let op_bounded = |op: &Op| match *op {
+        Op::Fuzzify { term, .. } | Op::OutputDegree { term, .. } => term_bounded(term),
+        Op::Const { value, .. } => unit(value),
+        Op::Or { norm, .. } => norm != SNorm::UnboundedSum,
+        Op::Hedge { .. } | Op::Complement { .. } | Op::And { .. } => true,
+    };
+    plan.prelude.iter().chain(&plan.ops).all(op_bounded)
+        && plan.rules.iter().all(|r| unit(r.weight))
 }

@@ -809,3 +809,97 @@ fn pair_centroids_agree_with_the_envelope() {
         "{paired} outputs with pairs, {multi} evaluations with several entries"
     );
 }
+
+/// Random engine `seed` with one or two of its numbers (a bound, a parameter or an
+/// input value) replaced by an extreme magnitude: 1e20, 1e150, 1e300 or a subnormal.
+fn extreme_variant(seed: u64) -> (String, String) {
+    use rand::{Rng, SeedableRng};
+    let (fll, data) = fzc::synth::random_fll(seed);
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed ^ 0x5eed);
+    const EXTREMES: [f64; 10] = [
+        1e20, -1e20, 1e150, -1e150, 1e300, 1e-320, -1e-320, 5e-324, 1e-310, 3e19,
+    ];
+    let mut lines: Vec<Vec<String>> = fll
+        .lines()
+        .map(|l| l.split(' ').map(str::to_string).collect())
+        .collect();
+    let mut spots = Vec::new();
+    for (i, l) in lines.iter().enumerate() {
+        let numeric = l.iter().any(|t| t == "range:" || t == "term:");
+        if numeric && !l.iter().any(|t| t == "Function") {
+            for (j, t) in l.iter().enumerate() {
+                if t.parse::<f64>().is_ok() {
+                    spots.push((i, j));
+                }
+            }
+        }
+    }
+    for _ in 0..rng.random_range(1..=2) {
+        let (i, j) = spots[rng.random_range(0..spots.len())];
+        let x = EXTREMES[rng.random_range(0..EXTREMES.len())];
+        lines[i][j] = format!("{x:e}");
+    }
+    let fll: String = lines.iter().map(|l| l.join(" ") + "\n").collect();
+    let mut rows: Vec<Vec<String>> = data
+        .lines()
+        .map(|l| l.split_whitespace().map(str::to_string).collect())
+        .collect();
+    if rng.random_bool(0.3) && !rows.is_empty() {
+        let r = rng.random_range(0..rows.len());
+        let c = rng.random_range(0..rows[r].len());
+        rows[r][c] = format!("{:e}", EXTREMES[rng.random_range(0..EXTREMES.len())]);
+    }
+    let data = rows.iter().map(|r| r.join(" ") + "\n").collect();
+    (fll, data)
+}
+
+/// Engines with bounds, parameters and inputs of extreme magnitudes (universes of 1e20,
+/// subnormal bounds, points at 1e150) evaluate as fuzzylite evaluates them. Engines
+/// fuzzylite refuses, or that do not check, are left out; most are compared.
+#[test]
+#[ignore = "needs fuzzylite"]
+fn live_extreme_magnitudes() {
+    let (mut compared, mut extreme_bounds) = (0, 0);
+    for seed in 0..1500u64 {
+        let (fll, data) = extreme_variant(seed);
+        let c = fzc::check::check_text("x.fll", &fll, &mut MemoryLoader::new());
+        if c.has_errors() {
+            continue;
+        }
+        let rows = parse_rows(&data);
+        let fll_path = scratch(&format!("extreme{seed}.fll"));
+        let data_path = scratch(&format!("extreme{seed}.fld"));
+        std::fs::write(&fll_path, &fll).unwrap();
+        std::fs::write(&data_path, &data).unwrap();
+        let out = Command::new("fuzzylite")
+            .args(["-i"])
+            .arg(&fll_path)
+            .args(["-if", "fll", "-of", "fld", "-d"])
+            .arg(&data_path)
+            .args(["-decimals", "17", "-dheader", "false"])
+            .output()
+            .unwrap_or_else(|e| panic!("fuzzylite cannot run ({e}): apt-get install fuzzylite"));
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        if stdout.contains("error") {
+            continue;
+        }
+        let what = format!("extreme engine {seed}:\n{fll}");
+        compare(
+            &what,
+            &rows,
+            &ours("x.fll", &fll, &rows),
+            &parse_rows(&stdout),
+        );
+        compared += 1;
+        extreme_bounds += fll
+            .lines()
+            .filter_map(|l| l.trim_start().strip_prefix("range:"))
+            .any(|r| r.contains('e')) as u32;
+    }
+    assert!(compared >= 1000, "{compared} engines compared");
+    assert!(
+        extreme_bounds >= 100,
+        "{extreme_bounds} with extreme bounds"
+    );
+    eprintln!("{compared} engines compared, {extreme_bounds} with extreme bounds");
+}

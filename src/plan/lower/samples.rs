@@ -119,8 +119,10 @@ impl Lowering<'_> {
                 let v = fuzzy::membership(term.shape, p, term.height, x, tol);
                 self.plan.sample_values.push(v);
             }
-            // 0 is the identity of every s-norm and absorbs in every t-norm: samples
-            // where the term is 0 change no aggregate.
+            // 0 is the identity of every s-norm over [0, 1] and absorbs in every t-norm
+            // with a degree in (0, 1]: samples where the term is 0 change no aggregate.
+            // (The evaluator covers every sample when a degree is outside (0, 1], and
+            // the table's supports are whole when a membership is outside [0, 1].)
             let values = &self.plan.sample_values[row..];
             let first = values.iter().position(|v| *v != 0.0).unwrap_or(n);
             let last = values
@@ -129,6 +131,12 @@ impl Lowering<'_> {
                 .map(|i| i + 1)
                 .unwrap_or(first);
             self.plan.sample_supports.push((first as u32, last as u32));
+        }
+        let rows = &self.plan.sample_values[start as usize + n..];
+        if rows.iter().any(|v| !(0.0..=1.0).contains(v)) {
+            for s in &mut self.plan.sample_supports[supports as usize..] {
+                *s = (0, n as u32);
+            }
         }
         let moments = match out.defuzzifier {
             Some(Defuzzifier::Centroid { .. }) => self.sample_moments(start, n, n_terms, supports),
