@@ -35,5 +35,31 @@ fn check_shipped(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, check_tables, check_shipped);
+/// Check and plan together at 1k, 10k and 100k rules (complete tables of 3, 4 and 5
+/// inputs × 10 terms) and at 1k, 10k and 100k terms of one input: the growth exponent is
+/// the slope of log time against log size.
+fn check_and_plan(c: &mut Criterion) {
+    let mut group = c.benchmark_group("check_plan");
+    group.sample_size(10);
+    let cases = [3usize, 4, 5].map(|k| {
+        (
+            format!("rules/{}", 10u64.pow(k as u32)),
+            fzc::synth::table_engine(k, 10),
+        )
+    });
+    let terms =
+        [1_000usize, 10_000, 100_000].map(|n| (format!("terms/{n}"), fzc::synth::terms_engine(n)));
+    for (name, text) in cases.iter().chain(&terms) {
+        group.bench_with_input(BenchmarkId::from_parameter(name), text, |b, text| {
+            b.iter(|| {
+                let c = check_text("big.fz", text, &mut MemoryLoader::new());
+                let model = c.model.as_ref().expect("the engine checks");
+                fzc::plan::Plan::lower(model, &c.sources)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, check_tables, check_shipped, check_and_plan);
 criterion_main!(benches);

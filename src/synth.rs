@@ -42,6 +42,22 @@ pub fn table_engine(k: usize, n: usize) -> String {
     }
 }
 
+/// An engine whose input `x` has `n` evenly spaced triangular terms `t0..t{n-1}`, read
+/// by two rules, over an output `y` of two terms: the cost of terms, apart from rules.
+pub fn terms_engine(n: usize) -> String {
+    assert!(n >= 2, "a terms engine needs two terms");
+    let mut s = format!("engine terms_{n}\n\ninput x: 0 .. 1 {{\n");
+    terms(&mut s, n);
+    s.push_str("}\n\noutput y: 0 .. 1 {\n");
+    terms(&mut s, 2);
+    let _ = writeln!(
+        s,
+        "}}\n\nrules {{\n    if x is t0 then y is t0\n    if x is t{} then y is t1\n}}",
+        n - 1
+    );
+    s
+}
+
 fn terms(s: &mut String, n: usize) {
     let step = 1.0 / (n - 1) as f64;
     for i in 0..n {

@@ -41,7 +41,7 @@ pub(super) fn run(
         Err(code) => return code,
     };
     if rows.is_empty() {
-        eprintln!("error: {data} has no rows");
+        errln!("error: {data} has no rows");
         return 2;
     }
     let (n_in, n_rows) = (plan.inputs.len(), rows.len());

@@ -56,7 +56,7 @@ fn once(
         let mut checked = match check_file(path, loader) {
             Ok(c) => c,
             Err(reason) => {
-                eprintln!("error: cannot read \"{path}\": {reason}");
+                errln!("error: cannot read \"{path}\": {reason}");
                 io_failed = true;
                 continue;
             }
@@ -76,7 +76,7 @@ fn once(
             }
             out(&text);
         } else {
-            eprint!(
+            err!(
                 "{}",
                 diag::render(&checked.diagnostics, &checked.sources, color)
             );
@@ -84,7 +84,7 @@ fn once(
     }
     if !json && (summarise || errors > 0 || warnings > 0) {
         let plural = |n: usize, w: &str| format!("{n} {w}{}", if n == 1 { "" } else { "s" });
-        eprintln!(
+        errln!(
             "fzc: {}, {}",
             plural(errors, "error"),
             plural(warnings, "warning")
@@ -111,7 +111,7 @@ fn check_world(path: &str, loader: &mut dyn Loader, json: bool) -> WorldCheck {
     let bytes = match loader.read(path) {
         Ok(b) => b,
         Err(reason) => {
-            eprintln!("error: cannot read \"{path}\": {reason}");
+            errln!("error: cannot read \"{path}\": {reason}");
             return WorldCheck::Unreadable;
         }
     };
@@ -124,7 +124,7 @@ fn check_world(path: &str, loader: &mut dyn Loader, json: bool) -> WorldCheck {
         let obj = crate::diag::error_json(&e.message, path, line, column);
         out(&format!("{obj}\n"));
     } else {
-        eprintln!("{}", e.render(path, &text));
+        errln!("{}", e.render(path, &text));
     }
     WorldCheck::Invalid
 }

@@ -12,7 +12,7 @@ fn write_out(path: Option<&str>, text: &str) -> u8 {
         Some(p) => match super::write_atomic(p, text.as_bytes()) {
             Ok(()) => 0,
             Err(e) => {
-                eprintln!("error: cannot write \"{p}\": {e}");
+                errln!("error: cannot write \"{p}\": {e}");
                 2
             }
         },
@@ -28,7 +28,7 @@ pub(super) fn import(file: &str, output: Option<&str>, color: bool) -> u8 {
     match write::to_fz(model) {
         Ok(text) => write_out(output, &format!("// Imported from {file}.\n{text}")),
         Err(write::Unsupported(why)) => {
-            eprintln!("error: cannot write {file} as .fz: {why}");
+            errln!("error: cannot write {file} as .fz: {why}");
             1
         }
     }
@@ -49,7 +49,7 @@ pub(super) fn export(
     let (written, format) = match to {
         super::ExportFormat::Fll => (write::to_fll(model, resolution), "FLL"),
         super::ExportFormat::Fis | super::ExportFormat::Fcl if resolution.is_some() => {
-            eprintln!("error: --resolution is for FLL; FIS and FCL have no resolution");
+            errln!("error: --resolution is for FLL; FIS and FCL have no resolution");
             return 2;
         }
         super::ExportFormat::Fis => (write::to_fis(model, &compiled.checked.sources), "FIS"),
@@ -58,12 +58,12 @@ pub(super) fn export(
     match written {
         Ok((text, notes)) => {
             for write::Note(n) in notes {
-                eprintln!("warning: {n}");
+                errln!("warning: {n}");
             }
             write_out(output, &text)
         }
         Err(write::Unsupported(why)) => {
-            eprintln!("error: cannot export {file} to {format}: {why}");
+            errln!("error: cannot export {file} to {format}: {why}");
             1
         }
     }

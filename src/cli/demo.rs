@@ -15,20 +15,20 @@ pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&
         Some(d) => (&mut fs, d.trim_end_matches('/')),
         None => (&mut embedded, "rules"),
     };
-    let mut progress = |what: &str| eprintln!("fzc demo: {what}");
+    let mut progress = |what: &str| errln!("fzc demo: {what}");
     let made = match demo::run(&options, loader, dir, &mut progress) {
         Ok(m) => m,
         Err(demo::DemoError::Unreadable(why)) => {
-            eprintln!("error: {why}");
+            errln!("error: {why}");
             return 2;
         }
         Err(why) => {
-            eprintln!("error: {why}");
+            errln!("error: {why}");
             return 1;
         }
     };
     if let Err(e) = std::fs::create_dir_all(out_dir) {
-        eprintln!("error: cannot create \"{out_dir}\": {e}");
+        errln!("error: cannot create \"{out_dir}\": {e}");
         return 2;
     }
     // The whole set or none of it: a reader never sees figures of one run beside the
@@ -49,7 +49,7 @@ pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&
         .map(|(p, (_, text))| (p.as_str(), text.as_bytes()))
         .collect();
     if let Err((path, e)) = write_set(&set) {
-        eprintln!("error: cannot write \"{path}\": {e}; no file of this run was written");
+        errln!("error: cannot write \"{path}\": {e}; no file of this run was written");
         return 2;
     }
     let secs = began.elapsed().as_secs_f64();

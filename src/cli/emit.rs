@@ -6,7 +6,7 @@ use crate::emit::{self, Lang};
 pub(super) fn run(file: &str, lang: Lang, dir: &str, prefix: Option<&str>, color: bool) -> u8 {
     if let Some(p) = prefix {
         if !emit::valid_prefix(p) {
-            eprintln!(
+            errln!(
                 "error: --prefix {p}: expected an identifier (letters, digits and `_`, not \
                  starting with a digit)"
             );
@@ -22,14 +22,14 @@ pub(super) fn run(file: &str, lang: Lang, dir: &str, prefix: Option<&str>, color
     let files = match emit::emit(plan, lang, &prefix) {
         Ok(f) => f,
         Err(e) => {
-            eprintln!("{}: error: cannot emit: {}", e.location, e.message);
+            errln!("{}: error: cannot emit: {}", e.location, e.message);
             return 1;
         }
     };
     let dir_path = std::path::Path::new(dir);
     if !dir_path.is_dir() {
         if let Err(e) = std::fs::create_dir_all(dir_path) {
-            eprintln!("error: cannot create \"{dir}\": {e}");
+            errln!("error: cannot create \"{dir}\": {e}");
             return 2;
         }
     }
@@ -45,7 +45,7 @@ pub(super) fn run(file: &str, lang: Lang, dir: &str, prefix: Option<&str>, color
     match super::write_set(&set) {
         Ok(()) => 0,
         Err((p, e)) => {
-            eprintln!("error: cannot write \"{p}\": {e}");
+            errln!("error: cannot write \"{p}\": {e}");
             2
         }
     }

@@ -78,11 +78,11 @@ fn once(a: &Args<'_>, loader: &mut dyn Loader) -> u8 {
             Err(code) => return code,
         },
         (Some(_), false) => {
-            eprintln!("error: give either --input or --data, not both");
+            errln!("error: give either --input or --data, not both");
             return 2;
         }
         (None, true) => {
-            eprintln!("error: give the inputs with --input NAME=VALUE or --data FILE.fld");
+            errln!("error: give the inputs with --input NAME=VALUE or --data FILE.fld");
             return 2;
         }
     };
@@ -110,11 +110,11 @@ fn once(a: &Args<'_>, loader: &mut dyn Loader) -> u8 {
         text.push_str(&cells.join(sep));
         text.push('\n');
         if a.explain && k + 1 == a.row {
-            eprint!("{}", trace(&eval, row, k + 1));
+            err!("{}", trace(&eval, row, k + 1));
         }
     }
     if a.explain && a.row > rows.len() {
-        eprintln!(
+        errln!(
             "error: --row {} but there {}",
             a.row,
             if rows.len() == 1 {
@@ -134,7 +134,7 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
     let mut given = vec![false; plan.inputs.len()];
     for arg in inputs {
         let Some((name, value)) = arg.split_once('=') else {
-            eprintln!("error: --input {arg}: expected NAME=VALUE");
+            errln!("error: --input {arg}: expected NAME=VALUE");
             return Err(2);
         };
         let Some(i) = plan.input_named(name.trim()) else {
@@ -142,7 +142,7 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
             let hint = crate::check::suggest::best(name.trim(), &names)
                 .map(|b| format!("; did you mean `{b}`?"))
                 .unwrap_or_default();
-            eprintln!(
+            errln!(
                 "error: --input {arg}: no input `{}` (inputs: {}){hint}",
                 name.trim(),
                 names.join(", ")
@@ -150,7 +150,7 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
             return Err(2);
         };
         let Some(v) = fld::parse_number(value.trim()) else {
-            eprintln!(
+            errln!(
                 "error: --input {arg}: expected a number, found `{}`",
                 value.trim()
             );
@@ -167,7 +167,7 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
         .map(|(v, _)| v.name.as_str())
         .collect();
     if !missing.is_empty() {
-        eprintln!("error: missing --input for {}", missing.join(", "));
+        errln!("error: missing --input for {}", missing.join(", "));
         return Err(2);
     }
     Ok(row)
@@ -177,7 +177,7 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
 /// (2), which wins over the rules' errors. Both cannot be standard input.
 pub(super) fn read_data(file: &str, data: &str) -> Result<String, u8> {
     if data == "-" && file == "-" {
-        eprintln!("error: the rule file and the data cannot both come from standard input");
+        errln!("error: the rule file and the data cannot both come from standard input");
         return Err(2);
     }
     read_text(data)
@@ -194,7 +194,7 @@ pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f
         fld::parse(text)
     };
     let table = parsed.map_err(|e| {
-        eprintln!("{path}:{}:{}: error: {}", e.line, e.column, e.message);
+        errln!("{path}:{}:{}: error: {}", e.line, e.column, e.message);
         1u8
     })?;
     let columns = match &table.header {
@@ -227,7 +227,7 @@ fn columns(plan: &Plan, path: &str, names: &[String], sep: &str) -> Result<Vec<u
                 } else {
                     String::new()
                 };
-                eprintln!(
+                errln!(
                     "{path}:1:1: error: the header has no column for input `{}`{hint}",
                     v.name
                 );
@@ -252,7 +252,7 @@ fn input_of(
             Some(v) => row.push(*v),
             None if *c == usize::MAX => row.push(f64::NAN),
             None => {
-                eprintln!(
+                errln!(
                     "{path}:{line}:1: error: expected {} values, one per input, found {} (no value for `{}`)",
                     columns.iter().filter(|c| **c != usize::MAX).count(),
                     values.len(),
@@ -285,7 +285,7 @@ fn stream(plan: &Plan, decimals: usize) -> u8 {
             Ok(()) => Ok(()),
             Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
             Err(e) => {
-                eprintln!("error: cannot write to standard output: {e}");
+                errln!("error: cannot write to standard output: {e}");
                 Err(2)
             }
         }
@@ -305,23 +305,23 @@ fn stream(plan: &Plan, decimals: usize) -> u8 {
             Ok(0) => break,
             Ok(n) => read += n,
             Err(e) => {
-                eprintln!("error: cannot read standard input: {e}");
+                errln!("error: cannot read standard input: {e}");
                 return 2;
             }
         }
         if read > crate::front::fz::MAX_FILE_SIZE {
-            eprintln!("-:{number}:1: error: standard input is larger than 16 MiB");
+            errln!("-:{number}:1: error: standard input is larger than 16 MiB");
             return 1;
         }
         let Ok(line) = std::str::from_utf8(&bytes) else {
-            eprintln!("-:{number}:1: error: the line is not valid UTF-8");
+            errln!("-:{number}:1: error: the line is not valid UTF-8");
             return 1;
         };
         let had_header = reader.header.is_some();
         let values = match reader.line(line.trim_end_matches(['\n', '\r']), number) {
             Ok(v) => v,
             Err(e) => {
-                eprintln!("-:{}:{}: error: {}", e.line, e.column, e.message);
+                errln!("-:{}:{}: error: {}", e.line, e.column, e.message);
                 return 1;
             }
         };

@@ -21,14 +21,14 @@ pub(super) fn run(files: &[String], check: bool, color: bool) -> u8 {
             continue;
         }
         if path.to_ascii_lowercase().ends_with(".fll") {
-            eprintln!("error: cannot format \"{path}\": fzc fmt formats .fz files, not FLL");
+            errln!("error: cannot format \"{path}\": fzc fmt formats .fz files, not FLL");
             io_failed = true;
             continue;
         }
         let bytes = match loader.read(path) {
             Ok(b) => b,
             Err(reason) => {
-                eprintln!("error: cannot read \"{path}\": {reason}");
+                errln!("error: cannot read \"{path}\": {reason}");
                 io_failed = true;
                 continue;
             }
@@ -46,7 +46,7 @@ pub(super) fn run(files: &[String], check: bool, color: bool) -> u8 {
                 )
                 .with_label("this byte does not start a UTF-8 character")
                 .with_help("save the file as UTF-8");
-                eprint!("{}", diag::render(&[d], &sources, color));
+                err!("{}", diag::render(&[d], &sources, color));
                 invalid = true;
                 continue;
             }
@@ -65,7 +65,7 @@ pub(super) fn run(files: &[String], check: bool, color: bool) -> u8 {
                 }
             }
             Err(d) => {
-                eprint!("{}", diag::render(&[d], &sources, color));
+                err!("{}", diag::render(&[d], &sources, color));
                 invalid = true;
             }
         }
@@ -80,7 +80,7 @@ pub(super) fn run(files: &[String], check: bool, color: bool) -> u8 {
     } else {
         let set: Vec<(&str, &[u8])> = writes.iter().map(|(p, t)| (*p, t.as_bytes())).collect();
         if let Err((p, e)) = write_set(&set) {
-            eprintln!(
+            errln!(
                 "error: cannot write \"{p}\": {}",
                 crate::check::io_reason(&e)
             );

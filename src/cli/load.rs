@@ -12,7 +12,7 @@ use crate::sim::{self, Rig, World};
 pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, u8> {
     let (text, worlds) = sim::world::file::parse_bytes(read_input(path)?);
     worlds.map_err(|e| {
-        eprintln!("{}", e.render(path, &text));
+        errln!("{}", e.render(path, &text));
         1
     })
 }
@@ -43,10 +43,10 @@ pub(super) fn supervisor(
         None => compile_or_report(path, color)?,
         Some(key) => {
             if key != path {
-                eprintln!("note: {path} is not on disk; using the built-in copy of {key}");
+                errln!("note: {path} is not on disk; using the built-in copy of {key}");
             }
             crate::compile(&key, &mut crate::embedded::rules_loader()).map_err(|_| {
-                eprintln!("error: the shipped {key} does not compile");
+                errln!("error: the shipped {key} does not compile");
                 1u8
             })?
         }
@@ -64,7 +64,7 @@ pub(super) fn supervisor(
         })
         .collect();
     let rig = sim::supervisor_rig(path, compiled, &world.robot).map_err(|why| {
-        eprintln!("error: {why}");
+        errln!("error: {why}");
         1u8
     })?;
     Ok((rig, rules))
@@ -76,7 +76,7 @@ pub(super) fn supervisor(
 pub(super) fn load_q(path: &str) -> Result<QTable, u8> {
     let text = read_text(path)?;
     let mut q = QTable::parse(&text).map_err(|(line, col, message)| {
-        eprintln!("{path}:{line}:{col}: error: {message}");
+        errln!("{path}:{line}:{col}: error: {message}");
         1u8
     })?;
     if q.version >= 2 {
@@ -91,7 +91,7 @@ pub(super) fn load_q(path: &str) -> Result<QTable, u8> {
 pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> Result<(), u8> {
     let names: Vec<&str> = rig.behaviour_names().collect();
     if q.decisions != names {
-        eprintln!(
+        errln!(
             "error: {q_path}: the table decides among {}, but the supervisor's behaviours are {}",
             q.decisions.join(", "),
             names.join(", ")
@@ -105,7 +105,7 @@ pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> R
         .map(|r| &r.hash)
         .eq(rules.iter().map(|r| &r.hash))
     {
-        eprintln!("warning: {q_path} was learned against other rules (their texts differ); using it anyway");
+        errln!("warning: {q_path} was learned against other rules (their texts differ); using it anyway");
     }
     Ok(())
 }

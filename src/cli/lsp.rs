@@ -46,11 +46,11 @@ pub(super) fn run() -> u8 {
     match (served, written) {
         (Ok(()), Ok(())) => 0,
         (Err(e), _) => {
-            eprintln!("error: fzc lsp: {e}");
+            errln!("error: fzc lsp: {e}");
             2
         }
         (_, Err(e)) => {
-            eprintln!("error: fzc lsp: {}", crate::check::io_reason(&e));
+            errln!("error: fzc lsp: {}", crate::check::io_reason(&e));
             2
         }
     }
@@ -85,7 +85,7 @@ fn read_message(input: &mut impl BufRead) -> Option<Message> {
         }
         let length = length.expect("the loop ends with a length");
         if length > MAX_MESSAGE {
-            eprintln!("fzc lsp: a message of {length} bytes was skipped");
+            errln!("fzc lsp: a message of {length} bytes was skipped");
             std::io::copy(&mut input.take(length as u64), &mut std::io::sink()).ok()?;
             continue;
         }
@@ -93,7 +93,7 @@ fn read_message(input: &mut impl BufRead) -> Option<Message> {
         input.read_exact(&mut body).ok()?;
         match serde_json::from_slice::<Message>(&body) {
             Ok(m) => return Some(m),
-            Err(e) => eprintln!("fzc lsp: a message that is not JSON-RPC was skipped: {e}"),
+            Err(e) => errln!("fzc lsp: a message that is not JSON-RPC was skipped: {e}"),
         }
     }
 }

@@ -5,6 +5,25 @@
 //! or IO. IO wins over errors.
 #![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
+/// `eprint!` that cannot panic: a write to standard error that fails (a full device) is
+/// remembered, and the run exits 2 ([`main`]). A closed pipe ends the run at once
+/// (SIGPIPE: exit 141).
+macro_rules! err {
+    ($($arg:tt)*) => {
+        $crate::cli::to_stderr(format_args!($($arg)*))
+    };
+}
+
+/// `eprintln!` that cannot panic, as [`err!`].
+macro_rules! errln {
+    () => {
+        $crate::cli::to_stderr(format_args!("\n"))
+    };
+    ($($arg:tt)*) => {
+        $crate::cli::to_stderr(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+
 mod bench;
 mod check;
 mod convert;
@@ -22,6 +41,7 @@ mod watch;
 
 use std::io::{IsTerminal, Read, Write};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::{Parser, Subcommand, ValueEnum};
 
@@ -352,18 +372,48 @@ enum Command {
     },
 }
 
+/// Whether a write to standard error failed: the run then exits 2, whatever it did.
+static STDERR_FAILED: AtomicBool = AtomicBool::new(false);
+
+/// Writes to standard error, remembering a failure (see [`err!`]).
+pub(crate) fn to_stderr(args: std::fmt::Arguments) {
+    let mut stderr = std::io::stderr().lock();
+    if stderr
+        .write_fmt(args)
+        .and_then(|()| stderr.flush())
+        .is_err()
+    {
+        STDERR_FAILED.store(true, Ordering::Relaxed);
+    }
+}
+
 /// Runs the command line; the binary's `main` is only this.
 pub fn main() -> ExitCode {
+    let code = run();
+    // Output that could not be written is an IO error, over any other outcome.
+    ExitCode::from(if STDERR_FAILED.load(Ordering::Relaxed) {
+        2
+    } else {
+        code
+    })
+}
+
+fn run() -> u8 {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
+        // Help and version go to standard output, usage errors to standard error:
+        // either not written is exit 2.
         Err(e) => {
-            let _ = e.print();
-            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+            return match e.print() {
+                Err(_) => 2,
+                Ok(()) if e.use_stderr() => 2,
+                Ok(()) => 0,
+            };
         }
     };
     let color = use_color(cli.color);
     let _ = ALLOWED.set(cli.allow);
-    let code = match cli.command {
+    match cli.command {
         Command::Check {
             files,
             deny_warnings,
@@ -497,8 +547,7 @@ pub fn main() -> ExitCode {
         } => demo::run(&out_dir, seeds, full, rules.as_deref()),
         Command::Lsp => lsp::run(),
         Command::Explain { code } => explain(&code),
-    };
-    ExitCode::from(code)
+    }
 }
 
 fn use_color(choice: Color) -> bool {
@@ -525,7 +574,7 @@ fn explain(code: &str) -> u8 {
             0
         }
         None => {
-            eprintln!("error: `{code}` is not a diagnostic code; codes look like E011 or W001");
+            errln!("error: `{code}` is not a diagnostic code; codes look like E011 or W001");
             2
         }
     }
@@ -577,7 +626,7 @@ fn profile_named(name: &str) -> Result<crate::model::Profile, u8> {
         Some((_, p)) => Ok(*p),
         None => {
             let names: Vec<&str> = Profile::ALL.iter().map(|(n, _)| *n).collect();
-            eprintln!("error: --profile {name}: expected {}", names.join(", "));
+            errln!("error: --profile {name}: expected {}", names.join(", "));
             Err(2)
         }
     }
@@ -615,7 +664,7 @@ fn compile_through(
         Ok(mut c) => {
             drop_allowed(&mut c.checked.diagnostics);
             if !c.checked.diagnostics.is_empty() {
-                eprint!(
+                err!(
                     "{}",
                     crate::diag::render(&c.checked.diagnostics, &c.checked.sources, color)
                 );
@@ -623,12 +672,12 @@ fn compile_through(
             Ok(c)
         }
         Err(crate::Failure::Unreadable(reason)) => {
-            eprintln!("error: cannot read \"{file}\": {reason}");
+            errln!("error: cannot read \"{file}\": {reason}");
             Err(2)
         }
         Err(crate::Failure::Invalid(mut checked)) => {
             drop_allowed(&mut checked.diagnostics);
-            eprint!(
+            err!(
                 "{}",
                 crate::diag::render(&checked.diagnostics, &checked.sources, color)
             );
@@ -640,7 +689,7 @@ fn compile_through(
 /// The bytes of a file named on the command line; `-` is standard input.
 fn read_input(path: &str) -> Result<Vec<u8>, u8> {
     FsLoader::default().read(path).map_err(|reason| {
-        eprintln!("error: cannot read \"{path}\": {reason}");
+        errln!("error: cannot read \"{path}\": {reason}");
         2
     })
 }
@@ -653,7 +702,7 @@ fn read_text(path: &str) -> Result<String, u8> {
         let at = e.utf8_error().valid_up_to();
         let text = String::from_utf8_lossy(e.as_bytes());
         let message = "the file is not valid UTF-8";
-        eprintln!(
+        errln!(
             "{}",
             crate::source::one_line_error(path, &text, at, message)
         );
@@ -805,10 +854,11 @@ fn out(text: &str) {
         .and_then(|()| stdout.flush())
     {
         Ok(()) => {}
-        // A reader that stopped reading (`| head`) is not an error to report.
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        // A reader that stopped reading (`| head`): the end SIGPIPE gives where it is
+        // not left at its default (a host program), with its status.
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(141),
         Err(e) => {
-            eprintln!(
+            errln!(
                 "error: cannot write to standard output: {}",
                 crate::check::io_reason(&e)
             );

@@ -11,7 +11,7 @@ pub(super) fn run(file: &str, json: bool, color: bool) -> u8 {
         match serde_json::to_string_pretty(&compiled.plan) {
             Ok(s) => out(&format!("{s}\n")),
             Err(e) => {
-                eprintln!("error: cannot write the plan as JSON: {e}");
+                errln!("error: cannot write the plan as JSON: {e}");
                 return 1;
             }
         }

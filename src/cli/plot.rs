@@ -42,7 +42,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     let (figure, path) = match figure(&a) {
         Ok(f) => f,
         Err(why) => {
-            eprintln!("error: {why}");
+            errln!("error: {why}");
             return 2;
         }
     };
@@ -54,7 +54,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     {
         Ok(f) => f,
         Err(why) => {
-            eprintln!("error: {why}");
+            errln!("error: {why}");
             return 2;
         }
     };
@@ -79,7 +79,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                     } else {
                         "their universes"
                     };
-                    eprintln!(
+                    errln!(
                         "note: held at the middle of {whose}: {}; hold elsewhere with --fix NAME=VALUE",
                         held.join(", ")
                     );
@@ -87,12 +87,12 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                 0
             }
             Err(e) => {
-                eprintln!("error: cannot write \"{path}\": {e}");
+                errln!("error: cannot write \"{path}\": {e}");
                 2
             }
         },
         Err(why) => {
-            eprintln!("error: {why}");
+            errln!("error: {why}");
             2
         }
     }

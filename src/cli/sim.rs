@@ -44,7 +44,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         (None, None, Some(f), None) => (f, Mode::Learned),
         (None, None, None, Some(p)) => {
             if !sim::pilots::PILOTS.contains(&p) {
-                eprintln!(
+                errln!(
                     "error: --pilot {p}: no such baseline; the baselines are {}",
                     sim::pilots::PILOTS.join(", ")
                 );
@@ -53,12 +53,12 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             (p, Mode::Baseline)
         }
         _ => {
-            eprintln!("error: give one of --behaviour FILE, --supervisor FILE, --q Q.json or --pilot NAME");
+            errln!("error: give one of --behaviour FILE, --supervisor FILE, --q Q.json or --pilot NAME");
             return 2;
         }
     };
     if matches!(mode, Mode::Behaviour | Mode::Baseline) && !a.without.is_empty() {
-        eprintln!("error: --without takes behaviours out of a supervisor's choice; it needs --supervisor or --q");
+        errln!("error: --without takes behaviours out of a supervisor's choice; it needs --supervisor or --q");
         return 2;
     }
     let mut table: Option<crate::learn::QTable> = None;
@@ -99,7 +99,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     let rig = match rig {
         Ok(r) => r,
         Err(why) => {
-            eprintln!("error: {why}");
+            errln!("error: {why}");
             return 1;
         }
     };
@@ -109,7 +109,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             Some(i) => allowed[i] = false,
             None => {
                 let names: Vec<&str> = rig.behaviour_names().collect();
-                eprintln!(
+                errln!(
                     "error: --without {b}: `{file}` has no behaviour `{b}`; its behaviours are {}",
                     names.join(", ")
                 );
@@ -118,7 +118,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         }
     }
     if !a.without.is_empty() && !allowed.iter().any(|&a| a) {
-        eprintln!("error: --without took out every behaviour");
+        errln!("error: --without took out every behaviour");
         return 2;
     }
     let map = match &table {
@@ -126,7 +126,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             match crate::learn::StateMap::new(&rig.signal_names, &q.parameters, q.decisions.len()) {
                 Ok(m) => Some(m),
                 Err(why) => {
-                    eprintln!("error: {why}");
+                    errln!("error: {why}");
                     return 1;
                 }
             }
@@ -152,7 +152,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         starts_of.push(match a.start {
             Some(n) if n < world.starts.len() => vec![n],
             Some(n) => {
-                eprintln!(
+                errln!(
                     "error: --start {n}: the world has {} starts, numbered from 0",
                     world.starts.len()
                 );
@@ -187,7 +187,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             (String::new(), std::path::PathBuf::from(a.out_dir))
         };
         if let Err(e) = std::fs::create_dir_all(&dir) {
-            eprintln!("error: cannot create \"{}\": {e}", dir.display());
+            errln!("error: cannot create \"{}\": {e}", dir.display());
             return 2;
         }
         for e in &episodes {
@@ -196,7 +196,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         for e in &episodes {
             let path = dir.join(format!("start_{}.csv", e.start));
             if let Err(err) = write_atomic(&path.to_string_lossy(), episode::to_csv(e).as_bytes()) {
-                eprintln!("error: cannot write \"{}\": {err}", path.display());
+                errln!("error: cannot write \"{}\": {err}", path.display());
                 return 2;
             }
         }
@@ -216,13 +216,13 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         }]) {
             Ok(s) => s,
             Err(why) => {
-                eprintln!("error: {why}");
+                errln!("error: {why}");
                 return 1;
             }
         };
         let path = dir.join("world.svg");
         if let Err(err) = write_atomic(&path.to_string_lossy(), svg.as_bytes()) {
-            eprintln!("error: cannot write \"{}\": {err}", path.display());
+            errln!("error: cannot write \"{}\": {err}", path.display());
             return 2;
         }
     }

@@ -32,7 +32,7 @@ fn load_config(path: Option<&str>) -> Result<Config, u8> {
     };
     let text = read_text(path)?;
     let mut c = Config::parse(&text).map_err(|(offset, message)| {
-        eprintln!(
+        errln!(
             "{}",
             crate::source::one_line_error(path, &text, offset, &message)
         );
@@ -59,9 +59,10 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     }
     // One rig drives every world: their robots must be one robot.
     if let Some(other) = worlds.iter().position(|w| w.robot != worlds[0].robot) {
-        eprintln!(
+        errln!(
             "error: world `{}` has another robot than `{}`; train learns for one robot",
-            worlds[other].name, worlds[0].name
+            worlds[other].name,
+            worlds[0].name
         );
         return 2;
     }
@@ -88,7 +89,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                 return c;
             }
             if !q.parameters.same_states(&config) {
-                eprintln!(
+                errln!(
                     "error: {path} was learned with other states (`states`, `obstacle_split`, `goal_split`, `theta_band` or `path_band`) than the experiment's: its states would mean something else"
                 );
                 return 1;
@@ -133,13 +134,13 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     let curve = match curve {
         Ok(c) => c,
         Err(why) => {
-            eprintln!("error: {why}");
+            errln!("error: {why}");
             return 1;
         }
     };
     // The experiment's bounds keep values finite; a table that is not is never written.
     if q.values.iter().flatten().any(|v| !v.is_finite()) {
-        eprintln!(
+        errln!(
             "error: the learned values overflowed; nothing written to \"{}\"",
             a.output
         );
@@ -154,7 +155,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         set.push((path, text.as_bytes()));
     }
     if let Err((path, e)) = write_set(&set) {
-        eprintln!("error: cannot write \"{path}\": {e}; nothing of this run was written");
+        errln!("error: cannot write \"{path}\": {e}; nothing of this run was written");
         return 2;
     }
     let arrived = curve
@@ -170,7 +171,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     );
     // The table itself may be standard output (`-o -`): then the summary is not.
     if a.output == "-" {
-        eprint!("{line}");
+        err!("{line}");
     } else {
         out(&line);
     }

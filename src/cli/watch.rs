@@ -55,12 +55,12 @@ fn stamp(path: &str) -> Stamp {
 /// holds `-`: standard input cannot be read again.
 pub(super) fn run(named: &[String], doing: &str, mut once: impl FnMut() -> Vec<String>) -> u8 {
     if named.iter().any(|p| p == "-") {
-        eprintln!("error: --watch cannot watch standard input (`-`); name a file instead");
+        errln!("error: --watch cannot watch standard input (`-`); name a file instead");
         return 2;
     }
     let before: Vec<(String, Stamp)> = named.iter().map(|p| (p.clone(), stamp(p))).collect();
     let mut watched = after_run(named, once(), &before);
-    eprintln!(
+    errln!(
         "[watch] watching {} file{}; Ctrl-C to stop",
         watched.len(),
         if watched.len() == 1 { "" } else { "s" }
@@ -83,7 +83,7 @@ pub(super) fn run(named: &[String], doing: &str, mut once: impl FnMut() -> Vec<S
         if now == watched {
             continue;
         }
-        eprintln!("[watch] {}; {doing}", changes(&watched, &now));
+        errln!("[watch] {}; {doing}", changes(&watched, &now));
         watched = after_run(named, once(), &now);
     }
 }

@@ -757,6 +757,49 @@ fn reads_writes_and_plots_stop_at_their_limits() {
         stderr(&o)
     );
 
+    // A full standard error (diagnostics, usage errors) or standard output (help) is
+    // exit 2 too, whatever the command's own outcome, and never a panic (101).
+    let bad = dir.join("bad.fz");
+    std::fs::write(
+        &bad,
+        "engine b\ninput x: 0 .. 1 {\n    a = triangle(0, 1)\n}\n",
+    )
+    .unwrap();
+    let bad = bad.to_string_lossy().into_owned();
+    let full_run = |args: &[&str], stdout: bool| {
+        let full = || std::fs::File::create("/dev/full").unwrap();
+        let mut c = Command::new(env!("CARGO_BIN_EXE_fzc"));
+        c.args(args).current_dir(root());
+        if stdout {
+            c.stdout(full());
+        } else {
+            c.stderr(full()).stdout(Stdio::null());
+        }
+        c.status().unwrap().code()
+    };
+    for args in [
+        &["check", &bad][..],
+        &["check", "tests/data/check/err/W001_unused_term.fz"],
+        &[
+            "eval",
+            "rules/goal.fz",
+            "--explain",
+            "--input",
+            "goal_distance=1",
+        ],
+        &["explain", "E999"],
+        &["sim", "--no-such-flag"],
+    ] {
+        assert_eq!(
+            full_run(args, false),
+            Some(2),
+            "{args:?} with a full stderr"
+        );
+    }
+    for args in [&["--help"][..], &["check", "--help"], &["--version"]] {
+        assert_eq!(full_run(args, true), Some(2), "{args:?} with a full stdout");
+    }
+
     let wide = dir.join("wide.fz");
     std::fs::write(
         &wide,
