@@ -30,6 +30,12 @@ pub const MAX_DIAGNOSTICS: usize = 200;
 pub trait Loader {
     /// The bytes at `path`, or why they cannot be read.
     fn read(&mut self, path: &str) -> Result<Vec<u8>, String>;
+
+    /// A name of the file at `path` that every path to it shares (through links, the
+    /// canonical path), where the loader knows one; `None`: the path, normalised.
+    fn identity(&mut self, _path: &str) -> Option<String> {
+        None
+    }
 }
 
 /// A loader over files held in memory, keyed by path.
@@ -140,6 +146,10 @@ impl Loader for RootLoader<'_> {
             self.rest.read(path)
         }
     }
+
+    fn identity(&mut self, path: &str) -> Option<String> {
+        self.rest.identity(path)
+    }
 }
 
 /// An IO error in words, without the operating system's error number.
@@ -204,8 +214,9 @@ struct Session<'a> {
     allowances: Vec<allow::Allowance>,
     /// Checked modules and behaviours by normalised path; `None` when they had errors.
     cache: HashMap<String, Option<Rc<Model>>>,
-    /// The files being checked, outermost first, for cycle detection.
-    stack: Vec<String>,
+    /// The files being checked, outermost first, for cycle detection: each one's key
+    /// (see [`Session::key`]) and its path as named.
+    stack: Vec<(String, String)>,
     /// Where each file on the stack after the first was named.
     entered_at: Vec<Span>,
 }
@@ -215,17 +226,26 @@ impl Session<'_> {
         self.diags.push(e.into());
     }
 
-    /// Checks a file named at `at` by a `use` or a `behaviours` entry, once per path.
+    /// What identifies the file at `path` in the cache and the stack: one key for every
+    /// path to one file, so that a module reached through a link and through its own
+    /// path is one module (not two that define the same names).
+    fn key(&mut self, path: &str) -> String {
+        self.loader
+            .identity(path)
+            .unwrap_or_else(|| normalize(path))
+    }
+
+    /// Checks a file named at `at` by a `use` or a `behaviours` entry, once per file.
     fn check_named(&mut self, path: &str, at: Span) -> Option<Rc<Model>> {
-        let key = normalize(path);
+        let key = self.key(path);
         // Each file of a chain is a level of recursion here.
         if self.stack.len() >= MAX_USE_DEPTH {
             self.error(Error::UseTooDeep { span: at });
             return None;
         }
-        if let Some(i) = self.stack.iter().position(|p| *p == key) {
-            let mut chain = self.stack[i..].to_vec();
-            chain.push(key);
+        if let Some(i) = self.stack.iter().position(|(k, _)| *k == key) {
+            let mut chain: Vec<String> = self.stack[i..].iter().map(|(_, p)| p.clone()).collect();
+            chain.push(normalize(path));
             // The `use`s that led from the first file of the cycle to this one.
             let earlier = self.entered_at[i..].to_vec();
             self.error(Error::UseCycle {
@@ -290,7 +310,8 @@ impl Session<'_> {
         let (allowances, errors) = allow::allowances(id, self.sources.get(id), &file);
         self.allowances.extend(allowances);
         self.diags.extend(errors);
-        self.stack.push(normalize(path));
+        let key = self.key(path);
+        self.stack.push((key, normalize(path)));
         let before = self.diags.iter().filter(|d| d.is_error()).count();
         let model = FileChecker::new(self, path, &file).run();
         self.stack.pop();

@@ -600,6 +600,14 @@ impl Loader for FsLoader {
         let f = std::fs::File::open(path).map_err(|e| crate::check::io_reason(&e))?;
         read_bounded(f)
     }
+
+    fn identity(&mut self, path: &str) -> Option<String> {
+        if path == "-" {
+            return None;
+        }
+        let real = std::fs::canonicalize(path).ok()?;
+        Some(real.to_string_lossy().into_owned())
+    }
 }
 
 /// Reads at most [`MAX_FILE_SIZE`] bytes, stopping there: a larger input (`/dev/zero`)
@@ -747,6 +755,17 @@ fn write_set(files: &[(&str, &[u8])]) -> Result<(), (String, std::io::Error)> {
                 .map_err(|e| (path.to_string(), e))?;
         }
     }
+    // Two runs renaming sets over the same files take turns, so that the files left are
+    // all of one run: each folder the set renames into is locked through the renames
+    // (in one order, so that two runs cannot wait on each other).
+    let mut folders: Vec<&std::path::Path> = staged.iter().map(|s| s.folder()).collect();
+    folders.sort();
+    folders.dedup();
+    let _locks: Vec<std::fs::File> = folders
+        .iter()
+        .filter(|_| staged.len() > 1)
+        .filter_map(|d| lock_folder(d))
+        .collect();
     for (renamed, s) in staged.iter().enumerate() {
         if let Err(e) = std::fs::rename(&s.tmp, &s.target) {
             for s in &staged[renamed..] {
@@ -758,6 +777,21 @@ fn write_set(files: &[(&str, &[u8])]) -> Result<(), (String, std::io::Error)> {
     Ok(())
 }
 
+/// Holds an exclusive lock on folder `d` (`flock`) until the file it gives is dropped;
+/// `None` where it cannot be taken (the renames then go ahead unlocked).
+fn lock_folder(d: &std::path::Path) -> Option<std::fs::File> {
+    let f = std::fs::File::open(d).ok()?;
+    #[cfg(unix)]
+    {
+        use std::os::fd::AsRawFd;
+        // SAFETY: flock on a descriptor `f` owns, open for as long as the call.
+        if unsafe { libc::flock(f.as_raw_fd(), libc::LOCK_EX) } != 0 {
+            return None;
+        }
+    }
+    Some(f)
+}
+
 /// A file written beside its target, waiting to be renamed over it.
 struct Staged {
     tmp: std::path::PathBuf,
@@ -765,6 +799,11 @@ struct Staged {
 }
 
 impl Staged {
+    /// The folder the file goes into.
+    fn folder(&self) -> &std::path::Path {
+        self.tmp.parent().unwrap_or(std::path::Path::new("."))
+    }
+
     /// Writes `bytes` to a temporary file beside `path` (links followed, only a regular
     /// file or nothing there), with the permissions of the file it will replace.
     fn write(path: &str, bytes: &[u8]) -> std::io::Result<Staged> {
@@ -800,7 +839,10 @@ impl Staged {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
-        let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+        // Unique to the process and, within it, to the write (threads of a host program).
+        static WRITES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        let n = WRITES.fetch_add(1, Ordering::Relaxed);
+        let tmp = dir.join(format!(".{name}.tmp{}.{n}", std::process::id()));
         let written = (|| {
             let mut f = std::fs::OpenOptions::new()
                 .write(true)
@@ -869,7 +911,7 @@ fn out(text: &str) {
 
 #[cfg(test)]
 mod tests {
-    use super::relative_to;
+    use super::{lock_folder, relative_to, write_set};
 
     #[test]
     fn a_path_is_rewritten_from_another_file() {
@@ -885,5 +927,34 @@ mod tests {
         let here = std::env::current_dir().unwrap();
         let abs = format!("{}/rules/s.fz", here.display());
         assert_eq!(relative_to("q.json", &abs), "rules/s.fz");
+    }
+
+    /// Two runs writing the same set of files take turns: a reader holding the folder's
+    /// lock (as a writer renames under it) sees the files of one run, never a mix.
+    #[test]
+    fn concurrent_sets_are_never_mixed() {
+        let dir = std::env::temp_dir().join(format!("fzc-sets-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (a, b) = (dir.join("q.json"), dir.join("curve.csv"));
+        let (a, b) = (a.to_str().unwrap(), b.to_str().unwrap());
+        write_set(&[(a, b"0"), (b, b"0")]).unwrap();
+        std::thread::scope(|s| {
+            for run in [b"1", b"2"] {
+                s.spawn(move || {
+                    for _ in 0..200 {
+                        write_set(&[(a, run), (b, run)]).unwrap();
+                    }
+                });
+            }
+            s.spawn(|| {
+                for _ in 0..400 {
+                    let lock = lock_folder(&dir).unwrap();
+                    let (x, y) = (std::fs::read(a).unwrap(), std::fs::read(b).unwrap());
+                    drop(lock);
+                    assert_eq!(x, y, "a mix of two runs");
+                }
+            });
+        });
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -35,6 +35,10 @@ impl Loader for Recorder {
         self.paths.push(path.to_string());
         self.inner.read(path)
     }
+
+    fn identity(&mut self, path: &str) -> Option<String> {
+        self.inner.identity(path)
+    }
 }
 
 /// What a file looked like on disk; `None` when it is not there (or cannot be looked at).

@@ -40,7 +40,9 @@ impl Scratch {
         Scratch {
             points: Vec::with_capacity(2 + max_entries * (3 * max_params + 2) + verts),
             lines: Vec::with_capacity(max_entries),
-            cuts: Vec::with_capacity(2 + max_entries * max_entries.saturating_sub(1) / 2),
+            // Every pair of entries may cross once; past a bound (a thousand entries)
+            // the list grows as it must rather than all at once.
+            cuts: Vec::with_capacity(2 + max_entries.min(1024).pow(2) / 2),
             verts: Vec::with_capacity(verts),
             ranges: Vec::with_capacity(max_entries),
             cursors: Vec::with_capacity(max_entries),

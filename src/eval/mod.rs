@@ -89,6 +89,20 @@ impl<'p> Evaluator<'p> {
     /// An evaluator of `plan`: its scratch, sized by the plan's analysis.
     pub fn new(plan: &'p Plan) -> Evaluator<'p> {
         let a = &plan.analysis;
+        // The entries an output holds at once: where they merge, one per term and
+        // implication (at most one implication per block).
+        let held: Vec<usize> = a
+            .outputs
+            .iter()
+            .zip(&plan.outputs)
+            .map(|(c, o)| {
+                if c.merge {
+                    c.entries.min(o.var.terms.len() * plan.blocks.len().max(1))
+                } else {
+                    c.entries
+                }
+            })
+            .collect();
         Evaluator {
             plan,
             live: vec![0; plan.outputs.len()],
@@ -102,11 +116,7 @@ impl<'p> Evaluator<'p> {
             slots: vec![0.0; plan.slots as usize],
             degrees: vec![0.0; plan.rules.len()],
             filled: false,
-            activated: a
-                .outputs
-                .iter()
-                .map(|o| Vec::with_capacity(o.entries))
-                .collect(),
+            activated: held.iter().map(|&n| Vec::with_capacity(n)).collect(),
             strengths: vec![0.0; plan.behaviours.len()],
             heap: Vec::with_capacity(plan.rules.len()),
             candidates: Vec::with_capacity(a.sizes.block_rules),
@@ -120,7 +130,7 @@ impl<'p> Evaluator<'p> {
             reached: Vec::with_capacity(a.sizes.block_rules),
             stack: RefCell::new(Vec::with_capacity(a.sizes.formula)),
             scratch: defuzz::Scratch::new(
-                a.outputs.iter().map(|o| o.entries).max().unwrap_or(0),
+                held.iter().copied().max().unwrap_or(0),
                 a.sizes.params,
                 a.sizes.samples,
             ),

@@ -1275,3 +1275,69 @@ fn emit_writes_the_files_the_contract_names() {
     let o = fzc(&["emit", bad.to_str().unwrap(), "--to", "c", "-o", "x"]);
     assert_eq!(code(&o), 1, "{}", stderr(&o));
 }
+
+/// A module reached through a link and through its own path is one module: its names
+/// are not defined twice (E020).
+#[cfg(unix)]
+#[test]
+fn a_module_through_a_link_is_the_same_module() {
+    let dir = scratch_dir("linked_module");
+    std::fs::create_dir_all(dir.join("real")).unwrap();
+    std::fs::copy(root().join("rules/motion.fz"), dir.join("real/motion.fz")).unwrap();
+    let _ = std::fs::remove_file(dir.join("alias"));
+    std::os::unix::fs::symlink("real", dir.join("alias")).unwrap();
+    let b = dir.join("b.fz");
+    std::fs::write(
+        &b,
+        "behaviour b\nuse \"real/motion.fz\"\nuse \"alias/motion.fz\"\n\
+         input distance: 0 .. 10 m {\n    near = ramp(1, 0)\n}\n\
+         rules {\n    if distance is near then velocity is Z\n}\n",
+    )
+    .unwrap();
+    let o = fzc(&["check", &b.to_string_lossy()]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+}
+
+/// 100,000 rules (a complete table of 5 inputs × 10 terms), evaluated within 2 GB of
+/// address space, under a summing aggregation (every rule's entry kept) as under the
+/// maximum (entries merged by term): the evaluator's scratch grows with the entries an
+/// output holds, not with their square.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_hundred_thousand_rules_evaluate_in_bounded_memory() {
+    let dir = scratch_dir("hundred_thousand");
+    let text = fzc::synth::table_engine(5, 10);
+    let summed = text.replacen(
+        "output y: 0 .. 1 {\n",
+        "output y: 0 .. 1 {\n    aggregate algebraic_sum\n",
+        1,
+    );
+    assert_ne!(summed, text);
+    for (name, text) in [("max.fz", &text), ("sum.fz", &summed)] {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let o = Command::new("sh")
+            .arg("-c")
+            .arg(format!(
+                "ulimit -v 2000000; exec \"$0\" eval \"$1\" {}",
+                (1..=5)
+                    .map(|i| format!("--input x{i}=0.{i}"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            ))
+            .arg(env!("CARGO_BIN_EXE_fzc"))
+            .arg(&path)
+            .output()
+            .unwrap();
+        assert_eq!(code(&o), 0, "{name}: {}", stderr(&o));
+        let out = String::from_utf8_lossy(&o.stdout);
+        let y: f64 = out
+            .lines()
+            .nth(1)
+            .and_then(|l| l.split_whitespace().last())
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!((0.0..=1.0).contains(&y), "{name}: y = {y}");
+    }
+}

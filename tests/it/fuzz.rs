@@ -1,7 +1,7 @@
 //! A fuzzing harness on the stable toolchain: seeded mutations (those of `mutate.rs`)
-//! of a corpus per reader — `.fll`, `.fis` and `.fcl` engines (then planned and
-//! evaluated), FLD and CSV tables, world TOML, experiment TOML, Q-tables and `.fz` files
-//! through `fzc fmt` — each of which must end without a panic,
+//! of a corpus per reader — `.fz` files, `.fll`, `.fis` and `.fcl` engines (each then
+//! planned and evaluated), FLD and CSV tables, world TOML, experiment TOML, Q-tables,
+//! and `.fz` files through `fzc fmt` — each of which must end without a panic,
 //! within a hang guard, with an error located inside the text it read.
 //!
 //! `cargo test` runs a few cases per reader; `FZC_FUZZ_CASES=N` runs N (`.ci/run` sets
@@ -86,6 +86,46 @@ fn inside(offset: usize, text: &str, what: &str) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// Checks a (mutated) engine or behaviour with `loader` for what it uses; where it
+/// checks, plans it and evaluates it on inputs at and beyond its universes.
+fn check_and_run(
+    path: String,
+    text: String,
+    mut loader: fzc::check::MemoryLoader,
+) -> Result<fzc::check::Checked, TestCaseError> {
+    guarded(move || {
+        let c = fzc::check::check_text(&path, &text, &mut loader);
+        if let Some(model) = &c.model {
+            let plan = fzc::plan::Plan::lower(model, &c.sources);
+            let mut e = fzc::eval::Evaluator::new(&plan);
+            for v in [f64::NAN, -1e300, 0.0, 0.5, 1e300] {
+                let row: Vec<f64> = plan
+                    .inputs
+                    .iter()
+                    .map(|i| if v == 0.5 { 0.5 * (i.lo + i.hi) } else { v })
+                    .collect();
+                e.eval(&row);
+            }
+        }
+        c
+    })
+}
+
+/// Every diagnostic has a location inside the text it points into.
+fn located(checked: &fzc::check::Checked) -> Result<(), TestCaseError> {
+    for d in &checked.diagnostics {
+        let span = d
+            .primary_span()
+            .ok_or_else(|| TestCaseError::fail(format!("no location: {}", d.message)))?;
+        inside(
+            span.end as usize,
+            &checked.sources.get(span.file).text,
+            &d.message,
+        )?;
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(config("tests/data/fuzz/fll.txt"))]
     /// Engines: check, plan, evaluate on inputs at and beyond their universes.
@@ -94,23 +134,7 @@ proptest! {
         let mut engines = corpus("tests/data/conformance", ".fll");
         engines.push(("rules/goal.fll".into(), std::fs::read(root().join("rules/goal.fll")).unwrap()));
         let (path, text) = mutated(&engines, which, &m, &m2);
-        let checked = guarded(move || {
-            let c = fzc::check::check_text(&path, &text, &mut fzc::check::MemoryLoader::new());
-            let mut outs = Vec::new();
-            if let Some(model) = &c.model {
-                let plan = fzc::plan::Plan::lower(model, &c.sources);
-                let mut e = fzc::eval::Evaluator::new(&plan);
-                for v in [f64::NAN, -1e300, 0.0, 0.5, 1e300] {
-                    let row: Vec<f64> = plan.inputs.iter().map(|i| if v == 0.5 { 0.5 * (i.lo + i.hi) } else { v }).collect();
-                    outs.push(e.eval(&row).to_vec());
-                }
-            }
-            c
-        })?;
-        for d in &checked.diagnostics {
-            let span = d.primary_span().ok_or_else(|| TestCaseError::fail(format!("no location: {}", d.message)))?;
-            inside(span.end as usize, &checked.sources.get(span.file).text, &d.message)?;
-        }
+        located(&check_and_run(path, text, fzc::check::MemoryLoader::new())?)?;
     }
 }
 
@@ -125,22 +149,44 @@ proptest! {
         engines.extend(corpus("tests/data/check/ok", ".fcl"));
         engines.extend(corpus("tests/data/check/err", ".fcl"));
         let (path, text) = mutated(&engines, which, &m, &m2);
-        let checked = guarded(move || {
-            let c = fzc::check::check_text(&path, &text, &mut fzc::check::MemoryLoader::new());
-            if let Some(model) = &c.model {
-                let plan = fzc::plan::Plan::lower(model, &c.sources);
-                let mut e = fzc::eval::Evaluator::new(&plan);
-                for v in [f64::NAN, -1e300, 0.0, 0.5, 1e300] {
-                    let row: Vec<f64> = plan.inputs.iter().map(|i| if v == 0.5 { 0.5 * (i.lo + i.hi) } else { v }).collect();
-                    e.eval(&row);
-                }
-            }
-            c
-        })?;
-        for d in &checked.diagnostics {
-            let span = d.primary_span().ok_or_else(|| TestCaseError::fail(format!("no location: {}", d.message)))?;
-            inside(span.end as usize, &checked.sources.get(span.file).text, &d.message)?;
+        located(&check_and_run(path, text, fzc::check::MemoryLoader::new())?)?;
+    }
+}
+
+/// Files by path, and a loader holding them.
+type Corpus = (Vec<(String, Vec<u8>)>, fzc::check::MemoryLoader);
+
+/// The `.fz` corpus (the shipped rules and the fixtures), and a loader holding it and
+/// the fixtures' support modules; read once.
+fn fz_corpus() -> &'static Corpus {
+    static CORPUS: std::sync::OnceLock<Corpus> = std::sync::OnceLock::new();
+    CORPUS.get_or_init(|| {
+        let mut files = corpus("rules", ".fz");
+        files.extend(corpus("rules/paper", ".fz"));
+        files.extend(corpus("tests/data/check/ok", ".fz"));
+        files.extend(corpus("tests/data/check/err", ".fz"));
+        let mut loader = fzc::check::MemoryLoader::new();
+        for (path, bytes) in files
+            .iter()
+            .chain(&corpus("tests/data/check/ok/support", ".fz"))
+        {
+            loader
+                .files
+                .insert(fzc::check::normalize(path), bytes.clone());
         }
+        (files, loader)
+    })
+}
+
+proptest! {
+    #![proptest_config(scaled("tests/data/fuzz/fz.txt", 3))]
+    /// `.fz` behaviours, engines, supervisors and modules, with the modules they use
+    /// unmutated: check, plan, evaluate.
+    #[test]
+    fn fuzz_fz_files(which in any::<usize>(), m in mutation(), m2 in mutation()) {
+        let (files, loader) = fz_corpus();
+        let (path, text) = mutated(files, which, &m, &m2);
+        located(&check_and_run(path, text, loader.clone())?)?;
     }
 }
 
