@@ -401,9 +401,10 @@ pub fn trace(eval: &Evaluator<'_>, row: &[f64], number: usize) -> String {
         entries.sort_by_key(|a| a.term);
         for a in &entries {
             let t = &plan.terms[a.term as usize];
+            let not = if a.complement { "not " } else { "" };
             let _ = writeln!(
                 s,
-                "  {} {:.6}  # {}",
+                "  {not}{} {:.6}  # {}",
                 t.name, a.degree, plan.locations[t.location as usize]
             );
         }

@@ -37,8 +37,12 @@ impl Evaluator<'_> {
                     // fuzzylite 6.0 lets a conclusion's hedges change the degree the
                     // following conclusions of the rule receive; `exact` does not.
                     let mut d = if self.exact { degree } else { running };
-                    for h in hedges.iter().rev() {
-                        d = fuzzy::hedge(*h, d, self.tol);
+                    // MATLAB complements a fuzzy output's term, not the degree.
+                    let complement = self.matlab && self.plan.complements(o, hedges);
+                    if !complement {
+                        for h in hedges.iter().rev() {
+                            d = fuzzy::hedge(*h, d, self.tol);
+                        }
                     }
                     running = d;
                     if self.plan.analysis.outputs[o as usize].merge {
@@ -49,6 +53,7 @@ impl Evaluator<'_> {
                             term: c.term,
                             degree: d,
                             implication,
+                            complement,
                         });
                     }
                 }
@@ -121,6 +126,7 @@ impl Evaluator<'_> {
             term,
             degree: d,
             implication,
+            complement: false,
         });
     }
 

@@ -87,6 +87,7 @@ impl FuzzySet<'_> {
         if m.is_nan() {
             return f64::NAN;
         }
+        let m = if a.complement { 1.0 - m } else { m };
         fuzzy::tnorm(
             a.implication.unwrap_or(TNorm::Minimum),
             m,

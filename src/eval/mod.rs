@@ -37,6 +37,9 @@ pub struct Activated {
     pub term: u32,
     pub degree: f64,
     pub implication: Option<TNorm>,
+    /// The term's membership complemented, 1 − μ, before the implication: MATLAB's
+    /// reading of a negative consequent index (`y is not T` under `profile matlab`).
+    pub complement: bool,
 }
 
 /// The evaluation state of one plan.
@@ -368,6 +371,7 @@ impl<'p> Evaluator<'p> {
                 term,
                 degree: self.term_degree[term as usize],
                 implication: self.plan.analysis.outputs[o].implication,
+                complement: false,
             });
         }
     }

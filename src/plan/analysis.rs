@@ -120,11 +120,24 @@ impl Analysis {
         // Einstein product has a pole and the drastic product drops to 0, and a hedge
         // past its domain gives NaN.
         let bounded = degrees_bounded(plan);
+        // Under `profile matlab` a complemented term (`y is not T`) is an entry of its
+        // own, not the term's.
+        let mut complemented = vec![false; n_out];
+        if plan.profile == Profile::Matlab {
+            for c in &plan.conclusions {
+                let hedges = &plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
+                if let Target::Output(o) = c.target {
+                    complemented[o as usize] |= plan.complements(o, hedges);
+                }
+            }
+        }
         let merge: Vec<bool> = plan
             .outputs
             .iter()
-            .map(|o| {
+            .enumerate()
+            .map(|(i, o)| {
                 bounded
+                    && !complemented[i]
                     && o.aggregation == Some(SNorm::Maximum)
                     && o.defuzzifier.is_some_and(|d| d.is_integral())
             })

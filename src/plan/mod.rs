@@ -413,6 +413,18 @@ impl Plan {
         self.inputs.iter().position(|v| v.name == name)
     }
 
+    /// Whether a conclusion with `hedges` to output `o` complements its term's
+    /// membership under `profile matlab`: a plain `not` (a negative consequent index)
+    /// on an output with an integral defuzzifier. MATLAB's `evalfis` evaluates 1 − μ(y)
+    /// at every point, then the implication; over a weighted average it complements
+    /// the degree, as every other profile does.
+    pub fn complements(&self, o: u32, hedges: &[Hedge]) -> bool {
+        matches!(hedges, [Hedge::Not])
+            && self.outputs[o as usize]
+                .defuzzifier
+                .is_some_and(|d| d.is_integral())
+    }
+
     pub fn output_named(&self, name: &str) -> Option<usize> {
         self.outputs.iter().position(|v| v.var.name == name)
     }

@@ -525,8 +525,13 @@ fn random_fis(seed: u64) -> (String, Vec<Vec<f64>>) {
         if ante.iter().all(|&k| k == 0) {
             ante[0] = 1;
         }
+        // A negative index: MATLAB complements the output's term (Mamdani) or the
+        // degree (Sugeno).
         let cons: Vec<String> = (n_in..n_in + n_out)
-            .map(|v| rng.random_range(1..=counts[v]).to_string())
+            .map(|v| {
+                let k = rng.random_range(1..=counts[v]);
+                (if rng.random_bool(0.2) { -k } else { k }).to_string()
+            })
             .collect();
         let weight = if rng.random_bool(0.5) {
             1.0
@@ -605,4 +610,26 @@ fn matlab_numbers_by_hand() {
     assert_eq!(crate::support::code(&o), 2);
     assert!(String::from_utf8_lossy(&o.stderr)
         .contains("--profile octave: expected exact, fuzzylite6, matlab"));
+}
+
+/// A negative consequent index complements the output's term, as MATLAB's `evalfis`
+/// does: at x = 0.1, `min(0.9, 1 − large(y))` beside `min(0.1, large(y))`, centroid
+/// 3.4024, where complementing the degree (fuzzylite's `not`) gives 5. The references
+/// are MATLAB's centroid over Octave's aggregated sets at 101 points. Runs in every
+/// `cargo test`.
+#[test]
+fn a_negative_consequent_complements_the_term() {
+    let path = crate::support::root().join("tests/data/matlab/not_consequent.fis");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let c = fzc::check::check_text("not_consequent.fis", &text, &mut MemoryLoader::new());
+    let plan = fzc::plan::Plan::lower(c.model.as_ref().expect("it checks"), &c.sources);
+    let mut e = fzc::eval::Evaluator::new(&plan);
+    for (x, octave) in [
+        (0.1, 3.4023762376237605),
+        (0.5, 5.0),
+        (0.8, 6.336_831_683_168_326),
+    ] {
+        let y = e.eval(&[x])[0];
+        assert!(close(y, octave), "x = {x}: ours {y}, Octave's set {octave}");
+    }
 }
