@@ -43,6 +43,10 @@ impl NameKind {
     }
 }
 
+/// The largest universe bound whose numbers stay precise to its scale: every whole
+/// number up to it is a double.
+pub const IMPRECISE_BOUND: f64 = 1e15;
+
 /// A problem the checker found.
 #[derive(Debug, Clone)]
 pub enum Error {
@@ -91,6 +95,11 @@ pub enum Error {
     BadUniverse {
         lo: f64,
         hi: f64,
+        span: Span,
+    },
+    /// A universe bound beyond [`IMPRECISE_BOUND`] in magnitude, or subnormal.
+    ImpreciseUniverse {
+        bound: f64,
         span: Span,
     },
     UnitMismatch {
@@ -355,6 +364,31 @@ impl From<Error> for Diagnostic {
             )
             .with_label(detail)
             .with_help("write the positions from left to right, if this shape was not meant"),
+            Error::ImpreciseUniverse { bound, span } => {
+                if bound.abs() > IMPRECISE_BOUND {
+                    Diagnostic::new(
+                        Code::ImpreciseUniverse,
+                        span,
+                        format!(
+                            "the universe reaches {bound:e}, where numbers round by about {:.0e} per sample",
+                            bound.abs() * f64::EPSILON
+                        ),
+                    )
+                    .with_label("beyond 1e15, not every whole number is a double")
+                    .with_note("outputs are not precise below that, and fzc's and fuzzylite's may differ by as much")
+                    .with_help("scale the variable (another unit) so that its bounds are below 1e15")
+                } else {
+                    Diagnostic::new(
+                        Code::ImpreciseUniverse,
+                        span,
+                        format!(
+                            "the bound {bound:e} is a subnormal number, with fewer than 16 significant digits"
+                        ),
+                    )
+                    .with_label("below 2.2e-308")
+                    .with_help("write 0, or scale the variable")
+                }
+            }
             Error::BadUniverse { lo, hi, span } => {
                 let what = if lo.is_finite() && hi.is_finite() {
                     if lo == hi {

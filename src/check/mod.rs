@@ -205,6 +205,10 @@ pub fn normalize(path: &str) -> String {
 /// included.
 pub const MAX_USE_DEPTH: usize = 256;
 
+/// The most samples a defuzzifier's resolution asks for: a million samples of every
+/// output at every evaluation is a second of work per thousand rows, not a hang.
+pub const MAX_RESOLUTION: u32 = 1_000_000;
+
 /// State shared by the files of one check.
 struct Session<'a> {
     loader: &'a mut dyn Loader,

@@ -4,7 +4,7 @@ use std::collections::HashMap;
 
 use super::consts;
 use super::error::{Error, NameKind};
-use super::{Binding, FileChecker};
+use super::{Binding, FileChecker, MAX_RESOLUTION};
 use crate::front::fz::ast;
 use crate::model::*;
 use crate::signals;
@@ -112,6 +112,14 @@ impl<'s> FileChecker<'s, '_> {
                     self.error(Error::BadUniverse {
                         lo,
                         hi,
+                        span: u.span,
+                    });
+                } else if let Some(bound) = [lo, hi].into_iter().find(|b| {
+                    b.abs() > super::error::IMPRECISE_BOUND
+                        || (*b != 0.0 && b.abs() < f64::MIN_POSITIVE)
+                }) {
+                    self.error(Error::ImpreciseUniverse {
+                        bound,
                         span: u.span,
                     });
                 }
@@ -669,13 +677,13 @@ impl<'s> FileChecker<'s, '_> {
                 }
             } else {
                 match consts::eval(a, "a resolution") {
-                    Ok(v) if v >= 1.0 && v.fract() == 0.0 && v <= u32::MAX as f64 => {
+                    Ok(v) if v >= 1.0 && v.fract() == 0.0 && v <= MAX_RESOLUTION as f64 => {
                         resolution = Some(v as u32)
                     }
                     Ok(v) => {
                         self.error(Error::InvalidValue {
                             message: format!(
-                                "a resolution must be a whole number of at least 1, not {}",
+                                "a resolution must be a whole number from 1 to {MAX_RESOLUTION}, not {}",
                                 super::error::num(v)
                             ),
                             span: a.span,

@@ -43,6 +43,7 @@ pub enum Code {
     RepeatedRule,
     UnusedBehaviour,
     UnorderedParameters,
+    ImpreciseUniverse,
 }
 
 use super::Severity;
@@ -87,6 +88,7 @@ impl Code {
         Code::RepeatedRule,
         Code::UnusedBehaviour,
         Code::UnorderedParameters,
+        Code::ImpreciseUniverse,
     ];
 
     pub fn as_str(self) -> &'static str {
@@ -161,6 +163,11 @@ impl Code {
                 "W007",
                 "parameters out of order, evaluated as fuzzylite does",
                 W007,
+            ),
+            Code::ImpreciseUniverse => (
+                "W008",
+                "a universe whose numbers round too much to be trusted",
+                W008,
             ),
         }
     }
@@ -586,3 +593,21 @@ Example:
     }
 
 Fix: write the positions from left to right, if the shape was not meant."#;
+
+const W008: &str = r#"A universe whose bounds are beyond 1e15 in magnitude, or a bound that is a
+subnormal number (nonzero, below 2.2e-308), cannot give numbers precise to its own
+scale. Past 1e15 a double no longer holds every whole number: the sample points of a
+defuzzifier, and the sums over them, round by about the bound × 1e-16 per sample (over
+a universe of ±1e20, by thousands), so fzc's numbers and fuzzylite's, computed in
+another order, can differ by as much. A subnormal bound has fewer than 16 significant
+digits, and the steps between samples may round to 0. The file is still evaluated.
+
+Example:
+
+    engine astronomy
+    input distance: 0 .. 1e20 {
+        far = ramp(1e19, 1e20)
+    }
+
+Fix: scale the variable (metres to kilometres, or a unit), so that its bounds are
+below 1e15 in magnitude; write 0 for a subnormal bound."#;
