@@ -209,6 +209,20 @@ fn malformed_worlds_are_errors_at_their_line() {
             "size",
         ),
         (format!("{text}\n[robot]\ndropout = 2\n"), "dropout"),
+        // Coordinates and sizes past ±1e6 m: a polygon that would enclose the arena,
+        // a disc as large.
+        (
+            format!("{text}\n[[obstacle]]\nkind = \"polygon\"\npoints = [[-1e160, -1e160], [1e160, -1e160], [1e160, 1e160], [-1e160, 1e160]]\n"),
+            "beyond ±1e6 m",
+        ),
+        (
+            format!("{text}\n[[obstacle]]\nkind = \"disc\"\ncenter = [5.0, 5.0]\nradius = 1e160\n"),
+            "beyond 1e6 m",
+        ),
+        (
+            text.replace("position = [1.5, 5.0]", "position = [1.5, 2e6]"),
+            "beyond ±1e6 m",
+        ),
     ] {
         let e = sim::world::file::parse(&bad).unwrap_err();
         assert!(e.message.contains(says), "{says}: {}", e.message);

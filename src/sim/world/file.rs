@@ -122,7 +122,13 @@ struct GenerateSpec {
     count: Option<u32>,
 }
 
-/// Two numbers `[x, y]`, exactly two.
+/// The largest coordinate, size or radius a world may give, m: a hundred times the
+/// largest arena, and small enough that squares and sums of coordinates stay exact to
+/// well under a millimetre.
+pub const MAX_COORDINATE: f64 = 1e6;
+
+/// Two numbers `[x, y]`, exactly two, each at most [`MAX_COORDINATE`] in magnitude (an
+/// infinity or NaN is left to the checks that name the field).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct XY([f64; 2]);
 
@@ -136,8 +142,17 @@ impl std::ops::Index<usize> for XY {
 impl<'de> Deserialize<'de> for XY {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<XY, D::Error> {
         let v = Vec::<f64>::deserialize(d)?;
-        match v.as_slice() {
-            &[x, y] => Ok(XY([x, y])),
+        match *v.as_slice() {
+            [x, y]
+                if [x, y]
+                    .iter()
+                    .any(|v| v.is_finite() && v.abs() > MAX_COORDINATE) =>
+            {
+                Err(serde::de::Error::custom(format!(
+                    "[{x:e}, {y:e}] lies beyond ±1e6 m, the most a coordinate may be"
+                )))
+            }
+            [x, y] => Ok(XY([x, y])),
             _ => Err(serde::de::Error::custom(format!(
                 "expected two numbers [x, y], found {}",
                 v.len()
@@ -213,6 +228,19 @@ impl ObstacleSpec {
                     ),
                 });
             }
+        }
+        if let Some(r) = self
+            .radius
+            .as_ref()
+            .filter(|r| r.get_ref().is_finite() && r.get_ref().abs() > MAX_COORDINATE)
+        {
+            return Err(Error {
+                offset: r.span().start,
+                message: format!(
+                    "a radius of {:e} m is beyond 1e6 m, the most a world's sizes may be",
+                    r.get_ref()
+                ),
+            });
         }
         let xy = |v: &Option<Spanned<XY>>| v.as_ref().map_or(XY([0.0, 0.0]), |v| *v.get_ref());
         let number = |v: &Option<Spanned<f64>>| v.as_ref().map_or(0.0, |v| *v.get_ref());
