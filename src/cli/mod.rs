@@ -777,6 +777,45 @@ fn write_set(files: &[(&str, &[u8])]) -> Result<(), (String, std::io::Error)> {
     Ok(())
 }
 
+/// Removes the temporary files of `name` in `dir` that a run killed before it could
+/// (`.NAME.tmpPID.N` of a process that is gone): a kill leaves nothing behind for
+/// longer than the next write of the same file.
+fn remove_stale_temporaries(dir: &std::path::Path, name: &str) {
+    let prefix = format!(".{name}.tmp");
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let file = e.file_name();
+        let Some(pid) = file
+            .to_str()
+            .and_then(|f| f.strip_prefix(&prefix))
+            .and_then(|rest| rest.split('.').next())
+            .and_then(|pid| pid.parse::<i32>().ok())
+        else {
+            continue;
+        };
+        if pid > 0 && !process_alive(pid) {
+            let _ = std::fs::remove_file(e.path());
+        }
+    }
+}
+
+/// Whether process `pid` is running (or cannot be told apart from one that is).
+fn process_alive(pid: i32) -> bool {
+    #[cfg(unix)]
+    {
+        // SAFETY: signal 0 only asks whether the process exists.
+        let r = unsafe { libc::kill(pid, 0) };
+        r == 0 || std::io::Error::last_os_error().raw_os_error() != Some(libc::ESRCH)
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = pid;
+        true
+    }
+}
+
 /// Holds an exclusive lock on folder `d` (`flock`) until the file it gives is dropped;
 /// `None` where it cannot be taken (the renames then go ahead unlocked).
 fn lock_folder(d: &std::path::Path) -> Option<std::fs::File> {
@@ -839,6 +878,7 @@ impl Staged {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
+        remove_stale_temporaries(dir, &name);
         // Unique to the process and, within it, to the write (threads of a host program).
         static WRITES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
         let n = WRITES.fetch_add(1, Ordering::Relaxed);
@@ -927,6 +967,25 @@ mod tests {
         let here = std::env::current_dir().unwrap();
         let abs = format!("{}/rules/s.fz", here.display());
         assert_eq!(relative_to("q.json", &abs), "rules/s.fz");
+    }
+
+    /// A temporary file a killed run left is removed by the next write of its file; a
+    /// running process's is not.
+    #[test]
+    fn a_killed_run_leaves_nothing_past_the_next_write() {
+        let dir = std::env::temp_dir().join(format!("fzc-stale-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let gone = dir.join(".q.json.tmp2147483646.0");
+        let ours = dir.join(format!(".q.json.tmp{}.999", std::process::id()));
+        let other = dir.join(".r.json.tmp2147483646.0");
+        for f in [&gone, &ours, &other] {
+            std::fs::write(f, "partial").unwrap();
+        }
+        let q = dir.join("q.json");
+        write_set(&[(q.to_str().unwrap(), b"{}")]).unwrap();
+        assert!(!gone.exists(), "the dead process's temporary stays");
+        assert!(ours.exists() && other.exists());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     /// Two runs writing the same set of files take turns: a reader holding the folder's
