@@ -153,6 +153,52 @@ proptest! {
     }
 }
 
+/// Every engine fuzzylite ships (`.fll`, `.fis`, `.fcl`), read once; none is an error
+/// (the package is missing).
+fn fuzzylite_examples() -> &'static Vec<(String, Vec<u8>)> {
+    static EXAMPLES: std::sync::OnceLock<Vec<(String, Vec<u8>)>> = std::sync::OnceLock::new();
+    EXAMPLES.get_or_init(|| {
+        fn walk(dir: &std::path::Path, out: &mut Vec<(String, Vec<u8>)>) {
+            for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+                let p = e.path();
+                let ext = p.extension().and_then(|x| x.to_str()).unwrap_or("");
+                if p.is_dir() {
+                    walk(&p, out);
+                } else if ["fll", "fis", "fcl"].contains(&ext) {
+                    out.push((p.to_string_lossy().into_owned(), std::fs::read(&p).unwrap()));
+                }
+            }
+        }
+        let mut v = Vec::new();
+        walk(
+            std::path::Path::new("/usr/share/doc/fuzzylite/examples"),
+            &mut v,
+        );
+        v.sort();
+        assert!(
+            v.len() > 50,
+            "fuzzylite's examples are missing: apt-get install fuzzylite"
+        );
+        v
+    })
+}
+
+proptest! {
+    #![proptest_config(scaled("tests/data/fuzz/fuzzylite_examples.txt", 3))]
+    /// fuzzylite's own engines, mutated, half of them with a byte-order mark and CRLF
+    /// line ends: check, plan, evaluate.
+    #[test]
+    #[ignore = "needs fuzzylite"]
+    fn fuzz_fuzzylite_examples(which in any::<usize>(), m in mutation(), m2 in mutation(), crlf in any::<bool>()) {
+        let examples = fuzzylite_examples();
+        let (path, mut text) = mutated(examples, which, &m, &m2);
+        if crlf {
+            text = format!("\u{feff}{}", text.replace('\n', "\r\n"));
+        }
+        located(&check_and_run(path, text, fzc::check::MemoryLoader::new())?)?;
+    }
+}
+
 /// Files by path, and a loader holding them.
 type Corpus = (Vec<(String, Vec<u8>)>, fzc::check::MemoryLoader);
 
