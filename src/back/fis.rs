@@ -4,6 +4,9 @@
 //! FIS has one rule list (rule blocks that share their operators are written as one), one
 //! set of operators for every output, rules that are a plain conjunction or disjunction
 //! of one proposition per input, and a few hedges.
+//! Rules that name an input twice are first rewritten, exactly, where FIS has a form
+//! for them ([`fit_rules`]: a disjunction as one rule per proposition, a conjunction on
+//! one input as a new trapezoid), each with a note.
 //! What it cannot express is an error naming the rule (`file:line`) or the item; what
 //! it expresses only approximately (a resolution, a unit, a weight that fuzzylite reads
 //! to 3 decimals, a profile other than MATLAB's) is a note, and so is what fuzzylite reads and MATLAB does not (its
@@ -34,6 +37,8 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
         ));
     }
     let mut notes = Vec::new();
+    let fitted = fit_rules(model, &at, &mut notes);
+    let model = &fitted;
     if model.profile != Profile::Matlab {
         notes.push(Note(format!(
             "the file has the {} profile; a .fis file is read as MATLAB reads it (profile matlab), so its numbers follow MATLAB's unless `--profile {}` is given",
@@ -360,4 +365,251 @@ fn code(hedges: &[Hedge], term: Option<TermId>, negated: bool) -> Result<f64, St
     };
     let c = index + fraction;
     Ok(if negated { -c } else { c })
+}
+
+/// `model` with the rules FIS cannot write as they stand rewritten, exactly, into rules
+/// it can (each a note):
+/// - a disjunction naming an input twice (`x is A or x is B`) becomes one rule per
+///   proposition, which is the same under maximum disjunction and aggregation;
+/// - a conjunction under the minimum of plain or negated propositions on one input
+///   (`x is not A and x is not B`) becomes a proposition on a new term of that input,
+///   where their minimum is a trapezoid (`trapmf`), to the last bits.
+///
+/// Any other rule is left as it is, for [`rule`] to refuse by name.
+fn fit_rules(model: &Model, at: &dyn Fn(Span) -> String, notes: &mut Vec<Note>) -> Model {
+    let mut fitted = model.clone();
+    let merges = |m: &Model| {
+        m.outputs.iter().all(|o| {
+            o.aggregation == Some(SNorm::Maximum) && o.defuzzifier.is_some_and(|d| d.is_integral())
+        })
+    };
+    let maxima = merges(model);
+    for b in 0..fitted.blocks.len() {
+        let block = fitted.blocks[b].clone();
+        let mut rules = Vec::new();
+        for r in &block.rules {
+            let mut props = Vec::new();
+            let Ok(or) = flatten(&r.condition, &mut props, None) else {
+                rules.push(r.clone());
+                continue;
+            };
+            let repeats = props.iter().enumerate().any(|(k, p)| {
+                matches!(p.0, VarRef::Input(_)) && props[..k].iter().any(|q| q.0 == p.0)
+            });
+            if !repeats {
+                rules.push(r.clone());
+                continue;
+            }
+            if or == Some(true) {
+                if !(maxima && block.disjunction == Some(SNorm::Maximum)) {
+                    rules.push(r.clone());
+                    continue;
+                }
+                notes.push(Note(format!(
+                    "{}: written as {} FIS rules, one per proposition (the same under maximum disjunction and aggregation)",
+                    at(r.span),
+                    props.len()
+                )));
+                for p in &props {
+                    let mut one = r.clone();
+                    one.condition = prop_condition(p);
+                    rules.push(one);
+                }
+                continue;
+            }
+            if block.conjunction != Some(TNorm::Minimum) {
+                rules.push(r.clone());
+                continue;
+            }
+            // Group the propositions by input, in order; a group of two or more becomes
+            // one proposition on a derived term.
+            let mut groups: Vec<(VarRef, Vec<Prop<'_>>)> = Vec::new();
+            for p in props {
+                match groups.iter_mut().find(|g| g.0 == p.0) {
+                    Some(g) => g.1.push(p),
+                    None => groups.push((p.0, vec![p])),
+                }
+            }
+            let mut parts = Vec::new();
+            let mut fits = true;
+            for (var, group) in &groups {
+                if group.len() == 1 {
+                    parts.push(prop_condition(&group[0]));
+                    continue;
+                }
+                let VarRef::Input(i) = *var else {
+                    fits = false;
+                    break;
+                };
+                match derived_trapezoid(&fitted.inputs[i.0 as usize], group) {
+                    Some(term) => {
+                        let v = &mut fitted.inputs[i.0 as usize];
+                        let id = match v.terms.iter().position(|t| t.name == term.name) {
+                            Some(k) => k,
+                            None => {
+                                v.terms.push(term);
+                                v.terms.len() - 1
+                            }
+                        };
+                        notes.push(Note(format!(
+                            "{}: its propositions on `{}` are written as one, on the new term `{}` = trapmf [{}]",
+                            at(r.span),
+                            v.name,
+                            v.terms[id].name,
+                            v.terms[id].params.iter().map(|p| num(*p)).collect::<Vec<_>>().join(" ")
+                        )));
+                        parts.push(Condition::Prop {
+                            var: *var,
+                            hedges: Vec::new(),
+                            term: Some(TermId(id as u32)),
+                        });
+                    }
+                    None => {
+                        fits = false;
+                        break;
+                    }
+                }
+            }
+            if !fits {
+                rules.push(r.clone());
+                continue;
+            }
+            let mut one = r.clone();
+            one.condition = parts
+                .into_iter()
+                .reduce(|a, b| Condition::And(Box::new(a), Box::new(b)))
+                .expect("a proposition");
+            rules.push(one);
+        }
+        fitted.blocks[b].rules = rules;
+    }
+    fitted
+}
+
+/// The condition of one proposition as [`flatten`] found it.
+fn prop_condition(p: &Prop<'_>) -> Condition {
+    let (var, hedges, term, negated) = *p;
+    let mut hs = Vec::new();
+    if negated {
+        hs.push(Hedge::Not);
+    }
+    hs.extend_from_slice(hedges);
+    Condition::Prop {
+        var,
+        hedges: hs,
+        term,
+    }
+}
+
+/// The minimum of plain or negated propositions on `v` (no other hedge; triangles,
+/// trapezoids, ramps and rectangles of height 1) as a new term of `v`, where it is a
+/// trapezoid: its breakpoints checked at every kink of the minimum and between them.
+fn derived_trapezoid(v: &Variable, group: &[Prop<'_>]) -> Option<Term> {
+    let tol = crate::fuzzy::Tol(0.0);
+    let mut parts = Vec::new();
+    for &(_, hedges, term, negated) in group {
+        let t = &v.terms[term?.0 as usize];
+        let linear = matches!(
+            t.shape,
+            ShapeKind::Triangle | ShapeKind::Trapezoid | ShapeKind::Ramp | ShapeKind::Rectangle
+        );
+        if !hedges.is_empty() || !linear || t.height != 1.0 {
+            return None;
+        }
+        parts.push((t, negated));
+    }
+    let f = |x: f64| {
+        parts
+            .iter()
+            .map(|(t, negated)| {
+                let m = crate::fuzzy::membership(t.shape, &t.params, t.height, x, tol);
+                if *negated {
+                    1.0 - m
+                } else {
+                    m
+                }
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    // The kinks: the universe's ends, every parameter within it, and where two parts
+    // cross between those.
+    let mut xs: Vec<f64> = parts
+        .iter()
+        .flat_map(|(t, _)| t.params.iter().copied())
+        .chain([v.lo, v.hi])
+        .filter(|x| (v.lo..=v.hi).contains(x))
+        .collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup();
+    let mut kinks = xs.clone();
+    for w in xs.windows(2) {
+        for (i, (a, na)) in parts.iter().enumerate() {
+            for (b, nb) in &parts[i + 1..] {
+                let g = |t: &Term, n: bool, x: f64| {
+                    let m = crate::fuzzy::membership(t.shape, &t.params, t.height, x, tol);
+                    if n {
+                        1.0 - m
+                    } else {
+                        m
+                    }
+                };
+                let (d0, d1) = (
+                    g(a, *na, w[0]) - g(b, *nb, w[0]),
+                    g(a, *na, w[1]) - g(b, *nb, w[1]),
+                );
+                if d0 * d1 < 0.0 {
+                    kinks.push(w[0] + (w[1] - w[0]) * d0 / (d0 - d1));
+                }
+            }
+        }
+    }
+    kinks.sort_by(f64::total_cmp);
+    let ys: Vec<f64> = kinks.iter().map(|&x| f(x)).collect();
+    // The plateau at 1, and the lines on either side of it.
+    let top = ys.iter().position(|&y| y == 1.0)?;
+    let end = ys.iter().rposition(|&y| y == 1.0)?;
+    let (b, c) = (kinks[top], kinks[end]);
+    let rise = (0..top).rev().find(|&k| ys[k] < 1.0);
+    let fall = (end + 1..kinks.len()).find(|&k| ys[k] < 1.0);
+    // A side's zero, from the point next to the plateau; past the universe where the
+    // plateau reaches its end.
+    let a = match rise {
+        Some(k) => b - (b - kinks[k]) / (1.0 - ys[k]),
+        None => v.lo - (v.hi - v.lo),
+    };
+    let d = match fall {
+        Some(k) => c + (kinks[k] - c) / (1.0 - ys[k]),
+        None => v.hi + (v.hi - v.lo),
+    };
+    if !(a < b && b <= c && c < d) {
+        return None;
+    }
+    let name = group
+        .iter()
+        .map(|&(_, _, term, negated)| {
+            let t = &v.terms[term.expect("a term").0 as usize].name;
+            if negated {
+                format!("not_{t}")
+            } else {
+                t.clone()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("_and_");
+    let params = vec![a, b, c, d];
+    let trap = |x: f64| crate::fuzzy::membership(ShapeKind::Trapezoid, &params, 1.0, x, tol);
+    let mids = kinks.windows(2).map(|w| 0.5 * (w[0] + w[1]));
+    let same = kinks
+        .iter()
+        .copied()
+        .chain(mids)
+        .all(|x| (trap(x) - f(x)).abs() <= 1e-12);
+    same.then(|| Term {
+        name,
+        shape: ShapeKind::Trapezoid,
+        params,
+        formula: None,
+        height: 1.0,
+        span: group[0].2.map_or(v.span, |t| v.terms[t.0 as usize].span),
+    })
 }

@@ -527,3 +527,49 @@ fn what_fcl_cannot_express_is_an_error_naming_the_block() {
     assert_eq!(crate::support::code(&o), 1, "{err}");
     assert!(err.contains("rules/wall.fz:30:"), "{err}");
 }
+
+/// `rules/goal.fz` exports to FIS: its `speed_limit` rules name `path_error` twice, so
+/// the disjunction is written as one FIS rule per proposition and `not N and not P` as
+/// a proposition on a new trapezoid, each with a note. Read back (under the file's own
+/// profile, exact), the FIS gives goal reaching's numbers, on a grid of 2,500 inputs,
+/// to 1e-12.
+#[test]
+fn goal_reaching_exports_to_fis_exactly() {
+    let o = crate::support::fzc(&["export", "rules/goal.fz", "--to", "fis"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(crate::support::code(&o), 0, "{err}");
+    assert!(
+        err.contains("rules/goal.fz:54: written as 2 FIS rules"),
+        "{err}"
+    );
+    assert!(
+        err.contains("rules/goal.fz:55: its propositions on `path_error` are written as one, on the new term `not_N_and_not_P` = trapmf [-60 -25 25 60]"),
+        "{err}"
+    );
+    let fis = String::from_utf8(o.stdout).unwrap();
+    let back = check_text("goal.fis", &fis, &mut MemoryLoader::new());
+    assert!(!back.has_errors(), "{}", crate::support::rendered(&back));
+    let mut m = back.model.unwrap();
+    m.profile = fzc::model::Profile::Exact;
+    let fis_plan = Plan::lower(&m, &back.sources);
+    let goal = check("rules/goal.fz");
+    let goal_plan = Plan::lower(goal.model.as_ref().unwrap(), &goal.sources);
+    let mut a = Evaluator::new(&goal_plan);
+    let mut b = Evaluator::new(&fis_plan);
+    let (d, p) = (&goal_plan.inputs[0], &goal_plan.inputs[1]);
+    for i in 0..50 {
+        for j in 0..50 {
+            let row = [
+                d.lo + (d.hi - d.lo) * i as f64 / 49.0,
+                p.lo + (p.hi - p.lo) * j as f64 / 49.0,
+            ];
+            let (x, y) = (a.eval(&row).to_vec(), b.eval(&row).to_vec());
+            for (u, v) in x.iter().zip(&y) {
+                assert!(
+                    (u - v).abs() <= 1e-12,
+                    "at {row:?}: goal.fz {x:?}, its FIS {y:?}"
+                );
+            }
+        }
+    }
+}
