@@ -304,13 +304,14 @@ impl Session<'_> {
         };
         let id = self.sources.add(path, text);
         let parsed = crate::front::parse_source(id, path, &self.sources.get(id).text);
-        let file = match parsed {
+        let mut file = match parsed {
             Ok(f) => f,
             Err(ds) => {
                 self.diags.extend(ds);
                 return None;
             }
         };
+        self.diags.append(&mut file.warnings);
         let (allowances, errors) = allow::allowances(id, self.sources.get(id), &file);
         self.allowances.extend(allowances);
         self.diags.extend(errors);

@@ -44,6 +44,7 @@ pub enum Code {
     UnusedBehaviour,
     UnorderedParameters,
     ImpreciseUniverse,
+    RuleWithoutInput,
 }
 
 use super::Severity;
@@ -89,6 +90,7 @@ impl Code {
         Code::UnusedBehaviour,
         Code::UnorderedParameters,
         Code::ImpreciseUniverse,
+        Code::RuleWithoutInput,
     ];
 
     pub fn as_str(self) -> &'static str {
@@ -169,6 +171,7 @@ impl Code {
                 "a universe whose numbers round too much to be trusted",
                 W008,
             ),
+            Code::RuleWithoutInput => ("W009", "a .fis rule that uses no input", W009),
         }
     }
 }
@@ -489,8 +492,8 @@ const E050: &str = r#"A rule of a MATLAB .fis file gives one term index per inpu
 per output, the weight in parentheses and the connective: `1 -2, 3 (0.5) : 1`. This
 rule does not fit the file's variables: it has the wrong number of indices, an index
 names a term the variable does not have, a fraction stands for no hedge (.01 seldom,
-.05 somewhat, .2 very, .3 extremely, .4 very very, .99 any), every index is 0, or the
-connective is neither 1 (and) nor 2 (or).
+.05 somewhat, .2 very, .3 extremely, .4 very very, .99 any), every output index is 0,
+or the connective is neither 1 (and) nor 2 (or). (Every input index 0 is W009.)
 
 Example, for a file with one input of two terms and one output:
 
@@ -611,3 +614,17 @@ Example:
 
 Fix: scale the variable (metres to kilometres, or a unit), so that its bounds are
 below 1e15 in magnitude; write 0 for a subnormal bound."#;
+
+const W009: &str = r#"A rule of a .fis file whose every input index is 0 names no input, so its
+degree is that of no condition: it never fires. fuzzylite writes such rules when it
+exports an engine whose rule reads an output (a chained engine), which FIS cannot
+express; fuzzylite reads them back and never fires them, and fzc does the same, with
+this warning. MATLAB refuses the file.
+
+Example:
+
+    [Rules]
+    0, 1 (1) : 1
+
+Fix: give the rule an input's term index, or remove it; to keep a rule on an output,
+keep the engine in .fll or .fz."#;

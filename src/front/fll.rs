@@ -192,6 +192,7 @@ impl<'a> Reader<'a> {
             kind_span: Span::new(self.file, 0, 0),
             name,
             items,
+            warnings: Vec::new(),
         }
     }
 

@@ -221,20 +221,12 @@ fn live_every_fuzzylite_example() {
     }
 }
 
-/// The examples fzc refuses, each for a rule whose every input index is 0: fuzzylite
-/// writes a condition on an output so, and then never fires the rule (E050).
-const REFUSED_FIS: &[&str] = &[
-    "mamdani/Laundry.fis",
-    "mamdani/SimpleDimmerChained.fis",
-    "mamdani/SimpleDimmerInverse.fis",
-];
-
 /// Every `.fis` example fuzzylite ships, read by fzc and by fuzzylite, evaluated on the
 /// same inputs; each written back as FIS by fzc and read by fuzzylite again.
 #[test]
 #[ignore = "needs fuzzylite"]
 fn live_every_fuzzylite_fis_example() {
-    live_examples_in("fis", REFUSED_FIS);
+    live_examples_in("fis");
 }
 
 /// Every `.fcl` example fuzzylite ships, read by fzc and by fuzzylite, evaluated on the
@@ -242,12 +234,13 @@ fn live_every_fuzzylite_fis_example() {
 #[test]
 #[ignore = "needs fuzzylite"]
 fn live_every_fuzzylite_fcl_example() {
-    live_examples_in("fcl", &[]);
+    live_examples_in("fcl");
 }
 
-/// The examples of extension `ext` (`fis`, `fcl`) against fuzzylite; `refused` are
-/// those fzc refuses with E050 only.
-fn live_examples_in(ext: &str, refused: &[&str]) {
+/// The examples of extension `ext` (`fis`, `fcl`) against fuzzylite, every one of them
+/// read (a `.fis` rule that uses no input, which fuzzylite writes for a rule on an
+/// output and never fires, is W009 and never fires in fzc either).
+fn live_examples_in(ext: &str) {
     let files = example_files_of(ext);
     assert!(
         files.len() >= 15,
@@ -259,22 +252,6 @@ fn live_examples_in(ext: &str, refused: &[&str]) {
         let text = std::fs::read_to_string(file).unwrap();
         let path = file.to_string_lossy().to_string();
         let c = fzc::check::check_text(&path, &text, &mut MemoryLoader::new());
-        let rel = path
-            .strip_prefix(EXAMPLES)
-            .unwrap_or(&path)
-            .trim_start_matches('/');
-        if refused.contains(&rel) {
-            assert!(
-                c.model.is_none()
-                    && c.diagnostics
-                        .iter()
-                        .all(|d| d.code == fzc::diag::Code::FisRule
-                            || d.severity == fzc::diag::Severity::Warning),
-                "{path} should be refused with E050 only:\n{}",
-                crate::support::rendered(&c)
-            );
-            continue;
-        }
         let model = c
             .model
             .as_ref()
@@ -312,7 +289,7 @@ fn live_examples_in(ext: &str, refused: &[&str]) {
         }
         agreed += 1;
     }
-    assert_eq!(agreed + refused.len(), files.len());
+    assert_eq!(agreed, files.len());
     eprintln!("{agreed} .{ext} examples agree with fuzzylite; largest difference {largest:e}");
 }
 

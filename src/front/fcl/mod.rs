@@ -680,6 +680,7 @@ impl<'a> Reader<'a> {
             kind_span: start,
             name,
             items,
+            warnings: Vec::new(),
         }
     }
 }

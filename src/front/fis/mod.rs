@@ -176,6 +176,8 @@ enum Section<'a> {
 struct Reader<'a> {
     file: FileId,
     diags: Vec<Diagnostic>,
+    /// What the file is read with, warned of (a rule that uses no input).
+    warnings: Vec<Diagnostic>,
     system: System<'a>,
     system_seen: bool,
     vars: Vec<Var<'a>>,
@@ -188,6 +190,7 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
     let mut r = Reader {
         file,
         diags: Vec::new(),
+        warnings: Vec::new(),
         system: System::default(),
         system_seen: false,
         vars: Vec::new(),
@@ -724,6 +727,7 @@ impl<'a> Reader<'a> {
             kind_span: start,
             name,
             items,
+            warnings: std::mem::take(&mut self.warnings),
         }
     }
 }

@@ -120,10 +120,15 @@ impl<'a> Reader<'a> {
             });
         }
         let Some(antecedent) = antecedent else {
-            let d = Diagnostic::new(Code::FisRule, self.span(ante.trim()), "a rule must use at least one input")
-                .with_label("every index is 0")
-                .with_note("fuzzylite writes a condition on an output so, which FIS cannot express, and never fires the rule");
-            self.diags.push(d);
+            // fuzzylite reads such a rule and never loads it; MATLAB refuses it.
+            let d = Diagnostic::new(
+                Code::RuleWithoutInput,
+                self.span(ante.trim()),
+                "this rule uses no input, so it never fires",
+            )
+            .with_label("every index is 0")
+            .with_note("fuzzylite writes a condition on an output so, which FIS cannot express; it reads the rule and never fires it, and so does fzc");
+            self.warnings.push(d);
             return None;
         };
         if consequents.is_empty() {

@@ -21,6 +21,9 @@ pub struct File {
     /// The name after the kind: `behaviour goal_reaching`.
     pub name: Ident,
     pub items: Vec<Item>,
+    /// What the reader warns of (a `.fis` rule that uses no input), for the check to
+    /// report beside its own.
+    pub warnings: Vec<crate::diag::Diagnostic>,
 }
 
 /// What a file is, from its first word.

@@ -65,6 +65,7 @@ impl Lower {
             kind_span,
             name,
             items,
+            warnings: Vec::new(),
         }
     }
 
