@@ -240,6 +240,15 @@ fn variable(
                 t.name, v.name
             )));
         }
+        // Octave's toolkit wants these breakpoints strictly ordered; MATLAB does not.
+        let unordered = ["trimf", "trapmf", "pimf"].contains(&class)
+            && t.params.windows(2).any(|w| w[0] >= w[1]);
+        if unordered {
+            notes.push(Note(format!(
+                "the term `{}` of `{}` has breakpoints that are not strictly ordered ([{params}]): MATLAB reads it, Octave's fuzzy-logic-toolkit refuses it",
+                t.name, v.name
+            )));
+        }
         let _ = writeln!(s, "MF{}='{}':'{class}',[{params}]", k + 1, t.name);
     }
     Ok(())

@@ -225,11 +225,13 @@ fn fis_round_trip_keeps_every_number() {
     let path = "tests/data/interop/every_fis_shape.fz";
     let text = std::fs::read_to_string(root().join(path)).unwrap();
     let (before, after, notes) = fis_round_trip(path, &text).expect("FIS expresses it");
-    // Only fuzzylite's own shapes and heights, which MATLAB does not read, are noted.
+    // Only fuzzylite's own shapes and heights, which MATLAB does not read, and
+    // breakpoints Octave wants strictly ordered, are noted.
     assert!(
         notes
             .iter()
-            .all(|n| n.ends_with("which fuzzylite reads and MATLAB does not")),
+            .all(|n| n.ends_with("which fuzzylite reads and MATLAB does not")
+                || n.ends_with("Octave's fuzzy-logic-toolkit refuses it")),
         "{notes:?}"
     );
     assert!(notes.iter().any(|n| n.contains("`rampmf`")), "{notes:?}");
