@@ -527,17 +527,19 @@ fn derived_trapezoid(v: &Variable, group: &[Prop<'_>]) -> Option<Term> {
         }
         parts.push((t, negated));
     }
+    // One proposition's degree, and their minimum.
+    let g = |t: &Term, negated: bool, x: f64| {
+        let m = crate::fuzzy::membership(t.shape, &t.params, t.height, x, tol);
+        if negated {
+            1.0 - m
+        } else {
+            m
+        }
+    };
     let f = |x: f64| {
         parts
             .iter()
-            .map(|(t, negated)| {
-                let m = crate::fuzzy::membership(t.shape, &t.params, t.height, x, tol);
-                if *negated {
-                    1.0 - m
-                } else {
-                    m
-                }
-            })
+            .map(|(t, negated)| g(t, *negated, x))
             .fold(f64::INFINITY, f64::min)
     };
     // The kinks: the universe's ends, every parameter within it, and where two parts
@@ -554,14 +556,6 @@ fn derived_trapezoid(v: &Variable, group: &[Prop<'_>]) -> Option<Term> {
     for w in xs.windows(2) {
         for (i, (a, na)) in parts.iter().enumerate() {
             for (b, nb) in &parts[i + 1..] {
-                let g = |t: &Term, n: bool, x: f64| {
-                    let m = crate::fuzzy::membership(t.shape, &t.params, t.height, x, tol);
-                    if n {
-                        1.0 - m
-                    } else {
-                        m
-                    }
-                };
                 let (d0, d1) = (
                     g(a, *na, w[0]) - g(b, *nb, w[0]),
                     g(a, *na, w[1]) - g(b, *nb, w[1]),
