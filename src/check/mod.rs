@@ -94,7 +94,8 @@ pub fn check_file(path: &str, loader: &mut dyn Loader) -> Result<Checked, String
         stack: Vec::new(),
         entered_at: Vec::new(),
     };
-    let model = session.check_bytes(path, bytes);
+    let key = session.key(path);
+    let model = session.check_bytes(path, key, bytes);
     let root = FileId(0);
     let mut diagnostics = session.diags;
     diagnostics.retain(|d| !allow::allowed(&session.allowances, d));
@@ -265,7 +266,7 @@ impl Session<'_> {
         let model = match self.loader.read(path) {
             Ok(bytes) => {
                 self.entered_at.push(at);
-                let m = self.check_bytes(path, bytes).map(Rc::new);
+                let m = self.check_bytes(path, key.clone(), bytes).map(Rc::new);
                 self.entered_at.pop();
                 m
             }
@@ -282,7 +283,8 @@ impl Session<'_> {
         model
     }
 
-    fn check_bytes(&mut self, path: &str, bytes: Vec<u8>) -> Option<Model> {
+    /// Checks the text of the file at `path`, known by `key` (see [`Session::key`]).
+    fn check_bytes(&mut self, path: &str, key: String, bytes: Vec<u8>) -> Option<Model> {
         let text = match String::from_utf8(bytes) {
             Ok(t) => t,
             Err(e) => {
@@ -315,7 +317,6 @@ impl Session<'_> {
         let (allowances, errors) = allow::allowances(id, self.sources.get(id), &file);
         self.allowances.extend(allowances);
         self.diags.extend(errors);
-        let key = self.key(path);
         self.stack.push((key, normalize(path)));
         let before = self.diags.iter().filter(|d| d.is_error()).count();
         let model = FileChecker::new(self, path, &file).run();
