@@ -16,7 +16,7 @@ use fzc::eval::Evaluator;
 
 use crate::support::{root, scratch_dir};
 
-const EXAMPLES: &str = "/usr/share/doc/fuzzylite/examples";
+pub(crate) const EXAMPLES: &str = "/usr/share/doc/fuzzylite/examples";
 
 fn close(a: f64, b: f64) -> bool {
     within(a, b, 1e-9)
@@ -141,7 +141,7 @@ fn example_files() -> Vec<PathBuf> {
 }
 
 /// Every example fuzzylite ships with extension `ext`, sorted.
-fn example_files_of(ext: &str) -> Vec<PathBuf> {
+pub(crate) fn example_files_of(ext: &str) -> Vec<PathBuf> {
     fn walk(dir: &Path, ext: &str, out: &mut Vec<PathBuf>) {
         let Ok(rd) = std::fs::read_dir(dir) else {
             return;
@@ -836,8 +836,13 @@ fn extreme_variant(seed: u64) -> (String, String) {
 #[test]
 #[ignore = "needs fuzzylite"]
 fn live_extreme_magnitudes() {
+    // `FZC_EXTREME_SEED=N` runs seeds N.. instead, for engines never looked at before.
+    let first: u64 = std::env::var("FZC_EXTREME_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
     let (mut compared, mut extreme_bounds) = (0, 0);
-    for seed in 0..1500u64 {
+    for seed in first..first + 1500 {
         let (fll, data) = extreme_variant(seed);
         let c = fzc::check::check_text("x.fll", &fll, &mut MemoryLoader::new());
         if c.has_errors() {

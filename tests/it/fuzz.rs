@@ -158,26 +158,15 @@ proptest! {
 fn fuzzylite_examples() -> &'static Vec<(String, Vec<u8>)> {
     static EXAMPLES: std::sync::OnceLock<Vec<(String, Vec<u8>)>> = std::sync::OnceLock::new();
     EXAMPLES.get_or_init(|| {
-        fn walk(dir: &std::path::Path, out: &mut Vec<(String, Vec<u8>)>) {
-            for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
-                let p = e.path();
-                let ext = p.extension().and_then(|x| x.to_str()).unwrap_or("");
-                if p.is_dir() {
-                    walk(&p, out);
-                } else if ["fll", "fis", "fcl"].contains(&ext) {
-                    out.push((p.to_string_lossy().into_owned(), std::fs::read(&p).unwrap()));
-                }
-            }
-        }
-        let mut v = Vec::new();
-        walk(
-            std::path::Path::new("/usr/share/doc/fuzzylite/examples"),
-            &mut v,
-        );
-        v.sort();
+        let v: Vec<(String, Vec<u8>)> = ["fll", "fis", "fcl"]
+            .into_iter()
+            .flat_map(crate::conformance::example_files_of)
+            .map(|p| (p.to_string_lossy().into_owned(), std::fs::read(&p).unwrap()))
+            .collect();
         assert!(
             v.len() > 50,
-            "fuzzylite's examples are missing: apt-get install fuzzylite"
+            "{} has too few engines: apt-get install fuzzylite",
+            crate::conformance::EXAMPLES
         );
         v
     })
