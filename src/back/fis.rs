@@ -451,11 +451,20 @@ fn fit_rules(model: &Model, at: &dyn Fn(Span) -> String, notes: &mut Vec<Note>) 
                     break;
                 };
                 match derived_trapezoid(&fitted.inputs[i.0 as usize], group) {
-                    Some(term) => {
+                    Some(mut term) => {
                         let v = &mut fitted.inputs[i.0 as usize];
-                        let id = match v.terms.iter().position(|t| t.name == term.name) {
+                        // The same term made for an earlier rule serves; a term of that
+                        // name that is another shape makes the name unique.
+                        let same = |t: &Term| t.shape == term.shape && t.params == term.params;
+                        let id = match v.terms.iter().position(|t| t.name == term.name && same(t)) {
                             Some(k) => k,
                             None => {
+                                let base = term.name.clone();
+                                let mut n = 1;
+                                while v.terms.iter().any(|t| t.name == term.name) {
+                                    n += 1;
+                                    term.name = format!("{base}_{n}");
+                                }
                                 v.terms.push(term);
                                 v.terms.len() - 1
                             }

@@ -761,11 +761,11 @@ fn write_set(files: &[(&str, &[u8])]) -> Result<(), (String, std::io::Error)> {
     let mut folders: Vec<&std::path::Path> = staged.iter().map(|s| s.folder()).collect();
     folders.sort();
     folders.dedup();
-    let _locks: Vec<std::fs::File> = folders
-        .iter()
-        .filter(|_| staged.len() > 1)
-        .filter_map(|d| lock_folder(d))
-        .collect();
+    let _locks: Vec<std::fs::File> = if staged.len() > 1 {
+        folders.iter().filter_map(|d| lock_folder(d)).collect()
+    } else {
+        Vec::new()
+    };
     for (renamed, s) in staged.iter().enumerate() {
         if let Err(e) = std::fs::rename(&s.tmp, &s.target) {
             for s in &staged[renamed..] {

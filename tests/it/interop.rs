@@ -575,3 +575,51 @@ fn goal_reaching_exports_to_fis_exactly() {
         }
     }
 }
+
+/// The FIS rewriting beyond goal reaching: a derived term takes a fresh name where the
+/// input already has a term of its name, the rewritten engine gives the engine's
+/// numbers, and a minimum that is no trapezoid (two triangles that overlap, whose
+/// minimum never reaches 1) stays an error naming the rule.
+#[test]
+fn fis_rewrites_only_what_it_writes_exactly() {
+    let text = "engine e\n\
+        input x: 0 .. 10 {\n    A = trapezoid(0, 0, 2, 4)\n    B = trapezoid(6, 8, 10, 10)\n\
+        \x20   not_A_and_not_B = triangle(0, 5, 10)\n    C = triangle(0, 2, 4)\n    D = triangle(1, 3, 5)\n}\n\
+        output y: 0 .. 1 {\n    lo = triangle(0, 0, 0.6)\n    hi = triangle(0.4, 1, 1)\n}\n\
+        rules {\n    if x is not A and x is not B then y is hi\n    if x is A or x is B then y is lo\n\
+        \x20   if x is not_A_and_not_B then y is lo\n}\n";
+    let c = check_text("e.fz", text, &mut MemoryLoader::new());
+    let model = c.model.as_ref().expect("it checks");
+    let (fis, notes) = write::to_fis(model, &c.sources).expect("FIS expresses it");
+    assert!(
+        fis.contains("MF6='not_A_and_not_B_2':'trapmf',[2 4 6 8]"),
+        "{fis}"
+    );
+    assert!(
+        notes.iter().any(|n| n.0.contains("written as 2 FIS rules")),
+        "{notes:?}"
+    );
+    let back = check_text("e.fis", &fis, &mut MemoryLoader::new());
+    let mut m = back.model.unwrap();
+    m.profile = model.profile;
+    let (a, b) = (
+        Plan::lower(model, &c.sources),
+        Plan::lower(&m, &back.sources),
+    );
+    let input: Vec<Vec<f64>> = (0..=100).map(|k| vec![k as f64 / 10.0]).collect();
+    let (x, y) = (outputs(&a, &input), outputs(&b, &input));
+    for (r, (p, q)) in input.iter().zip(x.iter().zip(&y)) {
+        assert!(
+            (p[0] - q[0]).abs() <= 1e-12,
+            "x = {r:?}: {p:?} against {q:?}"
+        );
+    }
+    let overlap = text.replace("if x is not_A_and_not_B", "if x is C and x is D");
+    let c = check_text("o.fz", &overlap, &mut MemoryLoader::new());
+    let e = write::to_fis(c.model.as_ref().unwrap(), &c.sources).unwrap_err();
+    assert!(
+        e.0.contains("o.fz:16:") && e.0.contains("names `x` twice"),
+        "{}",
+        e.0
+    );
+}
