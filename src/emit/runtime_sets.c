@@ -16,7 +16,6 @@ typedef struct {
 static inline double fz_implied(const fz_set *s, const fz_ent *a, double x) {
     const fz_term *tm = &FZ_TERMS[a->term];
     double m = fz_mf(tm->shape, &FZ_PARAMS[tm->p], tm->np, tm->h, x, s->t);
-    if (fz_nan(m)) return NAN;
     return fz_tnorm(a->imp < 0 ? 0 : a->imp, m, a->deg, s->t);
 }
 

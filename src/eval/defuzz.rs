@@ -84,9 +84,8 @@ impl FuzzySet<'_> {
             (ShapeKind::Function, Some(f)) => self.vars.formula(self.plan, f, x),
             _ => fuzzy::membership(t.shape, p, t.height, x, self.tol),
         };
-        if m.is_nan() {
-            return f64::NAN;
-        }
+        // A NaN membership goes through the implication too, as in fuzzylite: the
+        // minimum and the bounded difference ignore it.
         let m = if a.complement { 1.0 - m } else { m };
         fuzzy::tnorm(
             a.implication.unwrap_or(TNorm::Minimum),

@@ -117,6 +117,9 @@ pub fn format_number(v: f64) -> String {
         "nan".into()
     } else if v.is_infinite() {
         if v > 0.0 { "inf" } else { "-inf" }.into()
+    } else if v != 0.0 && !(1e-5..1e16).contains(&v.abs()) {
+        // 1e150 and 1e-320 as written, not as 151 or 320 digits.
+        format!("{v:e}")
     } else {
         format!("{v}")
     }

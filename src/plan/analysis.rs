@@ -123,12 +123,20 @@ impl Analysis {
         // Under `profile matlab` a complemented term (`y is not T`) is an entry of its
         // own, not the term's.
         let mut complemented = vec![false; n_out];
-        if plan.profile == Profile::Matlab {
-            for c in &plan.conclusions {
-                let hedges = &plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
-                if let Target::Output(o) = c.target {
-                    complemented[o as usize] |= plan.complements(o, hedges);
-                }
+        // A degree rounded past 1 (a Hamacher sum of 1 and 0.3 is 1.0000000000000004)
+        // through `seldom` or `somewhat` is NaN, which fuzzylite's minimum ignores (the
+        // entry is then its whole term) but a merge's maximum drops: such conclusions
+        // keep entries of their own, unless no degree can round past 1.
+        let exact = bounded && degrees_exact(plan);
+        let mut sqrt_hedged = vec![false; n_out];
+        for c in &plan.conclusions {
+            let hedges = &plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
+            if let Target::Output(o) = c.target {
+                complemented[o as usize] |=
+                    plan.profile == Profile::Matlab && plan.complements(o, hedges);
+                sqrt_hedged[o as usize] |= hedges
+                    .iter()
+                    .any(|h| matches!(h, Hedge::Somewhat | Hedge::Seldom));
             }
         }
         let merge: Vec<bool> = plan
@@ -138,6 +146,7 @@ impl Analysis {
             .map(|(i, o)| {
                 bounded
                     && !complemented[i]
+                    && (!sqrt_hedged[i] || exact)
                     && o.aggregation == Some(SNorm::Maximum)
                     && o.defuzzifier.is_some_and(|d| d.is_integral())
             })
@@ -275,9 +284,44 @@ impl Analysis {
 /// other norms, hedges and `not` keep [0, 1]).
 fn degrees_bounded(plan: &Plan) -> bool {
     let unit = |v: f64| (0.0..=1.0).contains(&v);
-    let term_bounded = |t: u32| {
-        let t = &plan.terms[t as usize];
-        let p = &plan.params[t.params.start as usize..t.params.end as usize];
+    let op_bounded = |op: &Op| match *op {
+        Op::Fuzzify { term, .. } | Op::OutputDegree { term, .. } => plan.term_in_unit(term),
+        Op::Const { value, .. } => unit(value),
+        Op::Or { norm, .. } => norm != SNorm::UnboundedSum,
+        Op::Hedge { .. } | Op::Complement { .. } | Op::And { .. } => true,
+    };
+    plan.prelude.iter().chain(&plan.ops).all(op_bounded)
+        && plan.rules.iter().all(|r| unit(r.weight))
+}
+
+/// Whether no degree a condition computes can round past 1 or below 0, given
+/// [`degrees_bounded`]: its norms are those whose results in floating point stay in
+/// [0, 1] (not the algebraic, Einstein or Hamacher ones, whose sums and quotients
+/// round), and no term it reads is concave or discrete (a quotient, an interpolation).
+fn degrees_exact(plan: &Plan) -> bool {
+    let op_exact = |op: &Op| match *op {
+        Op::Fuzzify { term, .. } | Op::OutputDegree { term, .. } => !matches!(
+            plan.terms[term as usize].shape,
+            ShapeKind::Concave | ShapeKind::Discrete
+        ),
+        Op::And { norm, .. } => !matches!(norm, TNorm::EinsteinProduct | TNorm::HamacherProduct),
+        Op::Or { norm, .. } => !matches!(
+            norm,
+            SNorm::AlgebraicSum | SNorm::EinsteinSum | SNorm::HamacherSum
+        ),
+        Op::Const { .. } | Op::Hedge { .. } | Op::Complement { .. } => true,
+    };
+    plan.prelude.iter().chain(&plan.ops).all(op_exact)
+}
+
+impl Plan {
+    /// Whether term `t`'s membership lies in [0, 1] (or is NaN) at every value: its
+    /// height is in [0, 1], it is no function, line or constant, and a discrete term's
+    /// points are in order with values in [0, 1].
+    pub(crate) fn term_in_unit(&self, t: u32) -> bool {
+        let unit = |v: f64| (0.0..=1.0).contains(&v);
+        let t = &self.terms[t as usize];
+        let p = &self.params[t.params.start as usize..t.params.end as usize];
         unit(t.height)
             && match t.shape {
                 ShapeKind::Function | ShapeKind::Linear | ShapeKind::Constant => false,
@@ -290,13 +334,5 @@ fn degrees_bounded(plan: &Plan) -> bool {
                 }
                 _ => p.iter().all(|v| !v.is_nan()),
             }
-    };
-    let op_bounded = |op: &Op| match *op {
-        Op::Fuzzify { term, .. } | Op::OutputDegree { term, .. } => term_bounded(term),
-        Op::Const { value, .. } => unit(value),
-        Op::Or { norm, .. } => norm != SNorm::UnboundedSum,
-        Op::Hedge { .. } | Op::Complement { .. } | Op::And { .. } => true,
-    };
-    plan.prelude.iter().chain(&plan.ops).all(op_bounded)
-        && plan.rules.iter().all(|r| unit(r.weight))
+    }
 }

@@ -377,9 +377,10 @@ pub struct PlanBlock {
 /// A trie over the factors of a block's conjunctive rules.
 ///
 /// A rule whose condition is a conjunction (any t-norm) of plain input propositions, no
-/// hedges, has a degree of at most 0 when one of its factors is at most 0 (0 absorbs in
-/// every t-norm, and fuzzylite's tolerance can make a membership slightly negative): it
-/// cannot fire. The trie holds such rules under the sequence of their factor slots; an
+/// hedges, over terms whose memberships lie in [0, 1], has a degree of at most 0 when
+/// one of its factors is at most 0 (0 absorbs in every t-norm on [0, 1], and
+/// fuzzylite's tolerance can make a membership slightly negative): it cannot fire. A
+/// term that can leave [0, 1] (a function, a discrete point at -5) is no factor. The trie holds such rules under the sequence of their factor slots; an
 /// evaluation walks only the branches whose slots are above 0 (or NaN), and evaluates
 /// the rules it reaches and the block's other rules, in rule order.
 #[derive(Debug, Clone, Serialize)]

@@ -330,11 +330,21 @@ fn live_random_engines_exported_to_fis() {
     }
 }
 
+/// The first seed of a random suite: 0, or `N` from `var=N`, to run engines never looked
+/// at before.
+fn first_seed(var: &str) -> u64 {
+    std::env::var(var)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0)
+}
+
 #[test]
 #[ignore = "needs fuzzylite"]
 fn live_random_engines() {
     let mut unordered = 0;
-    for seed in 0..300u64 {
+    let first = first_seed("FZC_RANDOM_SEED");
+    for seed in first..first + 300 {
         let (fll, data) = fzc::synth::random_fll(seed);
         let c = fzc::check::check_text("random.fll", &fll, &mut MemoryLoader::new());
         unordered += c
@@ -836,11 +846,7 @@ fn extreme_variant(seed: u64) -> (String, String) {
 #[test]
 #[ignore = "needs fuzzylite"]
 fn live_extreme_magnitudes() {
-    // `FZC_EXTREME_SEED=N` runs seeds N.. instead, for engines never looked at before.
-    let first: u64 = std::env::var("FZC_EXTREME_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0);
+    let first = first_seed("FZC_EXTREME_SEED");
     let (mut compared, mut extreme_bounds) = (0, 0);
     for seed in first..first + 1500 {
         let (fll, data) = extreme_variant(seed);

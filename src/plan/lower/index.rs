@@ -20,6 +20,11 @@ impl Lowering<'_> {
                 term: Some(t),
             } if hedges.is_empty() && self.plan.inputs[i.0 as usize].enabled => {
                 let term = self.global_term(VarRef::Input(*i), *t);
+                // A factor outside [0, 1] does not absorb: the Hamacher product of
+                // -5 and 0.5 is about 0.56, the bounded difference of 0 and 1.5 is 0.5.
+                if !self.plan.term_in_unit(term) {
+                    return false;
+                }
                 match self.fuzzified.get(&(i.0, term)) {
                     Some(s) => {
                         out.push(*s);
@@ -38,6 +43,21 @@ impl Lowering<'_> {
     /// matters for rounding and for NaN).
     pub(super) fn index(&self, b: &RuleBlock, first_rule: u32) -> Option<RuleIndex> {
         if b.rules.len() < INDEX_MIN_RULES {
+            return None;
+        }
+        // A proportional block sums every rule's degree, and a factor of 0 does not
+        // absorb a NaN one in the product, Einstein or Hamacher t-norm: a rule the
+        // trie passes by for its 0 would be NaN, and make every degree NaN.
+        let nan_absorbed = matches!(
+            b.conjunction,
+            Some(
+                TNorm::Minimum
+                    | TNorm::BoundedDifference
+                    | TNorm::DrasticProduct
+                    | TNorm::NilpotentMinimum
+            )
+        );
+        if b.activation == Activation::Proportional && !nan_absorbed {
             return None;
         }
         // Build the trie with owned children, then flatten it breadth first.
