@@ -146,11 +146,11 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
             )));
         }
         let _ = writeln!(s, "\n[Input{}]", i + 1);
-        variable(&mut s, v, model, &mut notes)?;
+        variable(&mut s, v, false, model, &mut notes)?;
     }
     for (i, o) in model.outputs.iter().enumerate() {
         let _ = writeln!(s, "\n[Output{}]", i + 1);
-        variable(&mut s, &o.var, model, &mut notes)?;
+        variable(&mut s, &o.var, true, model, &mut notes)?;
         if !o.default.is_nan() {
             let _ = writeln!(s, "Default={}", num(o.default));
         }
@@ -183,6 +183,7 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
 fn variable(
     s: &mut String,
     v: &Variable,
+    output: bool,
     model: &Model,
     notes: &mut Vec<Note>,
 ) -> Result<(), Unsupported> {
@@ -197,12 +198,13 @@ fn variable(
     notes.extend(super::unit_note("FIS", v));
     let _ = writeln!(s, "NumMFs={}", v.terms.len());
     for (k, t) in v.terms.iter().enumerate() {
-        let (class, order) = reader::shape_entry(t.shape).ok_or_else(|| {
+        let (mut class, order) = reader::shape_entry(t.shape).ok_or_else(|| {
             Unsupported(format!(
                 "the term `{}` of `{}` has no FIS type",
                 t.name, v.name
             ))
         })?;
+        let mut strict = true;
         let params = match t.shape {
             ShapeKind::Function => super::formula_text(
                 model,
@@ -217,6 +219,23 @@ fn variable(
                         p[*from] = t.params[k];
                     }
                 }
+                if let Some((c, beyond)) = strictly_ordered(class, &mut p, v) {
+                    let written = p.iter().map(|v| num(*v)).collect::<Vec<_>>().join(" ");
+                    // An output's terms are read on its universe only (every
+                    // defuzzifier samples it): nothing changes. An input may be given
+                    // a value beyond it.
+                    if !output && !v.lock_range {
+                        notes.push(Note(format!(
+                            "the term `{}` of `{}` is written as {c} [{written}], strictly ordered as Octave's fuzzy-logic-toolkit wants: the same on the universe {} .. {}; {beyond}",
+                            t.name,
+                            v.name,
+                            num(v.lo),
+                            num(v.hi)
+                        )));
+                    }
+                    class = c;
+                }
+                strict = p.windows(2).all(|w| w[0] < w[1]);
                 if t.height != 1.0 {
                     p.push(t.height);
                 }
@@ -241,9 +260,7 @@ fn variable(
             )));
         }
         // Octave's toolkit wants these breakpoints strictly ordered; MATLAB does not.
-        let unordered = ["trimf", "trapmf", "pimf"].contains(&class)
-            && t.params.windows(2).any(|w| w[0] >= w[1]);
-        if unordered {
+        if ["trimf", "trapmf", "pimf"].contains(&class) && !strict {
             notes.push(Note(format!(
                 "the term `{}` of `{}` has breakpoints that are not strictly ordered ([{params}]): MATLAB reads it, Octave's fuzzy-logic-toolkit refuses it",
                 t.name, v.name
@@ -252,6 +269,73 @@ fn variable(
         let _ = writeln!(s, "MF{}='{}':'{class}',[{params}]", k + 1, t.name);
     }
     Ok(())
+}
+
+/// A triangle or trapezoid whose equal breakpoints stand at or beyond a bound of `v`'s
+/// universe (a shoulder, `trapmf [0 0 1 2]` on 0 .. 5), or a ramp (which MATLAB lacks),
+/// as strictly ordered `trimf` or `trapmf` parameters, rewritten in place: the outer
+/// breakpoint moves one universe width beyond the bound, which changes nothing on the
+/// universe. The class written, and what it is beyond the bound; `None` leaves `p` as
+/// it was (already ordered, or a vertical edge inside the universe, which no ordered
+/// form has).
+fn strictly_ordered(
+    class: &'static str,
+    p: &mut Vec<f64>,
+    v: &Variable,
+) -> Option<(&'static str, String)> {
+    let (lo, hi, w) = (v.lo, v.hi, v.hi - v.lo);
+    if !(w > 0.0 && w.is_finite()) || p.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let mut q = p.clone();
+    let mut beyond = Vec::new();
+    match (class, q.len()) {
+        ("trimf", 3) | ("trapmf", 4) => {
+            let n = q.len();
+            if q[0] == q[1] && q[1] <= lo {
+                q[0] = q[1] - w;
+                beyond.push(format!(
+                    "below {} it falls to 0 at {}, where the term is 0",
+                    num(q[1]),
+                    num(q[0])
+                ));
+            }
+            if q[n - 2] == q[n - 1] && q[n - 2] >= hi {
+                q[n - 1] = q[n - 2] + w;
+                beyond.push(format!(
+                    "above {} it falls to 0 at {}, where the term is 0",
+                    num(q[n - 2]),
+                    num(q[n - 1])
+                ));
+            }
+        }
+        // ramp(a, b): 0 up to a, 1 from b on (a < b), or the mirror image.
+        ("rampmf", 2) if q[0] < q[1] => {
+            let c = if hi > q[1] { hi } else { q[1] + w };
+            q = vec![q[0], q[1], c, c + w];
+            beyond.push(format!(
+                "above {} it falls to 0 at {}, where the ramp stays 1",
+                num(c),
+                num(c + w)
+            ));
+        }
+        ("rampmf", 2) if q[0] > q[1] => {
+            let b = if lo < q[1] { lo } else { q[1] - w };
+            q = vec![b - w, b, q[1], q[0]];
+            beyond.push(format!(
+                "below {} it falls to 0 at {}, where the ramp stays 1",
+                num(b),
+                num(b - w)
+            ));
+        }
+        _ => {}
+    }
+    if beyond.is_empty() || !q.windows(2).all(|r| r[0] < r[1]) {
+        return None;
+    }
+    *p = q;
+    let class = if class == "rampmf" { "trapmf" } else { class };
+    Some((class, beyond.join("; ")))
 }
 
 /// The FIS line of a rule: one index per input, then per output, the weight and the

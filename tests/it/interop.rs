@@ -206,6 +206,7 @@ fn fis_round_trip(path: &str, text: &str) -> Result<(String, String, Vec<String>
     let mut back_model = back.model.clone().unwrap();
     assert_eq!(back_model.profile, fzc::model::Profile::Matlab);
     back_model.profile = model.profile;
+    let rewritten = restore_rewritten_terms(model, &mut back_model);
     let before = write::to_fz(model).unwrap();
     let after = write::to_fz(&back_model).unwrap();
     let (profile, notes): (Vec<String>, Vec<String>) = notes
@@ -217,7 +218,61 @@ fn fis_round_trip(path: &str, text: &str) -> Result<(String, String, Vec<String>
         usize::from(model.profile != fzc::model::Profile::Matlab),
         "{profile:?}"
     );
+    // Every input term written in another form is noted.
+    for (var, term) in rewritten
+        .iter()
+        .filter(|(v, _)| model.input_named(v).is_some())
+    {
+        assert!(
+            notes
+                .iter()
+                .any(|n| n.starts_with(&format!("the term `{term}` of `{var}` is written as"))),
+            "{var}.{term} is rewritten without a note: {notes:?}"
+        );
+    }
     Ok((before, after, notes))
+}
+
+/// The terms the FIS writer wrote in another form (a shoulder or a ramp as strictly
+/// ordered breakpoints beyond the universe), as `(variable, term)`: each must have the
+/// membership of the original at 2,001 points of its universe, and is put back as it
+/// was, so that the rest of the round trip compares as text.
+fn restore_rewritten_terms(
+    model: &fzc::model::Model,
+    back: &mut fzc::model::Model,
+) -> Vec<(String, String)> {
+    let tol = fzc::fuzzy::Tol::of(model.profile);
+    let pairs = model.inputs.iter().zip(back.inputs.iter_mut()).chain(
+        model
+            .outputs
+            .iter()
+            .map(|o| &o.var)
+            .zip(back.outputs.iter_mut().map(|o| &mut o.var)),
+    );
+    let mut rewritten = Vec::new();
+    for (v, w) in pairs {
+        for (t, u) in v.terms.iter().zip(w.terms.iter_mut()) {
+            if t.shape == u.shape && t.params == u.params {
+                continue;
+            }
+            for k in 0..=2000 {
+                let x = v.lo + (v.hi - v.lo) * k as f64 / 2000.0;
+                let (a, b) = (
+                    fzc::fuzzy::membership(t.shape, &t.params, t.height, x, tol),
+                    fzc::fuzzy::membership(u.shape, &u.params, u.height, x, tol),
+                );
+                assert!(
+                    (a - b).abs() <= 1e-12,
+                    "`{}` of `{}` at {x}: {a} as written, {b} read back from FIS",
+                    t.name,
+                    v.name
+                );
+            }
+            (u.shape, u.params) = (t.shape, t.params.clone());
+            rewritten.push((v.name.clone(), t.name.clone()));
+        }
+    }
+    rewritten
 }
 
 #[test]
@@ -231,10 +286,16 @@ fn fis_round_trip_keeps_every_number() {
         notes
             .iter()
             .all(|n| n.ends_with("which fuzzylite reads and MATLAB does not")
-                || n.ends_with("Octave's fuzzy-logic-toolkit refuses it")),
+                || n.contains("strictly ordered as Octave's fuzzy-logic-toolkit wants")),
         "{notes:?}"
     );
-    assert!(notes.iter().any(|n| n.contains("`rampmf`")), "{notes:?}");
+    // The ramp, which MATLAB lacks, is a trapezoid beyond the universe.
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.starts_with("the term `beyond` of `sonar` is written as trapmf")),
+        "{notes:?}"
+    );
     assert_eq!(before, after, "the .fz of the FIS differs");
     let (direct, _) = plan_of(path, &text);
     let (back, _) = plan_of("back.fz", &after);
@@ -622,4 +683,73 @@ fn fis_rewrites_only_what_it_writes_exactly() {
         "{}",
         e.0
     );
+}
+
+/// A shoulder or a ramp is written with strictly ordered breakpoints beyond the universe
+/// (Octave's toolkit refuses equal ones), noted on an input, silent on an output (its
+/// defuzzifier reads the universe only); an edge inside the universe stays, noted.
+#[test]
+fn shoulders_and_ramps_are_written_strictly_ordered() {
+    let text = "engine e
+input x: 0 .. 5 {
+    low = trapezoid(0, 0, 1, 2)
+    edge = triangle(1, 1, 2)
+    high = ramp(3, 4)
+}
+output y: 0 .. 1 {
+    off = triangle(0, 0, 0.5)
+    on = triangle(0.5, 1, 1)
+    defuzzify centroid
+}
+rules {
+    if x is low then y is off
+    if x is edge then y is on
+    if x is high then y is on
+}
+";
+    let c = check_text("e.fz", text, &mut MemoryLoader::new());
+    let model = c.model.as_ref().unwrap();
+    let (fis, notes) = write::to_fis(model, &c.sources).unwrap();
+    let notes: Vec<String> = notes.into_iter().map(|write::Note(n)| n).collect();
+    for line in [
+        "MF1='low':'trapmf',[-5 0 1 2]",
+        "MF2='edge':'trimf',[1 1 2]",
+        "MF3='high':'trapmf',[3 4 5 10]",
+        "MF1='off':'trimf',[-1 0 0.5]",
+        "MF2='on':'trimf',[0.5 1 2]",
+    ] {
+        assert!(fis.contains(line), "{line} not in\n{fis}");
+    }
+    let about = |t: &str| {
+        notes
+            .iter()
+            .filter(|n| n.contains(&format!("`{t}`")))
+            .count()
+    };
+    assert!(
+        notes.iter().any(|n| n.starts_with(
+            "the term `low` of `x` is written as trapmf [-5 0 1 2], strictly ordered"
+        ) && n.ends_with("below 0 it falls to 0 at -5, where the term is 0")),
+        "{notes:?}"
+    );
+    assert!(
+        notes.iter().any(|n| n
+            .starts_with("the term `edge` of `x` has breakpoints that are not strictly ordered")),
+        "{notes:?}"
+    );
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.contains("`high` of `x`") && n.ends_with("where the ramp stays 1")),
+        "{notes:?}"
+    );
+    assert_eq!((about("off"), about("on")), (0, 0), "{notes:?}");
+    // The same numbers on the universe, read back as MATLAB reads them.
+    let (direct, _) = plan_of(
+        "e.fz",
+        &text.replace("engine e", "engine e\nprofile matlab"),
+    );
+    let (back, _) = plan_of("e.fis", &fis);
+    let input: Vec<Vec<f64>> = (0..=500).map(|k| vec![k as f64 / 100.0]).collect();
+    same(&outputs(&back, &input), &outputs(&direct, &input), "e.fz");
 }

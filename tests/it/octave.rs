@@ -51,6 +51,12 @@ struct Row {
 /// weighted average and sum of Sugeno rules (fis.c's `defuzzCentroid`, …, `fisEvaluate`).
 const PRELUDE: &str = r#"1;
 pkg load fuzzy-logic-toolkit;
+## MATLAB's evalfis samples an output at lo + i*step, step = (hi - lo)/(n - 1) (fis.c);
+## Octave 7's linspace computes the upper half of its points down from hi, which moves
+## them by an ulp and can break a tie of maxima. The toolkit samples with this one.
+function r = linspace (a, b, n)
+  r = a + ((b - a) / (n - 1)) * (0 : n - 1);
+endfunction
 function r = matlab_defuzz (x, y, method)
   t = sum (y);
   if (t == 0)
@@ -379,6 +385,39 @@ fn live_random_engines() {
     let t = compare(&cases, &results);
     eprintln!("random engines {seed}..{}: {t:?}", seed + n);
     assert_eq!(t.engines, n as usize);
+}
+
+/// The shipped behaviours that FIS expresses (goal reaching and obstacle avoidance),
+/// written by `fzc export --to fis`: Octave's toolkit reads each (its shoulders and
+/// ramps written with strictly ordered breakpoints) and gives MATLAB's numbers, which
+/// fzc gives reading the same file.
+#[test]
+#[ignore = "needs octave"]
+fn live_the_shipped_behaviours_exported_to_fis() {
+    let dir = scratch_dir("octave-shipped");
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(61);
+    let cases: Vec<Case> = ["rules/goal.fz", "rules/avoid.fz"]
+        .iter()
+        .map(|f| {
+            let c = crate::support::check(f);
+            let model = c
+                .model
+                .as_ref()
+                .unwrap_or_else(|| panic!("{f} does not check"));
+            let (fis, _) = fzc::back::to_fis(model, &c.sources).expect("FIS expresses it");
+            let path = dir.join(format!("{}.fis", model.name));
+            std::fs::write(&path, fis).unwrap();
+            let ranges: Vec<(f64, f64)> = model.inputs.iter().map(|v| (v.lo, v.hi)).collect();
+            Case {
+                path,
+                rows: rows_within(&ranges, 40, &mut rng),
+            }
+        })
+        .collect();
+    let results = octave(&cases, "shipped");
+    let t = compare(&cases, &results);
+    eprintln!("shipped behaviours as FIS: {t:?}");
+    assert_eq!(t.engines, 2);
 }
 
 /// MATLAB's membership functions with random parameters over `[lo, hi]`, in MATLAB's
