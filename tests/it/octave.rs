@@ -130,9 +130,114 @@ function evaluate (k, fis, inputs)
 endfunction
 "#;
 
+/// The toolkit squares with `^2`, that is `pow`, which can be an ulp from `t * t`;
+/// MATLAB's membership functions multiply. These are the toolkit's own functions,
+/// squaring as MATLAB does: files in a folder put first on Octave's path (a function the
+/// script defines does not shadow a package's).
+const MATLAB_MFS: &[(&str, &str)] = &[
+    (
+        "matlab_rise",
+        "function y = matlab_rise (v, a, b)
+  ## From 0 at a to 1 at b, for v in (a, b).
+  if (v <= (a + b) / 2)
+    t = (v - a) / (b - a); y = 2 * (t * t);
+  else
+    t = (v - b) / (b - a); y = 1 - 2 * (t * t);
+  endif
+endfunction
+",
+    ),
+    (
+        "matlab_fall",
+        "function y = matlab_fall (v, a, b)
+  ## From 1 at a to 0 at b, for v in (a, b).
+  if (v <= (a + b) / 2)
+    t = (v - a) / (b - a); y = 1 - 2 * (t * t);
+  else
+    t = (v - b) / (b - a); y = 2 * (t * t);
+  endif
+endfunction
+",
+    ),
+    (
+        "smf",
+        "function y = smf (x, p)
+  y = arrayfun (@(v) at (v, p), x);
+endfunction
+function y = at (v, p)
+  if (v <= p(1))
+    y = 0;
+  elseif (v < p(2))
+    y = matlab_rise (v, p(1), p(2));
+  else
+    y = 1;
+  endif
+endfunction
+",
+    ),
+    (
+        "zmf",
+        "function y = zmf (x, p)
+  y = arrayfun (@(v) at (v, p), x);
+endfunction
+function y = at (v, p)
+  if (v <= p(1))
+    y = 1;
+  elseif (v < p(2))
+    y = matlab_fall (v, p(1), p(2));
+  else
+    y = 0;
+  endif
+endfunction
+",
+    ),
+    (
+        "pimf",
+        "function y = pimf (x, p)
+  y = arrayfun (@(v) at (v, p), x);
+endfunction
+function y = at (v, p)
+  if (v <= p(1) || v >= p(4))
+    y = 0;
+  elseif (v < p(2))
+    y = matlab_rise (v, p(1), p(2));
+  elseif (v <= p(3))
+    y = 1;
+  else
+    y = matlab_fall (v, p(3), p(4));
+  endif
+endfunction
+",
+    ),
+    (
+        "gaussmf",
+        "function y = gaussmf (x, p)
+  t = x - p(2);
+  y = exp ((-(t .* t)) ./ (2 * (p(1) * p(1))));
+endfunction
+",
+    ),
+    (
+        "gauss2mf",
+        "function y = gauss2mf (x, p)
+  t1 = x - p(2);
+  t2 = x - p(4);
+  f1 = (x <= p(2)) .* exp ((-(t1 .* t1)) ./ (2 * (p(1) * p(1)))) + (x > p(2));
+  f2 = (x <= p(4)) + (x > p(4)) .* exp ((-(t2 .* t2)) ./ (2 * (p(3) * p(3))));
+  y = f1 .* f2;
+endfunction
+",
+    ),
+];
+
 /// Runs one Octave process over every case; the rows it gave, per case.
 fn octave(cases: &[Case], name: &str) -> Vec<Result<Vec<Row>, String>> {
+    let mfs = scratch_dir("octave-mf");
+    for (name, text) in MATLAB_MFS {
+        std::fs::write(mfs.join(format!("{name}.m")), text).unwrap();
+    }
     let mut script = String::from(PRELUDE);
+    let _ = writeln!(script, "addpath ('{}');", mfs.display());
     for (k, c) in cases.iter().enumerate() {
         let rows: Vec<String> = c
             .rows
