@@ -146,11 +146,11 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
             )));
         }
         let _ = writeln!(s, "\n[Input{}]", i + 1);
-        variable(&mut s, v, false, model, &mut notes)?;
+        variable(&mut s, v, None, model, &mut notes)?;
     }
     for (i, o) in model.outputs.iter().enumerate() {
         let _ = writeln!(s, "\n[Output{}]", i + 1);
-        variable(&mut s, &o.var, true, model, &mut notes)?;
+        variable(&mut s, &o.var, Some(o), model, &mut notes)?;
         if !o.default.is_nan() {
             let _ = writeln!(s, "Default={}", num(o.default));
         }
@@ -183,7 +183,7 @@ pub fn to_fis(model: &Model, sources: &SourceMap) -> Result<(String, Vec<Note>),
 fn variable(
     s: &mut String,
     v: &Variable,
-    output: bool,
+    output: Option<&OutputVariable>,
     model: &Model,
     notes: &mut Vec<Note>,
 ) -> Result<(), Unsupported> {
@@ -219,12 +219,17 @@ fn variable(
                         p[*from] = t.params[k];
                     }
                 }
-                if let Some((c, beyond)) = strictly_ordered(class, &mut p, v) {
+                // An integral defuzzifier reads an output's terms on its universe
+                // only: nothing changes. A weighted one inverts them (Tsukamoto), and
+                // an input may be given a value beyond its universe.
+                let integral = output.map(|o| o.defuzzifier.is_some_and(|d| d.is_integral()));
+                let rewritten = match integral {
+                    Some(false) => None,
+                    _ => strictly_ordered(class, &mut p, v),
+                };
+                if let Some((c, beyond)) = rewritten {
                     let written = p.iter().map(|v| num(*v)).collect::<Vec<_>>().join(" ");
-                    // An output's terms are read on its universe only (every
-                    // defuzzifier samples it): nothing changes. An input may be given
-                    // a value beyond it.
-                    if !output && !v.lock_range {
+                    if integral.is_none() && !v.lock_range {
                         notes.push(Note(format!(
                             "the term `{}` of `{}` is written as {c} [{written}], strictly ordered as Octave's fuzzy-logic-toolkit wants: the same on the universe {} .. {}; {beyond}",
                             t.name,

@@ -380,9 +380,11 @@ pub struct PlanBlock {
 /// hedges, over terms whose memberships lie in [0, 1], has a degree of at most 0 when
 /// one of its factors is at most 0 (0 absorbs in every t-norm on [0, 1], and
 /// fuzzylite's tolerance can make a membership slightly negative): it cannot fire. A
-/// term that can leave [0, 1] (a function, a discrete point at -5) is no factor. The trie holds such rules under the sequence of their factor slots; an
-/// evaluation walks only the branches whose slots are above 0 (or NaN), and evaluates
-/// the rules it reaches and the block's other rules, in rule order.
+/// term that can leave [0, 1] (a function, a discrete point at -5) is no factor. The
+/// trie holds such rules under the sequence of their factor slots; an evaluation walks
+/// only the branches whose slots are above 0 (or NaN), and evaluates the rules it
+/// reaches and the block's other rules, in rule order. A proportional block, which sums
+/// every degree, has no trie unless its t-norm lets a factor of 0 absorb a NaN one.
 #[derive(Debug, Clone, Serialize)]
 pub struct RuleIndex {
     pub nodes: Vec<IndexNode>,

@@ -21,7 +21,7 @@ impl Lowering<'_> {
             } if hedges.is_empty() && self.plan.inputs[i.0 as usize].enabled => {
                 let term = self.global_term(VarRef::Input(*i), *t);
                 // A factor outside [0, 1] does not absorb: the Hamacher product of
-                // -5 and 0.5 is about 0.56, the bounded difference of 0 and 1.5 is 0.5.
+                // -5 and 0.5 is 1.25, the bounded difference of 0 and 1.5 is 0.5.
                 if !self.plan.term_in_unit(term) {
                     return false;
                 }
