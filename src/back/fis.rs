@@ -14,7 +14,7 @@
 
 use std::fmt::Write;
 
-use super::{num, Note, Unsupported};
+use super::{num, nums, Note, Unsupported};
 use crate::front::fis::{self as reader, DEFUZZIFIERS, HEDGE_CODES, SNORMS, TNORMS};
 use crate::model::*;
 use crate::source::{SourceMap, Span};
@@ -228,8 +228,9 @@ fn variable(
                     _ => strictly_ordered(class, &mut p, v),
                 };
                 if let Some((c, beyond)) = rewritten {
-                    let written = p.iter().map(|v| num(*v)).collect::<Vec<_>>().join(" ");
-                    if integral.is_none() && !v.lock_range {
+                    let written = nums(&p, " ");
+                    // (A FIS input cannot lock its range: that is refused above.)
+                    if integral.is_none() {
                         notes.push(Note(format!(
                             "the term `{}` of `{}` is written as {c} [{written}], strictly ordered as Octave's fuzzy-logic-toolkit wants: the same on the universe {} .. {}; {beyond}",
                             t.name,
@@ -244,7 +245,7 @@ fn variable(
                 if t.height != 1.0 {
                     p.push(t.height);
                 }
-                p.iter().map(|v| num(*v)).collect::<Vec<_>>().join(" ")
+                nums(&p, " ")
             }
         };
         if t.shape == ShapeKind::Function && t.height != 1.0 {
@@ -476,12 +477,9 @@ fn code(hedges: &[Hedge], term: Option<TermId>, negated: bool) -> Result<f64, St
 /// Any other rule is left as it is, for [`rule`] to refuse by name.
 fn fit_rules(model: &Model, at: &dyn Fn(Span) -> String, notes: &mut Vec<Note>) -> Model {
     let mut fitted = model.clone();
-    let merges = |m: &Model| {
-        m.outputs.iter().all(|o| {
-            o.aggregation == Some(SNorm::Maximum) && o.defuzzifier.is_some_and(|d| d.is_integral())
-        })
-    };
-    let maxima = merges(model);
+    let maxima = model.outputs.iter().all(|o| {
+        o.aggregation == Some(SNorm::Maximum) && o.defuzzifier.is_some_and(|d| d.is_integral())
+    });
     for b in 0..fitted.blocks.len() {
         let block = fitted.blocks[b].clone();
         let mut rules = Vec::new();
@@ -563,7 +561,7 @@ fn fit_rules(model: &Model, at: &dyn Fn(Span) -> String, notes: &mut Vec<Note>) 
                             at(r.span),
                             v.name,
                             v.terms[id].name,
-                            v.terms[id].params.iter().map(|p| num(*p)).collect::<Vec<_>>().join(" ")
+                            nums(&v.terms[id].params, " ")
                         )));
                         parts.push(Condition::Prop {
                             var: *var,

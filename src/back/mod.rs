@@ -65,6 +65,11 @@ fn num(v: f64) -> String {
     format_number(v)
 }
 
+/// Numbers as [`num`] writes them, joined by `sep`.
+fn nums(vs: &[f64], sep: &str) -> String {
+    vs.iter().map(|v| num(*v)).collect::<Vec<_>>().join(sep)
+}
+
 fn hedge_words(hedges: &[Hedge]) -> String {
     hedges.iter().map(|h| format!("{} ", h.keyword())).collect()
 }
@@ -193,12 +198,7 @@ fn fll_term_text(t: &Term, model: &Model) -> String {
             t.formula.as_ref().unwrap_or(&Formula::Number(f64::NAN)),
             true,
         ),
-        _ => t
-            .params
-            .iter()
-            .map(|v| num(*v))
-            .collect::<Vec<_>>()
-            .join(" "),
+        _ => nums(&t.params, " "),
     };
     let height = if t.height != 1.0 {
         format!(" {}", num(t.height))
@@ -434,12 +434,7 @@ fn fz_var(s: &mut String, role: &str, v: &Variable, model: &Model) {
                 t.formula.as_ref().unwrap_or(&Formula::Number(f64::NAN)),
                 false,
             ),
-            _ => t
-                .params
-                .iter()
-                .map(|v| num(*v))
-                .collect::<Vec<_>>()
-                .join(", "),
+            _ => nums(&t.params, ", "),
         };
         let height = if t.height != 1.0 {
             format!(" height {}", num(t.height))
