@@ -610,7 +610,7 @@ fn prop_condition(p: &Prop<'_>) -> Condition {
 /// trapezoids, ramps and rectangles of height 1) as a new term of `v`, where it is a
 /// trapezoid: its breakpoints checked at every kink of the minimum and between them.
 fn derived_trapezoid(v: &Variable, group: &[Prop<'_>]) -> Option<Term> {
-    let tol = crate::fuzzy::Tol(0.0);
+    let tol = crate::fuzzy::Tol::new(0.0);
     let mut parts = Vec::new();
     for &(_, hedges, term, negated) in group {
         let t = &v.terms[term?.0 as usize];

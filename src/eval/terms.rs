@@ -12,7 +12,11 @@ pub fn lanes(l: &Lanes, x: [f64; 4], t: Tol) -> [f64; 4] {
     let x = F4(x);
     // `near` as one comparison: with no tolerance, only 0 is below the least
     // positive number, and the difference of two finite numbers is 0 only when equal.
-    let t = F4([if t.0 > 0.0 { t.0 } else { f64::from_bits(1) }; 4]);
+    let t = F4([if t.eps > 0.0 {
+        t.eps
+    } else {
+        f64::from_bits(1)
+    }; 4]);
     let p = |i: usize| F4(l.params[i]);
     let h = F4(l.height);
     let v = match l.shape {
@@ -215,7 +219,7 @@ mod tests {
     use crate::fuzzy::membership;
     use crate::model::ShapeKind;
 
-    const F: Tol = Tol(1e-6);
+    const F: Tol = Tol::new(1e-6);
 
     /// The lanes give `membership`'s numbers bit for bit: near every parameter (within
     /// and just beyond the tolerance), at NaN and ±∞, for random triangles, trapezoids
@@ -226,7 +230,7 @@ mod tests {
         let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(3);
         let mut lanes_seen = [0usize; 3];
         for case in 0..4000 {
-            let tol = if case % 2 == 0 { F } else { Tol(0.0) };
+            let tol = if case % 2 == 0 { F } else { Tol::new(0.0) };
             let shape = [ShapeKind::Triangle, ShapeKind::Trapezoid, ShapeKind::Ramp][case % 3];
             let n = match shape {
                 ShapeKind::Triangle => 3,
@@ -273,7 +277,7 @@ mod tests {
                     assert!(
                         got[k].to_bits() == want.to_bits() || (got[k].is_nan() && want.is_nan()),
                         "{shape:?} {p:?} h={h} tol={} at x={}: lanes {}, membership {}",
-                        tol.0,
+                        tol.eps,
                         x[k],
                         got[k],
                         want

@@ -1,5 +1,6 @@
 //! Membership functions, their Tsukamoto inverses, and which of them are piecewise
-//! linear, as fuzzylite 6.0 computes them (docs/fuzzylite6-semantics.md).
+//! linear, as fuzzylite 6.0 computes them (docs/fuzzylite6-semantics.md), or MATLAB
+//! where its formula differs (`Tol::matlab`, docs/matlab-semantics.md).
 
 use super::{fmin, Tol};
 use crate::model::ShapeKind;
@@ -146,6 +147,12 @@ pub fn membership(shape: ShapeKind, p: &[f64], h: f64, x: f64, t: Tol) -> f64 {
             let a = 1.0 / (1.0 + (-p[1] * (x - p[0])).exp());
             let b = 1.0 / (1.0 + (-p[2] * (x - p[3])).exp());
             h * (a - b).abs()
+        }
+        ShapeKind::SigmoidProduct if t.matlab => {
+            // MATLAB's psigmf: the product of the two sigmoids.
+            let a = 1.0 / (1.0 + (-p[1] * (x - p[0])).exp());
+            let b = 1.0 / (1.0 + (-p[2] * (x - p[3])).exp());
+            h * (a * b)
         }
         ShapeKind::SigmoidProduct => {
             let a = 1.0 + (-p[1] * (x - p[0])).exp();
@@ -350,7 +357,7 @@ impl LaneShape {
 mod tests {
     use super::*;
 
-    const F: Tol = Tol(1e-6);
+    const F: Tol = Tol::new(1e-6);
 
     #[test]
     fn triangle_matches_fuzzylite_at_its_edges() {

@@ -5,23 +5,39 @@ use crate::model::Profile;
 /// fuzzylite's tolerance for comparisons, used under the `fuzzylite6` profile.
 pub const FUZZYLITE_TOLERANCE: f64 = 1e-6;
 
-/// Tolerant comparisons: `eq` is `a == b`, or closer than `tol`, or both NaN.
+/// A profile's arithmetic: tolerant comparisons (`eq` is `a == b`, or closer than
+/// `eps`, or both NaN), and whose formula a shape follows where MATLAB's and
+/// fuzzylite's differ in the order of their operations.
 #[derive(Debug, Clone, Copy)]
-pub struct Tol(pub f64);
+pub struct Tol {
+    pub eps: f64,
+    /// MATLAB's formulas (`profile matlab`): `sigmoid_product` multiplies its two
+    /// sigmoids, where fuzzylite divides 1 by the product of their denominators.
+    pub matlab: bool,
+}
 
 impl Tol {
-    /// The tolerance of a profile: fuzzylite's 1e-6 under `fuzzylite6`, none under
-    /// `exact` and `matlab` (MATLAB compares exactly).
+    /// Comparisons within `eps`, fuzzylite's formulas.
+    pub const fn new(eps: f64) -> Tol {
+        Tol { eps, matlab: false }
+    }
+
+    /// A profile's: fuzzylite's 1e-6 under `fuzzylite6`, none under `exact` and
+    /// `matlab` (MATLAB compares exactly), and MATLAB's formulas under `matlab`.
     pub fn of(profile: Profile) -> Tol {
-        Tol(match profile {
-            Profile::Fuzzylite6 => FUZZYLITE_TOLERANCE,
-            Profile::Exact | Profile::Matlab => 0.0,
-        })
+        match profile {
+            Profile::Fuzzylite6 => Tol::new(FUZZYLITE_TOLERANCE),
+            Profile::Exact => Tol::new(0.0),
+            Profile::Matlab => Tol {
+                eps: 0.0,
+                matlab: true,
+            },
+        }
     }
 
     #[inline]
     pub fn eq(self, a: f64, b: f64) -> bool {
-        a == b || (a - b).abs() < self.0 || (a.is_nan() && b.is_nan())
+        a == b || (a - b).abs() < self.eps || (a.is_nan() && b.is_nan())
     }
     #[inline]
     pub fn lt(self, a: f64, b: f64) -> bool {
@@ -35,7 +51,7 @@ impl Tol {
     /// within the tolerance of it.
     #[inline]
     pub fn positive(self, x: f64) -> bool {
-        (x > 0.0) & (x >= self.0)
+        (x > 0.0) & (x >= self.eps)
     }
     #[inline]
     pub fn le(self, a: f64, b: f64) -> bool {
@@ -75,7 +91,7 @@ pub fn fmax(a: f64, b: f64) -> f64 {
 mod tests {
     use super::*;
 
-    const F: Tol = Tol(1e-6);
+    const F: Tol = Tol::new(1e-6);
 
     /// The branchless forms are fuzzylite's: `positive` is `gt(x, 0)` under both
     /// tolerances, and `fmin`/`fmax` ignore a NaN on either side.
@@ -96,9 +112,9 @@ mod tests {
             1.0,
             f64::INFINITY,
         ];
-        for t in [F, Tol(0.0)] {
+        for t in [F, Tol::new(0.0)] {
             for &x in &values {
-                assert_eq!(t.positive(x), t.gt(x, 0.0), "{x} under {}", t.0);
+                assert_eq!(t.positive(x), t.gt(x, 0.0), "{x} under {}", t.eps);
             }
         }
         let (reference_min, reference_max) = (

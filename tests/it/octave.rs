@@ -86,42 +86,65 @@ function fis = octave_names (fis)
   if (strcmp (fis.orMethod, 'probor')) fis.orMethod = 'algebraic_sum'; endif
   if (strcmp (fis.aggMethod, 'probor')) fis.aggMethod = 'algebraic_sum'; endif
 endfunction
+function m = sugeno_defuzz (fis, ro, j)
+  ## MATLAB's weighted average or sum of the rules of output j, from their locations
+  ## and strengths (`evalfis`'s third result); the range's midpoint when none fires.
+  nr = columns (fis.rule);
+  z = ro(1, (j - 1) * nr + 1 : j * nr);
+  h = ro(2, (j - 1) * nr + 1 : j * nr);
+  range = fis.output(j).range;
+  if (sum (h) == 0)
+    m = (range(1) + range(2)) / 2;
+  elseif (strcmp (fis.defuzzMethod, 'wtsum'))
+    m = sum (h .* z);
+  else
+    m = sum (h .* z) / sum (h);
+  endif
+endfunction
+function m = sugeno_alone (fis, j, input)
+  ## Output j of a Sugeno system as a system of its own. Octave fails on the whole
+  ## system when no rule fires for one of its outputs (its aggregate is empty and
+  ## indexing it fails); MATLAB gives that output the midpoint of its range.
+  f = fis;
+  f.output = fis.output(j);
+  for r = 1 : columns (f.rule)
+    f.rule(r).consequent = fis.rule(r).consequent(j);
+  endfor
+  try
+    [~, ~, ro] = evalfis (input, f, 101);
+    m = sugeno_defuzz (f, ro, 1);
+  catch e
+    if (isempty (strfind (e.message, 'next_agg_output')))
+      rethrow (e);
+    endif
+    m = sum (f.output(1).range) / 2;
+  end_try_catch
+endfunction
 function evaluate (k, fis, inputs)
   fis = octave_names (fis);
-  nr = columns (fis.rule);
   no = columns (fis.output);
   for i = 1 : rows (inputs)
     try
       [raw, ~, ro, fo] = evalfis (inputs(i, :), fis, 101);
     catch e
-      ## A Sugeno system that no rule fires: Octave's aggregate is empty and indexing it
-      ## fails; MATLAB gives the midpoint of every output's range.
       if (strcmp (fis.type, 'mamdani') || isempty (strfind (e.message, 'next_agg_output')))
         rethrow (e);
       endif
       printf ("R %d %d", k, i);
       for j = 1 : no
-        printf (" NaN %.17g", sum (fis.output(j).range) / 2);
+        printf (" NaN %.17g", sugeno_alone (fis, j, inputs(i, :)));
       endfor
       printf ("\n");
       continue;
     end_try_catch
     printf ("R %d %d", k, i);
     for j = 1 : no
-      range = fis.output(j).range;
       if (strcmp (fis.type, 'mamdani'))
+        range = fis.output(j).range;
         x = linspace (range(1), range(2), 101);
         m = matlab_defuzz (x, fo(:, j)', fis.defuzzMethod);
       else
-        z = ro(1, (j - 1) * nr + 1 : j * nr);
-        h = ro(2, (j - 1) * nr + 1 : j * nr);
-        if (sum (h) == 0)
-          m = (range(1) + range(2)) / 2;
-        elseif (strcmp (fis.defuzzMethod, 'wtsum'))
-          m = sum (h .* z);
-        else
-          m = sum (h .* z) / sum (h);
-        endif
+        m = sugeno_defuzz (fis, ro, j);
       endif
       printf (" %.17g %.17g", raw(j), m);
     endfor
@@ -131,9 +154,10 @@ endfunction
 "#;
 
 /// The toolkit squares with `^2`, that is `pow`, which can be an ulp from `t * t`;
-/// MATLAB's membership functions multiply. These are the toolkit's own functions,
-/// squaring as MATLAB does: files in a folder put first on Octave's path (a function the
-/// script defines does not shadow a package's).
+/// MATLAB's membership functions multiply. Its `psigmf` divides the first sigmoid by the
+/// second's denominator; MATLAB's multiplies the two sigmoids. These are the toolkit's
+/// own functions, computed as MATLAB does: files in a folder put first on Octave's path
+/// (a function the script defines does not shadow a package's).
 const MATLAB_MFS: &[(&str, &str)] = &[
     (
         "matlab_rise",
@@ -206,6 +230,13 @@ function y = at (v, p)
   else
     y = matlab_fall (v, p(3), p(4));
   endif
+endfunction
+",
+    ),
+    (
+        "psigmf",
+        "function y = psigmf (x, p)
+  y = (1 ./ (1 + exp (-p(1) * (x - p(2))))) .* (1 ./ (1 + exp (-p(3) * (x - p(4)))));
 endfunction
 ",
     ),
@@ -693,6 +724,42 @@ fn random_fis(seed: u64) -> (String, Vec<Vec<f64>>) {
     }
     let rows = rows_within(&ranges[..n_in], 5, &mut rng);
     (s, rows)
+}
+
+/// MATLAB's `psigmf` multiplies its two sigmoids, where fuzzylite divides 1 by the
+/// product of their denominators (and Octave the first sigmoid by the second's): an ulp
+/// apart, which under `mom` decides which points tie at the maximum. The numbers are
+/// Octave's aggregated sets with MATLAB's `psigmf` on its path, defuzzified as MATLAB
+/// does; with Octave's own, rows 3 and 5 give -0.553525 for `v4`. Runs in every
+/// `cargo test`.
+#[test]
+fn a_product_of_sigmoids_is_matlabs() {
+    let path = crate::support::root().join("tests/data/matlab/product_of_sigmoids.fis");
+    let rows: [([f64; 3], [f64; 2]); 5] = [
+        ([-7.79, -0.91, 0.11], [-2.8629999999999995, -1.1371]),
+        (
+            [6.39, 8.67, 11.67],
+            [-2.6451999999999996, -0.5588090909090909],
+        ),
+        (
+            [-6.38256277908942, 7.775445158672731, 5.890210509798743],
+            [-2.7540999999999998, -0.5588090909090909],
+        ),
+        (
+            [-0.3626446616942163, 3.5744232971918493, 8.641773055339977],
+            [3.235_400_000_000_001, -0.5588090909090909],
+        ),
+        (
+            [-5.249692341442101, 1.1330145098661402, 6.400706374494385],
+            [-2.7540999999999998, -0.5588090909090909],
+        ),
+    ];
+    let inputs: Vec<Vec<f64>> = rows.iter().map(|r| r.0.to_vec()).collect();
+    for ((_, want), got) in rows.iter().zip(ours(&path, &inputs)) {
+        for (g, w) in got.iter().zip(want) {
+            assert!(close(*g, *w), "ours {got:?}, MATLAB's {want:?}");
+        }
+    }
 }
 
 /// MATLAB's numbers on a small engine, worked out by hand (and by Octave's aggregated
