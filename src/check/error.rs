@@ -102,6 +102,10 @@ pub enum Error {
         bound: f64,
         span: Span,
     },
+    PointUniverse {
+        at: f64,
+        span: Span,
+    },
     UnitMismatch {
         message: String,
         span: Span,
@@ -364,6 +368,13 @@ impl From<Error> for Diagnostic {
             )
             .with_label(detail)
             .with_help("write the positions from left to right, if this shape was not meant"),
+            Error::PointUniverse { at, span } => Diagnostic::new(
+                Code::PointUniverse,
+                span,
+                format!("the universe `{} .. {}` is a single point", num(at), num(at)),
+            )
+            .with_label("taken as MATLAB takes it")
+            .with_note("the output is a weighted average of its rules; where none fires, it is this point"),
             Error::ImpreciseUniverse { bound, span } => {
                 if bound.abs() > IMPRECISE_BOUND {
                     Diagnostic::new(

@@ -13,7 +13,15 @@ use crate::units::Unit;
 
 impl<'s> FileChecker<'s, '_> {
     pub(super) fn variable(&mut self, decl: &'s ast::VarDecl) {
-        let (lo, hi, universe_ok) = self.universe(&decl.universe);
+        // MATLAB takes a Sugeno output's range as it is, `[0 0]` too (ANFIS writes
+        // one): such an output's value is a weighted average, its range only the
+        // value where no rule fires.
+        let weighted = decl.options.iter().any(|o| {
+            matches!(o, ast::VarOption::Defuzzify { name, .. }
+                if name.name.starts_with("weighted_"))
+        });
+        let empty_ok = self.profile == Profile::Matlab && weighted;
+        let (lo, hi, universe_ok) = self.universe(&decl.universe, empty_ok);
         let unit = decl.unit.as_ref().and_then(|u| self.unit(u));
         if let Some(m) = decl.memory {
             if self.file.kind != ast::FileKind::Behaviour {
@@ -101,14 +109,21 @@ impl<'s> FileChecker<'s, '_> {
         }
     }
 
-    /// The bounds, and whether they make a universe.
-    fn universe(&mut self, u: &ast::Universe) -> (f64, f64, bool) {
+    /// The bounds, and whether they make a universe; `empty_ok`: a single point
+    /// (`lo = hi`) does, with a warning.
+    fn universe(&mut self, u: &ast::Universe, empty_ok: bool) -> (f64, f64, bool) {
         let lo = consts::eval(&u.lo, "a universe bound");
         let hi = consts::eval(&u.hi, "a universe bound");
         match (lo, hi) {
             (Ok(lo), Ok(hi)) => {
-                let ok = lo < hi && lo.is_finite() && hi.is_finite();
-                if !ok {
+                let point = empty_ok && lo == hi && lo.is_finite();
+                let ok = point || lo < hi && lo.is_finite() && hi.is_finite();
+                if point {
+                    self.error(Error::PointUniverse {
+                        at: lo,
+                        span: u.span,
+                    });
+                } else if !ok {
                     self.error(Error::BadUniverse {
                         lo,
                         hi,

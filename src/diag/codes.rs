@@ -45,6 +45,10 @@ pub enum Code {
     UnorderedParameters,
     ImpreciseUniverse,
     RuleWithoutInput,
+    Renamed,
+    IgnoredParameters,
+    TermNumber,
+    PointUniverse,
 }
 
 use super::Severity;
@@ -91,6 +95,10 @@ impl Code {
         Code::UnorderedParameters,
         Code::ImpreciseUniverse,
         Code::RuleWithoutInput,
+        Code::Renamed,
+        Code::IgnoredParameters,
+        Code::TermNumber,
+        Code::PointUniverse,
     ];
 
     pub fn as_str(self) -> &'static str {
@@ -154,7 +162,7 @@ impl Code {
             Code::UseCycle => ("E041", "`use` cycle", E041),
             Code::BehaviourName => ("E042", "behaviour name does not match its file", E042),
             Code::FisRule => ("E050", "a .fis rule that does not fit its variables", E050),
-            Code::FisCount => ("E051", "a .fis section or term numbered out of order", E051),
+            Code::FisCount => ("E051", "a .fis section numbered out of order", E051),
             Code::UnusedTerm => ("W001", "unused term", W001),
             Code::UnusedVariable => ("W002", "unused variable", W002),
             Code::OutsideUniverse => ("W003", "parameter outside the universe", W003),
@@ -172,6 +180,10 @@ impl Code {
                 W008,
             ),
             Code::RuleWithoutInput => ("W009", "a .fis rule that uses no input", W009),
+            Code::Renamed => ("W010", "a .fis name read as another", W010),
+            Code::IgnoredParameters => ("W011", "parameters MATLAB ignores", W011),
+            Code::TermNumber => ("W012", "a .fis term numbered out of order", W012),
+            Code::PointUniverse => ("W013", "a weighted output's universe of one point", W013),
         }
     }
 }
@@ -202,7 +214,7 @@ const E002: &str = r#"A .fz file must be UTF-8 text. The label points at the fir
 
 Example: a file saved as Latin-1 containing `input d: 0 .. 5 m { près = ... }`.
 
-Fix: save the file as UTF-8; names themselves are ASCII letters, digits and `_`."#;
+Fix: save the file as UTF-8; names may then be letters of any script, digits and `_`."#;
 
 const E003: &str = r#"Parentheses, braces and prefix operators (`not`, a sign, `^`) nest deeper than
 64 levels, a condition joins more than 256 propositions with `and` and `or`, an
@@ -503,21 +515,22 @@ Example, for a file with one input of two terms and one output:
 Fix: give each variable an index between 1 and its number of terms (0 leaves it out,
 a minus sign negates it)."#;
 
-const E051: &str = r#"The sections `[Input1]`, `[Input2]` … and `[Output1]` … of a MATLAB .fis file,
-and the terms `MF1`, `MF2` … of each, are numbered from 1 in the order they are
-written; rules name terms and variables by these numbers. Here a number is missing or
-out of order. (The counts `NumInputs`, `NumOutputs`, `NumRules` and `NumMFs` are not
-compared with what follows: fuzzylite reads a file without them.)
+const E051: &str = r#"The sections `[Input1]`, `[Input2]` … and `[Output1]` … of a MATLAB .fis file
+are numbered from 1 in the order they are written; rules name variables by these
+numbers. Here a number is missing, repeated or out of order. (The counts
+`NumInputs`, `NumOutputs`, `NumRules` and `NumMFs` are not compared with what
+follows: fuzzylite reads a file without them. Terms numbered out of order are read in
+the order written: W012.)
 
 Example:
 
     [Input1]
     Name='service'
-    Range=[0 10]
-    MF1='poor':'gaussmf',[1.5 0]
-    MF3='good':'gaussmf',[1.5 5]
+    ...
+    [Output2]
+    Name='tip'
 
-Fix: number the sections and terms 1, 2, 3 … in order."#;
+Fix: number the sections 1, 2, 3 … in order."#;
 
 const W001: &str = r#"A term of a variable defined in this file is used by no rule, table cell or
 formula.
@@ -628,3 +641,67 @@ Example:
 
 Fix: give the rule an input's term index, or remove it; to keep a rule on an output,
 keep the engine in .fll or .fz."#;
+
+const W010: &str = r#"A .fis file names its variables and terms in quotes, with any characters, and
+may give two terms of a variable one name: MATLAB refers to both by their number. A
+.fz name is letters (of any script), digits and `_`, starts with a letter or `_`, is
+no reserved word, and is unique. fzc reads such a name as one it can write, and says
+which: the characters a name cannot hold are dropped (as fuzzylite drops them), a `.`
+becomes `_`, a first digit gets a `_` before it, a reserved word a `_` after it, and
+a name taken by an earlier variable, or by an earlier term of the same variable, gets
+`_2`, `_3`, ... after it. The numbers are unchanged: the rules name them by number.
+
+Example:
+
+    [Input1]
+    Name='Low Risk'
+    ...
+    MF1='out1mf':'constant',[0]
+    MF2='out1mf':'constant',[1]
+
+`Low Risk` is read as `LowRisk`, the second `out1mf` as `out1mf_2`.
+
+Fix: nothing needs fixing; give `--input` and exports the names the warning gives,
+or rename them in the file."#;
+
+const W011: &str = r#"A MATLAB membership function of a .fis file is given more parameters than it
+takes: `gaussmf` takes 2, `gbellmf` 3, `trapmf` 4. MATLAB evaluates it with the
+first ones and ignores the rest; old MATLAB files (ANFIS's) and some editors write
+such trailing numbers. fzc does the same, with this warning. A file that fuzzylite
+or fzc wrote (its first comment says so) is read as they write it: one number more
+is the term's height.
+
+Example:
+
+    MF1='in1mf1':'gbellmf',[2 4 -4 0]
+
+Fix: remove the parameters past the function's own."#;
+
+const W012: &str = r#"The terms of a .fis section are numbered `MF1`, `MF2`, ... in order. MATLAB
+reads them in the order they are written, whatever their numbers say, and its rules
+name a term by that place; so does fzc, with this warning.
+
+Example:
+
+    MF1='small':'gaussmf',[0.2 0.5]
+    MF2='medium':'gaussmf',[0.2 1]
+    MF2='large':'gaussmf',[0.2 1.5]
+
+The third is read as `MF3`, and a rule's index 3 names `large`.
+
+Fix: number the terms 1, 2, 3, ... in order."#;
+
+const W013: &str = r#"Under `profile matlab`, an output whose value is a weighted average or sum of
+its rules (a Sugeno output: `weighted_average`, `weighted_sum`) may have a universe
+of one point, `lo = hi`: MATLAB takes it, and ANFIS writes `Range=[0 0]`. The value
+is the rules' weighted average as usual; where no rule fires, it is that point (the
+range's midpoint). Elsewhere a universe of one point is E023.
+
+Example:
+
+    [Output1]
+    Name='theta'
+    Range=[0 0]
+    MF1='out1mf':'linear',[-0.02 -0.5 0.31]
+
+Fix: give the output the range its values take."#;

@@ -8,6 +8,7 @@ use lsp_types::{CompletionItem, CompletionItemKind, InsertTextFormat};
 
 use super::workspace::Workspace;
 use crate::front::fz::ast::Hedge;
+use crate::front::fz::is_name_char;
 use crate::model::{Params, ShapeKind};
 
 const HEDGES: [Hedge; 6] = [
@@ -135,7 +136,7 @@ fn shape(k: ShapeKind) -> CompletionItem {
 /// The words before the cursor, the one being typed left out.
 fn context(before: &str) -> Context {
     let code = strip_comments(before);
-    let typed = code.trim_end_matches(|c: char| c.is_ascii_alphanumeric() || c == '_');
+    let typed = code.trim_end_matches(is_name_char);
     let words = words_back(typed);
     let mut i = 0;
     let mut after_any = false;
@@ -180,8 +181,8 @@ fn in_conclusion(words: &[String]) -> bool {
 fn is_name(w: &str) -> bool {
     w.chars()
         .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && w.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        .is_some_and(|c| c.is_alphabetic() || c == '_')
+        && w.chars().all(is_name_char)
 }
 
 /// Up to 64 words before the end of `code`, the last first: names, numbers, and each
@@ -194,7 +195,7 @@ fn words_back(code: &str) -> Vec<String> {
         let Some(c) = rest.chars().next_back() else {
             break;
         };
-        let word = |c: char| c.is_ascii_alphanumeric() || c == '_' || c == '.';
+        let word = |c: char| is_name_char(c) || c == '.';
         let start = if word(c) {
             rest.trim_end_matches(word).len()
         } else {

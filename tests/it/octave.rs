@@ -155,7 +155,9 @@ endfunction
 
 /// The toolkit squares with `^2`, that is `pow`, which can be an ulp from `t * t`;
 /// MATLAB's membership functions multiply. Its `psigmf` divides the first sigmoid by the
-/// second's denominator; MATLAB's multiplies the two sigmoids. These are the toolkit's
+/// second's denominator; MATLAB's multiplies the two sigmoids. Its `trimf` and `trapmf`
+/// refuse equal breakpoints (a shoulder, `trapmf [0 0 2 5]`, in most real files);
+/// MATLAB's take them (fis.c's formulas). These are the toolkit's
 /// own functions, computed as MATLAB does: files in a folder put first on Octave's path
 /// (a function the script defines does not shadow a package's).
 const MATLAB_MFS: &[(&str, &str)] = &[
@@ -186,9 +188,9 @@ endfunction
     (
         "smf",
         "function y = smf (x, p)
-  y = arrayfun (@(v) at (v, p), x);
+  y = arrayfun (@(v) smf_at (v, p), x);
 endfunction
-function y = at (v, p)
+function y = smf_at (v, p)
   if (v <= p(1))
     y = 0;
   elseif (v < p(2))
@@ -202,9 +204,9 @@ endfunction
     (
         "zmf",
         "function y = zmf (x, p)
-  y = arrayfun (@(v) at (v, p), x);
+  y = arrayfun (@(v) zmf_at (v, p), x);
 endfunction
-function y = at (v, p)
+function y = zmf_at (v, p)
   if (v <= p(1))
     y = 1;
   elseif (v < p(2))
@@ -218,9 +220,9 @@ endfunction
     (
         "pimf",
         "function y = pimf (x, p)
-  y = arrayfun (@(v) at (v, p), x);
+  y = arrayfun (@(v) pimf_at (v, p), x);
 endfunction
-function y = at (v, p)
+function y = pimf_at (v, p)
   if (v <= p(1) || v >= p(4))
     y = 0;
   elseif (v < p(2))
@@ -230,6 +232,50 @@ function y = at (v, p)
   else
     y = matlab_fall (v, p(3), p(4));
   endif
+endfunction
+",
+    ),
+    (
+        "trimf",
+        "function y = trimf (x, p)
+  y = arrayfun (@(v) trimf_at (v, p(1), p(2), p(3)), x);
+endfunction
+function y = trimf_at (x, a, b, c)
+  if (a == b && b == c)
+    y = (x == a);
+  elseif (a == b)
+    y = (c - x) / (c - b) * (b <= x) * (x <= c);
+  elseif (b == c)
+    y = (x - a) / (b - a) * (a <= x) * (x <= b);
+  else
+    y = max (min ((x - a) / (b - a), (c - x) / (c - b)), 0);
+  endif
+endfunction
+",
+    ),
+    (
+        "trapmf",
+        "function y = trapmf (x, p)
+  y = arrayfun (@(v) trapmf_at (v, p(1), p(2), p(3), p(4)), x);
+endfunction
+function y = trapmf_at (x, a, b, c, d)
+  y1 = 0;
+  y2 = 0;
+  if (b <= x)
+    y1 = 1;
+  elseif (x < a)
+    y1 = 0;
+  elseif (a != b)
+    y1 = (x - a) / (b - a);
+  endif
+  if (x <= c)
+    y2 = 1;
+  elseif (d < x)
+    y2 = 0;
+  elseif (c != d)
+    y2 = (d - x) / (d - c);
+  endif
+  y = min (y1, y2);
 endfunction
 ",
     ),
@@ -557,8 +603,9 @@ fn live_the_shipped_behaviours_exported_to_fis() {
 }
 
 /// MATLAB's membership functions with random parameters over `[lo, hi]`, in MATLAB's
-/// parameter order, within what Octave accepts (strictly ordered breakpoints, a whole
-/// `b` for `gbellmf`, a `dsigmf` whose first sigmoid stays above its second).
+/// parameter order, within what Octave accepts (ordered breakpoints, strictly but for
+/// the shoulders of `trimf` and `trapmf`, a whole `b` for `gbellmf`, a `dsigmf` whose
+/// first sigmoid stays above its second).
 fn random_mf(rng: &mut impl Rng, lo: f64, hi: f64) -> String {
     let w = hi - lo;
     let at = |k: usize, rng: &mut dyn rand::RngCore| {
@@ -576,9 +623,27 @@ fn random_mf(rng: &mut impl Rng, lo: f64, hi: f64) -> String {
     };
     let width = |rng: &mut dyn rand::RngCore| w * (0.05 + 0.35 * rng.random_range(0.0..1.0));
     let slope = |rng: &mut dyn rand::RngCore| (2.0 + 18.0 * rng.random_range(0.0..1.0)) / w;
+    // A shoulder in one case of three: the first or last two breakpoints equal, as most
+    // real files write an end term (MATLAB's formulas take it; the suite's `trimf` and
+    // `trapmf` are MATLAB's).
+    let shoulder = |mut v: Vec<f64>, rng: &mut dyn rand::RngCore| {
+        let n = v.len();
+        match rng.random_range(0..6) {
+            0 => v[1] = v[0],
+            1 => v[n - 2] = v[n - 1],
+            _ => {}
+        }
+        v
+    };
     match rng.random_range(0..11) {
-        0 => format!("'trimf',[{}]", list(&at(3, rng))),
-        1 => format!("'trapmf',[{}]", list(&at(4, rng))),
+        0 => {
+            let v = shoulder(at(3, rng), rng);
+            format!("'trimf',[{}]", list(&v))
+        }
+        1 => {
+            let v = shoulder(at(4, rng), rng);
+            format!("'trapmf',[{}]", list(&v))
+        }
         2 => format!("'gaussmf',[{} {:?}]", width(rng), at(1, rng)[0]),
         3 => {
             let c = at(2, rng);

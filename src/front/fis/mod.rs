@@ -77,6 +77,19 @@ const SHAPES: &[(&str, ShapeKind, &[usize])] = &[
     ("function", ShapeKind::Function, &[]),
 ];
 
+/// The names in [`SHAPES`] that only fuzzylite writes: a parameter past their own is a
+/// height, as fuzzylite reads it, where MATLAB ignores one past its functions' own.
+const FUZZYLITE_ONLY: &[&str] = &[
+    "rampmf",
+    "rectmf",
+    "concavemf",
+    "cosinemf",
+    "spikemf",
+    "binarymf",
+    "discretemf",
+    "function",
+];
+
 /// The shape a FIS name (`gaussmf`) stands for and its parameter order: what a `.fz`
 /// writer coming from MATLAB is told to write instead. Only MATLAB's own names: `constant`,
 /// `linear` and `function` are `.fz` names too.
@@ -183,6 +196,10 @@ struct Reader<'a> {
     vars: Vec<Var<'a>>,
     rules: Vec<Tok<'a>>,
     rules_header: Option<Tok<'a>>,
+    /// The file says fuzzylite or fzc wrote it (`#Code automatically generated with
+    /// fuzzylite`, `% Exported from x.fz by fzc.`): a number past a function's own
+    /// parameters is its height, as both write it.
+    by_fuzzylite: bool,
 }
 
 /// Parses FIS text into a `.fz` AST (an `engine` with the dialect's profile).
@@ -196,6 +213,7 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
         vars: Vec::new(),
         rules: Vec::new(),
         rules_header: None,
+        by_fuzzylite: false,
     };
     r.sections(text);
     let f = r.file();
@@ -206,12 +224,40 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
     }
 }
 
-/// A name as fuzzylite makes it valid: letters, digits, `_` and `.` kept, the rest
-/// dropped (`'Low Risk'` is `LowRisk`).
+/// A FIS name as `.fz` can write it: letters (of any script), digits and `_` kept, `.`
+/// made `_`, the rest dropped as fuzzylite drops them (`'Low Risk'` is `LowRisk`); then
+/// `_` before a first digit, `_` after a reserved word, and `unnamed` for nothing left.
 pub fn valid_name(name: &str) -> String {
-    name.chars()
-        .filter(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == '.')
-        .collect()
+    let mut n: String = name
+        .chars()
+        .filter_map(|c| match c {
+            '.' => Some('_'),
+            c if crate::front::fz::is_name_char(c) => Some(c),
+            _ => None,
+        })
+        .collect();
+    if n.is_empty() {
+        return "unnamed".into();
+    }
+    if !is_ident(&n) {
+        n.insert(0, '_');
+    }
+    if !is_ident(&n) {
+        n.remove(0);
+        n.push('_');
+    }
+    n
+}
+
+/// `name`, or `name_2`, `name_3`, … : the first that `taken` does not hold.
+fn unique_name(name: &str, taken: &[String]) -> String {
+    let mut n = name.to_string();
+    let mut k = 1;
+    while taken.contains(&n) {
+        k += 1;
+        n = format!("{name}_{k}");
+    }
+    n
 }
 
 impl Reading for Reader<'_> {
@@ -242,6 +288,10 @@ impl<'a> Reader<'a> {
             let line = Tok { text: raw, at }.trim();
             // MATLAB comments with `%`, Octave and fuzzylite with `#`.
             if line.text.is_empty() || line.text.starts_with(['%', '#']) {
+                self.by_fuzzylite |= !self.system_seen
+                    && (line.text.contains("generated with fuzzylite")
+                        || line.text.starts_with("% Exported from")
+                            && line.text.ends_with("by fzc."));
                 continue;
             }
             if line.text.starts_with('[') {
@@ -430,9 +480,44 @@ impl<'a> Reader<'a> {
         }
     }
 
-    /// A name, made valid as fuzzylite makes it; an error if `.fz` still cannot write it.
-    fn ident(&mut self, t: Tok<'_>, what: &str) -> Ident {
-        self.name(t, valid_name(t.text), what)
+    /// A name as `.fz` writes it ([`valid_name`]), unique among `taken`: MATLAB names a
+    /// variable and a term by its number, so any name reads the same. A warning says
+    /// when the name read is not the name written.
+    fn ident(&mut self, t: Tok<'_>, what: &str, taken: &[String]) -> Ident {
+        let valid = valid_name(t.text);
+        let name = unique_name(&valid, taken);
+        if name != t.text {
+            let why = if name != valid {
+                format!("an earlier {what} has that name")
+            } else {
+                ".fz names are letters, digits and `_`, and no keyword".into()
+            };
+            self.warnings.push(
+                Diagnostic::new(
+                    Code::Renamed,
+                    self.span(t),
+                    format!("the {what} `{}` is read as `{name}`", t.text),
+                )
+                .with_label(why)
+                .with_note(if what == "variable" {
+                    format!("`--input`, `--data` headers and exports name it `{name}`")
+                } else {
+                    format!("exports name it `{name}`")
+                }),
+            );
+        }
+        self.name(t, name, what)
+    }
+
+    /// A number, or a constant expression such as `-pi/4`, which MATLAB reads (it
+    /// evaluates a bracket's text as MATLAB code) and the checker evaluates.
+    fn value(&mut self, t: Tok<'_>) -> Expr {
+        if crate::fld::parse_number(t.text).is_none() {
+            if let Ok(e) = crate::front::fz::parse_expr(self.file, t.at, t.text) {
+                return e;
+            }
+        }
+        self.number(t)
     }
 
     /// `[lo hi]`: the contents between the brackets, or an error.
@@ -462,7 +547,14 @@ impl<'a> Reader<'a> {
         let output = v.role == VarRole::Output;
         let span = self.span(value);
         match key.text {
-            "Name" => v.name = Some(self.ident(Self::unquote(value), "variable")),
+            "Name" => {
+                let taken: Vec<String> = self
+                    .vars
+                    .iter()
+                    .filter_map(|v| v.name.as_ref().map(|n| n.name.clone()))
+                    .collect();
+                v.name = Some(self.ident(Self::unquote(value), "variable", &taken));
+            }
             "Range" => {
                 let Some(inner) = self.bracketed(value, "the range") else {
                     return;
@@ -478,8 +570,8 @@ impl<'a> Reader<'a> {
                     return;
                 }
                 v.universe = Some(Universe {
-                    lo: self.number(w[0]),
-                    hi: self.number(w[1]),
+                    lo: self.value(w[0]),
+                    hi: self.value(w[1]),
                     span,
                 });
             }
@@ -505,16 +597,22 @@ impl<'a> Reader<'a> {
                 }
             }
             k if k.starts_with("MF") => {
-                let n = v.terms.len() + 1;
+                // MATLAB reads the terms in the order written, whatever their numbers.
+                let n = v.term_names.len() + 1;
                 if k[2..].parse::<usize>().ok() != Some(n) {
-                    self.error(
-                        Code::FisCount,
-                        key,
-                        format!("expected `MF{n}` here: terms are numbered from 1 in order"),
-                        "out of order",
-                    );
+                    let d = Diagnostic::new(
+                        Code::TermNumber,
+                        self.span(key),
+                        format!(
+                            "`{}` is read as `MF{n}`, the term's place in order",
+                            key.text
+                        ),
+                    )
+                    .with_label("out of order")
+                    .with_note("rules name a term by its place among the terms");
+                    self.warnings.push(d);
                 }
-                let (name, term) = self.term(value);
+                let (name, term) = self.term(value, &v.term_names);
                 v.term_names.extend(name);
                 v.terms.extend(term);
             }
@@ -564,7 +662,13 @@ impl<'a> Reader<'a> {
                 let mut n: String = t
                     .text
                     .chars()
-                    .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+                    .map(|c| {
+                        if crate::front::fz::is_name_char(c) {
+                            c
+                        } else {
+                            '_'
+                        }
+                    })
                     .collect();
                 if !is_ident(&n) {
                     n.insert(0, '_');

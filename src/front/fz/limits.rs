@@ -54,9 +54,12 @@ pub(super) fn check(file: FileId, text: &str) -> Result<(), Diagnostic> {
             i += 1;
             continue;
         }
-        if c.is_ascii_alphabetic() || c == b'_' {
+        // A word: ASCII letters, digits and `_`, and the bytes of other scripts' letters.
+        if c.is_ascii_alphabetic() || c == b'_' || c >= 0x80 {
             let start = i;
-            while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+            while i < bytes.len()
+                && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_' || bytes[i] >= 0x80)
+            {
                 i += 1;
             }
             match &text[start..i] {

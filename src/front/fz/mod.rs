@@ -101,6 +101,12 @@ pub fn is_ident(name: &str) -> bool {
     FzParser::parse(Rule::ident, name).is_ok_and(|p| p.as_str() == name)
 }
 
+/// A character a name can hold after its first: a letter or digit of any script, or `_`
+/// (the grammar's `XID_CONTINUE`, near enough for finding where a word ends).
+pub(crate) fn is_name_char(c: char) -> bool {
+    c.is_alphanumeric() || c == '_'
+}
+
 /// One delimiter found by [`scan_delimiters`].
 struct Open {
     ch: char,
@@ -396,7 +402,7 @@ fn last_word(text: &str) -> &str {
     // length, since the text may hold multi-byte characters (a BOM, `é`, `→`).
     let start = text
         .char_indices()
-        .rfind(|&(_, c)| !(c.is_ascii_alphanumeric() || c == '_'))
+        .rfind(|&(_, c)| !is_name_char(c))
         .map(|(i, c)| i + c.len_utf8())
         .unwrap_or(0);
     &text[start..]
@@ -420,9 +426,9 @@ fn found_at(text: &str, pos: usize) -> (String, usize) {
     let Some(c) = rest.chars().next() else {
         return ("end of file".to_string(), 0);
     };
-    if c.is_ascii_alphanumeric() || c == '_' {
+    if is_name_char(c) {
         let len = rest
-            .find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_' || ch == '.'))
+            .find(|ch: char| !(is_name_char(ch) || ch == '.'))
             .unwrap_or(rest.len());
         return (format!("`{}`", &rest[..len]), len);
     }
