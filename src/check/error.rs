@@ -373,8 +373,7 @@ impl From<Error> for Diagnostic {
                 span,
                 format!("the universe `{} .. {}` is a single point", num(at), num(at)),
             )
-            .with_label("taken as MATLAB takes it")
-            .with_note("the output is a weighted average of its rules; where none fires, it is this point"),
+            .with_label("taken as MATLAB, fuzzylite and jFuzzyLogic take it"),
             Error::ImpreciseUniverse { bound, span } => {
                 if bound.abs() > IMPRECISE_BOUND {
                     Diagnostic::new(

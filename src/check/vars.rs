@@ -13,14 +13,10 @@ use crate::units::Unit;
 
 impl<'s> FileChecker<'s, '_> {
     pub(super) fn variable(&mut self, decl: &'s ast::VarDecl) {
-        // MATLAB takes a Sugeno output's range as it is, `[0 0]` too (ANFIS writes
-        // one): such an output's value is a weighted average, its range only the
-        // value where no rule fires.
-        let weighted = decl.options.iter().any(|o| {
-            matches!(o, ast::VarOption::Defuzzify { name, .. }
-                if name.name.starts_with("weighted_"))
-        });
-        let empty_ok = self.profile == Profile::Matlab && weighted;
+        // MATLAB takes a range of one point, `[0 0]` (ANFIS writes one for its Sugeno
+        // outputs), and so do fuzzylite and jFuzzyLogic (which takes universes from
+        // the terms, `[0 0]` for points at 0): W013 under their profiles.
+        let empty_ok = self.profile != Profile::Exact;
         let (lo, hi, universe_ok) = self.universe(&decl.universe, empty_ok);
         let unit = decl.unit.as_ref().and_then(|u| self.unit(u));
         if let Some(m) = decl.memory {

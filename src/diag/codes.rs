@@ -49,6 +49,7 @@ pub enum Code {
     IgnoredParameters,
     TermNumber,
     PointUniverse,
+    EstimatedUniverse,
 }
 
 use super::Severity;
@@ -99,6 +100,7 @@ impl Code {
         Code::IgnoredParameters,
         Code::TermNumber,
         Code::PointUniverse,
+        Code::EstimatedUniverse,
     ];
 
     pub fn as_str(self) -> &'static str {
@@ -183,7 +185,12 @@ impl Code {
             Code::Renamed => ("W010", "a .fis name read as another", W010),
             Code::IgnoredParameters => ("W011", "parameters MATLAB ignores", W011),
             Code::TermNumber => ("W012", "a .fis term numbered out of order", W012),
-            Code::PointUniverse => ("W013", "a weighted output's universe of one point", W013),
+            Code::PointUniverse => ("W013", "a universe of one point", W013),
+            Code::EstimatedUniverse => (
+                "W014",
+                "an .fcl variable's universe taken from its terms",
+                W014,
+            ),
         }
     }
 }
@@ -691,11 +698,14 @@ The third is read as `MF3`, and a rule's index 3 names `large`.
 
 Fix: number the terms 1, 2, 3, ... in order."#;
 
-const W013: &str = r#"Under `profile matlab`, an output whose value is a weighted average or sum of
-its rules (a Sugeno output: `weighted_average`, `weighted_sum`) may have a universe
-of one point, `lo = hi`: MATLAB takes it, and ANFIS writes `Range=[0 0]`. The value
-is the rules' weighted average as usual; where no rule fires, it is that point (the
-range's midpoint). Elsewhere a universe of one point is E023.
+const W013: &str = r#"Under `profile matlab` and `profile fuzzylite6`, a variable may have a universe
+of one point, `lo = hi`, as MATLAB, fuzzylite and jFuzzyLogic take it: ANFIS writes
+`Range=[0 0]` for its Sugeno outputs, and jFuzzyLogic takes a universe from the
+terms (W014), which is one point for points at one x. An input's universe bounds
+nothing; a weighted output's value is its rules' weighted average as usual (and
+where no rule fires under `profile matlab`, that point); an integral defuzzifier
+over one point gives that point, or NaN where no rule fires. Elsewhere a universe
+of one point is E023.
 
 Example:
 
@@ -704,4 +714,23 @@ Example:
     Range=[0 0]
     MF1='out1mf':'linear',[-0.02 -0.5 0.31]
 
-Fix: give the output the range its values take."#;
+Fix: give the variable the range its values take."#;
+
+const W014: &str = r#"An .fcl variable without `RANGE := (MIN .. MAX);` has no universe of its own.
+jFuzzyLogic takes it from the variable's terms: from the lowest to the highest point
+where any is above 0 (a triangle's or trapezoid's ends, a Gaussian's mean ± 4σ, a
+sigmoid's centre ± 9 / gain, a bell's points of membership 0.001, a set of points'
+first and last x, a constant's value). fzc does the same, with this warning, and says
+the universe it took. (fuzzylite takes -inf .. inf, over which it defuzzifies
+nothing.)
+
+Example:
+
+    FUZZIFY service
+        TERM poor := (0, 1) (4, 0);
+        TERM good := (1, 0) (4, 1) (6, 1) (9, 0);
+    END_FUZZIFY
+
+`service` has the universe 0 .. 9.
+
+Fix: give the variable a `RANGE`."#;

@@ -26,7 +26,7 @@ fn plans_of_the_shipped_rules() {
 
 #[test]
 fn plans_of_the_ok_fixtures() {
-    insta::glob!("../data/check/ok", "*.fz", |path| {
+    insta::glob!("../data/check/ok", "*.{fz,fis,fcl}", |path| {
         let rel = crate::support::relative(path);
         let Some(p) = plan(&rel) else { return };
         assert_eq!(p.validate(), Ok(()), "{rel}");

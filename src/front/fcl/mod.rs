@@ -5,10 +5,14 @@
 //! a `FUZZIFY` block gives an input its `RANGE` and `TERM`s, a `DEFUZZIFY` block an
 //! output's too with `METHOD`, `ACCU`, `DEFAULT` and `LOCK`, and each `RULEBLOCK` its
 //! operators (`AND`, `OR`, `ACT`, and `ACCU` for the outputs without their own) and
-//! `RULE n : if … then … ;` lines. A term is fuzzylite's class and parameters
-//! (`Triangle 0 1 2`), one of jFuzzyLogic's (`trian`, `trape`, `gauss`, `gbell`,
-//! `sigm`), points `(x, y) …` (a discrete term) or a number (a constant). Comments are
-//! `//` to the end of the line and `(* … *)`.
+//! `RULE n : if … then … ;` statements (over lines, conclusions apart by commas). A
+//! term is fuzzylite's class and parameters (`Triangle 0 1 2`), one of jFuzzyLogic's
+//! (`trian`, `trape`, `gauss`, `gauss2`, `gbell`, `sigm`, `dsigm`, `cosine`, in any
+//! case), points `(x, y) …` (a discrete term) or a number (a constant). Comments are
+//! `//` to the end of the line, `(* … *)` and `/* … */`. What a file leaves out is
+//! jFuzzyLogic's default (the dual of the conjunction or disjunction, `MIN`
+//! activation, `COG`, a universe from the terms), where fuzzylite's `none` would
+//! evaluate nothing.
 //!
 //! The file is read as fuzzylite 6.0 reads it: an operator the file does not name is
 //! `none`, `DEFAULT := v | NC` is the default v and `lock previous`, `LOCK` names every
@@ -32,6 +36,10 @@ pub const TNORMS: &[(&str, &str)] = &[
     ("EPROD", "einstein_product"),
     ("HPROD", "hamacher_product"),
     ("NMIN", "nilpotent_minimum"),
+    // jFuzzyLogic's names.
+    ("DMIN", "drastic_product"),
+    ("NIPMIN", "nilpotent_minimum"),
+    ("HAMACHER", "hamacher_product"),
 ];
 
 /// FCL's s-norm names and their `.fz` names.
@@ -45,6 +53,11 @@ pub const SNORMS: &[(&str, &str)] = &[
     ("NMAX", "nilpotent_maximum"),
     ("NSUM", "normalized_sum"),
     ("SUM", "unbounded_sum"),
+    // jFuzzyLogic's names.
+    ("PROBOR", "algebraic_sum"),
+    ("DMAX", "drastic_sum"),
+    ("NIPMAX", "nilpotent_maximum"),
+    ("EINSTEIN", "einstein_sum"),
 ];
 
 /// FCL's defuzzification methods and their `.fz` names.
@@ -53,6 +66,8 @@ pub const METHODS: &[(&str, &str)] = &[
     ("COA", "bisector"),
     ("COGS", "weighted_average"),
     ("COGSS", "weighted_sum"),
+    // jFuzzyLogic's centre of gravity of functions: the weighted average of their values.
+    ("COGF", "weighted_average"),
     ("MM", "mean_of_maximum"),
     ("LM", "smallest_of_maximum"),
     ("RM", "largest_of_maximum"),
@@ -66,6 +81,10 @@ const JFUZZY: &[(&str, ShapeKind, &[usize])] = &[
     ("gauss", ShapeKind::Gaussian, &[]),
     ("gbell", ShapeKind::Bell, &[2, 0, 1]),
     ("sigm", ShapeKind::Sigmoid, &[1, 0]),
+    ("gauss2", ShapeKind::GaussianProduct, &[]),
+    // jFuzzyLogic's `dsigm` is max(s1 - s2, 0); fuzzylite's |s1 - s2|: the same where
+    // the first sigmoid is the higher.
+    ("dsigm", ShapeKind::SigmoidDifference, &[1, 0, 2, 3]),
 ];
 
 /// The words of rules that FCL writes in upper case.
@@ -94,6 +113,8 @@ struct Var {
     defined: bool,
     /// Whether its block names an `ACCU`.
     accu: bool,
+    /// Whether it has a `RANGE`.
+    ranged: bool,
 }
 
 enum Block {
@@ -111,6 +132,8 @@ struct Reader<'a> {
     diags: Vec<Diagnostic>,
     vars: Vec<Var>,
     blocks: Vec<(RuleBlock, Option<Ident>)>,
+    /// What the file is read with, warned of (a universe taken from the terms).
+    warnings: Vec<Diagnostic>,
 }
 
 /// Parses FCL text into a `.fz` AST (an `engine` with `profile fuzzylite6`).
@@ -122,6 +145,7 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
         diags: Vec::new(),
         vars: Vec::new(),
         blocks: Vec::new(),
+        warnings: Vec::new(),
     };
     if let Some(at) = unclosed {
         r.diags.push(
@@ -130,7 +154,11 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
                 Span::new(file, at, at + 2),
                 "this comment is never closed",
             )
-            .with_label("expected `*)` after it"),
+            .with_label(if text[at..].starts_with("/*") {
+                "expected `*/` after it"
+            } else {
+                "expected `*)` after it"
+            }),
         );
     }
     let f = r.file(&clean);
@@ -152,22 +180,172 @@ pub fn looks_like_fcl(text: &str) -> bool {
         .is_some_and(|l| l.starts_with("FUNCTION_BLOCK"))
 }
 
+/// The statements of the (comment-blanked) text: its lines, trimmed, but that a rule
+/// goes on over the lines after it until one starts another statement (jFuzzyLogic's
+/// rules go on to their `;`; fuzzylite writes a rule a line, without `;`).
+fn statements(clean: &str) -> Vec<Tok<'_>> {
+    let mut out: Vec<Tok<'_>> = Vec::new();
+    let mut offset = 0;
+    let mut open_rule = false;
+    for raw in clean.split_inclusive('\n') {
+        let at = offset;
+        offset += raw.len();
+        let raw = if at == 0 {
+            raw.trim_start_matches('\u{feff}')
+        } else {
+            raw
+        };
+        let line = Tok {
+            text: raw,
+            at: at + (offset - at - raw.len()),
+        }
+        .trim();
+        if line.text.is_empty() {
+            continue;
+        }
+        match out.last_mut() {
+            Some(last) if open_rule && !starts_statement(line.text) => {
+                let end = line.at + line.text.len();
+                *last = Tok {
+                    text: &clean[last.at..end],
+                    at: last.at,
+                };
+            }
+            _ => out.push(line),
+        }
+        let last = out.last().map_or("", |t| t.text);
+        let head = last.split_whitespace().next().unwrap_or("");
+        open_rule = head.eq_ignore_ascii_case("RULE") && !last.ends_with(';');
+    }
+    out
+}
+
+/// Whether a line starts a statement of its own, not the rest of a rule: a block's or
+/// a statement's keyword, or `KEY :` (`AND : MIN;`, where a rule goes on with
+/// `AND x IS a`).
+fn starts_statement(line: &str) -> bool {
+    const KEYWORDS: &[&str] = &[
+        "RULE",
+        "TERM",
+        "RANGE",
+        "METHOD",
+        "DEFAULT",
+        "LOCK",
+        "ACCU",
+        "ACT",
+        "ENABLED",
+        "FUZZIFY",
+        "DEFUZZIFY",
+        "RULEBLOCK",
+        "VAR_INPUT",
+        "VAR_OUTPUT",
+        "FUNCTION_BLOCK",
+    ];
+    let head = line
+        .split(|c: char| c.is_whitespace() || c == ':')
+        .next()
+        .unwrap_or("");
+    let upper = head.to_ascii_uppercase();
+    KEYWORDS.contains(&upper.as_str())
+        || upper.starts_with("END_")
+        || (upper == "AND" || upper == "OR") && line[head.len()..].trim_start().starts_with(':')
+}
+
+/// A rule's text with its keywords in lower case, wherever they stand as words
+/// (`NOT(x IS a)`), and tabs as spaces: as long as the rule, so that spans stay.
+fn lower_keywords(rule: &str) -> String {
+    let mut out = String::with_capacity(rule.len());
+    let mut word = String::new();
+    let flush = |word: &mut String, out: &mut String| {
+        if RULE_KEYWORDS.iter().any(|k| k.eq_ignore_ascii_case(word)) {
+            out.push_str(&word.to_ascii_lowercase());
+        } else {
+            out.push_str(word);
+        }
+        word.clear();
+    };
+    for c in rule.chars() {
+        if c.is_alphanumeric() || c == '_' {
+            word.push(c);
+        } else {
+            flush(&mut word, &mut out);
+            out.push(if c == '\t' { ' ' } else { c });
+        }
+    }
+    flush(&mut word, &mut out);
+    out
+}
+
+/// A rule's text once per conclusion where its conclusions are separated by commas
+/// (`then a is x, b is y with 0.5`, as IEC and jFuzzyLogic write them): in each, the
+/// other conclusions and the commas are blanked, so that it is as long as the rule. A
+/// rule without such commas is itself.
+fn conclusions_apart(rule: &str) -> Vec<String> {
+    let Some(then) = rule.find(" then ").map(|i| i + " then ".len()) else {
+        return vec![rule.to_string()];
+    };
+    let mut depth = 0i32;
+    let mut cuts = vec![then];
+    for (i, c) in rule[then..].char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            ',' if depth == 0 => cuts.push(then + i),
+            _ => {}
+        }
+    }
+    if cuts.len() == 1 {
+        return vec![rule.to_string()];
+    }
+    cuts.push(rule.len());
+    (0..cuts.len() - 1)
+        .map(|k| {
+            let mut v = rule[..then].to_string();
+            for j in 0..cuts.len() - 1 {
+                let part = &rule[cuts[j]..cuts[j + 1]];
+                if j == k {
+                    // Its own comma, if any, blanked.
+                    v.push_str(&part.replacen(',', " ", usize::from(j > 0)));
+                } else {
+                    for c in part.chars() {
+                        match c {
+                            '\n' => v.push(c),
+                            c => v.extend(std::iter::repeat_n(' ', c.len_utf8())),
+                        }
+                    }
+                }
+            }
+            v
+        })
+        .collect()
+}
+
 /// `text` with its comments blanked out byte for byte, so that offsets stay, and where
-/// a `(*` is never closed.
+/// a block comment is never closed. IEC writes `(* … *)`; jFuzzyLogic also `/* … */`.
 fn uncommented(text: &str) -> (String, Option<usize>) {
     let bytes = text.as_bytes();
     let mut out = bytes.to_vec();
     let mut unclosed = None;
     let mut i = 0;
     while i < bytes.len() {
+        let close: Option<&[u8]> = if bytes[i..].starts_with(b"(*") {
+            Some(b"*)")
+        } else if bytes[i..].starts_with(b"/*") {
+            Some(b"*/")
+        } else {
+            None
+        };
         if bytes[i..].starts_with(b"//") {
             while i < bytes.len() && bytes[i] != b'\n' {
                 out[i] = b' ';
                 i += 1;
             }
-        } else if bytes[i..].starts_with(b"(*") {
+        } else if let Some(close) = close {
             let open = i;
-            while i < bytes.len() && !bytes[i..].starts_with(b"*)") {
+            out[i] = b' ';
+            out[i + 1] = b' ';
+            i += 2;
+            while i < bytes.len() && !bytes[i..].starts_with(close) {
                 if bytes[i] != b'\n' {
                     out[i] = b' ';
                 }
@@ -215,23 +393,7 @@ impl<'a> Reader<'a> {
             span: start,
         };
         let mut block = Block::None;
-        let mut offset = 0;
-        for raw in clean.split_inclusive('\n') {
-            let at = offset;
-            offset += raw.len();
-            let raw = if at == 0 {
-                raw.trim_start_matches('\u{feff}')
-            } else {
-                raw
-            };
-            let line = Tok {
-                text: raw,
-                at: at + (offset - at - raw.len()),
-            }
-            .trim();
-            if line.text.is_empty() {
-                continue;
-            }
+        for line in statements(clean) {
             let words = line.words();
             let head = words[0];
             let rest = Tok {
@@ -357,6 +519,7 @@ impl<'a> Reader<'a> {
             },
             defined: false,
             accu: false,
+            ranged: false,
         });
     }
 
@@ -430,6 +593,7 @@ impl<'a> Reader<'a> {
                     span: self.span(line),
                 };
                 self.vars[i].decl.universe = universe;
+                self.vars[i].ranged = true;
             }
             "TERM" => {
                 if let Some(t) = self.term(line) {
@@ -457,7 +621,8 @@ impl<'a> Reader<'a> {
                 self.vars[i].accu = true;
             }
             "DEFAULT" if output => {
-                let Some(v) = value(":=") else {
+                // jFuzzyLogic also reads `DEFAULT = 0` (recovering from the error).
+                let Some(v) = value(":=").or_else(|| value("=")) else {
                     return self.error(
                         Code::Syntax,
                         line,
@@ -470,10 +635,16 @@ impl<'a> Reader<'a> {
                     Some((a, b)) => (a.trim(), Some(b.trim())),
                     None => (v, None),
                 };
-                let e = self.number(v);
+                // jFuzzyLogic's `DEFAULT := NC`: no default, and the previous value kept.
+                let (e, nc) = match nc {
+                    None if v.text.eq_ignore_ascii_case("NC") => {
+                        (num_expr(f64::NAN, self.span(v)), Some(v))
+                    }
+                    _ => (self.number(v), nc),
+                };
                 self.vars[i].decl.options.push(VarOption::Default(e));
                 if let Some(nc) = nc {
-                    if nc.text == "NC" {
+                    if nc.text.eq_ignore_ascii_case("NC") {
                         let span = self.span(nc);
                         self.vars[i]
                             .decl
@@ -569,6 +740,11 @@ impl<'a> Reader<'a> {
         let Some(head) = words.first().copied() else {
             return;
         };
+        // `AND: MIN;` as `AND : MIN;`.
+        let head = Tok {
+            text: head.text.trim_end_matches(':'),
+            at: head.at,
+        };
         let value = line.split_once(":").map(|(_, v)| v.trim());
         let set = |b: &mut RuleBlock, opt: BlockOption| {
             let same = |o: &BlockOption| std::mem::discriminant(o) == std::mem::discriminant(&opt);
@@ -600,19 +776,28 @@ impl<'a> Reader<'a> {
                 }
             }
             "RULE" => {
-                // IEC writes keywords in upper case; the .fz grammar reads them in lower
-                // case, and the same length keeps the spans.
-                let text: Vec<String> = value
-                    .text
-                    .split(' ')
-                    .map(|w| match RULE_KEYWORDS.contains(&w) {
-                        true => w.to_ascii_lowercase(),
-                        false => w.to_string(),
-                    })
-                    .collect();
-                match fz::parse_rule(self.file, value.at, &text.join(" ")) {
-                    Ok(r) => b.rules.push(RuleItem::Rule(r)),
-                    Err(d) => self.diags.push(d),
+                // IEC writes keywords in upper case (jFuzzyLogic in any case); the .fz
+                // grammar reads them in lower case, and the same length keeps the spans.
+                let text = lower_keywords(value.text);
+                // `THEN a IS x, b IS y`: one conclusion per comma, each parsed in a copy
+                // of the rule where the others are blanked, so that every span stays.
+                let mut rule: Option<Rule> = None;
+                let mut consequents = Vec::new();
+                for variant in conclusions_apart(&text) {
+                    match fz::parse_rule(self.file, value.at, &variant) {
+                        Ok(r) => {
+                            consequents.extend(r.consequents.iter().cloned());
+                            rule = Some(r);
+                        }
+                        Err(d) => {
+                            self.diags.push(d);
+                            return;
+                        }
+                    }
+                }
+                if let Some(mut r) = rule {
+                    r.consequents = consequents;
+                    b.rules.push(RuleItem::Rule(r));
                 }
             }
             _ => self.error(
@@ -634,17 +819,22 @@ impl<'a> Reader<'a> {
         let vars = std::mem::take(&mut self.vars);
         for mut v in vars {
             if !v.defined {
+                // jFuzzyLogic leaves such a variable out; a rule naming it is an error.
                 let (what, block) = match v.decl.role {
                     VarRole::Input => ("input", "FUZZIFY"),
                     VarRole::Output => ("output", "DEFUZZIFY"),
                 };
                 let d = Diagnostic::new(
-                    Code::Syntax,
+                    Code::UnusedVariable,
                     v.decl.span,
-                    format!("the {what} `{}` has no {block} block", v.decl.names[0].name),
+                    format!(
+                        "the {what} `{}` has no {block} block: it is left out",
+                        v.decl.names[0].name
+                    ),
                 )
                 .with_label("declared here, never defined");
-                self.diags.push(d);
+                self.warnings.push(d);
+                continue;
             }
             if v.decl.role == VarRole::Output && !v.accu {
                 let agg = block_accu.clone().unwrap_or(Ident {
@@ -660,19 +850,36 @@ impl<'a> Reader<'a> {
                     .iter()
                     .any(|o| matches!(o, VarOption::Defuzzify { .. }))
             {
+                // jFuzzyLogic's default method (fuzzylite has none, and evaluates nothing).
                 let span = v.decl.span;
                 v.decl.options.push(VarOption::Defuzzify {
                     name: Ident {
-                        name: "none".into(),
+                        name: "centroid".into(),
                         span,
                     },
                     args: Vec::new(),
                     span,
                 });
             }
+            if !v.ranged && v.defined {
+                self.estimate_universe(&mut v);
+            }
             items.push(Item::Variable(Box::new(v.decl)));
         }
-        for (b, _) in std::mem::take(&mut self.blocks) {
+        // Several function blocks are read as one engine; a rule block named as an
+        // earlier one (of another function block) takes `_2`, `_3`, ... after its name.
+        let mut names: Vec<String> = Vec::new();
+        for (mut b, _) in std::mem::take(&mut self.blocks) {
+            if let Some(n) = &mut b.name {
+                let mut k = 1;
+                let base = n.name.clone();
+                while names.contains(&n.name) {
+                    k += 1;
+                    n.name = format!("{base}_{k}");
+                }
+                names.push(n.name.clone());
+            }
+            with_defaults(&mut b);
             items.push(Item::Rules(b));
         }
         File {
@@ -680,7 +887,150 @@ impl<'a> Reader<'a> {
             kind_span: start,
             name,
             items,
-            warnings: Vec::new(),
+            warnings: std::mem::take(&mut self.warnings),
+        }
+    }
+
+    /// A variable without `RANGE`: jFuzzyLogic's universe, from its terms' extents
+    /// (a triangle's or trapezoid's ends, a Gaussian's mean ± 4σ, a sigmoid's centre ±
+    /// 9 / gain, a bell's points of membership 0.001, a set of points' first and last,
+    /// a constant's value), with a warning. fuzzylite takes -inf .. inf, where it
+    /// defuzzifies nothing.
+    fn estimate_universe(&mut self, v: &mut Var) {
+        let mut lo = f64::INFINITY;
+        let mut hi = f64::NEG_INFINITY;
+        for (a, b) in v.decl.terms.iter().filter_map(term_extent) {
+            lo = lo.min(a);
+            hi = hi.max(b);
+        }
+        // Terms of formulas alone (a Sugeno output's `FUNCTION`s) have no extent: their
+        // value is a weighted average, which no universe bounds. An output without
+        // terms has its default's point.
+        if lo > hi && !v.decl.terms.is_empty() {
+            (lo, hi) = (0.0, 0.0);
+        }
+        if v.decl.terms.is_empty() {
+            let default = v.decl.options.iter().find_map(|o| match o {
+                VarOption::Default(Expr {
+                    kind: ExprKind::Number(d),
+                    ..
+                }) => Some(*d),
+                _ => None,
+            });
+            if let Some(d) = default {
+                (lo, hi) = (d, d);
+            }
+        }
+        if !(lo.is_finite() && hi.is_finite()) {
+            return;
+        }
+        let span = v.decl.universe.span;
+        v.decl.universe.lo = num_expr(lo, span);
+        v.decl.universe.hi = num_expr(hi, span);
+        self.warnings.push(
+            Diagnostic::new(
+                Code::EstimatedUniverse,
+                v.decl.names[0].span,
+                format!(
+                    "`{}` has no RANGE: its universe is {} .. {}, from its terms",
+                    v.decl.names[0].name,
+                    crate::model::format_number(lo),
+                    crate::model::format_number(hi)
+                ),
+            )
+            .with_label("no RANGE")
+            .with_note("jFuzzyLogic takes the universe so; fuzzylite takes -inf .. inf"),
+        );
+    }
+}
+
+/// Where a term is above 0, as jFuzzyLogic estimates it; `None` for a term whose
+/// parameters are not plain numbers.
+fn term_extent(t: &TermDef) -> Option<(f64, f64)> {
+    let num = |e: &Expr| match &e.kind {
+        ExprKind::Number(v) => Some(*v),
+        ExprKind::Neg(a) => match a.kind {
+            ExprKind::Number(v) => Some(-v),
+            _ => None,
+        },
+        _ => None,
+    };
+    let mut p = Vec::new();
+    let mut xs = Vec::new();
+    for a in &t.args {
+        match a {
+            ShapeArg::Expr(e) => p.push(num(e)?),
+            ShapeArg::Point(x, _, _) => xs.push(num(x)?),
+        }
+    }
+    let shape = ShapeKind::from_name(&t.shape.name)?;
+    let sig = |c: f64, g: f64| (c - 9.0 / g.abs(), c + 9.0 / g.abs());
+    Some(match (shape, p.as_slice()) {
+        (ShapeKind::Discrete, _) => (*xs.first()?, *xs.last()?),
+        (ShapeKind::Triangle, [a, _, c]) => (*a, *c),
+        (ShapeKind::Trapezoid, [a, _, _, d]) => (*a, *d),
+        (ShapeKind::Gaussian, [m, s]) => (m - 4.0 * s, m + 4.0 * s),
+        (ShapeKind::GaussianProduct, [m1, s1, m2, s2]) => (m1 - 4.0 * s1, m2 + 4.0 * s2),
+        (ShapeKind::Bell, [c, w, s]) => {
+            let r = 999f64.powf(1.0 / (2.0 * s)) * w;
+            (c - r, c + r)
+        }
+        (ShapeKind::Sigmoid, [c, g]) => sig(*c, *g),
+        (ShapeKind::SigmoidDifference, [l, r, f, rt]) => {
+            let (a, b) = (sig(*l, *r), sig(*rt, *f));
+            (a.0.min(b.0), a.1.max(b.1))
+        }
+        (ShapeKind::Constant, [k]) => (*k, *k),
+        (_, p) if !p.is_empty() => (
+            p.iter().copied().fold(f64::INFINITY, f64::min),
+            p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        ),
+        _ => return None,
+    })
+}
+
+/// jFuzzyLogic's operators where a rule block names none (fuzzylite has none, and
+/// evaluates no rule that needs them): the dual of the conjunction or disjunction given,
+/// `minimum` and `maximum` where neither is, and `minimum` activation.
+fn with_defaults(b: &mut RuleBlock) {
+    const DUALS: &[(&str, &str)] = &[
+        ("minimum", "maximum"),
+        ("algebraic_product", "algebraic_sum"),
+        ("bounded_difference", "bounded_sum"),
+        ("drastic_product", "drastic_sum"),
+        ("nilpotent_minimum", "nilpotent_maximum"),
+        ("einstein_product", "einstein_sum"),
+        ("hamacher_product", "hamacher_sum"),
+    ];
+    let named = |b: &RuleBlock, conj: bool| {
+        b.options.iter().find_map(|o| match o {
+            BlockOption::Conjunction(n) if conj && n.name != "none" => Some(n.name.clone()),
+            BlockOption::Disjunction(n) if !conj && n.name != "none" => Some(n.name.clone()),
+            _ => None,
+        })
+    };
+    let (and, or) = (named(b, true), named(b, false));
+    let and = and.clone().unwrap_or_else(|| {
+        let or = or.as_deref().unwrap_or("maximum");
+        DUALS
+            .iter()
+            .find(|d| d.1 == or)
+            .map_or("minimum", |d| d.0)
+            .into()
+    });
+    let or = or.unwrap_or_else(|| {
+        DUALS
+            .iter()
+            .find(|d| d.0 == and)
+            .map_or("maximum", |d| d.1)
+            .into()
+    });
+    for o in &mut b.options {
+        match o {
+            BlockOption::Conjunction(n) if n.name == "none" => n.name = and.clone(),
+            BlockOption::Disjunction(n) if n.name == "none" => n.name = or.clone(),
+            BlockOption::Implication(n) if n.name == "none" => n.name = "minimum".into(),
+            _ => {}
         }
     }
 }

@@ -47,9 +47,38 @@ impl Reader<'_> {
                 &[range(first)],
             );
         }
-        let (shape, order): (ShapeKind, &[usize]) = match ShapeKind::from_fll_name(first.text) {
+        // jFuzzyLogic's `COSINE net_max offset` (fuzzylite writes its class `Cosine
+        // centre width`): fuzzylite's cosine of centre `offset`, width twice `net_max`.
+        if first.text.eq_ignore_ascii_case("cosine") && first.text != "Cosine" && words.len() == 3 {
+            let mut t = self.built(
+                name,
+                span,
+                ShapeKind::Cosine,
+                range(first),
+                &[range(words[2]), range(words[1])],
+            )?;
+            if let Some(ShapeArg::Expr(w)) = t.args.get_mut(1) {
+                let span = w.span;
+                let two = Expr {
+                    kind: ExprKind::Number(2.0),
+                    span,
+                };
+                let inner = std::mem::replace(w, two.clone());
+                *w = Expr {
+                    kind: ExprKind::Binary(BinOp::Mul, Box::new(two), Box::new(inner)),
+                    span,
+                };
+            }
+            return Some(t);
+        }
+        // fuzzylite's class names, in any case (jFuzzyLogic writes `FUNCTION`).
+        let fll = ShapeKind::ALL
+            .iter()
+            .copied()
+            .find(|k| k.fll_name().eq_ignore_ascii_case(first.text));
+        let (shape, order): (ShapeKind, &[usize]) = match fll {
             Some(k) => (k, &[]),
-            None => match JFUZZY.iter().find(|e| e.0 == first.text) {
+            None => match JFUZZY.iter().find(|e| e.0.eq_ignore_ascii_case(first.text)) {
                 Some(e) => (e.1, e.2),
                 None => {
                     let known: Vec<&str> = ShapeKind::ALL
