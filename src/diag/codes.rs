@@ -378,7 +378,8 @@ Example:
 
 Fix: write the parameters from left to right: `triangle(0.1, 0.5, 1.5)`."#;
 
-const E023: &str = r#"A variable's universe `lo .. hi` must have lo < hi, both finite.
+const E023: &str = r#"A variable's universe `lo .. hi` must have lo < hi, both finite (under
+`profile matlab` and `fuzzylite6` lo = hi is W013).
 
 Example:
 
@@ -654,7 +655,7 @@ may give two terms of a variable one name: MATLAB refers to both by their number
 .fz name is letters (of any script), digits and `_`, starts with a letter or `_`, is
 no reserved word, and is unique. fzc reads such a name as one it can write, and says
 which: the characters a name cannot hold are dropped (as fuzzylite drops them), a `.`
-becomes `_`, a first digit gets a `_` before it, a reserved word a `_` after it, and
+becomes `_`, a name starting with a digit or a reserved word gets a `_` before it, and
 a name taken by an earlier variable, or by an earlier term of the same variable, gets
 `_2`, `_3`, ... after it. The numbers are unchanged: the rules name them by number.
 

@@ -159,3 +159,14 @@ pub(crate) trait Reading {
         Ident { name, span }
     }
 }
+
+/// `name`, or `name_2`, `name_3`, … : the first that `taken` does not hold.
+pub(crate) fn unique_name(name: &str, taken: &[String]) -> String {
+    let mut n = name.to_string();
+    let mut k = 1;
+    while taken.contains(&n) {
+        k += 1;
+        n = format!("{name}_{k}");
+    }
+    n
+}

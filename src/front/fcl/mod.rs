@@ -14,9 +14,12 @@
 //! activation, `COG`, a universe from the terms), where fuzzylite's `none` would
 //! evaluate nothing.
 //!
-//! The file is read as fuzzylite 6.0 reads it: an operator the file does not name is
+//! The file is read as fuzzylite 6.0 reads it: an `ACCU` the file does not name is
 //! `none`, `DEFAULT := v | NC` is the default v and `lock previous`, `LOCK` names every
-//! lock the variable has, and every imported file carries `profile fuzzylite6`. Keywords in rules may be upper case, as IEC writes them.
+//! lock the variable has, and every imported file carries `profile fuzzylite6`; the
+//! other operators, the method and the universe it leaves out are jFuzzyLogic's
+//! defaults (above). Keywords in rules may be in any case, as IEC and jFuzzyLogic write
+//! them.
 
 use crate::diag::{Code, Diagnostic};
 use crate::front::fz;
@@ -220,20 +223,12 @@ fn statements(clean: &str) -> Vec<Tok<'_>> {
     out
 }
 
-/// Whether a line starts a statement of its own, not the rest of a rule: a block's or
-/// a statement's keyword, or `KEY :` (`AND : MIN;`, where a rule goes on with
-/// `AND x IS a`).
+/// Whether a line starts a statement of its own, not the rest of a rule: `RULE`, a
+/// block's keyword, `TERM name :=`, or a statement's key before its `:` or `:=`
+/// (`AND : MIN;`, where a rule goes on with `AND x IS a`, or a variable named `range`).
 fn starts_statement(line: &str) -> bool {
-    const KEYWORDS: &[&str] = &[
+    const BLOCKS: &[&str] = &[
         "RULE",
-        "TERM",
-        "RANGE",
-        "METHOD",
-        "DEFAULT",
-        "LOCK",
-        "ACCU",
-        "ACT",
-        "ENABLED",
         "FUZZIFY",
         "DEFUZZIFY",
         "RULEBLOCK",
@@ -241,14 +236,19 @@ fn starts_statement(line: &str) -> bool {
         "VAR_OUTPUT",
         "FUNCTION_BLOCK",
     ];
+    const KEYS: &[&str] = &[
+        "RANGE", "METHOD", "DEFAULT", "LOCK", "ACCU", "ACT", "ENABLED", "AND", "OR",
+    ];
     let head = line
         .split(|c: char| c.is_whitespace() || c == ':')
         .next()
         .unwrap_or("");
     let upper = head.to_ascii_uppercase();
-    KEYWORDS.contains(&upper.as_str())
+    let rest = line[head.len()..].trim_start();
+    BLOCKS.contains(&upper.as_str())
         || upper.starts_with("END_")
-        || (upper == "AND" || upper == "OR") && line[head.len()..].trim_start().starts_with(':')
+        || upper == "TERM" && rest.contains(":=")
+        || KEYS.contains(&upper.as_str()) && (rest.starts_with(':') || rest.starts_with('='))
 }
 
 /// A rule's text with its keywords in lower case, wherever they stand as words
@@ -265,7 +265,7 @@ fn lower_keywords(rule: &str) -> String {
         word.clear();
     };
     for c in rule.chars() {
-        if c.is_alphanumeric() || c == '_' {
+        if fz::is_name_char(c) {
             word.push(c);
         } else {
             flush(&mut word, &mut out);
@@ -281,7 +281,19 @@ fn lower_keywords(rule: &str) -> String {
 /// other conclusions and the commas are blanked, so that it is as long as the rule. A
 /// rule without such commas is itself.
 fn conclusions_apart(rule: &str) -> Vec<String> {
-    let Some(then) = rule.find(" then ").map(|i| i + " then ".len()) else {
+    // `then` as a word, with any white space (a line break too) around it.
+    let word_at = |i: usize| {
+        let before = rule[..i].chars().next_back();
+        let after = rule[i + 4..].chars().next();
+        before.is_none_or(|c| c.is_whitespace() || c == ')')
+            && after.is_none_or(|c| c.is_whitespace() || c == '(')
+    };
+    let Some(then) = rule
+        .match_indices("then")
+        .map(|(i, _)| i)
+        .find(|&i| word_at(i))
+        .map(|i| i + 4)
+    else {
         return vec![rule.to_string()];
     };
     let mut depth = 0i32;
@@ -755,7 +767,7 @@ impl<'a> Reader<'a> {
             self.error(Code::Syntax, line, "expected `KEY : VALUE;`", "no `:`");
             return;
         };
-        match head.text {
+        match head.text.to_ascii_uppercase().as_str() {
             "AND" => {
                 let n = self.operator(value, TNORMS, "conjunction");
                 set(b, BlockOption::Conjunction(n));
@@ -871,12 +883,7 @@ impl<'a> Reader<'a> {
         let mut names: Vec<String> = Vec::new();
         for (mut b, _) in std::mem::take(&mut self.blocks) {
             if let Some(n) = &mut b.name {
-                let mut k = 1;
-                let base = n.name.clone();
-                while names.contains(&n.name) {
-                    k += 1;
-                    n.name = format!("{base}_{k}");
-                }
+                n.name = crate::front::tok::unique_name(&n.name, &names);
                 names.push(n.name.clone());
             }
             with_defaults(&mut b);
@@ -947,14 +954,15 @@ impl<'a> Reader<'a> {
 /// Where a term is above 0, as jFuzzyLogic estimates it; `None` for a term whose
 /// parameters are not plain numbers.
 fn term_extent(t: &TermDef) -> Option<(f64, f64)> {
-    let num = |e: &Expr| match &e.kind {
-        ExprKind::Number(v) => Some(*v),
-        ExprKind::Neg(a) => match a.kind {
-            ExprKind::Number(v) => Some(-v),
+    fn num(e: &Expr) -> Option<f64> {
+        match &e.kind {
+            ExprKind::Number(v) => Some(*v),
+            ExprKind::Neg(a) => num(a).map(|v| -v),
+            // A jFuzzyLogic cosine's width, twice its half width.
+            ExprKind::Binary(BinOp::Mul, a, b) => Some(num(a)? * num(b)?),
             _ => None,
-        },
-        _ => None,
-    };
+        }
+    }
     let mut p = Vec::new();
     let mut xs = Vec::new();
     for a in &t.args {
@@ -981,6 +989,9 @@ fn term_extent(t: &TermDef) -> Option<(f64, f64)> {
             (a.0.min(b.0), a.1.max(b.1))
         }
         (ShapeKind::Constant, [k]) => (*k, *k),
+        (ShapeKind::Cosine, [c, w]) => (c - w / 2.0, c + w / 2.0),
+        (ShapeKind::Spike, [c, w]) => (c - w, c + w),
+        (ShapeKind::Linear | ShapeKind::Function, _) => return None,
         (_, p) if !p.is_empty() => (
             p.iter().copied().fold(f64::INFINITY, f64::min),
             p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
@@ -999,6 +1010,8 @@ fn with_defaults(b: &mut RuleBlock) {
         ("bounded_difference", "bounded_sum"),
         ("drastic_product", "drastic_sum"),
         ("nilpotent_minimum", "nilpotent_maximum"),
+        // jFuzzyLogic pairs its HAMACHER conjunction with its EINSTEIN disjunction.
+        ("hamacher_product", "einstein_sum"),
         ("einstein_product", "einstein_sum"),
         ("hamacher_product", "hamacher_sum"),
     ];
@@ -1050,5 +1063,84 @@ fn num_expr(v: f64, span: Span) -> Expr {
     Expr {
         kind: ExprKind::Number(v),
         span,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_rule_goes_on_over_lines_to_the_next_statement() {
+        let text = "RULEBLOCK b\nAND : MIN;\nRULE 1 : IF x IS a\n   AND y IS b\n THEN z IS c;\nRULE 2 : IF x IS b THEN z IS d\nrange IS low\nEND_RULEBLOCK\n";
+        let st: Vec<&str> = statements(text).iter().map(|t| t.text).collect();
+        assert_eq!(
+            st,
+            [
+                "RULEBLOCK b",
+                "AND : MIN;",
+                "RULE 1 : IF x IS a\n   AND y IS b\n THEN z IS c;",
+                // fuzzylite's rules end at the line; a variable named `range` goes on.
+                "RULE 2 : IF x IS b THEN z IS d\nrange IS low",
+                "END_RULEBLOCK",
+            ]
+        );
+        // Every statement is the text at its offset.
+        for t in statements(text) {
+            assert_eq!(&text[t.at..t.at + t.text.len()], t.text);
+        }
+    }
+
+    #[test]
+    fn keywords_are_lowered_where_they_stand_as_words() {
+        let r = "IF NOT(x IS a)\tOR y IS NOTE THEN z IS é";
+        let l = lower_keywords(r);
+        assert_eq!(l, "if not(x is a) or y is NOTE then z is é");
+        assert_eq!(l.len(), r.len());
+    }
+
+    #[test]
+    fn conclusions_apart_by_commas_keep_the_rule_s_length() {
+        let r = "if x is a then\ny is b, zé is c with 0.5";
+        let v = conclusions_apart(r);
+        let first = "if x is a then\ny is b";
+        assert_eq!(
+            v,
+            [
+                format!("{first}{}", " ".repeat(r.len() - first.len())),
+                "if x is a then\n        zé is c with 0.5".to_string(),
+            ]
+        );
+        assert!(v.iter().all(|s| s.len() == r.len()));
+        assert_eq!(
+            conclusions_apart("if x is f(a, b) then y is c"),
+            ["if x is f(a, b) then y is c"]
+        );
+        assert_eq!(
+            conclusions_apart("if x is a then y is b"),
+            ["if x is a then y is b"]
+        );
+    }
+
+    #[test]
+    fn universes_from_the_terms_are_jfuzzylogic_s() {
+        let text = "FUNCTION_BLOCK f\nVAR_INPUT\n x : REAL;\n y : REAL;\nEND_VAR\nVAR_OUTPUT\n z : REAL;\nEND_VAR\nFUZZIFY x\n TERM a := GAUSS 5 1;\n TERM b := TRIAN 2 3 12;\nEND_FUZZIFY\nFUZZIFY y\n TERM c := COSINE 2 10;\n TERM d := SIGM 2 10;\nEND_FUZZIFY\nDEFUZZIFY z\n TERM e := 4;\n TERM f := 6;\n METHOD : COGS;\nEND_DEFUZZIFY\nRULEBLOCK r\n RULE 1 : IF x IS a AND y IS c THEN z IS e;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+        let f = parse(FileId(0), text).expect("it reads");
+        let bounds: Vec<(f64, f64)> = f
+            .items
+            .iter()
+            .filter_map(|i| match i {
+                Item::Variable(v) => match (&v.universe.lo.kind, &v.universe.hi.kind) {
+                    (ExprKind::Number(a), ExprKind::Number(b)) => Some((*a, *b)),
+                    _ => None,
+                },
+                _ => None,
+            })
+            .collect();
+        // x: the Gaussian's 5 ± 4 and the triangle's 2 .. 12; y: the cosine's 10 ± 2
+        // and the sigmoid's 10 ± 9/2; z: the constants.
+        assert_eq!(bounds, [(1.0, 12.0), (5.5, 14.5), (4.0, 6.0)]);
+        assert_eq!(f.warnings.len(), 3);
+        assert!(f.warnings.iter().all(|d| d.code == Code::EstimatedUniverse));
     }
 }

@@ -226,7 +226,8 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
 
 /// A FIS name as `.fz` can write it: letters (of any script), digits and `_` kept, `.`
 /// made `_`, the rest dropped as fuzzylite drops them (`'Low Risk'` is `LowRisk`); then
-/// `_` before a first digit, `_` after a reserved word, and `unnamed` for nothing left.
+/// `_` before a name that starts with a digit or is a reserved word, and `unnamed` for
+/// nothing left.
 pub fn valid_name(name: &str) -> String {
     let mut n: String = name
         .chars()
@@ -241,21 +242,6 @@ pub fn valid_name(name: &str) -> String {
     }
     if !is_ident(&n) {
         n.insert(0, '_');
-    }
-    if !is_ident(&n) {
-        n.remove(0);
-        n.push('_');
-    }
-    n
-}
-
-/// `name`, or `name_2`, `name_3`, … : the first that `taken` does not hold.
-fn unique_name(name: &str, taken: &[String]) -> String {
-    let mut n = name.to_string();
-    let mut k = 1;
-    while taken.contains(&n) {
-        k += 1;
-        n = format!("{name}_{k}");
     }
     n
 }
@@ -485,7 +471,7 @@ impl<'a> Reader<'a> {
     /// when the name read is not the name written.
     fn ident(&mut self, t: Tok<'_>, what: &str, taken: &[String]) -> Ident {
         let valid = valid_name(t.text);
-        let name = unique_name(&valid, taken);
+        let name = crate::front::tok::unique_name(&valid, taken);
         if name != t.text {
             let why = if name != valid {
                 format!("an earlier {what} has that name")
@@ -866,5 +852,28 @@ fn num_expr(v: f64, span: Span) -> Expr {
     Expr {
         kind: ExprKind::Number(v),
         span,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_read_as_fz_writes_them() {
+        for (fis, fz) in [
+            ("Low Risk", "LowRisk"),
+            ("Скорость вращения", "Скоростьвращения"),
+            ("Почти -2", "Почти2"),
+            ("v.1", "v_1"),
+            ("2nd", "_2nd"),
+            ("if", "_if"),
+            ("Flow m³/s", "Flowms"),
+            ("%%", "unnamed"),
+            ("e\u{301}", "e\u{301}"),
+        ] {
+            assert_eq!(valid_name(fis), fz, "{fis}");
+            assert!(is_ident(&valid_name(fis)), "{fis}");
+        }
     }
 }

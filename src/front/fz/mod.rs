@@ -102,9 +102,9 @@ pub fn is_ident(name: &str) -> bool {
 }
 
 /// A character a name can hold after its first: a letter or digit of any script, or `_`
-/// (the grammar's `XID_CONTINUE`, near enough for finding where a word ends).
+/// (the grammar's `XID_CONTINUE`).
 pub(crate) fn is_name_char(c: char) -> bool {
-    c.is_alphanumeric() || c == '_'
+    unicode_ident::is_xid_continue(c)
 }
 
 /// One delimiter found by [`scan_delimiters`].
