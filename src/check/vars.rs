@@ -13,11 +13,7 @@ use crate::units::Unit;
 
 impl<'s> FileChecker<'s, '_> {
     pub(super) fn variable(&mut self, decl: &'s ast::VarDecl) {
-        // MATLAB takes a range of one point, `[0 0]` (ANFIS writes one for its Sugeno
-        // outputs), and so do fuzzylite and jFuzzyLogic (which takes universes from
-        // the terms, `[0 0]` for points at 0): W013 under their profiles.
-        let empty_ok = self.profile != Profile::Exact;
-        let (lo, hi, universe_ok) = self.universe(&decl.universe, empty_ok);
+        let (lo, hi, universe_ok) = self.universe(&decl.universe);
         let unit = decl.unit.as_ref().and_then(|u| self.unit(u));
         if let Some(m) = decl.memory {
             if self.file.kind != ast::FileKind::Behaviour {
@@ -105,14 +101,16 @@ impl<'s> FileChecker<'s, '_> {
         }
     }
 
-    /// The bounds, and whether they make a universe; `empty_ok`: a single point
-    /// (`lo = hi`) does, with a warning.
-    fn universe(&mut self, u: &ast::Universe, empty_ok: bool) -> (f64, f64, bool) {
+    /// The bounds, and whether they make a universe. A single point (`lo = hi`) does,
+    /// with W013, but under `profile exact`: MATLAB takes one (ANFIS writes `[0 0]` for
+    /// its Sugeno outputs), and so do fuzzylite and jFuzzyLogic (which takes universes
+    /// from the terms, `[0 0]` for points at 0).
+    fn universe(&mut self, u: &ast::Universe) -> (f64, f64, bool) {
         let lo = consts::eval(&u.lo, "a universe bound");
         let hi = consts::eval(&u.hi, "a universe bound");
         match (lo, hi) {
             (Ok(lo), Ok(hi)) => {
-                let point = empty_ok && lo == hi && lo.is_finite();
+                let point = self.profile != Profile::Exact && lo == hi && lo.is_finite();
                 let ok = point || lo < hi && lo.is_finite() && hi.is_finite();
                 if point {
                     self.error(Error::PointUniverse {

@@ -9,8 +9,8 @@
 //! term is fuzzylite's class and parameters (`Triangle 0 1 2`), one of jFuzzyLogic's
 //! (`trian`, `trape`, `gauss`, `gauss2`, `gbell`, `sigm`, `dsigm`, `cosine`, in any
 //! case), points `(x, y) …` (a discrete term) or a number (a constant). Comments are
-//! `//` to the end of the line, `(* … *)` and `/* … */`. What a file leaves out is
-//! jFuzzyLogic's default (the dual of the conjunction or disjunction, `MIN`
+//! `//` to the end of the line, `(* … *)` and `/* … */`. What a file leaves out but
+//! `ACCU` is jFuzzyLogic's default (the dual of the conjunction or disjunction, `MIN`
 //! activation, `COG`, a universe from the terms), where fuzzylite's `none` would
 //! evaluate nothing.
 //!
@@ -873,7 +873,7 @@ impl<'a> Reader<'a> {
                     span,
                 });
             }
-            if !v.ranged && v.defined {
+            if !v.ranged {
                 self.estimate_universe(&mut v);
             }
             items.push(Item::Variable(Box::new(v.decl)));
@@ -1023,7 +1023,7 @@ fn with_defaults(b: &mut RuleBlock) {
         })
     };
     let (and, or) = (named(b, true), named(b, false));
-    let and = and.clone().unwrap_or_else(|| {
+    let and = and.unwrap_or_else(|| {
         let or = or.as_deref().unwrap_or("maximum");
         DUALS
             .iter()

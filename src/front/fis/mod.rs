@@ -492,7 +492,11 @@ impl<'a> Reader<'a> {
                 }),
             );
         }
-        self.name(t, name, what)
+        // `valid_name` gives a name `.fz` writes: no check is left to make.
+        Ident {
+            name,
+            span: self.span(t),
+        }
     }
 
     /// A number, or a constant expression such as `-pi/4`, which MATLAB reads (it
