@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use super::{defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code};
+use super::{defuzz_code, hedge_code, matlab_points, shape_code, snorm_code, tnorm_code};
 use super::{Analysis, Closed, Files, Syntax};
 use crate::model::{Activation, Comparison, Defuzzifier, Func, Profile, ShapeKind, WeightedKind};
 use crate::plan::{Op, Plan, Target};
@@ -136,12 +136,8 @@ pub(super) fn emit(plan: &Plan, a: &Analysis<'_>, prefix: &str) -> Files {
         "/* {prefix}.c: the fuzzy engine `{}`, emitted by fzc. */\n#include \"{prefix}.h\"\n#include <math.h>\n#include <stdint.h>\n",
         plan.name
     );
-    let tol = if plan.profile == Profile::Fuzzylite6 {
-        crate::fuzzy::FUZZYLITE_TOLERANCE
-    } else {
-        0.0
-    };
-    let _ = writeln!(c, "#define FZ_TOL {}", num(tol));
+    let _ = writeln!(c, "#define FZ_TOL {}", num(a.tol.eps));
+    let _ = writeln!(c, "#define FZ_MATLAB {}", i32::from(a.tol.matlab));
     let _ = writeln!(c, "#define FZ_MAX_ENTRIES {}", a.max_entries);
     let _ = writeln!(c, "#define FZ_MAX_POINTS {}", a.max_points);
     let _ = writeln!(c, "#define FZ_MAX_VERTS {}", a.max_verts);
@@ -409,7 +405,8 @@ impl Engine<'_> {
                         running.clone()
                     };
                     let hedges = &plan.hedges[cn.hedges.start as usize..cn.hedges.end as usize];
-                    if !hedges.is_empty() {
+                    let comp = a.complements(plan, o as u32, hedges);
+                    if !hedges.is_empty() && !comp {
                         let name = format!("h{k}");
                         let mut e = dv.clone();
                         for h in hedges.iter().rev() {
@@ -435,8 +432,9 @@ impl Engine<'_> {
                     } else {
                         let _ = writeln!(
                             s,
-                            "{i2}{{\n{i2}    fz_ent *e = &w->ent[{} + w->nent[{o}]++];\n{i2}    e->term = {t};\n{i2}    e->imp = {imp};\n{i2}    e->deg = {dv};\n{i2}}}",
-                            a.entry_at[o]
+                            "{i2}{{\n{i2}    fz_ent *e = &w->ent[{} + w->nent[{o}]++];\n{i2}    e->term = {t};\n{i2}    e->imp = {imp};\n{i2}    e->comp = {};\n{i2}    e->deg = {dv};\n{i2}}}",
+                            a.entry_at[o],
+                            i32::from(comp)
                         );
                     }
                 }
@@ -714,11 +712,12 @@ impl Engine<'_> {
                 .map_or(-1, |t| tnorm_code(t) as i64);
             let _ = writeln!(
                 body,
-                "            int k;\n            for (k = 0; k < {}; k++) {{\n                if ((w->live[{o}] >> k) & 1u) {{\n                    fz_ent *e = &w->ent[{at} + w->nent[{o}]++];\n                    e->term = {first} + k;\n                    e->imp = {imp};\n                    e->deg = w->td[{first} + k];\n                }}\n            }}",
+                "            int k;\n            for (k = 0; k < {}; k++) {{\n                if ((w->live[{o}] >> k) & 1u) {{\n                    fz_ent *e = &w->ent[{at} + w->nent[{o}]++];\n                    e->term = {first} + k;\n                    e->imp = {imp};\n                    e->comp = 0;\n                    e->deg = w->td[{first} + k];\n                }}\n            }}",
                 out.var.terms.len()
             );
         }
         let has_entries = format!("w->nent[{o}] != 0");
+        let mid = num(Analysis::midpoint(plan, o));
         match out.defuzzifier {
             None => {}
             Some(Defuzzifier::WeightedAverage { kind })
@@ -731,13 +730,20 @@ impl Engine<'_> {
                     i32::from(tsk),
                     num(out.var.lo),
                     num(out.var.hi),
-                    if avg { "sum / wsum" } else { "sum" }
+                    match (a.tol.matlab, avg) {
+                        (true, true) => format!("wsum == 0.0 ? {mid} : sum / wsum"),
+                        (true, false) => format!("wsum == 0.0 ? {mid} : sum"),
+                        (false, true) => "sum / wsum".into(),
+                        (false, false) => "sum".into(),
+                    }
                 );
             }
             Some(d) => {
                 let (kind, res) = defuzz_code(d);
                 let agg = out.aggregation.map_or(-1, |n| snorm_code(n) as i64);
-                let call = if out.samples.is_some() {
+                let call = if a.tol.matlab {
+                    format!("fz_matlab(&set, {kind}, {})", matlab_points(d))
+                } else if out.samples.is_some() {
                     format!("fz_tabulated(&set, &FZ_OUTS[{o}], {kind}, {res})")
                 } else {
                     format!("fz_defuzzify(&set, {kind}, {res})")
@@ -749,6 +755,13 @@ impl Engine<'_> {
                     num(out.var.hi)
                 );
             }
+        }
+        if a.tol.matlab {
+            // MATLAB gives the midpoint of the range when no rule fires.
+            let _ = writeln!(
+                body,
+                "            if (w->nent[{o}] == 0) {{\n                v = {mid};\n                has = 1;\n            }}"
+            );
         }
         let _ = writeln!(c, "        if (!done) {{\n{body}        }}");
         let result = if out.lock_previous {

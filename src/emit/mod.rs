@@ -12,7 +12,8 @@ mod c;
 mod rust;
 mod tables;
 
-use crate::model::{Defuzzifier, Func, SNorm, ShapeKind, TNorm};
+use crate::fuzzy::Tol;
+use crate::model::{Defuzzifier, Func, Hedge, SNorm, ShapeKind, TNorm, MATLAB_POINTS};
 use crate::plan::{BlockClass, FormulaOp, OutputClass, Plan};
 
 /// The languages `fzc emit` writes.
@@ -82,21 +83,12 @@ pub(crate) struct Analysis<'p> {
     pub max_verts: usize,
     pub max_cuts: usize,
     pub max_samples: usize,
+    /// The profile's comparisons and formulas.
+    pub tol: Tol,
 }
 
 impl<'p> Analysis<'p> {
     fn of(plan: &'p Plan) -> Result<Analysis<'p>, Unemitted> {
-        if plan.profile == crate::model::Profile::Matlab {
-            if let Some(o) = plan.outputs.first() {
-                return Err(Unemitted {
-                    location: plan.locations[o.var.location as usize].clone(),
-                    message: "emitted code evaluates as fuzzylite does; the matlab profile \
-                              (MATLAB's sampling and the midpoint where no rule fires) is \
-                              evaluated by `fzc eval` only"
-                        .into(),
-                });
-            }
-        }
         for o in &plan.outputs {
             if !o.defuzzifier.is_some_and(|d| d.is_integral()) {
                 continue;
@@ -186,8 +178,29 @@ impl<'p> Analysis<'p> {
             max_verts: max_verts.max(1),
             max_cuts: 2 + max_entries * max_entries.saturating_sub(1) / 2,
             max_samples: max_samples.max(1),
+            tol: Tol::of(plan.profile),
         })
     }
+}
+
+impl Analysis<'_> {
+    /// Whether a conclusion with `hedges` to output `o` complements its term's
+    /// membership (MATLAB's negative consequent, [`Plan::complements`]): its entry says
+    /// so, and no hedge applies to its degree.
+    pub fn complements(&self, plan: &Plan, o: u32, hedges: &[Hedge]) -> bool {
+        self.tol.matlab && plan.complements(o, hedges)
+    }
+
+    /// The range's midpoint, which `profile matlab` gives where no rule fires.
+    pub fn midpoint(plan: &Plan, o: usize) -> f64 {
+        let v = &plan.outputs[o].var;
+        (v.lo + v.hi) / 2.0
+    }
+}
+
+/// The points `profile matlab` samples an integral defuzzifier at, as the evaluator.
+pub(crate) fn matlab_points(d: Defuzzifier) -> u32 {
+    d.resolution().flatten().unwrap_or(MATLAB_POINTS)
 }
 
 /// The code of a t-norm in the runtimes.

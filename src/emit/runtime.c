@@ -165,6 +165,8 @@ static inline double fz_mf(int shape, const double *p, int np, double h, double 
     case 13: {
         double a = 1.0 + exp(-p[1] * (x - p[0]));
         double b = 1.0 + exp(-p[2] * (x - p[3]));
+        /* MATLAB's psigmf multiplies the two sigmoids. */
+        if (FZ_MATLAB) return h * ((1.0 / a) * (1.0 / b));
         return h * 1.0 / (a * b);
     }
     case 14: {

@@ -1,7 +1,10 @@
-/* One conclusion added to an output's fuzzy set: term, implication (-1: none), degree. */
+/* One conclusion added to an output's fuzzy set: term, implication (-1: none), whether
+   the term's membership is complemented before the implication (MATLAB's negative
+   consequent), degree. */
 typedef struct {
     int term;
     int imp;
+    int comp;
     double deg;
 } fz_ent;
 
@@ -16,6 +19,7 @@ typedef struct {
 static inline double fz_implied(const fz_set *s, const fz_ent *a, double x) {
     const fz_term *tm = &FZ_TERMS[a->term];
     double m = fz_mf(tm->shape, &FZ_PARAMS[tm->p], tm->np, tm->h, x, s->t);
+    if (a->comp) m = 1.0 - m;
     return fz_tnorm(a->imp < 0 ? 0 : a->imp, m, a->deg, s->t);
 }
 
@@ -53,6 +57,45 @@ static inline double fz_sampled_bisector(const fz_set *s, int n) {
         }
     }
     return (la * xr + ra * xl) / (la + ra);
+}
+
+/* MATLAB's defuzzification over n points x_i = lo + i step, both ends included (kinds
+   as fz_maxima's, 0 centroid, 1 bisector): the midpoint where the set is 0 at every
+   point; smallest and largest of maximum by magnitude, the first on a tie. */
+static inline double fz_matlab(const fz_set *s, int kind, int n) {
+    double lo = s->lo, hi = s->hi, step, total = 0.0, max = -INFINITY, sum = 0.0;
+    int i, count = 0, best = -1;
+    if (n < 2) n = 2;
+    step = (hi - lo) / (double)(n - 1);
+    for (i = 0; i < n; i++) {
+        double m = fz_set_mu(s, lo + step * (double)i);
+        total += m;
+        max = m > max ? m : max;
+    }
+    if (total == 0.0) return (lo + hi) / 2.0;
+    for (i = 0; i < n; i++) {
+        double x = lo + step * (double)i, m = fz_set_mu(s, x);
+        if (kind == 0) {
+            sum += m * x;
+        } else if (kind == 1) {
+            sum += m;
+            if (sum >= total / 2.0) return x;
+        } else if (m == max) {
+            if (kind == 2) {
+                sum += (double)i;
+                count++;
+            } else if (best < 0 || (kind == 3 ? fabs(x) < fabs(lo + step * (double)best)
+                                              : fabs(x) > fabs(lo + step * (double)best))) {
+                best = i;
+            }
+        }
+    }
+    switch (kind) {
+    case 0: return sum / total;
+    case 1: return hi;
+    case 2: return lo + step * sum / (double)count;
+    default: return best < 0 ? NAN : lo + step * (double)best;
+    }
 }
 
 /* The maxima over samples: kind 2 mean, 3 smallest, 4 largest; from a table (xs, ys)
@@ -711,6 +754,7 @@ static inline void fz_add_merged(fz_ent *e, int *n, int t, int imp, double d) {
     }
     e[*n].term = t;
     e[*n].imp = imp;
+    e[*n].comp = 0;
     e[*n].deg = d;
     *n += 1;
 }

@@ -4,7 +4,7 @@
 
 use std::fmt::Write;
 
-use super::{defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code};
+use super::{defuzz_code, hedge_code, matlab_points, shape_code, snorm_code, tnorm_code};
 use super::{Analysis, Closed, Files, Syntax};
 use crate::model::{Activation, Comparison, Defuzzifier, Func, Profile, ShapeKind, WeightedKind};
 use crate::plan::{Op, Plan, Target};
@@ -131,12 +131,8 @@ pub(super) fn emit(plan: &Plan, a: &Analysis<'_>, prefix: &str) -> Files {
         ins.join(", "),
         outs.join(", ")
     );
-    let tol = if plan.profile == Profile::Fuzzylite6 {
-        crate::fuzzy::FUZZYLITE_TOLERANCE
-    } else {
-        0.0
-    };
-    let _ = writeln!(r, "const TOL: f64 = {};", num(tol));
+    let _ = writeln!(r, "const TOL: f64 = {};", num(a.tol.eps));
+    let _ = writeln!(r, "const MATLAB: bool = {};", a.tol.matlab);
     let _ = writeln!(r, "const MAX_ENTRIES: usize = {};", a.max_entries);
     let _ = writeln!(r, "const MAX_POINTS: usize = {};", a.max_points);
     let _ = writeln!(r, "const MAX_VERTS: usize = {};", a.max_verts);
@@ -398,7 +394,8 @@ impl {ty} {{
                         running.clone()
                     };
                     let hedges = &plan.hedges[cn.hedges.start as usize..cn.hedges.end as usize];
-                    if !hedges.is_empty() {
+                    let comp = a.complements(plan, o as u32, hedges);
+                    if !hedges.is_empty() && !comp {
                         let name = format!("h{k}");
                         let mut e = dv.clone();
                         for h in hedges.iter().rev() {
@@ -425,7 +422,7 @@ impl {ty} {{
                     } else {
                         let _ = writeln!(
                             s,
-                            "{i2}w.ent[{at} + w.nent[{o}]] = Ent {{ term: {t}, imp: {imp}, deg: {dv} }};\n{i2}w.nent[{o}] += 1;"
+                            "{i2}w.ent[{at} + w.nent[{o}]] = Ent {{ term: {t}, imp: {imp}, comp: {comp}, deg: {dv} }};\n{i2}w.nent[{o}] += 1;"
                         );
                     }
                 }
@@ -681,6 +678,7 @@ impl {ty} {{
                 "        if w.live[{o}] != 0 {{\n            if let Some(x) = {call} {{\n                v = x;\n                has = true;\n                done = true;\n            }}\n        }}"
             );
         }
+        let mid = num(Analysis::midpoint(plan, o));
         let mut body = String::new();
         if a.outputs[o].dense {
             let imp = a.outputs[o]
@@ -688,7 +686,7 @@ impl {ty} {{
                 .map_or(-1, |t| tnorm_code(t) as i64);
             let _ = writeln!(
                 body,
-                "            for k in 0..{k} {{\n                if (w.live[{o}] >> k) & 1 != 0 {{\n                    w.ent[{at} + w.nent[{o}]] = Ent {{ term: {first} + k, imp: {imp}, deg: w.td[{first} + k] }};\n                    w.nent[{o}] += 1;\n                }}\n            }}"
+                "            for k in 0..{k} {{\n                if (w.live[{o}] >> k) & 1 != 0 {{\n                    w.ent[{at} + w.nent[{o}]] = Ent {{ term: {first} + k, imp: {imp}, comp: false, deg: w.td[{first} + k] }};\n                    w.nent[{o}] += 1;\n                }}\n            }}"
             );
         }
         match out.defuzzifier {
@@ -702,13 +700,20 @@ impl {ty} {{
                     "            if w.nent[{o}] != 0 {{\n                let (mut sum, mut wsum) = (0.0, 0.0);\n                for q in 0..w.nent[{o}] {{\n                    let e = w.ent[{at} + q];\n                    let tm = &TERMS[e.term];\n                    let wt = e.deg;\n                    let z = if {tsk} || tm.shape == 18 || tm.shape == 19 || tm.shape == 20 {{\n                        term_value(s, w, e.term, wt)\n                    }} else {{\n                        tsukamoto(tm.shape, params(tm), tm.h, wt, {}, {}, TOL)\n                    }};\n                    sum += wt * z;\n                    wsum += wt;\n                }}\n                v = {};\n                has = true;\n            }}",
                     num(out.var.lo),
                     num(out.var.hi),
-                    if avg { "sum / wsum" } else { "sum" }
+                    match (a.tol.matlab, avg) {
+                        (true, true) => format!("if wsum == 0.0 {{ {mid} }} else {{ sum / wsum }}"),
+                        (true, false) => format!("if wsum == 0.0 {{ {mid} }} else {{ sum }}"),
+                        (false, true) => "sum / wsum".into(),
+                        (false, false) => "sum".into(),
+                    }
                 );
             }
             Some(d) => {
                 let (kind, res) = defuzz_code(d);
                 let agg = out.aggregation.map_or(-1, |n| snorm_code(n) as i64);
-                let call = if out.samples.is_some() {
+                let call = if a.tol.matlab {
+                    format!("set.matlab({kind}, {})", matlab_points(d))
+                } else if out.samples.is_some() {
                     format!("set.tabulated(&OUTS[{o}], {kind}, {res})")
                 } else {
                     format!("set.defuzzify({kind}, {res})")
@@ -720,6 +725,13 @@ impl {ty} {{
                     num(out.var.hi)
                 );
             }
+        }
+        if a.tol.matlab {
+            // MATLAB gives the midpoint of the range when no rule fires.
+            let _ = writeln!(
+                body,
+                "            if w.nent[{o}] == 0 {{\n                v = {mid};\n                has = true;\n            }}"
+            );
         }
         let _ = writeln!(c, "        if !done {{\n{body}        }}");
         let result = if out.lock_previous {

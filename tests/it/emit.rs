@@ -1,6 +1,7 @@
 //! `fzc emit`: the emitted C and Rust against the evaluator, |a − b| ≤ 1e-12 · max(1, |b|)
 //! and NaN with NaN, on every shipped behaviour, every engine the conformance suites
-//! read, complete tables and a few hundred random engines, over rows that include
+//! read, complete tables, a few hundred random engines and about a hundred under
+//! `profile matlab` (random MATLAB engines, Octave's examples), over rows that include
 //! inputs out of range, NaN and ±∞.
 //!
 //! The suites need a C compiler (`cc`) and `rustc`: they are ignored tests (`needs cc`),
@@ -30,6 +31,10 @@ pub const CFLAGS: &[&str] = &["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedan
 /// How many seeds of random engines the suites try: each gives an FLL engine, most an
 /// exact `.fz` twin besides, and every fourth a polyline engine (about 300 engines).
 const RANDOM: u64 = 136;
+
+/// How many seeds of random MATLAB engines (and of `.fz` twins under `profile matlab`,
+/// every third seed) the suites try.
+const MATLAB: u64 = 90;
 
 /// How a harness is compiled.
 #[derive(Clone, Copy)]
@@ -464,13 +469,60 @@ pub fn random_cases(n: u64) -> Vec<Case> {
     cases
 }
 
+/// Engines under `profile matlab`: the MATLAB files of the tests, Octave's toolkit's
+/// examples where installed, `n` random MATLAB engines (the Octave suite's), and every
+/// third random FLL engine's `.fz` twin under the profile (hedges, activation methods,
+/// supervisors: what `.fz` can say beyond a `.fis` file).
+pub fn matlab_cases(n: u64) -> Vec<Case> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("tests/data/matlab"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    files.extend(crate::octave::example_files());
+    let files: Vec<String> = files.iter().map(|p| crate::support::relative(p)).collect();
+    let (mut cases, refused) = cases_of(&files, 2000);
+    assert!(refused.is_empty(), "{refused:?}");
+    for seed in 0..n {
+        let (fis, mut rows) = crate::octave::random_fis(seed);
+        let Some(plan) = plan_of_text("random.fis", &fis) else {
+            continue;
+        };
+        rows.extend(rows_for(&plan, 20, seed));
+        cases.push(Case {
+            name: format!("random MATLAB engine {seed}"),
+            plan,
+            rows,
+        });
+    }
+    for seed in (0..n).step_by(3) {
+        let (fll, _) = fzc::synth::random_fll(seed);
+        if let Some(plan) = fz_of(&fll, "matlab") {
+            let rows = rows_for(&plan, 30, seed + 2);
+            cases.push(Case {
+                name: format!("random engine {seed}, matlab"),
+                plan,
+                rows,
+            });
+        }
+    }
+    cases
+}
+
 /// An FLL engine as `.fz` under the exact profile (exact centroids and bisectors).
 fn exact_of(fll: &str) -> Option<Plan> {
+    fz_of(fll, "exact")
+}
+
+/// An FLL engine as `.fz` under `profile` (exact centroids and bisectors: MATLAB's
+/// points under `matlab`).
+fn fz_of(fll: &str, profile: &str) -> Option<Plan> {
     let c = fzc::check::check_text("r.fll", fll, &mut MemoryLoader::new());
     let fz = fzc::back::to_fz(c.model.as_ref()?).ok()?;
     let mut out = String::new();
     for line in fz.lines() {
         if line.starts_with("profile ") {
+            out.push_str(&format!("profile {profile}\n"));
             continue;
         }
         let t = line.trim_start();
@@ -508,7 +560,8 @@ pub fn table_cases() -> Vec<Case> {
 }
 
 /// The shipped behaviours and the tables, optimised; the conformance engines and
-/// fuzzylite's examples, and random engines from `random` seeds, unoptimised, in
+/// fuzzylite's examples, random engines from `random` seeds and the engines under
+/// `profile matlab`, unoptimised, in
 /// batches of 60 (a harness each). Returns the number of engines and the largest
 /// difference.
 fn check_all(check: fn(&[Case], &Path, Opt) -> f64, dir: &Path, random: u64) -> (usize, f64) {
@@ -517,6 +570,7 @@ fn check_all(check: fn(&[Case], &Path, Opt) -> f64, dir: &Path, random: u64) -> 
     let mut worst = check(&shipped, &dir.join("shipped"), Opt::Optimised);
     let mut rest = engine_file_cases();
     rest.extend(random_cases(random));
+    rest.extend(matlab_cases(MATLAB));
     for (b, batch) in rest.chunks(60).enumerate() {
         let at = dir.join(format!("batch{b}"));
         worst = worst.max(check(batch, &at, Opt::Unoptimised));

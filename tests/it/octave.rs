@@ -461,7 +461,7 @@ fn compare(cases: &[Case], results: &[Result<Vec<Row>, String>]) -> Tally {
 }
 
 /// The toolkit's own example files.
-fn example_files() -> Vec<PathBuf> {
+pub fn example_files() -> Vec<PathBuf> {
     let mut files = Vec::new();
     for dir in std::fs::read_dir(TOOLKIT).into_iter().flatten().flatten() {
         if !dir
@@ -688,7 +688,7 @@ fn random_mf(rng: &mut impl Rng, lo: f64, hi: f64) -> String {
 /// A random MATLAB engine of seed `seed` (Mamdani or Sugeno, every membership function,
 /// norm, implication, aggregation and defuzzifier MATLAB has, "don't care" zeros, NOT
 /// as negative indices, weights), and its rows of inputs.
-fn random_fis(seed: u64) -> (String, Vec<Vec<f64>>) {
+pub fn random_fis(seed: u64) -> (String, Vec<Vec<f64>>) {
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed ^ 0x6f63_7461_7665);
     let sugeno = rng.random_bool(0.35);
     let pick = |rng: &mut rand_xoshiro::Xoshiro256PlusPlus, v: &[&'static str]| {
