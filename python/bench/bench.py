@@ -4,7 +4,8 @@ The engine is rules/goal.fll, goal reaching as `fzc export rules/goal.fz --to fl
 writes it: two inputs, three Mamdani outputs (centroid, resolution 100), 17 rules (15 of
 `and`, one of `or`, one of `not`). Every library gets the same terms, rules and
 operators, built from the FLL text, and the same rows (uniform over the universes);
-each is timed on its fastest way of evaluating many rows (fzc: `eval_batch`;
+each is timed on its fastest way of evaluating many rows (fzc: `eval_batch`, on one
+thread and on every core, which splits the rows when no evaluation reads the one before;
 pyfuzzylite: a numpy array as the input values, one `process()`; scikit-fuzzy: array
 inputs to one `compute()`; simpful: one row at a time, it has no batch), best of a few
 runs. The numbers differ a little between libraries where they sample or interpolate
@@ -18,6 +19,7 @@ differently; the largest difference to fzc's is printed with each.
 """
 
 import argparse
+import os
 import re
 import time
 import warnings
@@ -213,17 +215,28 @@ def main():
     columns = [rng.uniform(*engine.ranges[name], args.rows) for name in engine.inputs]
     rows = np.column_stack(columns)
 
-    def fzc_run():
-        engine.reset()
-        return engine.eval_batch(rows)
+    cores = os.cpu_count() or 1
 
-    t_fzc, ours = best_time(fzc_run, args.repeat * 4)
-    per_row_fzc = t_fzc / len(rows)
+    def fzc_run(threads):
+        def run():
+            engine.reset()
+            return engine.eval_batch(rows, threads=threads)
+
+        return run
+
+    # One thread, then every core (rows split over threads, the same numbers).
+    t_one, ours = best_time(fzc_run(1), args.repeat * 4)
+    t_all, _ = best_time(fzc_run(cores), args.repeat * 4)
+    per_one, per_all = t_one / len(rows), t_all / len(rows)
     print(f"engine {args.fll}: {len(engine.inputs)} inputs, "
           f"{len(engine.outputs)} outputs, {rule_count} rules")
-    print(f"{'library':<22} {'rows':>7} {'per row':>12} {'fzc is':>10}  max |diff| to fzc")
-    print(f"{'fzc ' + fzc.__version__ + ' eval_batch':<22} {len(rows):>7} "
-          f"{per_row_fzc * 1e6:>9.3f} µs {'1×':>10}  0")
+    print(f"{'library':<28} {'rows':>7} {'per row':>12} {'fzc is':>8} {'on 1 thread':>12}"
+          "  max |diff| to fzc")
+    label = f"fzc {fzc.__version__} eval_batch"
+    print(f"{label + ', ' + str(cores) + ' threads':<28} {len(rows):>7} "
+          f"{per_all * 1e6:>9.3f} µs {'1×':>8} {'':>12}  0")
+    print(f"{label + ', 1 thread':<28} {len(rows):>7} "
+          f"{per_one * 1e6:>9.3f} µs {per_one / per_all:>7.1f}× {'1×':>12}  0")
     chosen = args.libraries.split(",")
     for make, n, repeat in [
         (run_pyfuzzylite, args.rows, args.repeat),
@@ -242,7 +255,8 @@ def main():
             t, theirs = best_time(run, repeat)
         per_row = t / n
         diff = np.nanmax(np.abs(np.asarray(theirs, dtype=float) - ours[:n]))
-        print(f"{label:<22} {n:>7} {per_row * 1e6:>9.3f} µs {per_row / per_row_fzc:>9.0f}×  {diff:.3g}")
+        print(f"{label:<28} {n:>7} {per_row * 1e6:>9.3f} µs {per_row / per_all:>7.0f}× "
+              f"{per_row / per_one:>11.0f}×  {diff:.3g}")
 
 
 if __name__ == "__main__":

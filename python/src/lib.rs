@@ -258,14 +258,22 @@ impl Engine {
     /// `numpy.asarray` takes), in order on the engine's state, as `fzc eval --data`
     /// does; returns an array of shape `(n, len(outputs))` of float64. With
     /// `strengths=True`, each row goes on with each behaviour's strength (a
-    /// supervisor's contexts), in the order of `behaviours`.
-    #[pyo3(signature = (x, *, strengths = false))]
+    /// supervisor's contexts), in the order of `behaviours`. Where no evaluation reads
+    /// the ones before it (no `lock previous`, no formula reading an output), many rows
+    /// are split over `threads` threads (default: every core), with the numbers of one.
+    #[pyo3(signature = (x, *, strengths = false, threads = None))]
     fn eval_batch<'py>(
         &mut self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
         strengths: bool,
+        threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let threads = match threads {
+            Some(0) => return Err(PyValueError::new_err("threads must be at least 1")),
+            Some(t) => t,
+            None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        };
         let np = py.import("numpy")?;
         let array = np.call_method1("ascontiguousarray", (x, np.getattr("float64")?))?;
         let k = self.enabled.len();
@@ -288,45 +296,33 @@ impl Engine {
             )));
         }
         // A copy, made while the lock is held: another thread may write to the caller's
-        // array while this one runs without it.
-        let rows = array
+        // array while this one runs without it. Every input enabled: the rows as they
+        // are; else each row spread into the plan's inputs, the disabled ones NaN.
+        let given = array
             .as_slice()
-            .map_err(|e| PyValueError::new_err(e.to_string()))?
-            .to_vec();
-        let (m, b) = (
-            self.plan().outputs.len(),
-            if strengths {
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let n_in = self.plan().inputs.len();
+        let rows = if self.enabled.len() == n_in {
+            given.to_vec()
+        } else {
+            let mut rows = vec![f64::NAN; n * n_in];
+            for (dst, src) in rows.chunks_mut(n_in.max(1)).zip(given.chunks(k.max(1))) {
+                for (&i, &x) in self.enabled.iter().zip(src) {
+                    dst[i] = x;
+                }
+            }
+            rows
+        };
+        let width = self.plan().outputs.len()
+            + if strengths {
                 self.plan().behaviours.len()
             } else {
                 0
-            },
-        );
-        let width = m + b;
+            };
         let mut out = vec![0.0; n * width];
-        let Engine {
-            cell, enabled, row, ..
-        } = self;
-        let cell = cell.get_mut().unwrap_or_else(|e| e.into_inner());
+        let cell = self.cell.get_mut().unwrap_or_else(|e| e.into_inner());
         py.detach(|| {
-            cell.with_dependent_mut(|plan, eval| {
-                // Every input enabled: the rows as they are; else each row spread into
-                // the plan's vector, the disabled inputs NaN.
-                let dense = enabled.len() == plan.inputs.len();
-                for r in 0..n {
-                    let given = &rows[r * k..(r + 1) * k];
-                    let input: &[f64] = if dense {
-                        given
-                    } else {
-                        for (&i, &x) in enabled.iter().zip(given) {
-                            row[i] = x;
-                        }
-                        row
-                    };
-                    let dst = &mut out[r * width..(r + 1) * width];
-                    dst[..m].copy_from_slice(eval.eval(input));
-                    dst[m..].copy_from_slice(&eval.strengths()[..b]);
-                }
-            })
+            cell.with_dependent_mut(|_, eval| eval.eval_rows(&rows, &mut out, strengths, threads))
         });
         let out = Array2::from_shape_vec((n, width), out)
             .map_err(|e| PyValueError::new_err(e.to_string()))?;

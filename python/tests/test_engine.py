@@ -93,6 +93,21 @@ def test_batches_continue_one_state():
     assert np.array_equal(whole, halves, equal_nan=True)
 
 
+@pytest.mark.parametrize("path", ENGINES)
+def test_eval_batch_on_many_threads_is_eval_batch_on_one(path):
+    # Enough rows that four threads take a part each; then one row more, which
+    # continues the state the last part left.
+    one, four = fzc.compile(ROOT / path), fzc.compile(ROOT / path)
+    rows = rows_for(one, 20_000, 6)
+    a = one.eval_batch(rows, strengths=True, threads=1)
+    b = four.eval_batch(rows, strengths=True, threads=4)
+    assert np.array_equal(a, b, equal_nan=True)
+    after = rows_for(one, 1, 7)
+    assert np.array_equal(one.eval_batch(after), four.eval_batch(after), equal_nan=True)
+    with pytest.raises(ValueError, match="threads must be at least 1"):
+        one.eval_batch(rows, threads=0)
+
+
 def test_supervisor_strengths_equal_fzc_eval_explain(fzc_bin, tmp_path):
     # A supervisor has no outputs: its contexts' strengths are what it computes, which
     # `fzc eval --explain --row N` prints (6 decimals) after the rows before it.

@@ -306,6 +306,61 @@ impl<'p> Evaluator<'p> {
         }
     }
 
+    /// Evaluates many rows (one value per plan input each) as [`Self::eval_batch`] does,
+    /// writing per row the outputs and, with `strengths`, each behaviour's strength
+    /// after them. Where the plan's evaluations are independent of one another
+    /// ([`crate::plan::Analysis::stateful`] is false) and the rows are many, they are
+    /// split over up to `threads` threads, each on a copy of this evaluator, and the
+    /// last part on this one: the numbers are those of one thread, and this evaluator
+    /// is left as after the last row.
+    pub fn eval_rows(&mut self, rows: &[f64], out: &mut [f64], strengths: bool, threads: usize) {
+        /// Below this many rows a thread costs more than it saves.
+        const ROWS_PER_THREAD: usize = 4096;
+        let n_in = self.plan.inputs.len();
+        let behaviours = if strengths {
+            self.plan.behaviours.len()
+        } else {
+            0
+        };
+        let width = self.plan.outputs.len() + behaviours;
+        let n = match (n_in, width) {
+            (0, 0) => 0,
+            (0, w) => out.len() / w,
+            (k, _) => rows.len() / k,
+        };
+        let threads = if self.plan.analysis.stateful || width == 0 {
+            1
+        } else {
+            threads.min(n / ROWS_PER_THREAD).max(1)
+        };
+        let per = n.div_ceil(threads);
+        let rows_of = |first: usize| &rows[(first * n_in).min(rows.len())..];
+        let (head, last) = out.split_at_mut((per * (threads - 1) * width).min(out.len()));
+        std::thread::scope(|scope| {
+            if threads > 1 {
+                for (t, dst) in head.chunks_mut(per * width).enumerate() {
+                    let mut e = self.clone();
+                    let src = rows_of(t * per);
+                    scope.spawn(move || e.rows_into(src, dst, width, dst.len() / width));
+                }
+            }
+            let first = per * (threads - 1);
+            self.rows_into(rows_of(first), last, width, n - first);
+        });
+    }
+
+    /// `count` rows of `rows` into `out`, `width` values each: the outputs, then as
+    /// many strengths as fit.
+    fn rows_into(&mut self, rows: &[f64], out: &mut [f64], width: usize, count: usize) {
+        let (n_in, n_out) = (self.plan.inputs.len(), self.plan.outputs.len());
+        for r in 0..count {
+            self.eval(&rows[r * n_in..(r + 1) * n_in]);
+            let dst = &mut out[r * width..(r + 1) * width];
+            dst[..n_out].copy_from_slice(&self.values);
+            dst[n_out..].copy_from_slice(&self.strengths[..width - n_out]);
+        }
+    }
+
     /// The output values of the last evaluation.
     pub fn values(&self) -> &[f64] {
         &self.values

@@ -22,6 +22,10 @@ pub struct Analysis {
     pub listed: Vec<u32>,
     /// Whether some input locks its range (a plain copy of the inputs serves if not).
     pub lock_inputs: bool,
+    /// Whether an evaluation can read what the ones before it left: an output under
+    /// `lock previous`, or a formula reading an output's value (the last evaluation's
+    /// until its output is defuzzified). If not, rows evaluate independently.
+    pub stateful: bool,
     /// The scratch an evaluation needs.
     pub sizes: Sizes,
 }
@@ -273,6 +277,12 @@ impl Analysis {
             fire,
             listed,
             lock_inputs: plan.inputs.iter().any(|v| v.lock_range),
+            stateful: plan.outputs.iter().any(|o| o.lock_previous)
+                || plan
+                    .formulas
+                    .iter()
+                    .flatten()
+                    .any(|op| matches!(op, FormulaOp::Output(_))),
             sizes,
         }
     }

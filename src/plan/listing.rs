@@ -204,6 +204,9 @@ impl Plan {
         if a.lock_inputs {
             writeln!(f, "  inputs: some lock their range")?;
         }
+        if a.stateful {
+            writeln!(f, "  state: an evaluation reads the last one's outputs")?;
+        }
         for (i, (o, c)) in self.outputs.iter().zip(&a.outputs).enumerate() {
             let mut words = Vec::new();
             if c.merge {

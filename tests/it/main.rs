@@ -17,6 +17,7 @@ mod lsp;
 mod mutate;
 mod octave;
 mod plans;
+mod rows;
 mod rules;
 mod sim;
 mod support;
