@@ -2,6 +2,9 @@
 //! terms (25 to 15,625 rules). The times should grow linearly with the rule count.
 #![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
+#[path = "../tests/support/synth.rs"]
+mod synth;
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 
 use fzc::check::{check_text, MemoryLoader};
@@ -10,7 +13,7 @@ fn check_tables(c: &mut Criterion) {
     let mut group = c.benchmark_group("check_table");
     group.sample_size(10);
     for k in 2..=6usize {
-        let text = fzc::synth::table_engine(k, 5);
+        let text = synth::table_engine(k, 5);
         let rules = 5u64.pow(k as u32);
         group.throughput(Throughput::Elements(rules));
         group.bench_with_input(BenchmarkId::from_parameter(rules), &text, |b, text| {
@@ -44,11 +47,11 @@ fn check_and_plan(c: &mut Criterion) {
     let cases = [3usize, 4, 5].map(|k| {
         (
             format!("rules/{}", 10u64.pow(k as u32)),
-            fzc::synth::table_engine(k, 10),
+            synth::table_engine(k, 10),
         )
     });
     let terms =
-        [1_000usize, 10_000, 100_000].map(|n| (format!("terms/{n}"), fzc::synth::terms_engine(n)));
+        [1_000usize, 10_000, 100_000].map(|n| (format!("terms/{n}"), synth::terms_engine(n)));
     for (name, text) in cases.iter().chain(&terms) {
         group.bench_with_input(BenchmarkId::from_parameter(name), text, |b, text| {
             b.iter(|| {

@@ -3,6 +3,9 @@
 //! `scripts/bench-fuzzylite.sh` times fuzzylite beside `fzc bench` for the ratios.
 #![allow(clippy::disallowed_methods, clippy::disallowed_macros)]
 
+#[path = "../tests/support/synth.rs"]
+mod synth;
+
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 
 use fzc::check::MemoryLoader;
@@ -71,7 +74,7 @@ fn tables(c: &mut Criterion) {
     let mut group = c.benchmark_group("table");
     group.sample_size(20);
     for k in 2..=5usize {
-        let text = fzc::synth::table_engine(k, 5);
+        let text = synth::table_engine(k, 5);
         let p = plan(
             "t.fz",
             &text,

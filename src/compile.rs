@@ -1,25 +1,6 @@
 //! The library's front door: check and plan a file in one call.
 //!
-//! ```
-//! use fzc::check::MemoryLoader;
-//! use fzc::eval::Evaluator;
-//!
-//! let text = r#"
-//! engine dimmer
-//! input ambient: 0 .. 1 { dark = triangle(0, 0, 0.5)  bright = triangle(0.5, 1, 1)  mid = triangle(0, 0.5, 1) }
-//! output power: 0 .. 1 { low = triangle(0, 0, 0.5)  high = triangle(0.5, 1, 1)  medium = triangle(0, 0.5, 1) }
-//! rules {
-//!     if ambient is dark then power is high
-//!     if ambient is mid then power is medium
-//!     if ambient is bright then power is low
-//! }
-//! "#;
-//! let loader = &mut MemoryLoader::new().with("dimmer.fz", text);
-//! let compiled = fzc::compile("dimmer.fz", loader).expect("dimmer.fz compiles");
-//! let mut eval = Evaluator::new(&compiled.plan);
-//! let power = eval.eval(&[0.25])[0];
-//! assert!(power > 0.5, "a dark room gets more power: {power}");
-//! ```
+//! The crate's documentation (`lib.rs`) shows it compile a file and evaluate it.
 
 use crate::check::{check_file, Checked, Loader};
 use crate::plan::Plan;

@@ -97,7 +97,7 @@ fn evaluating_the_shipped_rules_allocates_nothing() {
 fn evaluating_any_engine_allocates_nothing() {
     // Every term, norm, hedge, defuzzifier and activation method, in both profiles.
     for seed in 0..60u64 {
-        let (fll, _) = fzc::synth::random_fll(seed);
+        let (fll, _) = crate::synth::random_fll(seed);
         let c = fzc::check::check_text("r.fll", &fll, &mut fzc::check::MemoryLoader::new());
         let m = c.model.as_ref().unwrap();
         assert_no_allocation(

@@ -1306,7 +1306,7 @@ fn a_module_through_a_link_is_the_same_module() {
 #[test]
 fn a_hundred_thousand_rules_evaluate_in_bounded_memory() {
     let dir = scratch_dir("hundred_thousand");
-    let text = fzc::synth::table_engine(5, 10);
+    let text = crate::synth::table_engine(5, 10);
     let summed = text.replacen(
         "output y: 0 .. 1 {\n",
         "output y: 0 .. 1 {\n    aggregate algebraic_sum\n",

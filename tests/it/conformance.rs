@@ -345,7 +345,7 @@ fn live_random_engines() {
     let mut unordered = 0;
     let first = first_seed("FZC_RANDOM_SEED");
     for seed in first..first + 300 {
-        let (fll, data) = fzc::synth::random_fll(seed);
+        let (fll, data) = crate::synth::random_fll(seed);
         let c = fzc::check::check_text("random.fll", &fll, &mut MemoryLoader::new());
         unordered += c
             .diagnostics
@@ -374,7 +374,7 @@ fn live_random_engines() {
 /// The random engine `seed` as `.fz` under the exact profile, its centroids and
 /// bisectors at `resolution` (`None`: exact).
 fn exact_variant(seed: u64, resolution: Option<u32>) -> Option<String> {
-    let (fll, _) = fzc::synth::random_fll(seed);
+    let (fll, _) = crate::synth::random_fll(seed);
     let c = fzc::check::check_text("r.fll", &fll, &mut MemoryLoader::new());
     let fz = fzc::back::to_fz(c.model.as_ref()?).ok()?;
     let mut out = String::new();
@@ -413,7 +413,7 @@ fn exact_defuzzifiers_agree_with_dense_sampling() {
         else {
             continue;
         };
-        let (_, data) = fzc::synth::random_fll(seed);
+        let (_, data) = crate::synth::random_fll(seed);
         let rows: Vec<Vec<f64>> = parse_rows(&data).into_iter().take(20).collect();
         let a = ours("exact.fz", &exact, &rows);
         let b = ours("sampled.fz", &sampled, &rows);
@@ -552,7 +552,7 @@ fn sampled_variant(fz: &str, resolution: u32) -> String {
 #[test]
 fn the_rule_index_changes_nothing() {
     for (k, n) in [(2usize, 6usize), (3, 5), (4, 5), (3, 4)] {
-        let text = fzc::synth::table_engine(k, n);
+        let text = crate::synth::table_engine(k, n);
         for profile in ["exact", "fuzzylite6"] {
             let text = text.replacen('\n', &format!("\nprofile {profile}\n"), 1);
             let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
@@ -598,7 +598,7 @@ fn the_rule_index_changes_nothing() {
 #[ignore = "needs fuzzylite"]
 fn live_large_tables() {
     for k in 2..=4usize {
-        let text = fzc::synth::table_engine(k, 5);
+        let text = crate::synth::table_engine(k, 5);
         let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
         let (fll, _) = fzc::back::to_fll(c.model.as_ref().unwrap(), Some(100)).unwrap();
         let fll_path = scratch(&format!("table{k}.fll"));
@@ -624,14 +624,14 @@ fn live_large_tables() {
 #[test]
 fn tabulated_centroids_agree_with_the_sampling_loop() {
     let mut engines: Vec<(String, String)> = (0..340u64)
-        .map(|seed| (format!("random {seed}"), fzc::synth::random_fll(seed).0))
+        .map(|seed| (format!("random {seed}"), crate::synth::random_fll(seed).0))
         .collect();
     engines.push((
         "goal.fll".into(),
         std::fs::read_to_string(root().join("rules/goal.fll")).unwrap(),
     ));
     for k in [2, 3] {
-        let text = fzc::synth::table_engine(k, 5).replacen('\n', "\nprofile fuzzylite6\n", 1);
+        let text = crate::synth::table_engine(k, 5).replacen('\n', "\nprofile fuzzylite6\n", 1);
         engines.push((format!("table {k}"), text));
     }
     let (mut closed, mut multi, mut three) = (0, 0, 0);
@@ -762,7 +762,7 @@ fn pair_centroids_agree_with_the_envelope() {
     let goal = crate::support::check("rules/goal.fz");
     models.push(("goal.fz".into(), goal.model.clone().unwrap(), goal.sources));
     for k in [2, 3] {
-        let text = fzc::synth::table_engine(k, 5);
+        let text = crate::synth::table_engine(k, 5);
         let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
         models.push((format!("table {k}"), c.model.clone().unwrap(), c.sources));
     }
@@ -801,7 +801,7 @@ fn pair_centroids_agree_with_the_envelope() {
 /// input value) replaced by an extreme magnitude: 1e20, 1e150, 1e300 or a subnormal.
 fn extreme_variant(seed: u64) -> (String, String) {
     use rand::{Rng, SeedableRng};
-    let (fll, data) = fzc::synth::random_fll(seed);
+    let (fll, data) = crate::synth::random_fll(seed);
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed ^ 0x5eed);
     const EXTREMES: [f64; 10] = [
         1e20, -1e20, 1e150, -1e150, 1e300, 1e-320, -1e-320, 5e-324, 1e-310, 3e19,
@@ -890,4 +890,14 @@ fn live_extreme_magnitudes() {
         "{extreme_bounds} with extreme bounds"
     );
     eprintln!("{compared} engines compared, {extreme_bounds} with extreme bounds");
+}
+
+#[test]
+fn generated_tables_are_complete_and_clean() {
+    for (k, n) in [(1, 2), (2, 5), (3, 5), (4, 3)] {
+        let text = crate::synth::table_engine(k, n);
+        let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
+        assert!(c.diagnostics.is_empty(), "{k}x{n}: {:?}", c.diagnostics);
+        assert_eq!(c.model.unwrap().rule_count(), n.pow(k as u32));
+    }
 }

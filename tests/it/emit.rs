@@ -430,7 +430,7 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
 pub fn random_cases(n: u64) -> Vec<Case> {
     let mut cases = Vec::new();
     for seed in 0..n {
-        let (fll, data) = fzc::synth::random_fll(seed);
+        let (fll, data) = crate::synth::random_fll(seed);
         let Some(plan) = plan_of_text("random.fll", &fll) else {
             continue;
         };
@@ -496,7 +496,7 @@ pub fn matlab_cases(n: u64) -> Vec<Case> {
         });
     }
     for seed in (0..n).step_by(3) {
-        let (fll, _) = fzc::synth::random_fll(seed);
+        let (fll, _) = crate::synth::random_fll(seed);
         if let Some(plan) = fz_of(&fll, "matlab") {
             let rows = rows_for(&plan, 30, seed + 2);
             cases.push(Case {
@@ -544,7 +544,7 @@ fn fz_of(fll: &str, profile: &str) -> Option<Plan> {
 pub fn table_cases() -> Vec<Case> {
     let mut cases = Vec::new();
     for (k, n) in [(2usize, 5usize), (4, 5), (3, 7)] {
-        let text = fzc::synth::table_engine(k, n);
+        let text = crate::synth::table_engine(k, n);
         for profile in ["exact", "fuzzylite6"] {
             let text = text.replacen('\n', &format!("\nprofile {profile}\n"), 1);
             let plan = plan_of_text("t.fz", &text).expect("a table engine checks");

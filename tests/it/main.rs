@@ -21,4 +21,6 @@ mod rows;
 mod rules;
 mod sim;
 mod support;
+#[path = "../support/synth.rs"]
+mod synth;
 mod watch;

@@ -1,6 +1,9 @@
-//! Synthetic engines for benchmarks and scale tests: `k` inputs with `n` terms each and a
-//! complete table of `n^k` rows, as `.fz` text.
-
+//! Synthetic engines, support for the tests, benchmarks and examples (not part of the
+//! library; each includes this file with `#[path]`): complete tables of `k` inputs × `n`
+//! terms as `.fz` text, engines of many terms, and random FLL engines with rows of
+//! inputs.
+// Each includer uses some of it.
+#![allow(dead_code)]
 use std::fmt::Write;
 
 /// An engine with inputs `x1..xk` and one output `y`, each over `0 .. 1` with `n` evenly
@@ -420,20 +423,4 @@ fn random_term<R: rand::Rng>(rng: &mut R, name: &str, lo: f64, hi: f64, shapes: 
         }
     };
     format!("term: {name} {k} {}{height}", p.join(" "))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::check::{check_text, MemoryLoader};
-
-    #[test]
-    fn generated_tables_are_complete_and_clean() {
-        for (k, n) in [(1, 2), (2, 5), (3, 5), (4, 3)] {
-            let text = table_engine(k, n);
-            let c = check_text("t.fz", &text, &mut MemoryLoader::new());
-            assert!(c.diagnostics.is_empty(), "{k}x{n}: {:?}", c.diagnostics);
-            assert_eq!(c.model.unwrap().rule_count(), n.pow(k as u32));
-        }
-    }
 }
