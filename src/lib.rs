@@ -2,8 +2,9 @@
 //! runtime around it.
 //!
 //! The pipeline: `.fz`, `.fll`, `.fis` or `.fcl` text → [`front`] (AST) → [`check`] (Model) → [`plan`]
-//! → [`eval`]; [`back`] writes a Model as text again. Only
-//! the command line (`cli`) reads files, writes files, prints or reads the clock.
+//! → [`eval`]; [`back`] writes a Model as text again. Only the command line (the `fzc`
+//! binary, `src/bin/fzc/`) and [`fs`] read or write files; only the command line
+//! prints or reads the clock.
 //!
 //! The front door is [`compile`]: a file (`.fz`, `.fll`, `.fis`, `.fcl`) read through a
 //! [`check::Loader`], checked and lowered to a [`plan::Plan`], which an
@@ -32,7 +33,6 @@
 
 pub mod back;
 pub mod check;
-pub mod cli;
 mod compile;
 pub mod demo;
 pub mod diag;
@@ -42,6 +42,7 @@ pub mod eval;
 pub mod figures;
 pub mod fld;
 pub mod front;
+pub mod fs;
 pub mod fuzzy;
 pub mod learn;
 pub mod lsp;

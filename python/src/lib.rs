@@ -63,7 +63,7 @@ fn compile(py: Python<'_>, path: PathBuf) -> PyResult<Engine> {
     };
     let path = path.to_string();
     let result = py.detach(|| {
-        let mut loader = fzc::cli::FsLoader::default();
+        let mut loader = fzc::fs::FsLoader::default();
         fzc::compile(&path, &mut loader)
     });
     match result {
@@ -250,7 +250,7 @@ impl Engine {
         let cell = cell.get_mut().unwrap_or_else(|e| e.into_inner());
         Ok(cell.with_dependent_mut(|_, eval| {
             eval.eval(row);
-            fzc::cli::trace(eval, row, 1)
+            fzc::eval::trace(eval, row, 1)
         }))
     }
 

@@ -12,6 +12,7 @@ mod activate;
 mod closed;
 pub(crate) mod defuzz;
 pub mod terms;
+mod trace;
 
 use std::cell::RefCell;
 
@@ -21,6 +22,7 @@ use crate::plan::{Closed, Fire, FormulaOp, Op, Plan, PlanRule, RuleIndex, Target
 use activate::trie_walk;
 
 pub use crate::fuzzy::FUZZYLITE_TOLERANCE;
+pub use trace::trace;
 
 const NO_ENTRY: u32 = u32::MAX;
 

@@ -8,54 +8,46 @@ const RULES: &[(&str, &[&str])] = &[
     (
         "fuzzy",
         &[
-            "front", "check", "plan", "eval", "back", "figures", "sim", "learn", "demo", "cli",
+            "front", "check", "plan", "eval", "back", "figures", "sim", "learn", "demo",
         ],
     ),
     (
         "front",
         &[
-            "check", "plan", "eval", "back", "figures", "sim", "learn", "demo", "cli",
+            "check", "plan", "eval", "back", "figures", "sim", "learn", "demo",
         ],
     ),
     (
         "check",
-        &[
-            "plan", "eval", "back", "figures", "sim", "learn", "demo", "cli",
-        ],
+        &["plan", "eval", "back", "figures", "sim", "learn", "demo"],
     ),
     (
         "plan",
         &[
-            "front", "check", "eval", "back", "figures", "sim", "learn", "demo", "cli",
+            "front", "check", "eval", "back", "figures", "sim", "learn", "demo",
         ],
     ),
     (
         "eval",
-        &[
-            "front", "check", "back", "figures", "sim", "learn", "demo", "cli",
-        ],
+        &["front", "check", "back", "figures", "sim", "learn", "demo"],
     ),
     (
         "back",
-        &[
-            "check", "plan", "eval", "figures", "sim", "learn", "demo", "cli",
-        ],
+        &["check", "plan", "eval", "figures", "sim", "learn", "demo"],
     ),
     (
         "emit",
         &[
-            "front", "check", "eval", "back", "figures", "sim", "learn", "demo", "cli",
+            "front", "check", "eval", "back", "figures", "sim", "learn", "demo",
         ],
     ),
-    ("sim", &["learn", "figures", "demo", "cli"]),
+    ("sim", &["learn", "figures", "demo"]),
     (
         "lsp",
-        &[
-            "plan", "eval", "emit", "figures", "sim", "learn", "demo", "cli",
-        ],
+        &["plan", "eval", "emit", "figures", "sim", "learn", "demo"],
     ),
-    ("learn", &["figures", "demo", "cli"]),
-    ("figures", &["demo", "cli"]),
+    ("learn", &["figures", "demo"]),
+    ("figures", &["demo"]),
 ];
 
 /// Every `.rs` file under `dir`, or `dir.rs` itself.

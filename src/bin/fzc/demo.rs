@@ -3,14 +3,14 @@
 use std::time::Instant;
 
 use super::{out, write_set, FsLoader};
-use crate::check::Loader;
-use crate::demo::{self, Options};
+use fzc::check::Loader;
+use fzc::demo::{self, Options};
 
 pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&str>) -> u8 {
     let began = Instant::now();
     let options = Options::new(seeds, full);
     let mut fs = FsLoader::default();
-    let mut embedded = crate::embedded::rules_loader();
+    let mut embedded = fzc::embedded::rules_loader();
     let (loader, dir): (&mut dyn Loader, &str) = match rules {
         Some(d) => (&mut fs, d.trim_end_matches('/')),
         None => (&mut embedded, "rules"),

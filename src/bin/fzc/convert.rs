@@ -1,7 +1,7 @@
 //! `fzc import FILE.fll|FILE.fis|FILE.fcl -o OUT.fz` and `fzc export FILE.fz --to fll|fis|fcl [-o OUT] [--resolution N]`
 
 use super::{compile_or_report, out};
-use crate::back as write;
+use fzc::back as write;
 
 fn write_out(path: Option<&str>, text: &str) -> u8 {
     match path {

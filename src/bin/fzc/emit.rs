@@ -1,7 +1,7 @@
 //! `fzc emit FILE --to c|rust -o DIR [--prefix P]`
 
 use super::compile_or_report;
-use crate::emit::{self, Lang};
+use fzc::emit::{self, Lang};
 
 pub(super) fn run(file: &str, lang: Lang, dir: &str, prefix: Option<&str>, color: bool) -> u8 {
     if let Some(p) = prefix {

@@ -1,5 +1,6 @@
-//! The `fzc` command line: the only part of the crate that reads files, writes files,
-//! prints, or reads the clock.
+//! The `fzc` command line: with `fzc::fs`, the only part of fzc that reads files,
+//! writes files, prints, or reads the clock. One file per command; this one parses the
+//! arguments, runs the command and maps its outcome to the exit code.
 //!
 //! Exit codes, every command: 0 done; 1 the input has errors or the job failed; 2 usage
 //! or IO. IO wins over errors.
@@ -10,19 +11,21 @@
 /// (SIGPIPE: exit 141).
 macro_rules! err {
     ($($arg:tt)*) => {
-        $crate::cli::to_stderr(format_args!($($arg)*))
+        $crate::to_stderr(format_args!($($arg)*))
     };
 }
 
 /// `eprintln!` that cannot panic, as [`err!`].
 macro_rules! errln {
     () => {
-        $crate::cli::to_stderr(format_args!("\n"))
+        $crate::to_stderr(format_args!("\n"))
     };
     ($($arg:tt)*) => {
-        $crate::cli::to_stderr(format_args!("{}\n", format_args!($($arg)*)))
+        $crate::to_stderr(format_args!("{}\n", format_args!($($arg)*)))
     };
 }
+
+use fzc::fs::{read_bounded, FsLoader};
 
 mod bench;
 mod check;
@@ -39,15 +42,13 @@ mod sim;
 mod train;
 mod watch;
 
-use std::io::{IsTerminal, Read, Write};
+use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::{Parser, Subcommand, ValueEnum};
 
-use crate::check::Loader;
-
-pub use self::eval::trace;
+use fzc::check::Loader;
 
 /// fzc: the fuzzy-rule compiler for behaviour-based robot control.
 #[derive(Parser, Debug)]
@@ -59,15 +60,15 @@ struct Cli {
     /// Allow a warning everywhere (such as W004): neither printed nor counted; repeat
     /// for more. `// fzc: allow(W004)` in a file allows it where it is written.
     #[arg(long, value_name = "CODE", global = true, value_parser = warning_code)]
-    allow: Vec<crate::diag::Code>,
+    allow: Vec<fzc::diag::Code>,
     #[command(subcommand)]
     command: Command,
 }
 
 /// A warning's code for `--allow`.
-fn warning_code(s: &str) -> Result<crate::diag::Code, String> {
-    match crate::diag::Code::parse(s) {
-        Some(c) if c.severity() == crate::diag::Severity::Warning => Ok(c),
+fn warning_code(s: &str) -> Result<fzc::diag::Code, String> {
+    match fzc::diag::Code::parse(s) {
+        Some(c) if c.severity() == fzc::diag::Severity::Warning => Ok(c),
         Some(c) => Err(format!(
             "{} is an error; only warnings can be allowed",
             c.as_str()
@@ -77,10 +78,10 @@ fn warning_code(s: &str) -> Result<crate::diag::Code, String> {
 }
 
 /// The warnings `--allow` names, set once by [`main`] before any command runs.
-static ALLOWED: std::sync::OnceLock<Vec<crate::diag::Code>> = std::sync::OnceLock::new();
+static ALLOWED: std::sync::OnceLock<Vec<fzc::diag::Code>> = std::sync::OnceLock::new();
 
 /// Leaves out of `diagnostics` the warnings `--allow` names.
-fn drop_allowed(diagnostics: &mut Vec<crate::diag::Diagnostic>) {
+fn drop_allowed(diagnostics: &mut Vec<fzc::diag::Diagnostic>) {
     if let Some(allowed) = ALLOWED.get().filter(|a| !a.is_empty()) {
         diagnostics.retain(|d| d.is_error() || !allowed.contains(&d.code));
     }
@@ -387,8 +388,15 @@ pub(crate) fn to_stderr(args: std::fmt::Arguments) {
     }
 }
 
-/// Runs the command line; the binary's `main` is only this.
-pub fn main() -> ExitCode {
+fn main() -> ExitCode {
+    // Rust ignores SIGPIPE, so writing to a closed pipe (`fzc explain E011 | head -1`)
+    // would be an error at every print. A command-line tool ends quietly instead, as
+    // the shell expects: killed by the signal, exit status 141.
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to its default before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let code = run();
     // Output that could not be written is an IO error, over any other outcome.
     ExitCode::from(if STDERR_FAILED.load(Ordering::Relaxed) {
@@ -490,8 +498,8 @@ fn run() -> u8 {
             prefix,
         } => {
             let lang = match to {
-                EmitLang::C => crate::emit::Lang::C,
-                EmitLang::Rust => crate::emit::Lang::Rust,
+                EmitLang::C => fzc::emit::Lang::C,
+                EmitLang::Rust => fzc::emit::Lang::Rust,
             };
             emit::run(&file, lang, &output, prefix.as_deref(), color)
         }
@@ -562,7 +570,7 @@ fn use_color(choice: Color) -> bool {
 }
 
 fn explain(code: &str) -> u8 {
-    match crate::diag::Code::parse(code) {
+    match fzc::diag::Code::parse(code) {
         Some(c) => {
             out(&format!(
                 "{} ({}): {}\n\n{}\n",
@@ -580,56 +588,9 @@ fn explain(code: &str) -> u8 {
     }
 }
 
-/// Reads files from disk (`-`: standard input, read once), at most 16 MiB each, as every
-/// command does; public for the programs that embed fzc (the Python module).
-#[derive(Default)]
-pub struct FsLoader {
-    stdin: Option<Vec<u8>>,
-}
-
-impl Loader for FsLoader {
-    fn read(&mut self, path: &str) -> Result<Vec<u8>, String> {
-        if path == "-" {
-            if let Some(b) = &self.stdin {
-                return Ok(b.clone());
-            }
-            let buf = read_bounded(std::io::stdin().lock())?;
-            self.stdin = Some(buf.clone());
-            return Ok(buf);
-        }
-        let f = std::fs::File::open(path).map_err(|e| crate::check::io_reason(&e))?;
-        read_bounded(f)
-    }
-
-    fn identity(&mut self, path: &str) -> Option<String> {
-        if path == "-" {
-            return None;
-        }
-        let real = std::fs::canonicalize(path).ok()?;
-        Some(real.to_string_lossy().into_owned())
-    }
-}
-
-/// Reads at most [`MAX_FILE_SIZE`] bytes, stopping there: a larger input (`/dev/zero`)
-/// is an error after that much, not after all of it.
-fn read_bounded(r: impl Read) -> Result<Vec<u8>, String> {
-    let limit = crate::front::fz::MAX_FILE_SIZE;
-    let mut buf = Vec::new();
-    r.take(limit as u64 + 1)
-        .read_to_end(&mut buf)
-        .map_err(|e| crate::check::io_reason(&e))?;
-    if buf.len() > limit {
-        return Err(format!(
-            "it is larger than {} MiB, the most fzc reads",
-            limit >> 20
-        ));
-    }
-    Ok(buf)
-}
-
 /// The profile `--profile NAME` names; exit 2 for a name that is none.
-fn profile_named(name: &str) -> Result<crate::model::Profile, u8> {
-    use crate::model::Profile;
+fn profile_named(name: &str) -> Result<fzc::model::Profile, u8> {
+    use fzc::model::Profile;
     match Profile::ALL.iter().find(|(n, _)| *n == name) {
         Some((_, p)) => Ok(*p),
         None => {
@@ -642,15 +603,15 @@ fn profile_named(name: &str) -> Result<crate::model::Profile, u8> {
 
 /// The compiled file's plan, lowered again under `profile` when one is given.
 fn plan_under(
-    compiled: &crate::Compiled,
+    compiled: &fzc::Compiled,
     profile: Option<&str>,
-) -> Result<Option<crate::plan::Plan>, u8> {
+) -> Result<Option<fzc::plan::Plan>, u8> {
     let Some(name) = profile else {
         return Ok(None);
     };
     let mut model = compiled.checked.model.clone().expect("compiled");
     model.profile = profile_named(name)?;
-    Ok(Some(crate::plan::Plan::lower(
+    Ok(Some(fzc::plan::Plan::lower(
         &model,
         &compiled.checked.sources,
     )))
@@ -658,36 +619,32 @@ fn plan_under(
 
 /// Compiles a file, printing its diagnostics (warnings too) to standard error; on
 /// failure, the exit code.
-fn compile_or_report(file: &str, color: bool) -> Result<crate::Compiled, u8> {
+fn compile_or_report(file: &str, color: bool) -> Result<fzc::Compiled, u8> {
     compile_through(file, &mut FsLoader::default(), color)
 }
 
 /// [`compile_or_report`], reading through `loader`.
-fn compile_through(
-    file: &str,
-    loader: &mut dyn Loader,
-    color: bool,
-) -> Result<crate::Compiled, u8> {
-    match crate::compile(file, loader) {
+fn compile_through(file: &str, loader: &mut dyn Loader, color: bool) -> Result<fzc::Compiled, u8> {
+    match fzc::compile(file, loader) {
         Ok(mut c) => {
             drop_allowed(&mut c.checked.diagnostics);
             if !c.checked.diagnostics.is_empty() {
                 err!(
                     "{}",
-                    crate::diag::render(&c.checked.diagnostics, &c.checked.sources, color)
+                    fzc::diag::render(&c.checked.diagnostics, &c.checked.sources, color)
                 );
             }
             Ok(c)
         }
-        Err(crate::Failure::Unreadable(reason)) => {
+        Err(fzc::Failure::Unreadable(reason)) => {
             errln!("error: cannot read \"{file}\": {reason}");
             Err(2)
         }
-        Err(crate::Failure::Invalid(mut checked)) => {
+        Err(fzc::Failure::Invalid(mut checked)) => {
             drop_allowed(&mut checked.diagnostics);
             err!(
                 "{}",
-                crate::diag::render(&checked.diagnostics, &checked.sources, color)
+                fzc::diag::render(&checked.diagnostics, &checked.sources, color)
             );
             Err(1)
         }
@@ -710,10 +667,7 @@ fn read_text(path: &str) -> Result<String, u8> {
         let at = e.utf8_error().valid_up_to();
         let text = String::from_utf8_lossy(e.as_bytes());
         let message = "the file is not valid UTF-8";
-        errln!(
-            "{}",
-            crate::source::one_line_error(path, &text, at, message)
-        );
+        errln!("{}", fzc::source::one_line_error(path, &text, at, message));
         1
     })
 }
@@ -910,7 +864,7 @@ impl Staged {
 fn relative_to(file: &str, target: &str) -> String {
     let absolute = |p: &str| -> Option<String> {
         let p = std::path::absolute(p).ok()?;
-        Some(crate::check::normalize(p.to_str()?))
+        Some(fzc::check::normalize(p.to_str()?))
     };
     let (Some(from), Some(to)) = (absolute(file), absolute(target)) else {
         return target.to_string();
@@ -942,7 +896,7 @@ fn out(text: &str) {
         Err(e) => {
             errln!(
                 "error: cannot write to standard output: {}",
-                crate::check::io_reason(&e)
+                fzc::check::io_reason(&e)
             );
             std::process::exit(2);
         }

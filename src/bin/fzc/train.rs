@@ -8,8 +8,8 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::load::{fits, load_q, load_worlds, supervisor};
 use super::{out, read_text, write_set};
-use crate::learn::{self, Config, QTable};
-use crate::sim::{self, Runner, Sim};
+use fzc::learn::{self, Config, QTable};
+use fzc::sim::{self, Runner, Sim};
 
 pub(super) struct Args<'a> {
     pub worlds: &'a [String],
@@ -34,11 +34,11 @@ fn load_config(path: Option<&str>) -> Result<Config, u8> {
     let mut c = Config::parse(&text).map_err(|(offset, message)| {
         errln!(
             "{}",
-            crate::source::one_line_error(path, &text, offset, &message)
+            fzc::source::one_line_error(path, &text, offset, &message)
         );
         1u8
     })?;
-    c.supervisor = crate::check::resolve_path(path, &c.supervisor);
+    c.supervisor = fzc::check::resolve_path(path, &c.supervisor);
     Ok(c)
 }
 

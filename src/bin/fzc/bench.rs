@@ -4,8 +4,8 @@
 use std::time::Instant;
 
 use super::{compile_or_report, out};
-use crate::eval::Evaluator;
-use crate::plan::Plan;
+use fzc::eval::Evaluator;
+use fzc::plan::Plan;
 
 pub(super) fn run(
     file: &str,

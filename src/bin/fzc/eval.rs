@@ -1,12 +1,10 @@
 //! `fzc eval FILE (--input NAME=VALUE … | --data IN.fld|IN.csv) [--format fld|csv] [--decimals N] [--profile P] [--explain [--row N]] [--watch]`
 
-use std::fmt::Write;
-
 use super::{compile_through, out, read_text, watch, FsLoader};
-use crate::check::Loader;
-use crate::eval::Evaluator;
-use crate::fld;
-use crate::plan::{Plan, Target};
+use fzc::check::Loader;
+use fzc::eval::{trace, Evaluator};
+use fzc::fld;
+use fzc::plan::Plan;
 
 pub(super) struct Args<'a> {
     pub file: &'a str,
@@ -139,7 +137,7 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
         };
         let Some(i) = plan.input_named(name.trim()) else {
             let names: Vec<String> = plan.inputs.iter().map(|v| v.name.clone()).collect();
-            let hint = crate::check::suggest::best(name.trim(), &names)
+            let hint = fzc::check::closest_name(name.trim(), &names)
                 .map(|b| format!("; did you mean `{b}`?"))
                 .unwrap_or_default();
             errln!(
@@ -220,7 +218,7 @@ fn columns(plan: &Plan, path: &str, names: &[String], sep: &str) -> Result<Vec<u
                 // A first line of numbers with one typo reads as a header: say so.
                 let numeric = names
                     .iter()
-                    .filter(|n| crate::fld::parse_number(n).is_some())
+                    .filter(|n| fzc::fld::parse_number(n).is_some())
                     .count();
                 let hint = if numeric > 0 {
                     format!(" (the first line, `{}`, was read as a header because not all of it is numbers)", names.join(sep))
@@ -309,7 +307,7 @@ fn stream(plan: &Plan, decimals: usize) -> u8 {
                 return 2;
             }
         }
-        if read > crate::front::fz::MAX_FILE_SIZE {
+        if read > fzc::front::fz::MAX_FILE_SIZE {
             errln!("-:{number}:1: error: standard input is larger than 16 MiB");
             return 1;
         }
@@ -350,67 +348,4 @@ fn stream(plan: &Plan, decimals: usize) -> u8 {
         }
     }
     0
-}
-
-/// What `--explain` prints for row `number` (`row`, the input vector just evaluated by
-/// `eval`): each rule's degree and each output's activated terms, with their source
-/// lines, and a supervisor's strengths.
-pub fn trace(eval: &Evaluator<'_>, row: &[f64], number: usize) -> String {
-    let plan = eval.plan();
-    let mut s = String::new();
-    let inputs: Vec<String> = plan
-        .inputs
-        .iter()
-        .zip(row)
-        .map(|(v, x)| format!("{}={}", v.name, crate::model::format_number(*x)))
-        .collect();
-    let _ = writeln!(s, "row {number}: {}", inputs.join(" "));
-    let degrees = eval.degrees();
-    for (bi, b) in plan.blocks.iter().enumerate() {
-        let _ = writeln!(s, "block {bi}  # {}", plan.locations[b.location as usize]);
-        for r in b.rules.clone() {
-            let rule = &plan.rules[r as usize];
-            let concl: Vec<String> = plan
-                .conclusions_of(rule)
-                .iter()
-                .map(|c| match c.target {
-                    Target::Output(_) => plan.terms[c.term as usize].name.clone(),
-                    Target::Behaviour(b) => plan.behaviours[b as usize].clone(),
-                })
-                .collect();
-            let _ = writeln!(
-                s,
-                "  rule {r}: degree {:.6} -> {}  # {}",
-                degrees[r as usize],
-                concl.join(", "),
-                plan.locations[rule.location as usize]
-            );
-        }
-    }
-    for (o, out) in plan.outputs.iter().enumerate() {
-        let _ = writeln!(
-            s,
-            "output {} = {}  # {}",
-            out.var.name,
-            crate::model::format_number(eval.values()[o]),
-            plan.locations[out.var.location as usize]
-        );
-        // In term order: the order entries were made in depends on how the rules
-        // were reached, which is not something the trace should show.
-        let mut entries = eval.activated(o).to_vec();
-        entries.sort_by_key(|a| a.term);
-        for a in &entries {
-            let t = &plan.terms[a.term as usize];
-            let not = if a.complement { "not " } else { "" };
-            let _ = writeln!(
-                s,
-                "  {not}{} {:.6}  # {}",
-                t.name, a.degree, plan.locations[t.location as usize]
-            );
-        }
-    }
-    for (b, name) in plan.behaviours.iter().enumerate() {
-        let _ = writeln!(s, "behaviour {name} strength {:.6}", eval.strengths()[b]);
-    }
-    s
 }

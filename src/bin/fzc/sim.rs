@@ -2,8 +2,8 @@
 //! [--without B]… [--start N] [--seed S] [--out DIR] [--profile NAME]`
 
 use super::{compile_or_report, out, write_atomic};
-use crate::figures::world as figure;
-use crate::sim::{self, episode, Fixed, Pilot, Runner, Sim, Supervised, World};
+use fzc::figures::world as figure;
+use fzc::sim::{self, episode, Fixed, Pilot, Runner, Sim, Supervised, World};
 
 pub(super) struct Args<'a> {
     pub world: &'a str,
@@ -61,7 +61,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         errln!("error: --without takes behaviours out of a supervisor's choice; it needs --supervisor or --q");
         return 2;
     }
-    let mut table: Option<crate::learn::QTable> = None;
+    let mut table: Option<fzc::learn::QTable> = None;
     let rig = match mode {
         Mode::Learned => {
             let q = match super::load::load_q(file) {
@@ -123,7 +123,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     }
     let map = match &table {
         Some(q) => {
-            match crate::learn::StateMap::new(&rig.signal_names, &q.parameters, q.decisions.len()) {
+            match fzc::learn::StateMap::new(&rig.signal_names, &q.parameters, q.decisions.len()) {
                 Ok(m) => Some(m),
                 Err(why) => {
                     errln!("error: {why}");
@@ -138,7 +138,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         match (&table, map, mode) {
             (Some(q), Some(map), _) => {
                 let mut l =
-                    crate::learn::Learner::new(crate::learn::Table::Fixed(q), &q.parameters, map);
+                    fzc::learn::Learner::new(fzc::learn::Table::Fixed(q), &q.parameters, map);
                 l.allowed = allowed.clone();
                 Box::new(l)
             }

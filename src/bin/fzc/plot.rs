@@ -8,8 +8,8 @@
 //! names those held by default.
 
 use super::compile_or_report;
-use crate::figures::rules::{self, Slice};
-use crate::fld;
+use fzc::figures::rules::{self, Slice};
+use fzc::fld;
 
 pub(super) struct Args<'a> {
     pub file: &'a str,

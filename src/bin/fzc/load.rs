@@ -3,9 +3,9 @@
 //! error and gives the exit code.
 
 use super::{compile_or_report, read_input, read_text};
-use crate::learn::qtable::{hash, RuleFile};
-use crate::learn::QTable;
-use crate::sim::{self, Rig, World};
+use fzc::learn::qtable::{hash, RuleFile};
+use fzc::learn::QTable;
+use fzc::sim::{self, Rig, World};
 
 /// Reads and checks a world file (one world, or a generated world's `count`); prints
 /// its error and gives the exit code otherwise.
@@ -20,11 +20,11 @@ pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, u8> {
 /// When `path` (from the current directory) is not on disk but names a shipped rule
 /// file (`…/rules/NAME`), the name its built-in copy has (`rules/NAME`).
 fn shipped(path: &str) -> Option<String> {
-    let path = crate::check::normalize(path);
+    let path = fzc::check::normalize(path);
     if std::path::Path::new(&path).exists() {
         return None;
     }
-    crate::embedded::RULES
+    fzc::embedded::RULES
         .iter()
         .map(|(name, _)| format!("rules/{name}"))
         .find(|key| path == *key || path.ends_with(&format!("/{key}")))
@@ -36,7 +36,7 @@ fn shipped(path: &str) -> Option<String> {
 pub(super) fn supervisor(
     path: &str,
     world: &sim::World,
-    profile: Option<crate::model::Profile>,
+    profile: Option<fzc::model::Profile>,
     color: bool,
 ) -> Result<(Rig, Vec<RuleFile>), u8> {
     let mut compiled = match shipped(path) {
@@ -45,7 +45,7 @@ pub(super) fn supervisor(
             if key != path {
                 errln!("note: {path} is not on disk; using the built-in copy of {key}");
             }
-            crate::compile(&key, &mut crate::embedded::rules_loader()).map_err(|_| {
+            fzc::compile(&key, &mut fzc::embedded::rules_loader()).map_err(|_| {
                 errln!("error: the shipped {key} does not compile");
                 1u8
             })?
@@ -80,9 +80,9 @@ pub(super) fn load_q(path: &str) -> Result<QTable, u8> {
         1u8
     })?;
     if q.version >= 2 {
-        q.parameters.supervisor = crate::check::resolve_path(path, &q.parameters.supervisor);
+        q.parameters.supervisor = fzc::check::resolve_path(path, &q.parameters.supervisor);
     }
-    q.version = crate::learn::qtable::QTABLE_VERSION;
+    q.version = fzc::learn::qtable::QTABLE_VERSION;
     Ok(q)
 }
 

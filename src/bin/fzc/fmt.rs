@@ -1,9 +1,9 @@
 //! `fzc fmt [--check] FILE…`: .fz files rewritten in their canonical layout.
 
 use super::{write_set, FsLoader};
-use crate::check::Loader;
-use crate::diag::{self, Code, Diagnostic};
-use crate::source::{SourceMap, Span};
+use fzc::check::Loader;
+use fzc::diag::{self, Code, Diagnostic};
+use fzc::source::{SourceMap, Span};
 
 /// Formats every file: in place (all written as one set), or to standard output for
 /// `-`; with `check`, writes nothing and prints the name of each file that would
@@ -53,7 +53,7 @@ pub(super) fn run(files: &[String], check: bool, color: bool) -> u8 {
         };
         let id = sources.add(path.as_str(), text);
         let text = &sources.get(id).text;
-        match crate::back::fmt::format_text(id, text) {
+        match fzc::back::fmt::format_text(id, text) {
             Ok(formatted) => {
                 let changed = formatted != *text;
                 if check {
@@ -80,10 +80,7 @@ pub(super) fn run(files: &[String], check: bool, color: bool) -> u8 {
     } else {
         let set: Vec<(&str, &[u8])> = writes.iter().map(|(p, t)| (*p, t.as_bytes())).collect();
         if let Err((p, e)) = write_set(&set) {
-            errln!(
-                "error: cannot write \"{p}\": {}",
-                crate::check::io_reason(&e)
-            );
+            errln!("error: cannot write \"{p}\": {}", fzc::check::io_reason(&e));
             io_failed = true;
         }
     }

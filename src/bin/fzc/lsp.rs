@@ -39,7 +39,7 @@ pub(super) fn run() -> u8 {
         sender: to_writer,
         receiver: from_reader,
     };
-    let served = crate::lsp::serve(&conn, &mut Disk);
+    let served = fzc::lsp::serve(&conn, &mut Disk);
     // The writer ends once every sender is gone.
     drop(conn);
     let written = writer.join().unwrap_or(Ok(()));
@@ -50,7 +50,7 @@ pub(super) fn run() -> u8 {
             2
         }
         (_, Err(e)) => {
-            errln!("error: fzc lsp: {}", crate::check::io_reason(&e));
+            errln!("error: fzc lsp: {}", fzc::check::io_reason(&e));
             2
         }
     }
@@ -101,9 +101,9 @@ fn read_message(input: &mut impl BufRead) -> Option<Message> {
 /// The files on disk, read as every command reads them (at most 16 MiB).
 struct Disk;
 
-impl crate::lsp::Files for Disk {
+impl fzc::lsp::Files for Disk {
     fn read(&mut self, path: &str) -> Result<Vec<u8>, String> {
-        let f = std::fs::File::open(path).map_err(|e| crate::check::io_reason(&e))?;
+        let f = std::fs::File::open(path).map_err(|e| fzc::check::io_reason(&e))?;
         if f.metadata().is_ok_and(|m| m.is_dir()) {
             return Err("it is a directory".into());
         }

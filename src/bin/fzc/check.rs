@@ -1,9 +1,9 @@
 //! `fzc check FILE…`
 
 use super::{out, watch, FsLoader};
-use crate::check::check_file;
-use crate::check::Loader;
-use crate::diag::{self, Severity};
+use fzc::check::check_file;
+use fzc::check::Loader;
+use fzc::diag::{self, Severity};
 
 /// Checks `files`; with `watch`, again whenever one of them, or a file they reached,
 /// changes.
@@ -115,13 +115,13 @@ fn check_world(path: &str, loader: &mut dyn Loader, json: bool) -> WorldCheck {
             return WorldCheck::Unreadable;
         }
     };
-    let (text, world) = crate::sim::world::file::parse_bytes(bytes);
+    let (text, world) = fzc::sim::world::file::parse_bytes(bytes);
     let Err(e) = world else {
         return WorldCheck::Clean;
     };
     if json {
-        let (line, column) = crate::source::SourceFile::new(path, text.as_str()).line_col(e.offset);
-        let obj = crate::diag::error_json(&e.message, path, line, column);
+        let (line, column) = fzc::source::SourceFile::new(path, text.as_str()).line_col(e.offset);
+        let obj = fzc::diag::error_json(&e.message, path, line, column);
         out(&format!("{obj}\n"));
     } else {
         errln!("{}", e.render(path, &text));

@@ -10,7 +10,7 @@ use std::io::Write;
 use std::time::{Duration, SystemTime};
 
 use super::FsLoader;
-use crate::check::{normalize, Loader};
+use fzc::check::{normalize, Loader};
 
 /// How often the watched files are looked at.
 const POLL: Duration = Duration::from_millis(200);
