@@ -4,6 +4,7 @@
 use std::time::Instant;
 
 use super::{compile_or_report, out};
+use crate::error::{Done, Fail};
 use fzc::eval::Evaluator;
 use fzc::plan::Plan;
 
@@ -13,21 +14,12 @@ pub(super) fn run(
     profile: Option<&str>,
     resolution: Option<u32>,
     color: bool,
-) -> u8 {
-    let text = match super::eval::read_data(file, data) {
-        Ok(t) => t,
-        Err(code) => return code,
-    };
-    let compiled = match compile_or_report(file, color) {
-        Ok(c) => c,
-        Err(code) => return code,
-    };
+) -> Done {
+    let text = super::eval::read_data(file, data)?;
+    let compiled = compile_or_report(file, color)?;
     let mut model = compiled.checked.model.clone().expect("compiled");
     if let Some(p) = profile {
-        match super::profile_named(p) {
-            Ok(p) => model.profile = p,
-            Err(code) => return code,
-        }
+        model.profile = super::profile_named(p)?;
     }
     if let Some(r) = resolution {
         for o in &mut model.outputs {
@@ -36,13 +28,10 @@ pub(super) fn run(
     }
     let plan = Plan::lower(&model, &compiled.checked.sources);
     // The rows as `fzc eval` reads them (a header matched by name), laid end to end.
-    let rows = match super::eval::data_rows(&plan, data, &text) {
-        Ok(r) => r,
-        Err(code) => return code,
-    };
+    let rows = super::eval::data_rows(&plan, data, &text)?;
     if rows.is_empty() {
         errln!("error: {data} has no rows");
-        return 2;
+        return Err(Fail::Io);
     }
     let (n_in, n_rows) = (plan.inputs.len(), rows.len());
     let rows = rows.concat();
@@ -84,5 +73,5 @@ pub(super) fn run(
         ns[0],
         ns[ns.len() / 2]
     ));
-    0
+    Ok(())
 }

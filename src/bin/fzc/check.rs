@@ -1,6 +1,7 @@
 //! `fzc check FILE…`
 
 use super::{out, watch, FsLoader};
+use crate::error::{Done, Fail};
 use fzc::check::check_file;
 use fzc::check::Loader;
 use fzc::diag::{self, Severity};
@@ -13,7 +14,7 @@ pub(super) fn run(
     json: bool,
     color: bool,
     watch: bool,
-) -> u8 {
+) -> Done {
     if !watch {
         return once(
             files,
@@ -26,12 +27,13 @@ pub(super) fn run(
     }
     watch::run(files, "checking again", || {
         let mut loader = watch::Recorder::default();
-        once(files, deny_warnings, json, color, true, &mut loader);
+        // Each run's outcome is what it printed; the watch goes on.
+        let _ = once(files, deny_warnings, json, color, true, &mut loader);
         loader.into_paths()
     })
 }
 
-/// One check of `files`, reading through `loader`; the exit code. With `summarise`, the
+/// One check of `files`, reading through `loader`. With `summarise`, the
 /// human summary is printed for a clean check too (`fzc: 0 errors, 0 warnings`), so that
 /// a watched run is seen to end.
 fn once(
@@ -41,7 +43,7 @@ fn once(
     color: bool,
     summarise: bool,
     loader: &mut dyn Loader,
-) -> u8 {
+) -> Done {
     let mut io_failed = false;
     let (mut errors, mut warnings) = (0usize, 0usize);
     for path in files {
@@ -91,11 +93,11 @@ fn once(
         );
     }
     if io_failed {
-        2
+        Err(Fail::Io)
     } else if errors > 0 || (deny_warnings && warnings > 0) {
-        1
+        Err(Fail::Input)
     } else {
-        0
+        Ok(())
     }
 }
 

@@ -3,10 +3,11 @@
 use std::time::Instant;
 
 use super::{out, write_set, FsLoader};
+use crate::error::{Done, Fail};
 use fzc::check::Loader;
 use fzc::demo::{self, Options};
 
-pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&str>) -> u8 {
+pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&str>) -> Done {
     let began = Instant::now();
     let options = Options::new(seeds, full);
     let mut fs = FsLoader::default();
@@ -20,16 +21,16 @@ pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&
         Ok(m) => m,
         Err(demo::DemoError::Unreadable(why)) => {
             errln!("error: {why}");
-            return 2;
+            return Err(Fail::Io);
         }
         Err(why) => {
             errln!("error: {why}");
-            return 1;
+            return Err(Fail::Input);
         }
     };
     if let Err(e) = std::fs::create_dir_all(out_dir) {
         errln!("error: cannot create \"{out_dir}\": {e}");
-        return 2;
+        return Err(Fail::Io);
     }
     // The whole set or none of it: a reader never sees figures of one run beside the
     // summary of another.
@@ -50,7 +51,7 @@ pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&
         .collect();
     if let Err((path, e)) = write_set(&set) {
         errln!("error: cannot write \"{path}\": {e}; no file of this run was written");
-        return 2;
+        return Err(Fail::Io);
     }
     let secs = began.elapsed().as_secs_f64();
     let mut text: String = made.report.iter().map(|l| format!("{l}\n")).collect();
@@ -61,5 +62,5 @@ pub(super) fn run(out_dir: &str, seeds: Option<u32>, full: bool, rules: Option<&
         made.steps as f64 / secs.max(1e-9)
     ));
     out(&text);
-    0
+    Ok(())
 }

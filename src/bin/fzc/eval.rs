@@ -1,6 +1,7 @@
 //! `fzc eval FILE (--input NAME=VALUE … | --data IN.fld|IN.csv) [--format fld|csv] [--decimals N] [--profile P] [--explain [--row N]] [--watch]`
 
 use super::{compile_through, out, read_text, watch, FsLoader};
+use crate::error::{Done, Fail};
 use fzc::check::Loader;
 use fzc::eval::{trace, Evaluator};
 use fzc::fld;
@@ -22,7 +23,7 @@ pub(super) struct Args<'a> {
     pub watch: bool,
 }
 
-pub(super) fn run(a: Args<'_>) -> u8 {
+pub(super) fn run(a: Args<'_>) -> Done {
     if !a.watch {
         return once(&a, &mut FsLoader::default());
     }
@@ -32,56 +33,38 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         .collect();
     watch::run(&named, "evaluating again", || {
         let mut loader = watch::Recorder::default();
-        once(&a, &mut loader);
+        // Each run's outcome is what it printed; the watch goes on.
+        let _ = once(&a, &mut loader);
         loader.into_paths()
     })
 }
 
-/// One evaluation, the rule files read through `loader`; the exit code.
-fn once(a: &Args<'_>, loader: &mut dyn Loader) -> u8 {
+/// One evaluation, the rule files read through `loader`.
+fn once(a: &Args<'_>, loader: &mut dyn Loader) -> Done {
     if a.data == Some("-") && a.inputs.is_empty() && !a.explain && a.file != "-" {
-        let compiled = match compile_through(a.file, loader, a.color) {
-            Ok(c) => c,
-            Err(code) => return code,
-        };
-        return match super::plan_under(&compiled, a.profile) {
-            Ok(Some(plan)) => stream(&plan, a.decimals),
-            Ok(None) => stream(&compiled.plan, a.decimals),
-            Err(code) => code,
+        let compiled = compile_through(a.file, loader, a.color)?;
+        return match super::plan_under(&compiled, a.profile)? {
+            Some(plan) => stream(&plan, a.decimals),
+            None => stream(&compiled.plan, a.decimals),
         };
     }
     let data = match a.data {
-        Some(path) => match read_data(a.file, path) {
-            Ok(text) => Some((path, text)),
-            Err(code) => return code,
-        },
+        Some(path) => Some((path, read_data(a.file, path)?)),
         None => None,
     };
-    let compiled = match compile_through(a.file, loader, a.color) {
-        Ok(c) => c,
-        Err(code) => return code,
-    };
-    let relowered = match super::plan_under(&compiled, a.profile) {
-        Ok(p) => p,
-        Err(code) => return code,
-    };
+    let compiled = compile_through(a.file, loader, a.color)?;
+    let relowered = super::plan_under(&compiled, a.profile)?;
     let plan = relowered.as_ref().unwrap_or(&compiled.plan);
     let rows = match (data, a.inputs.is_empty()) {
-        (Some((path, text)), true) => match data_rows(plan, path, &text) {
-            Ok(r) => r,
-            Err(code) => return code,
-        },
-        (None, false) => match input_row(plan, a.inputs) {
-            Ok(r) => vec![r],
-            Err(code) => return code,
-        },
+        (Some((path, text)), true) => data_rows(plan, path, &text)?,
+        (None, false) => vec![input_row(plan, a.inputs)?],
         (Some(_), false) => {
             errln!("error: give either --input or --data, not both");
-            return 2;
+            return Err(Fail::Io);
         }
         (None, true) => {
             errln!("error: give the inputs with --input NAME=VALUE or --data FILE.fld");
-            return 2;
+            return Err(Fail::Io);
         }
     };
     let mut eval = Evaluator::new(plan);
@@ -121,19 +104,19 @@ fn once(a: &Args<'_>, loader: &mut dyn Loader) -> u8 {
                 format!("are {} rows", rows.len())
             }
         );
-        return 2;
+        return Err(Fail::Io);
     }
     out(&text);
-    0
+    Ok(())
 }
 
-fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
+fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, Fail> {
     let mut row = vec![f64::NAN; plan.inputs.len()];
     let mut given = vec![false; plan.inputs.len()];
     for arg in inputs {
         let Some((name, value)) = arg.split_once('=') else {
             errln!("error: --input {arg}: expected NAME=VALUE");
-            return Err(2);
+            return Err(Fail::Io);
         };
         let Some(i) = plan.input_named(name.trim()) else {
             let names: Vec<String> = plan.inputs.iter().map(|v| v.name.clone()).collect();
@@ -145,14 +128,14 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
                 name.trim(),
                 names.join(", ")
             );
-            return Err(2);
+            return Err(Fail::Io);
         };
         let Some(v) = fld::parse_number(value.trim()) else {
             errln!(
                 "error: --input {arg}: expected a number, found `{}`",
                 value.trim()
             );
-            return Err(2);
+            return Err(Fail::Io);
         };
         row[i] = v;
         given[i] = true;
@@ -166,17 +149,17 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, u8> {
         .collect();
     if !missing.is_empty() {
         errln!("error: missing --input for {}", missing.join(", "));
-        return Err(2);
+        return Err(Fail::Io);
     }
     Ok(row)
 }
 
 /// Reads the data file of rule file `file`, before the rules: an unreadable file is IO
 /// (2), which wins over the rules' errors. Both cannot be standard input.
-pub(super) fn read_data(file: &str, data: &str) -> Result<String, u8> {
+pub(super) fn read_data(file: &str, data: &str) -> Result<String, Fail> {
     if data == "-" && file == "-" {
         errln!("error: the rule file and the data cannot both come from standard input");
-        return Err(2);
+        return Err(Fail::Io);
     }
     read_text(data)
 }
@@ -184,7 +167,7 @@ pub(super) fn read_data(file: &str, data: &str) -> Result<String, u8> {
 /// The rows of FLD or CSV `text` as input vectors of `plan`: with a header, columns
 /// matched by name; without, the first n are the inputs. CSV is a `.csv` file, or text
 /// whose first line has a comma.
-pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f64>>, u8> {
+pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f64>>, Fail> {
     let csv = path.to_ascii_lowercase().ends_with(".csv") || fld::looks_like_csv(text);
     let parsed = if csv {
         fld::parse_csv(text)
@@ -193,7 +176,7 @@ pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f
     };
     let table = parsed.map_err(|e| {
         errln!("{path}:{}:{}: error: {}", e.line, e.column, e.message);
-        1u8
+        Fail::Input
     })?;
     let columns = match &table.header {
         Some(names) => columns(plan, path, names, if csv { "," } else { " " })?,
@@ -208,7 +191,7 @@ pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f
 
 /// Which column holds each input of `plan`, from a header's names (`usize::MAX`: none,
 /// for a disabled input); `sep` joins the names back in a message.
-fn columns(plan: &Plan, path: &str, names: &[String], sep: &str) -> Result<Vec<usize>, u8> {
+fn columns(plan: &Plan, path: &str, names: &[String], sep: &str) -> Result<Vec<usize>, Fail> {
     let mut cols = Vec::new();
     for v in &plan.inputs {
         match names.iter().position(|n| *n == v.name) {
@@ -229,7 +212,7 @@ fn columns(plan: &Plan, path: &str, names: &[String], sep: &str) -> Result<Vec<u
                     "{path}:1:1: error: the header has no column for input `{}`{hint}",
                     v.name
                 );
-                return Err(1);
+                return Err(Fail::Input);
             }
         }
     }
@@ -243,7 +226,7 @@ fn input_of(
     columns: &[usize],
     line: usize,
     values: &[f64],
-) -> Result<Vec<f64>, u8> {
+) -> Result<Vec<f64>, Fail> {
     let mut row = Vec::with_capacity(columns.len());
     for (i, c) in columns.iter().enumerate() {
         match values.get(*c) {
@@ -256,7 +239,7 @@ fn input_of(
                     values.len(),
                     plan.inputs[i].name
                 );
-                return Err(1);
+                return Err(Fail::Input);
             }
         }
     }
@@ -265,7 +248,7 @@ fn input_of(
 
 /// `--data -`: each row of standard input answered as it arrives, the output flushed
 /// after each row, so that a program can drive the engine through a pipe.
-fn stream(plan: &Plan, decimals: usize) -> u8 {
+fn stream(plan: &Plan, decimals: usize) -> Done {
     use std::io::{BufRead, Write};
     let mut eval = Evaluator::new(plan);
     let enabled: Vec<usize> = (0..plan.inputs.len())
@@ -278,19 +261,17 @@ fn stream(plan: &Plan, decimals: usize) -> u8 {
         .collect();
     let stdout = std::io::stdout();
     let mut w = stdout.lock();
-    let mut write = |text: &str| -> Result<(), u8> {
+    let mut write = |text: &str| -> Result<(), Fail> {
         match w.write_all(text.as_bytes()).and_then(|()| w.flush()) {
             Ok(()) => Ok(()),
             Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
             Err(e) => {
                 errln!("error: cannot write to standard output: {e}");
-                Err(2)
+                Err(Fail::Io)
             }
         }
     };
-    if let Err(code) = write(&format!("{}\n", header.join(" "))) {
-        return code;
-    }
+    write(&format!("{}\n", header.join(" ")))?;
     let mut reader = fld::Reader::default();
     let mut columns: Vec<usize> = (0..plan.inputs.len()).collect();
     let mut read = 0usize;
@@ -304,38 +285,32 @@ fn stream(plan: &Plan, decimals: usize) -> u8 {
             Ok(n) => read += n,
             Err(e) => {
                 errln!("error: cannot read standard input: {e}");
-                return 2;
+                return Err(Fail::Io);
             }
         }
         if read > fzc::front::fz::MAX_FILE_SIZE {
             errln!("-:{number}:1: error: standard input is larger than 16 MiB");
-            return 1;
+            return Err(Fail::Input);
         }
         let Ok(line) = std::str::from_utf8(&bytes) else {
             errln!("-:{number}:1: error: the line is not valid UTF-8");
-            return 1;
+            return Err(Fail::Input);
         };
         let had_header = reader.header.is_some();
         let values = match reader.line(line.trim_end_matches(['\n', '\r']), number) {
             Ok(v) => v,
             Err(e) => {
                 errln!("-:{}:{}: error: {}", e.line, e.column, e.message);
-                return 1;
+                return Err(Fail::Input);
             }
         };
         if !had_header {
             if let Some(names) = &reader.header {
-                columns = match self::columns(plan, "-", names, " ") {
-                    Ok(c) => c,
-                    Err(code) => return code,
-                };
+                columns = self::columns(plan, "-", names, " ")?;
             }
         }
         let Some(values) = values else { continue };
-        let row = match input_of(plan, "-", &columns, number, &values) {
-            Ok(r) => r,
-            Err(code) => return code,
-        };
+        let row = input_of(plan, "-", &columns, number, &values)?;
         let outputs = eval.eval(&row);
         let cells: Vec<String> = enabled
             .iter()
@@ -343,9 +318,7 @@ fn stream(plan: &Plan, decimals: usize) -> u8 {
             .chain(outputs.iter().copied())
             .map(|v| fld::format_value(v, decimals))
             .collect();
-        if let Err(code) = write(&format!("{}\n", cells.join(" "))) {
-            return code;
-        }
+        write(&format!("{}\n", cells.join(" ")))?;
     }
-    0
+    Ok(())
 }

@@ -1,6 +1,7 @@
 //! `fzc fmt [--check] FILE…`: .fz files rewritten in their canonical layout.
 
 use super::{write_set, FsLoader};
+use crate::error::{Done, Fail};
 use fzc::check::Loader;
 use fzc::diag::{self, Code, Diagnostic};
 use fzc::source::{SourceMap, Span};
@@ -9,7 +10,7 @@ use fzc::source::{SourceMap, Span};
 /// `-`; with `check`, writes nothing and prints the name of each file that would
 /// change. Exit 1 when a file does not parse (or, with `check`, would change); 2 for IO
 /// and usage, which wins.
-pub(super) fn run(files: &[String], check: bool, color: bool) -> u8 {
+pub(super) fn run(files: &[String], check: bool, color: bool) -> Done {
     let mut loader = FsLoader::default();
     let (mut io_failed, mut invalid) = (false, false);
     let mut writes: Vec<(&str, String)> = Vec::new();
@@ -85,10 +86,10 @@ pub(super) fn run(files: &[String], check: bool, color: bool) -> u8 {
         }
     }
     if io_failed {
-        2
+        Err(Fail::Io)
     } else if invalid || !would_change.is_empty() {
-        1
+        Err(Fail::Input)
     } else {
-        0
+        Ok(())
     }
 }

@@ -3,17 +3,18 @@
 //! error and gives the exit code.
 
 use super::{compile_or_report, read_input, read_text};
+use crate::error::Fail;
 use fzc::learn::qtable::{hash, RuleFile};
 use fzc::learn::QTable;
 use fzc::sim::{self, Rig, World};
 
 /// Reads and checks a world file (one world, or a generated world's `count`); prints
-/// its error and gives the exit code otherwise.
-pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, u8> {
+/// its error and fails otherwise.
+pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, Fail> {
     let (text, worlds) = sim::world::file::parse_bytes(read_input(path)?);
     worlds.map_err(|e| {
         errln!("{}", e.render(path, &text));
-        1
+        Fail::Input
     })
 }
 
@@ -38,7 +39,7 @@ pub(super) fn supervisor(
     world: &sim::World,
     profile: Option<fzc::model::Profile>,
     color: bool,
-) -> Result<(Rig, Vec<RuleFile>), u8> {
+) -> Result<(Rig, Vec<RuleFile>), Fail> {
     let mut compiled = match shipped(path) {
         None => compile_or_report(path, color)?,
         Some(key) => {
@@ -47,7 +48,7 @@ pub(super) fn supervisor(
             }
             fzc::compile(&key, &mut fzc::embedded::rules_loader()).map_err(|_| {
                 errln!("error: the shipped {key} does not compile");
-                1u8
+                Fail::Input
             })?
         }
     };
@@ -65,7 +66,7 @@ pub(super) fn supervisor(
         .collect();
     let rig = sim::supervisor_rig(path, compiled, &world.robot).map_err(|why| {
         errln!("error: {why}");
-        1u8
+        Fail::Input
     })?;
     Ok((rig, rules))
 }
@@ -73,11 +74,11 @@ pub(super) fn supervisor(
 /// Reads a Q-table; a damaged one is a located error. The table names its supervisor
 /// from where it lies (version 1: from the current directory); the result names it
 /// from the current directory.
-pub(super) fn load_q(path: &str) -> Result<QTable, u8> {
+pub(super) fn load_q(path: &str) -> Result<QTable, Fail> {
     let text = read_text(path)?;
     let mut q = QTable::parse(&text).map_err(|(line, col, message)| {
         errln!("{path}:{line}:{col}: error: {message}");
-        1u8
+        Fail::Input
     })?;
     if q.version >= 2 {
         q.parameters.supervisor = fzc::check::resolve_path(path, &q.parameters.supervisor);
@@ -88,7 +89,7 @@ pub(super) fn load_q(path: &str) -> Result<QTable, u8> {
 
 /// Checks that `q` decides among `rig`'s behaviours, and warns when it was learned
 /// against other rule texts.
-pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> Result<(), u8> {
+pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> Result<(), Fail> {
     let names: Vec<&str> = rig.behaviour_names().collect();
     if q.decisions != names {
         errln!(
@@ -96,7 +97,7 @@ pub(super) fn fits(q: &QTable, q_path: &str, rig: &Rig, rules: &[RuleFile]) -> R
             q.decisions.join(", "),
             names.join(", ")
         );
-        return Err(1);
+        return Err(Fail::Input);
     }
     // Paths differ from where the command runs; the texts are what matters.
     if !q

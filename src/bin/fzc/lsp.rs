@@ -9,12 +9,13 @@ use std::io::{BufRead, Read};
 use lsp_server::{Connection, Message};
 
 use super::read_bounded;
+use crate::error::{Done, Fail};
 
 /// The largest message read, in bytes: a document of the 16 MiB fzc reads, escaped.
 const MAX_MESSAGE: usize = 64 << 20;
 
 /// Serves until the client exits; 0 after a shutdown, 2 when the connection broke.
-pub(super) fn run() -> u8 {
+pub(super) fn run() -> Done {
     let (to_writer, outgoing) = crossbeam_channel::bounded::<Message>(0);
     let (incoming, from_reader) = crossbeam_channel::bounded::<Message>(0);
     let writer = std::thread::spawn(move || -> std::io::Result<()> {
@@ -44,14 +45,14 @@ pub(super) fn run() -> u8 {
     drop(conn);
     let written = writer.join().unwrap_or(Ok(()));
     match (served, written) {
-        (Ok(()), Ok(())) => 0,
+        (Ok(()), Ok(())) => Ok(()),
         (Err(e), _) => {
             errln!("error: fzc lsp: {e}");
-            2
+            Err(Fail::Io)
         }
         (_, Err(e)) => {
             errln!("error: fzc lsp: {}", fzc::check::io_reason(&e));
-            2
+            Err(Fail::Io)
         }
     }
 }

@@ -32,6 +32,7 @@ mod check;
 mod convert;
 mod demo;
 mod emit;
+mod error;
 mod eval;
 mod fmt;
 mod load;
@@ -49,6 +50,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use clap::{Parser, Subcommand, ValueEnum};
 
 use fzc::check::Loader;
+
+use crate::error::{exit_code, Done, Fail};
 
 /// fzc: the fuzzy-rule compiler for behaviour-based robot control.
 #[derive(Parser, Debug)]
@@ -397,25 +400,26 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
-    let code = run();
+    let done = run();
     // Output that could not be written is an IO error, over any other outcome.
-    ExitCode::from(if STDERR_FAILED.load(Ordering::Relaxed) {
-        2
+    let done = if STDERR_FAILED.load(Ordering::Relaxed) {
+        Err(Fail::Io)
     } else {
-        code
-    })
+        done
+    };
+    ExitCode::from(exit_code(done))
 }
 
-fn run() -> u8 {
+fn run() -> Done {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         // Help and version go to standard output, usage errors to standard error:
         // either not written is exit 2.
         Err(e) => {
             return match e.print() {
-                Err(_) => 2,
-                Ok(()) if e.use_stderr() => 2,
-                Ok(()) => 0,
+                Err(_) => Err(Fail::Io),
+                Ok(()) if e.use_stderr() => Err(Fail::Io),
+                Ok(()) => Ok(()),
             };
         }
     };
@@ -569,7 +573,7 @@ fn use_color(choice: Color) -> bool {
     }
 }
 
-fn explain(code: &str) -> u8 {
+fn explain(code: &str) -> Done {
     match fzc::diag::Code::parse(code) {
         Some(c) => {
             out(&format!(
@@ -579,24 +583,24 @@ fn explain(code: &str) -> u8 {
                 c.title(),
                 c.explanation()
             ));
-            0
+            Ok(())
         }
         None => {
             errln!("error: `{code}` is not a diagnostic code; codes look like E011 or W001");
-            2
+            Err(Fail::Io)
         }
     }
 }
 
 /// The profile `--profile NAME` names; exit 2 for a name that is none.
-fn profile_named(name: &str) -> Result<fzc::model::Profile, u8> {
+fn profile_named(name: &str) -> Result<fzc::model::Profile, Fail> {
     use fzc::model::Profile;
     match Profile::ALL.iter().find(|(n, _)| *n == name) {
         Some((_, p)) => Ok(*p),
         None => {
             let names: Vec<&str> = Profile::ALL.iter().map(|(n, _)| *n).collect();
             errln!("error: --profile {name}: expected {}", names.join(", "));
-            Err(2)
+            Err(Fail::Io)
         }
     }
 }
@@ -605,7 +609,7 @@ fn profile_named(name: &str) -> Result<fzc::model::Profile, u8> {
 fn plan_under(
     compiled: &fzc::Compiled,
     profile: Option<&str>,
-) -> Result<Option<fzc::plan::Plan>, u8> {
+) -> Result<Option<fzc::plan::Plan>, Fail> {
     let Some(name) = profile else {
         return Ok(None);
     };
@@ -618,13 +622,17 @@ fn plan_under(
 }
 
 /// Compiles a file, printing its diagnostics (warnings too) to standard error; on
-/// failure, the exit code.
-fn compile_or_report(file: &str, color: bool) -> Result<fzc::Compiled, u8> {
+/// failure, how it failed.
+fn compile_or_report(file: &str, color: bool) -> Result<fzc::Compiled, Fail> {
     compile_through(file, &mut FsLoader::default(), color)
 }
 
 /// [`compile_or_report`], reading through `loader`.
-fn compile_through(file: &str, loader: &mut dyn Loader, color: bool) -> Result<fzc::Compiled, u8> {
+fn compile_through(
+    file: &str,
+    loader: &mut dyn Loader,
+    color: bool,
+) -> Result<fzc::Compiled, Fail> {
     match fzc::compile(file, loader) {
         Ok(mut c) => {
             drop_allowed(&mut c.checked.diagnostics);
@@ -638,7 +646,7 @@ fn compile_through(file: &str, loader: &mut dyn Loader, color: bool) -> Result<f
         }
         Err(fzc::Failure::Unreadable(reason)) => {
             errln!("error: cannot read \"{file}\": {reason}");
-            Err(2)
+            Err(Fail::Io)
         }
         Err(fzc::Failure::Invalid(mut checked)) => {
             drop_allowed(&mut checked.diagnostics);
@@ -646,29 +654,29 @@ fn compile_through(file: &str, loader: &mut dyn Loader, color: bool) -> Result<f
                 "{}",
                 fzc::diag::render(&checked.diagnostics, &checked.sources, color)
             );
-            Err(1)
+            Err(Fail::Input)
         }
     }
 }
 
 /// The bytes of a file named on the command line; `-` is standard input.
-fn read_input(path: &str) -> Result<Vec<u8>, u8> {
+fn read_input(path: &str) -> Result<Vec<u8>, Fail> {
     FsLoader::default().read(path).map_err(|reason| {
         errln!("error: cannot read \"{path}\": {reason}");
-        2
+        Fail::Io
     })
 }
 
 /// Reads a text file (`-`: standard input); bytes that are not UTF-8 are an error at
 /// the first bad one: a content error (1), as in every reader; a file that cannot be
 /// read is 2.
-fn read_text(path: &str) -> Result<String, u8> {
+fn read_text(path: &str) -> Result<String, Fail> {
     String::from_utf8(read_input(path)?).map_err(|e| {
         let at = e.utf8_error().valid_up_to();
         let text = String::from_utf8_lossy(e.as_bytes());
         let message = "the file is not valid UTF-8";
         errln!("{}", fzc::source::one_line_error(path, &text, at, message));
-        1
+        Fail::Input
     })
 }
 

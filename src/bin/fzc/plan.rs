@@ -1,22 +1,20 @@
 //! `fzc plan FILE [--format text|json]`
 
 use super::{compile_or_report, out};
+use crate::error::{Done, Fail};
 
-pub(super) fn run(file: &str, json: bool, color: bool) -> u8 {
-    let compiled = match compile_or_report(file, color) {
-        Ok(c) => c,
-        Err(code) => return code,
-    };
+pub(super) fn run(file: &str, json: bool, color: bool) -> Done {
+    let compiled = compile_or_report(file, color)?;
     if json {
         match serde_json::to_string_pretty(&compiled.plan) {
             Ok(s) => out(&format!("{s}\n")),
             Err(e) => {
                 errln!("error: cannot write the plan as JSON: {e}");
-                return 1;
+                return Err(Fail::Input);
             }
         }
     } else {
         out(&compiled.plan.to_string());
     }
-    0
+    Ok(())
 }

@@ -8,6 +8,7 @@
 //! names those held by default.
 
 use super::compile_or_report;
+use crate::error::{Done, Fail};
 use fzc::figures::rules::{self, Slice};
 use fzc::fld;
 
@@ -38,12 +39,12 @@ enum Figure<'a> {
 const USAGE: &str = "give --var NAME -o OUT.svg (membership functions), --x INPUT -o OUT.svg \
                      (a transfer curve) or --x IN1 --y IN2 -o OUT.svg (a control surface)";
 
-pub(super) fn run(a: Args<'_>) -> u8 {
+pub(super) fn run(a: Args<'_>) -> Done {
     let (figure, path) = match figure(&a) {
         Ok(f) => f,
         Err(why) => {
             errln!("error: {why}");
-            return 2;
+            return Err(Fail::Io);
         }
     };
     let fixed = match a
@@ -55,13 +56,10 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         Ok(f) => f,
         Err(why) => {
             errln!("error: {why}");
-            return 2;
+            return Err(Fail::Io);
         }
     };
-    let compiled = match compile_or_report(a.file, a.color) {
-        Ok(c) => c,
-        Err(code) => return code,
-    };
+    let compiled = compile_or_report(a.file, a.color)?;
     let plan = &compiled.plan;
     let drawn = match figure {
         Figure::Memberships(var) => rules::memberships(plan, var).map(|svg| (svg, Vec::new())),
@@ -84,16 +82,16 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                         held.join(", ")
                     );
                 }
-                0
+                Ok(())
             }
             Err(e) => {
                 errln!("error: cannot write \"{path}\": {e}");
-                2
+                Err(Fail::Io)
             }
         },
         Err(why) => {
             errln!("error: {why}");
-            2
+            Err(Fail::Io)
         }
     }
 }

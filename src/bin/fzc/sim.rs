@@ -2,6 +2,7 @@
 //! [--without B]… [--start N] [--seed S] [--out DIR] [--profile NAME]`
 
 use super::{compile_or_report, out, write_atomic};
+use crate::error::{Done, Fail};
 use fzc::figures::world as figure;
 use fzc::sim::{self, episode, Fixed, Pilot, Runner, Sim, Supervised, World};
 
@@ -27,15 +28,9 @@ enum Mode {
     Baseline,
 }
 
-pub(super) fn run(a: Args<'_>) -> u8 {
-    let profile = match a.profile.map(super::profile_named).transpose() {
-        Ok(p) => p,
-        Err(code) => return code,
-    };
-    let worlds = match super::load::load_worlds(a.world) {
-        Ok(w) => w,
-        Err(code) => return code,
-    };
+pub(super) fn run(a: Args<'_>) -> Done {
+    let profile = a.profile.map(super::profile_named).transpose()?;
+    let worlds = super::load::load_worlds(a.world)?;
     // The worlds of one file share one robot: the rig binds to the first's.
     let world = &worlds[0];
     let (file, mode) = match (a.behaviour, a.supervisor, a.q, a.pilot) {
@@ -48,44 +43,33 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                     "error: --pilot {p}: no such baseline; the baselines are {}",
                     sim::pilots::PILOTS.join(", ")
                 );
-                return 2;
+                return Err(Fail::Io);
             }
             (p, Mode::Baseline)
         }
         _ => {
             errln!("error: give one of --behaviour FILE, --supervisor FILE, --q Q.json or --pilot NAME");
-            return 2;
+            return Err(Fail::Io);
         }
     };
     if matches!(mode, Mode::Behaviour | Mode::Baseline) && !a.without.is_empty() {
         errln!("error: --without takes behaviours out of a supervisor's choice; it needs --supervisor or --q");
-        return 2;
+        return Err(Fail::Io);
     }
     let mut table: Option<fzc::learn::QTable> = None;
     let rig = match mode {
         Mode::Learned => {
-            let q = match super::load::load_q(file) {
-                Ok(q) => q,
-                Err(code) => return code,
-            };
+            let q = super::load::load_q(file)?;
             let (rig, rules) =
-                match super::load::supervisor(&q.parameters.supervisor, world, profile, a.color) {
-                    Ok(r) => r,
-                    Err(code) => return code,
-                };
-            if let Err(code) = super::load::fits(&q, file, &rig, &rules) {
-                return code;
-            }
+                super::load::supervisor(&q.parameters.supervisor, world, profile, a.color)?;
+            super::load::fits(&q, file, &rig, &rules)?;
             table = Some(q);
             Ok(rig)
         }
         // A baseline drives the robot itself: no plan is bound.
         Mode::Baseline => sim::Rig::new(Vec::new(), None, &world.robot),
         _ => {
-            let mut compiled = match compile_or_report(file, a.color) {
-                Ok(c) => c,
-                Err(code) => return code,
-            };
+            let mut compiled = compile_or_report(file, a.color)?;
             if let Some(p) = profile {
                 compiled.set_profile(p);
             }
@@ -100,7 +84,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         Ok(r) => r,
         Err(why) => {
             errln!("error: {why}");
-            return 1;
+            return Err(Fail::Input);
         }
     };
     let mut allowed = vec![true; rig.behaviour_count()];
@@ -113,13 +97,13 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                     "error: --without {b}: `{file}` has no behaviour `{b}`; its behaviours are {}",
                     names.join(", ")
                 );
-                return 2;
+                return Err(Fail::Io);
             }
         }
     }
     if !a.without.is_empty() && !allowed.iter().any(|&a| a) {
         errln!("error: --without took out every behaviour");
-        return 2;
+        return Err(Fail::Io);
     }
     let map = match &table {
         Some(q) => {
@@ -127,7 +111,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                 Ok(m) => Some(m),
                 Err(why) => {
                     errln!("error: {why}");
-                    return 1;
+                    return Err(Fail::Input);
                 }
             }
         }
@@ -156,7 +140,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
                     "error: --start {n}: the world has {} starts, numbered from 0",
                     world.starts.len()
                 );
-                return 2;
+                return Err(Fail::Io);
             }
             None => (0..world.starts.len()).collect::<Vec<usize>>(),
         });
@@ -188,7 +172,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         };
         if let Err(e) = std::fs::create_dir_all(&dir) {
             errln!("error: cannot create \"{}\": {e}", dir.display());
-            return 2;
+            return Err(Fail::Io);
         }
         for e in &episodes {
             out(&format!("{prefix}{}\n", episode::summary_line(e)));
@@ -197,7 +181,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             let path = dir.join(format!("start_{}.csv", e.start));
             if let Err(err) = write_atomic(&path.to_string_lossy(), episode::to_csv(e).as_bytes()) {
                 errln!("error: cannot write \"{}\": {err}", path.display());
-                return 2;
+                return Err(Fail::Io);
             }
         }
         let title = format!(
@@ -217,14 +201,14 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             Ok(s) => s,
             Err(why) => {
                 errln!("error: {why}");
-                return 1;
+                return Err(Fail::Input);
             }
         };
         let path = dir.join("world.svg");
         if let Err(err) = write_atomic(&path.to_string_lossy(), svg.as_bytes()) {
             errln!("error: cannot write \"{}\": {err}", path.display());
-            return 2;
+            return Err(Fail::Io);
         }
     }
-    0
+    Ok(())
 }

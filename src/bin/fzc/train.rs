@@ -8,6 +8,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::load::{fits, load_q, load_worlds, supervisor};
 use super::{out, read_text, write_set};
+use crate::error::{Done, Fail};
 use fzc::learn::{self, Config, QTable};
 use fzc::sim::{self, Runner, Sim};
 
@@ -26,7 +27,7 @@ pub(super) struct Args<'a> {
 
 /// Reads an experiment file, or the defaults. The file's supervisor is named from
 /// where the file lies; the result names it from the current directory.
-fn load_config(path: Option<&str>) -> Result<Config, u8> {
+fn load_config(path: Option<&str>) -> Result<Config, Fail> {
     let Some(path) = path else {
         return Ok(Config::default());
     };
@@ -36,7 +37,7 @@ fn load_config(path: Option<&str>) -> Result<Config, u8> {
             "{}",
             fzc::source::one_line_error(path, &text, offset, &message)
         );
-        1u8
+        Fail::Input
     })?;
     c.supervisor = fzc::check::resolve_path(path, &c.supervisor);
     Ok(c)
@@ -49,13 +50,10 @@ fn saved(q: &QTable, path: &str) -> Vec<u8> {
     q.to_json().into_bytes()
 }
 
-pub(super) fn run(a: Args<'_>) -> u8 {
+pub(super) fn run(a: Args<'_>) -> Done {
     let mut worlds = Vec::new();
     for path in a.worlds {
-        match load_worlds(path) {
-            Ok(w) => worlds.extend(w),
-            Err(c) => return c,
-        }
+        worlds.extend(load_worlds(path)?);
     }
     // One rig drives every world: their robots must be one robot.
     if let Some(other) = worlds.iter().position(|w| w.robot != worlds[0].robot) {
@@ -64,35 +62,24 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             worlds[other].name,
             worlds[0].name
         );
-        return 2;
+        return Err(Fail::Io);
     }
     let world = &worlds[0];
-    let mut config = match load_config(a.config) {
-        Ok(c) => c,
-        Err(c) => return c,
-    };
+    let mut config = load_config(a.config)?;
     if let Some(path) = a.supervisor {
         config.supervisor = path.to_string();
     }
     let episodes = a.episodes.unwrap_or(config.episodes);
-    let (rig, rules) = match supervisor(&config.supervisor, world, None, a.color) {
-        Ok(r) => r,
-        Err(c) => return c,
-    };
+    let (rig, rules) = supervisor(&config.supervisor, world, None, a.color)?;
     let mut q = match a.init {
         Some(path) => {
-            let q = match load_q(path) {
-                Ok(q) => q,
-                Err(c) => return c,
-            };
-            if let Err(c) = fits(&q, path, &rig, &rules) {
-                return c;
-            }
+            let q = load_q(path)?;
+            fits(&q, path, &rig, &rules)?;
             if !q.parameters.same_states(&config) {
                 errln!(
                     "error: {path} was learned with other states (`states`, `obstacle_split`, `goal_split`, `theta_band` or `path_band`) than the experiment's: its states would mean something else"
                 );
-                return 1;
+                return Err(Fail::Input);
             }
             // From now on the table is learned against these rules.
             QTable { rules, ..q }
@@ -135,7 +122,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
         Ok(c) => c,
         Err(why) => {
             errln!("error: {why}");
-            return 1;
+            return Err(Fail::Input);
         }
     };
     // The experiment's bounds keep values finite; a table that is not is never written.
@@ -144,7 +131,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
             "error: the learned values overflowed; nothing written to \"{}\"",
             a.output
         );
-        return 1;
+        return Err(Fail::Input);
     }
     // The table and its curve as one: never the table of one run beside the curve of
     // another.
@@ -156,7 +143,7 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     }
     if let Err((path, e)) = write_set(&set) {
         errln!("error: cannot write \"{path}\": {e}; nothing of this run was written");
-        return 2;
+        return Err(Fail::Io);
     }
     let arrived = curve
         .iter()
@@ -175,5 +162,5 @@ pub(super) fn run(a: Args<'_>) -> u8 {
     } else {
         out(&line);
     }
-    0
+    Ok(())
 }

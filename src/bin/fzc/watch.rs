@@ -10,6 +10,7 @@ use std::io::Write;
 use std::time::{Duration, SystemTime};
 
 use super::FsLoader;
+use crate::error::{Done, Fail};
 use fzc::check::{normalize, Loader};
 
 /// How often the watched files are looked at.
@@ -57,10 +58,10 @@ fn stamp(path: &str) -> Stamp {
 /// changes, saying which before it does (`doing`: "checking again"). Never returns but
 /// with exit 2, before any run, when `named` (the files named on the command line)
 /// holds `-`: standard input cannot be read again.
-pub(super) fn run(named: &[String], doing: &str, mut once: impl FnMut() -> Vec<String>) -> u8 {
+pub(super) fn run(named: &[String], doing: &str, mut once: impl FnMut() -> Vec<String>) -> Done {
     if named.iter().any(|p| p == "-") {
         errln!("error: --watch cannot watch standard input (`-`); name a file instead");
-        return 2;
+        return Err(Fail::Io);
     }
     let before: Vec<(String, Stamp)> = named.iter().map(|p| (p.clone(), stamp(p))).collect();
     let mut watched = after_run(named, once(), &before);
