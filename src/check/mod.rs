@@ -14,6 +14,7 @@ pub(crate) mod suggest;
 /// The candidate closest to a name, if close enough to be a likely typo: the "did you mean"
 /// of every diagnostic, for the command line's own messages.
 pub use suggest::best as closest_name;
+mod terms;
 mod usage;
 mod vars;
 
