@@ -316,7 +316,8 @@ pub fn is_piecewise_linear(shape: ShapeKind) -> bool {
 
 /// The shapes the evaluator computes four at a time (a falling ramp as the rising ramp
 /// of `-x`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum LaneShape {
     Triangle,
     Trapezoid,

@@ -2,8 +2,6 @@
 //! default filled in. The planner lowers it; nothing in it refers back to text except
 //! spans for listings and traces.
 
-use serde::Serialize;
-
 mod vocab;
 
 pub use crate::front::fz::ast::{BinOp, FileKind, Hedge};
@@ -12,31 +10,37 @@ use crate::units::Unit;
 pub use vocab::*;
 
 /// An input variable's index in [`Model::inputs`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct InputId(pub u32);
 
 /// An output variable's index in [`Model::outputs`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct OutputId(pub u32);
 
 /// A term's index in its variable's `terms`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct TermId(pub u32);
 
 /// A behaviour's index in [`Model::behaviours`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct BehaviourId(pub u32);
 
 /// A variable a proposition reads: an input, or (as fuzzylite allows) an output's value.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum VarRef {
     Input(InputId),
     Output(OutputId),
 }
 
 /// Numeric semantics.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Default)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde-internals", serde(rename_all = "snake_case"))]
 pub enum Profile {
     /// Exact centroid and bisector where no resolution is given.
     #[default]
@@ -66,7 +70,8 @@ impl Profile {
 }
 
 /// A checked file: a behaviour, supervisor, module or engine.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Model {
     pub kind: FileKind,
     pub name: String,
@@ -119,7 +124,8 @@ impl Model {
 }
 
 /// A variable's universe, unit and terms.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Variable {
     pub name: String,
     pub lo: f64,
@@ -149,7 +155,8 @@ impl Variable {
 }
 
 /// An output: a variable and how its aggregate becomes a number.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct OutputVariable {
     pub var: Variable,
     /// `None` is fuzzylite's `aggregation: none`.
@@ -163,7 +170,8 @@ pub struct OutputVariable {
 }
 
 /// `near = trapezoid(0, 0, 0.1, 0.3)`
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Term {
     pub name: String,
     pub shape: ShapeKind,
@@ -175,7 +183,8 @@ pub struct Term {
 }
 
 /// A `function` term's formula, names resolved.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum Formula {
     Number(f64),
     /// `x`: the value the membership is asked for.
@@ -187,7 +196,8 @@ pub enum Formula {
 }
 
 /// A rule block with its operators resolved.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct RuleBlock {
     pub name: Option<String>,
     pub enabled: bool,
@@ -201,7 +211,8 @@ pub struct RuleBlock {
 }
 
 /// `if CONDITION then CONCLUSIONS with WEIGHT`
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Rule {
     pub condition: Condition,
     pub conclusions: Vec<Conclusion>,
@@ -210,7 +221,8 @@ pub struct Rule {
 }
 
 /// A rule's condition, names resolved.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum Condition {
     /// `VAR is HEDGE* TERM`; `term` is `None` after `any`.
     Prop {
@@ -226,7 +238,8 @@ pub enum Condition {
 }
 
 /// What a rule concludes.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum Conclusion {
     /// `steering is very F`
     Term {
@@ -239,7 +252,8 @@ pub enum Conclusion {
 }
 
 /// A supervisor's behaviour, its file checked.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Behaviour {
     pub name: String,
     /// The path as resolved against the supervisor's own.

@@ -2,13 +2,12 @@
 //! t-norms, s-norms, activation methods and defuzzifiers, each with its `.fz` and FLL
 //! names; and the number formatting every writer shares.
 
-use serde::Serialize;
-
 use super::*;
 
 /// The functions a formula may call.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde-internals", serde(rename_all = "snake_case"))]
 pub enum Func {
     Abs,
     Sqrt,
@@ -138,8 +137,9 @@ pub fn apply_binop(op: BinOp, a: f64, b: f64) -> f64 {
 }
 
 /// The membership-function shapes of fuzzylite 6.0.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde-internals", serde(rename_all = "snake_case"))]
 pub enum ShapeKind {
     Triangle,
     Trapezoid,
@@ -295,8 +295,9 @@ impl ShapeKind {
 }
 
 /// Triangular norms (conjunction, implication).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde-internals", serde(rename_all = "snake_case"))]
 pub enum TNorm {
     Minimum,
     AlgebraicProduct,
@@ -356,8 +357,9 @@ impl TNorm {
 }
 
 /// Triangular conorms (disjunction, aggregation).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde-internals", serde(rename_all = "snake_case"))]
 pub enum SNorm {
     Maximum,
     AlgebraicSum,
@@ -405,7 +407,8 @@ impl SNorm {
 }
 
 /// Comparison of a threshold activation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum Comparison {
     Lt,
     Le,
@@ -435,8 +438,9 @@ impl Comparison {
 }
 
 /// How a rule block activates its rules.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde-internals", serde(rename_all = "snake_case"))]
 pub enum Activation {
     /// Every rule with a non-zero activation degree.
     General,
@@ -519,8 +523,9 @@ impl Activation {
 }
 
 /// The kind of a weighted defuzzifier.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde-internals", serde(rename_all = "snake_case"))]
 pub enum WeightedKind {
     Automatic,
     TakagiSugeno,
@@ -554,8 +559,9 @@ impl WeightedKind {
 pub const MATLAB_POINTS: u32 = 101;
 
 /// How an output's aggregate becomes a number.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde-internals", serde(rename_all = "snake_case"))]
 pub enum Defuzzifier {
     /// `resolution: None` is exact under the default profile, 100 under fuzzylite6.
     Centroid {

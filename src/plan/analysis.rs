@@ -4,13 +4,12 @@
 //! on the plan alone, so lowering computes it once ([`Analysis::of`], the last pass),
 //! the listing shows it, and [`Plan::validate`] computes it again and compares.
 
-use serde::Serialize;
-
 use super::*;
 
 /// The plan's classifications: side tables parallel to its outputs, rules, blocks and
 /// conclusions.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Analysis {
     pub outputs: Vec<OutputClass>,
     pub rules: Vec<RuleClass>,
@@ -31,7 +30,8 @@ pub struct Analysis {
 }
 
 /// How an output's conclusions are kept and its value computed.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct OutputClass {
     /// Entries of one term merge: maximum aggregation and an integral defuzzifier.
     pub merge: bool,
@@ -49,14 +49,16 @@ pub struct OutputClass {
 /// How a dense output's centroid is computed in closed form: tabulated
 /// ([`SampleMoments`], under product implication or minimum), or exact from its terms'
 /// pairs ([`TermPairs`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum Closed {
     Sampled { product: bool },
     Exact,
 }
 
 /// The paths a rule's conclusions may take.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct RuleClass {
     /// Every conclusion is plain (no hedge) and goes to a merging, enabled output, so
     /// that a kernel block adds them without the general trigger's cases.
@@ -66,7 +68,8 @@ pub struct RuleClass {
 }
 
 /// The paths a block may take.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct BlockClass {
     /// Its trie computes its rules' degrees itself: an indexed block under general
     /// activation with a conjunction, whose every conclusion goes to a merging output or
@@ -79,7 +82,8 @@ pub struct BlockClass {
 
 /// Where a lean rule's conclusion goes: its output, the global term, and the term's
 /// bit among the output's terms.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Fire {
     pub output: u32,
     pub term: u32,
@@ -87,7 +91,8 @@ pub struct Fire {
 }
 
 /// The largest of each kind of scratch an evaluation uses.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Sizes {
     /// The longest formula: its evaluation stack.
     pub formula: usize,

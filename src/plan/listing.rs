@@ -82,7 +82,7 @@ impl Plan {
     }
 }
 
-fn defuzzifier_text(d: Option<Defuzzifier>) -> String {
+pub(super) fn defuzzifier_text(d: Option<Defuzzifier>) -> String {
     let Some(d) = d else { return "none".into() };
     match (d.kind(), d.resolution().flatten()) {
         (Some(k), _) => format!("{}({})", d.name(), k.name()),
@@ -251,7 +251,7 @@ impl Plan {
     }
 }
 
-fn formula_text(plan: &Plan, code: &[FormulaOp]) -> String {
+pub(super) fn formula_text(plan: &Plan, code: &[FormulaOp]) -> String {
     code.iter()
         .map(|op| match op {
             FormulaOp::Number(v) => num(*v),

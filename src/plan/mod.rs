@@ -6,6 +6,7 @@
 //! lowering runs it in debug builds and the tests run it on every plan.
 
 mod analysis;
+pub mod json;
 mod listing;
 mod lower;
 mod validate;
@@ -13,8 +14,6 @@ mod validate;
 pub use analysis::{Analysis, BlockClass, Closed, Fire, OutputClass, RuleClass, Sizes};
 
 use std::ops::Range;
-
-use serde::Serialize;
 
 pub use crate::fuzzy::LaneShape;
 use crate::fuzzy::Tol;
@@ -25,7 +24,8 @@ use crate::units::Unit;
 pub type Slot = u32;
 
 /// A compiled fuzzy system.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Plan {
     pub name: String,
     pub kind: FileKind,
@@ -93,7 +93,8 @@ pub struct Plan {
 }
 
 /// A variable's universe and options.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanVar {
     pub name: String,
     pub lo: f64,
@@ -107,7 +108,8 @@ pub struct PlanVar {
 }
 
 /// An output and how it becomes a number.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanOutput {
     pub var: PlanVar,
     pub aggregation: Option<SNorm>,
@@ -131,7 +133,8 @@ pub struct PlanOutput {
 /// whose minimum is above 0 somewhere. `triples` ranges over [`Plan::term_triples`]: the
 /// three terms of a triangle of such pairs, which may be above 0 at one point (the sum
 /// does not serve where all three are entries).
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct TermPairs {
     pub pairs: (u32, u32),
     pub triples: (u32, u32),
@@ -143,7 +146,8 @@ pub struct TermPairs {
 /// Two terms of an output (bits of `mask`: the output's terms) and their minimum, a
 /// polyline in [`Plan::polylines`] with a term's conventions (constant beyond its ends;
 /// two vertices at one x for a jump).
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct TermPair {
     pub mask: u64,
     pub polyline: Range<u32>,
@@ -154,7 +158,8 @@ pub struct TermPair {
 
 /// Memberships at the sample points `xᵢ = lo + (i + ½) dx`, in [`Plan::sample_values`]
 /// from `start`: the `n` points, then `n` values per term of the output.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct SampleTable {
     pub start: u32,
     pub n: u32,
@@ -174,7 +179,8 @@ pub struct SampleTable {
 /// (`overlaps.0..overlaps.1`) say where to subtract the rest, which for two entries
 /// under minimum implication their pair's sorted minimum gives in one search
 /// ([`SamplePair`]).
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct SampleMoments {
     /// Into [`Plan::sample_moment_terms`], one per term of the output.
     pub terms: u32,
@@ -185,7 +191,8 @@ pub struct SampleMoments {
 /// `rows`, and `len` levels in [`Plan::sample_levels`] from `levels`. Level `b` is the
 /// first row whose value `v` has `⌊v · scale⌋ ≥ b`: no row before it reaches a `d` with
 /// `⌊d · scale⌋ = b`, so the count below `d` is a short scan from there.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct MomentTerm {
     pub rows: u32,
     pub levels: u32,
@@ -198,7 +205,8 @@ pub struct MomentTerm {
 }
 
 /// Row `j` of a term's sorted support (see [`SampleMoments`]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct MomentRow {
     /// The `j`-th smallest membership (from 0); +∞ in the last row.
     pub value: f64,
@@ -213,7 +221,8 @@ pub struct MomentRow {
 /// Samples `[first, last)` where the terms in `mask` (bit `k`: the output's term `k`), and
 /// no others, are all not 0. `pairs` ranges over [`Plan::sample_pairs`]: for a run of at
 /// most four terms, each pair's minimum over the run, sorted as a term's support is.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Overlap {
     pub first: u32,
     pub last: u32,
@@ -226,7 +235,8 @@ pub struct Overlap {
 /// `min(min(μ₁, d₁), min(μ₂, d₂)) = min(min(μ₁, μ₂), min(d₁, d₂))`: what two entries
 /// count twice over the run is that minimum clipped at the lower degree, whose sums
 /// the rows give as a term's.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct SamplePair {
     pub mask: u64,
     pub term: u32,
@@ -238,7 +248,8 @@ pub struct SamplePair {
 /// are negated and its sign is -1; every other sign is 1. The four slots are
 /// consecutive, so that the four are stored at once. A group of `len` < 4 repeats its
 /// last lane into slots nothing else writes or reads.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Lanes {
     pub shape: LaneShape,
     /// How many lanes are memberships of the prelude (the rest repeat the last).
@@ -252,7 +263,8 @@ pub struct Lanes {
 }
 
 /// A membership function with its parameters.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanTerm {
     /// `variable.term`, for listings and traces.
     pub name: String,
@@ -267,7 +279,8 @@ pub struct PlanTerm {
 }
 
 /// One step of a `function` formula, evaluated on a small stack.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum FormulaOp {
     Number(f64),
     X,
@@ -280,7 +293,8 @@ pub enum FormulaOp {
 }
 
 /// An operation writing one slot.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum Op {
     /// `out = μ_term(input)`: `distance is near`.
     Fuzzify { input: u32, term: u32, out: Slot },
@@ -331,7 +345,8 @@ impl Op {
 }
 
 /// A rule: the ops computing its condition, and what it concludes.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanRule {
     pub block: u32,
     pub ops: Range<u32>,
@@ -343,14 +358,16 @@ pub struct PlanRule {
 }
 
 /// What a conclusion sets.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum Target {
     Output(u32),
     Behaviour(u32),
 }
 
 /// `steering is very F`: a target, a term (for outputs) and hedges.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanConclusion {
     pub target: Target,
     /// The term, global index into [`Plan::terms`]; unused for a behaviour.
@@ -359,7 +376,8 @@ pub struct PlanConclusion {
 }
 
 /// A rule block's rules and how they are activated.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanBlock {
     pub name: Option<String>,
     pub enabled: bool,
@@ -385,7 +403,8 @@ pub struct PlanBlock {
 /// only the branches whose slots are above 0 (or NaN), and evaluates the rules it
 /// reaches and the block's other rules, in rule order. A proportional block, which sums
 /// every degree, has no trie unless its t-norm lets a factor of 0 absorb a NaN one.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct RuleIndex {
     pub nodes: Vec<IndexNode>,
     /// The nodes of the first factor.
@@ -404,7 +423,8 @@ impl RuleIndex {
 }
 
 /// One factor of the trie: a slot, the nodes of the next factor, the rules ending here.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct IndexNode {
     pub slot: Slot,
     pub children: Range<u32>,

@@ -1,5 +1,6 @@
 //! The plan of every shipped rule file and of every `ok` fixture, as its numbered
-//! listing (insta snapshots), checked by `Plan::validate`, and the same plan as JSON.
+//! listing (insta snapshots), checked by `Plan::validate`, and the JSON of `fzc plan
+//! --format json`.
 
 use fzc::plan::Plan;
 
@@ -35,14 +36,36 @@ fn plans_of_the_ok_fixtures() {
 }
 
 #[test]
-fn plan_json_holds_the_listing() {
+fn plan_json_is_its_documented_shape() {
+    // A supervisor: behaviours as conclusions, weights, a function term, units.
+    let p = plan("tests/data/check/ok/supervisor.fz").unwrap();
+    let json = serde_json::to_string_pretty(&p.to_json()).unwrap();
+    insta::assert_snapshot!("json__supervisor", json);
+    // A behaviour: every rule of the listing, outputs with their terms.
     let p = plan("rules/goal.fz").unwrap();
-    let v: serde_json::Value = serde_json::to_value(&p).unwrap();
+    let v: serde_json::Value = serde_json::to_value(p.to_json()).unwrap();
+    assert_eq!(v["format"], 1);
     assert_eq!(v["name"], "goal_reaching");
+    let rules: usize = v["blocks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b["rules"].as_array().unwrap().len())
+        .sum();
     // Table 1's 15 rules and the speed limit's 2.
-    assert_eq!(v["rules"].as_array().unwrap().len(), 17);
+    assert_eq!(rules, p.rules.len());
+    assert_eq!(rules, 17);
     assert_eq!(v["inputs"][0]["name"], "distance");
-    assert_eq!(v["ops"].as_array().unwrap().len(), p.ops.len());
+    assert_eq!(v["inputs"][0]["unit"], "m");
+    let first = &v["blocks"][0]["rules"][0]["conclusions"][0];
+    assert_eq!(first["output"], "steering");
+    assert!(first["term"].as_str().is_some_and(|t| !t.contains('.')));
+    // NaN, the default of an output without one, is null.
+    assert!(v["outputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|o| o["default"].is_null()));
 }
 
 #[test]

@@ -6,7 +6,7 @@ use crate::error::{Done, Fail};
 pub(super) fn run(file: &str, json: bool, color: bool) -> Done {
     let compiled = compile_or_report(file, color)?;
     if json {
-        match serde_json::to_string_pretty(&compiled.plan) {
+        match serde_json::to_string_pretty(&compiled.plan.to_json()) {
             Ok(s) => out(&format!("{s}\n")),
             Err(e) => {
                 errln!("error: cannot write the plan as JSON: {e}");
