@@ -11,13 +11,8 @@ pub struct Table {
     pub rows: Vec<(usize, Vec<f64>)>,
 }
 
-/// A problem in an FLD text: 1-based line and column, and what was expected.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Error {
-    pub line: usize,
-    pub column: usize,
-    pub message: String,
-}
+/// A problem in an FLD or CSV text: 1-based line and column, and what was expected.
+pub type Error = crate::source::Located;
 
 /// Parses a number as FLD writes it: decimal, `nan`, `inf`, `-inf`.
 pub fn parse_number(s: &str) -> Option<f64> {

@@ -191,11 +191,41 @@ impl<'a> codespan_reporting::files::Files<'a> for SourceMap {
     }
 }
 
+/// A problem found by a reader of a data file (FLD and CSV rows, worlds, experiments,
+/// Q-tables): where, 1-based line and column (in characters), and what was expected.
+/// The one error type of those readers; `.fz`, `.fll`, `.fis` and `.fcl` files, which
+/// can hold many problems, have diagnostics instead.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Located {
+    pub line: usize,
+    pub column: usize,
+    pub message: String,
+}
+
+impl Located {
+    /// The problem at byte `offset` of `text`.
+    pub fn at(text: &str, offset: usize, message: impl Into<String>) -> Located {
+        let (line, column) = SourceFile::new("", text).line_col(offset);
+        Located {
+            line,
+            column,
+            message: message.into(),
+        }
+    }
+
+    /// `path:line:col: error: message`, the one-line error of every such reader.
+    pub fn render(&self, path: &str) -> String {
+        format!(
+            "{path}:{}:{}: error: {}",
+            self.line, self.column, self.message
+        )
+    }
+}
+
 /// The one-line error of the readers of TOML, JSON, FLD and command-line values:
 /// `path:line:col: error: message`, for byte `offset` of `text`.
 pub fn one_line_error(path: &str, text: &str, offset: usize, message: &str) -> String {
-    let (line, col) = SourceFile::new(path, text).line_col(offset);
-    format!("{path}:{line}:{col}: error: {message}")
+    Located::at(text, offset, message).render(path)
 }
 
 /// A TOML reader's error as (byte offset, one-line message).

@@ -88,7 +88,7 @@ const HELD_OUT_SEED: u64 = 10_000;
 
 fn world(name: &str) -> Result<World, String> {
     let text = crate::embedded::world(name).ok_or_else(|| format!("no shipped world {name}"))?;
-    sim::world::file::parse(text).map_err(|e| e.render(name, text))
+    sim::world::file::parse(text).map_err(|e| e.render(name))
 }
 
 fn compile(path: &str, loader: &mut dyn Loader) -> Result<crate::Compiled, DemoError> {
@@ -356,10 +356,10 @@ pub fn run(
     progress("learning to navigate (navigate.toml, the curriculum)");
     let navigation = sim::supervisor_rig(&nav_path, compile(&nav_path, loader)?, &w10.robot)?;
     let navigate = Config::parse(crate::embedded::NAVIGATE)
-        .map_err(|(_, m)| format!("examples/experiments/navigate.toml: {m}"))?;
+        .map_err(|e| e.render("examples/experiments/navigate.toml"))?;
     let mut curriculum = Vec::new();
     for (name, text) in crate::embedded::CURRICULUM {
-        curriculum.extend(sim::world::file::parse_all(text).map_err(|e| e.render(name, text))?);
+        curriculum.extend(sim::world::file::parse_all(text).map_err(|e| e.render(name))?);
     }
     let navigator = train_seeds(
         &curriculum,

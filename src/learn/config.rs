@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::source::Located;
+
 /// The largest magnitude of a reward or penalty: the values learned stay finite (a
 /// step's target is at most this over 1 − γ, or this times the steps when γ = 1), so a
 /// table is always written with numbers its reader accepts.
@@ -141,11 +143,12 @@ impl Config {
             .max(self.epsilon_floor)
     }
 
-    /// Reads an experiment file; an error is `(byte offset, message)`.
-    pub fn parse(text: &str) -> Result<Config, (usize, String)> {
-        let c: Config = crate::source::from_toml(text)?;
+    /// Reads an experiment file.
+    pub fn parse(text: &str) -> Result<Config, Located> {
+        let c: Config =
+            crate::source::from_toml(text).map_err(|(at, m)| Located::at(text, at, m))?;
         c.validate()
-            .map_err(|(key, m)| (crate::source::key_offset(text, key), m))?;
+            .map_err(|(key, m)| Located::at(text, crate::source::key_offset(text, key), m))?;
         Ok(c)
     }
 
@@ -236,10 +239,14 @@ mod tests {
 
     #[test]
     fn rewards_that_could_overflow_the_values_are_refused_at_their_key() {
-        let (at, m) = Config::parse("version = 1\n\nagree = 1e308\n").unwrap_err();
-        assert_eq!(at, "version = 1\n\n".len());
+        let e = Config::parse("version = 1\n\nagree = 1e308\n").unwrap_err();
+        // At the key, the third line's start.
+        assert_eq!((e.line, e.column), (3, 1));
+        let m = e.message;
         assert!(m.contains("agree") && m.contains("1e308"), "{m}");
-        let (_, m) = Config::parse("collision_penalty = 2e12").unwrap_err();
+        let m = Config::parse("collision_penalty = 2e12")
+            .unwrap_err()
+            .message;
         assert!(m.contains("collision_penalty"), "{m}");
         assert!(Config::parse("goal_reward = -1e12").is_ok());
         assert!(Config::parse("episodes = 0").is_err());

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{state_labels, Config};
+use crate::source::Located;
 
 pub const FORMAT: &str = "fzc-qtable";
 /// Version 2 names the supervisor from the table's own file; version 1 (still read)
@@ -95,14 +96,22 @@ impl QTable {
         s
     }
 
-    /// Reads a table; an error is `(line, column, message)`, 1-based.
-    pub fn parse(text: &str) -> Result<QTable, (usize, usize, String)> {
-        let at_start = |m: String| (1, 1, m);
+    /// Reads a table.
+    pub fn parse(text: &str) -> Result<QTable, Located> {
+        let at_start = |message: String| Located {
+            line: 1,
+            column: 1,
+            message,
+        };
         let t: QTable = serde_json::from_str(text).map_err(|e| {
             let msg = e.to_string();
             // serde_json appends " at line L column C"; keep the words only.
             let words = msg.split(" at line ").next().unwrap_or(&msg).to_string();
-            (e.line().max(1), e.column().max(1), words)
+            Located {
+                line: e.line().max(1),
+                column: e.column().max(1),
+                message: words,
+            }
         })?;
         if t.format != FORMAT {
             return Err(at_start(format!(
@@ -167,10 +176,14 @@ mod tests {
         let json = t.to_json();
         assert_eq!(QTable::parse(&json).unwrap(), t);
         let cut = &json[..json.len() / 2];
-        let (line, _, msg) = QTable::parse(cut).unwrap_err();
+        let e = QTable::parse(cut).unwrap_err();
+        let (line, msg) = (e.line, e.message);
         assert!(line > 1, "{msg}");
         let wrong = json.replace("\"version\": 2", "\"version\": 7");
-        assert!(QTable::parse(&wrong).unwrap_err().2.contains("version 7"));
+        assert!(QTable::parse(&wrong)
+            .unwrap_err()
+            .message
+            .contains("version 7"));
         assert!(QTable::parse("[]").is_err());
         assert!(QTable::parse("").is_err());
     }

@@ -115,7 +115,7 @@ fn the_world_schema_examples_are_valid_worlds() {
     assert_eq!(worlds.len(), 2);
     for w in &worlds {
         if let Err(e) = fzc::sim::world::file::parse(w) {
-            panic!("{}\n{w}", e.render("docs/worlds.md", w));
+            panic!("{}\n{w}", e.render("docs/worlds.md"));
         }
     }
     let full = fzc::sim::world::file::parse(&worlds[0]).unwrap();
@@ -128,6 +128,8 @@ fn the_world_schema_examples_are_valid_worlds() {
 fn the_experiment_example_is_the_defaults() {
     let exp = blocks("docs/learning.md", "toml");
     assert_eq!(exp.len(), 1);
-    let parsed = fzc::learn::Config::parse(&exp[0]).map_err(|e| e.1).unwrap();
+    let parsed = fzc::learn::Config::parse(&exp[0])
+        .map_err(|e| e.message)
+        .unwrap();
     assert_eq!(parsed, fzc::learn::Config::default());
 }

@@ -86,6 +86,24 @@ fn inside(offset: usize, text: &str, what: &str) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// A located error's line and column lie within `text` (a column one past a line's
+/// end, or a line one past the last, points at the end).
+fn located_inside(e: &fzc::source::Located, text: &str) -> Result<(), TestCaseError> {
+    let lines: Vec<&str> = text.split('\n').collect();
+    let fits = e.line >= 1
+        && e.column >= 1
+        && lines
+            .get(e.line - 1)
+            .is_some_and(|l| e.column <= l.chars().count() + 1);
+    if !fits {
+        return Err(TestCaseError::fail(format!(
+            "{}: {}:{} outside the text",
+            e.message, e.line, e.column
+        )));
+    }
+    Ok(())
+}
+
 /// Checks a (mutated) engine or behaviour with `loader` for what it uses; where it
 /// checks, plans it and evaluates it on inputs at and beyond its universes.
 fn check_and_run(
@@ -255,7 +273,7 @@ proptest! {
         // The first world only: a count of large generated worlds is slow, not wrong.
         let result = guarded(move || fzc::sim::world::file::parse(&t).err())?;
         if let Some(e) = result {
-            inside(e.offset, &text, &e.message)?;
+            located_inside(&e, &text)?;
         }
     }
 }
@@ -268,8 +286,8 @@ proptest! {
         let (_, text) = mutated(&experiments, which, &m, &m2);
         let t = text.clone();
         let result = guarded(move || fzc::learn::Config::parse(&t).err())?;
-        if let Some((offset, message)) = result {
-            inside(offset, &text, &message)?;
+        if let Some(e) = result {
+            located_inside(&e, &text)?;
         }
     }
 }
@@ -289,9 +307,9 @@ proptest! {
         let (_, text) = mutated(&[("q.json".into(), json.into_bytes())], 0, &m, &m2);
         let t = text.clone();
         let result = guarded(move || fzc::learn::QTable::parse(&t).err())?;
-        if let Some((line, column, _)) = result {
-            prop_assert!(line >= 1 && line <= text.lines().count().max(1) + 1);
-            prop_assert!(column >= 1);
+        if let Some(e) = result {
+            prop_assert!(e.line >= 1 && e.line <= text.lines().count().max(1) + 1);
+            prop_assert!(e.column >= 1);
         }
     }
 }

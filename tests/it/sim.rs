@@ -7,7 +7,7 @@ use crate::support::{code, fzc, root, scratch_dir, DiskLoader};
 
 fn world(name: &str) -> sim::World {
     let text = std::fs::read_to_string(root().join("examples/worlds").join(name)).unwrap();
-    sim::world::file::parse(&text).unwrap_or_else(|e| panic!("{}", e.render(name, &text)))
+    sim::world::file::parse(&text).unwrap_or_else(|e| panic!("{}", e.render(name)))
 }
 
 fn compiled(path: &str) -> fzc::Compiled {
@@ -191,14 +191,20 @@ fn malformed_worlds_are_errors_at_their_line() {
     // Cut inside an obstacle table.
     let cut = &text[..text.find("size = [2.0").unwrap() + 8];
     let e = sim::world::file::parse(cut).unwrap_err();
-    let line = e.render("fig6_utrap.toml", cut);
+    let line = e.render("fig6_utrap.toml");
     assert!(line.starts_with("fig6_utrap.toml:"), "{line}");
     assert!(line.contains(": error: "), "{line}");
     // A start inside an obstacle names the start and its line.
     let inside = text.replace("position = [1.5, 5.0]", "position = [6.0, 5.0]");
     let e = sim::world::file::parse(&inside).unwrap_err();
     let at = inside.find("[[start]]").unwrap();
-    assert_eq!(e.offset, at, "{}", e.message);
+    let want = fzc::source::Located::at(&inside, at, "");
+    assert_eq!(
+        (e.line, e.column),
+        (want.line, want.column),
+        "{}",
+        e.message
+    );
     assert!(e.message.contains("start 0"), "{}", e.message);
     for (bad, says) in [
         (text.replace("version = 1", "version = 9"), "version"),
@@ -532,7 +538,7 @@ fn odd_worlds_are_errors_not_panics() {
     // A problem in a table points at its line.
     let text = format!("{base}\n[robot]\nmax_speed = 5.0\n");
     let e = sim::world::file::parse(&text).unwrap_err();
-    assert!(e.render("w.toml", &text).starts_with("w.toml:10:1: error:"));
+    assert!(e.render("w.toml").starts_with("w.toml:10:1: error:"));
 }
 
 #[test]
@@ -759,8 +765,12 @@ fn damaged_worlds_never_panic() {
         }
         for case in &cases {
             if let Err(e) = sim::world::file::parse(case) {
-                assert!(e.offset <= case.len(), "{name}: {e:?}");
-                let _ = e.render(name, case);
+                let lines = case.split('\n').count();
+                assert!(
+                    e.line >= 1 && e.line <= lines && e.column >= 1,
+                    "{name}: {e:?}"
+                );
+                let _ = e.render(name);
             }
         }
     }
@@ -1247,7 +1257,7 @@ fn world_errors_are_at_the_line_of_their_key() {
     let line_of = |t: &str, needle: &str| t[..t.find(needle).unwrap()].matches('\n').count() + 1;
     let at = |t: &str| {
         let e = sim::world::file::parse(t).unwrap_err();
-        let rendered = e.render("w.toml", t);
+        let rendered = e.render("w.toml");
         let line: usize = rendered.split(':').nth(1).unwrap().parse().unwrap();
         (line, e.message)
     };

@@ -117,16 +117,14 @@ fn check_world(path: &str, loader: &mut dyn Loader, json: bool) -> WorldCheck {
             return WorldCheck::Unreadable;
         }
     };
-    let (text, world) = fzc::sim::world::file::parse_bytes(bytes);
-    let Err(e) = world else {
+    let Err(e) = fzc::sim::world::file::parse_bytes(bytes) else {
         return WorldCheck::Clean;
     };
     if json {
-        let (line, column) = fzc::source::SourceFile::new(path, text.as_str()).line_col(e.offset);
-        let obj = fzc::diag::error_json(&e.message, path, line, column);
+        let obj = fzc::diag::error_json(&e.message, path, e.line, e.column);
         out(&format!("{obj}\n"));
     } else {
-        errln!("{}", e.render(path, &text));
+        errln!("{}", e.render(path));
     }
     WorldCheck::Invalid
 }

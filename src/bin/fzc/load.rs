@@ -11,9 +11,8 @@ use fzc::sim::{self, Rig, World};
 /// Reads and checks a world file (one world, or a generated world's `count`); prints
 /// its error and fails otherwise.
 pub(super) fn load_worlds(path: &str) -> Result<Vec<World>, Fail> {
-    let (text, worlds) = sim::world::file::parse_bytes(read_input(path)?);
-    worlds.map_err(|e| {
-        errln!("{}", e.render(path, &text));
+    sim::world::file::parse_bytes(read_input(path)?).map_err(|e| {
+        errln!("{}", e.render(path));
         Fail::Input
     })
 }
@@ -76,8 +75,8 @@ pub(super) fn supervisor(
 /// from the current directory.
 pub(super) fn load_q(path: &str) -> Result<QTable, Fail> {
     let text = read_text(path)?;
-    let mut q = QTable::parse(&text).map_err(|(line, col, message)| {
-        errln!("{path}:{line}:{col}: error: {message}");
+    let mut q = QTable::parse(&text).map_err(|e| {
+        errln!("{}", e.render(path));
         Fail::Input
     })?;
     if q.version >= 2 {

@@ -32,11 +32,8 @@ fn load_config(path: Option<&str>) -> Result<Config, Fail> {
         return Ok(Config::default());
     };
     let text = read_text(path)?;
-    let mut c = Config::parse(&text).map_err(|(offset, message)| {
-        errln!(
-            "{}",
-            fzc::source::one_line_error(path, &text, offset, &message)
-        );
+    let mut c = Config::parse(&text).map_err(|e| {
+        errln!("{}", e.render(path));
         Fail::Input
     })?;
     c.supervisor = fzc::check::resolve_path(path, &c.supervisor);

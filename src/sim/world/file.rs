@@ -13,19 +13,19 @@ use super::{
 };
 use crate::sim::gen::{self, Family};
 use crate::sim::robot::{wrap_deg, Robot, DEFAULT_GROUPS};
-use crate::source::key_offset;
+use crate::source::{key_offset, Located};
 
-/// A world file's problem at byte `offset` of its text.
+/// A world file's problem at byte `offset` of its text, while it is read; the readers
+/// below give it as a [`Located`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct Error {
-    pub offset: usize,
-    pub message: String,
+struct Error {
+    offset: usize,
+    message: String,
 }
 
 impl Error {
-    /// `path:line:col: error: message`, lines and character columns from 1.
-    pub fn render(&self, path: &str, text: &str) -> String {
-        crate::source::one_line_error(path, text, self.offset, &self.message)
+    fn located(self, text: &str) -> Located {
+        Located::at(text, self.offset, self.message)
     }
 }
 
@@ -350,32 +350,33 @@ impl RobotSpec {
 /// The most worlds one generated world file stands for (`count`).
 pub const MAX_COUNT: u32 = 1000;
 
-/// Reads the worlds of a file from its bytes: its text (for rendering an error) and the
-/// worlds (one, or `count` generated ones). Bytes that are not UTF-8 are an error at the
-/// first bad one.
-pub fn parse_bytes(bytes: Vec<u8>) -> (String, Result<Vec<World>, Error>) {
+/// Reads the worlds of a file from its bytes (one, or `count` generated ones). Bytes
+/// that are not UTF-8 are an error at the first bad one.
+pub fn parse_bytes(bytes: Vec<u8>) -> Result<Vec<World>, Located> {
     match String::from_utf8(bytes) {
-        Ok(text) => {
-            let worlds = parse_all(&text);
-            (text, worlds)
-        }
+        Ok(text) => parse_all(&text),
         Err(e) => {
             let offset = e.utf8_error().valid_up_to();
-            let text = String::from_utf8_lossy(e.as_bytes()).into_owned();
-            let message = "the world file is not valid UTF-8".to_string();
-            (text, Err(Error { offset, message }))
+            let text = String::from_utf8_lossy(e.as_bytes());
+            Err(Located::at(
+                &text,
+                offset,
+                "the world file is not valid UTF-8",
+            ))
         }
     }
 }
 
 /// Reads a world from its TOML text: the first, where a generated world has a `count`.
-pub fn parse(text: &str) -> Result<World, Error> {
-    read(text, 1).map(|mut worlds| worlds.swap_remove(0))
+pub fn parse(text: &str) -> Result<World, Located> {
+    read(text, 1)
+        .map(|mut worlds| worlds.swap_remove(0))
+        .map_err(|e| e.located(text))
 }
 
 /// Reads every world of a TOML text: one, or `count` generated ones.
-pub fn parse_all(text: &str) -> Result<Vec<World>, Error> {
-    read(text, MAX_COUNT)
+pub fn parse_all(text: &str) -> Result<Vec<World>, Located> {
+    read(text, MAX_COUNT).map_err(|e| e.located(text))
 }
 
 /// Reads the first `at_most` worlds of a TOML text (a generated world is made only when
