@@ -16,11 +16,10 @@ use fzc::plan::Plan;
 fn plan(path: &str, text: &str, loader: MemoryLoader, profile: Option<Profile>) -> Plan {
     let mut loader = loader.with(path, text);
     let c = fzc::compile(path, &mut loader).expect("compiles");
-    let mut m = c.checked.model.clone().unwrap();
-    if let Some(p) = profile {
-        m.profile = p;
+    match profile {
+        Some(p) => c.plan_under(p),
+        None => c.plan,
     }
-    Plan::lower(&m, &c.checked.sources)
 }
 
 fn rows(plan: &Plan, n: usize) -> Vec<Vec<f64>> {

@@ -13,7 +13,6 @@ fn main() {
     let text = synth::table_engine(k, 5);
     let loader = &mut fzc::check::MemoryLoader::new().with("table.fz", &text);
     let compiled = fzc::compile("table.fz", loader).expect("a generated table compiles");
-    let model = compiled.checked.model.expect("compiled");
-    let (fll, _) = fzc::back::to_fll(&model, Some(100)).expect("an engine writes as FLL");
+    let (fll, _) = fzc::back::to_fll(&compiled.model, Some(100)).expect("an engine writes as FLL");
     print!("{fll}");
 }

@@ -68,12 +68,11 @@ fn compile(py: Python<'_>, path: PathBuf) -> PyResult<Engine> {
     });
     match result {
         Ok(compiled) => {
-            let checked = &compiled.checked;
-            let warnings = diagnostics(py, checked)?;
-            let warnings_text = if checked.diagnostics.is_empty() {
+            let warnings = diagnostics(py, &compiled.diagnostics, &compiled.sources)?;
+            let warnings_text = if compiled.diagnostics.is_empty() {
                 String::new()
             } else {
-                fzc::diag::render(&checked.diagnostics, &checked.sources, false)
+                fzc::diag::render(&compiled.diagnostics, &compiled.sources, false)
             };
             let plan = Arc::new(compiled.plan);
             let enabled: Vec<usize> = (0..plan.inputs.len())
@@ -97,22 +96,23 @@ fn compile(py: Python<'_>, path: PathBuf) -> PyResult<Engine> {
             let err = CompileError::new_err(text.clone());
             let value = err.value(py);
             value.setattr("text", text)?;
-            value.setattr("diagnostics", diagnostics(py, &checked)?)?;
+            value.setattr("diagnostics", diagnostics(py, &checked.diagnostics, &checked.sources)?)?;
             Err(err)
         }
     }
 }
 
-/// The diagnostics of `checked` as Python dicts, the objects of `fzc check --message-format json`.
+/// Diagnostics as Python dicts, the objects of `fzc check --message-format json`.
 fn diagnostics<'py>(
     py: Python<'py>,
-    checked: &fzc::check::Checked,
+    list: &[fzc::diag::Diagnostic],
+    sources: &fzc::source::SourceMap,
 ) -> PyResult<Bound<'py, PyList>> {
-    let list = PyList::empty(py);
-    for d in &checked.diagnostics {
-        list.append(json_to_py(py, &fzc::diag::to_json(d, &checked.sources))?)?;
+    let out = PyList::empty(py);
+    for d in list {
+        out.append(json_to_py(py, &fzc::diag::to_json(d, sources))?)?;
     }
-    Ok(list)
+    Ok(out)
 }
 
 /// A JSON value as the Python value `json.loads` would give.

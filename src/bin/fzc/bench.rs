@@ -17,7 +17,7 @@ pub(super) fn run(
 ) -> Done {
     let text = super::eval::read_data(file, data)?;
     let compiled = compile_or_report(file, color)?;
-    let mut model = compiled.checked.model.clone().expect("compiled");
+    let mut model = compiled.model.clone();
     if let Some(p) = profile {
         model.profile = super::profile_named(p)?;
     }
@@ -26,7 +26,7 @@ pub(super) fn run(
             o.defuzzifier = o.defuzzifier.map(|d| d.with_resolution(Some(r)));
         }
     }
-    let plan = Plan::lower(&model, &compiled.checked.sources);
+    let plan = Plan::lower(&model, &compiled.sources);
     // The rows as `fzc eval` reads them (a header matched by name), laid end to end.
     let rows = super::eval::data_rows(&plan, data, &text)?;
     if rows.is_empty() {

@@ -22,8 +22,7 @@ fn write_out(path: Option<&str>, text: &str) -> Done {
 
 pub(super) fn import(file: &str, output: Option<&str>, color: bool) -> Done {
     let compiled = compile_or_report(file, color)?;
-    let model = compiled.checked.model.as_ref().expect("compiled");
-    match write::to_fz(model) {
+    match write::to_fz(&compiled.model) {
         Ok(text) => write_out(output, &format!("// Imported from {file}.\n{text}")),
         Err(write::Unsupported(why)) => {
             errln!("error: cannot write {file} as .fz: {why}");
@@ -40,15 +39,15 @@ pub(super) fn export(
     color: bool,
 ) -> Done {
     let compiled = compile_or_report(file, color)?;
-    let model = compiled.checked.model.as_ref().expect("compiled");
+    let model = &compiled.model;
     let (written, format) = match to {
         super::ExportFormat::Fll => (write::to_fll(model, resolution), "FLL"),
         super::ExportFormat::Fis | super::ExportFormat::Fcl if resolution.is_some() => {
             errln!("error: --resolution is for FLL; FIS and FCL have no resolution");
             return Err(Fail::Io);
         }
-        super::ExportFormat::Fis => (write::to_fis(model, &compiled.checked.sources), "FIS"),
-        super::ExportFormat::Fcl => (write::to_fcl(model, &compiled.checked.sources), "FCL"),
+        super::ExportFormat::Fis => (write::to_fis(model, &compiled.sources), "FIS"),
+        super::ExportFormat::Fcl => (write::to_fcl(model, &compiled.sources), "FCL"),
     };
     match written {
         Ok((text, notes)) => {

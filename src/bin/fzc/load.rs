@@ -55,7 +55,6 @@ pub(super) fn supervisor(
         compiled.set_profile(p);
     }
     let rules = compiled
-        .checked
         .sources
         .files()
         .map(|(_, f)| RuleFile {

@@ -615,12 +615,7 @@ fn plan_under(
     let Some(name) = profile else {
         return Ok(None);
     };
-    let mut model = compiled.checked.model.clone().expect("compiled");
-    model.profile = profile_named(name)?;
-    Ok(Some(fzc::plan::Plan::lower(
-        &model,
-        &compiled.checked.sources,
-    )))
+    Ok(Some(compiled.plan_under(profile_named(name)?)))
 }
 
 /// Compiles a file, printing its diagnostics (warnings too) to standard error; on
@@ -637,12 +632,9 @@ fn compile_through(
 ) -> Result<fzc::Compiled, Fail> {
     match fzc::compile(file, loader) {
         Ok(mut c) => {
-            drop_allowed(&mut c.checked.diagnostics);
-            if !c.checked.diagnostics.is_empty() {
-                err!(
-                    "{}",
-                    fzc::diag::render(&c.checked.diagnostics, &c.checked.sources, color)
-                );
+            drop_allowed(&mut c.diagnostics);
+            if !c.diagnostics.is_empty() {
+                err!("{}", fzc::diag::render(&c.diagnostics, &c.sources, color));
             }
             Ok(c)
         }
