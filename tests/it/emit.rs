@@ -456,7 +456,7 @@ pub fn random_cases(n: u64) -> Vec<Case> {
         }
     }
     for seed in 0..n / 4 {
-        let text = crate::conformance::polyline_engine(seed);
+        let text = crate::closed::polyline_engine(seed);
         if let Some(plan) = plan_of_text("p.fz", &text) {
             let rows = rows_for(&plan, 40, seed);
             cases.push(Case {
@@ -484,7 +484,7 @@ pub fn matlab_cases(n: u64) -> Vec<Case> {
     let (mut cases, refused) = cases_of(&files, 2000);
     assert!(refused.is_empty(), "{refused:?}");
     for seed in 0..n {
-        let (fis, mut rows) = crate::octave::random_fis(seed);
+        let (fis, mut rows) = crate::matlab_engines::random_fis(seed);
         let Some(plan) = plan_of_text("random.fis", &fis) else {
             continue;
         };

@@ -4,6 +4,7 @@
 mod alloc;
 mod allow;
 mod cli;
+mod closed;
 mod conformance;
 mod docs;
 mod editors;
@@ -14,13 +15,17 @@ mod fuzz;
 mod interop;
 mod layers;
 mod lsp;
+mod matlab_engines;
 mod mutate;
 mod octave;
 mod plans;
+mod plot;
 mod rows;
 mod rules;
 mod sim;
 mod support;
 #[path = "../support/synth.rs"]
 mod synth;
+mod train;
 mod watch;
+mod worlds;

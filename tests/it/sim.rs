@@ -1,20 +1,20 @@
 //! The simulator: the shipped worlds and what the paper's figures show, determinism,
-//! malformed worlds and plans that do not fit the robot.
+//! the demo, pilots, and plans that do not fit the robot.
 
 use fzc::sim::{self, episode, Episode, Fixed, Outcome, Pilot, Rig, Runner, Sim, Supervised};
 
 use crate::support::{code, fzc, root, scratch_dir, DiskLoader};
 
-fn world(name: &str) -> sim::World {
+pub(crate) fn world(name: &str) -> sim::World {
     let text = std::fs::read_to_string(root().join("examples/worlds").join(name)).unwrap();
     sim::world::file::parse(&text).unwrap_or_else(|e| panic!("{}", e.render(name)))
 }
 
-fn compiled(path: &str) -> fzc::Compiled {
+pub(crate) fn compiled(path: &str) -> fzc::Compiled {
     fzc::compile(path, &mut DiskLoader).unwrap_or_else(|_| panic!("{path} compiles"))
 }
 
-fn supervisor(w: &sim::World) -> Rig {
+pub(crate) fn supervisor(w: &sim::World) -> Rig {
     sim::supervisor_rig(
         "rules/supervisor.fz",
         compiled("rules/supervisor.fz"),
@@ -24,11 +24,11 @@ fn supervisor(w: &sim::World) -> Rig {
 }
 
 /// Every start of `w` under `pilot`.
-fn run_all(w: &sim::World, rig: &Rig, pilot: &mut dyn Pilot, seed: u64) -> Vec<Episode> {
+pub(crate) fn run_all(w: &sim::World, rig: &Rig, pilot: &mut dyn Pilot, seed: u64) -> Vec<Episode> {
     Sim::new(w).run_all(&mut Runner::new(rig), pilot, seed, true)
 }
 
-fn assert_all_arrive(episodes: &[Episode], what: &str) {
+pub(crate) fn assert_all_arrive(episodes: &[Episode], what: &str) {
     for e in episodes {
         assert_eq!(
             e.outcome,
@@ -186,74 +186,6 @@ fn fzc_sim_refuses_what_does_not_fit() {
 }
 
 #[test]
-fn malformed_worlds_are_errors_at_their_line() {
-    let text = std::fs::read_to_string(root().join("examples/worlds/fig6_utrap.toml")).unwrap();
-    // Cut inside an obstacle table.
-    let cut = &text[..text.find("size = [2.0").unwrap() + 8];
-    let e = sim::world::file::parse(cut).unwrap_err();
-    let line = e.render("fig6_utrap.toml");
-    assert!(line.starts_with("fig6_utrap.toml:"), "{line}");
-    assert!(line.contains(": error: "), "{line}");
-    // A start inside an obstacle names the start and its line.
-    let inside = text.replace("position = [1.5, 5.0]", "position = [6.0, 5.0]");
-    let e = sim::world::file::parse(&inside).unwrap_err();
-    let at = inside.find("[[start]]").unwrap();
-    let want = fzc::source::Located::at(&inside, at, "");
-    assert_eq!(
-        (e.line, e.column),
-        (want.line, want.column),
-        "{}",
-        e.message
-    );
-    assert!(e.message.contains("start 0"), "{}", e.message);
-    for (bad, says) in [
-        (text.replace("version = 1", "version = 9"), "version"),
-        (text.replace("kind = \"box\"", "kind = \"blob\""), "blob"),
-        (text.replace("[goal]", "[goal]\nradius = -1"), "radius"),
-        (
-            text.replace("size = [2.0, 0.2]", "size = [2.0, 0.0]"),
-            "size",
-        ),
-        (format!("{text}\n[robot]\ndropout = 2\n"), "dropout"),
-        // Coordinates and sizes past ±1e6 m: a polygon that would enclose the arena,
-        // a disc as large.
-        (
-            format!("{text}\n[[obstacle]]\nkind = \"polygon\"\npoints = [[-1e160, -1e160], [1e160, -1e160], [1e160, 1e160], [-1e160, 1e160]]\n"),
-            "beyond ±1e6 m",
-        ),
-        (
-            format!("{text}\n[[obstacle]]\nkind = \"disc\"\ncenter = [5.0, 5.0]\nradius = 1e160\n"),
-            "beyond 1e6 m",
-        ),
-        (
-            text.replace("position = [1.5, 5.0]", "position = [1.5, 2e6]"),
-            "beyond ±1e6 m",
-        ),
-    ] {
-        let e = sim::world::file::parse(&bad).unwrap_err();
-        assert!(e.message.contains(says), "{says}: {}", e.message);
-    }
-    let o = fzc(&[
-        "check",
-        "examples/worlds/fig6_utrap.toml",
-        "examples/worlds/fig4_goal.toml",
-    ]);
-    assert_eq!(code(&o), 0);
-}
-
-#[test]
-fn a_generated_world_is_read_from_its_generate_table() {
-    let w = sim::world::file::parse(
-        "version = 1\n[generate]\nfamily = \"u_trap\"\nseed = 4\nstarts = 3\n",
-    )
-    .unwrap();
-    assert_eq!(w.starts.len(), 3);
-    assert_eq!(w.obstacles.len(), 3);
-    let e = sim::world::file::parse("version = 1\n[generate]\nfamily = \"cave\"\n").unwrap_err();
-    assert!(e.message.contains("random_field"), "{}", e.message);
-}
-
-#[test]
 fn plans_that_do_not_fit_the_robot_fail_when_bound() {
     let robot = sim::Robot::default();
     // What does not fit is found when checking (E028, E024), and again by the rig of a
@@ -341,74 +273,6 @@ fn every_shipped_rule_file_and_world_is_embedded() {
 }
 
 #[test]
-fn fzc_train_repeats_its_bytes_and_refuses_damaged_tables() {
-    let dir = scratch_dir("train");
-    let p = |f: &str| dir.join(f).to_string_lossy().into_owned();
-    let world = "examples/worlds/fig10_crowded.toml";
-    let train = |q: &str, curve: &str, seed: &str| {
-        let o = fzc(&[
-            "train",
-            world,
-            "--episodes",
-            "30",
-            "--seed",
-            seed,
-            "-o",
-            q,
-            "--curve",
-            curve,
-        ]);
-        assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
-    };
-    train(&p("a.json"), &p("a.csv"), "3");
-    train(&p("b.json"), &p("b.csv"), "3");
-    let read = |f: &str| std::fs::read(dir.join(f)).unwrap();
-    assert!(read("a.json") == read("b.json"), "Q.json differs");
-    assert!(read("a.csv") == read("b.csv"), "CURVE.csv differs");
-    let curve = String::from_utf8(read("a.csv")).unwrap();
-    let mut lines = curve.lines();
-    assert_eq!(
-        lines.next(),
-        Some("episode,start,steps,final_distance,path_length,reward,oracle_agreement,epsilon,outcome")
-    );
-    assert_eq!(lines.count(), 30);
-    // The learned table runs as a coordinator, and resumes.
-    let o = fzc(&["sim", world, "--q", &p("a.json"), "--out", &p("sim")]);
-    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(String::from_utf8_lossy(&o.stdout).lines().count(), 2);
-    let o = fzc(&[
-        "train",
-        world,
-        "--episodes",
-        "2",
-        "--init",
-        &p("a.json"),
-        "-o",
-        &p("c.json"),
-    ]);
-    assert_eq!(code(&o), 0);
-    let resumed = fzc::learn::QTable::parse(&String::from_utf8(read("c.json")).unwrap()).unwrap();
-    assert_eq!(resumed.episodes, 32);
-    // Truncated, not JSON, or another format: an error at a line, never a panic.
-    let text = String::from_utf8(read("a.json")).unwrap();
-    for (name, bad) in [
-        ("cut.json", text[..text.len() / 3].to_string()),
-        ("junk.json", "\u{0}\u{1}garbage".to_string()),
-        ("other.json", text.replace("fzc-qtable", "something-else")),
-    ] {
-        std::fs::write(dir.join(name), bad).unwrap();
-        let o = fzc(&["sim", world, "--q", &p(name)]);
-        assert_eq!(code(&o), 1, "{name}");
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert!(
-            err.contains(&format!("{name}:")) && err.contains("error:"),
-            "{err}"
-        );
-    }
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
-#[test]
 fn the_demo_writes_every_figure_and_the_summary() {
     let o = fzc::demo::Options {
         seeds: 2,
@@ -472,76 +336,6 @@ fn the_demo_writes_every_figure_and_the_summary() {
 }
 
 #[test]
-fn odd_worlds_are_errors_not_panics() {
-    let parse = |t: &str| {
-        sim::world::file::parse(t)
-            .map(|_| ())
-            .map_err(|e| e.message)
-    };
-    let base = "version = 1\n[arena]\nwidth = 6\nheight = 6\n[goal]\nposition = [5, 5]\n[[start]]\nposition = [1, 1]\n";
-    // Dotted keys and a sub-table without its parent's header are TOML too.
-    let dotted_robot = base.replace("version = 1\n", "version = 1\nrobot.radius = 0.25\n");
-    assert_eq!(parse(&dotted_robot), Ok(()));
-    assert_eq!(
-        parse(&format!("{base}[robot.groups]\nFL = [10]\nFR = [-10]\n")),
-        Ok(())
-    );
-    let dotted = "version = 1\narena.width = 6.0\narena.height = 6.0\ngoal.position = [5, 5]\n[[start]]\nposition = [1, 1]\n";
-    assert_eq!(parse(dotted), Ok(()));
-    for (text, says) in [
-        (
-            format!("{base}[[obstacle]]\nkind = \"box\"\ncenter = [3, 3]\nsize = [inf, 0.5]\n"),
-            "size",
-        ),
-        (base.replace("width = 6", "width = 1e300"), "at most"),
-        (base.replace("width = 6", "width = nan"), "width"),
-        (format!("{base}[robot]\nmax_speed = 5.0\n"), "max_speed"),
-        (format!("max_steps = 0\n{base}"), "max_steps"),
-        (
-            format!("max_steps = 1000000000\n{base}"),
-            "from 1 to 864000",
-        ),
-        (
-            "version = 1\nmax_steps = 864001\n[generate]\nfamily = \"maze\"\n".into(),
-            "from 1 to 864000",
-        ),
-        (
-            base.replace("position = [5, 5]", "position = [5, 5, 3, 4]"),
-            "expected two numbers [x, y], found 4",
-        ),
-        (
-            format!("{base}heading = inf\n"),
-            "heading must be a finite number",
-        ),
-        (
-            "version = 1\n[generate]\nfamily = \"random_field\"\n[arena]\nwidth = 3\nheight = 3\n"
-                .into(),
-            "arena",
-        ),
-        (
-            "version = 1\n[generate]\nfamily = \"corridor\"\n[arena]\nwidth = nan\nheight = 1\n"
-                .into(),
-            "arena",
-        ),
-        (
-            "version = 1\n[generate]\nfamily = \"u_trap\"\nstarts = 100000000\n".into(),
-            "starts",
-        ),
-        (
-            "version = 1\n[generate]\nfamily = \"random_field\"\nobstacles = 4294967295\n".into(),
-            "obstacles",
-        ),
-    ] {
-        let e = parse(&text).unwrap_err();
-        assert!(e.contains(says), "{says}: {e}");
-    }
-    // A problem in a table points at its line.
-    let text = format!("{base}\n[robot]\nmax_speed = 5.0\n");
-    let e = sim::world::file::parse(&text).unwrap_err();
-    assert!(e.render("w.toml").starts_with("w.toml:10:1: error:"));
-}
-
-#[test]
 fn plans_writing_one_memory_in_two_dimensions_fail_when_bound() {
     let robot = sim::Robot::default();
     let behaviour = |name: &str, unit: &str| {
@@ -574,99 +368,6 @@ fn plans_writing_one_memory_in_two_dimensions_fail_when_bound() {
         &robot
     )
     .is_ok());
-}
-
-#[test]
-fn resuming_keeps_the_schedule_and_takes_the_current_rules() {
-    let dir = scratch_dir("resume");
-    let p = |f: &str| dir.join(f).to_string_lossy().into_owned();
-    let world = "examples/worlds/fig10_crowded.toml";
-    let o = fzc(&["train", world, "--episodes", "5", "-o", &p("a.json")]);
-    assert_eq!(code(&o), 0);
-    // Pretend it was learned against another text of the rules.
-    let text = std::fs::read_to_string(dir.join("a.json")).unwrap();
-    let q = fzc::learn::QTable::parse(&text).unwrap();
-    let stale = text.replace(&q.rules[0].hash, "0000000000000000");
-    std::fs::write(dir.join("stale.json"), &stale).unwrap();
-    let o = fzc(&["sim", world, "--q", &p("stale.json"), "--out", &p("sim")]);
-    assert_eq!(code(&o), 0);
-    assert!(
-        String::from_utf8_lossy(&o.stderr).contains("warning"),
-        "warns"
-    );
-    let o = fzc(&[
-        "train",
-        world,
-        "--episodes",
-        "3",
-        "--init",
-        &p("stale.json"),
-        "-o",
-        &p("b.json"),
-        "--curve",
-        &p("b.csv"),
-    ]);
-    assert_eq!(code(&o), 0);
-    assert!(String::from_utf8_lossy(&o.stderr).contains("warning"));
-    let b =
-        fzc::learn::QTable::parse(&std::fs::read_to_string(dir.join("b.json")).unwrap()).unwrap();
-    assert_eq!(
-        b.rules, q.rules,
-        "the resumed table takes the current hashes"
-    );
-    assert_eq!(b.episodes, 8);
-    // ε goes on from episode 6 of the table: 0.97⁵.
-    let curve = std::fs::read_to_string(dir.join("b.csv")).unwrap();
-    let eps: f64 = curve
-        .lines()
-        .nth(1)
-        .unwrap()
-        .split(',')
-        .nth(7)
-        .unwrap()
-        .parse()
-        .unwrap();
-    assert!((eps - 0.97f64.powi(5)).abs() < 1e-6, "{eps}");
-    // An experiment that splits the states differently is refused.
-    std::fs::write(dir.join("exp.toml"), "obstacle_split = 0.4\n").unwrap();
-    let o = fzc(&[
-        "train",
-        world,
-        "--episodes",
-        "1",
-        "--init",
-        &p("b.json"),
-        "--config",
-        &p("exp.toml"),
-        "-o",
-        &p("c.json"),
-    ]);
-    assert_eq!(code(&o), 1);
-    // Parameters out of range, in an experiment or a table, are located errors.
-    std::fs::write(dir.join("bad.toml"), "alpha = 0.2\nobstacle_split = -1\n").unwrap();
-    let o = fzc(&[
-        "train",
-        world,
-        "--config",
-        &p("bad.toml"),
-        "-o",
-        &p("d.json"),
-    ]);
-    assert_eq!(code(&o), 1);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        err.contains("bad.toml:2:1: error:") && err.contains("obstacle_split"),
-        "{err}"
-    );
-    let bad_q = text.replace("\"alpha\": 0.2", "\"alpha\": 7.0");
-    std::fs::write(dir.join("bad.json"), bad_q).unwrap();
-    let o = fzc(&["sim", world, "--q", &p("bad.json"), "--out", &p("sim")]);
-    assert_eq!(code(&o), 1);
-    assert!(String::from_utf8_lossy(&o.stderr).contains("alpha"));
-    // The demo with rules that are not there is an IO error.
-    let o = fzc(&["demo", "--rules", &p("no-such-dir"), "--out", &p("demo")]);
-    assert_eq!(code(&o), 2);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// Over generated worlds of every family, with every kind of pilot: the run never
@@ -734,43 +435,6 @@ fn episodes_keep_their_invariants_in_generated_worlds() {
                         )
                     }
                 }
-            }
-        }
-    }
-}
-
-/// Every prefix of every shipped world, and seeded byte changes, read without a panic;
-/// an error always points inside the text.
-#[test]
-fn damaged_worlds_never_panic() {
-    use rand::{Rng, SeedableRng};
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
-    for (name, text) in fzc::embedded::WORLDS {
-        let mut cases: Vec<String> = (0..text.len())
-            .step_by(3)
-            .filter(|&i| text.is_char_boundary(i))
-            .map(|i| text[..i].to_string())
-            .collect();
-        let bytes = text.as_bytes();
-        let alphabet = b"[]=\"., 0123456789-einfa\n#";
-        for _ in 0..300 {
-            let mut b = bytes.to_vec();
-            for _ in 0..2 {
-                let i = rng.random_range(0..b.len());
-                b[i] = alphabet[rng.random_range(0..alphabet.len())];
-            }
-            if let Ok(s) = String::from_utf8(b) {
-                cases.push(s);
-            }
-        }
-        for case in &cases {
-            if let Err(e) = sim::world::file::parse(case) {
-                let lines = case.split('\n').count();
-                assert!(
-                    e.line >= 1 && e.line <= lines && e.column >= 1,
-                    "{name}: {e:?}"
-                );
-                let _ = e.render(name);
             }
         }
     }
@@ -863,55 +527,6 @@ fn a_walled_in_goal_ends_stalled() {
     );
 }
 
-/// `fzc train` learns on several world files, each one world or a generated `count`,
-/// taking every start of every world in turn; `fzc sim` runs every world of a count.
-#[test]
-fn fzc_train_learns_on_several_worlds() {
-    let dir = scratch_dir("train-many");
-    let p = |f: &str| dir.join(f).to_string_lossy().into_owned();
-    std::fs::write(
-        dir.join("rooms.toml"),
-        "version = 1\nmax_steps = 400\n[generate]\nfamily = \"rooms\"\nseed = 3\ncount = 2\n",
-    )
-    .unwrap();
-    let o = fzc(&[
-        "train",
-        &p("rooms.toml"),
-        "examples/worlds/fig4_goal.toml",
-        "--episodes",
-        "12",
-        "-o",
-        &p("q.json"),
-        "--curve",
-        &p("curve.csv"),
-    ]);
-    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
-    // Two rooms worlds of one start each, then fig4's eight starts: ten in turn.
-    let curve = std::fs::read_to_string(dir.join("curve.csv")).unwrap();
-    let starts: Vec<&str> = curve
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').nth(1).unwrap())
-        .collect();
-    assert_eq!(
-        starts,
-        ["0", "1", "2", "3", "4", "5", "6", "7", "8", "9", "0", "1"]
-    );
-    let o = fzc(&[
-        "sim",
-        &p("rooms.toml"),
-        "--q",
-        &p("q.json"),
-        "--out",
-        &p("sim"),
-    ]);
-    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
-    let out = String::from_utf8_lossy(&o.stdout);
-    let names: Vec<&str> = out.lines().map(|l| l.split(':').next().unwrap()).collect();
-    assert_eq!(names, ["rooms-3", "rooms-4"], "{out}");
-    assert!(dir.join("sim/rooms-3/start_0.csv").exists());
-}
-
 /// The baselines drive in the same simulator: `fzc sim --pilot NAME` prints the same
 /// lines; A* over the whole map (the upper bound) reaches the goal round the wall of
 /// fig5 without touching it; an unknown name is a usage error.
@@ -945,18 +560,6 @@ fn baselines_run_as_pilots() {
     ]);
     assert_eq!(code(&o), 2);
     assert!(String::from_utf8_lossy(&o.stderr).contains("bug2, vfh, astar"));
-}
-
-/// `examples/experiments/paper.toml` is the paper's experiment: every value the default
-/// that `fzc train` runs without `--config`.
-#[test]
-fn the_paper_experiment_file_is_the_default() {
-    let path = "examples/experiments/paper.toml";
-    let text = std::fs::read_to_string(root().join(path)).unwrap();
-    let mut c = fzc::learn::Config::parse(&text).unwrap();
-    // The file names its supervisor from where it lies.
-    c.supervisor = fzc::check::resolve_path(path, &c.supervisor);
-    assert_eq!(c, fzc::learn::Config::default());
 }
 
 /// Experiments run their episodes on every core, and merge in a fixed order: the demo's
@@ -1016,18 +619,6 @@ fn the_bytes_do_not_depend_on_the_threads() {
     );
 }
 
-/// The memory of hits is bounded whatever the arena: a 10 km arena gets coarse cells
-/// (and the goal's own bearing for `path_error`), not terabytes.
-#[test]
-fn a_huge_arena_keeps_the_memory_bounded() {
-    let text = "version = 1\n[arena]\nwidth = 10000.0\nheight = 10000.0\n[goal]\nposition = [5000.0, 5000.0]\n[[start]]\nposition = [4990.0, 5000.0]\n";
-    let w = sim::world::file::parse(text).unwrap();
-    let rig = supervisor(&w);
-    let mut pilot = Supervised::new(vec![true; rig.behaviour_count()]);
-    let e = &run_all(&w, &rig, &mut pilot, 0)[0];
-    assert_eq!(e.outcome, Outcome::Arrived, "{}", episode::summary_line(e));
-}
-
 /// `--behaviour` runs a behaviour: a module, which has no rules, is refused by name.
 #[test]
 fn a_module_is_no_behaviour_to_run() {
@@ -1040,126 +631,6 @@ fn a_module_is_no_behaviour_to_run() {
     assert_eq!(code(&o), 1);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("`rules/motion.fz` is a module"), "{err}");
-}
-
-/// Run from anywhere: the experiment names its supervisor from where it lies, the
-/// table from where it is written, and `fzc sim --q` finds the rules from the table
-/// alone, in another directory, with no warning. The navigation states are the
-/// paper's 96 for each of the four behaviours.
-#[test]
-fn a_navigation_table_finds_its_rules_from_anywhere() {
-    let tmp = crate::support::scratch_dir("navtable");
-    let run = |dir: &std::path::Path, args: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_fzc"))
-            .args(args)
-            .current_dir(dir)
-            .output()
-            .unwrap()
-    };
-    let at = |p: &str| root().join(p).to_string_lossy().into_owned();
-    std::fs::create_dir(tmp.as_path().join("out")).unwrap();
-    let o = run(
-        tmp.as_path(),
-        &[
-            "train",
-            &at("examples/worlds/curriculum/1_open.toml"),
-            &at("examples/worlds/curriculum/3_corridor.toml"),
-            "--config",
-            &at("examples/experiments/navigate.toml"),
-            "--episodes",
-            "16",
-            "-o",
-            "out/q.json",
-        ],
-    );
-    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(String::from_utf8_lossy(&o.stdout).starts_with("trained 16 episodes"));
-    let q = fzc::learn::QTable::parse(
-        &std::fs::read_to_string(tmp.as_path().join("out/q.json")).unwrap(),
-    )
-    .unwrap();
-    assert_eq!(q.states.len(), 4 * fzc::learn::STATES);
-    assert_eq!(q.parameters.states, fzc::learn::States::Navigate);
-    // From the table's folder (here absolute: the two share only the root).
-    let sup = std::path::Path::new(&q.parameters.supervisor);
-    assert_eq!(
-        tmp.as_path().join("out").join(sup).canonicalize().unwrap(),
-        root().join("rules/supervisor.fz").canonicalize().unwrap()
-    );
-    // From the table's own folder, and from the crate root.
-    let q_path = tmp
-        .as_path()
-        .join("out/q.json")
-        .to_string_lossy()
-        .into_owned();
-    for dir in [tmp.join("out"), root()] {
-        let o = run(
-            &dir,
-            &[
-                "sim",
-                &at("examples/worlds/fig4_goal.toml"),
-                "--q",
-                &q_path,
-                "--start",
-                "0",
-                "--out",
-                &tmp.as_path().join("sim").to_string_lossy(),
-            ],
-        );
-        assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
-        assert!(
-            o.stderr.is_empty(),
-            "{}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        assert!(String::from_utf8_lossy(&o.stdout).contains("start 0: arrived"));
-    }
-}
-
-/// Polygons at their limits: a ring written closed is the polygon it closes, and one of
-/// more than 10,000 points is an error at its obstacle, while one of 10,000 is accepted.
-#[test]
-fn polygons_closed_and_at_their_limit() {
-    let dir = crate::support::scratch_dir("polygons");
-    let world = |points: &str| {
-        format!(
-            "version = 1\n[arena]\nwidth = 40\nheight = 40\n[goal]\nposition = [38, 38]\n\
-             [[start]]\nposition = [2, 2]\nheading = 0\n[[obstacle]]\nkind = \"polygon\"\npoints = [{points}]\n"
-        )
-    };
-    let ring = |n: usize| {
-        (0..n)
-            .map(|k| {
-                let a = std::f64::consts::TAU * k as f64 / n as f64;
-                let r = if k % 2 == 0 { 5.0 } else { 4.0 };
-                format!("[{:.6}, {:.6}]", 20.0 + r * a.cos(), 20.0 + r * a.sin())
-            })
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    let check = |name: &str, text: String| {
-        let path = dir.join(name);
-        std::fs::write(&path, text).unwrap();
-        fzc(&["check", &path.to_string_lossy()])
-    };
-    let closed = check(
-        "closed.toml",
-        world("[10, 10], [14, 10], [12, 13], [10, 10]"),
-    );
-    assert_eq!(
-        code(&closed),
-        0,
-        "{}",
-        String::from_utf8_lossy(&closed.stderr)
-    );
-    assert_eq!(code(&check("ten_thousand.toml", world(&ring(10_000)))), 0);
-    let over = check("too_many.toml", world(&ring(10_002)));
-    assert_eq!(code(&over), 1);
-    let err = String::from_utf8_lossy(&over.stderr);
-    assert!(
-        err.contains("too_many.toml:10:1") && err.contains("at most 10000 points"),
-        "{err}"
-    );
 }
 
 /// Without `--config` and away from the repository, the paper's shipped supervisor is
@@ -1196,109 +667,6 @@ fn the_shipped_supervisor_serves_where_it_is_not_on_disk() {
         "{err}"
     );
     assert!(!err.contains("learned against other rules"), "{err}");
-}
-
-/// `fzc train --supervisor` learns over another supervisor's behaviours than the
-/// experiment's, and the table records it (named from the table's folder); a supervisor
-/// that cannot be read is an error naming it, and no table is written.
-#[test]
-fn train_takes_the_supervisor_it_is_given() {
-    let tmp = crate::support::scratch_dir("train-supervisor");
-    let run = |args: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_fzc"))
-            .args(args)
-            .current_dir(root())
-            .output()
-            .unwrap()
-    };
-    let q_path = tmp.join("q.json").to_string_lossy().into_owned();
-    let o = run(&[
-        "train",
-        "examples/worlds/fig4_goal.toml",
-        "--supervisor",
-        "rules/supervisor.fz",
-        "--episodes",
-        "2",
-        "-o",
-        &q_path,
-    ]);
-    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
-    let q = fzc::learn::QTable::parse(&std::fs::read_to_string(&q_path).unwrap()).unwrap();
-    assert_eq!(
-        tmp.join(&q.parameters.supervisor).canonicalize().unwrap(),
-        root().join("rules/supervisor.fz").canonicalize().unwrap()
-    );
-    // The experiment's default is the paper's supervisor.
-    assert_ne!(
-        fzc::learn::Config::default().supervisor,
-        "rules/supervisor.fz"
-    );
-    let missing = tmp.join("none.json").to_string_lossy().into_owned();
-    let o = run(&[
-        "train",
-        "examples/worlds/fig4_goal.toml",
-        "--supervisor",
-        "rules/no_such_supervisor.fz",
-        "--episodes",
-        "2",
-        "-o",
-        &missing,
-    ]);
-    assert_ne!(code(&o), 0);
-    assert!(String::from_utf8_lossy(&o.stderr).contains("rules/no_such_supervisor.fz"));
-    assert!(!std::path::Path::new(&missing).exists());
-}
-
-/// An error about a key of a world is at that key's line, however far into an array of
-/// tables it is: the second start's, the third obstacle's, a dotted table's.
-#[test]
-fn world_errors_are_at_the_line_of_their_key() {
-    let text = std::fs::read_to_string(root().join("examples/worlds/fig10_crowded.toml")).unwrap();
-    let line_of = |t: &str, needle: &str| t[..t.find(needle).unwrap()].matches('\n').count() + 1;
-    let at = |t: &str| {
-        let e = sim::world::file::parse(t).unwrap_err();
-        let rendered = e.render("w.toml");
-        let line: usize = rendered.split(':').nth(1).unwrap().parse().unwrap();
-        (line, e.message)
-    };
-    // The third obstacle's `size`, misspelt.
-    let third = text.match_indices("size = ").nth(2).unwrap().0;
-    let typo = format!("{}sise{}", &text[..third], &text[third + 4..]);
-    let (line, message) = at(&typo);
-    assert_eq!(line, line_of(&typo, "sise"), "{message}");
-    assert!(message.contains("unknown field `sise`"), "{message}");
-    // The second start's heading, misspelt, and of the wrong type.
-    let second = text.match_indices("heading = 180").next().unwrap().0;
-    let typo = format!("{}headin{}", &text[..second], &text[second + 7..]);
-    assert_eq!(at(&typo).0, line_of(&typo, "headin ="));
-    let wrong = text.replace("heading = 180", "heading = \"south\"");
-    assert_eq!(at(&wrong).0, line_of(&wrong, "\"south\""));
-    // A value of the wrong type in an obstacle, a field its kind does not take, and one
-    // it needs and lacks (at its kind).
-    let wrong = text.replacen("size = [1.0, 0.2]", "size = [1.0, \"wide\"]", 1);
-    assert_eq!(at(&wrong).0, line_of(&wrong, "\"wide\""));
-    let radius = text.replacen("size = [1.0, 0.2]", "radius = 0.5", 1);
-    let (line, message) = at(&radius);
-    assert_eq!(line, line_of(&radius, "radius = 0.5"), "{message}");
-    assert!(
-        message.contains("`radius` is not a field of a box obstacle"),
-        "{message}"
-    );
-    let lacking = text.replacen("size = [1.0, 0.2]\n", "", 1);
-    let (line, message) = at(&lacking);
-    let kind_line = text[..text.find("size = [1.0, 0.2]").unwrap()]
-        .matches('\n')
-        .count()
-        - 1;
-    assert_eq!(line, kind_line, "{message}");
-    assert!(message.contains("a box obstacle needs `size`"), "{message}");
-    // A dotted table's key.
-    let dotted = "version = 1\nname = \"d\"\narena.width = 6.0\narena.heigth = 6.0\n";
-    assert_eq!(at(dotted).0, 4);
-    // An obstacle's kind, misspelt: at its value.
-    let kind = text.replacen("kind = \"box\"", "kind = \"boxx\"", 2);
-    let (line, message) = at(&kind);
-    assert_eq!(line, line_of(&kind, "\"boxx\""), "{message}");
 }
 
 /// `fzc sim --profile NAME` evaluates every plan under that profile: a behaviour run so
