@@ -1,6 +1,6 @@
 //! The file system, for the command line and the programs that embed fzc: a
-//! [`Loader`] that reads files as `fzc` does. With the command line, the only part of
-//! fzc that reads files.
+//! [`Loader`] that reads files (and `-`, standard input) as `fzc` does. With the
+//! command line, the only part of fzc that reads files or standard input.
 #![allow(clippy::disallowed_methods)]
 
 use std::io::Read;

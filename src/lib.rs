@@ -3,8 +3,8 @@
 //!
 //! The pipeline: `.fz`, `.fll`, `.fis` or `.fcl` text → [`front`] (AST) → [`check`] (Model) → [`plan`]
 //! → [`eval`]; [`back`] writes a Model as text again. Only the command line (the `fzc`
-//! binary, `src/bin/fzc/`) and [`fs`] read or write files; only the command line
-//! prints or reads the clock.
+//! binary, `src/bin/fzc/`) and [`fs`] read files and standard input; only the command
+//! line prints, writes files or reads the clock.
 //!
 //! The front door is [`compile`]: a file (`.fz`, `.fll`, `.fis`, `.fcl`) read through a
 //! [`check::Loader`], checked and lowered to a [`plan::Plan`], which an

@@ -298,23 +298,19 @@ impl<'p> Evaluator<'p> {
         };
     }
 
-    /// Evaluates many rows (`inputs.len()` values each) in order on this one state,
-    /// writing `outputs.len()` values per row.
-    pub fn eval_batch(&mut self, rows: &[f64], out: &mut [f64]) {
-        let (n_in, n_out) = (self.plan.inputs.len().max(1), self.plan.outputs.len());
-        for (row, dst) in rows.chunks(n_in).zip(out.chunks_mut(n_out.max(1))) {
-            let values = self.eval(row);
-            dst[..n_out].copy_from_slice(values);
-        }
-    }
-
-    /// Evaluates many rows (one value per plan input each) as [`Self::eval_batch`] does,
-    /// writing per row the outputs and, with `strengths`, each behaviour's strength
-    /// after them. Where the plan's evaluations are independent of one another
-    /// ([`crate::plan::Analysis::stateful`] is false) and the rows are many, they are
-    /// split over up to `threads` threads, each on a copy of this evaluator, and the
-    /// last part on this one: the numbers are those of one thread, and this evaluator
-    /// is left as after the last row.
+    /// Evaluates many rows in order on this one state, as [`Self::eval`] one by one: `rows`
+    /// holds one value per plan input for each row, and `out` receives per row the
+    /// outputs and, with `strengths`, each behaviour's strength after them (it must
+    /// hold that many values per row; for a plan without inputs, the rows are as many
+    /// as `out` holds). Where the plan's evaluations are independent of
+    /// one another ([`crate::plan::Analysis::stateful`] is false) and the rows are many,
+    /// they are split over up to `threads` threads, each on a copy of this evaluator,
+    /// and the last part on this one: the numbers are those of one thread, and this
+    /// evaluator is left as after the last row.
+    ///
+    /// # Panics
+    ///
+    /// If `out` holds fewer values than the rows need.
     pub fn eval_rows(&mut self, rows: &[f64], out: &mut [f64], strengths: bool, threads: usize) {
         /// Below this many rows a thread costs more than it saves.
         const ROWS_PER_THREAD: usize = 4096;
@@ -330,12 +326,20 @@ impl<'p> Evaluator<'p> {
             (0, w) => out.len() / w,
             (k, _) => rows.len() / k,
         };
+        assert!(
+            out.len() >= n * width,
+            "eval_rows: {n} rows of {width} values need {}, out holds {}",
+            n * width,
+            out.len()
+        );
         let threads = if self.plan.analysis.stateful || width == 0 {
             1
         } else {
             threads.min(n / ROWS_PER_THREAD).max(1)
         };
-        let per = n.div_ceil(threads);
+        let per = n.div_ceil(threads).max(1);
+        // As many parts as `per` rows fill, the last one shorter.
+        let threads = n.div_ceil(per).max(1);
         let rows_of = |first: usize| &rows[(first * n_in).min(rows.len())..];
         let (head, last) = out.split_at_mut((per * (threads - 1) * width).min(out.len()));
         std::thread::scope(|scope| {

@@ -15,7 +15,7 @@ pub const FORMAT: u32 = 1;
 pub struct PlanJson<'p> {
     pub format: u32,
     pub name: &'p str,
-    /// `engine`, `behaviour` or `supervisor`.
+    /// `engine`, `behaviour`, `supervisor` or `module`.
     pub kind: &'static str,
     pub profile: &'static str,
     pub inputs: Vec<VarJson<'p>>,

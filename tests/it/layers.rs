@@ -1,5 +1,6 @@
-//! The layers import downward only: a module never names one above it. The table is the
-//! rule; ARCHITECTURE.md draws it.
+//! The layers import downward only: a module never names one above it, and none names
+//! `fs`, the file reader of the command line and the programs that embed fzc. The
+//! table is the rule; ARCHITECTURE.md draws it.
 
 use crate::support::root;
 
@@ -8,46 +9,55 @@ const RULES: &[(&str, &[&str])] = &[
     (
         "fuzzy",
         &[
-            "front", "check", "plan", "eval", "back", "figures", "sim", "learn", "demo",
+            "front", "check", "plan", "eval", "back", "figures", "sim", "learn", "demo", "fs",
         ],
     ),
     (
         "front",
         &[
-            "check", "plan", "eval", "back", "figures", "sim", "learn", "demo",
+            "check", "plan", "eval", "back", "figures", "sim", "learn", "demo", "fs",
         ],
     ),
     (
         "check",
-        &["plan", "eval", "back", "figures", "sim", "learn", "demo"],
+        &[
+            "plan", "eval", "back", "figures", "sim", "learn", "demo", "fs",
+        ],
     ),
     (
         "plan",
         &[
-            "front", "check", "eval", "back", "figures", "sim", "learn", "demo",
+            "front", "check", "eval", "back", "figures", "sim", "learn", "demo", "fs",
         ],
     ),
     (
         "eval",
-        &["front", "check", "back", "figures", "sim", "learn", "demo"],
+        &[
+            "front", "check", "back", "figures", "sim", "learn", "demo", "fs",
+        ],
     ),
     (
         "back",
-        &["check", "plan", "eval", "figures", "sim", "learn", "demo"],
+        &[
+            "check", "plan", "eval", "figures", "sim", "learn", "demo", "fs",
+        ],
     ),
     (
         "emit",
         &[
-            "front", "check", "eval", "back", "figures", "sim", "learn", "demo",
+            "front", "check", "eval", "back", "figures", "sim", "learn", "demo", "fs",
         ],
     ),
-    ("sim", &["learn", "figures", "demo"]),
+    ("sim", &["learn", "figures", "demo", "fs"]),
     (
         "lsp",
-        &["plan", "eval", "emit", "figures", "sim", "learn", "demo"],
+        &[
+            "plan", "eval", "emit", "figures", "sim", "learn", "demo", "fs",
+        ],
     ),
-    ("learn", &["figures", "demo"]),
-    ("figures", &["demo"]),
+    ("learn", &["figures", "demo", "fs"]),
+    ("figures", &["demo", "fs"]),
+    ("demo", &["fs"]),
 ];
 
 /// Every `.rs` file under `dir`, or `dir.rs` itself.

@@ -2,9 +2,9 @@
 //! code, here and nowhere else.
 
 /// Why a command failed. What it has to say is printed where the failure is found (a
-/// diagnostic needs the sources it points into), so a `Fail` is only its kind. The two
-/// are ordered: IO wins over errors in the input, where a command meets both.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+/// diagnostic needs the sources it points into), so a `Fail` is only its kind. A
+/// command that meets both fails with `Io`: IO wins over errors in the input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Fail {
     /// The input has errors, or the job failed (`fmt --check` found a file to lay out,
     /// a Q-table does not fit its supervisor): exit 1.
