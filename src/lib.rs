@@ -48,7 +48,7 @@ pub mod learn;
 pub mod lsp;
 pub mod model;
 pub mod plan;
-pub mod signals;
+pub(crate) mod signals;
 pub mod sim;
 pub mod source;
 pub mod units;
