@@ -74,7 +74,7 @@ impl Compiled {
     }
 
     /// The plans of a supervisor's behaviours, in the order of its `behaviours` block.
-    pub fn behaviour_plans(&self) -> Vec<Plan> {
+    pub(crate) fn behaviour_plans(&self) -> Vec<Plan> {
         self.model
             .behaviours
             .iter()

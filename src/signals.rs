@@ -4,7 +4,7 @@
 use crate::units::Unit;
 
 /// Signals other than `prev_<output>`, with the unit the robot reports them in.
-pub const SIGNALS: &[(&str, Unit)] = &[
+pub(crate) const SIGNALS: &[(&str, Unit)] = &[
     ("distance", Unit::M),
     ("theta_error", Unit::Deg),
     ("path_error", Unit::Deg),
@@ -17,15 +17,15 @@ pub const SIGNALS: &[(&str, Unit)] = &[
 ];
 
 /// The outputs a behaviour drives the robot with: the heading change and the speed.
-pub const STEERING: &str = "steering";
-pub const VELOCITY: &str = "velocity";
+pub(crate) const STEERING: &str = "steering";
+pub(crate) const VELOCITY: &str = "velocity";
 /// The optional output of a behaviour that caps its own `velocity`, m/s.
-pub const SPEED_LIMIT: &str = "speed_limit";
+pub(crate) const SPEED_LIMIT: &str = "speed_limit";
 
 /// The prefix of memory signals: `prev_steering` is the previous step's `steering`.
-pub const PREV_PREFIX: &str = "prev_";
+pub(crate) const PREV_PREFIX: &str = "prev_";
 
 /// The unit the simulator provides signal `name` in, if it is a fixed signal.
-pub fn signal_unit(name: &str) -> Option<Unit> {
+pub(crate) fn signal_unit(name: &str) -> Option<Unit> {
     SIGNALS.iter().find(|(n, _)| *n == name).map(|(_, u)| *u)
 }

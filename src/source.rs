@@ -63,7 +63,7 @@ impl SourceFile {
     }
 
     /// The 0-based line index holding byte `offset`.
-    pub fn line_index(&self, offset: usize) -> usize {
+    pub(crate) fn line_index(&self, offset: usize) -> usize {
         match self.line_starts.binary_search(&offset) {
             Ok(i) => i,
             Err(i) => i - 1,
@@ -71,12 +71,12 @@ impl SourceFile {
     }
 
     /// How many lines the text has (a text ending in a newline has an empty last one).
-    pub fn line_count(&self) -> usize {
+    pub(crate) fn line_count(&self) -> usize {
         self.line_starts.len()
     }
 
     /// The byte range of 0-based line `index`, without its newline.
-    pub fn line_range(&self, index: usize) -> Option<Range<usize>> {
+    pub(crate) fn line_range(&self, index: usize) -> Option<Range<usize>> {
         let start = *self.line_starts.get(index)?;
         let end = self
             .line_starts
@@ -133,7 +133,7 @@ impl SourceMap {
     }
 
     /// `path:line` of the start of `span`, as plan listings print it.
-    pub fn short_location(&self, span: Span) -> String {
+    pub(crate) fn short_location(&self, span: Span) -> String {
         let file = self.get(span.file);
         let name = file.path.rsplit(['/', '\\']).next().unwrap_or(&file.path);
         format!("{}:{}", name, file.line_col(span.start as usize).0)
@@ -229,7 +229,7 @@ pub fn one_line_error(path: &str, text: &str, offset: usize, message: &str) -> S
 }
 
 /// A TOML reader's error as (byte offset, one-line message).
-pub fn toml_error(e: &toml::de::Error) -> (usize, String) {
+pub(crate) fn toml_error(e: &toml::de::Error) -> (usize, String) {
     (
         e.span().map(|s| s.start).unwrap_or(0),
         e.message().trim_end().replace('\n', "; "),
@@ -240,7 +240,7 @@ pub fn toml_error(e: &toml::de::Error) -> (usize, String) {
 /// the key the error is about. The TOML reader places an error inside an array of tables
 /// at the array's first header, however far below the key is: the path of the error
 /// finds the key instead.
-pub fn from_toml<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, (usize, String)> {
+pub(crate) fn from_toml<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, (usize, String)> {
     serde_path_to_error::deserialize(toml::Deserializer::new(text)).map_err(|e| {
         let path = e.path().clone();
         let (offset, message) = toml_error(e.inner());
@@ -323,7 +323,7 @@ fn key_at_path(
 
 /// Where top-level key or table `key` is first written in `text` (`[key]`, `[key.…]`,
 /// `key = …` or `key.… = …`); 0 when it is not.
-pub fn key_offset(text: &str, key: &str) -> usize {
+pub(crate) fn key_offset(text: &str, key: &str) -> usize {
     let mut offset = 0;
     for line in text.split_inclusive('\n') {
         let t = line.trim_start();

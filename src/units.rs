@@ -61,7 +61,7 @@ impl Unit {
     ];
 
     /// The symbol as written in `.fz`.
-    pub fn symbol(self) -> &'static str {
+    pub(crate) fn symbol(self) -> &'static str {
         self.info().0
     }
 
@@ -70,11 +70,11 @@ impl Unit {
     }
 
     /// How many of the dimension's base unit (m, deg, m/s, deg/s, s) one of this is.
-    pub fn to_base(self) -> f64 {
+    pub(crate) fn to_base(self) -> f64 {
         self.info().2
     }
 
-    pub fn from_symbol(s: &str) -> Option<Unit> {
+    pub(crate) fn from_symbol(s: &str) -> Option<Unit> {
         Unit::ALL.iter().copied().find(|u| u.symbol() == s)
     }
 

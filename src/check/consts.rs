@@ -5,7 +5,7 @@ use crate::front::fz::ast::{Expr, ExprKind};
 use crate::model::{apply_binop, Formula, Func};
 
 /// Named constants every expression may use.
-pub const CONSTANTS: &[(&str, f64)] = &[
+pub(crate) const CONSTANTS: &[(&str, f64)] = &[
     ("pi", std::f64::consts::PI),
     ("e", std::f64::consts::E),
     ("inf", f64::INFINITY),

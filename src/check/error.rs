@@ -45,7 +45,7 @@ impl NameKind {
 
 /// The largest universe bound whose numbers stay precise to its scale: every whole
 /// number up to it is a double.
-pub const IMPRECISE_BOUND: f64 = 1e15;
+pub(crate) const IMPRECISE_BOUND: f64 = 1e15;
 
 /// A problem the checker found.
 #[derive(Debug, Clone)]

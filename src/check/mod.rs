@@ -28,7 +28,7 @@ use crate::source::{FileId, SourceMap, Span};
 pub use error::Error;
 
 /// The most diagnostics one check reports; the last says how many more there were.
-pub const MAX_DIAGNOSTICS: usize = 200;
+pub(crate) const MAX_DIAGNOSTICS: usize = 200;
 
 /// Reads the files a check needs: the root, and every file a `use` or a `behaviours`
 /// block names.
@@ -209,11 +209,11 @@ pub fn normalize(path: &str) -> String {
 
 /// The most files one chain of `use`s (and behaviours' files) may hold, the first
 /// included.
-pub const MAX_USE_DEPTH: usize = 256;
+pub(crate) const MAX_USE_DEPTH: usize = 256;
 
 /// The most samples a defuzzifier's resolution asks for: a million samples of every
 /// output at every evaluation is a second of work per thousand rows, not a hang.
-pub const MAX_RESOLUTION: u32 = 1_000_000;
+pub(crate) const MAX_RESOLUTION: u32 = 1_000_000;
 
 /// State shared by the files of one check.
 struct Session<'a> {

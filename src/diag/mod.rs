@@ -73,7 +73,7 @@ impl Diagnostic {
     }
 
     /// Adds a secondary label.
-    pub fn with_secondary(mut self, span: Span, message: impl Into<String>) -> Diagnostic {
+    pub(crate) fn with_secondary(mut self, span: Span, message: impl Into<String>) -> Diagnostic {
         self.labels.push(Label {
             span,
             message: message.into(),
@@ -82,7 +82,7 @@ impl Diagnostic {
         self
     }
 
-    pub fn with_note(mut self, note: impl Into<String>) -> Diagnostic {
+    pub(crate) fn with_note(mut self, note: impl Into<String>) -> Diagnostic {
         self.notes.push(note.into());
         self
     }
@@ -137,7 +137,7 @@ fn buffer_fallback(buffer: &mut term::termcolor::Buffer, d: &Diagnostic, sources
 }
 
 /// `path:line:col: error[E011]: message`, for contexts without source snippets.
-pub fn one_line(d: &Diagnostic, sources: &SourceMap) -> String {
+pub(crate) fn one_line(d: &Diagnostic, sources: &SourceMap) -> String {
     match d.primary_span() {
         Some(span) => {
             let file = sources.get(span.file);

@@ -9,7 +9,7 @@ use crate::plan::{MomentRow, MomentTerm, Plan, SampleMoments, SampleTable};
 /// [`crate::plan::TermPairs`]. None where three entries may overlap, or a degree is not
 /// finite or not above 0.
 #[inline(never)]
-pub fn pair_centroid(
+pub(crate) fn pair_centroid(
     plan: &Plan,
     first_term: u32,
     pairs: &crate::plan::TermPairs,
@@ -76,7 +76,7 @@ fn closed_degree(d: f64) -> bool {
 /// of degree `degrees[k]`, implied by minimum, or by product where `PRODUCT`: each
 /// entry's clipped sums in one search, less what overlapping entries count twice. None
 /// where a degree is not finite or not above 0.
-pub fn closed_centroid<const PRODUCT: bool>(
+pub(crate) fn closed_centroid<const PRODUCT: bool>(
     plan: &Plan,
     table: &SampleTable,
     m: &SampleMoments,

@@ -15,7 +15,7 @@ use crate::plan::{Plan, SampleTable};
 
 /// Preallocated room for breakpoints, so that defuzzifying allocates nothing.
 #[derive(Debug, Clone, Default)]
-pub struct Scratch {
+pub(crate) struct Scratch {
     points: Vec<f64>,
     /// Each entry's line on the current piece: its values at the two ends.
     lines: Vec<(f64, f64)>,
@@ -53,7 +53,7 @@ impl Scratch {
 }
 
 /// An output's aggregated fuzzy set for one evaluation.
-pub struct FuzzySet<'a> {
+pub(crate) struct FuzzySet<'a> {
     pub plan: &'a Plan,
     pub entries: &'a [Activated],
     pub aggregation: Option<SNorm>,

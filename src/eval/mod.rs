@@ -594,7 +594,7 @@ impl<'p> Evaluator<'p> {
 /// What `linear` and `function` terms read: the inputs' and outputs' current values,
 /// and the stack formulas are evaluated on.
 #[derive(Clone, Copy)]
-pub struct Vars<'a> {
+pub(crate) struct Vars<'a> {
     pub inputs: &'a [f64],
     pub values: &'a [f64],
     pub stack: &'a RefCell<Vec<f64>>,

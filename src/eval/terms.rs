@@ -8,7 +8,7 @@ use crate::plan::Lanes;
 /// and arithmetic, chosen by selects instead of branches, so the same numbers. `x` is
 /// each lane's signed input; the parameters are finite.
 #[inline(always)]
-pub fn lanes(l: &Lanes, x: [f64; 4], t: Tol) -> [f64; 4] {
+pub(crate) fn lanes(l: &Lanes, x: [f64; 4], t: Tol) -> [f64; 4] {
     let x = F4(x);
     // `near` as one comparison: with no tolerance, only 0 is below the least
     // positive number, and the difference of two finite numbers is 0 only when equal.
@@ -190,7 +190,7 @@ unsafe fn run_lanes_avx2(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: 
 
 /// Runs the prelude's lanes, four wide where the processor has AVX2 (`avx2`, from
 /// [`has_avx2`]).
-pub fn run_lanes(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol, avx2: bool) {
+pub(crate) fn run_lanes(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol, avx2: bool) {
     #[cfg(target_arch = "x86_64")]
     if avx2 {
         // SAFETY: the caller found AVX2 with `has_avx2`.
@@ -202,7 +202,7 @@ pub fn run_lanes(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol, avx
 
 /// Whether the processor running this has AVX2 (the sample loops and the prelude's
 /// lanes then run 4 wide).
-pub fn has_avx2() -> bool {
+pub(crate) fn has_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         std::arch::is_x86_feature_detected!("avx2")

@@ -10,7 +10,7 @@ pub mod world;
 
 /// Colours for terms (and the figures' behaviours and starts), in order; they repeat
 /// after the last.
-pub const PALETTE: &[RGBColor] = &[
+pub(crate) const PALETTE: &[RGBColor] = &[
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),

@@ -17,7 +17,11 @@ use fz::ast;
 /// `.fll` is FLL, `.fis` is FIS, `.fcl` is FCL, `.fz` is `.fz`; text without any of
 /// them (standard input) is FIS when its first line that is not a comment is
 /// `[System]`, FCL when it starts with `FUNCTION_BLOCK`, FLL when it is an FLL key.
-pub fn parse_source(file: FileId, path: &str, text: &str) -> Result<ast::File, Vec<Diagnostic>> {
+pub(crate) fn parse_source(
+    file: FileId,
+    path: &str,
+    text: &str,
+) -> Result<ast::File, Vec<Diagnostic>> {
     let lower = path.to_ascii_lowercase();
     let known = [".fz", ".fll", ".fis", ".fcl"]
         .iter()

@@ -40,25 +40,25 @@ impl Tol {
         a == b || (a - b).abs() < self.eps || (a.is_nan() && b.is_nan())
     }
     #[inline]
-    pub fn lt(self, a: f64, b: f64) -> bool {
+    pub(crate) fn lt(self, a: f64, b: f64) -> bool {
         !self.eq(a, b) && a < b
     }
     #[inline]
-    pub fn gt(self, a: f64, b: f64) -> bool {
+    pub(crate) fn gt(self, a: f64, b: f64) -> bool {
         !self.eq(a, b) && a > b
     }
     /// `gt(x, 0.0)`, the trigger test of a degree, without branches: above 0 and not
     /// within the tolerance of it.
     #[inline]
-    pub fn positive(self, x: f64) -> bool {
+    pub(crate) fn positive(self, x: f64) -> bool {
         (x > 0.0) & (x >= self.eps)
     }
     #[inline]
-    pub fn le(self, a: f64, b: f64) -> bool {
+    pub(crate) fn le(self, a: f64, b: f64) -> bool {
         self.eq(a, b) || a < b
     }
     #[inline]
-    pub fn ge(self, a: f64, b: f64) -> bool {
+    pub(crate) fn ge(self, a: f64, b: f64) -> bool {
         self.eq(a, b) || a > b
     }
 }

@@ -8,10 +8,10 @@ use crate::source::Located;
 /// The largest magnitude of a reward or penalty: the values learned stay finite (a
 /// step's target is at most this over 1 − γ, or this times the steps when γ = 1), so a
 /// table is always written with numbers its reader accepts.
-pub const MAX_REWARD: f64 = 1e12;
+pub(crate) const MAX_REWARD: f64 = 1e12;
 
 /// The schema version of experiment files.
-pub const CONFIG_VERSION: u32 = 1;
+pub(crate) const CONFIG_VERSION: u32 = 1;
 
 /// How the learner explores.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -138,7 +138,7 @@ impl Default for Config {
 
 impl Config {
     /// ε at episode `k` (from 0): decays to its floor and stays there.
-    pub fn epsilon_at(&self, k: u32) -> f64 {
+    pub(crate) fn epsilon_at(&self, k: u32) -> f64 {
         (self.epsilon * self.epsilon_decay.powi(k.min(i32::MAX as u32) as i32))
             .max(self.epsilon_floor)
     }

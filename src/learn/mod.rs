@@ -16,7 +16,7 @@ pub use config::{Config, Exploration, Order, States};
 pub use qtable::QTable;
 
 /// The four groups of the state, by name, in the paper's order D_ro_1..4.
-pub const STATE_GROUPS: [&str; 4] = ["RU", "FR", "FL", "LU"];
+pub(crate) const STATE_GROUPS: [&str; 4] = ["RU", "FR", "FL", "LU"];
 /// The paper's states: 2⁴ obstacle bits × 2 goal-distance bits × 3 θ-error bands.
 pub const STATES: usize = 96;
 
@@ -100,7 +100,7 @@ impl StateMap {
 
 /// The labels of every state, as the Q-table writes them: `RU=N FR=F FL=F LU=F D=F T=0`
 /// for the paper's; for navigation `… D=F P=0 prev=goal_reaching` (P: the path's band).
-pub fn state_labels(c: &Config, decisions: &[String]) -> Vec<String> {
+pub(crate) fn state_labels(c: &Config, decisions: &[String]) -> Vec<String> {
     match c.states {
         States::Paper => (0..STATES).map(|k| paper_label(k, "T")).collect(),
         States::Navigate => decisions
@@ -278,7 +278,7 @@ impl<'q> Core<'q> {
 }
 
 /// A learner `train_pilot` can drive: a pilot over a Q-learning core.
-pub trait Learning<'q>: Pilot {
+pub(crate) trait Learning<'q>: Pilot {
     fn core(&mut self) -> &mut Core<'q>;
 }
 
@@ -402,7 +402,7 @@ pub fn train(
 /// world, in order (the first world's, then the next's), are taken as `config.order`
 /// says: in turn (episode k, from 1, runs start (k − 1) mod n), or as a curriculum
 /// (see [`Order::Curriculum`]). A row's `start` is the index among all of them.
-pub fn train_pilot<'q>(
+pub(crate) fn train_pilot<'q>(
     sims: &mut [Sim<'_>],
     runner: &mut Runner<'_>,
     learner: &mut impl Learning<'q>,
@@ -561,7 +561,7 @@ pub fn stable_episode(rows: &[CurveRow], rule: Stability) -> Option<u32> {
 }
 
 /// The learned coordinator's greedy run of every start.
-pub fn test_runs(
+pub(crate) fn test_runs(
     sim: &mut Sim<'_>,
     runner: &mut Runner<'_>,
     q: &QTable,
@@ -648,7 +648,7 @@ impl Pilot for RandomPilot {
 }
 
 /// The primitive actions plain Q-learning chooses among: (name, steering deg, velocity).
-pub const PRIMITIVES: [(&str, f64, f64); 3] = [
+pub(crate) const PRIMITIVES: [(&str, f64, f64); 3] = [
     ("turn_left", 20.0, 0.1),
     ("turn_right", -20.0, 0.1),
     ("straight", 0.0, 0.3),
@@ -657,7 +657,7 @@ pub const PRIMITIVES: [(&str, f64, f64); 3] = [
 /// Plain Q-learning over primitive actions on the same states: no fuzzy behaviour and
 /// no oracle, so its reward is what its config gives (the demo: the goal, progress
 /// toward it, a collision penalty).
-pub struct Primitive<'q> {
+pub(crate) struct Primitive<'q> {
     pub core: Core<'q>,
 }
 

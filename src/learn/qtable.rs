@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::{state_labels, Config};
 use crate::source::Located;
 
-pub const FORMAT: &str = "fzc-qtable";
+pub(crate) const FORMAT: &str = "fzc-qtable";
 /// Version 2 names the supervisor from the table's own file; version 1 (still read)
 /// named it from the current directory.
 pub const QTABLE_VERSION: u32 = 2;
@@ -72,13 +72,13 @@ impl QTable {
     }
 
     /// The best-valued decision; the first on a tie.
-    pub fn argmax(&self, s: usize) -> usize {
+    pub(crate) fn argmax(&self, s: usize) -> usize {
         self.argmax_among(s, &[])
     }
 
     /// The best-valued decision among the allowed ones (all when `allowed` is empty);
     /// the first on a tie.
-    pub fn argmax_among(&self, s: usize, allowed: &[bool]) -> usize {
+    pub(crate) fn argmax_among(&self, s: usize, allowed: &[bool]) -> usize {
         let ok = |i: usize| allowed.get(i).copied().unwrap_or(true);
         let row = &self.values[s];
         let mut best: Option<usize> = None;

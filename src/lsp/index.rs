@@ -9,7 +9,7 @@ use crate::source::{FileId, Span};
 
 /// One file's definitions and name occurrences.
 #[derive(Debug, Clone)]
-pub struct FileIndex {
+pub(crate) struct FileIndex {
     pub kind: ast::FileKind,
     pub name: ast::Ident,
     pub vars: Vec<VarDef>,
@@ -25,7 +25,7 @@ pub struct FileIndex {
 /// A declared variable; a declaration of several names gives one per name, sharing
 /// their terms.
 #[derive(Debug, Clone)]
-pub struct VarDef {
+pub(crate) struct VarDef {
     pub name: ast::Ident,
     pub role: ast::VarRole,
     pub memory: bool,
@@ -49,7 +49,7 @@ pub struct TermDef {
 
 /// `use "motion.fz"`.
 #[derive(Debug, Clone)]
-pub struct UseRef {
+pub(crate) struct UseRef {
     /// The path resolved from the file that names it.
     pub path: String,
     pub path_span: Span,
@@ -57,7 +57,7 @@ pub struct UseRef {
 
 /// A supervisor's `goal_reaching = "goal.fz"`.
 #[derive(Debug, Clone)]
-pub struct BehaviourDef {
+pub(crate) struct BehaviourDef {
     pub name: ast::Ident,
     /// The behaviour's file, resolved from the supervisor's.
     pub path: String,
@@ -66,7 +66,7 @@ pub struct BehaviourDef {
 
 /// One occurrence of a name.
 #[derive(Debug, Clone)]
-pub enum Ref {
+pub(crate) enum Ref {
     /// A variable: `distance` in `distance is near`, a table's column, a formula's name.
     Var(ast::Ident),
     /// A term of the variable `var`: `near` in `distance is near`, a table's cell.
@@ -86,7 +86,7 @@ impl Ref {
 }
 
 /// Parses `.fz` text into its index; `None` when it does not parse (or is not `.fz`).
-pub fn index_text(path: &str, text: &str) -> Option<FileIndex> {
+pub(crate) fn index_text(path: &str, text: &str) -> Option<FileIndex> {
     let lower = path.to_ascii_lowercase();
     if [".fll", ".fis", ".fcl"].iter().any(|e| lower.ends_with(e)) {
         return None;

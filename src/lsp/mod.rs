@@ -45,7 +45,7 @@ pub enum Failure {
 }
 
 /// The path of a document: a `file:` URI's path, normalised; other URIs as written.
-pub fn path_of(uri: &Url) -> String {
+pub(crate) fn path_of(uri: &Url) -> String {
     match uri.to_file_path() {
         Ok(p) => match p.to_str() {
             Some(s) => crate::check::normalize(s),
@@ -56,7 +56,7 @@ pub fn path_of(uri: &Url) -> String {
 }
 
 /// The URI of a path [`path_of`] gave.
-pub fn uri_of(path: &str) -> Option<Url> {
+pub(crate) fn uri_of(path: &str) -> Option<Url> {
     if path.starts_with('/') {
         Url::from_file_path(path).ok()
     } else {

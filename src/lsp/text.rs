@@ -24,7 +24,7 @@ impl LineIndex {
     }
 
     /// The index of a file read from disk: a byte-order mark is not a column.
-    pub fn from_disk(text: &str) -> LineIndex {
+    pub(crate) fn from_disk(text: &str) -> LineIndex {
         LineIndex::build(text, text.starts_with('\u{feff}'))
     }
 

@@ -14,7 +14,7 @@ use crate::check::MAX_USE_DEPTH;
 use crate::source::Span;
 
 /// Where the text of a file comes from: an open document's, or the file's.
-pub trait Sources {
+pub(crate) trait Sources {
     /// The text at `path`, and whether it is an open document (an editor's text, whose
     /// byte-order mark is a column) rather than a file read from disk.
     fn text(&mut self, path: &str) -> Option<(String, bool)>;
@@ -22,7 +22,7 @@ pub trait Sources {
 
 /// A symbol, by the file and offset of its defining name.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
-pub enum Key {
+pub(crate) enum Key {
     /// A variable declared at `at` in `path`.
     Var { path: String, at: u32 },
     /// A term defined at `at` in `path`.
@@ -35,20 +35,20 @@ pub enum Key {
 
 /// One known file: its lines and, when it parses, its index.
 #[derive(Debug)]
-pub struct Known {
+pub(crate) struct Known {
     pub lines: LineIndex,
     pub index: Option<FileIndex>,
 }
 
 /// A variable visible in a file: the file that declares it and its place there.
 #[derive(Debug, Clone)]
-pub struct VarLoc {
+pub(crate) struct VarLoc {
     pub path: String,
     pub var: usize,
 }
 
 /// The files of one request.
-pub struct Workspace<'a> {
+pub(crate) struct Workspace<'a> {
     sources: &'a mut dyn Sources,
     cache: HashMap<String, Option<Rc<Known>>>,
     scopes: HashMap<String, Rc<HashMap<String, VarLoc>>>,
@@ -141,7 +141,7 @@ impl<'a> Workspace<'a> {
     }
 
     /// What a name written in `path` refers to.
-    pub fn resolve(&mut self, path: &str, r: &Ref) -> Option<Key> {
+    pub(crate) fn resolve(&mut self, path: &str, r: &Ref) -> Option<Key> {
         match r {
             Ref::Var(i) => {
                 let loc = self.scope(path).get(&i.name)?.clone();
@@ -256,7 +256,7 @@ impl<'a> Workspace<'a> {
 
     /// Every file reachable from `roots` by `use` and by a supervisor's behaviours, the
     /// roots first.
-    pub fn closure(&mut self, roots: &[String]) -> Vec<String> {
+    pub(crate) fn closure(&mut self, roots: &[String]) -> Vec<String> {
         let mut seen: HashSet<String> = HashSet::new();
         let mut order = Vec::new();
         let mut todo: Vec<String> = roots.iter().rev().cloned().collect();
@@ -277,7 +277,7 @@ impl<'a> Workspace<'a> {
 
     /// Every place among `files` where `key` is written: its definition, then the names
     /// that refer to it, file by file.
-    pub fn occurrences(&mut self, key: &Key, files: &[String]) -> Vec<(String, Span)> {
+    pub(crate) fn occurrences(&mut self, key: &Key, files: &[String]) -> Vec<(String, Span)> {
         let mut out = Vec::new();
         let mut seen = HashSet::new();
         for path in files {

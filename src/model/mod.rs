@@ -142,7 +142,7 @@ pub struct Variable {
 }
 
 impl Variable {
-    pub fn term_named(&self, name: &str) -> Option<TermId> {
+    pub(crate) fn term_named(&self, name: &str) -> Option<TermId> {
         self.terms
             .iter()
             .position(|t| t.name == name)

@@ -125,7 +125,7 @@ pub fn format_number(v: f64) -> String {
 }
 
 /// Applies a binary arithmetic operator.
-pub fn apply_binop(op: BinOp, a: f64, b: f64) -> f64 {
+pub(crate) fn apply_binop(op: BinOp, a: f64, b: f64) -> f64 {
     match op {
         BinOp::Add => a + b,
         BinOp::Sub => a - b,
@@ -207,7 +207,7 @@ impl ShapeKind {
     }
 
     /// fuzzylite's class name, as FLL writes it.
-    pub fn fll_name(self) -> &'static str {
+    pub(crate) fn fll_name(self) -> &'static str {
         self.info().1
     }
 
@@ -220,11 +220,11 @@ impl ShapeKind {
         self.info().3
     }
 
-    pub fn from_name(name: &str) -> Option<ShapeKind> {
+    pub(crate) fn from_name(name: &str) -> Option<ShapeKind> {
         ShapeKind::ALL.iter().copied().find(|k| k.name() == name)
     }
 
-    pub fn from_fll_name(name: &str) -> Option<ShapeKind> {
+    pub(crate) fn from_fll_name(name: &str) -> Option<ShapeKind> {
         ShapeKind::ALL
             .iter()
             .copied()
@@ -347,7 +347,7 @@ impl TNorm {
             .unwrap_or("?")
     }
 
-    pub fn fll_name(self) -> &'static str {
+    pub(crate) fn fll_name(self) -> &'static str {
         TNorm::ALL
             .iter()
             .find(|e| e.2 == self)
@@ -397,7 +397,7 @@ impl SNorm {
             .unwrap_or("?")
     }
 
-    pub fn fll_name(self) -> &'static str {
+    pub(crate) fn fll_name(self) -> &'static str {
         SNorm::ALL
             .iter()
             .find(|e| e.2 == self)
@@ -428,7 +428,7 @@ impl Comparison {
         (">", Comparison::Gt),
     ];
 
-    pub fn symbol(self) -> &'static str {
+    pub(crate) fn symbol(self) -> &'static str {
         Comparison::ALL
             .iter()
             .find(|e| e.1 == self)
@@ -462,7 +462,7 @@ pub enum Activation {
 }
 
 impl Activation {
-    pub const NAMES: &'static [&'static str] = &[
+    pub(crate) const NAMES: &'static [&'static str] = &[
         "general",
         "first",
         "last",
@@ -473,7 +473,7 @@ impl Activation {
     ];
 
     /// As `.fz` writes it: `first(2, 0.5)`, `threshold(>=, 0.5)`.
-    pub fn fz_text(self) -> String {
+    pub(crate) fn fz_text(self) -> String {
         let num = format_number;
         match self {
             Activation::General | Activation::Proportional => self.name().into(),
@@ -491,7 +491,7 @@ impl Activation {
     }
 
     /// As FLL writes it: `First 2 0.5`, `Threshold >= 0.5`.
-    pub fn fll_text(self) -> String {
+    pub(crate) fn fll_text(self) -> String {
         let num = format_number;
         match self {
             Activation::General => "General".into(),
@@ -550,13 +550,13 @@ impl WeightedKind {
         self.entry().0
     }
 
-    pub fn fll_name(self) -> &'static str {
+    pub(crate) fn fll_name(self) -> &'static str {
         self.entry().1
     }
 }
 
 /// The points `evalfis` samples an output's range at by default, both ends included.
-pub const MATLAB_POINTS: u32 = 101;
+pub(crate) const MATLAB_POINTS: u32 = 101;
 
 /// How an output's aggregate becomes a number.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -588,7 +588,7 @@ pub enum Defuzzifier {
 }
 
 impl Defuzzifier {
-    pub const NAMES: &'static [(&'static str, &'static str)] = &[
+    pub(crate) const NAMES: &'static [(&'static str, &'static str)] = &[
         ("centroid", "Centroid"),
         ("bisector", "Bisector"),
         ("mean_of_maximum", "MeanOfMaximum"),
@@ -599,7 +599,11 @@ impl Defuzzifier {
     ];
 
     /// The integral defuzzifier `name` with `resolution`, or a weighted one of `kind`.
-    pub fn from_name(name: &str, resolution: Option<u32>, kind: WeightedKind) -> Option<Self> {
+    pub(crate) fn from_name(
+        name: &str,
+        resolution: Option<u32>,
+        kind: WeightedKind,
+    ) -> Option<Self> {
         Some(match name {
             "centroid" => Defuzzifier::Centroid { resolution },
             "bisector" => Defuzzifier::Bisector { resolution },
@@ -625,7 +629,7 @@ impl Defuzzifier {
     }
 
     /// Whether it integrates over the universe (as opposed to weighting terms).
-    pub fn is_integral(self) -> bool {
+    pub(crate) fn is_integral(self) -> bool {
         !matches!(
             self,
             Defuzzifier::WeightedAverage { .. } | Defuzzifier::WeightedSum { .. }

@@ -8,7 +8,7 @@ use serde::Serialize;
 use super::{Plan, PlanVar, Target};
 
 /// The version of the shape; a change that removes or renames a field raises it.
-pub const FORMAT: u32 = 1;
+pub(crate) const FORMAT: u32 = 1;
 
 /// A plan, as `fzc plan --format json` writes it.
 #[derive(Debug, Serialize)]

@@ -21,7 +21,7 @@ use crate::model::*;
 use crate::units::Unit;
 
 /// A slot index: one `f64` of the evaluator's scratch.
-pub type Slot = u32;
+pub(crate) type Slot = u32;
 
 /// A compiled fuzzy system.
 #[derive(Debug, Clone)]
@@ -417,7 +417,7 @@ pub struct RuleIndex {
 
 impl RuleIndex {
     /// The rules ending at `node`.
-    pub fn rules_of(&self, node: &IndexNode) -> &[u32] {
+    pub(crate) fn rules_of(&self, node: &IndexNode) -> &[u32] {
         &self.rules[node.rules.start as usize..node.rules.end as usize]
     }
 }
@@ -452,13 +452,13 @@ impl Plan {
         self.outputs.iter().position(|v| v.var.name == name)
     }
 
-    pub fn term_params(&self, term: u32) -> &[f64] {
+    pub(crate) fn term_params(&self, term: u32) -> &[f64] {
         let t = &self.terms[term as usize];
         &self.params[t.params.start as usize..t.params.end as usize]
     }
 
     /// A rule's conclusions.
-    pub fn conclusions_of(&self, rule: &PlanRule) -> &[PlanConclusion] {
+    pub(crate) fn conclusions_of(&self, rule: &PlanRule) -> &[PlanConclusion] {
         &self.conclusions[rule.conclusions.start as usize..rule.conclusions.end as usize]
     }
 }

@@ -10,13 +10,13 @@ use crate::units::{Dimension, Unit};
 use super::robot::{Robot, DT};
 
 /// Index of `distance` in [`Rig::signal_names`] (and in [`SIGNALS`]).
-pub const DISTANCE: usize = 0;
+pub(crate) const DISTANCE: usize = 0;
 /// Index of `theta_error` in [`Rig::signal_names`] (and in [`SIGNALS`]).
-pub const THETA_ERROR: usize = 1;
+pub(crate) const THETA_ERROR: usize = 1;
 /// Index of `path_error` in [`Rig::signal_names`] (and in [`SIGNALS`]).
-pub const PATH_ERROR: usize = 2;
+pub(crate) const PATH_ERROR: usize = 2;
 /// Index of the first sensor group in [`Rig::signal_names`].
-pub const FIRST_GROUP: usize = 3;
+pub(crate) const FIRST_GROUP: usize = 3;
 
 #[derive(Debug, Clone, Copy)]
 enum Source {
@@ -349,7 +349,7 @@ impl<'r> Runner<'r> {
     }
 
     /// The supervisor's strength of each behaviour; empty without a supervisor.
-    pub fn supervise(&mut self, signals: &[f64]) -> &[f64] {
+    pub(crate) fn supervise(&mut self, signals: &[f64]) -> &[f64] {
         let (Some(eval), Some(bound)) = (&mut self.supervisor, &self.rig.supervisor) else {
             return &[];
         };
@@ -367,7 +367,7 @@ impl<'r> Runner<'r> {
 
     /// Runs behaviour `b`: its steering (deg) and velocity (m/s); 0 for a command that
     /// is not a number (a behaviour whose rules concluded nothing).
-    pub fn behave(&mut self, b: usize, signals: &[f64]) -> (f64, f64) {
+    pub(crate) fn behave(&mut self, b: usize, signals: &[f64]) -> (f64, f64) {
         let binding = &self.rig.behaviours[b].binding;
         let eval = &mut self.behaviours[b];
         let out = Self::step(
@@ -393,7 +393,7 @@ impl<'r> Runner<'r> {
 
     /// Ends a step: what the plans wrote becomes `prev_`, and an output no plan wrote
     /// this step reads 0 at the next.
-    pub fn end_step(&mut self) {
+    pub(crate) fn end_step(&mut self) {
         std::mem::swap(&mut self.prev, &mut self.next);
         self.next.fill(0.0);
     }

@@ -26,7 +26,7 @@ pub enum Outcome {
 /// the dead ends of a maze can lead away from the goal for a minute.
 pub const STALL_STEPS: u32 = 900;
 /// How much nearer the goal counts as progress, m.
-pub const PROGRESS: f64 = 0.05;
+pub(crate) const PROGRESS: f64 = 0.05;
 
 impl Outcome {
     pub fn name(self) -> &'static str {
@@ -55,7 +55,7 @@ impl Sensed {
         self.signals[DISTANCE]
     }
 
-    pub fn theta_error(&self) -> f64 {
+    pub(crate) fn theta_error(&self) -> f64 {
         self.signals[THETA_ERROR]
     }
 
@@ -151,7 +151,7 @@ impl Supervised {
 }
 
 /// How much stronger another behaviour must be for the fixed coordination to switch.
-pub const HYSTERESIS: f64 = 0.1;
+pub(crate) const HYSTERESIS: f64 = 0.1;
 
 impl Pilot for Supervised {
     fn begin(&mut self) {
@@ -383,7 +383,7 @@ impl Sim<'_> {
 }
 
 /// How often the choice changes from one step to the next.
-pub fn switches(e: &Episode) -> u32 {
+pub(crate) fn switches(e: &Episode) -> u32 {
     e.rows
         .windows(2)
         .filter(|w| w[0].choice != w[1].choice)
@@ -392,7 +392,7 @@ pub fn switches(e: &Episode) -> u32 {
 
 /// How often the robot's turning changes direction over the recorded steps: sign
 /// changes of the heading change, ignoring changes under 1°.
-pub fn heading_reversals(e: &Episode) -> u32 {
+pub(crate) fn heading_reversals(e: &Episode) -> u32 {
     let mut headings: Vec<f64> = e.rows.iter().map(|r| r.state.theta).collect();
     headings.push(e.final_state.theta);
     let mut last = 0.0f64;

@@ -29,7 +29,7 @@ pub enum Family {
     Maze,
 }
 
-pub const FAMILIES: &[&str] = &[
+pub(crate) const FAMILIES: &[&str] = &[
     "random_field",
     "baffles",
     "corridor",
@@ -66,7 +66,7 @@ impl Family {
     }
 
     /// The smallest arena the family's layout fits in, m.
-    pub fn smallest_arena(self) -> (f64, f64) {
+    pub(crate) fn smallest_arena(self) -> (f64, f64) {
         match self {
             Family::RandomField { .. } => (6.0, 3.0),
             Family::Baffles => (7.0, 2.5),
@@ -103,10 +103,10 @@ pub struct Params {
 }
 
 /// The most starts and random-field obstacles a generated world takes.
-pub const MAX_STARTS: u32 = 100;
-pub const MAX_OBSTACLES: u32 = 2000;
+pub(crate) const MAX_STARTS: u32 = 100;
+pub(crate) const MAX_OBSTACLES: u32 = 2000;
 /// The largest side of a generated arena, m (the solvability grid has 5 cm cells).
-pub const MAX_GENERATED_SIDE: f64 = 100.0;
+pub(crate) const MAX_GENERATED_SIDE: f64 = 100.0;
 
 /// Tries this many layouts before giving up on a solvable one.
 const ATTEMPTS: u64 = 64;
@@ -117,7 +117,7 @@ pub fn generate(p: &Params) -> Result<World, String> {
 }
 
 /// [`generate`], with each start's shortest path on the grid that proved it solvable.
-pub fn generate_with_paths(p: &Params) -> Result<(World, Vec<f64>), String> {
+pub(crate) fn generate_with_paths(p: &Params) -> Result<(World, Vec<f64>), String> {
     if !(1..=MAX_STARTS).contains(&p.starts) {
         return Err(format!(
             "a generated world takes 1 to {MAX_STARTS} starts, not {}",
@@ -584,7 +584,7 @@ const CELL: f64 = 0.05;
 
 /// Shortest path lengths to the goal over a grid of 5 cm cells (8-connected), for the
 /// robot's disc: within a few percent of the true lengths.
-pub struct PathField {
+pub(crate) struct PathField {
     nx: usize,
     ny: usize,
     dist: Vec<f64>,

@@ -16,7 +16,7 @@ pub enum Solid {
 }
 
 /// A circle holding `points`: centred on their mean, out to the farthest.
-pub fn vertex_circle(points: &[Point2<f64>]) -> (Point2<f64>, f64) {
+pub(crate) fn vertex_circle(points: &[Point2<f64>]) -> (Point2<f64>, f64) {
     let n = points.len() as f64;
     let centre = Point2::from(points.iter().map(|p| p.coords).sum::<Vector2<f64>>() / n);
     let bound = points
@@ -46,7 +46,7 @@ impl Part {
     }
 
     /// A box of full size `size`, turned by `angle` radians about its centre.
-    pub fn cuboid(centre: Point2<f64>, size: Vector2<f64>, angle: f64) -> Part {
+    pub(crate) fn cuboid(centre: Point2<f64>, size: Vector2<f64>, angle: f64) -> Part {
         Part {
             solid: Solid::Box(Cuboid::new(size / 2.0)),
             pose: Isometry2::new(centre.coords, angle),
@@ -67,7 +67,7 @@ impl Part {
 
     /// A convex polygon from its vertices in counter-clockwise order; `None` if they do
     /// not make one.
-    pub fn convex(points: &[Point2<f64>]) -> Option<Part> {
+    pub(crate) fn convex(points: &[Point2<f64>]) -> Option<Part> {
         let (centre, bound) = vertex_circle(points);
         let poly = ConvexPolygon::from_convex_polyline(points.to_vec())?;
         Some(Part {
@@ -134,12 +134,12 @@ impl Part {
     }
 
     /// A lower bound of [`Part::distance`], from the bounding circle.
-    pub fn distance_bound(&self, p: &Point2<f64>) -> f64 {
+    pub(crate) fn distance_bound(&self, p: &Point2<f64>) -> f64 {
         (p - self.centre).norm() - self.bound
     }
 
     /// The corners of the smallest axis-aligned box holding the part.
-    pub fn aabb(&self) -> (Point2<f64>, Point2<f64>) {
+    pub(crate) fn aabb(&self) -> (Point2<f64>, Point2<f64>) {
         let b = match &self.solid {
             Solid::Disc(s) => s.aabb(&self.pose),
             Solid::Box(s) => s.aabb(&self.pose),
@@ -283,7 +283,7 @@ impl Scene {
 
     /// [`Scene::clearance`] knowing `near`, the parts within `reach` of `p` by
     /// [`Scene::near`]: exact, and cheaper whenever something lies within reach.
-    pub fn clearance_near(&self, p: &Point2<f64>, near: &[u32], reach: f64) -> f64 {
+    pub(crate) fn clearance_near(&self, p: &Point2<f64>, near: &[u32], reach: f64) -> f64 {
         let best = near
             .iter()
             .map(|&i| self.parts[i as usize].distance(p))
@@ -309,7 +309,7 @@ impl Scene {
 
 /// Splits a simple polygon (either orientation) into convex pieces, each counter-
 /// clockwise: the polygon itself when convex, else triangles by ear clipping.
-pub fn convex_pieces(points: &[Point2<f64>]) -> Vec<Vec<Point2<f64>>> {
+pub(crate) fn convex_pieces(points: &[Point2<f64>]) -> Vec<Vec<Point2<f64>>> {
     let mut pts = without_straight_vertices(points);
     if signed_area(&pts) < 0.0 {
         pts.reverse();
@@ -372,7 +372,7 @@ fn without_straight_vertices(points: &[Point2<f64>]) -> Vec<Point2<f64>> {
 }
 
 /// The signed area: positive for counter-clockwise vertices.
-pub fn signed_area(pts: &[Point2<f64>]) -> f64 {
+pub(crate) fn signed_area(pts: &[Point2<f64>]) -> f64 {
     let n = pts.len();
     (0..n)
         .map(|i| {
@@ -397,7 +397,12 @@ fn in_triangle(p: Point2<f64>, a: Point2<f64>, b: Point2<f64>, c: Point2<f64>) -
 }
 
 /// Whether two closed segments `ab` and `cd` meet.
-pub fn segments_meet(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>, d: Point2<f64>) -> bool {
+pub(crate) fn segments_meet(
+    a: Point2<f64>,
+    b: Point2<f64>,
+    c: Point2<f64>,
+    d: Point2<f64>,
+) -> bool {
     let o = |p: Point2<f64>, q: Point2<f64>, r: Point2<f64>| (q - p).perp(&(r - p));
     let on = |p: Point2<f64>, q: Point2<f64>, r: Point2<f64>| {
         r.x >= p.x.min(q.x) && r.x <= p.x.max(q.x) && r.y >= p.y.min(q.y) && r.y <= p.y.max(q.y)
@@ -418,7 +423,7 @@ pub fn segments_meet(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>, d: Point2<f
 /// vertex). Edges are sorted into a grid of about one cell per edge over the polygon's
 /// box, and only edges sharing a cell are compared: about linear for the polygons
 /// people draw, however many their vertices.
-pub fn self_intersects(pts: &[Point2<f64>]) -> bool {
+pub(crate) fn self_intersects(pts: &[Point2<f64>]) -> bool {
     let n = pts.len();
     let edge = |i: usize| (pts[i], pts[(i + 1) % n]);
     let neighbours = |i: usize, j: usize| j == i + 1 || (i == 0 && j == n - 1);

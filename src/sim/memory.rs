@@ -27,17 +27,17 @@ use nalgebra::Point2;
 use super::robot::{Robot, State};
 
 /// The side of a cell, m, in an arena of up to [`MAX_CELLS`] such cells.
-pub const CELL: f64 = 0.05;
+pub(crate) const CELL: f64 = 0.05;
 /// The most cells a memory holds (100 × 100 m at 5 cm, about 60 MB): a larger arena
 /// gets larger cells, so that no arena a world may have exhausts memory, and no plan:
 /// there `path_error` is the goal's bearing.
-pub const MAX_CELLS: f64 = 4.0e6;
+pub(crate) const MAX_CELLS: f64 = 4.0e6;
 /// How far a remembered hit makes cells dearer, m.
-pub const SOFT: f64 = 0.5;
+pub(crate) const SOFT: f64 = 0.5;
 /// How much dearer a cell next to the robot's reach of a hit is than a free one.
 const NEAR_COST: f32 = 4.0;
 /// How far along the path the steered-for point lies, m.
-pub const LOOKAHEAD: f64 = 0.3;
+pub(crate) const LOOKAHEAD: f64 = 0.3;
 /// The room beyond the robot's radius a planned cell keeps from every hit, m: the
 /// distances are from cell centres, so a little more than the radius.
 const BLOCK_MARGIN: f64 = 0.04;
@@ -92,7 +92,7 @@ struct Node {
 
 /// The memory and the planner's scratch, sized once for an arena.
 #[derive(Debug, Clone)]
-pub struct Memory {
+pub(crate) struct Memory {
     /// The side of a cell, m: [`CELL`], or more in a very large arena.
     cell: f64,
     /// Cells per metre, 1 / `cell`: a product where a quotient would be slower.
@@ -190,7 +190,7 @@ impl Memory {
 
     /// Remembers every surface of `scene`, as if every cell had been seen: the map an
     /// upper-bound planner starts with.
-    pub fn remember_world(&mut self, scene: &super::geom::Scene) {
+    pub(crate) fn remember_world(&mut self, scene: &super::geom::Scene) {
         let near = self.cell * std::f64::consts::FRAC_1_SQRT_2;
         for k in 0..self.nx * self.ny {
             let c = self.centre(k);
@@ -201,7 +201,7 @@ impl Memory {
     }
 
     /// Forgets the path but not the hits: a new episode in a world already known.
-    pub fn forget_path(&mut self) {
+    pub(crate) fn forget_path(&mut self) {
         self.clear_path();
         self.replan = true;
         self.stale = false;
@@ -252,7 +252,7 @@ impl Memory {
     /// them are joined by a line of hits, so that the memory holds surfaces, not points:
     /// the hits of rays next to each other, and each ray's hit and its hit of the step
     /// before.
-    pub fn observe(&mut self, robot: &Robot, state: &State, readings: &[f64]) {
+    pub(crate) fn observe(&mut self, robot: &Robot, state: &State, readings: &[f64]) {
         let top = robot.range.1;
         for (i, &reading) in readings.iter().enumerate() {
             let hit = (reading < top - NOTHING_MARGIN)
@@ -497,7 +497,7 @@ impl Memory {
 
     /// The bearing (rad, world frame) from `position` of the point [`LOOKAHEAD`] along
     /// the path to the goal, planning again first where needed; `None` without a plan.
-    pub fn lookahead(
+    pub(crate) fn lookahead(
         &mut self,
         position: &Point2<f64>,
         goal: &Point2<f64>,

@@ -100,7 +100,7 @@ enum Mode {
 }
 
 /// Bug2 with the 15 rays and odometry.
-pub struct Bug2 {
+pub(crate) struct Bug2 {
     robot: Robot,
     goal: Point2<f64>,
     start: Option<Point2<f64>>,
@@ -201,7 +201,7 @@ impl Pilot for Bug2 {
 }
 
 /// A VFH+-style controller over the 15 rays.
-pub struct Vfh {
+pub(crate) struct Vfh {
     robot: Robot,
     /// The direction chosen at the last step, deg relative to the heading at the time.
     last: f64,
@@ -270,7 +270,7 @@ impl Pilot for Vfh {
 }
 
 /// A* over the world's whole map, and pure pursuit of its path: an upper bound.
-pub struct Astar {
+pub(crate) struct Astar {
     robot: Robot,
     goal: Point2<f64>,
     arrival: f64,

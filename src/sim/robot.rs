@@ -10,11 +10,11 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use super::geom::Scene;
 
 /// The control period, in seconds.
-pub const DT: f64 = 0.1;
+pub(crate) const DT: f64 = 0.1;
 
 /// The six groups of the Pekee robot's 15 rays, bearings in degrees (+ = left). The ray
 /// at 180 belongs to both rear groups.
-pub const DEFAULT_GROUPS: &[(&str, &[f64])] = &[
+pub(crate) const DEFAULT_GROUPS: &[(&str, &[f64])] = &[
     ("FL", &[10.0, 30.0, 50.0]),
     ("FR", &[-10.0, -30.0, -50.0]),
     ("LU", &[70.0, 90.0]),
@@ -68,7 +68,7 @@ impl Default for Robot {
 impl Robot {
     /// The default robot with the rays of `groups`: their distinct bearings, in order of
     /// appearance.
-    pub fn with_groups(groups: &[(String, Vec<f64>)]) -> Robot {
+    pub(crate) fn with_groups(groups: &[(String, Vec<f64>)]) -> Robot {
         let mut rays: Vec<f64> = Vec::new();
         let groups = groups
             .iter()
@@ -104,12 +104,12 @@ impl Robot {
     }
 
     /// How far from the centre a ray can see: the parts [`Robot::sense`] considers.
-    pub fn reach(&self) -> f64 {
+    pub(crate) fn reach(&self) -> f64 {
         self.radius + self.range.1
     }
 
     /// The unit direction of ray `i` in the world frame at `state`.
-    pub fn ray_direction(&self, state: &State, i: usize) -> Vector2<f64> {
+    pub(crate) fn ray_direction(&self, state: &State, i: usize) -> Vector2<f64> {
         let (s, c) = state.theta.sin_cos();
         let (bs, bc) = self.ray_dirs[i];
         Vector2::new(c * bc - s * bs, s * bc + c * bs)
@@ -135,7 +135,7 @@ impl Robot {
 
     /// Reads every ray at `state` into `rays` and every group into `groups`, with the
     /// scratch of `scratch`.
-    pub fn sense(
+    pub(crate) fn sense(
         &self,
         scene: &Scene,
         state: &State,
@@ -170,7 +170,7 @@ impl Robot {
 
 /// What sensing keeps between steps, so that a step allocates nothing.
 #[derive(Debug, Clone, Default)]
-pub struct Sensing {
+pub(crate) struct Sensing {
     /// The parts within the robot's reach, by [`Scene::near`].
     pub near: Vec<u32>,
     /// Each ray, from the body edge.
@@ -195,7 +195,7 @@ fn gaussian(rng: &mut Xoshiro256PlusPlus) -> f64 {
 }
 
 /// An angle in degrees wrapped to (−180, 180].
-pub fn wrap_deg(a: f64) -> f64 {
+pub(crate) fn wrap_deg(a: f64) -> f64 {
     let w = a.rem_euclid(360.0);
     if w > 180.0 {
         w - 360.0
@@ -205,7 +205,7 @@ pub fn wrap_deg(a: f64) -> f64 {
 }
 
 /// An angle in radians wrapped to (−π, π].
-pub fn wrap_rad(a: f64) -> f64 {
+pub(crate) fn wrap_rad(a: f64) -> f64 {
     let tau = std::f64::consts::TAU;
     let w = a.rem_euclid(tau);
     if w > std::f64::consts::PI {

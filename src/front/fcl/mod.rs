@@ -67,7 +67,7 @@ pub const SNORMS: &[(&str, &str)] = &[
 ];
 
 /// FCL's defuzzification methods and their `.fz` names.
-pub const METHODS: &[(&str, &str)] = &[
+pub(crate) const METHODS: &[(&str, &str)] = &[
     ("COG", "centroid"),
     ("COA", "bisector"),
     ("COGS", "weighted_average"),
@@ -158,7 +158,7 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
 
 /// Whether the first line of `text` that is not blank once comments are blanked starts
 /// with `FUNCTION_BLOCK`.
-pub fn looks_like_fcl(text: &str) -> bool {
+pub(crate) fn looks_like_fcl(text: &str) -> bool {
     uncommented(text)
         .0
         .lines()

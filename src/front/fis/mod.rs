@@ -25,7 +25,7 @@ mod terms;
 
 /// How a FIS file's meaning is read where readers differ.
 #[derive(Debug, Clone, Copy)]
-pub struct Dialect {
+pub(crate) struct Dialect {
     /// The profile every imported file carries.
     pub profile: &'static str,
     /// Rule weights rounded to this many decimals (fuzzylite 6.0 writes the weight
@@ -39,7 +39,7 @@ pub struct Dialect {
 /// The dialect `.fis` files are read in: MATLAB's (`profile matlab`, weights whole),
 /// with fuzzylite's tolerance of counts that do not match what follows. `--profile
 /// fuzzylite6` evaluates a file as fuzzylite does.
-pub const DIALECT: Dialect = Dialect {
+pub(crate) const DIALECT: Dialect = Dialect {
     profile: "matlab",
     weight_decimals: None,
     counts_checked: false,
@@ -93,7 +93,7 @@ const FUZZYLITE_ONLY: &[&str] = &[
 /// The shape a FIS name (`gaussmf`) stands for and its parameter order: what a `.fz`
 /// writer coming from MATLAB is told to write instead. Only MATLAB's own names: `constant`,
 /// `linear` and `function` are `.fz` names too.
-pub fn matlab_shape(name: &str) -> Option<(ShapeKind, &'static [usize])> {
+pub(crate) fn matlab_shape(name: &str) -> Option<(ShapeKind, &'static [usize])> {
     SHAPES
         .iter()
         .filter(|e| e.0.ends_with("mf"))
@@ -102,7 +102,7 @@ pub fn matlab_shape(name: &str) -> Option<(ShapeKind, &'static [usize])> {
 }
 
 /// The FIS name of `shape` and its parameter order, for the writer.
-pub fn shape_entry(shape: ShapeKind) -> Option<(&'static str, &'static [usize])> {
+pub(crate) fn shape_entry(shape: ShapeKind) -> Option<(&'static str, &'static [usize])> {
     SHAPES.iter().find(|e| e.1 == shape).map(|e| (e.0, e.2))
 }
 
@@ -131,7 +131,7 @@ pub const SNORMS: &[(&str, &str)] = &[
 ];
 
 /// FIS defuzzification methods and their `.fz` names.
-pub const DEFUZZIFIERS: &[(&str, &str)] = &[
+pub(crate) const DEFUZZIFIERS: &[(&str, &str)] = &[
     ("centroid", "centroid"),
     ("bisector", "bisector"),
     ("mom", "mean_of_maximum"),
@@ -142,7 +142,7 @@ pub const DEFUZZIFIERS: &[(&str, &str)] = &[
 ];
 
 /// The hedges a rule index's fraction stands for, as fuzzylite writes them.
-pub const HEDGE_CODES: &[(f64, &[Hedge])] = &[
+pub(crate) const HEDGE_CODES: &[(f64, &[Hedge])] = &[
     (0.01, &[Hedge::Seldom]),
     (0.05, &[Hedge::Somewhat]),
     (0.2, &[Hedge::Very]),
@@ -228,7 +228,7 @@ pub fn parse(file: FileId, text: &str) -> Result<File, Vec<Diagnostic>> {
 /// made `_`, the rest dropped as fuzzylite drops them (`'Low Risk'` is `LowRisk`); then
 /// `_` before a name that starts with a digit or is a reserved word, and `unnamed` for
 /// nothing left.
-pub fn valid_name(name: &str) -> String {
+pub(crate) fn valid_name(name: &str) -> String {
     let mut n: String = name
         .chars()
         .filter_map(|c| match c {

@@ -20,14 +20,14 @@ use crate::source::{FileId, Span};
 struct FzParser;
 
 /// The deepest nesting of parentheses and braces a file may have.
-pub const MAX_DEPTH: usize = 64;
+pub(crate) const MAX_DEPTH: usize = 64;
 
 /// The most propositions one condition may join with `and` and `or`.
-pub const MAX_PROPOSITIONS: usize = 256;
+pub(crate) const MAX_PROPOSITIONS: usize = 256;
 
 /// The most binary operators (`+ - * / % ^`) in one expression: each is a level of the
 /// expression tree that checking and lowering walk.
-pub const MAX_EXPRESSION_OPERATORS: usize = 1024;
+pub(crate) const MAX_EXPRESSION_OPERATORS: usize = 1024;
 
 /// The largest .fz file fzc reads, in bytes.
 pub const MAX_FILE_SIZE: usize = 16 * 1024 * 1024;
@@ -65,12 +65,12 @@ fn parse_file(file: FileId, text: &str) -> Result<pest::iterators::Pair<'_, Rule
 
 /// Parses one rule written inside another format's text; `offset` is where `text` starts
 /// in file `file`, so that spans and diagnostics point into that file.
-pub fn parse_rule(file: FileId, offset: usize, text: &str) -> Result<ast::Rule, Diagnostic> {
+pub(crate) fn parse_rule(file: FileId, offset: usize, text: &str) -> Result<ast::Rule, Diagnostic> {
     parse_embedded(file, offset, text, Rule::rule_text, lower::lower_rule_text)
 }
 
 /// Parses one formula written inside another format's text, as [`parse_rule`].
-pub fn parse_expr(file: FileId, offset: usize, text: &str) -> Result<ast::Expr, Diagnostic> {
+pub(crate) fn parse_expr(file: FileId, offset: usize, text: &str) -> Result<ast::Expr, Diagnostic> {
     parse_embedded(file, offset, text, Rule::expr_text, lower::lower_expr_text)
 }
 
@@ -97,7 +97,7 @@ fn shift(mut d: Diagnostic, offset: usize) -> Diagnostic {
 }
 
 /// Whether `name` can be written as a .fz name.
-pub fn is_ident(name: &str) -> bool {
+pub(crate) fn is_ident(name: &str) -> bool {
     FzParser::parse(Rule::ident, name).is_ok_and(|p| p.as_str() == name)
 }
 

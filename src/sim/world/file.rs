@@ -125,7 +125,7 @@ struct GenerateSpec {
 /// The largest coordinate, size or radius a world may give, m: a hundred times the
 /// largest arena, and small enough that squares and sums of coordinates stay exact to
 /// well under a millimetre.
-pub const MAX_COORDINATE: f64 = 1e6;
+pub(crate) const MAX_COORDINATE: f64 = 1e6;
 
 /// Two numbers `[x, y]`, exactly two, each at most [`MAX_COORDINATE`] in magnitude (an
 /// infinity or NaN is left to the checks that name the field).
@@ -348,7 +348,7 @@ impl RobotSpec {
 }
 
 /// The most worlds one generated world file stands for (`count`).
-pub const MAX_COUNT: u32 = 1000;
+pub(crate) const MAX_COUNT: u32 = 1000;
 
 /// Reads the worlds of a file from its bytes (one, or `count` generated ones). Bytes
 /// that are not UTF-8 are an error at the first bad one.

@@ -10,19 +10,19 @@ use super::geom::{self, Part, Scene};
 use super::robot::Robot;
 
 /// The schema version this build reads and writes.
-pub const WORLD_VERSION: u32 = 1;
+pub(crate) const WORLD_VERSION: u32 = 1;
 /// Steps before an episode times out, unless the world says otherwise.
-pub const DEFAULT_MAX_STEPS: u32 = 1000;
+pub(crate) const DEFAULT_MAX_STEPS: u32 = 1000;
 /// The largest arena side a world may have, m.
-pub const MAX_SIDE: f64 = 10_000.0;
+pub(crate) const MAX_SIDE: f64 = 10_000.0;
 /// The most steps an episode may take: a day of simulated time at 0.1 s a step, so that
 /// an episode's record stays within memory.
-pub const MAX_STEPS: u32 = 864_000;
+pub(crate) const MAX_STEPS: u32 = 864_000;
 /// The most points one polygon may have: a non-convex one is cut into triangles, in
 /// time that grows with the square of its points.
-pub const MAX_POLYGON_POINTS: usize = 10_000;
+pub(crate) const MAX_POLYGON_POINTS: usize = 10_000;
 /// The paper's "distance near": an episode arrives within it.
-pub const DEFAULT_ARRIVAL_RADIUS: f64 = 0.3;
+pub(crate) const DEFAULT_ARRIVAL_RADIUS: f64 = 0.3;
 
 /// An obstacle as written.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,7 +48,7 @@ pub enum Shape {
 
 impl Shape {
     /// A circle holding the whole shape: centre and radius.
-    pub fn bounding_circle(&self) -> (Point2<f64>, f64) {
+    pub(crate) fn bounding_circle(&self) -> (Point2<f64>, f64) {
         match self {
             Shape::Disc { centre, radius } => (*centre, *radius),
             Shape::Box { centre, size, .. } => (*centre, size.norm() / 2.0),
