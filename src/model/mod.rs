@@ -4,7 +4,6 @@
 
 mod vocab;
 
-pub use crate::front::fz::ast::{BinOp, FileKind, Hedge};
 use crate::source::Span;
 use crate::units::Unit;
 pub use vocab::*;

@@ -1,4 +1,5 @@
-//! The vocabularies a Model is written in: formula functions, membership shapes,
+//! The vocabularies a Model (and the AST before it) is written in: file kinds, hedges,
+//! arithmetic operators, formula functions, membership shapes,
 //! t-norms, s-norms, activation methods and defuzzifiers, each with its `.fz` and FLL
 //! names; and the number formatting every writer shares.
 
@@ -690,6 +691,86 @@ impl Defuzzifier {
         match self.resolution() {
             Some(None) if !stays_exact => self.with_resolution(Some(FUZZYLITE_RESOLUTION)),
             _ => self,
+        }
+    }
+}
+
+/// What a file is, from its first word.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FileKind {
+    /// `behaviour NAME`: a controller the robot runs, with outputs `steering` and `velocity`.
+    Behaviour,
+    /// `supervisor NAME`: context rules whose consequents are behaviours.
+    Supervisor,
+    /// `module NAME`: shared variables that other files `use`.
+    Module,
+    /// `engine NAME`: any fuzzy system, such as one imported from fuzzylite.
+    Engine,
+}
+
+impl FileKind {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            FileKind::Behaviour => "behaviour",
+            FileKind::Supervisor => "supervisor",
+            FileKind::Module => "module",
+            FileKind::Engine => "engine",
+        }
+    }
+}
+
+/// The hedges of fuzzylite 6.0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Hedge {
+    /// `not A`: 1 − μ
+    Not,
+    /// `very A`: μ²
+    Very,
+    /// `somewhat A`: √μ
+    Somewhat,
+    /// `extremely A`: the S-curve of μ
+    Extremely,
+    /// `seldom A`: the inverse S-curve of μ
+    Seldom,
+    /// `any`: 1
+    Any,
+}
+
+impl Hedge {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            Hedge::Not => "not",
+            Hedge::Very => "very",
+            Hedge::Somewhat => "somewhat",
+            Hedge::Extremely => "extremely",
+            Hedge::Seldom => "seldom",
+            Hedge::Any => "any",
+        }
+    }
+}
+
+/// A binary arithmetic operator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Rem,
+    Pow,
+}
+
+impl BinOp {
+    pub(crate) fn symbol(self) -> &'static str {
+        match self {
+            BinOp::Add => "+",
+            BinOp::Sub => "-",
+            BinOp::Mul => "*",
+            BinOp::Div => "/",
+            BinOp::Rem => "%",
+            BinOp::Pow => "^",
         }
     }
 }

@@ -7,6 +7,13 @@ use crate::support::root;
 /// Each layer, and the modules of the crate it must not name.
 const RULES: &[(&str, &[&str])] = &[
     (
+        "model",
+        &[
+            "front", "check", "plan", "eval", "back", "emit", "figures", "sim", "learn", "demo",
+            "lsp", "fs",
+        ],
+    ),
+    (
         "fuzzy",
         &[
             "front", "check", "plan", "eval", "back", "figures", "sim", "learn", "demo", "fs",

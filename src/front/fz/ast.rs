@@ -3,6 +3,7 @@
 //! It owns its strings and carries our own [`Span`]s; nothing from pest appears here.
 //! Names are not resolved yet: that is the checker's work.
 
+pub use crate::model::{BinOp, FileKind, Hedge};
 use crate::source::Span;
 
 /// A name as written, with where it was written.
@@ -24,31 +25,6 @@ pub struct File {
     /// What the reader warns of (a `.fis` rule that uses no input), for the check to
     /// report beside its own.
     pub warnings: Vec<crate::diag::Diagnostic>,
-}
-
-/// What a file is, from its first word.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FileKind {
-    /// `behaviour NAME`: a controller the robot runs, with outputs `steering` and `velocity`.
-    Behaviour,
-    /// `supervisor NAME`: context rules whose consequents are behaviours.
-    Supervisor,
-    /// `module NAME`: shared variables that other files `use`.
-    Module,
-    /// `engine NAME`: any fuzzy system, such as one imported from fuzzylite.
-    Engine,
-}
-
-impl FileKind {
-    pub fn keyword(self) -> &'static str {
-        match self {
-            FileKind::Behaviour => "behaviour",
-            FileKind::Supervisor => "supervisor",
-            FileKind::Module => "module",
-            FileKind::Engine => "engine",
-        }
-    }
 }
 
 /// A top-level item.
@@ -266,37 +242,6 @@ pub struct HedgeName {
     pub span: Span,
 }
 
-/// The hedges of fuzzylite 6.0.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Hedge {
-    /// `not A`: 1 − μ
-    Not,
-    /// `very A`: μ²
-    Very,
-    /// `somewhat A`: √μ
-    Somewhat,
-    /// `extremely A`: the S-curve of μ
-    Extremely,
-    /// `seldom A`: the inverse S-curve of μ
-    Seldom,
-    /// `any`: 1
-    Any,
-}
-
-impl Hedge {
-    pub fn keyword(self) -> &'static str {
-        match self {
-            Hedge::Not => "not",
-            Hedge::Very => "very",
-            Hedge::Somewhat => "somewhat",
-            Hedge::Extremely => "extremely",
-            Hedge::Seldom => "seldom",
-            Hedge::Any => "any",
-        }
-    }
-}
-
 /// `steering is F`, or in a supervisor's contexts a behaviour's name alone.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Consequent {
@@ -384,28 +329,4 @@ pub enum ExprKind {
     Binary(BinOp, Box<Expr>, Box<Expr>),
     /// `sin(x)`, `max(a, b)`
     Call(String, Span, Vec<Expr>),
-}
-
-/// A binary arithmetic operator.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum BinOp {
-    Add,
-    Sub,
-    Mul,
-    Div,
-    Rem,
-    Pow,
-}
-
-impl BinOp {
-    pub(crate) fn symbol(self) -> &'static str {
-        match self {
-            BinOp::Add => "+",
-            BinOp::Sub => "-",
-            BinOp::Mul => "*",
-            BinOp::Div => "/",
-            BinOp::Rem => "%",
-            BinOp::Pow => "^",
-        }
-    }
 }
