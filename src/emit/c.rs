@@ -2,8 +2,9 @@
 
 use std::fmt::Write;
 
-use super::{defuzz_code, hedge_code, matlab_points, shape_code, snorm_code, tnorm_code};
+use super::{defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code};
 use super::{Analysis, Closed, Files, Syntax};
+use crate::fuzzy;
 use crate::model::{Activation, Comparison, Defuzzifier, Func, Profile, ShapeKind, WeightedKind};
 use crate::plan::{Op, Plan, Target};
 
@@ -405,7 +406,7 @@ impl Engine<'_> {
                         running.clone()
                     };
                     let hedges = &plan.hedges[cn.hedges.start as usize..cn.hedges.end as usize];
-                    let comp = a.complements(plan, o as u32, hedges);
+                    let comp = plan.complements(o as u32, hedges);
                     if !hedges.is_empty() && !comp {
                         let name = format!("h{k}");
                         let mut e = dv.clone();
@@ -717,7 +718,7 @@ impl Engine<'_> {
             );
         }
         let has_entries = format!("w->nent[{o}] != 0");
-        let mid = num(Analysis::midpoint(plan, o));
+        let mid = num(fuzzy::midpoint(out.var.lo, out.var.hi));
         match out.defuzzifier {
             None => {}
             Some(Defuzzifier::WeightedAverage { kind })
@@ -730,11 +731,13 @@ impl Engine<'_> {
                     i32::from(tsk),
                     num(out.var.lo),
                     num(out.var.hi),
-                    match (a.tol.matlab, avg) {
-                        (true, true) => format!("wsum == 0.0 ? {mid} : sum / wsum"),
-                        (true, false) => format!("wsum == 0.0 ? {mid} : sum"),
-                        (false, true) => "sum / wsum".into(),
-                        (false, false) => "sum".into(),
+                    {
+                        let v = if avg { "sum / wsum" } else { "sum" };
+                        if a.tol.matlab {
+                            format!("wsum == 0.0 ? {mid} : {v}")
+                        } else {
+                            v.to_string()
+                        }
                     }
                 );
             }
@@ -742,7 +745,7 @@ impl Engine<'_> {
                 let (kind, res) = defuzz_code(d);
                 let agg = out.aggregation.map_or(-1, |n| snorm_code(n) as i64);
                 let call = if a.tol.matlab {
-                    format!("fz_matlab(&set, {kind}, {})", matlab_points(d))
+                    format!("fz_matlab(&set, {kind}, {})", d.matlab_points())
                 } else if out.samples.is_some() {
                     format!("fz_tabulated(&set, &FZ_OUTS[{o}], {kind}, {res})")
                 } else {

@@ -13,7 +13,7 @@ mod rust;
 mod tables;
 
 use crate::fuzzy::Tol;
-use crate::model::{Defuzzifier, Func, Hedge, SNorm, ShapeKind, TNorm, MATLAB_POINTS};
+use crate::model::{Defuzzifier, Func, SNorm, ShapeKind, TNorm};
 use crate::plan::{BlockClass, FormulaOp, OutputClass, Plan};
 
 /// The languages `fzc emit` writes.
@@ -181,26 +181,6 @@ impl<'p> Analysis<'p> {
             tol: Tol::of(plan.profile),
         })
     }
-}
-
-impl Analysis<'_> {
-    /// Whether a conclusion with `hedges` to output `o` complements its term's
-    /// membership (MATLAB's negative consequent, [`Plan::complements`]): its entry says
-    /// so, and no hedge applies to its degree.
-    pub fn complements(&self, plan: &Plan, o: u32, hedges: &[Hedge]) -> bool {
-        self.tol.matlab && plan.complements(o, hedges)
-    }
-
-    /// The range's midpoint, which `profile matlab` gives where no rule fires.
-    pub fn midpoint(plan: &Plan, o: usize) -> f64 {
-        let v = &plan.outputs[o].var;
-        (v.lo + v.hi) / 2.0
-    }
-}
-
-/// The points `profile matlab` samples an integral defuzzifier at, as the evaluator.
-pub(crate) fn matlab_points(d: Defuzzifier) -> u32 {
-    d.resolution().flatten().unwrap_or(MATLAB_POINTS)
 }
 
 /// The code of a t-norm in the runtimes.

@@ -4,8 +4,9 @@
 
 use std::fmt::Write;
 
-use super::{defuzz_code, hedge_code, matlab_points, shape_code, snorm_code, tnorm_code};
+use super::{defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code};
 use super::{Analysis, Closed, Files, Syntax};
+use crate::fuzzy;
 use crate::model::{Activation, Comparison, Defuzzifier, Func, Profile, ShapeKind, WeightedKind};
 use crate::plan::{Op, Plan, Target};
 
@@ -394,7 +395,7 @@ impl {ty} {{
                         running.clone()
                     };
                     let hedges = &plan.hedges[cn.hedges.start as usize..cn.hedges.end as usize];
-                    let comp = a.complements(plan, o as u32, hedges);
+                    let comp = plan.complements(o as u32, hedges);
                     if !hedges.is_empty() && !comp {
                         let name = format!("h{k}");
                         let mut e = dv.clone();
@@ -678,7 +679,7 @@ impl {ty} {{
                 "        if w.live[{o}] != 0 {{\n            if let Some(x) = {call} {{\n                v = x;\n                has = true;\n                done = true;\n            }}\n        }}"
             );
         }
-        let mid = num(Analysis::midpoint(plan, o));
+        let mid = num(fuzzy::midpoint(out.var.lo, out.var.hi));
         let mut body = String::new();
         if a.outputs[o].dense {
             let imp = a.outputs[o]
@@ -700,11 +701,13 @@ impl {ty} {{
                     "            if w.nent[{o}] != 0 {{\n                let (mut sum, mut wsum) = (0.0, 0.0);\n                for q in 0..w.nent[{o}] {{\n                    let e = w.ent[{at} + q];\n                    let tm = &TERMS[e.term];\n                    let wt = e.deg;\n                    let z = if {tsk} || tm.shape == 18 || tm.shape == 19 || tm.shape == 20 {{\n                        term_value(s, w, e.term, wt)\n                    }} else {{\n                        tsukamoto(tm.shape, params(tm), tm.h, wt, {}, {}, TOL)\n                    }};\n                    sum += wt * z;\n                    wsum += wt;\n                }}\n                v = {};\n                has = true;\n            }}",
                     num(out.var.lo),
                     num(out.var.hi),
-                    match (a.tol.matlab, avg) {
-                        (true, true) => format!("if wsum == 0.0 {{ {mid} }} else {{ sum / wsum }}"),
-                        (true, false) => format!("if wsum == 0.0 {{ {mid} }} else {{ sum }}"),
-                        (false, true) => "sum / wsum".into(),
-                        (false, false) => "sum".into(),
+                    {
+                        let v = if avg { "sum / wsum" } else { "sum" };
+                        if a.tol.matlab {
+                            format!("if wsum == 0.0 {{ {mid} }} else {{ {v} }}")
+                        } else {
+                            v.to_string()
+                        }
                     }
                 );
             }
@@ -712,7 +715,7 @@ impl {ty} {{
                 let (kind, res) = defuzz_code(d);
                 let agg = out.aggregation.map_or(-1, |n| snorm_code(n) as i64);
                 let call = if a.tol.matlab {
-                    format!("set.matlab({kind}, {})", matlab_points(d))
+                    format!("set.matlab({kind}, {})", d.matlab_points())
                 } else if out.samples.is_some() {
                     format!("set.tabulated(&OUTS[{o}], {kind}, {res})")
                 } else {

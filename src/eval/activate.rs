@@ -38,7 +38,7 @@ impl Evaluator<'_> {
                     // following conclusions of the rule receive; `exact` does not.
                     let mut d = if self.exact { degree } else { running };
                     // MATLAB complements a fuzzy output's term, not the degree.
-                    let complement = self.matlab && self.plan.complements(o, hedges);
+                    let complement = self.plan.complements(o, hedges);
                     if !complement {
                         for h in hedges.iter().rev() {
                             d = fuzzy::hedge(*h, d, self.tol);

@@ -258,7 +258,7 @@ impl FuzzySet<'_> {
             max = if m > max { m } else { max };
         }
         if total == 0.0 {
-            return (lo + hi) / 2.0;
+            return fuzzy::midpoint(lo, hi);
         }
         match d {
             Defuzzifier::Centroid { .. } => {

@@ -17,7 +17,7 @@ mod trace;
 use std::cell::RefCell;
 
 use crate::fuzzy::{self, Tol};
-use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm, MATLAB_POINTS};
+use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm};
 use crate::plan::{Closed, Fire, FormulaOp, Op, Plan, PlanRule, RuleIndex, Target};
 use activate::trie_walk;
 
@@ -516,7 +516,7 @@ impl<'p> Evaluator<'p> {
         }
         let result = if self.live[o] == 0 && self.activated[o].is_empty() {
             // MATLAB gives the midpoint of the range when no rule fires.
-            self.matlab.then(|| midpoint(out.var.lo, out.var.hi))
+            self.matlab.then(|| fuzzy::midpoint(out.var.lo, out.var.hi))
         } else {
             out.defuzzifier.map(|d| self.defuzzify_with(o, d))
         };
@@ -553,7 +553,7 @@ impl<'p> Evaluator<'p> {
                     wsum += w;
                 }
                 if self.matlab && wsum == 0.0 {
-                    midpoint(lo, hi)
+                    fuzzy::midpoint(lo, hi)
                 } else if matches!(d, Defuzzifier::WeightedAverage { .. }) {
                     sum / wsum
                 } else {
@@ -576,7 +576,7 @@ impl<'p> Evaluator<'p> {
                     },
                 };
                 if self.matlab {
-                    let n = d.resolution().flatten().unwrap_or(MATLAB_POINTS);
+                    let n = d.matlab_points();
                     return set.matlab(d, n);
                 }
                 match self.plan.outputs[o].samples {
@@ -641,12 +641,6 @@ impl Vars<'_> {
         }
         stack.pop().unwrap_or(f64::NAN)
     }
-}
-
-/// The middle of a range, as MATLAB computes it.
-#[inline]
-fn midpoint(lo: f64, hi: f64) -> f64 {
-    (lo + hi) / 2.0
 }
 
 #[inline]

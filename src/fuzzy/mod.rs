@@ -13,3 +13,10 @@ pub use shapes::{
     in_order, is_piecewise_linear, membership, ordered_positions, tsukamoto, LaneShape,
 };
 pub use tol::{fmax, fmin, Tol, FUZZYLITE_TOLERANCE};
+
+/// The middle of a range, as MATLAB computes it: what `profile matlab` gives an output
+/// no rule fires.
+#[inline]
+pub fn midpoint(lo: f64, hi: f64) -> f64 {
+    (lo + hi) / 2.0
+}

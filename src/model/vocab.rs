@@ -670,6 +670,11 @@ impl Defuzzifier {
         }
     }
 
+    /// The points `profile matlab` samples it at: its resolution, or [`MATLAB_POINTS`].
+    pub(crate) fn matlab_points(self) -> u32 {
+        self.resolution().flatten().unwrap_or(MATLAB_POINTS)
+    }
+
     /// The resolution `profile` evaluates it at. Under `fuzzylite6`, an integral
     /// defuzzifier without one samples 100 points, as fuzzylite does; the maxima do so
     /// under `exact` too. Under `exact`, centroid and bisector without one stay exact

@@ -141,8 +141,7 @@ impl Analysis {
         for c in &plan.conclusions {
             let hedges = &plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
             if let Target::Output(o) = c.target {
-                complemented[o as usize] |=
-                    plan.profile == Profile::Matlab && plan.complements(o, hedges);
+                complemented[o as usize] |= plan.complements(o, hedges);
                 sqrt_hedged[o as usize] |= hedges
                     .iter()
                     .any(|h| matches!(h, Hedge::Somewhat | Hedge::Seldom));

@@ -442,7 +442,8 @@ impl Plan {
     /// at every point, then the implication; over a weighted average it complements
     /// the degree, as every other profile does.
     pub fn complements(&self, o: u32, hedges: &[Hedge]) -> bool {
-        matches!(hedges, [Hedge::Not])
+        self.profile == Profile::Matlab
+            && matches!(hedges, [Hedge::Not])
             && self.outputs[o as usize]
                 .defuzzifier
                 .is_some_and(|d| d.is_integral())
