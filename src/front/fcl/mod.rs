@@ -697,9 +697,6 @@ impl<'a> Reader<'a> {
         // Terms of formulas alone (a Sugeno output's `FUNCTION`s) have no extent: their
         // value is a weighted average, which no universe bounds. An output without
         // terms has its default's point.
-        if lo > hi && !v.decl.terms.is_empty() {
-            (lo, hi) = (0.0, 0.0);
-        }
         if v.decl.terms.is_empty() {
             let default = v.decl.options.iter().find_map(|o| match o {
                 VarOption::Default(Expr {
@@ -711,6 +708,8 @@ impl<'a> Reader<'a> {
             if let Some(d) = default {
                 (lo, hi) = (d, d);
             }
+        } else if lo > hi {
+            (lo, hi) = (0.0, 0.0);
         }
         if !(lo.is_finite() && hi.is_finite()) {
             return;
