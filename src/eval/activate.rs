@@ -10,7 +10,24 @@ impl Evaluator<'_> {
         let rule = &self.plan.rules[r];
         for i in rule.ops.clone() {
             let op = &self.plan.ops[i as usize];
-            let v = self.op(op);
+            // The connectives of most rules in line; the rest through `op`.
+            let s = &self.slots;
+            let v = match *op {
+                Op::And {
+                    norm: TNorm::Minimum,
+                    a,
+                    b,
+                    ..
+                } => fuzzy::fmin(s[a as usize], s[b as usize]),
+                Op::Or {
+                    norm: crate::model::SNorm::Maximum,
+                    a,
+                    b,
+                    ..
+                } => fuzzy::fmax(s[a as usize], s[b as usize]),
+                Op::Complement { arg, .. } => 1.0 - s[arg as usize],
+                _ => self.op(op),
+            };
             self.slots[op.out() as usize] = v;
         }
         let d = rule.weight * self.slots[rule.condition as usize];

@@ -28,7 +28,8 @@ use super::robot::{Robot, State};
 
 /// The side of a cell, m, in an arena of up to [`MAX_CELLS`] such cells.
 pub(crate) const CELL: f64 = 0.05;
-/// The most cells a memory holds (100 × 100 m at 5 cm, about 60 MB): a larger arena
+/// The most cells a memory holds (100 × 100 m at 5 cm; its grids take 17 bytes a cell,
+/// about 70 MB, and the search and the path may grow to 28 more): a larger arena
 /// gets larger cells, so that no arena a world may have exhausts memory, and no plan:
 /// there `path_error` is the goal's bearing.
 pub(crate) const MAX_CELLS: f64 = 4.0e6;
@@ -80,14 +81,35 @@ fn open(f: f32, k: usize) -> Open {
     Reverse((u64::from(f.to_bits()) << 32) | k as u64)
 }
 
-/// A cell as the A* search knows it, in 8 bytes so that the neighbours it reads share
-/// cache lines.
+/// The eight steps from a cell to its neighbours, as `(dx, dy)`: a node records the
+/// one its cheapest known path arrived by.
+const STEPS: [(isize, isize); 8] = [
+    (1, 0),
+    (-1, 0),
+    (0, 1),
+    (0, -1),
+    (1, 1),
+    (1, -1),
+    (-1, 1),
+    (-1, -1),
+];
+
+/// A cell as the A* search knows it, in 8 bytes with the path's way back: the search
+/// keeps no other array per cell.
 #[derive(Debug, Clone, Copy, Default)]
 struct Node {
     /// The cheapest cost from the start found so far.
     g: f32,
-    /// Twice the search `g` belongs to, plus 1 once that search expanded the cell.
+    /// The search `g` belongs to, times 16; plus 8 once that search expanded the cell;
+    /// plus the index in [`STEPS`] of the step its cheapest known path arrived by.
     tag: u32,
+}
+
+impl Node {
+    /// The tag without the step: the search, and whether it expanded the cell.
+    fn state(self) -> u32 {
+        self.tag & !7
+    }
 }
 
 /// The memory and the planner's scratch, sized once for an arena.
@@ -113,8 +135,6 @@ pub(crate) struct Memory {
     near2: Vec<f32>,
     /// The search's record of each cell, side by side for the neighbours it reads.
     nodes: Vec<Node>,
-    /// Per cell, the cell its cheapest known path came from, in the search of its node.
-    parent: Vec<u32>,
     search: u32,
     heap: BinaryHeap<Open>,
     /// Cells from the robot to the goal; empty when there is no plan.
@@ -162,7 +182,6 @@ impl Memory {
             occupied: vec![false; n],
             near2: vec![(SOFT * SOFT) as f32; n],
             nodes: vec![Node::default(); n],
-            parent: vec![0; n],
             search: 0,
             heap: BinaryHeap::with_capacity(n),
             path: Vec::with_capacity(n),
@@ -390,11 +409,11 @@ impl Memory {
             return false;
         };
         self.search += 1;
-        if self.search > u32::MAX / 2 {
+        if self.search > u32::MAX / 16 {
             self.nodes.fill(Node::default());
             self.search = 1;
         }
-        let (seen, closed) = (2 * self.search, 2 * self.search + 1);
+        let (seen, closed) = (16 * self.search, 16 * self.search + 8);
         self.heap.clear();
         let cell = self.cell;
         // The goal region: cells whose centre is within the arrival radius, less a
@@ -417,16 +436,15 @@ impl Memory {
         let near_scale = NEAR_COST / (soft - self.block);
         let (sx, sy) = (start % self.nx, start / self.nx);
         self.nodes[start] = Node { g: 0.0, tag: seen };
-        self.parent[start] = start as u32;
         self.heap.push(open(h(sx, sy), start));
         let diag = std::f64::consts::SQRT_2 as f32 * cell32;
         let mut reached = None;
         while let Some(Reverse(entry)) = self.heap.pop() {
             let k = (entry & u64::from(u32::MAX)) as usize;
-            if self.nodes[k].tag == closed {
+            if self.nodes[k].state() == closed {
                 continue;
             }
-            self.nodes[k].tag = closed;
+            self.nodes[k].tag |= 8;
             let (ix, iy) = (k % self.nx, k / self.nx);
             let (dgx, dgy) = (ix as f32 - gx, iy as f32 - gy);
             if dgx * dgx + dgy * dgy <= target2 {
@@ -434,22 +452,13 @@ impl Memory {
                 break;
             }
             let g = self.nodes[k].g;
-            for (dx, dy) in [
-                (1, 0),
-                (-1, 0),
-                (0, 1),
-                (0, -1),
-                (1, 1),
-                (1, -1),
-                (-1, 1),
-                (-1, -1),
-            ] {
+            for (way, &(dx, dy)) in STEPS.iter().enumerate() {
                 let (jx, jy) = (ix.wrapping_add_signed(dx), iy.wrapping_add_signed(dy));
                 if jx >= self.nx || jy >= self.ny {
                     continue;
                 }
                 let j = jy * self.nx + jx;
-                let tag = self.nodes[j].tag;
+                let tag = self.nodes[j].state();
                 if tag == closed {
                     continue;
                 }
@@ -471,8 +480,10 @@ impl Memory {
                 let step = if dx != 0 && dy != 0 { diag } else { cell32 };
                 let ng = g + step * cost;
                 if tag != seen || ng < self.nodes[j].g {
-                    self.nodes[j] = Node { g: ng, tag: seen };
-                    self.parent[j] = k as u32;
+                    self.nodes[j] = Node {
+                        g: ng,
+                        tag: seen | way as u32,
+                    };
                     self.heap.push(open(ng + h(jx, jy), j));
                 }
             }
@@ -485,7 +496,9 @@ impl Memory {
             if k == start {
                 break;
             }
-            k = self.parent[k] as usize;
+            // Back by the step the cheapest path arrived by.
+            let (dx, dy) = STEPS[(self.nodes[k].tag & 7) as usize];
+            k = k.wrapping_add_signed(-(dy * self.nx as isize + dx));
         }
         self.path.reverse();
         for (i, &k) in self.path.iter().enumerate() {
