@@ -6,7 +6,7 @@ use super::{defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code};
 use super::{Analysis, Closed, Files, Syntax};
 use crate::fuzzy;
 use crate::model::{Activation, Comparison, Defuzzifier, Func, Profile, ShapeKind, WeightedKind};
-use crate::plan::{Op, Plan, Target};
+use crate::plan::{Op, Plan, Slot, Target};
 
 /// The runtime: scalar functions, then fuzzy sets, defuzzifiers and helpers.
 const RUNTIME: &str = concat!(include_str!("runtime.c"), include_str!("runtime_sets.c"));
@@ -324,7 +324,7 @@ impl Engine<'_> {
     /// One op as a statement.
     fn op(&self, op: &Op, ind: &str) -> String {
         let (plan, a) = (self.plan, self.a);
-        let m = |s: u32| format!("w->m[{s}]");
+        let m = |s: Slot| format!("w->m[{s}]");
         let v = match *op {
             Op::Fuzzify { input, term, .. } => self.term_expr(term, &format!("w->x[{input}]")),
             Op::OutputDegree { output, term, out } => {

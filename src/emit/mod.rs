@@ -14,7 +14,7 @@ mod tables;
 
 use crate::fuzzy::Tol;
 use crate::model::{Defuzzifier, Func, SNorm, ShapeKind, TNorm};
-use crate::plan::{BlockClass, FormulaOp, OutputClass, Plan};
+use crate::plan::{BlockClass, FormulaOp, OutputClass, Plan, Slot};
 
 /// The languages `fzc emit` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -320,7 +320,7 @@ pub(crate) fn formula_expr(code: &[FormulaOp], syn: &dyn Syntax) -> String {
 /// root); `visit(rules, var)` visits rules; `close()` ends a scope.
 pub(crate) fn walk_trie(
     index: &crate::plan::RuleIndex,
-    open: &mut dyn FnMut(u32, &str, Option<&str>),
+    open: &mut dyn FnMut(Slot, &str, Option<&str>),
     visit: &mut dyn FnMut(&[u32], &str),
     close: &mut dyn FnMut(),
 ) {
@@ -328,7 +328,7 @@ pub(crate) fn walk_trie(
         index: &crate::plan::RuleIndex,
         n: u32,
         var: &str,
-        open: &mut dyn FnMut(u32, &str, Option<&str>),
+        open: &mut dyn FnMut(Slot, &str, Option<&str>),
         visit: &mut dyn FnMut(&[u32], &str),
         close: &mut dyn FnMut(),
     ) {

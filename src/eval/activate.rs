@@ -18,19 +18,19 @@ impl Evaluator<'_> {
                     a,
                     b,
                     ..
-                } => fuzzy::fmin(s[a as usize], s[b as usize]),
+                } => fuzzy::fmin(s[a.index()], s[b.index()]),
                 Op::Or {
                     norm: crate::model::SNorm::Maximum,
                     a,
                     b,
                     ..
-                } => fuzzy::fmax(s[a as usize], s[b as usize]),
-                Op::Complement { arg, .. } => 1.0 - s[arg as usize],
+                } => fuzzy::fmax(s[a.index()], s[b.index()]),
+                Op::Complement { arg, .. } => 1.0 - s[arg.index()],
                 _ => self.op(op),
             };
-            self.slots[op.out() as usize] = v;
+            self.slots[op.out().index()] = v;
         }
-        let d = rule.weight * self.slots[rule.condition as usize];
+        let d = rule.weight * self.slots[rule.condition.index()];
         self.degrees[r] = d;
         d
     }
@@ -390,7 +390,7 @@ pub(super) fn trie_walk(
 ) {
     stack.clear();
     for n in index.roots.clone() {
-        let v = slots[index.nodes[n as usize].slot as usize];
+        let v = slots[index.nodes[n as usize].slot.index()];
         if !open(v) {
             continue;
         }
@@ -402,7 +402,7 @@ pub(super) fn trie_walk(
             }
             for c in node.children.clone() {
                 let child = &index.nodes[c as usize];
-                let v = slots[child.slot as usize];
+                let v = slots[child.slot.index()];
                 if open(v) {
                     let next = and(run, v);
                     if child.children.is_empty() {

@@ -212,7 +212,7 @@ impl<'p> Evaluator<'p> {
                 }
                 _ => self.op(op),
             };
-            self.slots[op.out() as usize] = v;
+            self.slots[op.out().index()] = v;
         }
         for b in 0..self.plan.blocks.len() {
             if !self.plan.blocks[b].enabled {
@@ -470,12 +470,10 @@ impl<'p> Evaluator<'p> {
                 r
             }
             Op::Const { value, .. } => value,
-            Op::Hedge { hedge, arg, .. } => fuzzy::hedge(hedge, s[arg as usize], self.tol),
-            Op::Complement { arg, .. } => 1.0 - s[arg as usize],
-            Op::And { norm, a, b, .. } => {
-                fuzzy::tnorm(norm, s[a as usize], s[b as usize], self.tol)
-            }
-            Op::Or { norm, a, b, .. } => fuzzy::snorm(norm, s[a as usize], s[b as usize], self.tol),
+            Op::Hedge { hedge, arg, .. } => fuzzy::hedge(hedge, s[arg.index()], self.tol),
+            Op::Complement { arg, .. } => 1.0 - s[arg.index()],
+            Op::And { norm, a, b, .. } => fuzzy::tnorm(norm, s[a.index()], s[b.index()], self.tol),
+            Op::Or { norm, a, b, .. } => fuzzy::snorm(norm, s[a.index()], s[b.index()], self.tol),
         }
     }
 

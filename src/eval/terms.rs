@@ -176,7 +176,7 @@ fn run_lanes_inline(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol) 
             }
         }
         // The four slots are consecutive: one store.
-        let at = l.out[0] as usize;
+        let at = l.out[0].index();
         slots[at..at + 4].copy_from_slice(&self::lanes(l, x, t));
     }
 }
@@ -265,7 +265,7 @@ mod tests {
                     shape: lane,
                     len: 4,
                     input: [0; 4],
-                    out: [0; 4],
+                    out: [crate::plan::Slot(0); 4],
                     params: [0, 1, 2, 3].map(|i| [params[i]; 4]),
                     height: [h; 4],
                     sign: [sign; 4],

@@ -20,8 +20,59 @@ use crate::fuzzy::Tol;
 use crate::model::*;
 use crate::units::Unit;
 
-/// A slot index: one `f64` of the evaluator's scratch.
-pub(crate) type Slot = u32;
+/// A slot: one `f64` of the evaluator's scratch, by its index.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
+#[cfg_attr(
+    feature = "serde-internals",
+    derive(serde::Serialize),
+    serde(transparent)
+)]
+pub struct Slot(pub(crate) u32);
+
+impl Slot {
+    /// Its index in the scratch.
+    #[inline(always)]
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// The listing's and the emitters' number of a slot.
+impl std::fmt::Display for Slot {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl std::ops::Index<Slot> for [f64] {
+    type Output = f64;
+    #[inline(always)]
+    fn index(&self, s: Slot) -> &f64 {
+        &self[s.index()]
+    }
+}
+
+impl std::ops::IndexMut<Slot> for [f64] {
+    #[inline(always)]
+    fn index_mut(&mut self, s: Slot) -> &mut f64 {
+        &mut self[s.index()]
+    }
+}
+
+impl std::ops::Index<Slot> for Vec<f64> {
+    type Output = f64;
+    #[inline(always)]
+    fn index(&self, s: Slot) -> &f64 {
+        &self[s.index()]
+    }
+}
+
+impl std::ops::IndexMut<Slot> for Vec<f64> {
+    #[inline(always)]
+    fn index_mut(&mut self, s: Slot) -> &mut f64 {
+        &mut self[s.index()]
+    }
+}
 
 /// A compiled fuzzy system.
 #[derive(Debug, Clone)]

@@ -10,11 +10,11 @@ impl Plan {
         let mut written = vec![false; self.slots as usize];
         let check_op = |op: &Op, written: &mut Vec<bool>, at: &str| -> Result<(), String> {
             for r in op.reads().into_iter().flatten() {
-                if !written.get(r as usize).copied().unwrap_or(false) {
+                if !written.get(r.index()).copied().unwrap_or(false) {
                     return Err(format!("{at}: reads s{r} before it is written"));
                 }
             }
-            let out = op.out() as usize;
+            let out = op.out().index();
             if out >= written.len() {
                 return Err(format!(
                     "{at}: writes s{out} past the {} slots",
@@ -59,7 +59,7 @@ impl Plan {
             for i in r.ops.clone() {
                 check_op(&self.ops[i as usize], &mut written, &format!("op {i}"))?;
             }
-            if !written.get(r.condition as usize).copied().unwrap_or(false) {
+            if !written.get(r.condition.index()).copied().unwrap_or(false) {
                 return Err(format!(
                     "rule {ri}: condition s{} is never written",
                     r.condition
@@ -94,8 +94,8 @@ impl Plan {
         let op_outs: std::collections::HashSet<Slot> =
             self.prelude.iter().chain(&self.ops).map(Op::out).collect();
         for l in &self.prelude_lanes {
-            let contiguous = (0..4).all(|k| l.out[k] == l.out[0] + k as u32);
-            if !(1..=4).contains(&l.len) || !contiguous || l.out[3] >= self.slots {
+            let contiguous = (0..4).all(|k| l.out[k].0 == l.out[0].0 + k as u32);
+            if !(1..=4).contains(&l.len) || !contiguous || l.out[3].0 >= self.slots {
                 return Err(format!(
                     "a lane group at s{} is not 1 to 4 lanes in four consecutive slots",
                     l.out[0]

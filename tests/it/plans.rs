@@ -71,9 +71,10 @@ fn plan_json_is_its_documented_shape() {
 #[test]
 fn validate_refuses_a_read_before_write() {
     let mut p = plan("rules/goal.fz").unwrap();
-    // Make the first rule read a slot nothing has written yet.
+    // Make the first rule read a slot only a later op writes.
+    let later = p.ops.last().unwrap().out();
     if let fzc::plan::Op::And { a, .. } = &mut p.ops[0] {
-        *a = p.slots - 1;
+        *a = later;
     }
     assert!(p.validate().is_err());
 }

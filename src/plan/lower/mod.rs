@@ -119,7 +119,7 @@ impl Lowering<'_> {
 
     fn slot(&mut self) -> Slot {
         self.plan.slots += 1;
-        self.plan.slots - 1
+        Slot(self.plan.slots - 1)
     }
 
     fn var(&mut self, v: &Variable) -> PlanVar {

@@ -64,7 +64,7 @@ impl Lowering<'_> {
                     shape,
                     len: chunk.len() as u32,
                     input: [0; 4],
-                    out: [base, base + 1, base + 2, base + 3],
+                    out: [0, 1, 2, 3].map(|k| Slot(base + k)),
                     params: [[0.0; 4]; 4],
                     height: [0.0; 4],
                     sign: [1.0; 4],
