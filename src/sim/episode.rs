@@ -247,7 +247,9 @@ impl<'w> Sim<'w> {
             s.signals[PATH_ERROR] = s.signals[THETA_ERROR];
             return;
         }
-        self.memory.observe(&w.robot, &state, &s.rays);
+        let sensing = &self.sensing;
+        self.memory
+            .observe(&w.robot, &state, |i| sensing.direction(i), &s.rays);
         s.signals[PATH_ERROR] =
             match self
                 .memory

@@ -22,7 +22,7 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use nalgebra::Point2;
+use nalgebra::{Point2, Vector2};
 
 use super::robot::{Robot, State};
 
@@ -266,16 +266,23 @@ impl Memory {
         )
     }
 
-    /// Remembers the hits of one step's rays (`readings`, m from the body edge) from
-    /// the robot at `state`. Two hits close enough that the robot could not pass between
+    /// Remembers the hits of one step's rays (`readings`, m from the body edge, along
+    /// `direction(i)` for ray `i`, as [`Robot::ray_direction`] gives it) from the robot
+    /// at `state`. Two hits close enough that the robot could not pass between
     /// them are joined by a line of hits, so that the memory holds surfaces, not points:
     /// the hits of rays next to each other, and each ray's hit and its hit of the step
     /// before.
-    pub(crate) fn observe(&mut self, robot: &Robot, state: &State, readings: &[f64]) {
+    pub(crate) fn observe(
+        &mut self,
+        robot: &Robot,
+        state: &State,
+        direction: impl Fn(usize) -> Vector2<f64>,
+        readings: &[f64],
+    ) {
         let top = robot.range.1;
         for (i, &reading) in readings.iter().enumerate() {
             let hit = (reading < top - NOTHING_MARGIN)
-                .then(|| state.position + robot.ray_direction(state, i) * (robot.radius + reading));
+                .then(|| state.position + direction(i) * (robot.radius + reading));
             if let Some(p) = hit {
                 self.mark(&p);
                 if let Some(q) = self.last[i] {
@@ -284,8 +291,13 @@ impl Memory {
             }
             self.hits[i] = hit;
         }
-        for w in 0..self.order.len() {
-            let (i, j) = (self.order[w], self.order[(w + 1) % self.order.len()]);
+        let n = self.order.len();
+        for w in 0..n {
+            // The next by bearing, round to the first.
+            let (i, j) = (
+                self.order[w],
+                self.order[if w + 1 == n { 0 } else { w + 1 }],
+            );
             if let (Some(p), Some(q)) = (self.hits[i], self.hits[j]) {
                 self.join(&p, &q);
             }
@@ -629,7 +641,12 @@ mod tests {
         for i in 0..=80 {
             let y = i as f64 * 0.05;
             let s = robot_at(2.5, y, -10f64.to_radians());
-            m.observe(&robot, &s, &ahead(&robot, 0.3));
+            m.observe(
+                &robot,
+                &s,
+                |i| robot.ray_direction(&s, i),
+                &ahead(&robot, 0.3),
+            );
         }
         m
     }
@@ -664,7 +681,12 @@ mod tests {
         let mut m = Memory::new(6.0, 6.0, &robot);
         for i in 0..400 {
             let s = robot_at(4.0, 4.0, i as f64 * std::f64::consts::TAU / 400.0);
-            m.observe(&robot, &s, &ahead(&robot, 0.4));
+            m.observe(
+                &robot,
+                &s,
+                |i| robot.ray_direction(&s, i),
+                &ahead(&robot, 0.4),
+            );
         }
         assert_eq!(
             m.lookahead(&Point2::new(1.0, 1.0), &Point2::new(4.0, 4.0), 0.3),

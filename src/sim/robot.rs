@@ -177,6 +177,14 @@ pub(crate) struct Sensing {
     rays: Vec<Ray>,
 }
 
+impl Sensing {
+    /// The direction of ray `i` at the last [`Robot::sense`]: its
+    /// [`Robot::ray_direction`].
+    pub fn direction(&self, i: usize) -> Vector2<f64> {
+        self.rays[i].dir
+    }
+}
+
 /// The robot's pose and speed.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct State {
