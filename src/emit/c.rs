@@ -2,11 +2,12 @@
 
 use std::fmt::Write;
 
-use super::{defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code};
+use super::rules::{Lang, Rules};
+use super::{defuzz_code, snorm_code, tnorm_code};
 use super::{Analysis, Closed, Files, Syntax};
 use crate::fuzzy;
-use crate::model::{Activation, Comparison, Defuzzifier, Func, Profile, ShapeKind, WeightedKind};
-use crate::plan::{Op, Plan, Slot, Target};
+use crate::model::{Activation, Comparison, Defuzzifier, Func, ShapeKind, WeightedKind};
+use crate::plan::{Plan, Slot};
 
 /// The runtime: scalar functions, then fuzzy sets, defuzzifiers and helpers.
 const RUNTIME: &str = concat!(include_str!("runtime.c"), include_str!("runtime_sets.c"));
@@ -75,6 +76,88 @@ impl Syntax for CSyntax {
     }
     fn output(&self, o: u32) -> String {
         format!("s->values[{o}]")
+    }
+}
+
+impl Lang for CSyntax {
+    fn work(&self, field: &str, i: usize) -> String {
+        format!("w->{field}[{i}]")
+    }
+    fn state(&self, field: &str, i: usize) -> String {
+        format!("s->{field}[{i}]")
+    }
+    fn with_tol(&self, f: &str, args: &str) -> String {
+        format!("fz_{f}({args}, FZ_TOL)")
+    }
+    fn membership(&self, code: u32, p: std::ops::Range<u32>, height: f64, x: &str) -> String {
+        format!(
+            "fz_mf({code}, &FZ_PARAMS[{}], {}, {}, {x}, FZ_TOL)",
+            p.start,
+            p.len(),
+            num(height)
+        )
+    }
+    fn term_value(&self, t: u32, x: &str) -> String {
+        format!("fz_term_value(s, w, {t}, {x})")
+    }
+    fn if_live(&self, o: usize, bit: u32, then: &str) -> String {
+        format!("((w->live[{o}] >> {bit}) & 1u) ? {then} : 0.0")
+    }
+    fn fold_entries(
+        &self,
+        ind: &str,
+        (at, o): (usize, usize),
+        (term, norm): (u32, Option<u32>),
+        out: Slot,
+    ) -> String {
+        let fold = match norm {
+            Some(n) => self.with_tol("snorm", &format!("{n}, r, w->ent[k].deg")),
+            None => "r + w->ent[k].deg".into(),
+        };
+        format!(
+            "{ind}{{\n{ind}    double r = 0.0;\n{ind}    int k;\n{ind}    for (k = {at}; k < {at} + w->nent[{o}]; k++)\n{ind}        if (w->ent[k].term == {term}) r = {fold};\n{ind}    w->m[{out}] = r;\n{ind}}}\n"
+        )
+    }
+    fn let_value(&self, ind: &str, name: &str, e: &str) -> String {
+        format!("{ind}double {name} = {e};\n")
+    }
+    fn assign(&self, ind: &str, out: Slot, v: &str) -> String {
+        format!("{ind}w->m[{out}] = {v};\n")
+    }
+    fn if_positive(&self, ind: &str) -> String {
+        format!("{ind}if (fz_positive(FZ_TOL, d)) {{\n")
+    }
+    fn if_open(&self, ind: &str, v: &str) -> String {
+        format!("{ind}if (fz_open({v})) {{\n")
+    }
+    fn one_bit(&self) -> &'static str {
+        "(uint64_t)1"
+    }
+    fn add_merged(
+        &self,
+        ind: &str,
+        (at, _cap, o): (usize, usize, usize),
+        t: u32,
+        imp: i64,
+        dv: &str,
+    ) -> String {
+        format!("{ind}fz_add_merged(&w->ent[{at}], &w->nent[{o}], {t}, {imp}, {dv});\n")
+    }
+    fn push_entry(
+        &self,
+        ind: &str,
+        (at, o): (usize, usize),
+        t: u32,
+        (imp, comp): (i64, bool),
+        dv: &str,
+    ) -> String {
+        format!(
+            "{ind}{{\n{ind}    fz_ent *e = &w->ent[{at} + w->nent[{o}]++];\n{ind}    e->term = {t};\n{ind}    e->imp = {imp};\n{ind}    e->comp = {};\n{ind}    e->deg = {dv};\n{ind}}}\n",
+            i32::from(comp)
+        )
+    }
+    fn candidate(&self, ind: &str, b: usize, k: usize) -> String {
+        format!("{ind}cand{b}[{k}] = 1;\n")
     }
 }
 
@@ -188,6 +271,14 @@ struct Engine<'a> {
 }
 
 impl Engine<'_> {
+    fn rules(&self) -> Rules<'_> {
+        Rules {
+            plan: self.plan,
+            a: self.a,
+            lang: &CSyntax,
+        }
+    }
+
     fn code(&self, c: &mut String) {
         let (plan, a, prefix) = (self.plan, self.a, self.prefix);
         let n_entries: usize = a.entry_cap.iter().sum();
@@ -253,7 +344,7 @@ impl Engine<'_> {
             let _ = writeln!(c, "    s->strengths[{b}] = 0.0;");
         }
         for op in &plan.prelude {
-            c.push_str(&self.op(op, "    "));
+            c.push_str(&self.rules().op(op, "    "));
         }
         for b in 0..plan.blocks.len() {
             self.block(c, b);
@@ -304,150 +395,6 @@ impl Engine<'_> {
         *c = fixed;
     }
 
-    /// The membership of term `t` at `x` (an expression).
-    fn term_expr(&self, t: u32, x: &str) -> String {
-        let term = &self.plan.terms[t as usize];
-        match term.shape {
-            ShapeKind::Linear | ShapeKind::Function => {
-                format!("fz_term_value(s, w, {t}, {x})")
-            }
-            shape => format!(
-                "fz_mf({}, &FZ_PARAMS[{}], {}, {}, {x}, FZ_TOL)",
-                shape_code(shape),
-                term.params.start,
-                term.params.len(),
-                num(term.height)
-            ),
-        }
-    }
-
-    /// One op as a statement.
-    fn op(&self, op: &Op, ind: &str) -> String {
-        let (plan, a) = (self.plan, self.a);
-        let m = |s: Slot| format!("w->m[{s}]");
-        let v = match *op {
-            Op::Fuzzify { input, term, .. } => self.term_expr(term, &format!("w->x[{input}]")),
-            Op::OutputDegree { output, term, out } => {
-                let o = output as usize;
-                let agg = plan.outputs[o].aggregation;
-                if a.outputs[o].dense {
-                    let bit = term - plan.outputs[o].var.terms.start;
-                    match agg {
-                        Some(n) => format!(
-                            "((w->live[{o}] >> {bit}) & 1u) ? fz_snorm({}, 0.0, w->td[{term}], FZ_TOL) : 0.0",
-                            snorm_code(n)
-                        ),
-                        None => "0.0".into(),
-                    }
-                } else {
-                    let at = a.entry_at[o];
-                    let fold = match agg {
-                        Some(n) => format!("fz_snorm({}, r, w->ent[k].deg, FZ_TOL)", snorm_code(n)),
-                        None => "r + w->ent[k].deg".into(),
-                    };
-                    return format!(
-                        "{ind}{{\n{ind}    double r = 0.0;\n{ind}    int k;\n{ind}    for (k = {at}; k < {at} + w->nent[{o}]; k++)\n{ind}        if (w->ent[k].term == {term}) r = {fold};\n{ind}    w->m[{out}] = r;\n{ind}}}\n"
-                    );
-                }
-            }
-            Op::Const { value, .. } => num(value),
-            Op::Hedge { hedge, arg, .. } => {
-                format!("fz_hedge({}, {}, FZ_TOL)", hedge_code(hedge), m(arg))
-            }
-            Op::Complement { arg, .. } => format!("1.0 - {}", m(arg)),
-            Op::And { norm, a, b, .. } => {
-                format!("fz_tnorm({}, {}, {}, FZ_TOL)", tnorm_code(norm), m(a), m(b))
-            }
-            Op::Or { norm, a, b, .. } => {
-                format!("fz_snorm({}, {}, {}, FZ_TOL)", snorm_code(norm), m(a), m(b))
-            }
-        };
-        format!("{ind}w->m[{}] = {v};\n", op.out())
-    }
-
-    /// A rule's ops, then its degree into `d` and `w->deg`.
-    fn degree(&self, r: usize, ind: &str) -> String {
-        let plan = self.plan;
-        let rule = &plan.rules[r];
-        let mut s = String::new();
-        for i in rule.ops.clone() {
-            s.push_str(&self.op(&plan.ops[i as usize], ind));
-        }
-        let _ = writeln!(
-            s,
-            "{ind}d = {} * w->m[{}];\n{ind}w->deg[{r}] = d;",
-            num(rule.weight),
-            rule.condition
-        );
-        s
-    }
-
-    /// A fired rule's conclusions, of degree `d`.
-    fn trigger(&self, r: usize, ind: &str) -> String {
-        let (plan, a) = (self.plan, self.a);
-        let rule = &plan.rules[r];
-        let exact = plan.profile != Profile::Fuzzylite6;
-        let imp = plan.blocks[rule.block as usize]
-            .implication
-            .map_or(-1, |t| tnorm_code(t) as i64);
-        let mut s = format!("{ind}if (fz_positive(FZ_TOL, d)) {{\n");
-        let mut running = "d".to_string();
-        for (k, cn) in plan.conclusions_of(rule).iter().enumerate() {
-            let i2 = format!("{ind}    ");
-            match cn.target {
-                Target::Output(o) => {
-                    let o = o as usize;
-                    if !plan.outputs[o].var.enabled {
-                        continue;
-                    }
-                    let mut dv = if exact {
-                        "d".to_string()
-                    } else {
-                        running.clone()
-                    };
-                    let hedges = &plan.hedges[cn.hedges.start as usize..cn.hedges.end as usize];
-                    let comp = plan.complements(o as u32, hedges);
-                    if !hedges.is_empty() && !comp {
-                        let name = format!("h{k}");
-                        let mut e = dv.clone();
-                        for h in hedges.iter().rev() {
-                            e = format!("fz_hedge({}, {e}, FZ_TOL)", hedge_code(*h));
-                        }
-                        let _ = writeln!(s, "{i2}double {name} = {e};");
-                        dv = name;
-                    }
-                    running = dv.clone();
-                    let t = cn.term;
-                    if a.outputs[o].merge && a.outputs[o].dense {
-                        let bit = t - plan.outputs[o].var.terms.start;
-                        let _ = writeln!(
-                            s,
-                            "{i2}w->td[{t}] = fz_max(w->td[{t}], {dv});\n{i2}w->live[{o}] |= (uint64_t)1 << {bit};"
-                        );
-                    } else if a.outputs[o].merge {
-                        let _ = writeln!(
-                            s,
-                            "{i2}fz_add_merged(&w->ent[{}], &w->nent[{o}], {t}, {imp}, {dv});",
-                            a.entry_at[o]
-                        );
-                    } else {
-                        let _ = writeln!(
-                            s,
-                            "{i2}{{\n{i2}    fz_ent *e = &w->ent[{} + w->nent[{o}]++];\n{i2}    e->term = {t};\n{i2}    e->imp = {imp};\n{i2}    e->comp = {};\n{i2}    e->deg = {dv};\n{i2}}}",
-                            a.entry_at[o],
-                            i32::from(comp)
-                        );
-                    }
-                }
-                Target::Behaviour(b) => {
-                    let _ = writeln!(s, "{i2}s->strengths[{b}] = fz_max(s->strengths[{b}], d);");
-                }
-            }
-        }
-        let _ = writeln!(s, "{ind}}}");
-        s
-    }
-
     /// Blocks whose activation picks rules at run time call their rules by number.
     fn dynamic_rules(&self, c: &mut String) {
         let plan = self.plan;
@@ -469,7 +416,7 @@ impl Engine<'_> {
             let _ = writeln!(
                 c,
                 "    case {r}:\n{}        break;",
-                self.degree(r, "        ")
+                self.rules().degree(r, "        ")
             );
         }
         c.push_str("    default: break;\n    }\n    return d;\n}\n\n");
@@ -481,7 +428,7 @@ impl Engine<'_> {
             let _ = writeln!(
                 c,
                 "    case {r}:\n{}        break;",
-                self.trigger(r, "        ")
+                self.rules().trigger(r, "        ")
             );
         }
         c.push_str("    default: break;\n    }\n}\n\n");
@@ -500,85 +447,16 @@ impl Engine<'_> {
         );
         let ind = "    ";
         if a.blocks[b].kernel {
-            let index = block.index.as_ref().expect("a kernel block is indexed");
-            let norm = block.conjunction.expect("a kernel block has a conjunction");
-            let and = |x: &str, y: &str| match norm {
-                crate::model::TNorm::Minimum => format!("fz_min({x}, {y})"),
-                crate::model::TNorm::AlgebraicProduct => format!("{x} * {y}"),
-                n => format!("fz_tnorm({}, {x}, {y}, FZ_TOL)", tnorm_code(n)),
-            };
-            let depth = std::cell::Cell::new(1usize);
-            let out = std::cell::RefCell::new(String::new());
-            super::walk_trie(
-                index,
-                &mut |slot, var, run| {
-                    let i = "    ".repeat(depth.get());
-                    let v = format!("w->m[{slot}]");
-                    let val = run.map_or(v.clone(), |r| and(r, &v));
-                    let _ = writeln!(
-                        out.borrow_mut(),
-                        "{i}if (fz_open({v})) {{\n{i}    double {var} = {val};"
-                    );
-                    depth.set(depth.get() + 1);
-                },
-                &mut |rules, var| {
-                    let i = "    ".repeat(depth.get());
-                    for &r in rules {
-                        let rule = &plan.rules[r as usize];
-                        let mut o = out.borrow_mut();
-                        let _ = writeln!(
-                            o,
-                            "{i}d = {} * {var};\n{i}w->deg[{r}] = d;",
-                            num(rule.weight)
-                        );
-                        o.push_str(&self.trigger(r as usize, &i));
-                    }
-                },
-                &mut || {
-                    depth.set(depth.get() - 1);
-                    let i = "    ".repeat(depth.get());
-                    let _ = writeln!(out.borrow_mut(), "{i}}}");
-                },
-            );
-            c.push_str(&out.into_inner());
-            for &r in &index.others {
-                c.push_str(&self.degree(r as usize, ind));
-                c.push_str(&self.trigger(r as usize, ind));
-            }
+            c.push_str(&self.rules().kernel(b, 1, ind));
             return;
         }
         // Which rules may fire: all, or those the trie reaches and the others.
         let rules = block.rules.clone();
         let first = rules.start as usize;
         let n = rules.len();
-        if let Some(index) = &block.index {
+        if block.index.is_some() {
             let _ = writeln!(c, "    {{\n    unsigned char cand{b}[{n}] = {{0}};");
-            for &r in &index.others {
-                let _ = writeln!(c, "    cand{b}[{}] = 1;", r as usize - first);
-            }
-            let depth = std::cell::Cell::new(1usize);
-            let out = std::cell::RefCell::new(String::new());
-            super::walk_trie(
-                index,
-                &mut |slot, _var, _run| {
-                    let i = "    ".repeat(depth.get());
-                    let _ = writeln!(out.borrow_mut(), "{i}if (fz_open(w->m[{slot}])) {{");
-                    depth.set(depth.get() + 1);
-                },
-                &mut |rs, _var| {
-                    let i = "    ".repeat(depth.get());
-                    for &r in rs {
-                        let _ =
-                            writeln!(out.borrow_mut(), "{i}cand{b}[{}] = 1;", r as usize - first);
-                    }
-                },
-                &mut || {
-                    depth.set(depth.get() - 1);
-                    let i = "    ".repeat(depth.get());
-                    let _ = writeln!(out.borrow_mut(), "{i}}}");
-                },
-            );
-            c.push_str(&out.into_inner());
+            c.push_str(&self.rules().candidates(b, first, 1, ind));
         } else {
             c.push_str("    {\n");
         }
@@ -593,8 +471,8 @@ impl Engine<'_> {
                 let r = r as usize;
                 let body = format!(
                     "{}{}",
-                    self.degree(r, "        "),
-                    self.trigger(r, "        ")
+                    self.rules().degree(r, "        "),
+                    self.rules().trigger(r, "        ")
                 );
                 match cand(r) {
                     Some(f) => {

@@ -9,6 +9,7 @@
 //! outputs where they apply, else the general one), as the plan's analysis says.
 
 mod c;
+mod rules;
 mod rust;
 mod tables;
 

@@ -4,11 +4,12 @@
 
 use std::fmt::Write;
 
-use super::{defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code};
+use super::rules::{Lang, Rules};
+use super::{defuzz_code, snorm_code, tnorm_code};
 use super::{Analysis, Closed, Files, Syntax};
 use crate::fuzzy;
-use crate::model::{Activation, Comparison, Defuzzifier, Func, Profile, ShapeKind, WeightedKind};
-use crate::plan::{Op, Plan, Slot, Target};
+use crate::model::{Activation, Comparison, Defuzzifier, Func, ShapeKind, WeightedKind};
+use crate::plan::{Plan, Slot};
 
 /// The runtime: the float functions, scalar functions, then fuzzy sets, defuzzifiers and
 /// helpers.
@@ -66,6 +67,90 @@ impl Syntax for RSyntax {
     }
     fn output(&self, o: u32) -> String {
         format!("s.values[{o}]")
+    }
+}
+
+impl Lang for RSyntax {
+    fn work(&self, field: &str, i: usize) -> String {
+        format!("w.{field}[{i}]")
+    }
+    fn state(&self, field: &str, i: usize) -> String {
+        format!("s.{field}[{i}]")
+    }
+    fn with_tol(&self, f: &str, args: &str) -> String {
+        format!("{f}({args}, TOL)")
+    }
+    fn membership(&self, code: u32, p: std::ops::Range<u32>, height: f64, x: &str) -> String {
+        format!(
+            "mf({code}, &PARAMS[{}..{}], {}, {x}, TOL)",
+            p.start,
+            p.end,
+            num(height)
+        )
+    }
+    fn term_value(&self, t: u32, x: &str) -> String {
+        format!("term_value(s, w, {t}, {x})")
+    }
+    fn if_live(&self, o: usize, bit: u32, then: &str) -> String {
+        format!("if (w.live[{o}] >> {bit}) & 1 != 0 {{ {then} }} else {{ 0.0 }}")
+    }
+    fn fold_entries(
+        &self,
+        ind: &str,
+        (at, o): (usize, usize),
+        (term, norm): (u32, Option<u32>),
+        out: Slot,
+    ) -> String {
+        let fold = match norm {
+            Some(n) => self.with_tol("snorm", &format!("{n}, r, e.deg")),
+            None => "r + e.deg".into(),
+        };
+        format!(
+            "{ind}{{\n{ind}    let mut r = 0.0;\n{ind}    for e in &w.ent[{at}..{at} + w.nent[{o}]] {{\n{ind}        if e.term == {term} {{ r = {fold}; }}\n{ind}    }}\n{ind}    w.m[{out}] = r;\n{ind}}}\n"
+        )
+    }
+    fn let_value(&self, ind: &str, name: &str, e: &str) -> String {
+        format!("{ind}let {name} = {e};\n")
+    }
+    fn assign(&self, ind: &str, out: Slot, v: &str) -> String {
+        format!("{ind}let v = {v};\n{ind}w.m[{out}] = v;\n")
+    }
+    fn if_positive(&self, ind: &str) -> String {
+        format!("{ind}if positive(TOL, d) {{\n")
+    }
+    fn if_open(&self, ind: &str, v: &str) -> String {
+        format!("{ind}if open({v}) {{\n")
+    }
+    fn one_bit(&self) -> &'static str {
+        "1u64"
+    }
+    fn add_merged(
+        &self,
+        ind: &str,
+        (at, cap, o): (usize, usize, usize),
+        t: u32,
+        imp: i64,
+        dv: &str,
+    ) -> String {
+        format!(
+            "{ind}add_merged(&mut w.ent[{at}..{}], &mut w.nent[{o}], {t}, {imp}, {dv});\n",
+            at + cap
+        )
+    }
+    fn push_entry(
+        &self,
+        ind: &str,
+        (at, o): (usize, usize),
+        t: u32,
+        (imp, comp): (i64, bool),
+        dv: &str,
+    ) -> String {
+        format!(
+            "{ind}w.ent[{at} + w.nent[{o}]] = Ent {{ term: {t}, imp: {imp}, comp: {comp}, deg: {dv} }};\n{ind}w.nent[{o}] += 1;\n"
+        )
+    }
+    fn candidate(&self, ind: &str, _b: usize, k: usize) -> String {
+        format!("{ind}cand[{k}] = true;\n")
     }
 }
 
@@ -152,6 +237,14 @@ struct Engine<'a> {
 }
 
 impl Engine<'_> {
+    fn rules(&self) -> Rules<'_> {
+        Rules {
+            plan: self.plan,
+            a: self.a,
+            lang: &RSyntax,
+        }
+    }
+
     fn code(&self, r: &mut String) {
         let (plan, a, ty) = (self.plan, self.a, self.ty);
         let n_entries: usize = a.entry_cap.iter().sum();
@@ -253,7 +346,7 @@ impl {ty} {{
             let _ = writeln!(r, "{ind}s.strengths[{b}] = 0.0;");
         }
         for op in &plan.prelude {
-            r.push_str(&self.op(op, ind));
+            r.push_str(&self.rules().op(op, ind));
         }
         for b in 0..plan.blocks.len() {
             self.block(r, b);
@@ -299,143 +392,6 @@ impl {ty} {{
         r.push_str("        _ => {\n            let tm = &TERMS[t];\n            mf(tm.shape, params(tm), tm.h, x, TOL)\n        }\n    }\n}\n\n");
     }
 
-    fn term_expr(&self, t: u32, x: &str) -> String {
-        let term = &self.plan.terms[t as usize];
-        match term.shape {
-            ShapeKind::Linear | ShapeKind::Function => format!("term_value(s, w, {t}, {x})"),
-            shape => format!(
-                "mf({}, &PARAMS[{}..{}], {}, {x}, TOL)",
-                shape_code(shape),
-                term.params.start,
-                term.params.end,
-                num(term.height)
-            ),
-        }
-    }
-
-    fn op(&self, op: &Op, ind: &str) -> String {
-        let (plan, a) = (self.plan, self.a);
-        let m = |s: Slot| format!("w.m[{s}]");
-        let v = match *op {
-            Op::Fuzzify { input, term, .. } => self.term_expr(term, &format!("w.x[{input}]")),
-            Op::OutputDegree { output, term, out } => {
-                let o = output as usize;
-                let agg = plan.outputs[o].aggregation;
-                if a.outputs[o].dense {
-                    let bit = term - plan.outputs[o].var.terms.start;
-                    match agg {
-                        Some(n) => format!(
-                            "if (w.live[{o}] >> {bit}) & 1 != 0 {{ snorm({}, 0.0, w.td[{term}], TOL) }} else {{ 0.0 }}",
-                            snorm_code(n)
-                        ),
-                        None => "0.0".into(),
-                    }
-                } else {
-                    let at = a.entry_at[o];
-                    let fold = match agg {
-                        Some(n) => format!("snorm({}, r, e.deg, TOL)", snorm_code(n)),
-                        None => "r + e.deg".into(),
-                    };
-                    return format!(
-                        "{ind}{{\n{ind}    let mut r = 0.0;\n{ind}    for e in &w.ent[{at}..{at} + w.nent[{o}]] {{\n{ind}        if e.term == {term} {{ r = {fold}; }}\n{ind}    }}\n{ind}    w.m[{out}] = r;\n{ind}}}\n"
-                    );
-                }
-            }
-            Op::Const { value, .. } => num(value),
-            Op::Hedge { hedge, arg, .. } => {
-                format!("hedge({}, {}, TOL)", hedge_code(hedge), m(arg))
-            }
-            Op::Complement { arg, .. } => format!("1.0 - {}", m(arg)),
-            Op::And { norm, a, b, .. } => {
-                format!("tnorm({}, {}, {}, TOL)", tnorm_code(norm), m(a), m(b))
-            }
-            Op::Or { norm, a, b, .. } => {
-                format!("snorm({}, {}, {}, TOL)", snorm_code(norm), m(a), m(b))
-            }
-        };
-        format!("{ind}let v = {v};\n{ind}w.m[{}] = v;\n", op.out())
-    }
-
-    fn degree(&self, r: usize, ind: &str) -> String {
-        let plan = self.plan;
-        let rule = &plan.rules[r];
-        let mut s = String::new();
-        for i in rule.ops.clone() {
-            s.push_str(&self.op(&plan.ops[i as usize], ind));
-        }
-        let _ = writeln!(
-            s,
-            "{ind}d = {} * w.m[{}];\n{ind}w.deg[{r}] = d;",
-            num(rule.weight),
-            rule.condition
-        );
-        s
-    }
-
-    fn trigger(&self, r: usize, ind: &str) -> String {
-        let (plan, a) = (self.plan, self.a);
-        let rule = &plan.rules[r];
-        let exact = plan.profile != Profile::Fuzzylite6;
-        let imp = plan.blocks[rule.block as usize]
-            .implication
-            .map_or(-1, |t| tnorm_code(t) as i64);
-        let mut s = format!("{ind}if positive(TOL, d) {{\n");
-        let mut running = "d".to_string();
-        for (k, cn) in plan.conclusions_of(rule).iter().enumerate() {
-            let i2 = format!("{ind}    ");
-            match cn.target {
-                Target::Output(o) => {
-                    let o = o as usize;
-                    if !plan.outputs[o].var.enabled {
-                        continue;
-                    }
-                    let mut dv = if exact {
-                        "d".to_string()
-                    } else {
-                        running.clone()
-                    };
-                    let hedges = &plan.hedges[cn.hedges.start as usize..cn.hedges.end as usize];
-                    let comp = plan.complements(o as u32, hedges);
-                    if !hedges.is_empty() && !comp {
-                        let name = format!("h{k}");
-                        let mut e = dv.clone();
-                        for h in hedges.iter().rev() {
-                            e = format!("hedge({}, {e}, TOL)", hedge_code(*h));
-                        }
-                        let _ = writeln!(s, "{i2}let {name} = {e};");
-                        dv = name;
-                    }
-                    running = dv.clone();
-                    let t = cn.term;
-                    let at = a.entry_at[o];
-                    if a.outputs[o].merge && a.outputs[o].dense {
-                        let bit = t - plan.outputs[o].var.terms.start;
-                        let _ = writeln!(
-                            s,
-                            "{i2}w.td[{t}] = fz_max(w.td[{t}], {dv});\n{i2}w.live[{o}] |= 1u64 << {bit};"
-                        );
-                    } else if a.outputs[o].merge {
-                        let _ = writeln!(
-                            s,
-                            "{i2}add_merged(&mut w.ent[{at}..{}], &mut w.nent[{o}], {t}, {imp}, {dv});",
-                            at + a.entry_cap[o]
-                        );
-                    } else {
-                        let _ = writeln!(
-                            s,
-                            "{i2}w.ent[{at} + w.nent[{o}]] = Ent {{ term: {t}, imp: {imp}, comp: {comp}, deg: {dv} }};\n{i2}w.nent[{o}] += 1;"
-                        );
-                    }
-                }
-                Target::Behaviour(b) => {
-                    let _ = writeln!(s, "{i2}s.strengths[{b}] = fz_max(s.strengths[{b}], d);");
-                }
-            }
-        }
-        let _ = writeln!(s, "{ind}}}");
-        s
-    }
-
     fn dynamic_rules(&self, c: &mut String) {
         let plan = self.plan;
         let dynamic: Vec<usize> = plan
@@ -452,7 +408,7 @@ impl {ty} {{
             let _ = writeln!(
                 c,
                 "        {r} => {{\n{}        }}",
-                self.degree(r, "            ")
+                self.rules().degree(r, "            ")
             );
         }
         c.push_str("        _ => {}\n    }\n    d\n}\n\n");
@@ -461,7 +417,7 @@ impl {ty} {{
             let _ = writeln!(
                 c,
                 "        {r} => {{\n{}        }}",
-                self.trigger(r, "            ")
+                self.rules().trigger(r, "            ")
             );
         }
         c.push_str("        _ => {}\n    }\n}\n\n");
@@ -480,85 +436,16 @@ impl {ty} {{
         );
         let ind = "        ";
         if a.blocks[b].kernel {
-            let index = block.index.as_ref().expect("a kernel block is indexed");
-            let norm = block.conjunction.expect("a kernel block has a conjunction");
-            let and = |x: &str, y: &str| match norm {
-                crate::model::TNorm::Minimum => format!("fz_min({x}, {y})"),
-                crate::model::TNorm::AlgebraicProduct => format!("{x} * {y}"),
-                n => format!("tnorm({}, {x}, {y}, TOL)", tnorm_code(n)),
-            };
-            let depth = std::cell::Cell::new(2usize);
-            let out = std::cell::RefCell::new(String::new());
-            super::walk_trie(
-                index,
-                &mut |slot, var, run| {
-                    let i = "    ".repeat(depth.get());
-                    let v = format!("w.m[{slot}]");
-                    let val = run.map_or(v.clone(), |r| and(r, &v));
-                    let _ = writeln!(
-                        out.borrow_mut(),
-                        "{i}if open({v}) {{\n{i}    let {var} = {val};"
-                    );
-                    depth.set(depth.get() + 1);
-                },
-                &mut |rules, var| {
-                    let i = "    ".repeat(depth.get());
-                    for &r in rules {
-                        let rule = &plan.rules[r as usize];
-                        let mut o = out.borrow_mut();
-                        let _ = writeln!(
-                            o,
-                            "{i}d = {} * {var};\n{i}w.deg[{r}] = d;",
-                            num(rule.weight)
-                        );
-                        o.push_str(&self.trigger(r as usize, &i));
-                    }
-                },
-                &mut || {
-                    depth.set(depth.get() - 1);
-                    let i = "    ".repeat(depth.get());
-                    let _ = writeln!(out.borrow_mut(), "{i}}}");
-                },
-            );
-            c.push_str(&out.into_inner());
-            for &r in &index.others {
-                c.push_str(&self.degree(r as usize, ind));
-                c.push_str(&self.trigger(r as usize, ind));
-            }
+            c.push_str(&self.rules().kernel(b, 2, ind));
             return;
         }
         let rules = block.rules.clone();
         let first = rules.start as usize;
         let n = rules.len();
         c.push_str("        {\n");
-        if let Some(index) = &block.index {
+        if block.index.is_some() {
             let _ = writeln!(c, "        let mut cand = [false; {n}];");
-            for &r in &index.others {
-                let _ = writeln!(c, "        cand[{}] = true;", r as usize - first);
-            }
-            let depth = std::cell::Cell::new(2usize);
-            let out = std::cell::RefCell::new(String::new());
-            super::walk_trie(
-                index,
-                &mut |slot, _var, _run| {
-                    let i = "    ".repeat(depth.get());
-                    let _ = writeln!(out.borrow_mut(), "{i}if open(w.m[{slot}]) {{");
-                    depth.set(depth.get() + 1);
-                },
-                &mut |rs, _var| {
-                    let i = "    ".repeat(depth.get());
-                    for &r in rs {
-                        let _ =
-                            writeln!(out.borrow_mut(), "{i}cand[{}] = true;", r as usize - first);
-                    }
-                },
-                &mut || {
-                    depth.set(depth.get() - 1);
-                    let i = "    ".repeat(depth.get());
-                    let _ = writeln!(out.borrow_mut(), "{i}}}");
-                },
-            );
-            c.push_str(&out.into_inner());
+            c.push_str(&self.rules().candidates(b, first, 2, ind));
         }
         let indexed = block.index.is_some();
         if block.activation == Activation::General {
@@ -566,8 +453,8 @@ impl {ty} {{
                 let r = r as usize;
                 let body = format!(
                     "{}{}",
-                    self.degree(r, "            "),
-                    self.trigger(r, "            ")
+                    self.rules().degree(r, "            "),
+                    self.rules().trigger(r, "            ")
                 );
                 if indexed {
                     let _ = writeln!(c, "        if cand[{}] {{\n{body}        }}", r - first);
