@@ -2,11 +2,9 @@
 
 use std::fmt::Write;
 
-use super::rules::{Lang, Rules};
-use super::{defuzz_code, snorm_code, tnorm_code};
+use super::code::{Code, Lang, SetCall};
 use super::{Analysis, Closed, Files, Syntax};
-use crate::fuzzy;
-use crate::model::{Activation, Comparison, Defuzzifier, Func, ShapeKind, WeightedKind};
+use crate::model::{Activation, Comparison, Func, ShapeKind};
 use crate::plan::{Plan, Slot};
 
 /// The runtime: scalar functions, then fuzzy sets, defuzzifiers and helpers.
@@ -159,6 +157,88 @@ impl Lang for CSyntax {
     fn candidate(&self, ind: &str, b: usize, k: usize) -> String {
         format!("{ind}cand{b}[{k}] = 1;\n")
     }
+
+    fn output_open(&self, name: &str, location: &str) -> String {
+        format!("    /* output {name}: {location} */\n    {{\n        double v = 0.0;\n        int has = 0, done = 0;\n        (void)done;\n")
+    }
+    fn closed_centroid(&self, o: usize, (first, _): (u32, usize), closed: Closed) -> String {
+        let call = match closed {
+            Closed::Sampled { product } => format!(
+                "fz_closed_centroid(&FZ_OUTS[{o}], &w->td[{first}], w->live[{o}], {}, &v)",
+                i32::from(product)
+            ),
+            Closed::Exact => {
+                format!("fz_pair_centroid(&FZ_OUTS[{o}], &w->td[{first}], w->live[{o}], &v)")
+            }
+        };
+        format!("        if (w->live[{o}] != 0 && {call}) {{\n            has = 1;\n            done = 1;\n        }}\n")
+    }
+    fn materialize(&self, (o, at): (usize, usize), (first, n): (u32, usize), imp: i64) -> String {
+        format!("            int k;\n            for (k = 0; k < {n}; k++) {{\n                if ((w->live[{o}] >> k) & 1u) {{\n                    fz_ent *e = &w->ent[{at} + w->nent[{o}]++];\n                    e->term = {first} + k;\n                    e->imp = {imp};\n                    e->comp = 0;\n                    e->deg = w->td[{first} + k];\n                }}\n            }}\n")
+    }
+    fn weighted(
+        &self,
+        (o, at): (usize, usize),
+        tsk: bool,
+        (lo, hi): (f64, f64),
+        value: &str,
+    ) -> String {
+        format!(
+            "            if (w->nent[{o}] != 0) {{\n                double sum = 0.0, wsum = 0.0;\n                int q;\n                for (q = 0; q < w->nent[{o}]; q++) {{\n                    const fz_ent *e = &w->ent[{at} + q];\n                    const fz_term *tm = &FZ_TERMS[e->term];\n                    double wt = e->deg, z;\n                    if ({} || tm->shape == 18 || tm->shape == 19 || tm->shape == 20)\n                        z = fz_term_value(s, w, e->term, wt);\n                    else\n                        z = fz_tsukamoto(tm->shape, &FZ_PARAMS[tm->p], tm->np, tm->h, wt, {}, {}, FZ_TOL);\n                    sum += wt * z;\n                    wsum += wt;\n                }}\n                v = {value};\n                has = 1;\n            }}\n",
+            i32::from(tsk),
+            num(lo),
+            num(hi)
+        )
+    }
+    fn choose(&self, cond: &str, then: &str, otherwise: &str) -> String {
+        format!("{cond} ? {then} : {otherwise}")
+    }
+    fn defuzzify(
+        &self,
+        (o, at): (usize, usize),
+        agg: i64,
+        (lo, hi): (f64, f64),
+        how: SetCall,
+    ) -> String {
+        let call = match how {
+            SetCall::Matlab { kind, points } => format!("fz_matlab(&set, {kind}, {points})"),
+            SetCall::Tabulated { kind, res } => {
+                format!("fz_tabulated(&set, &FZ_OUTS[{o}], {kind}, {res})")
+            }
+            SetCall::General { kind, res } => format!("fz_defuzzify(&set, {kind}, {res})"),
+        };
+        format!(
+            "            if (w->nent[{o}] != 0) {{\n                fz_set set;\n                set.e = &w->ent[{at}];\n                set.n = w->nent[{o}];\n                set.agg = {agg};\n                set.t = FZ_TOL;\n                set.lo = {};\n                set.hi = {};\n                v = {call};\n                has = 1;\n            }}\n",
+            num(lo),
+            num(hi)
+        )
+    }
+    fn no_entry(&self, o: usize, mid: &str) -> String {
+        format!("            if (w->nent[{o}] == 0) {{\n                v = {mid};\n                has = 1;\n            }}\n")
+    }
+    fn unless_done(&self, body: &str) -> String {
+        format!("        if (!done) {{\n{body}        }}\n")
+    }
+    fn result(&self, o: usize, lock_previous: bool, default: &str) -> String {
+        if lock_previous {
+            format!("has ? v : (!fz_nan(s->previous[{o}]) ? s->previous[{o}] : {default})")
+        } else {
+            format!("has ? v : {default}")
+        }
+    }
+    fn keep_previous(&self, o: usize, result: &str) -> String {
+        format!("        if (isfinite(s->values[{o}])) s->previous[{o}] = s->values[{o}];\n        v = {result};\n")
+    }
+    fn output_close(&self, o: usize, range: Option<(f64, f64)>) -> String {
+        match range {
+            Some((lo, hi)) => format!(
+                "        s->values[{o}] = fz_bound(v, {}, {});\n    }}\n",
+                num(lo),
+                num(hi)
+            ),
+            None => format!("        s->values[{o}] = v;\n    }}\n"),
+        }
+    }
 }
 
 /// A number as a C literal that reads back as the same `double`.
@@ -271,8 +351,8 @@ struct Engine<'a> {
 }
 
 impl Engine<'_> {
-    fn rules(&self) -> Rules<'_> {
-        Rules {
+    fn shared(&self) -> Code<'_> {
+        Code {
             plan: self.plan,
             a: self.a,
             lang: &CSyntax,
@@ -344,13 +424,13 @@ impl Engine<'_> {
             let _ = writeln!(c, "    s->strengths[{b}] = 0.0;");
         }
         for op in &plan.prelude {
-            c.push_str(&self.rules().op(op, "    "));
+            c.push_str(&self.shared().op(op, "    "));
         }
         for b in 0..plan.blocks.len() {
             self.block(c, b);
         }
         for o in 0..plan.outputs.len() {
-            self.output(c, o);
+            c.push_str(&self.shared().output(o));
         }
         for o in 0..plan.outputs.len() {
             let _ = writeln!(c, "    out[{o}] = s->values[{o}];");
@@ -416,7 +496,7 @@ impl Engine<'_> {
             let _ = writeln!(
                 c,
                 "    case {r}:\n{}        break;",
-                self.rules().degree(r, "        ")
+                self.shared().degree(r, "        ")
             );
         }
         c.push_str("    default: break;\n    }\n    return d;\n}\n\n");
@@ -428,7 +508,7 @@ impl Engine<'_> {
             let _ = writeln!(
                 c,
                 "    case {r}:\n{}        break;",
-                self.rules().trigger(r, "        ")
+                self.shared().trigger(r, "        ")
             );
         }
         c.push_str("    default: break;\n    }\n}\n\n");
@@ -447,7 +527,7 @@ impl Engine<'_> {
         );
         let ind = "    ";
         if a.blocks[b].kernel {
-            c.push_str(&self.rules().kernel(b, 1, ind));
+            c.push_str(&self.shared().kernel(b, 1, ind));
             return;
         }
         // Which rules may fire: all, or those the trie reaches and the others.
@@ -456,7 +536,7 @@ impl Engine<'_> {
         let n = rules.len();
         if block.index.is_some() {
             let _ = writeln!(c, "    {{\n    unsigned char cand{b}[{n}] = {{0}};");
-            c.push_str(&self.rules().candidates(b, first, 1, ind));
+            c.push_str(&self.shared().candidates(b, first, 1, ind));
         } else {
             c.push_str("    {\n");
         }
@@ -471,8 +551,8 @@ impl Engine<'_> {
                 let r = r as usize;
                 let body = format!(
                     "{}{}",
-                    self.rules().degree(r, "        "),
-                    self.rules().trigger(r, "        ")
+                    self.shared().degree(r, "        "),
+                    self.shared().trigger(r, "        ")
                 );
                 match cand(r) {
                     Some(f) => {
@@ -551,121 +631,6 @@ impl Engine<'_> {
                     "    for (k = 0; k < nc; k++) {{\n        d = fz_rule_degree(s, w, cl[k]);\n        if ({test}) fz_trigger(s, w, cl[k], d);\n    }}"
                 );
             }
-        }
-        c.push_str("    }\n");
-    }
-
-    fn output(&self, c: &mut String, o: usize) {
-        let (plan, a) = (self.plan, self.a);
-        let out = &plan.outputs[o];
-        if !out.var.enabled {
-            return;
-        }
-        let at = a.entry_at[o];
-        let first = out.var.terms.start;
-        let _ = writeln!(
-            c,
-            "    /* output {}: {} */\n    {{\n        double v = 0.0;\n        int has = 0, done = 0;\n        (void)done;",
-            out.var.name, plan.locations[out.var.location as usize]
-        );
-        if let Some(closed) = a.outputs[o].closed {
-            let call = match closed {
-                Closed::Sampled { product } => format!(
-                    "fz_closed_centroid(&FZ_OUTS[{o}], &w->td[{first}], w->live[{o}], {}, &v)",
-                    i32::from(product)
-                ),
-                Closed::Exact => {
-                    format!("fz_pair_centroid(&FZ_OUTS[{o}], &w->td[{first}], w->live[{o}], &v)")
-                }
-            };
-            let _ = writeln!(
-                c,
-                "        if (w->live[{o}] != 0 && {call}) {{\n            has = 1;\n            done = 1;\n        }}"
-            );
-        }
-        let mut body = String::new();
-        if a.outputs[o].dense {
-            // The entries in term order, as the evaluator materializes them.
-            let imp = a.outputs[o]
-                .implication
-                .map_or(-1, |t| tnorm_code(t) as i64);
-            let _ = writeln!(
-                body,
-                "            int k;\n            for (k = 0; k < {}; k++) {{\n                if ((w->live[{o}] >> k) & 1u) {{\n                    fz_ent *e = &w->ent[{at} + w->nent[{o}]++];\n                    e->term = {first} + k;\n                    e->imp = {imp};\n                    e->comp = 0;\n                    e->deg = w->td[{first} + k];\n                }}\n            }}",
-                out.var.terms.len()
-            );
-        }
-        let has_entries = format!("w->nent[{o}] != 0");
-        let mid = num(fuzzy::midpoint(out.var.lo, out.var.hi));
-        match out.defuzzifier {
-            None => {}
-            Some(Defuzzifier::WeightedAverage { kind })
-            | Some(Defuzzifier::WeightedSum { kind }) => {
-                let avg = matches!(out.defuzzifier, Some(Defuzzifier::WeightedAverage { .. }));
-                let tsk = kind == WeightedKind::TakagiSugeno;
-                let _ = writeln!(
-                    body,
-                    "            if ({has_entries}) {{\n                double sum = 0.0, wsum = 0.0;\n                int q;\n                for (q = 0; q < w->nent[{o}]; q++) {{\n                    const fz_ent *e = &w->ent[{at} + q];\n                    const fz_term *tm = &FZ_TERMS[e->term];\n                    double wt = e->deg, z;\n                    if ({} || tm->shape == 18 || tm->shape == 19 || tm->shape == 20)\n                        z = fz_term_value(s, w, e->term, wt);\n                    else\n                        z = fz_tsukamoto(tm->shape, &FZ_PARAMS[tm->p], tm->np, tm->h, wt, {}, {}, FZ_TOL);\n                    sum += wt * z;\n                    wsum += wt;\n                }}\n                v = {};\n                has = 1;\n            }}",
-                    i32::from(tsk),
-                    num(out.var.lo),
-                    num(out.var.hi),
-                    {
-                        let v = if avg { "sum / wsum" } else { "sum" };
-                        if a.tol.matlab {
-                            format!("wsum == 0.0 ? {mid} : {v}")
-                        } else {
-                            v.to_string()
-                        }
-                    }
-                );
-            }
-            Some(d) => {
-                let (kind, res) = defuzz_code(d);
-                let agg = out.aggregation.map_or(-1, |n| snorm_code(n) as i64);
-                let call = if a.tol.matlab {
-                    format!("fz_matlab(&set, {kind}, {})", d.matlab_points())
-                } else if out.samples.is_some() {
-                    format!("fz_tabulated(&set, &FZ_OUTS[{o}], {kind}, {res})")
-                } else {
-                    format!("fz_defuzzify(&set, {kind}, {res})")
-                };
-                let _ = writeln!(
-                    body,
-                    "            if ({has_entries}) {{\n                fz_set set;\n                set.e = &w->ent[{at}];\n                set.n = w->nent[{o}];\n                set.agg = {agg};\n                set.t = FZ_TOL;\n                set.lo = {};\n                set.hi = {};\n                v = {call};\n                has = 1;\n            }}",
-                    num(out.var.lo),
-                    num(out.var.hi)
-                );
-            }
-        }
-        if a.tol.matlab {
-            // MATLAB gives the midpoint of the range when no rule fires.
-            let _ = writeln!(
-                body,
-                "            if (w->nent[{o}] == 0) {{\n                v = {mid};\n                has = 1;\n            }}"
-            );
-        }
-        let _ = writeln!(c, "        if (!done) {{\n{body}        }}");
-        let result = if out.lock_previous {
-            format!(
-                "has ? v : (!fz_nan(s->previous[{o}]) ? s->previous[{o}] : {})",
-                num(out.default)
-            )
-        } else {
-            format!("has ? v : {}", num(out.default))
-        };
-        let _ = writeln!(
-            c,
-            "        if (isfinite(s->values[{o}])) s->previous[{o}] = s->values[{o}];\n        v = {result};"
-        );
-        if out.var.lock_range {
-            let _ = writeln!(
-                c,
-                "        s->values[{o}] = fz_bound(v, {}, {});",
-                num(out.var.lo),
-                num(out.var.hi)
-            );
-        } else {
-            let _ = writeln!(c, "        s->values[{o}] = v;");
         }
         c.push_str("    }\n");
     }

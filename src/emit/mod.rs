@@ -9,7 +9,7 @@
 //! outputs where they apply, else the general one), as the plan's analysis says.
 
 mod c;
-mod rules;
+mod code;
 mod rust;
 mod tables;
 

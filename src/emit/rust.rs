@@ -4,11 +4,9 @@
 
 use std::fmt::Write;
 
-use super::rules::{Lang, Rules};
-use super::{defuzz_code, snorm_code, tnorm_code};
+use super::code::{Code, Lang, SetCall};
 use super::{Analysis, Closed, Files, Syntax};
-use crate::fuzzy;
-use crate::model::{Activation, Comparison, Defuzzifier, Func, ShapeKind, WeightedKind};
+use crate::model::{Activation, Comparison, Func, ShapeKind};
 use crate::plan::{Plan, Slot};
 
 /// The runtime: the float functions, scalar functions, then fuzzy sets, defuzzifiers and
@@ -152,6 +150,87 @@ impl Lang for RSyntax {
     fn candidate(&self, ind: &str, _b: usize, k: usize) -> String {
         format!("{ind}cand[{k}] = true;\n")
     }
+
+    fn output_open(&self, name: &str, location: &str) -> String {
+        format!("        // output {name}: {location}\n        {{\n        let mut v = 0.0;\n        let mut has = false;\n        let mut done = false;\n")
+    }
+    fn closed_centroid(&self, o: usize, (first, k): (u32, usize), closed: Closed) -> String {
+        let first = first as usize;
+        let call = match closed {
+            Closed::Sampled { product } => format!(
+                "closed_centroid(&OUTS[{o}], &w.td[{first}..{}], w.live[{o}], {product})",
+                first + k
+            ),
+            Closed::Exact => format!(
+                "pair_centroid(&OUTS[{o}], &w.td[{first}..{}], w.live[{o}])",
+                first + k
+            ),
+        };
+        format!("        if w.live[{o}] != 0 {{\n            if let Some(x) = {call} {{\n                v = x;\n                has = true;\n                done = true;\n            }}\n        }}\n")
+    }
+    fn materialize(&self, (o, at): (usize, usize), (first, k): (u32, usize), imp: i64) -> String {
+        format!("            for k in 0..{k} {{\n                if (w.live[{o}] >> k) & 1 != 0 {{\n                    w.ent[{at} + w.nent[{o}]] = Ent {{ term: {first} + k, imp: {imp}, comp: false, deg: w.td[{first} + k] }};\n                    w.nent[{o}] += 1;\n                }}\n            }}\n")
+    }
+    fn weighted(
+        &self,
+        (o, at): (usize, usize),
+        tsk: bool,
+        (lo, hi): (f64, f64),
+        value: &str,
+    ) -> String {
+        format!(
+            "            if w.nent[{o}] != 0 {{\n                let (mut sum, mut wsum) = (0.0, 0.0);\n                for q in 0..w.nent[{o}] {{\n                    let e = w.ent[{at} + q];\n                    let tm = &TERMS[e.term];\n                    let wt = e.deg;\n                    let z = if {tsk} || tm.shape == 18 || tm.shape == 19 || tm.shape == 20 {{\n                        term_value(s, w, e.term, wt)\n                    }} else {{\n                        tsukamoto(tm.shape, params(tm), tm.h, wt, {}, {}, TOL)\n                    }};\n                    sum += wt * z;\n                    wsum += wt;\n                }}\n                v = {value};\n                has = true;\n            }}\n",
+            num(lo),
+            num(hi)
+        )
+    }
+    fn choose(&self, cond: &str, then: &str, otherwise: &str) -> String {
+        format!("if {cond} {{ {then} }} else {{ {otherwise} }}")
+    }
+    fn defuzzify(
+        &self,
+        (o, at): (usize, usize),
+        agg: i64,
+        (lo, hi): (f64, f64),
+        how: SetCall,
+    ) -> String {
+        let call = match how {
+            SetCall::Matlab { kind, points } => format!("set.matlab({kind}, {points})"),
+            SetCall::Tabulated { kind, res } => format!("set.tabulated(&OUTS[{o}], {kind}, {res})"),
+            SetCall::General { kind, res } => format!("set.defuzzify({kind}, {res})"),
+        };
+        format!(
+            "            if w.nent[{o}] != 0 {{\n                let set = Set {{ e: &w.ent[{at}..{at} + w.nent[{o}]], agg: {agg}, t: TOL, lo: {}, hi: {} }};\n                v = {call};\n                has = true;\n            }}\n",
+            num(lo),
+            num(hi)
+        )
+    }
+    fn no_entry(&self, o: usize, mid: &str) -> String {
+        format!("            if w.nent[{o}] == 0 {{\n                v = {mid};\n                has = true;\n            }}\n")
+    }
+    fn unless_done(&self, body: &str) -> String {
+        format!("        if !done {{\n{body}        }}\n")
+    }
+    fn result(&self, o: usize, lock_previous: bool, default: &str) -> String {
+        if lock_previous {
+            format!("if has {{ v }} else if !s.previous[{o}].is_nan() {{ s.previous[{o}] }} else {{ {default} }}")
+        } else {
+            format!("if has {{ v }} else {{ {default} }}")
+        }
+    }
+    fn keep_previous(&self, o: usize, result: &str) -> String {
+        format!("        if s.values[{o}].is_finite() {{ s.previous[{o}] = s.values[{o}]; }}\n        v = {result};\n")
+    }
+    fn output_close(&self, o: usize, range: Option<(f64, f64)>) -> String {
+        match range {
+            Some((lo, hi)) => format!(
+                "        s.values[{o}] = bound(v, {}, {});\n        }}\n",
+                num(lo),
+                num(hi)
+            ),
+            None => format!("        s.values[{o}] = v;\n        }}\n"),
+        }
+    }
 }
 
 /// A number as a Rust literal that reads back as the same `f64`.
@@ -237,8 +316,8 @@ struct Engine<'a> {
 }
 
 impl Engine<'_> {
-    fn rules(&self) -> Rules<'_> {
-        Rules {
+    fn shared(&self) -> Code<'_> {
+        Code {
             plan: self.plan,
             a: self.a,
             lang: &RSyntax,
@@ -346,13 +425,13 @@ impl {ty} {{
             let _ = writeln!(r, "{ind}s.strengths[{b}] = 0.0;");
         }
         for op in &plan.prelude {
-            r.push_str(&self.rules().op(op, ind));
+            r.push_str(&self.shared().op(op, ind));
         }
         for b in 0..plan.blocks.len() {
             self.block(r, b);
         }
         for o in 0..plan.outputs.len() {
-            self.output(r, o);
+            r.push_str(&self.shared().output(o));
         }
         for o in 0..plan.outputs.len() {
             let _ = writeln!(r, "{ind}output[{o}] = s.values[{o}];");
@@ -408,7 +487,7 @@ impl {ty} {{
             let _ = writeln!(
                 c,
                 "        {r} => {{\n{}        }}",
-                self.rules().degree(r, "            ")
+                self.shared().degree(r, "            ")
             );
         }
         c.push_str("        _ => {}\n    }\n    d\n}\n\n");
@@ -417,7 +496,7 @@ impl {ty} {{
             let _ = writeln!(
                 c,
                 "        {r} => {{\n{}        }}",
-                self.rules().trigger(r, "            ")
+                self.shared().trigger(r, "            ")
             );
         }
         c.push_str("        _ => {}\n    }\n}\n\n");
@@ -436,7 +515,7 @@ impl {ty} {{
         );
         let ind = "        ";
         if a.blocks[b].kernel {
-            c.push_str(&self.rules().kernel(b, 2, ind));
+            c.push_str(&self.shared().kernel(b, 2, ind));
             return;
         }
         let rules = block.rules.clone();
@@ -445,7 +524,7 @@ impl {ty} {{
         c.push_str("        {\n");
         if block.index.is_some() {
             let _ = writeln!(c, "        let mut cand = [false; {n}];");
-            c.push_str(&self.rules().candidates(b, first, 2, ind));
+            c.push_str(&self.shared().candidates(b, first, 2, ind));
         }
         let indexed = block.index.is_some();
         if block.activation == Activation::General {
@@ -453,8 +532,8 @@ impl {ty} {{
                 let r = r as usize;
                 let body = format!(
                     "{}{}",
-                    self.rules().degree(r, "            "),
-                    self.rules().trigger(r, "            ")
+                    self.shared().degree(r, "            "),
+                    self.shared().trigger(r, "            ")
                 );
                 if indexed {
                     let _ = writeln!(c, "        if cand[{}] {{\n{body}        }}", r - first);
@@ -532,119 +611,6 @@ impl {ty} {{
                     "        for k in 0..nc {{\n            d = rule_degree(s, w, cl[k]);\n            if {test} {{ trigger(s, w, cl[k], d); }}\n        }}"
                 );
             }
-        }
-        c.push_str("        }\n");
-    }
-
-    fn output(&self, c: &mut String, o: usize) {
-        let (plan, a) = (self.plan, self.a);
-        let out = &plan.outputs[o];
-        if !out.var.enabled {
-            return;
-        }
-        let at = a.entry_at[o];
-        let first = out.var.terms.start as usize;
-        let k = out.var.terms.len();
-        let _ = writeln!(
-            c,
-            "        // output {}: {}\n        {{\n        let mut v = 0.0;\n        let mut has = false;\n        let mut done = false;",
-            out.var.name, plan.locations[out.var.location as usize]
-        );
-        if let Some(closed) = a.outputs[o].closed {
-            let call = match closed {
-                Closed::Sampled { product } => format!(
-                    "closed_centroid(&OUTS[{o}], &w.td[{first}..{}], w.live[{o}], {product})",
-                    first + k
-                ),
-                Closed::Exact => format!(
-                    "pair_centroid(&OUTS[{o}], &w.td[{first}..{}], w.live[{o}])",
-                    first + k
-                ),
-            };
-            let _ = writeln!(
-                c,
-                "        if w.live[{o}] != 0 {{\n            if let Some(x) = {call} {{\n                v = x;\n                has = true;\n                done = true;\n            }}\n        }}"
-            );
-        }
-        let mid = num(fuzzy::midpoint(out.var.lo, out.var.hi));
-        let mut body = String::new();
-        if a.outputs[o].dense {
-            let imp = a.outputs[o]
-                .implication
-                .map_or(-1, |t| tnorm_code(t) as i64);
-            let _ = writeln!(
-                body,
-                "            for k in 0..{k} {{\n                if (w.live[{o}] >> k) & 1 != 0 {{\n                    w.ent[{at} + w.nent[{o}]] = Ent {{ term: {first} + k, imp: {imp}, comp: false, deg: w.td[{first} + k] }};\n                    w.nent[{o}] += 1;\n                }}\n            }}"
-            );
-        }
-        match out.defuzzifier {
-            None => {}
-            Some(Defuzzifier::WeightedAverage { kind })
-            | Some(Defuzzifier::WeightedSum { kind }) => {
-                let avg = matches!(out.defuzzifier, Some(Defuzzifier::WeightedAverage { .. }));
-                let tsk = kind == WeightedKind::TakagiSugeno;
-                let _ = writeln!(
-                    body,
-                    "            if w.nent[{o}] != 0 {{\n                let (mut sum, mut wsum) = (0.0, 0.0);\n                for q in 0..w.nent[{o}] {{\n                    let e = w.ent[{at} + q];\n                    let tm = &TERMS[e.term];\n                    let wt = e.deg;\n                    let z = if {tsk} || tm.shape == 18 || tm.shape == 19 || tm.shape == 20 {{\n                        term_value(s, w, e.term, wt)\n                    }} else {{\n                        tsukamoto(tm.shape, params(tm), tm.h, wt, {}, {}, TOL)\n                    }};\n                    sum += wt * z;\n                    wsum += wt;\n                }}\n                v = {};\n                has = true;\n            }}",
-                    num(out.var.lo),
-                    num(out.var.hi),
-                    {
-                        let v = if avg { "sum / wsum" } else { "sum" };
-                        if a.tol.matlab {
-                            format!("if wsum == 0.0 {{ {mid} }} else {{ {v} }}")
-                        } else {
-                            v.to_string()
-                        }
-                    }
-                );
-            }
-            Some(d) => {
-                let (kind, res) = defuzz_code(d);
-                let agg = out.aggregation.map_or(-1, |n| snorm_code(n) as i64);
-                let call = if a.tol.matlab {
-                    format!("set.matlab({kind}, {})", d.matlab_points())
-                } else if out.samples.is_some() {
-                    format!("set.tabulated(&OUTS[{o}], {kind}, {res})")
-                } else {
-                    format!("set.defuzzify({kind}, {res})")
-                };
-                let _ = writeln!(
-                    body,
-                    "            if w.nent[{o}] != 0 {{\n                let set = Set {{ e: &w.ent[{at}..{at} + w.nent[{o}]], agg: {agg}, t: TOL, lo: {}, hi: {} }};\n                v = {call};\n                has = true;\n            }}",
-                    num(out.var.lo),
-                    num(out.var.hi)
-                );
-            }
-        }
-        if a.tol.matlab {
-            // MATLAB gives the midpoint of the range when no rule fires.
-            let _ = writeln!(
-                body,
-                "            if w.nent[{o}] == 0 {{\n                v = {mid};\n                has = true;\n            }}"
-            );
-        }
-        let _ = writeln!(c, "        if !done {{\n{body}        }}");
-        let result = if out.lock_previous {
-            format!(
-                "if has {{ v }} else if !s.previous[{o}].is_nan() {{ s.previous[{o}] }} else {{ {} }}",
-                num(out.default)
-            )
-        } else {
-            format!("if has {{ v }} else {{ {} }}", num(out.default))
-        };
-        let _ = writeln!(
-            c,
-            "        if s.values[{o}].is_finite() {{ s.previous[{o}] = s.values[{o}]; }}\n        v = {result};"
-        );
-        if out.var.lock_range {
-            let _ = writeln!(
-                c,
-                "        s.values[{o}] = bound(v, {}, {});",
-                num(out.var.lo),
-                num(out.var.hi)
-            );
-        } else {
-            let _ = writeln!(c, "        s.values[{o}] = v;");
         }
         c.push_str("        }\n");
     }

@@ -1,11 +1,15 @@
 //! The code both languages write alike: each op, a rule's degree and its conclusions,
-//! and the trie walks of indexed blocks. What differs between C and Rust is only how
-//! each writes a statement or an access, which [`Lang`] says.
+//! the trie walks of indexed blocks, and each output's defuzzification. What differs
+//! between C and Rust is only how each writes a statement, an access or a call, which
+//! [`Lang`] says.
 
 use std::fmt::Write;
 
-use super::{hedge_code, shape_code, snorm_code, tnorm_code, Analysis, Syntax};
-use crate::model::{Profile, ShapeKind, TNorm};
+use super::{
+    defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code, Analysis, Closed, Syntax,
+};
+use crate::fuzzy;
+use crate::model::{Defuzzifier, Profile, ShapeKind, TNorm, WeightedKind};
 use crate::plan::{Op, Plan, Slot, Target};
 
 /// How a language writes the statements and accesses of the engine's code.
@@ -64,16 +68,69 @@ pub(super) trait Lang: Syntax {
     ) -> String;
     /// Candidate `k` of block `b` marked.
     fn candidate(&self, ind: &str, b: usize, k: usize) -> String;
+
+    /// The opening of an output's scope (`name`, at `location`), with its value `v`,
+    /// whether it has one (`has`) and whether a closed form gave it (`done`).
+    fn output_open(&self, name: &str, location: &str) -> String;
+    /// Output `o`'s closed-form centroid of its live terms (`terms`: the first, how
+    /// many) into `v`, where one applies.
+    fn closed_centroid(&self, o: usize, terms: (u32, usize), closed: Closed) -> String;
+    /// Output `o`'s live terms (`terms`) as its entries from `at` (`entries`: `o`, `at`), in term order,
+    /// implied by the t-norm of code `imp`.
+    fn materialize(&self, entries: (usize, usize), terms: (u32, usize), imp: i64) -> String;
+    /// The weighted value of output `o`'s entries from `at` into `v`: each entry's term
+    /// read as a function of the variables where `tsk` (or a linear, constant or
+    /// function term), else its Tsukamoto inverse over `range`; `value` of `sum` and
+    /// `wsum`.
+    fn weighted(
+        &self,
+        entries: (usize, usize),
+        tsk: bool,
+        range: (f64, f64),
+        value: &str,
+    ) -> String;
+    /// `then` where `cond` holds, else `otherwise`, as an expression.
+    fn choose(&self, cond: &str, then: &str, otherwise: &str) -> String;
+    /// The integral defuzzification of output `o`'s entries from `at` into `v`: their
+    /// set under the s-norm of code `agg` over `range`, by `how`.
+    fn defuzzify(
+        &self,
+        entries: (usize, usize),
+        agg: i64,
+        range: (f64, f64),
+        how: SetCall,
+    ) -> String;
+    /// `v` the midpoint `mid` where output `o` has no entry.
+    fn no_entry(&self, o: usize, mid: &str) -> String;
+    /// `body` where no closed form gave `v`.
+    fn unless_done(&self, body: &str) -> String;
+    /// Output `o`'s value: `v` where it has one, else its last finite value where
+    /// `lock_previous`, else `default`.
+    fn result(&self, o: usize, lock_previous: bool, default: &str) -> String;
+    /// Output `o`'s last finite value kept, then `v` its `result`.
+    fn keep_previous(&self, o: usize, result: &str) -> String;
+    /// `v` stored as output `o`'s value, bound to `range` where given, and the output's
+    /// scope closed.
+    fn output_close(&self, o: usize, range: Option<(f64, f64)>) -> String;
 }
 
-/// A plan's rules as code in one language.
-pub(super) struct Rules<'a> {
+/// How a set of entries is defuzzified: MATLAB's sampling at `points`, from the
+/// output's tables, or fuzzylite's loop, at the defuzzifier of code `kind` and
+/// resolution `res`.
+pub(super) enum SetCall {
+    Matlab { kind: u32, points: u32 },
+    Tabulated { kind: u32, res: u32 },
+    General { kind: u32, res: u32 },
+}
+
+/// A plan as code in one language.
+pub(super) struct Code<'a> {
     pub plan: &'a Plan,
     pub a: &'a Analysis<'a>,
     pub lang: &'a dyn Lang,
 }
 
-impl Rules<'_> {
+impl Code<'_> {
     /// The membership of term `t` at `x` (an expression).
     fn term_expr(&self, t: u32, x: &str) -> String {
         let term = &self.plan.terms[t as usize];
@@ -291,5 +348,72 @@ impl Rules<'_> {
             },
         );
         out.into_inner()
+    }
+
+    /// Output `o`'s defuzzification, by the path the evaluator takes for it: a closed
+    /// form where one applies, else its entries (a dense output's made first) by its
+    /// defuzzifier; then its default, lock-previous and lock-range.
+    pub fn output(&self, o: usize) -> String {
+        let (plan, a, l) = (self.plan, self.a, self.lang);
+        let out = &plan.outputs[o];
+        if !out.var.enabled {
+            return String::new();
+        }
+        let at = a.entry_at[o];
+        let terms = (out.var.terms.start, out.var.terms.len());
+        let range = (out.var.lo, out.var.hi);
+        let mut c = l.output_open(&out.var.name, &plan.locations[out.var.location as usize]);
+        if let Some(closed) = a.outputs[o].closed {
+            c.push_str(&l.closed_centroid(o, terms, closed));
+        }
+        let mut body = String::new();
+        if a.outputs[o].dense {
+            // The entries in term order, as the evaluator materializes them.
+            let imp = a.outputs[o]
+                .implication
+                .map_or(-1, |t| tnorm_code(t) as i64);
+            body.push_str(&l.materialize((o, at), terms, imp));
+        }
+        let mid = l.number(fuzzy::midpoint(out.var.lo, out.var.hi));
+        match out.defuzzifier {
+            None => {}
+            Some(Defuzzifier::WeightedAverage { kind })
+            | Some(Defuzzifier::WeightedSum { kind }) => {
+                let avg = matches!(out.defuzzifier, Some(Defuzzifier::WeightedAverage { .. }));
+                let v = if avg { "sum / wsum" } else { "sum" };
+                // MATLAB gives the midpoint where the weights sum to 0.
+                let value = if a.tol.matlab {
+                    l.choose("wsum == 0.0", &mid, v)
+                } else {
+                    v.to_string()
+                };
+                let tsk = kind == WeightedKind::TakagiSugeno;
+                body.push_str(&l.weighted((o, at), tsk, range, &value));
+            }
+            Some(d) => {
+                let (kind, res) = defuzz_code(d);
+                let agg = out.aggregation.map_or(-1, |n| snorm_code(n) as i64);
+                let how = if a.tol.matlab {
+                    SetCall::Matlab {
+                        kind,
+                        points: d.matlab_points(),
+                    }
+                } else if out.samples.is_some() {
+                    SetCall::Tabulated { kind, res }
+                } else {
+                    SetCall::General { kind, res }
+                };
+                body.push_str(&l.defuzzify((o, at), agg, range, how));
+            }
+        }
+        if a.tol.matlab {
+            // MATLAB gives the midpoint of the range when no rule fires.
+            body.push_str(&l.no_entry(o, &mid));
+        }
+        c.push_str(&l.unless_done(&body));
+        let result = l.result(o, out.lock_previous, &l.number(out.default));
+        c.push_str(&l.keep_previous(o, &result));
+        c.push_str(&l.output_close(o, out.var.lock_range.then_some(range)));
+        c
     }
 }
