@@ -69,8 +69,9 @@ pub(super) trait Lang: Syntax {
     /// Candidate `k` of block `b` marked.
     fn candidate(&self, ind: &str, b: usize, k: usize) -> String;
 
-    /// The opening of an output's scope (`name`, at `location`), with its value `v`,
-    /// whether it has one (`has`) and whether a closed form gave it (`done`).
+    /// The opening of the scope of output `name` (declared at `location`), declaring
+    /// its value `v`, whether it has one (`has`) and whether a closed form gave it
+    /// (`done`).
     fn output_open(&self, name: &str, location: &str) -> String;
     /// Output `o`'s closed-form centroid of its live terms (`terms`: the first, how
     /// many) into `v`, where one applies.
