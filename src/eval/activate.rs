@@ -10,24 +10,7 @@ impl Evaluator<'_> {
         let rule = &self.plan.rules[r];
         for i in rule.ops.clone() {
             let op = &self.plan.ops[i as usize];
-            // The connectives of most rules in line; the rest through `op`.
-            let s = &self.slots;
-            let v = match *op {
-                Op::And {
-                    norm: TNorm::Minimum,
-                    a,
-                    b,
-                    ..
-                } => fuzzy::fmin(s[a.index()], s[b.index()]),
-                Op::Or {
-                    norm: crate::model::SNorm::Maximum,
-                    a,
-                    b,
-                    ..
-                } => fuzzy::fmax(s[a.index()], s[b.index()]),
-                Op::Complement { arg, .. } => 1.0 - s[arg.index()],
-                _ => self.op(op),
-            };
+            let v = self.op(op);
             self.slots[op.out().index()] = v;
         }
         let d = rule.weight * self.slots[rule.condition.index()];

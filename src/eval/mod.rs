@@ -437,7 +437,32 @@ impl<'p> Evaluator<'p> {
         }
     }
 
+    /// One op's value: the connectives most rules are made of (`and` as the minimum,
+    /// `or` as the maximum, `not`) in line where it is called, the rest out of line.
+    /// The same numbers as [`fuzzy::tnorm`] and [`fuzzy::snorm`] give for them.
+    #[inline(always)]
     fn op(&mut self, op: &Op) -> f64 {
+        let s = &self.slots;
+        match *op {
+            Op::And {
+                norm: TNorm::Minimum,
+                a,
+                b,
+                ..
+            } => fuzzy::fmin(s[a.index()], s[b.index()]),
+            Op::Or {
+                norm: crate::model::SNorm::Maximum,
+                a,
+                b,
+                ..
+            } => fuzzy::fmax(s[a.index()], s[b.index()]),
+            Op::Complement { arg, .. } => 1.0 - s[arg.index()],
+            _ => self.op_rest(op),
+        }
+    }
+
+    #[inline(never)]
+    fn op_rest(&mut self, op: &Op) -> f64 {
         let s = &self.slots;
         match *op {
             Op::Fuzzify { input, term, .. } => {

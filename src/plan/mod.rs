@@ -44,36 +44,6 @@ impl std::fmt::Display for Slot {
     }
 }
 
-impl std::ops::Index<Slot> for [f64] {
-    type Output = f64;
-    #[inline(always)]
-    fn index(&self, s: Slot) -> &f64 {
-        &self[s.index()]
-    }
-}
-
-impl std::ops::IndexMut<Slot> for [f64] {
-    #[inline(always)]
-    fn index_mut(&mut self, s: Slot) -> &mut f64 {
-        &mut self[s.index()]
-    }
-}
-
-impl std::ops::Index<Slot> for Vec<f64> {
-    type Output = f64;
-    #[inline(always)]
-    fn index(&self, s: Slot) -> &f64 {
-        &self[s.index()]
-    }
-}
-
-impl std::ops::IndexMut<Slot> for Vec<f64> {
-    #[inline(always)]
-    fn index_mut(&mut self, s: Slot) -> &mut f64 {
-        &mut self[s.index()]
-    }
-}
-
 /// A compiled fuzzy system.
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
