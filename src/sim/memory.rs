@@ -72,6 +72,9 @@ const NOTHING_MARGIN: f64 = 0.05;
 /// rounded up to a multiple of 8.
 const STAMP_WIDTH: usize = (2 * (SOFT / CELL) as usize + 3).div_ceil(8) * 8;
 
+/// [`Memory::touched`] when no hit changed a cell.
+const UNTOUCHED: [usize; 4] = [usize::MAX, 0, usize::MAX, 0];
+
 /// An open cell of the A* search, as [`open`] packs it.
 type Open = Reverse<u64>;
 
@@ -130,6 +133,9 @@ pub(crate) struct Memory {
     /// The robot's radius: a cell nearer a hit cannot hold its centre.
     block: f32,
     occupied: Vec<bool>,
+    /// The cells a hit changed since the last [`Memory::reset`], as inclusive bounds
+    /// `[x0, x1, y0, y1]` (none while `x0 > x1`): a reset need only restore these.
+    touched: [usize; 4],
     /// Per cell, the squared distance from its centre to the nearest remembered hit, at
     /// most SOFT²: squares, so that a new hit lowers them without a square root.
     near2: Vec<f32>,
@@ -180,6 +186,7 @@ impl Memory {
             extent: (nx as f64, ny as f64),
             block: block as f32,
             occupied: vec![false; n],
+            touched: UNTOUCHED,
             near2: vec![(SOFT * SOFT) as f32; n],
             nodes: vec![Node::default(); n],
             search: 0,
@@ -200,8 +207,13 @@ impl Memory {
 
     /// Forgets everything: a new episode.
     pub fn reset(&mut self) {
-        self.occupied.fill(false);
-        self.near2.fill((SOFT * SOFT) as f32);
+        let [x0, x1, y0, y1] = std::mem::replace(&mut self.touched, UNTOUCHED);
+        if x0 <= x1 {
+            for row in (y0..=y1).map(|iy| iy * self.nx) {
+                self.occupied[row + x0..=row + x1].fill(false);
+                self.near2[row + x0..=row + x1].fill((SOFT * SOFT) as f32);
+            }
+        }
         self.forget_path();
         self.hits.fill(None);
         self.last.fill(None);
@@ -349,6 +361,12 @@ impl Memory {
         // and columns are looked up on the path.
         let (b0, b1) = ((cx - inner).max(x0) as usize, (cx + inner).min(x1) as usize);
         let (x0, x1) = (x0 as usize, x1 as usize);
+        let (y0, y1) = (
+            (cy - reach).max(0) as usize,
+            (cy + reach).min(self.ny as isize - 1) as usize,
+        );
+        let t = &mut self.touched;
+        *t = [t[0].min(x0), t[1].max(x1), t[2].min(y0), t[3].max(y1)];
         // The squared x-distances of the columns, the same on every row.
         let mut dx2 = [f32::INFINITY; STAMP_WIDTH];
         let width = (x1 - x0 + 1).min(STAMP_WIDTH);
@@ -358,7 +376,7 @@ impl Memory {
             *v = dx * dx;
         }
         let planned = !self.path.is_empty();
-        for iy in (cy - reach).max(0)..=(cy + reach).min(self.ny as isize - 1) {
+        for iy in y0 as isize..=y1 as isize {
             let dy = (iy as f64 + 0.5) * cell - p.y;
             let dy2 = (dy * dy) as f32;
             if dy2 >= soft2 {
