@@ -38,8 +38,8 @@ fn main() {
         (0.1, 0.0),
     ] {
         let mut input = vec![0.0; plan.inputs.len()];
-        input[distance] = d;
-        input[theta] = t;
+        input[distance.index()] = d;
+        input[theta.index()] = t;
         let out = eval.eval(&input);
         println!("{d:8.2} {t:11.1} -> {:8.2} deg {:8.3} m/s", out[0], out[1]);
     }

@@ -359,7 +359,7 @@ impl Engine {
         if let Some(values) = values {
             for (key, value) in values.iter() {
                 let name: String = key.extract()?;
-                let Some(i) = plan.input_named(&name).filter(|i| plan.inputs[*i].enabled) else {
+                let Some(i) = plan.input_named(&name).filter(|i| plan.inputs[*i].enabled).map(|i| i.index()) else {
                     unknown.push(name);
                     continue;
                 };

@@ -5,7 +5,7 @@ use std::fmt::Write;
 use super::code::{Code, Lang, SetCall};
 use super::{Analysis, Closed, Files, Syntax};
 use crate::model::{Activation, Comparison, Func, ShapeKind};
-use crate::plan::{Plan, Slot};
+use crate::plan::{Id, Ids, Plan, PlanOutput, PlanTerm, PlanVar, Slot};
 
 /// The runtime: scalar functions, then fuzzy sets, defuzzifiers and helpers.
 const RUNTIME: &str = concat!(include_str!("runtime.c"), include_str!("runtime_sets.c"));
@@ -69,10 +69,10 @@ impl Syntax for CSyntax {
     fn pow(&self, a: &str, b: &str) -> String {
         format!("pow({a}, {b})")
     }
-    fn input(&self, i: u32) -> String {
+    fn input(&self, i: Id<PlanVar>) -> String {
         format!("w->x[{i}]")
     }
-    fn output(&self, o: u32) -> String {
+    fn output(&self, o: Id<PlanOutput>) -> String {
         format!("s->values[{o}]")
     }
 }
@@ -95,17 +95,17 @@ impl Lang for CSyntax {
             num(height)
         )
     }
-    fn term_value(&self, t: u32, x: &str) -> String {
+    fn term_value(&self, t: Id<PlanTerm>, x: &str) -> String {
         format!("fz_term_value(s, w, {t}, {x})")
     }
-    fn if_live(&self, o: usize, bit: u32, then: &str) -> String {
+    fn if_live(&self, o: usize, bit: usize, then: &str) -> String {
         format!("((w->live[{o}] >> {bit}) & 1u) ? {then} : 0.0")
     }
     fn fold_entries(
         &self,
         ind: &str,
         (at, o): (usize, usize),
-        (term, norm): (u32, Option<u32>),
+        (term, norm): (Id<PlanTerm>, Option<u32>),
         out: Slot,
     ) -> String {
         let fold = match norm {
@@ -135,7 +135,7 @@ impl Lang for CSyntax {
         &self,
         ind: &str,
         (at, _cap, o): (usize, usize, usize),
-        t: u32,
+        t: Id<PlanTerm>,
         imp: i64,
         dv: &str,
     ) -> String {
@@ -145,7 +145,7 @@ impl Lang for CSyntax {
         &self,
         ind: &str,
         (at, o): (usize, usize),
-        t: u32,
+        t: Id<PlanTerm>,
         (imp, comp): (i64, bool),
         dv: &str,
     ) -> String {
@@ -161,7 +161,8 @@ impl Lang for CSyntax {
     fn output_open(&self, name: &str, location: &str) -> String {
         format!("    /* output {name}: {location} */\n    {{\n        double v = 0.0;\n        int has = 0, done = 0;\n        (void)done;\n")
     }
-    fn closed_centroid(&self, o: usize, (first, _): (u32, usize), closed: Closed) -> String {
+    fn closed_centroid(&self, o: usize, terms: Ids<PlanTerm>, closed: Closed) -> String {
+        let first = terms.first();
         let call = match closed {
             Closed::Sampled { product } => format!(
                 "fz_closed_centroid(&FZ_OUTS[{o}], &w->td[{first}], w->live[{o}], {}, &v)",
@@ -173,7 +174,8 @@ impl Lang for CSyntax {
         };
         format!("        if (w->live[{o}] != 0 && {call}) {{\n            has = 1;\n            done = 1;\n        }}\n")
     }
-    fn materialize(&self, (o, at): (usize, usize), (first, n): (u32, usize), imp: i64) -> String {
+    fn materialize(&self, (o, at): (usize, usize), terms: Ids<PlanTerm>, imp: i64) -> String {
+        let (first, n) = (terms.first(), terms.len());
         format!("            int k;\n            for (k = 0; k < {n}; k++) {{\n                if ((w->live[{o}] >> k) & 1u) {{\n                    fz_ent *e = &w->ent[{at} + w->nent[{o}]++];\n                    e->term = {first} + k;\n                    e->imp = {imp};\n                    e->comp = 0;\n                    e->deg = w->td[{first} + k];\n                }}\n            }}\n")
     }
     fn weighted(
@@ -415,7 +417,7 @@ impl Engine<'_> {
         for (o, out) in plan.outputs.iter().enumerate() {
             let _ = writeln!(c, "    w->nent[{o}] = 0;\n    w->live[{o}] = 0;");
             if a.outputs[o].dense {
-                for t in out.var.terms.clone() {
+                for t in out.var.terms {
                     let _ = writeln!(c, "    w->td[{t}] = NAN;");
                 }
             }
@@ -448,7 +450,7 @@ impl Engine<'_> {
         c.push_str("static inline double fz_term_value(const fz_state_t *s, const fz_work *w, int t, double x) {\n    (void)s;\n    (void)w;\n    switch (t) {\n");
         let n = plan.inputs.len();
         for (t, term) in plan.terms.iter().enumerate() {
-            let p = plan.term_params(t as u32);
+            let p = plan.term_params(Id::new(t));
             match term.shape {
                 ShapeKind::Linear => {
                     let _ = writeln!(c, "    case {t}: {{\n        double r = 0.0;");
@@ -482,7 +484,7 @@ impl Engine<'_> {
             .blocks
             .iter()
             .filter(|b| b.enabled && b.activation != Activation::General)
-            .flat_map(|b| b.rules.clone().map(|r| r as usize))
+            .flat_map(|b| b.rules.iter().map(|r| r.index()))
             .collect();
         if dynamic.is_empty() {
             return;
@@ -531,8 +533,8 @@ impl Engine<'_> {
             return;
         }
         // Which rules may fire: all, or those the trie reaches and the others.
-        let rules = block.rules.clone();
-        let first = rules.start as usize;
+        let rules = block.rules;
+        let first = rules.first().index();
         let n = rules.len();
         if block.index.is_some() {
             let _ = writeln!(c, "    {{\n    unsigned char cand{b}[{n}] = {{0}};");
@@ -548,7 +550,7 @@ impl Engine<'_> {
         };
         if block.activation == Activation::General {
             for r in rules {
-                let r = r as usize;
+                let r = r.index();
                 let body = format!(
                     "{}{}",
                     self.shared().degree(r, "        "),

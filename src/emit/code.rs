@@ -10,7 +10,7 @@ use super::{
 };
 use crate::fuzzy;
 use crate::model::{Defuzzifier, Profile, ShapeKind, TNorm, WeightedKind};
-use crate::plan::{Op, Plan, Slot, Target};
+use crate::plan::{Id, Ids, Op, Plan, PlanTerm, Slot, Target};
 
 /// How a language writes the statements and accesses of the engine's code.
 pub(super) trait Lang: Syntax {
@@ -23,16 +23,16 @@ pub(super) trait Lang: Syntax {
     /// The membership at `x` of a term of shape `code` by the runtime's shapes.
     fn membership(&self, code: u32, params: std::ops::Range<u32>, height: f64, x: &str) -> String;
     /// The membership at `x` of term `t`, computed from the variables' values.
-    fn term_value(&self, t: u32, x: &str) -> String;
+    fn term_value(&self, t: Id<PlanTerm>, x: &str) -> String;
     /// `then` where term `bit` of output `o`'s live set is, else 0.
-    fn if_live(&self, o: usize, bit: u32, then: &str) -> String;
+    fn if_live(&self, o: usize, bit: usize, then: &str) -> String;
     /// The statement folding the degrees of output `o`'s entries (from `at`) of term
     /// `term` into slot `out`, by the s-norm of code `norm`, or summed.
     fn fold_entries(
         &self,
         ind: &str,
         entries: (usize, usize),
-        of: (u32, Option<u32>),
+        of: (Id<PlanTerm>, Option<u32>),
         out: Slot,
     ) -> String;
     /// `name = e` as a new variable, one line.
@@ -51,7 +51,7 @@ pub(super) trait Lang: Syntax {
         &self,
         ind: &str,
         entries: (usize, usize, usize),
-        t: u32,
+        t: Id<PlanTerm>,
         imp: i64,
         dv: &str,
     ) -> String;
@@ -62,7 +62,7 @@ pub(super) trait Lang: Syntax {
         &self,
         ind: &str,
         entries: (usize, usize),
-        t: u32,
+        t: Id<PlanTerm>,
         how: (i64, bool),
         dv: &str,
     ) -> String;
@@ -75,10 +75,10 @@ pub(super) trait Lang: Syntax {
     fn output_open(&self, name: &str, location: &str) -> String;
     /// Output `o`'s closed-form centroid of its live terms (`terms`: the first, how
     /// many) into `v`, where one applies.
-    fn closed_centroid(&self, o: usize, terms: (u32, usize), closed: Closed) -> String;
+    fn closed_centroid(&self, o: usize, terms: Ids<PlanTerm>, closed: Closed) -> String;
     /// Output `o`'s live terms (`terms`) as its entries from `at` (`entries`: `o`, `at`), in term order,
     /// implied by the t-norm of code `imp`.
-    fn materialize(&self, entries: (usize, usize), terms: (u32, usize), imp: i64) -> String;
+    fn materialize(&self, entries: (usize, usize), terms: Ids<PlanTerm>, imp: i64) -> String;
     /// The weighted value of output `o`'s entries from `at` into `v`: each entry's term
     /// read as a function of the variables where `tsk` (or a linear, constant or
     /// function term), else its Tsukamoto inverse over `range`; `value` of `sum` and
@@ -133,8 +133,8 @@ pub(super) struct Code<'a> {
 
 impl Code<'_> {
     /// The membership of term `t` at `x` (an expression).
-    fn term_expr(&self, t: u32, x: &str) -> String {
-        let term = &self.plan.terms[t as usize];
+    fn term_expr(&self, t: Id<PlanTerm>, x: &str) -> String {
+        let term = &self.plan.terms[t];
         match term.shape {
             ShapeKind::Linear | ShapeKind::Function => self.lang.term_value(t, x),
             shape => self
@@ -150,16 +150,16 @@ impl Code<'_> {
         let v = match *op {
             Op::Fuzzify { input, term, .. } => self.term_expr(term, &l.input(input)),
             Op::OutputDegree { output, term, out } => {
-                let o = output as usize;
+                let o = output.index();
                 let agg = plan.outputs[o].aggregation;
                 if !a.outputs[o].dense {
                     let norm = agg.map(snorm_code);
                     return l.fold_entries(ind, (a.entry_at[o], o), (term, norm), out);
                 }
-                let bit = term - plan.outputs[o].var.terms.start;
+                let bit = plan.outputs[o].var.terms.offset(term);
                 match agg {
                     Some(n) => {
-                        let td = l.work("td", term as usize);
+                        let td = l.work("td", term.index());
                         let then = l.with_tol("snorm", &format!("{}, 0.0, {td}", snorm_code(n)));
                         l.if_live(o, bit, &then)
                     }
@@ -208,7 +208,7 @@ impl Code<'_> {
         let (plan, a, l) = (self.plan, self.a, self.lang);
         let rule = &plan.rules[r];
         let exact = plan.profile != Profile::Fuzzylite6;
-        let imp = plan.blocks[rule.block as usize]
+        let imp = plan.blocks[rule.block.index()]
             .implication
             .map_or(-1, |t| tnorm_code(t) as i64);
         let mut s = l.if_positive(ind);
@@ -217,7 +217,7 @@ impl Code<'_> {
         for (k, cn) in plan.conclusions_of(rule).iter().enumerate() {
             match cn.target {
                 Target::Output(o) => {
-                    let o = o as usize;
+                    let o = o.index();
                     if !plan.outputs[o].var.enabled {
                         continue;
                     }
@@ -229,7 +229,7 @@ impl Code<'_> {
                         running.clone()
                     };
                     let hedges = &plan.hedges[cn.hedges.start as usize..cn.hedges.end as usize];
-                    let comp = plan.complements(o as u32, hedges);
+                    let comp = plan.complements(Id::new(o), hedges);
                     if !hedges.is_empty() && !comp {
                         let name = format!("h{k}");
                         let mut e = dv.clone();
@@ -243,8 +243,8 @@ impl Code<'_> {
                     let t = cn.term;
                     let at = a.entry_at[o];
                     if a.outputs[o].merge && a.outputs[o].dense {
-                        let bit = t - plan.outputs[o].var.terms.start;
-                        let (td, live) = (l.work("td", t as usize), l.work("live", o));
+                        let bit = plan.outputs[o].var.terms.offset(t);
+                        let (td, live) = (l.work("td", t.index()), l.work("live", o));
                         let _ = writeln!(
                             s,
                             "{i2}{td} = fz_max({td}, {dv});\n{i2}{live} |= {} << {bit};",
@@ -295,8 +295,8 @@ impl Code<'_> {
                 let i = "    ".repeat(depth.get());
                 for &r in rules {
                     let mut o = out.borrow_mut();
-                    o.push_str(&self.rule_degree(r as usize, var, &i));
-                    o.push_str(&self.trigger(r as usize, &i));
+                    o.push_str(&self.rule_degree(r.index(), var, &i));
+                    o.push_str(&self.trigger(r.index(), &i));
                 }
             },
             &mut || {
@@ -307,8 +307,8 @@ impl Code<'_> {
         );
         let mut c = out.into_inner();
         for &r in &index.others {
-            c.push_str(&self.degree(r as usize, ind));
-            c.push_str(&self.trigger(r as usize, ind));
+            c.push_str(&self.degree(r.index(), ind));
+            c.push_str(&self.trigger(r.index(), ind));
         }
         c
     }
@@ -323,7 +323,7 @@ impl Code<'_> {
             .expect("an indexed block");
         let mut c = String::new();
         for &r in &index.others {
-            c.push_str(&l.candidate(ind, b, r as usize - first));
+            c.push_str(&l.candidate(ind, b, r.index() - first));
         }
         let depth = std::cell::Cell::new(depth);
         let out = std::cell::RefCell::new(c);
@@ -339,7 +339,7 @@ impl Code<'_> {
                 let i = "    ".repeat(depth.get());
                 for &r in rs {
                     out.borrow_mut()
-                        .push_str(&l.candidate(&i, b, r as usize - first));
+                        .push_str(&l.candidate(&i, b, r.index() - first));
                 }
             },
             &mut || {
@@ -361,7 +361,7 @@ impl Code<'_> {
             return String::new();
         }
         let at = a.entry_at[o];
-        let terms = (out.var.terms.start, out.var.terms.len());
+        let terms = out.var.terms;
         let range = (out.var.lo, out.var.hi);
         let mut c = l.output_open(&out.var.name, &plan.locations[out.var.location as usize]);
         if let Some(closed) = a.outputs[o].closed {

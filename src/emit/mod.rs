@@ -15,7 +15,9 @@ mod tables;
 
 use crate::fuzzy::Tol;
 use crate::model::{Defuzzifier, Func, SNorm, ShapeKind, TNorm};
-use crate::plan::{BlockClass, FormulaOp, OutputClass, Plan, Slot};
+use crate::plan::{
+    BlockClass, FormulaOp, Id, OutputClass, Plan, PlanOutput, PlanRule, PlanVar, Slot,
+};
 
 /// The languages `fzc emit` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -94,14 +96,12 @@ impl<'p> Analysis<'p> {
             if !o.defuzzifier.is_some_and(|d| d.is_integral()) {
                 continue;
             }
-            let formula = o.var.terms.clone().find(|&t| {
-                matches!(
-                    plan.terms[t as usize].shape,
-                    ShapeKind::Linear | ShapeKind::Function
-                )
-            });
+            let formula =
+                o.var.terms.iter().find(|&t| {
+                    matches!(plan.terms[t].shape, ShapeKind::Linear | ShapeKind::Function)
+                });
             if let Some(t) = formula {
-                let term = &plan.terms[t as usize];
+                let term = &plan.terms[t.index()];
                 return Err(Unemitted {
                     location: plan.locations[term.location as usize].clone(),
                     message: format!(
@@ -136,8 +136,8 @@ impl<'p> Analysis<'p> {
         let max_params = plan
             .outputs
             .iter()
-            .flat_map(|o| o.var.terms.clone())
-            .map(|t| plan.terms[t as usize].params.len())
+            .flat_map(|o| o.var.terms)
+            .map(|t| plan.terms[t.index()].params.len())
             .max()
             .unwrap_or(0);
         let max_poly = plan
@@ -270,8 +270,8 @@ pub(crate) trait Syntax {
     fn call(&self, f: Func, a: &str, b: &str) -> String;
     fn rem(&self, a: &str, b: &str) -> String;
     fn pow(&self, a: &str, b: &str) -> String;
-    fn input(&self, i: u32) -> String;
-    fn output(&self, o: u32) -> String;
+    fn input(&self, i: Id<PlanVar>) -> String;
+    fn output(&self, o: Id<PlanOutput>) -> String;
 }
 
 /// A `function` formula as one expression of `x` (the postfix code's stack, resolved
@@ -322,7 +322,7 @@ pub(crate) fn formula_expr(code: &[FormulaOp], syn: &dyn Syntax) -> String {
 pub(crate) fn walk_trie(
     index: &crate::plan::RuleIndex,
     open: &mut dyn FnMut(Slot, &str, Option<&str>),
-    visit: &mut dyn FnMut(&[u32], &str),
+    visit: &mut dyn FnMut(&[Id<PlanRule>], &str),
     close: &mut dyn FnMut(),
 ) {
     fn node(
@@ -330,7 +330,7 @@ pub(crate) fn walk_trie(
         n: u32,
         var: &str,
         open: &mut dyn FnMut(Slot, &str, Option<&str>),
-        visit: &mut dyn FnMut(&[u32], &str),
+        visit: &mut dyn FnMut(&[Id<PlanRule>], &str),
         close: &mut dyn FnMut(),
     ) {
         let nd = &index.nodes[n as usize];

@@ -7,7 +7,7 @@ use std::fmt::Write;
 use super::code::{Code, Lang, SetCall};
 use super::{Analysis, Closed, Files, Syntax};
 use crate::model::{Activation, Comparison, Func, ShapeKind};
-use crate::plan::{Plan, Slot};
+use crate::plan::{Id, Ids, Plan, PlanOutput, PlanTerm, PlanVar, Slot};
 
 /// The runtime: the float functions, scalar functions, then fuzzy sets, defuzzifiers and
 /// helpers.
@@ -60,10 +60,10 @@ impl Syntax for RSyntax {
     fn pow(&self, a: &str, b: &str) -> String {
         format!("m::pow({a}, {b})")
     }
-    fn input(&self, i: u32) -> String {
+    fn input(&self, i: Id<PlanVar>) -> String {
         format!("w.x[{i}]")
     }
-    fn output(&self, o: u32) -> String {
+    fn output(&self, o: Id<PlanOutput>) -> String {
         format!("s.values[{o}]")
     }
 }
@@ -86,17 +86,17 @@ impl Lang for RSyntax {
             num(height)
         )
     }
-    fn term_value(&self, t: u32, x: &str) -> String {
+    fn term_value(&self, t: Id<PlanTerm>, x: &str) -> String {
         format!("term_value(s, w, {t}, {x})")
     }
-    fn if_live(&self, o: usize, bit: u32, then: &str) -> String {
+    fn if_live(&self, o: usize, bit: usize, then: &str) -> String {
         format!("if (w.live[{o}] >> {bit}) & 1 != 0 {{ {then} }} else {{ 0.0 }}")
     }
     fn fold_entries(
         &self,
         ind: &str,
         (at, o): (usize, usize),
-        (term, norm): (u32, Option<u32>),
+        (term, norm): (Id<PlanTerm>, Option<u32>),
         out: Slot,
     ) -> String {
         let fold = match norm {
@@ -126,7 +126,7 @@ impl Lang for RSyntax {
         &self,
         ind: &str,
         (at, cap, o): (usize, usize, usize),
-        t: u32,
+        t: Id<PlanTerm>,
         imp: i64,
         dv: &str,
     ) -> String {
@@ -139,7 +139,7 @@ impl Lang for RSyntax {
         &self,
         ind: &str,
         (at, o): (usize, usize),
-        t: u32,
+        t: Id<PlanTerm>,
         (imp, comp): (i64, bool),
         dv: &str,
     ) -> String {
@@ -154,8 +154,9 @@ impl Lang for RSyntax {
     fn output_open(&self, name: &str, location: &str) -> String {
         format!("        // output {name}: {location}\n        {{\n        let mut v = 0.0;\n        let mut has = false;\n        let mut done = false;\n")
     }
-    fn closed_centroid(&self, o: usize, (first, k): (u32, usize), closed: Closed) -> String {
-        let first = first as usize;
+    fn closed_centroid(&self, o: usize, terms: Ids<PlanTerm>, closed: Closed) -> String {
+        let (first, k) = (terms.first(), terms.len());
+        let first = first.index();
         let call = match closed {
             Closed::Sampled { product } => format!(
                 "closed_centroid(&OUTS[{o}], &w.td[{first}..{}], w.live[{o}], {product})",
@@ -168,7 +169,8 @@ impl Lang for RSyntax {
         };
         format!("        if w.live[{o}] != 0 {{\n            if let Some(x) = {call} {{\n                v = x;\n                has = true;\n                done = true;\n            }}\n        }}\n")
     }
-    fn materialize(&self, (o, at): (usize, usize), (first, k): (u32, usize), imp: i64) -> String {
+    fn materialize(&self, (o, at): (usize, usize), terms: Ids<PlanTerm>, imp: i64) -> String {
+        let (first, k) = (terms.first(), terms.len());
         format!("            for k in 0..{k} {{\n                if (w.live[{o}] >> k) & 1 != 0 {{\n                    w.ent[{at} + w.nent[{o}]] = Ent {{ term: {first} + k, imp: {imp}, comp: false, deg: w.td[{first} + k] }};\n                    w.nent[{o}] += 1;\n                }}\n            }}\n")
     }
     fn weighted(
@@ -416,7 +418,7 @@ impl {ty} {{
         for (o, out) in plan.outputs.iter().enumerate() {
             let _ = writeln!(r, "{ind}w.nent[{o}] = 0;\n{ind}w.live[{o}] = 0;");
             if a.outputs[o].dense {
-                for t in out.var.terms.clone() {
+                for t in out.var.terms {
                     let _ = writeln!(r, "{ind}w.td[{t}] = f64::NAN;");
                 }
             }
@@ -446,7 +448,7 @@ impl {ty} {{
         r.push_str("/// The membership of term `t` at `x`, `linear` and `function` terms from the\n/// variables' values.\nfn term_value(s: &State, w: &Work, t: usize, x: f64) -> f64 {\n    match t {\n");
         let n = plan.inputs.len();
         for (t, term) in plan.terms.iter().enumerate() {
-            let p = plan.term_params(t as u32);
+            let p = plan.term_params(Id::new(t));
             match term.shape {
                 ShapeKind::Linear => {
                     let _ = writeln!(r, "        {t} => {{\n            let mut r = 0.0;");
@@ -477,7 +479,7 @@ impl {ty} {{
             .blocks
             .iter()
             .filter(|b| b.enabled && b.activation != Activation::General)
-            .flat_map(|b| b.rules.clone().map(|r| r as usize))
+            .flat_map(|b| b.rules.iter().map(|r| r.index()))
             .collect();
         if dynamic.is_empty() {
             return;
@@ -518,8 +520,8 @@ impl {ty} {{
             c.push_str(&self.shared().kernel(b, 2, ind));
             return;
         }
-        let rules = block.rules.clone();
-        let first = rules.start as usize;
+        let rules = block.rules;
+        let first = rules.first().index();
         let n = rules.len();
         c.push_str("        {\n");
         if block.index.is_some() {
@@ -529,7 +531,7 @@ impl {ty} {{
         let indexed = block.index.is_some();
         if block.activation == Activation::General {
             for r in rules {
-                let r = r as usize;
+                let r = r.index();
                 let body = format!(
                     "{}{}",
                     self.shared().degree(r, "            "),

@@ -4,7 +4,7 @@
 use std::fmt::Write;
 
 use super::shape_code;
-use crate::plan::Plan;
+use crate::plan::{Plan, PlanOutput};
 
 /// The rows of a constant table, and two rows of padding after them: C has no empty
 /// arrays, and compilers that cannot see a loop's bound warn of reads past a short one.
@@ -71,7 +71,7 @@ pub(super) fn c(c: &mut String, plan: &Plan) {
         "int FZ_SUPPORTS_",
         plan.sample_supports
             .iter()
-            .map(|(f, l)| format!("{{{f}, {l}}}")),
+            .map(|s| format!("{{{}, {}}}", s.start, s.end)),
         "{0, 0}",
     );
     let fixed = c.replace(
@@ -121,7 +121,11 @@ pub(super) fn c(c: &mut String, plan: &Plan) {
         plan.sample_overlaps.iter().map(|o| {
             format!(
                 "{{{}, {}, {:#x}ULL, {}, {}}}",
-                o.first, o.last, o.mask, o.pairs.0, o.pairs.1
+                o.first,
+                o.last,
+                o.mask,
+                o.pairs.bounds().0,
+                o.pairs.bounds().1
             )
         }),
         "{0, 0, 0ULL, 0, 0}",
@@ -173,21 +177,8 @@ pub(super) fn c(c: &mut String, plan: &Plan) {
         c,
         "fz_out FZ_OUTS",
         plan.outputs.iter().map(|o| {
-            let t = o.samples;
-            let (t_start, t_n, t_sup) = t.map_or((0, 0, 0), |t| (t.start, t.n, t.supports));
-            let m = t.and_then(|t| t.moments);
-            let (mt, ov0, ov1) = m.map_or((0, 0, 0), |m| (m.terms, m.overlaps.0, m.overlaps.1));
-            let p = o.pairs;
-            let (p0, p1, tr0, tr1, u0) = p.map_or((0, 0, 0, 0, 0), |p| {
-                (p.pairs.0, p.pairs.1, p.triples.0, p.triples.1, p.unclipped.0)
-            });
-            format!(
-                "{{{}, {}, {}, {}, {t_start}, {t_n}, {t_sup}, {mt}, {ov0}, {ov1}, {p0}, {p1}, {tr0}, {tr1}, {u0}}}",
-                num(o.var.lo),
-                num(o.var.hi),
-                o.var.terms.start,
-                o.var.terms.len()
-            )
+            let v: Vec<String> = out_fields(o, num).into_iter().map(|(_, v)| v).collect();
+            format!("{{{}}}", v.join(", "))
         }),
         "{0.0, 0.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}",
     );
@@ -245,7 +236,7 @@ pub(super) fn rust(r: &mut String, plan: &Plan) {
         "[usize; 2]",
         plan.sample_supports
             .iter()
-            .map(|(f, l)| format!("[{f}, {l}]")),
+            .map(|s| format!("[{}, {}]", s.start, s.end)),
     );
     rust_table(
         r,
@@ -290,7 +281,11 @@ pub(super) fn rust(r: &mut String, plan: &Plan) {
         plan.sample_overlaps.iter().map(|o| {
             format!(
                 "Overlap {{ first: {}, last: {}, mask: {:#x}, p0: {}, p1: {} }}",
-                o.first, o.last, o.mask, o.pairs.0, o.pairs.1
+                o.first,
+                o.last,
+                o.mask,
+                o.pairs.bounds().0,
+                o.pairs.bounds().1
             )
         }),
     );
@@ -337,20 +332,41 @@ pub(super) fn rust(r: &mut String, plan: &Plan) {
         "OUTS",
         "Out",
         plan.outputs.iter().map(|o| {
-            let t = o.samples;
-            let (t_start, t_n, t_sup) = t.map_or((0, 0, 0), |t| (t.start, t.n, t.supports));
-            let m = t.and_then(|t| t.moments);
-            let (mt, ov0, ov1) = m.map_or((0, 0, 0), |m| (m.terms, m.overlaps.0, m.overlaps.1));
-            let (p0, p1, tr0, tr1, u0) = o.pairs.map_or((0, 0, 0, 0, 0), |p| {
-                (p.pairs.0, p.pairs.1, p.triples.0, p.triples.1, p.unclipped.0)
-            });
-            format!(
-                "Out {{ lo: {}, hi: {}, first: {}, nterms: {}, t_start: {t_start}, t_n: {t_n}, t_supports: {t_sup}, t_mterms: {mt}, t_ov0: {ov0}, t_ov1: {ov1}, p0: {p0}, p1: {p1}, tr0: {tr0}, tr1: {tr1}, u0: {u0} }}",
-                num(o.var.lo),
-                num(o.var.hi),
-                o.var.terms.start,
-                o.var.terms.len()
-            )
+            let v: Vec<String> = out_fields(o, num)
+                .into_iter()
+                .map(|(name, v)| format!("{name}: {v}"))
+                .collect();
+            format!("Out {{ {} }}", v.join(", "))
         }),
     );
+}
+
+/// An output's row of the `OUTS` table, by field of the emitted record: its range and
+/// terms, its sample table and closed form (0 where it has none), its term pairs; `num`
+/// writes a number in the language.
+fn out_fields(o: &PlanOutput, num: fn(f64) -> String) -> [(&'static str, String); 15] {
+    let t = o.samples;
+    let (t_start, t_n, t_sup) = t.map_or((0, 0, 0), |t| (t.start, t.n, t.supports));
+    let m = t.and_then(|t| t.moments);
+    let (mt, (ov0, ov1)) = m.map_or((0, (0, 0)), |m| (m.terms, m.overlaps.bounds()));
+    let ((p0, p1), (tr0, tr1), (u0, _)) = o.pairs.map_or(Default::default(), |p| {
+        (p.pairs.bounds(), p.triples.bounds(), p.unclipped.bounds())
+    });
+    [
+        ("lo", num(o.var.lo)),
+        ("hi", num(o.var.hi)),
+        ("first", o.var.terms.first().to_string()),
+        ("nterms", o.var.terms.len().to_string()),
+        ("t_start", t_start.to_string()),
+        ("t_n", t_n.to_string()),
+        ("t_supports", t_sup.to_string()),
+        ("t_mterms", mt.to_string()),
+        ("t_ov0", ov0.to_string()),
+        ("t_ov1", ov1.to_string()),
+        ("p0", p0.to_string()),
+        ("p1", p1.to_string()),
+        ("tr0", tr0.to_string()),
+        ("tr1", tr1.to_string()),
+        ("u0", u0.to_string()),
+    ]
 }

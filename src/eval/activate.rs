@@ -6,7 +6,7 @@ use super::*;
 
 impl Evaluator<'_> {
     /// A rule's activation degree: its weight times its condition.
-    fn rule_degree(&mut self, r: usize) -> f64 {
+    fn rule_degree(&mut self, r: Id<PlanRule>) -> f64 {
         let rule = &self.plan.rules[r];
         for i in rule.ops.clone() {
             let op = &self.plan.ops[i as usize];
@@ -14,24 +14,24 @@ impl Evaluator<'_> {
             self.slots[op.out().index()] = v;
         }
         let d = rule.weight * self.slots[rule.condition.index()];
-        self.degrees[r] = d;
+        self.degrees[r.index()] = d;
         d
     }
 
     /// Adds a fired rule's conclusions; a degree below the trigger threshold adds none.
     #[inline(never)]
-    fn trigger(&mut self, r: usize, degree: f64) {
+    fn trigger(&mut self, r: Id<PlanRule>, degree: f64) {
         if !self.tol.positive(degree) {
             return;
         }
         let rule = &self.plan.rules[r];
-        let implication = self.plan.blocks[rule.block as usize].implication;
+        let implication = self.plan.blocks[rule.block].implication;
         let mut running = degree;
         for c in self.plan.conclusions_of(rule) {
             let hedges = &self.plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
             match c.target {
                 Target::Output(o) => {
-                    if !self.plan.outputs[o as usize].var.enabled {
+                    if !self.plan.outputs[o.index()].var.enabled {
                         continue;
                     }
                     // fuzzylite 6.0 lets a conclusion's hedges change the degree the
@@ -45,11 +45,11 @@ impl Evaluator<'_> {
                         }
                     }
                     running = d;
-                    if self.plan.analysis.outputs[o as usize].merge {
-                        self.add_merged(o as usize, c.term, implication, d);
+                    if self.plan.analysis.outputs[o.index()].merge {
+                        self.add_merged(o.index(), c.term, implication, d);
                     } else {
                         self.filled = true;
-                        self.activated[o as usize].push(Activated {
+                        self.activated[o.index()].push(Activated {
                             term: c.term,
                             degree: d,
                             implication,
@@ -71,7 +71,7 @@ impl Evaluator<'_> {
         let block = &self.plan.blocks[b];
         self.candidates.clear();
         let Some(index) = &block.index else {
-            self.candidates.extend(block.rules.clone());
+            self.candidates.extend(block.rules);
             return;
         };
         // The walk's fold is not needed: the rules run their own ops.
@@ -92,17 +92,17 @@ impl Evaluator<'_> {
     /// T(μ, d₁) ∨ T(μ, d₂) = T(μ, d₁ ∨ d₂) for any t-norm T, which is monotonic. One entry
     /// per term and implication then serves.
     #[inline]
-    fn add_merged(&mut self, o: usize, term: u32, implication: Option<TNorm>, d: f64) {
+    fn add_merged(&mut self, o: usize, term: Id<PlanTerm>, implication: Option<TNorm>, d: f64) {
         if self.plan.analysis.outputs[o].dense {
             let f = Fire {
-                output: o as u32,
+                output: Id::new(o),
                 term,
-                bit: 1 << (term - self.plan.outputs[o].var.terms.start),
+                bit: 1 << self.plan.outputs[o].var.terms.offset(term),
             };
             raise(&mut self.term_degree, &mut self.live, &f, d);
             return;
         }
-        let at = self.entry_of[term as usize];
+        let at = self.entry_of[term.index()];
         let entries = &mut self.activated[o];
         if let Some(e) = entries.get_mut(at as usize) {
             if e.implication == implication {
@@ -119,7 +119,7 @@ impl Evaluator<'_> {
             return;
         }
         if at == NO_ENTRY {
-            self.entry_of[term as usize] = entries.len() as u32;
+            self.entry_of[term.index()] = entries.len() as u32;
         }
         self.filled = true;
         entries.push(Activated {
@@ -132,13 +132,13 @@ impl Evaluator<'_> {
 
     /// A rule of a kernel block the walk reached, whose path folds to `run`.
     #[inline(always)]
-    fn kernel_rule(&mut self, b: usize, r: u32, run: f64) {
+    fn kernel_rule(&mut self, b: usize, r: Id<PlanRule>, run: f64) {
         let plan = self.plan;
-        let rule = &plan.rules[r as usize];
+        let rule = &plan.rules[r];
         let d = rule.weight * run;
-        self.degrees[r as usize] = d;
+        self.degrees[r.index()] = d;
         self.evaluated[b].push(r);
-        if self.plan.analysis.rules[r as usize].lean {
+        if self.plan.analysis.rules[r.index()].lean {
             let tol = self.tol;
             fire_lean(
                 &self.plan.analysis.fire,
@@ -148,17 +148,17 @@ impl Evaluator<'_> {
                 rule,
                 d,
             );
-        } else if self.plan.analysis.rules[r as usize].simple {
+        } else if self.plan.analysis.rules[r.index()].simple {
             if self.tol.positive(d) {
                 let implication = plan.blocks[b].implication;
                 for c in plan.conclusions_of(rule) {
                     if let Target::Output(o) = c.target {
-                        self.add_merged(o as usize, c.term, implication, d);
+                        self.add_merged(o.index(), c.term, implication, d);
                     }
                 }
             }
         } else {
-            self.trigger(r as usize, d);
+            self.trigger(r, d);
         }
     }
 
@@ -175,7 +175,8 @@ impl Evaluator<'_> {
         let tol = self.tol;
         let (slots, stack, reached) = (&self.slots, &mut self.kernel_walk, &mut self.reached);
         reached.clear();
-        let visit = |rules: &[u32], run: f64| reached.extend(rules.iter().map(|&r| (r, run)));
+        let visit =
+            |rules: &[Id<PlanRule>], run: f64| reached.extend(rules.iter().map(|&r| (r, run)));
         match norm {
             TNorm::Minimum => trie_walk(index, slots, fuzzy::fmin, stack, visit),
             TNorm::AlgebraicProduct => trie_walk(index, slots, |x, y| x * y, stack, visit),
@@ -192,9 +193,9 @@ impl Evaluator<'_> {
             self.kernel_rule(b, r, run);
         }
         for &r in &index.others {
-            let d = self.rule_degree(r as usize);
+            let d = self.rule_degree(r);
             self.evaluated[b].push(r);
-            self.trigger(r as usize, d);
+            self.trigger(r, d);
         }
     }
 
@@ -204,7 +205,7 @@ impl Evaluator<'_> {
     fn forget_degrees(&mut self, b: usize) {
         for k in 0..self.evaluated[b].len() {
             let r = self.evaluated[b][k];
-            self.degrees[r as usize] = 0.0;
+            self.degrees[r.index()] = 0.0;
         }
         self.evaluated[b].clear();
     }
@@ -226,7 +227,7 @@ impl Evaluator<'_> {
         let index = plan.blocks[b].index.as_ref().expect("a kernel block");
         trie_walk(index, slots, fuzzy::fmin, kernel_walk, |rules, run| {
             for &r in rules {
-                let rule = &plan.rules[r as usize];
+                let rule = &plan.rules[r];
                 fire_lean(
                     &plan.analysis.fire,
                     term_degree,
@@ -248,8 +249,8 @@ impl Evaluator<'_> {
         if block.index.is_some() {
             self.forget_degrees(b);
         } else {
-            for r in block.rules.clone() {
-                self.degrees[r as usize] = 0.0;
+            for r in block.rules {
+                self.degrees[r.index()] = 0.0;
             }
         }
         self.gather(b);
@@ -261,7 +262,7 @@ impl Evaluator<'_> {
         match block.activation {
             Activation::General => {
                 for k in 0..n_candidates {
-                    let r = self.candidates[k] as usize;
+                    let r = self.candidates[k];
                     let d = self.rule_degree(r);
                     self.trigger(r, d);
                 }
@@ -270,7 +271,7 @@ impl Evaluator<'_> {
                 let first = matches!(block.activation, Activation::First { .. });
                 let mut fired = 0u32;
                 for k in 0..n_candidates {
-                    let r = self.candidates[if first { k } else { n_candidates - 1 - k }] as usize;
+                    let r = self.candidates[if first { k } else { n_candidates - 1 - k }];
                     let d = self.rule_degree(r);
                     if fired < n && t.gt(d, 0.0) && t.ge(d, threshold) {
                         self.trigger(r, d);
@@ -282,30 +283,31 @@ impl Evaluator<'_> {
                 let highest = matches!(block.activation, Activation::Highest { .. });
                 self.heap.clear();
                 for k in 0..n_candidates {
-                    let r = self.candidates[k] as usize;
+                    let r = self.candidates[k];
                     let d = self.rule_degree(r);
                     if t.gt(d, 0.0) {
-                        heap_push(&mut self.heap, r as u32, &self.degrees, highest);
+                        heap_push(&mut self.heap, r.raw(), &self.degrees, highest);
                     }
                 }
                 for _ in 0..n {
                     let Some(r) = heap_pop(&mut self.heap, &self.degrees, highest) else {
                         break;
                     };
-                    let d = self.degrees[r as usize];
-                    self.trigger(r as usize, d);
+                    let r = Id::new(r as usize);
+                    let d = self.degrees[r.index()];
+                    self.trigger(r, d);
                 }
             }
             Activation::Proportional => {
                 let mut sum = 0.0;
                 for k in 0..n_candidates {
-                    let r = self.candidates[k] as usize;
+                    let r = self.candidates[k];
                     sum += self.rule_degree(r);
                 }
                 for k in 0..n_candidates {
-                    let r = self.candidates[k] as usize;
-                    let d = self.degrees[r] / sum;
-                    self.degrees[r] = d;
+                    let r = self.candidates[k];
+                    let d = self.degrees[r.index()] / sum;
+                    self.degrees[r.index()] = d;
                     self.trigger(r, d);
                 }
             }
@@ -314,7 +316,7 @@ impl Evaluator<'_> {
                 threshold,
             } => {
                 for k in 0..n_candidates {
-                    let r = self.candidates[k] as usize;
+                    let r = self.candidates[k];
                     let d = self.rule_degree(r);
                     let pass = match comparison {
                         Comparison::Lt => t.lt(d, threshold),
@@ -355,9 +357,9 @@ fn fire_lean(
 /// none, which fuzzylite's maximum ignores), and its bit in `live`.
 #[inline(always)]
 fn raise(term_degree: &mut [f64], live: &mut [u64], f: &Fire, d: f64) {
-    let t = &mut term_degree[f.term as usize];
+    let t = &mut term_degree[f.term.index()];
     *t = fuzzy::fmax(*t, d);
-    live[f.output as usize] |= f.bit;
+    live[f.output.index()] |= f.bit;
 }
 
 /// The walk of a kernel block's trie over `slots`: depth first from each open root in
@@ -369,7 +371,7 @@ pub(super) fn trie_walk(
     slots: &[f64],
     and: impl Fn(f64, f64) -> f64 + Copy,
     stack: &mut Vec<(u32, f64)>,
-    mut visit: impl FnMut(&[u32], f64),
+    mut visit: impl FnMut(&[Id<PlanRule>], f64),
 ) {
     stack.clear();
     for n in index.roots.clone() {

@@ -2,7 +2,7 @@
 //! their terms' sorted sums, exact ones from their terms' pairs.
 
 use crate::fuzzy::moments_at;
-use crate::plan::{MomentRow, MomentTerm, Plan, SampleMoments, SampleTable};
+use crate::plan::{Ids, MomentRow, MomentTerm, Plan, PlanTerm, SampleMoments, SampleTable};
 
 /// An exact centroid under maximum aggregation and minimum implication of one entry per
 /// term in `live` (bit `k`: the output's term `k`) of degree `degrees[k]`, from
@@ -11,14 +11,14 @@ use crate::plan::{MomentRow, MomentTerm, Plan, SampleMoments, SampleTable};
 #[inline(never)]
 pub(crate) fn pair_centroid(
     plan: &Plan,
-    first_term: u32,
+    terms: Ids<PlanTerm>,
     pairs: &crate::plan::TermPairs,
     (degrees, live): (&[f64], u64),
     (lo, hi): (f64, f64),
 ) -> Option<f64> {
     // One entry overlaps none.
     let single = live & (live - 1) == 0;
-    let triples = &plan.term_triples[pairs.triples.0 as usize..pairs.triples.1 as usize];
+    let triples = &plan.term_triples[pairs.triples];
     // A triple within `live`: every bit outside `live` is outside it.
     if !single && triples.iter().any(|&t| live | !t == u64::MAX) {
         return None;
@@ -29,8 +29,8 @@ pub(crate) fn pair_centroid(
         if !closed_degree(d) {
             return None;
         }
-        let src = poly(plan.terms[first_term as usize + k].polyline.as_ref()?);
-        let full = plan.term_unclipped[pairs.unclipped.0 as usize + k];
+        let src = poly(plan.terms[terms.nth(k)].polyline.as_ref()?);
+        let full = plan.term_unclipped[pairs.unclipped.nth(k)];
         let (a, f) = moments_at(src, d, full, lo, hi);
         area += a;
         first += f;
@@ -38,7 +38,7 @@ pub(crate) fn pair_centroid(
     let pairs = if single {
         &[][..]
     } else {
-        &plan.term_pairs[pairs.pairs.0 as usize..pairs.pairs.1 as usize]
+        &plan.term_pairs[pairs.pairs]
     };
     for p in pairs {
         if p.mask & live != p.mask {
@@ -121,7 +121,7 @@ pub(crate) fn closed_centroid<const PRODUCT: bool>(
     let runs = if live & (live - 1) == 0 {
         &[][..]
     } else {
-        &plan.sample_overlaps[m.overlaps.0 as usize..m.overlaps.1 as usize]
+        &plan.sample_overlaps[m.overlaps]
     };
     for o in runs {
         let both = o.mask & live;
@@ -136,7 +136,7 @@ pub(crate) fn closed_centroid<const PRODUCT: bool>(
             let k2 = rest.trailing_zeros() as usize;
             let (d1, d2) = (degrees[k1], degrees[k2]);
             // Under minimum implication, from the pair's sorted minimum if the plan has it.
-            let pairs = &plan.sample_pairs[o.pairs.0 as usize..o.pairs.1 as usize];
+            let pairs = &plan.sample_pairs[o.pairs];
             let pair = pairs.iter().find(|p| p.mask == both).filter(|_| !PRODUCT);
             if let Some(pair) = pair {
                 // The pair's minimum clipped at the lower degree.

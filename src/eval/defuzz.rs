@@ -11,7 +11,7 @@ use super::terms;
 use super::Activated;
 use crate::fuzzy::{self, clipped_moments, piece_moments, Tol};
 use crate::model::{Defuzzifier, SNorm, ShapeKind, TNorm};
-use crate::plan::{Plan, SampleTable};
+use crate::plan::{Ids, Plan, PlanTerm, SampleTable};
 
 /// Preallocated room for breakpoints, so that defuzzifying allocates nothing.
 #[derive(Debug, Clone, Default)]
@@ -75,7 +75,7 @@ const QUADRATURE_CELLS: f64 = 256.0;
 impl FuzzySet<'_> {
     /// The entry's implied membership at `x`: implication(μ_term(x), degree).
     fn implied(&self, a: &Activated, x: f64) -> f64 {
-        let t = &self.plan.terms[a.term as usize];
+        let t = &self.plan.terms[a.term.index()];
         let p = self.plan.term_params(a.term);
         // As fuzzylite: a `linear` term is its value at the inputs, a `function` term
         // its formula at x, over the whole range.
@@ -115,7 +115,7 @@ impl FuzzySet<'_> {
         &self,
         d: Defuzzifier,
         table: SampleTable,
-        first_term: u32,
+        terms: Ids<PlanTerm>,
         scratch: &mut Scratch,
     ) -> f64 {
         let n = table.n as usize;
@@ -133,7 +133,8 @@ impl FuzzySet<'_> {
             if general {
                 (0, n as u32)
             } else {
-                self.plan.sample_supports[table.supports as usize + (e.term - first_term) as usize]
+                let s = &self.plan.sample_supports[table.supports as usize + terms.offset(e.term)];
+                (s.start, s.end)
             }
         };
         // A centroid only needs the samples some entry covers (0 adds nothing to its
@@ -153,7 +154,7 @@ impl FuzzySet<'_> {
         let s = self.aggregation.unwrap_or(SNorm::Maximum);
         let xs = &self.plan.sample_values[table.start as usize + from..table.start as usize + to];
         for e in self.entries {
-            let k = (e.term - first_term) as usize;
+            let k = terms.offset(e.term);
             let (first, last) = support(e);
             let (first, last) = (
                 (first as usize).max(from),
@@ -426,7 +427,7 @@ impl FuzzySet<'_> {
         };
         linear_agg
             && self.entries.iter().all(|a| {
-                self.plan.terms[a.term as usize].polyline.is_some()
+                self.plan.terms[a.term.index()].polyline.is_some()
                     && matches!(
                         a.implication,
                         Some(TNorm::Minimum) | Some(TNorm::AlgebraicProduct) | None
@@ -436,7 +437,7 @@ impl FuzzySet<'_> {
 
     /// Whether an entry's implied polyline stays within [0, 1].
     fn within_unit(&self, e: &Activated) -> bool {
-        let Some(r) = self.plan.terms[e.term as usize].polyline.clone() else {
+        let Some(r) = self.plan.terms[e.term.index()].polyline.clone() else {
             return false;
         };
         let src = &self.plan.polylines[r.start as usize..r.end as usize];
@@ -467,7 +468,7 @@ impl FuzzySet<'_> {
         points.push(self.lo);
         points.push(self.hi);
         for e in self.entries {
-            let r = self.plan.terms[e.term as usize]
+            let r = self.plan.terms[e.term.index()]
                 .polyline
                 .clone()
                 .expect("a polyline entry");
@@ -508,7 +509,7 @@ impl FuzzySet<'_> {
         pts.push(self.lo);
         pts.push(self.hi);
         for a in self.entries {
-            let t = &self.plan.terms[a.term as usize];
+            let t = &self.plan.terms[a.term.index()];
             let p = self.plan.term_params(a.term);
             let xs: &mut dyn FnMut(f64) = &mut |x: f64| {
                 if x > self.lo && x < self.hi {
@@ -641,7 +642,7 @@ impl FuzzySet<'_> {
     /// piecewise-linear term not below 0) over the universe, piece by piece: there is
     /// no envelope to find. None for any other entry. The set must be piecewise linear.
     fn single_moments(&self, e: &Activated) -> Option<(f64, f64)> {
-        let r = self.plan.terms[e.term as usize].polyline.clone()?;
+        let r = self.plan.terms[e.term.index()].polyline.clone()?;
         let src = &self.plan.polylines[r.start as usize..r.end as usize];
         let d = e.degree;
         let product = match e.implication {

@@ -18,7 +18,7 @@ use std::cell::RefCell;
 
 use crate::fuzzy::{self, Tol};
 use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm};
-use crate::plan::{Closed, Fire, FormulaOp, Op, Plan, PlanRule, RuleIndex, Target};
+use crate::plan::{Closed, Fire, FormulaOp, Id, Op, Plan, PlanRule, PlanTerm, RuleIndex, Target};
 use activate::trie_walk;
 
 pub use crate::fuzzy::FUZZYLITE_TOLERANCE;
@@ -36,7 +36,7 @@ fn open(v: f64) -> bool {
 /// One conclusion added to an output's fuzzy set: its term, degree and implication.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Activated {
-    pub term: u32,
+    pub term: Id<PlanTerm>,
     pub degree: f64,
     pub implication: Option<TNorm>,
     /// The term's membership complemented, 1 − μ, before the implication: MATLAB's
@@ -77,13 +77,13 @@ pub struct Evaluator<'p> {
     /// integral outputs, whose `function` terms read it).
     stack: RefCell<Vec<f64>>,
     /// The rules a block may fire in this evaluation, in order.
-    candidates: Vec<u32>,
+    candidates: Vec<Id<PlanRule>>,
     /// Per block, the rules the last evaluation evaluated (indexed blocks).
-    evaluated: Vec<Vec<u32>>,
+    evaluated: Vec<Vec<Id<PlanRule>>>,
     /// The trie walk of an indexed block: node and the t-norm of its path so far.
     kernel_walk: Vec<(u32, f64)>,
     /// The rules the walk reached, with their paths' t-norms.
-    reached: Vec<(u32, f64)>,
+    reached: Vec<(Id<PlanRule>, f64)>,
     /// Per term of a merging output (global term index): the index of its entry in its
     /// output's `activated`, or `NO_ENTRY`.
     entry_of: Vec<u32>,
@@ -160,13 +160,13 @@ impl<'p> Evaluator<'p> {
         if std::mem::take(&mut self.filled) {
             for a in &mut self.activated {
                 for e in a.iter() {
-                    self.entry_of[e.term as usize] = NO_ENTRY;
+                    self.entry_of[e.term.index()] = NO_ENTRY;
                 }
                 a.clear();
             }
         }
         for (o, live) in self.live.iter_mut().enumerate() {
-            let first = self.plan.outputs[o].var.terms.start as usize;
+            let first = self.plan.outputs[o].var.terms.first().index();
             while *live != 0 {
                 self.term_degree[first + live.trailing_zeros() as usize] = f64::NAN;
                 *live &= *live - 1;
@@ -208,7 +208,7 @@ impl<'p> Evaluator<'p> {
             let op = &plan.prelude[i as usize];
             let v = match *op {
                 Op::Fuzzify { input, term, .. } => {
-                    self.term_membership(term, self.inputs[input as usize])
+                    self.term_membership(term, self.inputs[input.index()])
                 }
                 _ => self.op(op),
             };
@@ -230,7 +230,7 @@ impl<'p> Evaluator<'p> {
         // output is defuzzified.
         let plan = self.plan;
         for &o in &plan.analysis.listed {
-            self.materialize(o as usize);
+            self.materialize(o.index());
         }
         for o in 0..self.plan.outputs.len() {
             if !self.closed_form(o) {
@@ -251,8 +251,8 @@ impl<'p> Evaluator<'p> {
             return false;
         }
         let out = &self.plan.outputs[o];
-        let terms = out.var.terms.clone();
-        let degrees = &self.term_degree[terms.start as usize..terms.end as usize];
+        let terms = out.var.terms;
+        let degrees = &self.term_degree[terms.range()];
         let v = match closed {
             Closed::Sampled { product } => {
                 let t = out.samples.as_ref().expect("a sample table");
@@ -266,7 +266,7 @@ impl<'p> Evaluator<'p> {
             Closed::Exact => {
                 let p = out.pairs.as_ref().expect("term pairs");
                 let range = (out.var.lo, out.var.hi);
-                closed::pair_centroid(self.plan, terms.start, p, (degrees, live), range)
+                closed::pair_centroid(self.plan, terms, p, (degrees, live), range)
             }
         };
         let Some(v) = v else {
@@ -393,7 +393,7 @@ impl<'p> Evaluator<'p> {
             };
             trie_walk(index, &self.slots, fuzzy::fmin, &mut stack, |rules, run| {
                 for &r in rules {
-                    degrees[r as usize] = self.plan.rules[r as usize].weight * run;
+                    degrees[r.index()] = self.plan.rules[r].weight * run;
                 }
             });
         }
@@ -423,14 +423,14 @@ impl<'p> Evaluator<'p> {
 
     /// A dense output's entries, in term order, onto `out`.
     fn dense_entries(&self, o: usize, out: &mut Vec<Activated>) {
-        let first = self.plan.outputs[o].var.terms.start;
+        let terms = self.plan.outputs[o].var.terms;
         let mut live = self.live[o];
         while live != 0 {
-            let term = first + live.trailing_zeros();
+            let term = terms.nth(live.trailing_zeros() as usize);
             live &= live - 1;
             out.push(Activated {
                 term,
-                degree: self.term_degree[term as usize],
+                degree: self.term_degree[term.index()],
                 implication: self.plan.analysis.outputs[o].implication,
                 complement: false,
             });
@@ -466,25 +466,25 @@ impl<'p> Evaluator<'p> {
         let s = &self.slots;
         match *op {
             Op::Fuzzify { input, term, .. } => {
-                self.term_membership(term, self.inputs[input as usize])
+                self.term_membership(term, self.inputs[input.index()])
             }
             Op::OutputDegree { output, term, .. }
-                if self.plan.analysis.outputs[output as usize].dense =>
+                if self.plan.analysis.outputs[output.index()].dense =>
             {
                 // One entry per term, if any.
-                let o = output as usize;
-                let first = self.plan.outputs[o].var.terms.start;
+                let o = output.index();
+                let bit = self.plan.outputs[o].var.terms.offset(term);
                 match self.plan.outputs[o].aggregation {
-                    Some(n) if self.live[o] & 1 << (term - first) != 0 => {
-                        fuzzy::snorm(n, 0.0, self.term_degree[term as usize], self.tol)
+                    Some(n) if self.live[o] & 1 << bit != 0 => {
+                        fuzzy::snorm(n, 0.0, self.term_degree[term.index()], self.tol)
                     }
                     _ => 0.0,
                 }
             }
             Op::OutputDegree { output, term, .. } => {
-                let agg = self.plan.outputs[output as usize].aggregation;
+                let agg = self.plan.outputs[output].aggregation;
                 let mut r = 0.0;
-                for a in &self.activated[output as usize] {
+                for a in &self.activated[output.index()] {
                     if a.term == term {
                         r = match agg {
                             Some(n) => fuzzy::snorm(n, r, a.degree, self.tol),
@@ -505,8 +505,8 @@ impl<'p> Evaluator<'p> {
     /// The membership of `x` in term `t`, with `linear`, `constant` and `function` terms
     /// computed from the current variable values.
     #[inline]
-    fn term_membership(&mut self, t: u32, x: f64) -> f64 {
-        let term = &self.plan.terms[t as usize];
+    fn term_membership(&mut self, t: Id<PlanTerm>, x: f64) -> f64 {
+        let term = &self.plan.terms[t];
         let p = self.plan.term_params(t);
         match term.shape {
             ShapeKind::Linear => Vars {
@@ -559,7 +559,7 @@ impl<'p> Evaluator<'p> {
                 for k in 0..self.activated[o].len() {
                     let a = self.activated[o][k];
                     let w = a.degree;
-                    let term = &self.plan.terms[a.term as usize];
+                    let term = &self.plan.terms[a.term];
                     let z = match (kind, term.shape) {
                         (_, ShapeKind::Linear | ShapeKind::Function | ShapeKind::Constant) => {
                             self.term_membership(a.term, w)
@@ -604,8 +604,8 @@ impl<'p> Evaluator<'p> {
                 }
                 match self.plan.outputs[o].samples {
                     Some(table) => {
-                        let first = self.plan.outputs[o].var.terms.start;
-                        set.tabulated(d, table, first, &mut self.scratch)
+                        let terms = self.plan.outputs[o].var.terms;
+                        set.tabulated(d, table, terms, &mut self.scratch)
                     }
                     None => set.defuzzify(d, &mut self.scratch),
                 }
@@ -645,8 +645,8 @@ impl Vars<'_> {
             let v = match *op {
                 FormulaOp::Number(v) => v,
                 FormulaOp::X => x,
-                FormulaOp::Input(i) => self.inputs[i as usize],
-                FormulaOp::Output(o) => self.values[o as usize],
+                FormulaOp::Input(i) => self.inputs[i.index()],
+                FormulaOp::Output(o) => self.values[o.index()],
                 FormulaOp::Neg => -stack.pop().unwrap_or(f64::NAN),
                 FormulaOp::Binary(b) => {
                     let r = stack.pop().unwrap_or(f64::NAN);

@@ -168,7 +168,7 @@ fn run_lanes_inline(lanes: &[Lanes], inputs: &[f64], slots: &mut [f64], t: Tol) 
     for l in lanes {
         let mut x = [0.0; 4];
         for k in 0..4 {
-            x[k] = inputs[l.input[k] as usize];
+            x[k] = inputs[l.input[k].index()];
         }
         if l.shape == LaneShape::Ramp {
             for (x, s) in x.iter_mut().zip(&l.sign) {
@@ -264,7 +264,7 @@ mod tests {
                 let l = Lanes {
                     shape: lane,
                     len: 4,
-                    input: [0; 4],
+                    input: [crate::plan::Id::new(0); 4],
                     out: [crate::plan::Slot(0); 4],
                     params: [0, 1, 2, 3].map(|i| [params[i]; 4]),
                     height: [h; 4],

@@ -81,8 +81,8 @@ pub fn memberships(plan: &Plan, name: &str) -> Result<String, String> {
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(err)?;
-        for (k, t) in var.terms.clone().enumerate() {
-            let term = &plan.terms[t as usize];
+        for (k, t) in var.terms.iter().enumerate() {
+            let term = &plan.terms[t];
             if matches!(
                 term.shape,
                 ShapeKind::Constant | ShapeKind::Linear | ShapeKind::Function
@@ -184,7 +184,7 @@ impl Slice {
             }
         }
         let output = match output {
-            Some(name) => plan.output_named(name).ok_or_else(|| {
+            Some(name) => plan.output_named(name).map(|o| o.index()).ok_or_else(|| {
                 let outputs: Vec<&str> = plan.outputs.iter().map(|o| o.var.name.as_str()).collect();
                 let what = if plan.input_named(name).is_some() {
                     format!("`{name}` is an input, and --z names an output")
@@ -291,7 +291,7 @@ impl Slice {
 /// The input named `name`, given by `flag` (as `shown`: `--fix FL=300`), or an error
 /// naming the inputs there are.
 fn input_index(plan: &Plan, flag: &str, shown: &str, name: &str) -> Result<usize, String> {
-    plan.input_named(name).ok_or_else(|| {
+    plan.input_named(name).map(|i| i.index()).ok_or_else(|| {
         let names: Vec<String> = plan.inputs.iter().map(|v| v.name.clone()).collect();
         let what = if plan.output_named(name).is_some() {
             format!("`{name}` is an output, and {flag} names an input")

@@ -18,7 +18,7 @@ pub struct Analysis {
     /// conclusion goes; the default for any other.
     pub fire: Vec<Fire>,
     /// The dense outputs without a closed form, whose defuzzifiers read entries.
-    pub listed: Vec<u32>,
+    pub listed: Vec<Id<PlanOutput>>,
     /// Whether some input locks its range (a plain copy of the inputs serves if not).
     pub lock_inputs: bool,
     /// Whether an evaluation can read what the ones before it left: an output under
@@ -85,8 +85,8 @@ pub struct BlockClass {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Fire {
-    pub output: u32,
-    pub term: u32,
+    pub output: Id<PlanOutput>,
+    pub term: Id<PlanTerm>,
     pub bit: u64,
 }
 
@@ -121,7 +121,7 @@ impl Analysis {
         let mut entries = vec![0usize; n_out];
         for c in &plan.conclusions {
             if let Target::Output(o) = c.target {
-                entries[o as usize] += 1;
+                entries[o.index()] += 1;
             }
         }
         // Merging entries of one term keeps the largest degree, which is exact while
@@ -141,8 +141,8 @@ impl Analysis {
         for c in &plan.conclusions {
             let hedges = &plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
             if let Target::Output(o) = c.target {
-                complemented[o as usize] |= plan.complements(o, hedges);
-                sqrt_hedged[o as usize] |= hedges
+                complemented[o.index()] |= plan.complements(o, hedges);
+                sqrt_hedged[o.index()] |= hedges
                     .iter()
                     .any(|h| matches!(h, Hedge::Somewhat | Hedge::Seldom));
             }
@@ -164,10 +164,10 @@ impl Analysis {
         let mut implication: Vec<Option<Option<TNorm>>> = vec![None; n_out];
         let mut mixed = vec![false; n_out];
         for r in &plan.rules {
-            let i = plan.blocks[r.block as usize].implication;
+            let i = plan.blocks[r.block].implication;
             for c in plan.conclusions_of(r) {
                 if let Target::Output(o) = c.target {
-                    let o = o as usize;
+                    let o = o.index();
                     mixed[o] |= implication[o].is_some_and(|j| j != i);
                     implication[o] = Some(i);
                 }
@@ -199,7 +199,7 @@ impl Analysis {
                 }
             })
             .collect();
-        let to_output = |c: &PlanConclusion, f: &dyn Fn(usize) -> bool| matches!(c.target, Target::Output(o) if f(o as usize));
+        let to_output = |c: &PlanConclusion, f: &dyn Fn(usize) -> bool| matches!(c.target, Target::Output(o) if f(o.index()));
         let rules: Vec<RuleClass> = plan
             .rules
             .iter()
@@ -217,10 +217,10 @@ impl Analysis {
             .conclusions
             .iter()
             .map(|c| match c.target {
-                Target::Output(o) if outputs[o as usize].dense => Fire {
+                Target::Output(o) if outputs[o.index()].dense => Fire {
                     output: o,
                     term: c.term,
-                    bit: 1 << (c.term - plan.outputs[o as usize].var.terms.start),
+                    bit: 1 << plan.outputs[o].var.terms.offset(c.term),
                 },
                 _ => Fire::default(),
             })
@@ -232,30 +232,31 @@ impl Analysis {
                 let kernel = b.index.is_some()
                     && b.activation == Activation::General
                     && b.conjunction.is_some()
-                    && plan.rules[b.rules.start as usize..b.rules.end as usize]
+                    && plan.rules[b.rules]
                         .iter()
                         .flat_map(|r| plan.conclusions_of(r))
                         .all(|c| match c.target {
-                            Target::Output(o) => outputs[o as usize].merge,
+                            Target::Output(o) => outputs[o.index()].merge,
                             Target::Behaviour(_) => true,
                         });
                 let minimal = kernel
                     && b.conjunction == Some(TNorm::Minimum)
                     && b.index.as_ref().is_some_and(|i| i.others.is_empty())
-                    && b.rules.clone().all(|r| rules[r as usize].lean);
+                    && b.rules.iter().all(|r| rules[r.index()].lean);
                 BlockClass { kernel, minimal }
             })
             .collect();
-        let listed = (0..n_out as u32)
-            .filter(|&o| outputs[o as usize].dense && outputs[o as usize].closed.is_none())
+        let listed = (0..n_out)
+            .filter(|&o| outputs[o].dense && outputs[o].closed.is_none())
+            .map(Id::new)
             .collect();
         let sizes = Sizes {
             formula: plan.formulas.iter().map(|f| f.len()).max().unwrap_or(0),
             params: plan
                 .outputs
                 .iter()
-                .flat_map(|o| o.var.terms.clone())
-                .map(|t| plan.terms[t as usize].params.len())
+                .flat_map(|o| o.var.terms)
+                .map(|t| plan.terms[t].params.len())
                 .max()
                 .unwrap_or(0),
             block_rules: plan.blocks.iter().map(|b| b.rules.len()).max().unwrap_or(0),
@@ -315,7 +316,7 @@ fn degrees_bounded(plan: &Plan) -> bool {
 fn degrees_exact(plan: &Plan) -> bool {
     let op_exact = |op: &Op| match *op {
         Op::Fuzzify { term, .. } | Op::OutputDegree { term, .. } => !matches!(
-            plan.terms[term as usize].shape,
+            plan.terms[term].shape,
             ShapeKind::Concave | ShapeKind::Discrete
         ),
         Op::And { norm, .. } => !matches!(norm, TNorm::EinsteinProduct | TNorm::HamacherProduct),
@@ -332,10 +333,9 @@ impl Plan {
     /// Whether term `t`'s membership lies in [0, 1] (or is NaN) at every value: its
     /// height is in [0, 1], it is no function, line or constant, and a discrete term's
     /// points are in order with values in [0, 1].
-    pub(crate) fn term_in_unit(&self, t: u32) -> bool {
+    pub(crate) fn term_in_unit(&self, term: Id<PlanTerm>) -> bool {
         let unit = |v: f64| (0.0..=1.0).contains(&v);
-        let t = &self.terms[t as usize];
-        let p = &self.params[t.params.start as usize..t.params.end as usize];
+        let (t, p) = (&self.terms[term], self.term_params(term));
         unit(t.height)
             && match t.shape {
                 ShapeKind::Function | ShapeKind::Linear | ShapeKind::Constant => false,

@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use super::{Plan, PlanVar, Target};
+use super::{Id, Plan, PlanRule, PlanVar, Target};
 
 /// The version of the shape; a change that removes or renames a field raises it.
 pub(crate) const FORMAT: u32 = 1;
@@ -145,7 +145,7 @@ impl Plan {
                     activation: b.activation.fz_text(),
                     conjunction: b.conjunction.map(|t| t.name()),
                     implication: b.implication.map(|t| t.name()),
-                    rules: b.rules.clone().map(|r| self.rule_json(r)).collect(),
+                    rules: b.rules.iter().map(|r| self.rule_json(r)).collect(),
                     location: &self.locations[b.location as usize],
                 })
                 .collect(),
@@ -162,9 +162,9 @@ impl Plan {
             lock_range: v.lock_range,
             terms: v
                 .terms
-                .clone()
+                .iter()
                 .map(|t| {
-                    let term = &self.terms[t as usize];
+                    let term = &self.terms[t];
                     TermJson {
                         name: term_name(&term.name),
                         shape: term.shape.name(),
@@ -181,10 +181,10 @@ impl Plan {
         }
     }
 
-    fn rule_json(&self, r: u32) -> RuleJson<'_> {
-        let rule = &self.rules[r as usize];
+    fn rule_json(&self, r: Id<PlanRule>) -> RuleJson<'_> {
+        let rule = &self.rules[r];
         RuleJson {
-            index: r,
+            index: r.raw(),
             weight: rule.weight,
             ops: rule.ops.len() as u32,
             conclusions: self
@@ -192,8 +192,8 @@ impl Plan {
                 .iter()
                 .map(|c| match c.target {
                     Target::Output(o) => ConclusionJson::Output {
-                        output: &self.outputs[o as usize].var.name,
-                        term: term_name(&self.terms[c.term as usize].name),
+                        output: &self.outputs[o].var.name,
+                        term: term_name(&self.terms[c.term].name),
                         hedges: self.hedges[c.hedges.start as usize..c.hedges.end as usize]
                             .iter()
                             .map(|h| h.keyword())

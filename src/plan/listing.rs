@@ -16,8 +16,8 @@ fn with_comment(f: &mut fmt::Formatter<'_>, line: &str, location: &str) -> fmt::
 }
 
 impl Plan {
-    fn term_text(&self, t: u32) -> String {
-        let term = &self.terms[t as usize];
+    fn term_text(&self, t: Id<PlanTerm>) -> String {
+        let term = &self.terms[t];
         let p = self.term_params(t);
         let args = match term.shape {
             ShapeKind::Discrete => p
@@ -52,8 +52,8 @@ impl Plan {
         s
     }
 
-    fn short_term(&self, t: u32) -> &str {
-        &self.terms[t as usize].name
+    fn short_term(&self, t: Id<PlanTerm>) -> &str {
+        &self.terms[t].name
     }
 
     fn op_text(&self, op: &Op) -> String {
@@ -102,13 +102,9 @@ impl Display for Plan {
             self.slots
         )?;
         let terms = |f: &mut fmt::Formatter<'_>, v: &PlanVar| -> fmt::Result {
-            for t in v.terms.clone() {
+            for t in v.terms {
                 let line = format!("  term {t} {} = {}", self.short_term(t), self.term_text(t));
-                with_comment(
-                    f,
-                    &line,
-                    &self.locations[self.terms[t as usize].location as usize],
-                )?;
+                with_comment(f, &line, &self.locations[self.terms[t].location as usize])?;
             }
             Ok(())
         };
@@ -172,8 +168,8 @@ impl Display for Plan {
                     index.others.len()
                 )?;
             }
-            for ri in b.rules.clone() {
-                let r = &self.rules[ri as usize];
+            for ri in b.rules {
+                let r = &self.rules[ri];
                 for oi in r.ops.clone() {
                     writeln!(f, "  {oi:04} {}", self.op_text(&self.ops[oi as usize]))?;
                 }
@@ -224,7 +220,7 @@ impl Plan {
                     words.push("closed centroid, tabulated under product".into())
                 }
                 Some(Closed::Exact) => words.push("closed centroid, exact by pairs".into()),
-                None if a.listed.contains(&(i as u32)) => words.push("listed".into()),
+                None if a.listed.contains(&Id::new(i)) => words.push("listed".into()),
                 None => {}
             }
             if words.is_empty() {
@@ -233,7 +229,7 @@ impl Plan {
             writeln!(f, "  output {i} {}: {}", o.var.name, words.join(", "))?;
         }
         for (bi, (b, c)) in self.blocks.iter().zip(&a.blocks).enumerate() {
-            let rules = &a.rules[b.rules.start as usize..b.rules.end as usize];
+            let rules = &a.rules[b.rules.range()];
             let path = match (c.kernel, c.minimal) {
                 (_, true) => "kernel, minimal",
                 (true, false) => "kernel",
@@ -256,8 +252,8 @@ pub(super) fn formula_text(plan: &Plan, code: &[FormulaOp]) -> String {
         .map(|op| match op {
             FormulaOp::Number(v) => num(*v),
             FormulaOp::X => "x".into(),
-            FormulaOp::Input(i) => plan.inputs[*i as usize].name.clone(),
-            FormulaOp::Output(o) => plan.outputs[*o as usize].var.name.clone(),
+            FormulaOp::Input(i) => plan.inputs[*i].name.clone(),
+            FormulaOp::Output(o) => plan.outputs[*o].var.name.clone(),
             FormulaOp::Neg => "neg".into(),
             FormulaOp::Binary(b) => b.symbol().into(),
             FormulaOp::Call1(func) | FormulaOp::Call2(func) => func.name().into(),

@@ -6,12 +6,14 @@
 //! lowering runs it in debug builds and the tests run it on every plan.
 
 mod analysis;
+mod id;
 pub mod json;
 mod listing;
 mod lower;
 mod validate;
 
 pub use analysis::{Analysis, BlockClass, Closed, Fire, OutputClass, RuleClass, Sizes};
+pub use id::{Id, Ids, Slot};
 
 use std::ops::Range;
 
@@ -19,30 +21,6 @@ pub use crate::fuzzy::LaneShape;
 use crate::fuzzy::Tol;
 use crate::model::*;
 use crate::units::Unit;
-
-/// A slot: one `f64` of the evaluator's scratch, by its index.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
-#[cfg_attr(
-    feature = "serde-internals",
-    derive(serde::Serialize),
-    serde(transparent)
-)]
-pub struct Slot(pub(crate) u32);
-
-impl Slot {
-    /// Its index in the scratch.
-    #[inline(always)]
-    pub fn index(self) -> usize {
-        self.0 as usize
-    }
-}
-
-/// The listing's and the emitters' number of a slot.
-impl std::fmt::Display for Slot {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        self.0.fmt(f)
-    }
-}
 
 /// A compiled fuzzy system.
 #[derive(Debug, Clone)]
@@ -64,7 +42,7 @@ pub struct Plan {
     /// Tabulated memberships of sampled outputs; see [`SampleTable`].
     pub sample_values: Vec<f64>,
     /// Where each tabulated term's membership is not 0.
-    pub sample_supports: Vec<(u32, u32)>,
+    pub sample_supports: Vec<Range<u32>>,
     /// Per term of a tabulated centroid, its support's memberships sorted, with running
     /// sums; see [`SampleMoments`].
     pub sample_moments: Vec<MomentRow>,
@@ -123,7 +101,7 @@ pub struct PlanVar {
     pub unit: Option<Unit>,
     pub enabled: bool,
     pub lock_range: bool,
-    pub terms: Range<u32>,
+    pub terms: Ids<PlanTerm>,
     /// Index into [`Plan::locations`].
     pub location: u32,
 }
@@ -157,11 +135,11 @@ pub struct PlanOutput {
 #[derive(Debug, Clone, Copy)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct TermPairs {
-    pub pairs: (u32, u32),
-    pub triples: (u32, u32),
+    pub pairs: Ids<TermPair>,
+    pub triples: Ids<u64>,
     /// Per term of the output, into [`Plan::term_unclipped`]: its moments where a degree
     /// clips nothing.
-    pub unclipped: (u32, u32),
+    pub unclipped: Ids<[f64; 3]>,
 }
 
 /// Two terms of an output (bits of `mask`: the output's terms) and their minimum, a
@@ -197,7 +175,7 @@ pub struct SampleTable {
 /// where `j` counts its memberships below `d`: its rows in [`Plan::sample_moments`] (see
 /// [`MomentTerm`]) hold those sums for every `j`. Where terms overlap, the aggregate is
 /// their maximum, not their sum: the runs in [`Plan::sample_overlaps`]
-/// (`overlaps.0..overlaps.1`) say where to subtract the rest, which for two entries
+/// (`overlaps`) say where to subtract the rest, which for two entries
 /// under minimum implication their pair's sorted minimum gives in one search
 /// ([`SamplePair`]).
 #[derive(Debug, Clone, Copy)]
@@ -205,7 +183,7 @@ pub struct SampleTable {
 pub struct SampleMoments {
     /// Into [`Plan::sample_moment_terms`], one per term of the output.
     pub terms: u32,
-    pub overlaps: (u32, u32),
+    pub overlaps: Ids<Overlap>,
 }
 
 /// Where a term's sorted support lies: `len + 1` rows in [`Plan::sample_moments`] from
@@ -248,7 +226,7 @@ pub struct Overlap {
     pub first: u32,
     pub last: u32,
     pub mask: u64,
-    pub pairs: (u32, u32),
+    pub pairs: Ids<SamplePair>,
 }
 
 /// Two terms of an overlap run (`mask`, two bits) and their minimum over it, as a term
@@ -275,7 +253,7 @@ pub struct Lanes {
     pub shape: LaneShape,
     /// How many lanes are memberships of the prelude (the rest repeat the last).
     pub len: u32,
-    pub input: [u32; 4],
+    pub input: [Id<PlanVar>; 4],
     pub out: [Slot; 4],
     /// `params[i][k]`: parameter `i` of lane `k` (a ramp's start and end, then unused).
     pub params: [[f64; 4]; 4],
@@ -305,8 +283,8 @@ pub struct PlanTerm {
 pub enum FormulaOp {
     Number(f64),
     X,
-    Input(u32),
-    Output(u32),
+    Input(Id<PlanVar>),
+    Output(Id<PlanOutput>),
     Neg,
     Binary(BinOp),
     Call1(Func),
@@ -318,9 +296,17 @@ pub enum FormulaOp {
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum Op {
     /// `out = μ_term(input)`: `distance is near`.
-    Fuzzify { input: u32, term: u32, out: Slot },
+    Fuzzify {
+        input: Id<PlanVar>,
+        term: Id<PlanTerm>,
+        out: Slot,
+    },
     /// `out` = how far `term` of an output is activated so far: `power is LOW`.
-    OutputDegree { output: u32, term: u32, out: Slot },
+    OutputDegree {
+        output: Id<PlanOutput>,
+        term: Id<PlanTerm>,
+        out: Slot,
+    },
     /// `out = value`: 1 for `x is any` or a row of `*` cells; 0 for a disabled variable.
     Const { value: f64, out: Slot },
     /// `out = hedge(arg)`: `very near`.
@@ -369,7 +355,7 @@ impl Op {
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanRule {
-    pub block: u32,
+    pub block: Id<PlanBlock>,
     pub ops: Range<u32>,
     /// The slot holding the condition's value once `ops` ran.
     pub condition: Slot,
@@ -382,7 +368,7 @@ pub struct PlanRule {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub enum Target {
-    Output(u32),
+    Output(Id<PlanOutput>),
     Behaviour(u32),
 }
 
@@ -392,7 +378,7 @@ pub enum Target {
 pub struct PlanConclusion {
     pub target: Target,
     /// The term, global index into [`Plan::terms`]; unused for a behaviour.
-    pub term: u32,
+    pub term: Id<PlanTerm>,
     pub hedges: Range<u32>,
 }
 
@@ -402,7 +388,7 @@ pub struct PlanConclusion {
 pub struct PlanBlock {
     pub name: Option<String>,
     pub enabled: bool,
-    pub rules: Range<u32>,
+    pub rules: Ids<PlanRule>,
     pub activation: Activation,
     pub implication: Option<TNorm>,
     /// The t-norm of `and` (`None`: `conjunction none`, which no rule then uses).
@@ -431,14 +417,14 @@ pub struct RuleIndex {
     /// The nodes of the first factor.
     pub roots: Range<u32>,
     /// The rules each node ends, as ranges of `rules`.
-    pub rules: Vec<u32>,
+    pub rules: Vec<Id<PlanRule>>,
     /// The block's rules the trie cannot hold, evaluated always.
-    pub others: Vec<u32>,
+    pub others: Vec<Id<PlanRule>>,
 }
 
 impl RuleIndex {
     /// The rules ending at `node`.
-    pub(crate) fn rules_of(&self, node: &IndexNode) -> &[u32] {
+    pub(crate) fn rules_of(&self, node: &IndexNode) -> &[Id<PlanRule>] {
         &self.rules[node.rules.start as usize..node.rules.end as usize]
     }
 }
@@ -453,8 +439,8 @@ pub struct IndexNode {
 }
 
 impl Plan {
-    pub fn input_named(&self, name: &str) -> Option<usize> {
-        self.inputs.iter().position(|v| v.name == name)
+    pub fn input_named(&self, name: &str) -> Option<Id<PlanVar>> {
+        self.inputs.iter().position(|v| v.name == name).map(Id::new)
     }
 
     /// Whether a conclusion with `hedges` to output `o` complements its term's
@@ -462,20 +448,21 @@ impl Plan {
     /// on an output with an integral defuzzifier. MATLAB's `evalfis` evaluates 1 − μ(y)
     /// at every point, then the implication; over a weighted average it complements
     /// the degree, as every other profile does.
-    pub fn complements(&self, o: u32, hedges: &[Hedge]) -> bool {
+    pub fn complements(&self, o: Id<PlanOutput>, hedges: &[Hedge]) -> bool {
         self.profile == Profile::Matlab
             && matches!(hedges, [Hedge::Not])
-            && self.outputs[o as usize]
-                .defuzzifier
-                .is_some_and(|d| d.is_integral())
+            && self.outputs[o].defuzzifier.is_some_and(|d| d.is_integral())
     }
 
-    pub fn output_named(&self, name: &str) -> Option<usize> {
-        self.outputs.iter().position(|v| v.var.name == name)
+    pub fn output_named(&self, name: &str) -> Option<Id<PlanOutput>> {
+        self.outputs
+            .iter()
+            .position(|v| v.var.name == name)
+            .map(Id::new)
     }
 
-    pub(crate) fn term_params(&self, term: u32) -> &[f64] {
-        let t = &self.terms[term as usize];
+    pub(crate) fn term_params(&self, term: Id<PlanTerm>) -> &[f64] {
+        let t = &self.terms[term];
         &self.params[t.params.start as usize..t.params.end as usize]
     }
 

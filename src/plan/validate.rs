@@ -25,18 +25,18 @@ impl Plan {
                 Op::Fuzzify { input, term, .. } => {
                     let v = self
                         .inputs
-                        .get(input as usize)
+                        .get(input.index())
                         .ok_or(format!("{at}: no input {input}"))?;
-                    if !v.terms.contains(&term) {
+                    if !v.terms.contains(term) {
                         return Err(format!("{at}: term {term} is not a term of input {input}"));
                     }
                 }
                 Op::OutputDegree { output, term, .. } => {
                     let v = self
                         .outputs
-                        .get(output as usize)
+                        .get(output.index())
                         .ok_or(format!("{at}: no output {output}"))?;
-                    if !v.var.terms.contains(&term) {
+                    if !v.var.terms.contains(term) {
                         return Err(format!(
                             "{at}: term {term} is not a term of output {output}"
                         ));
@@ -69,8 +69,8 @@ impl Plan {
                 let ok = match c.target {
                     Target::Output(o) => self
                         .outputs
-                        .get(o as usize)
-                        .is_some_and(|v| v.var.terms.contains(&c.term)),
+                        .get(o.index())
+                        .is_some_and(|v| v.var.terms.contains(c.term)),
                     Target::Behaviour(b) => (b as usize) < self.behaviours.len(),
                 };
                 if !ok || c.hedges.end as usize > self.hedges.len() {
@@ -126,7 +126,7 @@ impl Plan {
                         Op::Fuzzify { input, term, out }
                             if input == l.input[k] && out == l.out[k] =>
                         {
-                            let t = self.terms.get(term as usize)?;
+                            let t = self.terms.get(term.index())?;
                             let p = self
                                 .params
                                 .get(t.params.start as usize..t.params.end as usize)?;
@@ -163,7 +163,7 @@ impl Plan {
                 let supports_ok = self.sample_supports[t.supports as usize..]
                     .iter()
                     .take(terms)
-                    .all(|(a, b)| a <= b && *b <= t.n);
+                    .all(|s| s.start <= s.end && s.end <= t.n);
                 // A sorted support of `len` samples: its rows and levels in range.
                 let sorted_ok = |r: &MomentTerm, len: u32| {
                     r.len == len
@@ -182,11 +182,9 @@ impl Plan {
                         per_term
                             .iter()
                             .zip(&self.sample_supports[t.supports as usize..])
-                            .all(|(r, &(a, b))| sorted_ok(r, b - a))
+                            .all(|(r, s)| sorted_ok(r, s.end - s.start))
                     });
-                    let overlaps = self
-                        .sample_overlaps
-                        .get(m.overlaps.0 as usize..m.overlaps.1 as usize);
+                    let overlaps = self.sample_overlaps.get(m.overlaps.range());
                     // Each pair: two of the run's terms, sorted over the run.
                     let pair_ok = |r: &Overlap, p: &SamplePair| {
                         p.mask.count_ones() == 2
@@ -204,7 +202,7 @@ impl Plan {
                                     && (terms >= 64 || r.mask >> terms == 0)
                                     && self
                                         .sample_pairs
-                                        .get(r.pairs.0 as usize..r.pairs.1 as usize)
+                                        .get(r.pairs.range())
                                         .is_some_and(|ps| ps.iter().all(|p| pair_ok(r, p)))
                             })
                         })
@@ -223,10 +221,8 @@ impl Plan {
                     m.count_ones() == bits
                         && (o.var.terms.len() >= 64 || m >> o.var.terms.len() == 0)
                 };
-                let pairs = self.term_pairs.get(p.pairs.0 as usize..p.pairs.1 as usize);
-                let triples = self
-                    .term_triples
-                    .get(p.triples.0 as usize..p.triples.1 as usize);
+                let pairs = self.term_pairs.get(p.pairs.range());
+                let triples = self.term_triples.get(p.triples.range());
                 let ok = pairs.is_some_and(|v| {
                     v.iter().all(|q| {
                         within(q.mask, 2)
@@ -234,12 +230,9 @@ impl Plan {
                             && q.polyline.end as usize <= self.polylines.len()
                     })
                 }) && triples.is_some_and(|v| v.iter().all(|&m| within(m, 3)))
-                    && p.unclipped.1 - p.unclipped.0 == o.var.terms.len() as u32
-                    && p.unclipped.1 as usize <= self.term_unclipped.len()
-                    && o.var
-                        .terms
-                        .clone()
-                        .all(|t| self.terms[t as usize].polyline.is_some());
+                    && p.unclipped.len() == o.var.terms.len()
+                    && p.unclipped.end().index() <= self.term_unclipped.len()
+                    && o.var.terms.iter().all(|t| self.terms[t].polyline.is_some());
                 if !ok {
                     return Err(format!(
                         "output {}: its term pairs are out of range",
@@ -264,9 +257,10 @@ impl Plan {
                     return Err(format!("block {bi}: an index node is out of range"));
                 }
             }
-            let mut all: Vec<u32> = index.rules.iter().chain(&index.others).copied().collect();
+            let mut all: Vec<Id<PlanRule>> =
+                index.rules.iter().chain(&index.others).copied().collect();
             all.sort_unstable();
-            if all != b.rules.clone().collect::<Vec<_>>() {
+            if all != b.rules.iter().collect::<Vec<_>>() {
                 return Err(format!(
                     "block {bi}: the index does not hold each rule once"
                 ));
@@ -287,5 +281,92 @@ impl Plan {
             return Err("the analysis is not the plan's own".into());
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::plan::*;
+
+    /// The plan of goal reaching, which has lanes, short lane groups and term pairs.
+    fn goal() -> Plan {
+        match crate::compile("rules/goal.fz", &mut crate::embedded::rules_loader()) {
+            Ok(compiled) => compiled.plan,
+            Err(_) => panic!("goal.fz compiles"),
+        }
+    }
+
+    #[test]
+    fn validate_refuses_a_read_before_write() {
+        let mut p = goal();
+        // Make the first rule read a slot only a later op writes.
+        let later = p.ops.last().unwrap().out();
+        if let Op::And { a, .. } = &mut p.ops[0] {
+            *a = later;
+        }
+        assert!(p.validate().is_err());
+    }
+
+    #[test]
+    fn validate_refuses_lanes_that_are_not_the_prelude() {
+        let p = goal();
+        assert!(!p.prelude_lanes.is_empty());
+        // A lane whose parameter is not its term's.
+        let mut q = p.clone();
+        q.prelude_lanes[0].params[1][0] += 0.5;
+        assert!(q.validate().is_err());
+        // A prelude op neither in a lane nor in the rest.
+        let mut q = p.clone();
+        q.prelude_lanes.pop();
+        assert!(q.validate().is_err());
+        // An op in the rest as well as in a lane.
+        let mut q = p.clone();
+        q.prelude_rest.push(0);
+        assert!(q.validate().is_err());
+        // A group whose four slots are not consecutive (a lane's store would miss its op).
+        let mut q = p.clone();
+        q.prelude_lanes[0].out.swap(0, 1);
+        assert!(q.validate().is_err());
+        // Padding that writes a slot an op writes, or is not the group's last lane.
+        let short = p
+            .prelude_lanes
+            .iter()
+            .position(|l| l.len < 4)
+            .expect("a short group");
+        let mut q = p.clone();
+        q.prelude_lanes[short].len += 1;
+        assert!(q.validate().is_err());
+        let mut q = p.clone();
+        let l = &mut q.prelude_lanes[short];
+        l.params[0][3] += 1.0;
+        assert!(q.validate().is_err());
+        assert_eq!(p.validate(), Ok(()));
+    }
+
+    #[test]
+    fn validate_refuses_term_pairs_out_of_range() {
+        let p = goal();
+        let pairs = p.outputs[0]
+            .pairs
+            .expect("goal.fz's steering has an exact closed form");
+        assert_eq!(p.validate(), Ok(()));
+        // Unclipped moments for one term fewer than the output has.
+        let mut q = p.clone();
+        q.outputs[0].pairs = Some(TermPairs {
+            unclipped: Ids::new(
+                pairs.unclipped.range().start,
+                pairs.unclipped.range().end - 1,
+            ),
+            ..pairs
+        });
+        assert!(q.validate().is_err());
+        // Past the end of the table.
+        let mut q = p.clone();
+        q.term_unclipped.truncate(pairs.unclipped.range().end - 1);
+        assert!(q.validate().is_err());
+        // A pair of three terms.
+        let mut q = p.clone();
+        q.term_pairs[pairs.pairs.first()].mask |= 1 << 4;
+        assert!(q.validate().is_err());
     }
 }

@@ -195,7 +195,7 @@ impl Rig {
             .collect();
         let drive = if drives {
             let find = |name: &str, what: &str| {
-                plan.output_named(name).ok_or_else(|| {
+                plan.output_named(name).map(|o| o.index()).ok_or_else(|| {
                     format!(
                         "`{}` has no output `{name}` ({what}); a behaviour drives the robot with `steering` and `velocity`",
                         plan.name
@@ -223,7 +223,7 @@ impl Rig {
         } else {
             None
         };
-        let limit = match plan.output_named(SPEED_LIMIT) {
+        let limit = match plan.output_named(SPEED_LIMIT).map(|o| o.index()) {
             Some(i) if drives => Some((i, speed_factor(plan, i, SPEED_LIMIT)?)),
             _ => None,
         };

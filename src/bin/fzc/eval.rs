@@ -137,8 +137,8 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, Fail> {
             );
             return Err(Fail::Io);
         };
-        row[i] = v;
-        given[i] = true;
+        row[i.index()] = v;
+        given[i.index()] = true;
     }
     let missing: Vec<&str> = plan
         .inputs

@@ -25,7 +25,7 @@ impl Lowering<'_> {
                 if !self.plan.term_in_unit(term) {
                     return false;
                 }
-                match self.fuzzified.get(&(i.0, term)) {
+                match self.fuzzified.get(&(Id::new(i.0 as usize), term)) {
                     Some(s) => {
                         out.push(*s);
                         true
@@ -41,7 +41,7 @@ impl Lowering<'_> {
     /// (`a and b and c`, not `a and (b and c)`) enter it, so that folding the t-norm
     /// along a trie path computes what the rule's ops compute, in the same order (which
     /// matters for rounding and for NaN).
-    pub(super) fn index(&self, b: &RuleBlock, first_rule: u32) -> Option<RuleIndex> {
+    pub(super) fn index(&self, b: &RuleBlock, first_rule: usize) -> Option<RuleIndex> {
         if b.rules.len() < INDEX_MIN_RULES {
             return None;
         }
@@ -64,13 +64,13 @@ impl Lowering<'_> {
         struct Node {
             slot: Slot,
             children: Vec<usize>,
-            rules: Vec<u32>,
+            rules: Vec<Id<PlanRule>>,
         }
         let mut nodes: Vec<Node> = Vec::new();
         let mut roots: Vec<usize> = Vec::new();
         let mut others = Vec::new();
         for (k, r) in b.rules.iter().enumerate() {
-            let id = first_rule + k as u32;
+            let id = Id::new(first_rule + k);
             let mut f = Vec::new();
             if r.weight <= 0.0
                 || !left_deep(&r.condition)

@@ -12,6 +12,7 @@ mod samples;
 
 use std::collections::HashMap;
 
+use crate::model::TermId;
 use crate::model::*;
 use crate::plan::*;
 use crate::source::SourceMap;
@@ -60,13 +61,13 @@ impl Plan {
         };
         for v in &model.inputs {
             let var = l.var(v);
-            l.input_terms.push(var.terms.start);
+            l.input_terms.push(var.terms.first());
             l.plan.inputs.push(var);
         }
         for o in &model.outputs {
             let var = l.var(&o.var);
-            l.output_terms.push(var.terms.start);
-            for t in var.terms.clone() {
+            l.output_terms.push(var.terms.first());
+            for t in var.terms {
                 l.polyline(t);
             }
             let defuzzifier = o.defuzzifier.map(|d| d.resolved(model.profile));
@@ -105,10 +106,10 @@ struct Lowering<'a> {
     plan: Plan,
     sources: &'a SourceMap,
     /// Slots already holding an input's membership of a term.
-    fuzzified: HashMap<(u32, u32), Slot>,
+    fuzzified: HashMap<(Id<PlanVar>, Id<PlanTerm>), Slot>,
     /// The global index of each variable's first term.
-    input_terms: Vec<u32>,
-    output_terms: Vec<u32>,
+    input_terms: Vec<Id<PlanTerm>>,
+    output_terms: Vec<Id<PlanTerm>>,
 }
 
 impl Lowering<'_> {
@@ -123,7 +124,7 @@ impl Lowering<'_> {
     }
 
     fn var(&mut self, v: &Variable) -> PlanVar {
-        let start = self.plan.terms.len() as u32;
+        let start = self.plan.terms.len();
         for t in &v.terms {
             let p0 = self.plan.params.len() as u32;
             self.plan.params.extend_from_slice(&t.params);
@@ -146,7 +147,7 @@ impl Lowering<'_> {
             unit: v.unit,
             enabled: v.enabled,
             lock_range: v.lock_range,
-            terms: start..self.plan.terms.len() as u32,
+            terms: Ids::since(start, &self.plan.terms),
             location,
         }
     }
@@ -171,18 +172,19 @@ impl Lowering<'_> {
                     let mut code = Vec::new();
                     postfix(f, &mut code);
                     self.plan.formulas.push(code);
-                    self.plan.terms[first as usize + k].formula =
+                    self.plan.terms[first.index() + k].formula =
                         Some(self.plan.formulas.len() as u32 - 1);
                 }
             }
         }
     }
 
-    fn global_term(&self, var: VarRef, term: TermId) -> u32 {
-        match var {
-            VarRef::Input(i) => self.input_terms[i.0 as usize] + term.0,
-            VarRef::Output(o) => self.output_terms[o.0 as usize] + term.0,
-        }
+    fn global_term(&self, var: VarRef, term: TermId) -> Id<PlanTerm> {
+        let first = match var {
+            VarRef::Input(i) => self.input_terms[i.0 as usize],
+            VarRef::Output(o) => self.output_terms[o.0 as usize],
+        };
+        Id::new(first.index() + term.0 as usize)
     }
 }
 
@@ -190,8 +192,8 @@ fn postfix(f: &Formula, code: &mut Vec<FormulaOp>) {
     match f {
         Formula::Number(v) => code.push(FormulaOp::Number(*v)),
         Formula::X => code.push(FormulaOp::X),
-        Formula::Var(VarRef::Input(i)) => code.push(FormulaOp::Input(i.0)),
-        Formula::Var(VarRef::Output(o)) => code.push(FormulaOp::Output(o.0)),
+        Formula::Var(VarRef::Input(i)) => code.push(FormulaOp::Input(Id::new(i.0 as usize))),
+        Formula::Var(VarRef::Output(o)) => code.push(FormulaOp::Output(Id::new(o.0 as usize))),
         Formula::Neg(a) => {
             postfix(a, code);
             code.push(FormulaOp::Neg);

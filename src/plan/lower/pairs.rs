@@ -71,8 +71,8 @@ impl Lowering<'_> {
             return None;
         }
         let mut lines = Vec::new();
-        for t in out.var.terms.clone() {
-            let r = plan.terms[t as usize].polyline.clone()?;
+        for t in out.var.terms {
+            let r = plan.terms[t].polyline.clone()?;
             let v = plan.polylines[r.start as usize..r.end as usize].to_vec();
             if v.iter().any(|p| !(p[1] >= 0.0 && p[1].is_finite())) {
                 return None;
@@ -81,10 +81,10 @@ impl Lowering<'_> {
         }
         let (lo, hi) = (out.var.lo, out.var.hi);
         let unclipped = |v: &[[f64; 2]]| fuzzy::unclipped_moments(v, lo, hi);
-        let first_term = plan.term_unclipped.len() as u32;
+        let first_term = plan.term_unclipped.len();
         plan.term_unclipped
             .extend(lines.iter().map(|v| unclipped(v)));
-        let first_pair = plan.term_pairs.len() as u32;
+        let first_pair = plan.term_pairs.len();
         for k1 in 0..lines.len() {
             for k2 in k1 + 1..lines.len() {
                 let v = pair_minimum(&lines[k1], &lines[k2]);
@@ -101,7 +101,7 @@ impl Lowering<'_> {
                 });
             }
         }
-        let pairs: Vec<u64> = plan.term_pairs[first_pair as usize..]
+        let pairs: Vec<u64> = plan.term_pairs[first_pair..]
             .iter()
             .map(|p| p.mask)
             .collect();
@@ -116,18 +116,18 @@ impl Lowering<'_> {
         }
         triples.sort_unstable();
         triples.dedup();
-        let first_triple = plan.term_triples.len() as u32;
+        let first_triple = plan.term_triples.len();
         plan.term_triples.extend(triples);
         Some(TermPairs {
-            pairs: (first_pair, plan.term_pairs.len() as u32),
-            triples: (first_triple, plan.term_triples.len() as u32),
-            unclipped: (first_term, plan.term_unclipped.len() as u32),
+            pairs: Ids::since(first_pair, &plan.term_pairs),
+            triples: Ids::since(first_triple, &plan.term_triples),
+            unclipped: Ids::since(first_term, &plan.term_unclipped),
         })
     }
 
     /// The vertices of a piecewise-linear term with finite parameters.
-    pub(super) fn polyline(&mut self, t: u32) {
-        let term = &self.plan.terms[t as usize];
+    pub(super) fn polyline(&mut self, t: Id<PlanTerm>) {
+        let term = &self.plan.terms[t];
         let p = &self.plan.params[term.params.start as usize..term.params.end as usize];
         let h = term.height;
         if p.iter().any(|v| !v.is_finite()) || !crate::fuzzy::in_order(term.shape, p) {
@@ -146,6 +146,6 @@ impl Lowering<'_> {
         };
         let start = self.plan.polylines.len() as u32;
         self.plan.polylines.extend(v);
-        self.plan.terms[t as usize].polyline = Some(start..self.plan.polylines.len() as u32);
+        self.plan.terms[t].polyline = Some(start..self.plan.polylines.len() as u32);
     }
 }

@@ -3,6 +3,7 @@
 
 use super::Lowering;
 use crate::fuzzy::{LaneShape, Tol};
+use crate::model::TermId;
 use crate::model::*;
 use crate::plan::*;
 
@@ -33,20 +34,21 @@ impl Lowering<'_> {
                 props(&r.condition, &mut read);
             }
         }
-        let mut used: Vec<(u32, u32)> = Vec::new();
+        let mut used: Vec<(Id<PlanVar>, Id<PlanTerm>)> = Vec::new();
         for (i, t) in read {
             let term = self.global_term(VarRef::Input(InputId(i)), t);
-            if self.plan.inputs[i as usize].enabled && !used.contains(&(i, term)) {
-                used.push((i, term));
+            let input = Id::new(i as usize);
+            if self.plan.inputs[input].enabled && !used.contains(&(input, term)) {
+                used.push((input, term));
             }
         }
         let tol = Tol::of(self.plan.profile);
         // Per shape: each lane's input, term, parameters, height and sign.
-        type Lane = (u32, u32, [f64; 4], f64, f64);
+        type Lane = (Id<PlanVar>, Id<PlanTerm>, [f64; 4], f64, f64);
         let mut groups: [Vec<Lane>; 3] = Default::default();
         let mut rest = Vec::new();
         for (input, term) in used {
-            let t = &self.plan.terms[term as usize];
+            let t = &self.plan.terms[term];
             let p = &self.plan.params[t.params.start as usize..t.params.end as usize];
             match LaneShape::of(t.shape, p, t.height, tol) {
                 Some((shape, params, sign)) => {
@@ -63,7 +65,7 @@ impl Lowering<'_> {
                 let mut l = Lanes {
                     shape,
                     len: chunk.len() as u32,
-                    input: [0; 4],
+                    input: [chunk[0].0; 4],
                     out: [0, 1, 2, 3].map(|k| Slot(base + k)),
                     params: [[0.0; 4]; 4],
                     height: [0.0; 4],
@@ -92,7 +94,7 @@ impl Lowering<'_> {
     }
 
     /// The prelude op of `input`'s `term`, writing `out`.
-    pub(super) fn fuzzify(&mut self, input: u32, term: u32, out: Slot) {
+    pub(super) fn fuzzify(&mut self, input: Id<PlanVar>, term: Id<PlanTerm>, out: Slot) {
         self.plan.prelude.push(Op::Fuzzify { input, term, out });
         self.fuzzified.insert((input, term), out);
     }

@@ -16,8 +16,8 @@ pub(super) fn left_deep(c: &Condition) -> bool {
 
 impl Lowering<'_> {
     pub(super) fn block(&mut self, b: &RuleBlock) {
-        let index = self.plan.blocks.len() as u32;
-        let first_rule = self.plan.rules.len() as u32;
+        let index = Id::new(self.plan.blocks.len());
+        let first_rule = self.plan.rules.len();
         for r in &b.rules {
             let ops_start = self.plan.ops.len() as u32;
             let condition = self.condition(&r.condition, b);
@@ -32,11 +32,11 @@ impl Lowering<'_> {
                     } => {
                         self.plan.hedges.extend_from_slice(hedges);
                         (
-                            Target::Output(output.0),
+                            Target::Output(Id::new(output.0 as usize)),
                             self.global_term(VarRef::Output(*output), *term),
                         )
                     }
-                    Conclusion::Behaviour(bid) => (Target::Behaviour(bid.0), 0),
+                    Conclusion::Behaviour(bid) => (Target::Behaviour(bid.0), Id::new(0)),
                 };
                 self.plan.conclusions.push(PlanConclusion {
                     target,
@@ -59,7 +59,7 @@ impl Lowering<'_> {
         self.plan.blocks.push(PlanBlock {
             name: b.name.clone(),
             enabled: b.enabled,
-            rules: first_rule..self.plan.rules.len() as u32,
+            rules: Ids::since(first_rule, &self.plan.rules),
             activation: b.activation,
             implication: b.implication,
             conjunction: b.conjunction,
@@ -93,14 +93,14 @@ impl Lowering<'_> {
                         // The prelude holds every membership a condition reads.
                         *self
                             .fuzzified
-                            .get(&(i.0, term))
+                            .get(&(Id::new(i.0 as usize), term))
                             .expect("a membership of the prelude")
                     }
                     (VarRef::Output(o), Some(t)) => {
                         let term = self.global_term(*var, *t);
                         let out = self.slot();
                         self.plan.ops.push(Op::OutputDegree {
-                            output: o.0,
+                            output: Id::new(o.0 as usize),
                             term,
                             out,
                         });

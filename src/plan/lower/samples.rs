@@ -89,12 +89,12 @@ impl Lowering<'_> {
             }) => n as usize,
             _ => return,
         };
-        let terms = out.var.terms.clone();
+        let terms = out.var.terms;
         let n_terms = terms.len();
         let (lo, hi) = (out.var.lo, out.var.hi);
-        let parametric = terms.clone().all(|t| {
+        let parametric = terms.iter().all(|t| {
             !matches!(
-                self.plan.terms[t as usize].shape,
+                self.plan.terms[t].shape,
                 ShapeKind::Linear | ShapeKind::Function
             )
         });
@@ -110,7 +110,7 @@ impl Lowering<'_> {
         }
         let supports = self.plan.sample_supports.len() as u32;
         for t in terms {
-            let term = &self.plan.terms[t as usize];
+            let term = &self.plan.terms[t];
             let p = &self.plan.params[term.params.start as usize..term.params.end as usize];
             let row = self.plan.sample_values.len();
             for i in 0..n {
@@ -130,12 +130,12 @@ impl Lowering<'_> {
                 .rposition(|v| *v != 0.0)
                 .map(|i| i + 1)
                 .unwrap_or(first);
-            self.plan.sample_supports.push((first as u32, last as u32));
+            self.plan.sample_supports.push(first as u32..last as u32);
         }
         let rows = &self.plan.sample_values[start as usize + n..];
         if rows.iter().any(|v| !(0.0..=1.0).contains(v)) {
             for s in &mut self.plan.sample_supports[supports as usize..] {
-                *s = (0, n as u32);
+                *s = 0..n as u32;
             }
         }
         let moments = match out.defuzzifier {
@@ -170,8 +170,11 @@ impl Lowering<'_> {
         // The table and supports, copied so that the plan's arrays can grow meanwhile.
         let table: Vec<f64> = plan.sample_values[table].to_vec();
         let (xs, values) = table.split_at(n);
-        let spans: Vec<(u32, u32)> =
-            plan.sample_supports[supports as usize..supports as usize + terms].to_vec();
+        let spans: Vec<(u32, u32)> = plan.sample_supports
+            [supports as usize..supports as usize + terms]
+            .iter()
+            .map(|s| (s.start, s.end))
+            .collect();
         let first_term = plan.sample_moment_terms.len() as u32;
         for (k, &(first, last)) in spans.iter().enumerate() {
             let row = &values[k * n..(k + 1) * n];
@@ -186,7 +189,7 @@ impl Lowering<'_> {
             .collect();
         ends.sort_unstable();
         ends.dedup();
-        let first_overlap = plan.sample_overlaps.len() as u32;
+        let first_overlap = plan.sample_overlaps.len();
         for w in ends.windows(2) {
             let (p, q) = (w[0], w[1]);
             let mask = spans
@@ -197,7 +200,7 @@ impl Lowering<'_> {
             if mask.count_ones() < 2 {
                 continue;
             }
-            let first_pair = plan.sample_pairs.len() as u32;
+            let first_pair = plan.sample_pairs.len();
             if mask.count_ones() <= 4 {
                 let ks: Vec<usize> = (0..terms).filter(|k| mask >> k & 1 == 1).collect();
                 for (i, &k1) in ks.iter().enumerate() {
@@ -218,12 +221,12 @@ impl Lowering<'_> {
                 first: p,
                 last: q,
                 mask,
-                pairs: (first_pair, plan.sample_pairs.len() as u32),
+                pairs: Ids::since(first_pair, &plan.sample_pairs),
             });
         }
         Some(SampleMoments {
             terms: first_term,
-            overlaps: (first_overlap, plan.sample_overlaps.len() as u32),
+            overlaps: Ids::since(first_overlap, &plan.sample_overlaps),
         })
     }
 }
