@@ -26,7 +26,7 @@ fn rows(plan: &Plan, n: usize) -> Vec<Vec<f64>> {
     let mut x = 0x9e3779b97f4a7c15u64;
     (0..n)
         .map(|_| {
-            plan.inputs
+            plan.inputs()
                 .iter()
                 .map(|v| {
                     x ^= x << 13;

@@ -37,7 +37,7 @@ fn main() {
         (0.5, 10.0),
         (0.1, 0.0),
     ] {
-        let mut input = vec![0.0; plan.inputs.len()];
+        let mut input = vec![0.0; plan.inputs().len()];
         input[distance.index()] = d;
         input[theta.index()] = t;
         let out = eval.eval(&input);

@@ -75,10 +75,10 @@ fn compile(py: Python<'_>, path: PathBuf) -> PyResult<Engine> {
                 fzc::diag::render(&compiled.diagnostics, &compiled.sources, false)
             };
             let plan = Arc::new(compiled.plan);
-            let enabled: Vec<usize> = (0..plan.inputs.len())
-                .filter(|i| plan.inputs[*i].enabled)
+            let enabled: Vec<usize> = (0..plan.inputs().len())
+                .filter(|i| plan.inputs()[*i].enabled)
                 .collect();
-            let row = vec![f64::NAN; plan.inputs.len()];
+            let row = vec![f64::NAN; plan.inputs().len()];
             Ok(Engine {
                 plan: plan.clone(),
                 cell: Mutex::new(Cell::new(plan, |plan| Evaluator::new(plan))),
@@ -96,7 +96,10 @@ fn compile(py: Python<'_>, path: PathBuf) -> PyResult<Engine> {
             let err = CompileError::new_err(text.clone());
             let value = err.value(py);
             value.setattr("text", text)?;
-            value.setattr("diagnostics", diagnostics(py, &checked.diagnostics, &checked.sources)?)?;
+            value.setattr(
+                "diagnostics",
+                diagnostics(py, &checked.diagnostics, &checked.sources)?,
+            )?;
             Err(err)
         }
     }
@@ -148,7 +151,7 @@ impl Engine {
     /// The engine's name (`engine NAME`, `behaviour NAME`, `supervisor NAME`).
     #[getter]
     fn name(&self) -> String {
-        self.plan().name.clone()
+        self.plan().name().to_string()
     }
 
     /// The enabled inputs' names, in the order of `eval_batch`'s columns and of
@@ -158,7 +161,7 @@ impl Engine {
         let plan = self.plan();
         self.enabled
             .iter()
-            .map(|i| plan.inputs[*i].name.clone())
+            .map(|i| plan.inputs()[*i].name.clone())
             .collect()
     }
 
@@ -166,7 +169,7 @@ impl Engine {
     #[getter]
     fn outputs(&self) -> Vec<String> {
         self.plan()
-            .outputs
+            .outputs()
             .iter()
             .map(|o| o.var.name.clone())
             .collect()
@@ -178,9 +181,9 @@ impl Engine {
         let plan = self.plan();
         let dict = PyDict::new(py);
         for v in plan
-            .inputs
+            .inputs()
             .iter()
-            .chain(plan.outputs.iter().map(|o| &o.var))
+            .chain(plan.outputs().iter().map(|o| &o.var))
         {
             dict.set_item(&v.name, (v.lo, v.hi))?;
         }
@@ -191,7 +194,7 @@ impl Engine {
     /// behaviour or an engine).
     #[getter]
     fn behaviours(&self) -> Vec<String> {
-        self.plan().behaviours.clone()
+        self.plan().behaviours().to_vec()
     }
 
     /// Each behaviour's strength in the last evaluation (a supervisor's contexts).
@@ -200,7 +203,7 @@ impl Engine {
         let dict = PyDict::new(py);
         let cell = self.cell.lock().unwrap_or_else(|e| e.into_inner());
         let strengths = cell.borrow_dependent().strengths();
-        for (name, s) in self.plan().behaviours.iter().zip(strengths) {
+        for (name, s) in self.plan().behaviours().iter().zip(strengths) {
             dict.set_item(name, *s)?;
         }
         Ok(dict)
@@ -232,7 +235,7 @@ impl Engine {
         let dict = PyDict::new(py);
         cell.with_dependent_mut(|plan, eval| -> PyResult<()> {
             let values = eval.eval(row);
-            for (o, v) in plan.outputs.iter().zip(values) {
+            for (o, v) in plan.outputs().iter().zip(values) {
                 dict.set_item(&o.var.name, *v)?;
             }
             Ok(())
@@ -301,7 +304,7 @@ impl Engine {
         let given = array
             .as_slice()
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
-        let n_in = self.plan().inputs.len();
+        let n_in = self.plan().inputs().len();
         let rows = if self.enabled.len() == n_in {
             given.to_vec()
         } else {
@@ -313,9 +316,9 @@ impl Engine {
             }
             rows
         };
-        let width = self.plan().outputs.len()
+        let width = self.plan().outputs().len()
             + if strengths {
-                self.plan().behaviours.len()
+                self.plan().behaviours().len()
             } else {
                 0
             };
@@ -338,7 +341,7 @@ impl Engine {
     fn __repr__(&self) -> String {
         format!(
             "<fzc.Engine {} inputs=[{}] outputs=[{}]>",
-            self.plan().name,
+            self.plan().name(),
             self.inputs().join(", "),
             self.outputs().join(", ")
         )
@@ -354,12 +357,16 @@ impl Engine {
     /// nothing else.
     fn set_row(&mut self, values: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
         let plan = &self.plan;
-        let mut given = vec![false; plan.inputs.len()];
+        let mut given = vec![false; plan.inputs().len()];
         let mut unknown = Vec::new();
         if let Some(values) = values {
             for (key, value) in values.iter() {
                 let name: String = key.extract()?;
-                let Some(i) = plan.input_named(&name).filter(|i| plan.inputs[*i].enabled).map(|i| i.index()) else {
+                let Some(i) = plan
+                    .input_named(&name)
+                    .filter(|i| plan.inputs()[*i].enabled)
+                    .map(|i| i.index())
+                else {
                     unknown.push(name);
                     continue;
                 };
@@ -379,7 +386,7 @@ impl Engine {
         let names = || {
             self.enabled
                 .iter()
-                .map(|i| plan.inputs[*i].name.as_str())
+                .map(|i| plan.inputs()[*i].name.as_str())
                 .collect::<Vec<_>>()
                 .join(", ")
         };
@@ -394,7 +401,7 @@ impl Engine {
             .enabled
             .iter()
             .filter(|i| !given[**i])
-            .map(|i| plan.inputs[*i].name.clone())
+            .map(|i| plan.inputs()[*i].name.clone())
             .collect();
         if !missing.is_empty() {
             return Err(PyValueError::new_err(format!(

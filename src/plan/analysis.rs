@@ -106,11 +106,45 @@ pub struct Sizes {
     pub samples: usize,
 }
 
+/// A shorter path the plan offers the evaluator: each computes what the general path
+/// computes, so a plan without it gives the same numbers, more slowly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shortcut {
+    /// Tabulated centroids in closed form, from sorted sums ([`SampleMoments`]).
+    SampleMoments,
+    /// The tabulated memberships of sampled outputs ([`SampleTable`]), and with them
+    /// their closed forms.
+    SampleTables,
+    /// Exact centroids from their terms' pairs ([`TermPairs`]).
+    TermPairs,
+    /// The tries over blocks' conjunctive rules ([`RuleIndex`]).
+    RuleIndex,
+}
+
 impl Plan {
-    /// Computes the analysis again, after a change to the plan's tables (as a
-    /// comparison of a plan with and without its index, sums or pairs makes).
-    pub fn reanalyse(&mut self) {
-        self.analysis = Analysis::of(self);
+    /// This plan without `shortcut`, analysed again: to compare the paths, or to time
+    /// what one saves.
+    pub fn without(&self, shortcut: Shortcut) -> Plan {
+        let mut plan = self.clone();
+        for o in &mut plan.outputs {
+            match shortcut {
+                Shortcut::SampleMoments => {
+                    if let Some(t) = &mut o.samples {
+                        t.moments = None;
+                    }
+                }
+                Shortcut::SampleTables => o.samples = None,
+                Shortcut::TermPairs => o.pairs = None,
+                Shortcut::RuleIndex => {}
+            }
+        }
+        if shortcut == Shortcut::RuleIndex {
+            for b in &mut plan.blocks {
+                b.index = None;
+            }
+        }
+        plan.analysis = Analysis::of(&plan);
+        plan
     }
 }
 

@@ -12,7 +12,7 @@ mod listing;
 mod lower;
 mod validate;
 
-pub use analysis::{Analysis, BlockClass, Closed, Fire, OutputClass, RuleClass, Sizes};
+pub use analysis::{Analysis, BlockClass, Closed, Fire, OutputClass, RuleClass, Shortcut, Sizes};
 pub use id::{Id, Ids, Slot};
 
 use std::ops::Range;
@@ -26,69 +26,69 @@ use crate::units::Unit;
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Plan {
-    pub name: String,
-    pub kind: FileKind,
-    pub profile: Profile,
-    pub inputs: Vec<PlanVar>,
-    pub outputs: Vec<PlanOutput>,
+    pub(crate) name: String,
+    pub(crate) kind: FileKind,
+    pub(crate) profile: Profile,
+    pub(crate) inputs: Vec<PlanVar>,
+    pub(crate) outputs: Vec<PlanOutput>,
     /// A supervisor's behaviours: its contexts conclude these.
-    pub behaviours: Vec<String>,
+    pub(crate) behaviours: Vec<String>,
     /// Every term of every variable; a variable's `terms` range indexes here.
-    pub terms: Vec<PlanTerm>,
+    pub(crate) terms: Vec<PlanTerm>,
     /// Term parameters, contiguous; a term's `params` range indexes here.
-    pub params: Vec<f64>,
+    pub(crate) params: Vec<f64>,
     /// `function` formulas in postfix form.
-    pub formulas: Vec<Vec<FormulaOp>>,
+    pub(crate) formulas: Vec<Vec<FormulaOp>>,
     /// Tabulated memberships of sampled outputs; see [`SampleTable`].
-    pub sample_values: Vec<f64>,
+    pub(crate) sample_values: Vec<f64>,
     /// Where each tabulated term's membership is not 0.
-    pub sample_supports: Vec<Range<u32>>,
+    pub(crate) sample_supports: Vec<Range<u32>>,
     /// Per term of a tabulated centroid, its support's memberships sorted, with running
     /// sums; see [`SampleMoments`].
-    pub sample_moments: Vec<MomentRow>,
+    pub(crate) sample_moments: Vec<MomentRow>,
     /// Per term of a tabulated centroid (and per pair of an overlap run, see
     /// [`SamplePair`]): where its rows and levels begin.
-    pub sample_moment_terms: Vec<MomentTerm>,
+    pub(crate) sample_moment_terms: Vec<MomentTerm>,
     /// Per term of a tabulated centroid, a level index into its sorted rows; see
     /// [`MomentTerm`].
-    pub sample_levels: Vec<u32>,
+    pub(crate) sample_levels: Vec<u32>,
     /// Runs of samples where two or more terms of a tabulated centroid are not 0; see
     /// [`SampleMoments`].
-    pub sample_overlaps: Vec<Overlap>,
+    pub(crate) sample_overlaps: Vec<Overlap>,
     /// The pairs of terms of overlap runs; see [`SamplePair`].
-    pub sample_pairs: Vec<SamplePair>,
+    pub(crate) sample_pairs: Vec<SamplePair>,
     /// Vertices `[x, y]` (height included) of piecewise-linear output terms, sorted by x;
     /// the membership is constant beyond the first and last. A term's `polyline` range
     /// indexes here.
-    pub polylines: Vec<[f64; 2]>,
+    pub(crate) polylines: Vec<[f64; 2]>,
     /// Overlapping pairs of terms of exact centroids; see [`TermPairs`].
-    pub term_pairs: Vec<TermPair>,
+    pub(crate) term_pairs: Vec<TermPair>,
     /// Triples of terms that may overlap at one point, as masks; see [`TermPairs`].
-    pub term_triples: Vec<u64>,
+    pub(crate) term_triples: Vec<u64>,
     /// Per term of an exact centroid's output, `[top, ∫, ∫ x]`: its moments at any
     /// degree at or above `top`, which clips nothing
     /// ([`fuzzy::unclipped_moments`]); see [`TermPairs`].
-    pub term_unclipped: Vec<[f64; 3]>,
+    pub(crate) term_unclipped: Vec<[f64; 3]>,
     /// Memberships of inputs: computed once per evaluation, before any rule.
-    pub prelude: Vec<Op>,
+    pub(crate) prelude: Vec<Op>,
     /// The prelude's triangles, trapezoids and ramps with finite parameters, grouped by
     /// shape four at a time; see [`Lanes`].
-    pub prelude_lanes: Vec<Lanes>,
+    pub(crate) prelude_lanes: Vec<Lanes>,
     /// The rest of the prelude, as indices into `prelude`.
-    pub prelude_rest: Vec<u32>,
+    pub(crate) prelude_rest: Vec<u32>,
     /// The ops of every rule, in order; a rule's `ops` range indexes here.
-    pub ops: Vec<Op>,
-    pub rules: Vec<PlanRule>,
-    pub conclusions: Vec<PlanConclusion>,
+    pub(crate) ops: Vec<Op>,
+    pub(crate) rules: Vec<PlanRule>,
+    pub(crate) conclusions: Vec<PlanConclusion>,
     /// Hedges of conclusions; a conclusion's `hedges` range indexes here.
-    pub hedges: Vec<Hedge>,
-    pub blocks: Vec<PlanBlock>,
+    pub(crate) hedges: Vec<Hedge>,
+    pub(crate) blocks: Vec<PlanBlock>,
     /// How many slots the evaluator needs.
-    pub slots: u32,
+    pub(crate) slots: u32,
     /// The side table of source locations: `file:line` of each term and rule.
-    pub locations: Vec<String>,
+    pub(crate) locations: Vec<String>,
     /// What the evaluator needs to know beyond the ops, computed from the rest.
-    pub analysis: Analysis,
+    pub(crate) analysis: Analysis,
 }
 
 /// A variable's universe and options.
@@ -436,6 +436,52 @@ pub struct IndexNode {
     pub slot: Slot,
     pub children: Range<u32>,
     pub rules: Range<u32>,
+}
+
+/// What a plan shows outside the crate: its name, kind and profile, its variables, its
+/// behaviours, rules and analysis, read-only. Everything else is lowering's, and
+/// [`Plan::validate`] holds it together.
+impl Plan {
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    pub fn kind(&self) -> FileKind {
+        self.kind
+    }
+
+    pub fn profile(&self) -> Profile {
+        self.profile
+    }
+
+    /// The inputs, in the order an evaluation takes them.
+    pub fn inputs(&self) -> &[PlanVar] {
+        &self.inputs
+    }
+
+    /// The outputs, in the order an evaluation gives them.
+    pub fn outputs(&self) -> &[PlanOutput] {
+        &self.outputs
+    }
+
+    /// A supervisor's behaviours, in the order of its strengths.
+    pub fn behaviours(&self) -> &[String] {
+        &self.behaviours
+    }
+
+    /// Every rule of every block, in order.
+    pub fn rules(&self) -> &[PlanRule] {
+        &self.rules
+    }
+
+    /// The rule blocks, a supervisor's contexts last.
+    pub fn blocks(&self) -> &[PlanBlock] {
+        &self.blocks
+    }
+
+    pub fn analysis(&self) -> &Analysis {
+        &self.analysis
+    }
 }
 
 impl Plan {

@@ -47,7 +47,7 @@ fn allocations(f: impl FnOnce()) -> usize {
 fn rows(plan: &Plan, n: usize) -> Vec<Vec<f64>> {
     (0..n)
         .map(|k| {
-            plan.inputs
+            plan.inputs()
                 .iter()
                 .enumerate()
                 .map(|(i, v)| match (k + i) % 13 {

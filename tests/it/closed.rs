@@ -3,6 +3,7 @@
 
 use fzc::check::MemoryLoader;
 use fzc::eval::Evaluator;
+use fzc::plan::Shortcut;
 
 use crate::conformance::{grid_rows, within};
 use crate::support::root;
@@ -36,18 +37,13 @@ fn tabulated_centroids_agree_with_the_sampling_loop() {
             continue;
         };
         let plan = fzc::plan::Plan::lower(model, &c.sources);
-        let mut looped = plan.clone();
-        let mut direct = plan.clone();
-        for o in 0..plan.outputs.len() {
-            if let Some(t) = &mut looped.outputs[o].samples {
-                if t.moments.take().is_some() {
-                    closed += 1;
-                }
-            }
-            direct.outputs[o].samples = None;
-        }
-        looped.reanalyse();
-        direct.reanalyse();
+        closed += plan
+            .outputs()
+            .iter()
+            .filter(|o| o.samples.is_some_and(|t| t.moments.is_some()))
+            .count();
+        let looped = plan.without(Shortcut::SampleMoments);
+        let direct = plan.without(Shortcut::SampleTables);
         assert_eq!(looped.validate(), Ok(()));
         let rows = grid_rows(&plan, 200, 11);
         let (mut a, mut b, mut d) = (
@@ -58,7 +54,10 @@ fn tabulated_centroids_agree_with_the_sampling_loop() {
         for r in &rows {
             let (x, y, z) = (a.eval(r).to_vec(), b.eval(r).to_vec(), d.eval(r).to_vec());
             for o in 0..x.len() {
-                if plan.outputs[o].samples.is_some_and(|t| t.moments.is_some()) {
+                if plan.outputs()[o]
+                    .samples
+                    .is_some_and(|t| t.moments.is_some())
+                {
                     multi += (a.activated(o).len() > 1) as u32;
                     three += (a.activated(o).len() > 2) as u32;
                 }
@@ -159,17 +158,14 @@ fn pair_centroids_agree_with_the_envelope() {
     let (mut paired, mut multi) = (0, 0);
     for (what, model, sources) in &models {
         let plan = fzc::plan::Plan::lower(model, sources);
-        let mut envelope = plan.clone();
-        for o in &mut envelope.outputs {
-            paired += o.pairs.take().is_some() as u32;
-        }
-        envelope.reanalyse();
+        paired += plan.outputs().iter().filter(|o| o.pairs.is_some()).count();
+        let envelope = plan.without(Shortcut::TermPairs);
         let rows = grid_rows(&plan, 200, 13);
         let (mut a, mut b) = (Evaluator::new(&plan), Evaluator::new(&envelope));
         for r in &rows {
             let (x, y) = (a.eval(r).to_vec(), b.eval(r).to_vec());
             for o in 0..x.len() {
-                if plan.outputs[o].pairs.is_some() {
+                if plan.outputs()[o].pairs.is_some() {
                     multi += (a.activated(o).len() > 1) as u32;
                 }
                 assert!(

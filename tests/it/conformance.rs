@@ -167,7 +167,7 @@ pub(crate) fn grid_rows(plan: &fzc::plan::Plan, n: usize, seed: u64) -> Vec<Vec<
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
     (0..n)
         .map(|k| {
-            plan.inputs
+            plan.inputs()
                 .iter()
                 .map(|v| match k % 10 {
                     0 => v.lo,
@@ -421,7 +421,7 @@ fn exact_defuzzifiers_agree_with_dense_sampling() {
         let plan = fzc::plan::Plan::lower(c.model.as_ref().unwrap(), &c.sources);
         for (ra, rb) in a.iter().zip(&b) {
             for (k, (x, y)) in ra.iter().zip(rb).enumerate() {
-                let o = &plan.outputs[k];
+                let o = &plan.outputs()[k];
                 let range = o.var.hi - o.var.lo;
                 let ok = (x.is_nan() && y.is_nan()) || (x - y).abs() <= 5e-3 * range;
                 assert!(
@@ -490,7 +490,7 @@ fn live_exact_against_fuzzylite_at_high_resolution() {
         for (i, (o, t)) in got.iter().zip(&theirs).enumerate() {
             let n_in = t.len() - o.len();
             for (j, (a, b)) in o.iter().zip(&t[n_in..]).enumerate() {
-                let out = &plan.outputs[j];
+                let out = &plan.outputs()[j];
                 if !matches!(
                     out.defuzzifier,
                     Some(fzc::model::Defuzzifier::Centroid { resolution: None })
@@ -558,13 +558,11 @@ fn the_rule_index_changes_nothing() {
             let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
             let indexed = fzc::plan::Plan::lower(c.model.as_ref().unwrap(), &c.sources);
             assert!(
-                indexed.blocks[0].index.is_some(),
+                indexed.blocks()[0].index.is_some(),
                 "a {k}x{n} table is indexed"
             );
             assert_eq!(indexed.validate(), Ok(()));
-            let mut plain = indexed.clone();
-            plain.blocks[0].index = None;
-            plain.reanalyse();
+            let plain = indexed.without(fzc::plan::Shortcut::RuleIndex);
             let mut rows = grid_rows(&indexed, 300, k as u64);
             // NaN and infinities, which the trie's pruning and the folded t-norm must
             // treat as the rule's own ops do.

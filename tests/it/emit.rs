@@ -69,7 +69,7 @@ pub fn rows_for(plan: &Plan, n: usize, seed: u64) -> Vec<Vec<f64>> {
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
     (0..n)
         .map(|k| {
-            plan.inputs
+            plan.inputs()
                 .iter()
                 .map(|v| {
                     if !v.enabled {
@@ -113,7 +113,7 @@ pub fn evaluated(plan: &Plan, rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
 
 /// The enabled inputs of a row, as the emitted code takes them.
 fn enabled(plan: &Plan, row: &[f64]) -> Vec<f64> {
-    plan.inputs
+    plan.inputs()
         .iter()
         .zip(row)
         .filter(|(v, _)| v.enabled)
@@ -218,7 +218,7 @@ fn compare(bin: &Path, cases: &[Case], lang: &str) -> f64 {
                     case.name,
                     case.rows[i],
                     case.plan
-                        .outputs
+                        .outputs()
                         .get(j)
                         .map_or_else(|| format!("strength {j}"), |o| o.var.name.clone())
                 );
@@ -393,7 +393,7 @@ fn cases_of(files: &[String], seed: usize) -> (Vec<Case>, Vec<(String, String)>)
         let Some(plan) = plan_of_file(f) else {
             continue;
         };
-        if plan.rules.is_empty() {
+        if plan.rules().is_empty() {
             continue;
         }
         // Emission refuses what it does not cover (an `Unemitted` error).
@@ -438,7 +438,7 @@ pub fn random_cases(n: u64) -> Vec<Case> {
             .lines()
             .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
             .filter_map(|l| l.split_whitespace().map(fzc::fld::parse_number).collect())
-            .filter(|r: &Vec<f64>| r.len() == plan.inputs.len())
+            .filter(|r: &Vec<f64>| r.len() == plan.inputs().len())
             .collect();
         rows.extend(rows_for(&plan, 40, seed));
         cases.push(Case {

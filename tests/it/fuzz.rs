@@ -118,7 +118,7 @@ fn check_and_run(
             let mut e = fzc::eval::Evaluator::new(&plan);
             for v in [f64::NAN, -1e300, 0.0, 0.5, 1e300] {
                 let row: Vec<f64> = plan
-                    .inputs
+                    .inputs()
                     .iter()
                     .map(|i| if v == 0.5 { 0.5 * (i.lo + i.hi) } else { v })
                     .collect();

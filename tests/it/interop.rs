@@ -22,7 +22,7 @@ fn plan_of(path: &str, text: &str) -> (Plan, fzc::model::Model) {
 fn rows(plan: &Plan) -> Vec<Vec<f64>> {
     (0..50)
         .map(|k| {
-            plan.inputs
+            plan.inputs()
                 .iter()
                 .enumerate()
                 .map(|(i, v)| v.lo + (v.hi - v.lo) * (((k * 7 + i * 3) % 50) as f64 / 49.0))
@@ -118,7 +118,7 @@ fn exported_goal_reaching_samples_what_exact_integrates() {
         .zip(outputs(&sampled, &input))
     {
         for (k, (x, y)) in a.iter().zip(&b).enumerate() {
-            let range = exact.outputs[k].var.hi - exact.outputs[k].var.lo;
+            let range = exact.outputs()[k].var.hi - exact.outputs()[k].var.lo;
             assert!((x - y).abs() <= 1e-6 * range, "exact {x} vs sampled {y}");
         }
     }
@@ -619,7 +619,7 @@ fn goal_reaching_exports_to_fis_exactly() {
     let goal_plan = Plan::lower(goal.model.as_ref().unwrap(), &goal.sources);
     let mut a = Evaluator::new(&goal_plan);
     let mut b = Evaluator::new(&fis_plan);
-    let (d, p) = (&goal_plan.inputs[0], &goal_plan.inputs[1]);
+    let (d, p) = (&goal_plan.inputs()[0], &goal_plan.inputs()[1]);
     for i in 0..50 {
         for j in 0..50 {
             let row = [

@@ -53,7 +53,7 @@ fn plan_json_is_its_documented_shape() {
         .map(|b| b["rules"].as_array().unwrap().len())
         .sum();
     // Table 1's 15 rules and the speed limit's 2.
-    assert_eq!(rules, p.rules.len());
+    assert_eq!(rules, p.rules().len());
     assert_eq!(rules, 17);
     assert_eq!(v["inputs"][0]["name"], "distance");
     assert_eq!(v["inputs"][0]["unit"], "m");

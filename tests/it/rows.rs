@@ -24,7 +24,7 @@ fn rows_on_four_threads_are_rows_on_one() {
     for (k, case) in cases.iter().enumerate() {
         let plan = &case.plan;
         let rows: Vec<f64> = rows_for(plan, ROWS, k as u64).concat();
-        let width = plan.outputs.len() + plan.behaviours.len();
+        let width = plan.outputs().len() + plan.behaviours().len();
         let run = |threads: usize| {
             let mut e = Evaluator::new(plan);
             let mut out = vec![0.0; ROWS * width];
@@ -52,11 +52,15 @@ fn rows_on_four_threads_are_rows_on_one() {
         );
         // And one thread is `eval` row by row.
         let mut e = Evaluator::new(plan);
-        for (r, row) in rows.chunks(plan.inputs.len().max(1)).enumerate().take(500) {
-            let got = &one.0[r * width..r * width + plan.outputs.len()];
+        for (r, row) in rows
+            .chunks(plan.inputs().len().max(1))
+            .enumerate()
+            .take(500)
+        {
+            let got = &one.0[r * width..r * width + plan.outputs().len()];
             assert_eq!(bits(e.eval(row)), bits(got), "{}: row {r}", case.name);
         }
-        if plan.analysis.stateful {
+        if plan.analysis().stateful {
             stateful += 1;
         } else {
             split += 1;

@@ -207,11 +207,11 @@ fn goal_reaching_exact_centroids_match_fine_sampling() {
         let row = [0.05 + 0.04 * i as f64, -170.0 + 8.5 * i as f64];
         let (x, y) = (a.eval(&row).to_vec(), b.eval(&row).to_vec());
         for o in 0..x.len() {
-            let range = exact.outputs[o].var.hi - exact.outputs[o].var.lo;
+            let range = exact.outputs()[o].var.hi - exact.outputs()[o].var.lo;
             assert!(
                 (x[o] - y[o]).abs() <= 1e-10 * range,
                 "at {row:?}, {}: exact {}, sampled {}",
-                exact.outputs[o].var.name,
+                exact.outputs()[o].var.name,
                 x[o],
                 y[o]
             );

@@ -33,7 +33,7 @@ pub(super) fn run(
         errln!("error: {data} has no rows");
         return Err(Fail::Io);
     }
-    let (n_in, n_rows) = (plan.inputs.len(), rows.len());
+    let (n_in, n_rows) = (plan.inputs().len(), rows.len());
     let rows = rows.concat();
     let mut eval = Evaluator::new(&plan);
     let mut sink = 0.0;
@@ -66,9 +66,9 @@ pub(super) fn run(
     std::hint::black_box(sink);
     out(&format!(
         "{}: {} rules, profile {}, {n_rows} rows, {} evaluations per batch, min {:.1} ns\nns per evaluation: {:.1}\n",
-        plan.name,
-        plan.rules.len(),
-        plan.profile.name(),
+        plan.name(),
+        plan.rules().len(),
+        plan.profile().name(),
         times * n_rows,
         ns[0],
         ns[ns.len() / 2]

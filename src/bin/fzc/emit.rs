@@ -16,7 +16,7 @@ pub(super) fn run(file: &str, lang: Lang, dir: &str, prefix: Option<&str>, color
     }
     let compiled = compile_or_report(file, color)?;
     let plan = &compiled.plan;
-    let prefix = prefix.map_or_else(|| emit::default_prefix(&plan.name), str::to_string);
+    let prefix = prefix.map_or_else(|| emit::default_prefix(plan.name()), str::to_string);
     let files = match emit::emit(plan, lang, &prefix) {
         Ok(f) => f,
         Err(e) => {

@@ -68,14 +68,14 @@ fn once(a: &Args<'_>, loader: &mut dyn Loader) -> Done {
         }
     };
     let mut eval = Evaluator::new(plan);
-    let enabled: Vec<usize> = (0..plan.inputs.len())
-        .filter(|i| plan.inputs[*i].enabled)
+    let enabled: Vec<usize> = (0..plan.inputs().len())
+        .filter(|i| plan.inputs()[*i].enabled)
         .collect();
     let mut text = String::new();
     let header: Vec<&str> = enabled
         .iter()
-        .map(|i| plan.inputs[*i].name.as_str())
-        .chain(plan.outputs.iter().map(|o| o.var.name.as_str()))
+        .map(|i| plan.inputs()[*i].name.as_str())
+        .chain(plan.outputs().iter().map(|o| o.var.name.as_str()))
         .collect();
     let sep = if a.csv { "," } else { " " };
     text.push_str(&header.join(sep));
@@ -111,15 +111,15 @@ fn once(a: &Args<'_>, loader: &mut dyn Loader) -> Done {
 }
 
 fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, Fail> {
-    let mut row = vec![f64::NAN; plan.inputs.len()];
-    let mut given = vec![false; plan.inputs.len()];
+    let mut row = vec![f64::NAN; plan.inputs().len()];
+    let mut given = vec![false; plan.inputs().len()];
     for arg in inputs {
         let Some((name, value)) = arg.split_once('=') else {
             errln!("error: --input {arg}: expected NAME=VALUE");
             return Err(Fail::Io);
         };
         let Some(i) = plan.input_named(name.trim()) else {
-            let names: Vec<String> = plan.inputs.iter().map(|v| v.name.clone()).collect();
+            let names: Vec<String> = plan.inputs().iter().map(|v| v.name.clone()).collect();
             let hint = fzc::check::closest_name(name.trim(), &names)
                 .map(|b| format!("; did you mean `{b}`?"))
                 .unwrap_or_default();
@@ -141,7 +141,7 @@ fn input_row(plan: &Plan, inputs: &[String]) -> Result<Vec<f64>, Fail> {
         given[i.index()] = true;
     }
     let missing: Vec<&str> = plan
-        .inputs
+        .inputs()
         .iter()
         .zip(&given)
         .filter(|(v, g)| v.enabled && !**g)
@@ -180,7 +180,7 @@ pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f
     })?;
     let columns = match &table.header {
         Some(names) => columns(plan, path, names, if csv { "," } else { " " })?,
-        None => (0..plan.inputs.len()).collect(),
+        None => (0..plan.inputs().len()).collect(),
     };
     let mut rows = Vec::with_capacity(table.rows.len());
     for (line, values) in &table.rows {
@@ -193,7 +193,7 @@ pub(super) fn data_rows(plan: &Plan, path: &str, text: &str) -> Result<Vec<Vec<f
 /// for a disabled input); `sep` joins the names back in a message.
 fn columns(plan: &Plan, path: &str, names: &[String], sep: &str) -> Result<Vec<usize>, Fail> {
     let mut cols = Vec::new();
-    for v in &plan.inputs {
+    for v in plan.inputs() {
         match names.iter().position(|n| *n == v.name) {
             Some(c) => cols.push(c),
             None if !v.enabled => cols.push(usize::MAX),
@@ -237,7 +237,7 @@ fn input_of(
                     "{path}:{line}:1: error: expected {} values, one per input, found {} (no value for `{}`)",
                     columns.iter().filter(|c| **c != usize::MAX).count(),
                     values.len(),
-                    plan.inputs[i].name
+                    plan.inputs()[i].name
                 );
                 return Err(Fail::Input);
             }
@@ -251,13 +251,13 @@ fn input_of(
 fn stream(plan: &Plan, decimals: usize) -> Done {
     use std::io::{BufRead, Write};
     let mut eval = Evaluator::new(plan);
-    let enabled: Vec<usize> = (0..plan.inputs.len())
-        .filter(|i| plan.inputs[*i].enabled)
+    let enabled: Vec<usize> = (0..plan.inputs().len())
+        .filter(|i| plan.inputs()[*i].enabled)
         .collect();
     let header: Vec<&str> = enabled
         .iter()
-        .map(|i| plan.inputs[*i].name.as_str())
-        .chain(plan.outputs.iter().map(|o| o.var.name.as_str()))
+        .map(|i| plan.inputs()[*i].name.as_str())
+        .chain(plan.outputs().iter().map(|o| o.var.name.as_str()))
         .collect();
     let stdout = std::io::stdout();
     let mut w = stdout.lock();
@@ -273,7 +273,7 @@ fn stream(plan: &Plan, decimals: usize) -> Done {
     };
     write(&format!("{}\n", header.join(" ")))?;
     let mut reader = fld::Reader::default();
-    let mut columns: Vec<usize> = (0..plan.inputs.len()).collect();
+    let mut columns: Vec<usize> = (0..plan.inputs().len()).collect();
     let mut read = 0usize;
     let stdin = std::io::stdin();
     let mut input = stdin.lock();
