@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use super::code::{Code, Lang, SetCall};
+use super::code::{Code, Entries, Lang, SetCall};
 use super::{Analysis, Closed, Files, Syntax};
 use crate::model::{Activation, Comparison, Func, ShapeKind};
 use crate::plan::{Id, Ids, Plan, PlanOutput, PlanTerm, PlanVar, Slot};
@@ -104,7 +104,7 @@ impl Lang for CSyntax {
     fn fold_entries(
         &self,
         ind: &str,
-        (at, o): (usize, usize),
+        Entries { o, at, .. }: Entries,
         (term, norm): (Id<PlanTerm>, Option<u32>),
         out: Slot,
     ) -> String {
@@ -134,7 +134,7 @@ impl Lang for CSyntax {
     fn add_merged(
         &self,
         ind: &str,
-        (at, _cap, o): (usize, usize, usize),
+        Entries { o, at, .. }: Entries,
         t: Id<PlanTerm>,
         imp: i64,
         dv: &str,
@@ -144,7 +144,7 @@ impl Lang for CSyntax {
     fn push_entry(
         &self,
         ind: &str,
-        (at, o): (usize, usize),
+        Entries { o, at, .. }: Entries,
         t: Id<PlanTerm>,
         (imp, comp): (i64, bool),
         dv: &str,
@@ -174,13 +174,18 @@ impl Lang for CSyntax {
         };
         format!("        if (w->live[{o}] != 0 && {call}) {{\n            has = 1;\n            done = 1;\n        }}\n")
     }
-    fn materialize(&self, (o, at): (usize, usize), terms: Ids<PlanTerm>, imp: i64) -> String {
+    fn materialize(
+        &self,
+        Entries { o, at, .. }: Entries,
+        terms: Ids<PlanTerm>,
+        imp: i64,
+    ) -> String {
         let (first, n) = (terms.first(), terms.len());
         format!("            int k;\n            for (k = 0; k < {n}; k++) {{\n                if ((w->live[{o}] >> k) & 1u) {{\n                    fz_ent *e = &w->ent[{at} + w->nent[{o}]++];\n                    e->term = {first} + k;\n                    e->imp = {imp};\n                    e->comp = 0;\n                    e->deg = w->td[{first} + k];\n                }}\n            }}\n")
     }
     fn weighted(
         &self,
-        (o, at): (usize, usize),
+        Entries { o, at, .. }: Entries,
         tsk: bool,
         (lo, hi): (f64, f64),
         value: &str,
@@ -197,7 +202,7 @@ impl Lang for CSyntax {
     }
     fn defuzzify(
         &self,
-        (o, at): (usize, usize),
+        Entries { o, at, .. }: Entries,
         agg: i64,
         (lo, hi): (f64, f64),
         how: SetCall,

@@ -12,6 +12,15 @@ use crate::fuzzy;
 use crate::model::{Defuzzifier, Profile, ShapeKind, TNorm, WeightedKind};
 use crate::plan::{Id, Ids, Op, Plan, PlanTerm, Slot, Target};
 
+/// Where output `o`'s entries lie in the work area's array of them: from `at`, at most
+/// `cap` of them.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Entries {
+    pub o: usize,
+    pub at: usize,
+    pub cap: usize,
+}
+
 /// How a language writes the statements and accesses of the engine's code.
 pub(super) trait Lang: Syntax {
     /// Element `i` of the work area's array `field` (`w->m[3]`, `w.m[3]`).
@@ -26,12 +35,12 @@ pub(super) trait Lang: Syntax {
     fn term_value(&self, t: Id<PlanTerm>, x: &str) -> String;
     /// `then` where term `bit` of output `o`'s live set is, else 0.
     fn if_live(&self, o: usize, bit: usize, then: &str) -> String;
-    /// The statement folding the degrees of output `o`'s entries (from `at`) of term
-    /// `term` into slot `out`, by the s-norm of code `norm`, or summed.
+    /// The statement folding the degrees of an output's `entries` of term `term` into
+    /// slot `out`, by the s-norm of code `norm`, or summed.
     fn fold_entries(
         &self,
         ind: &str,
-        entries: (usize, usize),
+        entries: Entries,
         of: (Id<PlanTerm>, Option<u32>),
         out: Slot,
     ) -> String;
@@ -46,22 +55,21 @@ pub(super) trait Lang: Syntax {
     /// 1 as a 64-bit mask.
     fn one_bit(&self) -> &'static str;
     /// A merged entry of term `t` at degree `dv`, implied by the t-norm of code `imp`,
-    /// into output `o`'s entries from `at`, `cap` of them (`entries`: `at`, `cap`, `o`).
+    /// into an output's `entries`.
     fn add_merged(
         &self,
         ind: &str,
-        entries: (usize, usize, usize),
+        entries: Entries,
         t: Id<PlanTerm>,
         imp: i64,
         dv: &str,
     ) -> String;
-    /// A new entry of term `t` at degree `dv` for output `o`, whose entries start at `at`
-    /// (`entries`), implied by the t-norm of code `imp`, its term complemented or not
-    /// (`how`).
+    /// A new entry of term `t` at degree `dv` among an output's `entries`, implied by the
+    /// t-norm of code `imp`, its term complemented or not (`how`).
     fn push_entry(
         &self,
         ind: &str,
-        entries: (usize, usize),
+        entries: Entries,
         t: Id<PlanTerm>,
         how: (i64, bool),
         dv: &str,
@@ -76,31 +84,19 @@ pub(super) trait Lang: Syntax {
     /// Output `o`'s closed-form centroid of its live terms (`terms`: the first, how
     /// many) into `v`, where one applies.
     fn closed_centroid(&self, o: usize, terms: Ids<PlanTerm>, closed: Closed) -> String;
-    /// Output `o`'s live terms (`terms`) as its entries from `at` (`entries`: `o`, `at`), in term order,
-    /// implied by the t-norm of code `imp`.
-    fn materialize(&self, entries: (usize, usize), terms: Ids<PlanTerm>, imp: i64) -> String;
-    /// The weighted value of output `o`'s entries from `at` into `v`: each entry's term
+    /// An output's live terms (`terms`) as its `entries`, in term order, implied by the
+    /// t-norm of code `imp`.
+    fn materialize(&self, entries: Entries, terms: Ids<PlanTerm>, imp: i64) -> String;
+    /// The weighted value of an output's `entries` into `v`: each entry's term
     /// read as a function of the variables where `tsk` (or a linear, constant or
     /// function term), else its Tsukamoto inverse over `range`; `value` of `sum` and
     /// `wsum`.
-    fn weighted(
-        &self,
-        entries: (usize, usize),
-        tsk: bool,
-        range: (f64, f64),
-        value: &str,
-    ) -> String;
+    fn weighted(&self, entries: Entries, tsk: bool, range: (f64, f64), value: &str) -> String;
     /// `then` where `cond` holds, else `otherwise`, as an expression.
     fn choose(&self, cond: &str, then: &str, otherwise: &str) -> String;
-    /// The integral defuzzification of output `o`'s entries from `at` into `v`: their
-    /// set under the s-norm of code `agg` over `range`, by `how`.
-    fn defuzzify(
-        &self,
-        entries: (usize, usize),
-        agg: i64,
-        range: (f64, f64),
-        how: SetCall,
-    ) -> String;
+    /// The integral defuzzification of an output's `entries` into `v`: their set under
+    /// the s-norm of code `agg` over `range`, by `how`.
+    fn defuzzify(&self, entries: Entries, agg: i64, range: (f64, f64), how: SetCall) -> String;
     /// `v` the midpoint `mid` where output `o` has no entry.
     fn no_entry(&self, o: usize, mid: &str) -> String;
     /// `body` where no closed form gave `v`.
@@ -154,7 +150,7 @@ impl Code<'_> {
                 let agg = plan.outputs[o].aggregation;
                 if !a.outputs[o].dense {
                     let norm = agg.map(snorm_code);
-                    return l.fold_entries(ind, (a.entry_at[o], o), (term, norm), out);
+                    return l.fold_entries(ind, a.entries(o), (term, norm), out);
                 }
                 let bit = plan.outputs[o].var.terms.offset(term);
                 match agg {
@@ -241,7 +237,7 @@ impl Code<'_> {
                     }
                     running = dv.clone();
                     let t = cn.term;
-                    let at = a.entry_at[o];
+                    let entries = a.entries(o);
                     if a.outputs[o].merge && a.outputs[o].dense {
                         let bit = plan.outputs[o].var.terms.offset(t);
                         let (td, live) = (l.work("td", t.index()), l.work("live", o));
@@ -251,9 +247,9 @@ impl Code<'_> {
                             l.one_bit()
                         );
                     } else if a.outputs[o].merge {
-                        s.push_str(&l.add_merged(&i2, (at, a.entry_cap[o], o), t, imp, &dv));
+                        s.push_str(&l.add_merged(&i2, entries, t, imp, &dv));
                     } else {
-                        s.push_str(&l.push_entry(&i2, (at, o), t, (imp, comp), &dv));
+                        s.push_str(&l.push_entry(&i2, entries, t, (imp, comp), &dv));
                     }
                 }
                 Target::Behaviour(b) => {
@@ -360,7 +356,7 @@ impl Code<'_> {
         if !out.var.enabled {
             return String::new();
         }
-        let at = a.entry_at[o];
+        let entries = a.entries(o);
         let terms = out.var.terms;
         let range = (out.var.lo, out.var.hi);
         let mut c = l.output_open(&out.var.name, &plan.locations[out.var.location as usize]);
@@ -373,7 +369,7 @@ impl Code<'_> {
             let imp = a.outputs[o]
                 .implication
                 .map_or(-1, |t| tnorm_code(t) as i64);
-            body.push_str(&l.materialize((o, at), terms, imp));
+            body.push_str(&l.materialize(entries, terms, imp));
         }
         let mid = l.number(fuzzy::midpoint(out.var.lo, out.var.hi));
         match out.defuzzifier {
@@ -389,7 +385,7 @@ impl Code<'_> {
                     v.to_string()
                 };
                 let tsk = kind == WeightedKind::TakagiSugeno;
-                body.push_str(&l.weighted((o, at), tsk, range, &value));
+                body.push_str(&l.weighted(entries, tsk, range, &value));
             }
             Some(d) => {
                 let (kind, res) = defuzz_code(d);
@@ -404,7 +400,7 @@ impl Code<'_> {
                 } else {
                     SetCall::General { kind, res }
                 };
-                body.push_str(&l.defuzzify((o, at), agg, range, how));
+                body.push_str(&l.defuzzify(entries, agg, range, how));
             }
         }
         if a.tol.matlab {

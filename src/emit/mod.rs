@@ -91,6 +91,15 @@ pub(crate) struct Analysis<'p> {
 }
 
 impl<'p> Analysis<'p> {
+    /// Where output `o`'s entries lie.
+    fn entries(&self, o: usize) -> code::Entries {
+        code::Entries {
+            o,
+            at: self.entry_at[o],
+            cap: self.entry_cap[o],
+        }
+    }
+
     fn of(plan: &'p Plan) -> Result<Analysis<'p>, Unemitted> {
         for o in &plan.outputs {
             if !o.defuzzifier.is_some_and(|d| d.is_integral()) {

@@ -4,7 +4,7 @@
 
 use std::fmt::Write;
 
-use super::code::{Code, Lang, SetCall};
+use super::code::{Code, Entries, Lang, SetCall};
 use super::{Analysis, Closed, Files, Syntax};
 use crate::model::{Activation, Comparison, Func, ShapeKind};
 use crate::plan::{Id, Ids, Plan, PlanOutput, PlanTerm, PlanVar, Slot};
@@ -95,7 +95,7 @@ impl Lang for RSyntax {
     fn fold_entries(
         &self,
         ind: &str,
-        (at, o): (usize, usize),
+        Entries { o, at, .. }: Entries,
         (term, norm): (Id<PlanTerm>, Option<u32>),
         out: Slot,
     ) -> String {
@@ -125,7 +125,7 @@ impl Lang for RSyntax {
     fn add_merged(
         &self,
         ind: &str,
-        (at, cap, o): (usize, usize, usize),
+        Entries { o, at, cap }: Entries,
         t: Id<PlanTerm>,
         imp: i64,
         dv: &str,
@@ -138,7 +138,7 @@ impl Lang for RSyntax {
     fn push_entry(
         &self,
         ind: &str,
-        (at, o): (usize, usize),
+        Entries { o, at, .. }: Entries,
         t: Id<PlanTerm>,
         (imp, comp): (i64, bool),
         dv: &str,
@@ -169,13 +169,18 @@ impl Lang for RSyntax {
         };
         format!("        if w.live[{o}] != 0 {{\n            if let Some(x) = {call} {{\n                v = x;\n                has = true;\n                done = true;\n            }}\n        }}\n")
     }
-    fn materialize(&self, (o, at): (usize, usize), terms: Ids<PlanTerm>, imp: i64) -> String {
+    fn materialize(
+        &self,
+        Entries { o, at, .. }: Entries,
+        terms: Ids<PlanTerm>,
+        imp: i64,
+    ) -> String {
         let (first, k) = (terms.first(), terms.len());
         format!("            for k in 0..{k} {{\n                if (w.live[{o}] >> k) & 1 != 0 {{\n                    w.ent[{at} + w.nent[{o}]] = Ent {{ term: {first} + k, imp: {imp}, comp: false, deg: w.td[{first} + k] }};\n                    w.nent[{o}] += 1;\n                }}\n            }}\n")
     }
     fn weighted(
         &self,
-        (o, at): (usize, usize),
+        Entries { o, at, .. }: Entries,
         tsk: bool,
         (lo, hi): (f64, f64),
         value: &str,
@@ -191,7 +196,7 @@ impl Lang for RSyntax {
     }
     fn defuzzify(
         &self,
-        (o, at): (usize, usize),
+        Entries { o, at, .. }: Entries,
         agg: i64,
         (lo, hi): (f64, f64),
         how: SetCall,
