@@ -261,10 +261,18 @@ impl Evaluator<'_> {
         let t = self.tol;
         match block.activation {
             Activation::General => {
+                let plan = self.plan;
                 for k in 0..n_candidates {
                     let r = self.candidates[k];
                     let d = self.rule_degree(r);
-                    self.trigger(r, d);
+                    // A lean rule's conclusions are dense terms' degrees raised, what
+                    // `trigger` comes to for them without its cases.
+                    if plan.analysis.rules[r.index()].lean {
+                        let (fire, rule) = (&plan.analysis.fire, &plan.rules[r]);
+                        fire_lean(fire, &mut self.term_degree, &mut self.live, t, rule, d);
+                    } else {
+                        self.trigger(r, d);
+                    }
                 }
             }
             Activation::First { n, threshold } | Activation::Last { n, threshold } => {
