@@ -81,8 +81,8 @@ pub(super) trait Lang: Syntax {
     /// its value `v`, whether it has one (`has`) and whether a closed form gave it
     /// (`done`).
     fn output_open(&self, name: &str, location: &str) -> String;
-    /// Output `o`'s closed-form centroid of its live terms (`terms`: the first, how
-    /// many) into `v`, where one applies.
+    /// Output `o`'s closed-form centroid of its live terms (of `terms`) into `v`, where
+    /// one applies.
     fn closed_centroid(&self, o: usize, terms: Ids<PlanTerm>, closed: Closed) -> String;
     /// An output's live terms (`terms`) as its `entries`, in term order, implied by the
     /// t-norm of code `imp`.

@@ -166,9 +166,9 @@ impl<'p> Evaluator<'p> {
             }
         }
         for (o, live) in self.live.iter_mut().enumerate() {
-            let first = self.plan.outputs[o].var.terms.first().index();
+            let terms = self.plan.outputs[o].var.terms;
             while *live != 0 {
-                self.term_degree[first + live.trailing_zeros() as usize] = f64::NAN;
+                self.term_degree[terms.nth(live.trailing_zeros() as usize).index()] = f64::NAN;
                 *live &= *live - 1;
             }
         }

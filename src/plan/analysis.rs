@@ -2,7 +2,7 @@
 //! entries, keep them dense or have a closed-form centroid, which rules and blocks take
 //! the evaluator's shorter paths, and how much scratch an evaluation needs. It depends
 //! on the plan alone, so lowering computes it once ([`Analysis::of`], the last pass),
-//! the listing shows it, and [`Plan::validate`] computes it again and compares.
+//! the listing shows it, and `Plan::validate` computes it again and compares.
 
 use super::*;
 
@@ -14,7 +14,7 @@ pub struct Analysis {
     pub outputs: Vec<OutputClass>,
     pub rules: Vec<RuleClass>,
     pub blocks: Vec<BlockClass>,
-    /// Per conclusion (as [`Plan::conclusions`]) to a dense output: where a lean rule's
+    /// Per conclusion (as `Plan::conclusions`) to a dense output: where a lean rule's
     /// conclusion goes; the default for any other.
     pub fire: Vec<Fire>,
     /// The dense outputs without a closed form, whose defuzzifiers read entries.
@@ -107,7 +107,9 @@ pub struct Sizes {
 }
 
 /// A shorter path the plan offers the evaluator: each computes what the general path
-/// computes, so a plan without it gives the same numbers, more slowly.
+/// computes, so a plan without it gives the same numbers, more slowly (bit for bit
+/// without the rule index; to rounding, within 1e-12 relative, without a closed form,
+/// which sums in another order; docs/evaluator.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Shortcut {
     /// Tabulated centroids in closed form, from sorted sums ([`SampleMoments`]).

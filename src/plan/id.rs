@@ -5,6 +5,9 @@
 //!
 //! A table is indexed by its own ids only (`plan.terms[term]`, `&plan.rules[block.rules]`);
 //! an array beside a table (per term, per output) by [`Id::index`] or [`Ids::range`].
+//! A table of plain numbers (an output's unclipped moments, its triples of terms) is
+//! typed by its element only, so its runs keep their bounds together but can index any
+//! array of that element.
 
 use std::fmt;
 use std::hash::{Hash, Hasher};
@@ -42,11 +45,19 @@ pub struct Id<T> {
 }
 
 impl<T> Id<T> {
-    /// The id of element `index`. Tables are far below 2³² elements: lowering refuses
-    /// nothing here, so a larger index is a bug.
+    /// The id of element `index`; a table of 2³² elements or more is a bug.
     #[inline(always)]
     pub(crate) fn new(index: usize) -> Self {
-        debug_assert!(u32::try_from(index).is_ok(), "a table of over 2³² elements");
+        let raw = u32::try_from(index).expect("a plan table of under 2³² elements");
+        Id {
+            raw,
+            of: PhantomData,
+        }
+    }
+
+    /// The id of element `index` of a run, whose end [`Ids::new`] checked.
+    #[inline(always)]
+    fn in_run(index: usize) -> Self {
         Id {
             raw: index as u32,
             of: PhantomData,
@@ -74,7 +85,8 @@ impl<T> Clone for Id<T> {
 
 impl<T> Copy for Id<T> {}
 
-/// The first element's id, for records whose field is unused.
+/// The first element's id, for records whose field is unused (a behaviour's conclusion
+/// names no term; a conclusion to no dense output has no [`Fire`](super::Fire)).
 impl<T> Default for Id<T> {
     fn default() -> Self {
         Id::new(0)
@@ -138,7 +150,7 @@ pub struct Ids<T> {
 impl<T> Ids<T> {
     /// The ids from `start` up to, not including, `end`.
     pub(crate) fn new(start: usize, end: usize) -> Self {
-        debug_assert!(start <= end && u32::try_from(end).is_ok());
+        assert!(start <= end && u32::try_from(end).is_ok(), "a run of ids");
         Ids {
             start: start as u32,
             end: end as u32,
@@ -154,13 +166,13 @@ impl<T> Ids<T> {
     /// The first id; the end, where the run is empty.
     #[inline(always)]
     pub fn first(self) -> Id<T> {
-        Id::new(self.start as usize)
+        Id::in_run(self.start as usize)
     }
 
     /// The id past the last.
     #[inline(always)]
     pub fn end(self) -> Id<T> {
-        Id::new(self.end as usize)
+        Id::in_run(self.end as usize)
     }
 
     /// The first id's number and the end's, as back ends write a run.
@@ -191,19 +203,19 @@ impl<T> Ids<T> {
     /// Where `id` lies in the run, from 0: a term's number within its variable.
     #[inline(always)]
     pub fn offset(self, id: Id<T>) -> usize {
-        debug_assert!(self.contains(id));
+        assert!(self.contains(id), "an id of the run");
         (id.raw - self.start) as usize
     }
 
     /// The `k`-th id of the run.
     #[inline(always)]
     pub fn nth(self, k: usize) -> Id<T> {
-        debug_assert!(k < self.len());
-        Id::new(self.start as usize + k)
+        assert!(k < self.len(), "an id of the run");
+        Id::in_run(self.start as usize + k)
     }
 
     pub fn iter(self) -> impl DoubleEndedIterator<Item = Id<T>> + ExactSizeIterator {
-        self.range().map(Id::new)
+        self.range().map(Id::in_run)
     }
 }
 
@@ -212,7 +224,7 @@ impl<T> IntoIterator for Ids<T> {
     type IntoIter = std::iter::Map<Range<usize>, fn(usize) -> Id<T>>;
 
     fn into_iter(self) -> Self::IntoIter {
-        self.range().map(Id::new as fn(usize) -> Id<T>)
+        self.range().map(Id::in_run as fn(usize) -> Id<T>)
     }
 }
 

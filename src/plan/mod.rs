@@ -2,7 +2,7 @@
 //! array, names and source lines in side tables.
 //!
 //! Architecture Invariant: an op reads only slots written by ops before it, and no op
-//! holds a pointer, a string or a trait object. [`Plan::validate`] checks the first;
+//! holds a pointer, a string or a trait object. `Plan::validate` checks the first;
 //! lowering runs it in debug builds and the tests run it on every plan.
 
 mod analysis;
@@ -102,7 +102,7 @@ pub struct PlanVar {
     pub enabled: bool,
     pub lock_range: bool,
     pub terms: Ids<PlanTerm>,
-    /// Index into [`Plan::locations`].
+    /// Index into `Plan::locations`.
     pub location: u32,
 }
 
@@ -128,8 +128,8 @@ pub struct PlanOutput {
 /// under maximum aggregation `max(a, b) = a + b - min(a, b)`, and under minimum
 /// implication `min(min(μ₁, d₁), min(μ₂, d₂)) = min(min(μ₁, μ₂), min(d₁, d₂))`, so its
 /// moments are the entries' clipped moments less those of each pair's minimum, clipped
-/// at the lower degree. `pairs` ranges over [`Plan::term_pairs`]: the pairs of terms
-/// whose minimum is above 0 somewhere. `triples` ranges over [`Plan::term_triples`]: the
+/// at the lower degree. `pairs` ranges over `Plan::term_pairs`: the pairs of terms
+/// whose minimum is above 0 somewhere. `triples` ranges over `Plan::term_triples`: the
 /// three terms of a triangle of such pairs, which may be above 0 at one point (the sum
 /// does not serve where all three are entries).
 #[derive(Debug, Clone, Copy)]
@@ -137,13 +137,13 @@ pub struct PlanOutput {
 pub struct TermPairs {
     pub pairs: Ids<TermPair>,
     pub triples: Ids<u64>,
-    /// Per term of the output, into [`Plan::term_unclipped`]: its moments where a degree
+    /// Per term of the output, into `Plan::term_unclipped`: its moments where a degree
     /// clips nothing.
     pub unclipped: Ids<[f64; 3]>,
 }
 
 /// Two terms of an output (bits of `mask`: the output's terms) and their minimum, a
-/// polyline in [`Plan::polylines`] with a term's conventions (constant beyond its ends;
+/// polyline in `Plan::polylines` with a term's conventions (constant beyond its ends;
 /// two vertices at one x for a jump).
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
@@ -155,14 +155,14 @@ pub struct TermPair {
     pub unclipped: [f64; 3],
 }
 
-/// Memberships at the sample points `xᵢ = lo + (i + ½) dx`, in [`Plan::sample_values`]
+/// Memberships at the sample points `xᵢ = lo + (i + ½) dx`, in `Plan::sample_values`
 /// from `start`: the `n` points, then `n` values per term of the output.
 #[derive(Debug, Clone, Copy)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct SampleTable {
     pub start: u32,
     pub n: u32,
-    /// Per term, from [`Plan::sample_supports`] at this index: the sample indices
+    /// Per term, from `Plan::sample_supports` at this index: the sample indices
     /// `[first, last)` outside of which its membership is 0.
     pub supports: u32,
     /// For a centroid whose tabulated memberships are finite and not negative: what
@@ -172,22 +172,22 @@ pub struct SampleTable {
 
 /// A sampled centroid in closed form. Clipped at degree `d`, a term's support of `m`
 /// samples sums to `sum[j] + d (m - j)`, and its first moment to `moment[j] + d rest_x[j]`,
-/// where `j` counts its memberships below `d`: its rows in [`Plan::sample_moments`] (see
+/// where `j` counts its memberships below `d`: its rows in `Plan::sample_moments` (see
 /// [`MomentTerm`]) hold those sums for every `j`. Where terms overlap, the aggregate is
-/// their maximum, not their sum: the runs in [`Plan::sample_overlaps`]
+/// their maximum, not their sum: the runs in `Plan::sample_overlaps`
 /// (`overlaps`) say where to subtract the rest, which for two entries
 /// under minimum implication their pair's sorted minimum gives in one search
 /// ([`SamplePair`]).
 #[derive(Debug, Clone, Copy)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct SampleMoments {
-    /// Into [`Plan::sample_moment_terms`], one per term of the output.
+    /// Into `Plan::sample_moment_terms`, one per term of the output.
     pub terms: u32,
     pub overlaps: Ids<Overlap>,
 }
 
-/// Where a term's sorted support lies: `len + 1` rows in [`Plan::sample_moments`] from
-/// `rows`, and `len` levels in [`Plan::sample_levels`] from `levels`. Level `b` is the
+/// Where a term's sorted support lies: `len + 1` rows in `Plan::sample_moments` from
+/// `rows`, and `len` levels in `Plan::sample_levels` from `levels`. Level `b` is the
 /// first row whose value `v` has `⌊v · scale⌋ ≥ b`: no row before it reaches a `d` with
 /// `⌊d · scale⌋ = b`, so the count below `d` is a short scan from there.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -218,7 +218,7 @@ pub struct MomentRow {
 }
 
 /// Samples `[first, last)` where the terms in `mask` (bit `k`: the output's term `k`), and
-/// no others, are all not 0. `pairs` ranges over [`Plan::sample_pairs`]: for a run of at
+/// no others, are all not 0. `pairs` ranges over `Plan::sample_pairs`: for a run of at
 /// most four terms, each pair's minimum over the run, sorted as a term's support is.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
@@ -230,7 +230,7 @@ pub struct Overlap {
 }
 
 /// Two terms of an overlap run (`mask`, two bits) and their minimum over it, as a term
-/// of [`Plan::sample_moment_terms`] (`term`). Under minimum implication
+/// of `Plan::sample_moment_terms` (`term`). Under minimum implication
 /// `min(min(μ₁, d₁), min(μ₂, d₂)) = min(min(μ₁, μ₂), min(d₁, d₂))`: what two entries
 /// count twice over the run is that minimum clipped at the lower degree, whose sums
 /// the rows give as a term's.
@@ -270,9 +270,9 @@ pub struct PlanTerm {
     pub shape: ShapeKind,
     pub params: Range<u32>,
     pub height: f64,
-    /// Index into [`Plan::formulas`] for a `function` term.
+    /// Index into `Plan::formulas` for a `function` term.
     pub formula: Option<u32>,
-    /// The term's vertices in [`Plan::polylines`], for piecewise-linear output terms.
+    /// The term's vertices in `Plan::polylines`, for piecewise-linear output terms.
     pub polyline: Option<Range<u32>>,
     pub location: u32,
 }
@@ -377,7 +377,7 @@ pub enum Target {
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanConclusion {
     pub target: Target,
-    /// The term, global index into [`Plan::terms`]; unused for a behaviour.
+    /// The term, global index into `Plan::terms`; unused for a behaviour.
     pub term: Id<PlanTerm>,
     pub hedges: Range<u32>,
 }
@@ -440,7 +440,7 @@ pub struct IndexNode {
 
 /// What a plan shows outside the crate: its name, kind and profile, its variables, its
 /// behaviours, rules and analysis, read-only. Everything else is lowering's, and
-/// [`Plan::validate`] holds it together.
+/// `Plan::validate` holds it together.
 impl Plan {
     pub fn name(&self) -> &str {
         &self.name

@@ -354,17 +354,14 @@ impl Memory {
         let block2 = self.block * self.block;
         let soft2 = (SOFT * SOFT) as f32;
         let (x0, x1) = ((cx - reach).max(0), (cx + reach).min(self.nx as isize - 1));
-        if x0 > x1 {
+        let (y0, y1) = ((cy - reach).max(0), (cy + reach).min(self.ny as isize - 1));
+        if x0 > x1 || y0 > y1 {
             return;
         }
         // The cells the hit blocks lie within the robot's radius of it: only their rows
         // and columns are looked up on the path.
         let (b0, b1) = ((cx - inner).max(x0) as usize, (cx + inner).min(x1) as usize);
-        let (x0, x1) = (x0 as usize, x1 as usize);
-        let (y0, y1) = (
-            (cy - reach).max(0) as usize,
-            (cy + reach).min(self.ny as isize - 1) as usize,
-        );
+        let (x0, x1, y0, y1) = (x0 as usize, x1 as usize, y0 as usize, y1 as usize);
         let t = &mut self.touched;
         *t = [t[0].min(x0), t[1].max(x1), t[2].min(y0), t[3].max(y1)];
         // The squared x-distances of the columns, the same on every row.
@@ -666,6 +663,39 @@ mod tests {
                 &ahead(&robot, 0.3),
             );
         }
+        m
+    }
+
+    /// A reset restores only the cells hits changed: what it leaves is a new memory's,
+    /// after hits in the middle, at every edge and in the corners.
+    #[test]
+    fn a_reset_memory_is_a_new_one() {
+        let robot = Robot::default();
+        let fresh = Memory::new(6.0, 5.0, &robot);
+        let mut m = walled_in(6.0, 5.0);
+        for p in [
+            (0.0, 0.0),
+            (5.99, 4.99),
+            (0.02, 4.9),
+            (5.9, 0.01),
+            (3.0, 2.5),
+        ] {
+            m.mark(&Point2::new(p.0, p.1));
+        }
+        assert!(m.occupied.iter().any(|&o| o));
+        m.reset();
+        assert_eq!(m.occupied, fresh.occupied);
+        assert_eq!(m.near2, fresh.near2);
+        // And again, from a box of other bounds.
+        m.mark(&Point2::new(1.0, 1.0));
+        m.reset();
+        assert_eq!(m.near2, fresh.near2);
+    }
+
+    fn walled_in(width: f64, height: f64) -> Memory {
+        let robot = Robot::default();
+        let mut m = Memory::new(width, height, &robot);
+        m.join(&Point2::new(0.5, 0.5), &Point2::new(0.5, height - 0.5));
         m
     }
 

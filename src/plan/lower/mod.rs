@@ -61,12 +61,12 @@ impl Plan {
         };
         for v in &model.inputs {
             let var = l.var(v);
-            l.input_terms.push(var.terms.first());
+            l.input_terms.push(var.terms);
             l.plan.inputs.push(var);
         }
         for o in &model.outputs {
             let var = l.var(&o.var);
-            l.output_terms.push(var.terms.first());
+            l.output_terms.push(var.terms);
             for t in var.terms {
                 l.polyline(t);
             }
@@ -107,9 +107,9 @@ struct Lowering<'a> {
     sources: &'a SourceMap,
     /// Slots already holding an input's membership of a term.
     fuzzified: HashMap<(Id<PlanVar>, Id<PlanTerm>), Slot>,
-    /// The global index of each variable's first term.
-    input_terms: Vec<Id<PlanTerm>>,
-    output_terms: Vec<Id<PlanTerm>>,
+    /// Each variable's terms.
+    input_terms: Vec<Ids<PlanTerm>>,
+    output_terms: Vec<Ids<PlanTerm>>,
 }
 
 impl Lowering<'_> {
@@ -166,13 +166,13 @@ impl Lowering<'_> {
                     .map(|(o, v)| (&v.var, self.output_terms[o])),
             )
             .collect::<Vec<_>>();
-        for (v, first) in vars {
+        for (v, terms) in vars {
             for (k, t) in v.terms.iter().enumerate() {
                 if let Some(f) = &t.formula {
                     let mut code = Vec::new();
                     postfix(f, &mut code);
                     self.plan.formulas.push(code);
-                    self.plan.terms[first.index() + k].formula =
+                    self.plan.terms[terms.nth(k)].formula =
                         Some(self.plan.formulas.len() as u32 - 1);
                 }
             }
@@ -180,11 +180,11 @@ impl Lowering<'_> {
     }
 
     fn global_term(&self, var: VarRef, term: TermId) -> Id<PlanTerm> {
-        let first = match var {
+        let terms = match var {
             VarRef::Input(i) => self.input_terms[i.0 as usize],
             VarRef::Output(o) => self.output_terms[o.0 as usize],
         };
-        Id::new(first.index() + term.0 as usize)
+        terms.nth(term.0 as usize)
     }
 }
 

@@ -81,7 +81,7 @@ impl Lowering<'_> {
         }
         let (lo, hi) = (out.var.lo, out.var.hi);
         let unclipped = |v: &[[f64; 2]]| fuzzy::unclipped_moments(v, lo, hi);
-        let first_term = plan.term_unclipped.len();
+        let first_unclipped = plan.term_unclipped.len();
         plan.term_unclipped
             .extend(lines.iter().map(|v| unclipped(v)));
         let first_pair = plan.term_pairs.len();
@@ -121,7 +121,7 @@ impl Lowering<'_> {
         Some(TermPairs {
             pairs: Ids::since(first_pair, &plan.term_pairs),
             triples: Ids::since(first_triple, &plan.term_triples),
-            unclipped: Ids::since(first_term, &plan.term_unclipped),
+            unclipped: Ids::since(first_unclipped, &plan.term_unclipped),
         })
     }
 
