@@ -157,6 +157,9 @@ impl Lang for CSyntax {
     fn candidate(&self, ind: &str, b: usize, k: usize) -> String {
         format!("{ind}cand{b}[{k}] = 1;\n")
     }
+    fn if_candidate(&self, ind: &str, b: usize, k: usize) -> String {
+        format!("{ind}if (cand{b}[{k}]) {{\n")
+    }
 
     fn output_open(&self, name: &str, location: &str) -> String {
         format!("    /* output {name}: {location} */\n    {{\n        double v = 0.0;\n        int has = 0, done = 0;\n        (void)done;\n")
@@ -547,29 +550,8 @@ impl Engine<'_> {
         } else {
             c.push_str("    {\n");
         }
-        let cand = |r: usize| -> Option<String> {
-            block
-                .index
-                .as_ref()
-                .map(|_| format!("cand{b}[{}]", r - first))
-        };
         if block.activation == Activation::General {
-            for r in rules {
-                let r = r.index();
-                let body = format!(
-                    "{}{}",
-                    self.shared().degree(r, "        "),
-                    self.shared().trigger(r, "        ")
-                );
-                match cand(r) {
-                    Some(f) => {
-                        let _ = writeln!(c, "    if ({f}) {{\n{body}    }}");
-                    }
-                    None => {
-                        let _ = writeln!(c, "    {{\n{body}    }}");
-                    }
-                }
-            }
+            c.push_str(&self.shared().general_rules(b, ind));
             c.push_str("    }\n");
             return;
         }

@@ -76,6 +76,8 @@ pub(super) trait Lang: Syntax {
     ) -> String;
     /// Candidate `k` of block `b` marked.
     fn candidate(&self, ind: &str, b: usize, k: usize) -> String;
+    /// The opening of the scope of candidate `k` of block `b`, where it is marked.
+    fn if_candidate(&self, ind: &str, b: usize, k: usize) -> String;
 
     /// The opening of the scope of output `name` (declared at `location`), declaring
     /// its value `v`, whether it has one (`has`) and whether a closed form gave it
@@ -305,6 +307,26 @@ impl Code<'_> {
         for &r in &index.others {
             c.push_str(&self.degree(r.index(), ind));
             c.push_str(&self.trigger(r.index(), ind));
+        }
+        c
+    }
+
+    /// The rules of block `b` under general activation, in order, at `ind`: each rule's
+    /// degree and conclusions, in the scope of its mark where the block is indexed.
+    pub fn general_rules(&self, b: usize, ind: &str) -> String {
+        let block = &self.plan.blocks[b];
+        let inner = format!("{ind}    ");
+        let mut c = String::new();
+        for r in block.rules {
+            match block.index {
+                Some(_) => c.push_str(&self.lang.if_candidate(ind, b, block.rules.offset(r))),
+                None => {
+                    let _ = writeln!(c, "{ind}{{");
+                }
+            }
+            c.push_str(&self.degree(r.index(), &inner));
+            c.push_str(&self.trigger(r.index(), &inner));
+            let _ = writeln!(c, "{ind}}}");
         }
         c
     }

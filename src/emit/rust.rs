@@ -150,6 +150,9 @@ impl Lang for RSyntax {
     fn candidate(&self, ind: &str, _b: usize, k: usize) -> String {
         format!("{ind}cand[{k}] = true;\n")
     }
+    fn if_candidate(&self, ind: &str, _b: usize, k: usize) -> String {
+        format!("{ind}if cand[{k}] {{\n")
+    }
 
     fn output_open(&self, name: &str, location: &str) -> String {
         format!("        // output {name}: {location}\n        {{\n        let mut v = 0.0;\n        let mut has = false;\n        let mut done = false;\n")
@@ -535,19 +538,7 @@ impl {ty} {{
         }
         let indexed = block.index.is_some();
         if block.activation == Activation::General {
-            for r in rules {
-                let r = r.index();
-                let body = format!(
-                    "{}{}",
-                    self.shared().degree(r, "            "),
-                    self.shared().trigger(r, "            ")
-                );
-                if indexed {
-                    let _ = writeln!(c, "        if cand[{}] {{\n{body}        }}", r - first);
-                } else {
-                    let _ = writeln!(c, "        {{\n{body}        }}");
-                }
-            }
+            c.push_str(&self.shared().general_rules(b, ind));
             c.push_str("        }\n");
             return;
         }
