@@ -135,11 +135,11 @@ pub struct PlanOutput {
 #[derive(Debug, Clone, Copy)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct TermPairs {
-    pub pairs: Ids<TermPair>,
-    pub triples: Ids<u64>,
+    pub(crate) pairs: Ids<TermPair>,
+    pub(crate) triples: Ids<u64>,
     /// Per term of the output, into `Plan::term_unclipped`: its moments where a degree
     /// clips nothing.
-    pub unclipped: Ids<[f64; 3]>,
+    pub(crate) unclipped: Ids<[f64; 3]>,
 }
 
 /// Two terms of an output (bits of `mask`: the output's terms) and their minimum, a
@@ -148,11 +148,11 @@ pub struct TermPairs {
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct TermPair {
-    pub mask: u64,
-    pub polyline: Range<u32>,
+    pub(crate) mask: u64,
+    pub(crate) polyline: Range<u32>,
     /// Its moments where a degree clips nothing
     /// ([`fuzzy::unclipped_moments`]).
-    pub unclipped: [f64; 3],
+    pub(crate) unclipped: [f64; 3],
 }
 
 /// Memberships at the sample points `xᵢ = lo + (i + ½) dx`, in `Plan::sample_values`
@@ -182,8 +182,8 @@ pub struct SampleTable {
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct SampleMoments {
     /// Into `Plan::sample_moment_terms`, one per term of the output.
-    pub terms: u32,
-    pub overlaps: Ids<Overlap>,
+    pub(crate) terms: u32,
+    pub(crate) overlaps: Ids<Overlap>,
 }
 
 /// Where a term's sorted support lies: `len + 1` rows in `Plan::sample_moments` from
@@ -193,14 +193,14 @@ pub struct SampleMoments {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct MomentTerm {
-    pub rows: u32,
-    pub levels: u32,
-    pub len: u32,
+    pub(crate) rows: u32,
+    pub(crate) levels: u32,
+    pub(crate) len: u32,
     /// `len` over the largest membership.
-    pub scale: f64,
+    pub(crate) scale: f64,
     /// The largest membership, and how many are below it.
-    pub max: f64,
-    pub below_max: u32,
+    pub(crate) max: f64,
+    pub(crate) below_max: u32,
 }
 
 /// Row `j` of a term's sorted support (see [`SampleMoments`]).
@@ -208,13 +208,13 @@ pub struct MomentTerm {
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct MomentRow {
     /// The `j`-th smallest membership (from 0); +∞ in the last row.
-    pub value: f64,
+    pub(crate) value: f64,
     /// Σ y over the `j` smallest memberships.
-    pub sum: f64,
+    pub(crate) sum: f64,
     /// Σ x y over the `j` smallest.
-    pub moment: f64,
+    pub(crate) moment: f64,
     /// Σ x over the others.
-    pub rest_x: f64,
+    pub(crate) rest_x: f64,
 }
 
 /// Samples `[first, last)` where the terms in `mask` (bit `k`: the output's term `k`), and
@@ -223,10 +223,10 @@ pub struct MomentRow {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Overlap {
-    pub first: u32,
-    pub last: u32,
-    pub mask: u64,
-    pub pairs: Ids<SamplePair>,
+    pub(crate) first: u32,
+    pub(crate) last: u32,
+    pub(crate) mask: u64,
+    pub(crate) pairs: Ids<SamplePair>,
 }
 
 /// Two terms of an overlap run (`mask`, two bits) and their minimum over it, as a term
@@ -237,8 +237,8 @@ pub struct Overlap {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct SamplePair {
-    pub mask: u64,
-    pub term: u32,
+    pub(crate) mask: u64,
+    pub(crate) term: u32,
 }
 
 /// Four prelude memberships of one shape, computed together without branches (the same
@@ -250,15 +250,15 @@ pub struct SamplePair {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct Lanes {
-    pub shape: LaneShape,
+    pub(crate) shape: LaneShape,
     /// How many lanes are memberships of the prelude (the rest repeat the last).
-    pub len: u32,
-    pub input: [Id<PlanVar>; 4],
-    pub out: [Slot; 4],
+    pub(crate) len: u32,
+    pub(crate) input: [Id<PlanVar>; 4],
+    pub(crate) out: [Slot; 4],
     /// `params[i][k]`: parameter `i` of lane `k` (a ramp's start and end, then unused).
-    pub params: [[f64; 4]; 4],
-    pub height: [f64; 4],
-    pub sign: [f64; 4],
+    pub(crate) params: [[f64; 4]; 4],
+    pub(crate) height: [f64; 4],
+    pub(crate) sign: [f64; 4],
 }
 
 /// A membership function with its parameters.
@@ -266,15 +266,15 @@ pub struct Lanes {
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanTerm {
     /// `variable.term`, for listings and traces.
-    pub name: String,
-    pub shape: ShapeKind,
-    pub params: Range<u32>,
-    pub height: f64,
+    pub(crate) name: String,
+    pub(crate) shape: ShapeKind,
+    pub(crate) params: Range<u32>,
+    pub(crate) height: f64,
     /// Index into `Plan::formulas` for a `function` term.
-    pub formula: Option<u32>,
+    pub(crate) formula: Option<u32>,
     /// The term's vertices in `Plan::polylines`, for piecewise-linear output terms.
-    pub polyline: Option<Range<u32>>,
-    pub location: u32,
+    pub(crate) polyline: Option<Range<u32>>,
+    pub(crate) location: u32,
 }
 
 /// One step of a `function` formula, evaluated on a small stack.
@@ -355,13 +355,13 @@ impl Op {
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanRule {
-    pub block: Id<PlanBlock>,
-    pub ops: Range<u32>,
+    pub(crate) block: Id<PlanBlock>,
+    pub(crate) ops: Range<u32>,
     /// The slot holding the condition's value once `ops` ran.
-    pub condition: Slot,
-    pub weight: f64,
-    pub conclusions: Range<u32>,
-    pub location: u32,
+    pub(crate) condition: Slot,
+    pub(crate) weight: f64,
+    pub(crate) conclusions: Range<u32>,
+    pub(crate) location: u32,
 }
 
 /// What a conclusion sets.
@@ -376,27 +376,27 @@ pub enum Target {
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanConclusion {
-    pub target: Target,
+    pub(crate) target: Target,
     /// The term, global index into `Plan::terms`; unused for a behaviour.
-    pub term: Id<PlanTerm>,
-    pub hedges: Range<u32>,
+    pub(crate) term: Id<PlanTerm>,
+    pub(crate) hedges: Range<u32>,
 }
 
 /// A rule block's rules and how they are activated.
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct PlanBlock {
-    pub name: Option<String>,
-    pub enabled: bool,
-    pub rules: Ids<PlanRule>,
-    pub activation: Activation,
-    pub implication: Option<TNorm>,
+    pub(crate) name: Option<String>,
+    pub(crate) enabled: bool,
+    pub(crate) rules: Ids<PlanRule>,
+    pub(crate) activation: Activation,
+    pub(crate) implication: Option<TNorm>,
     /// The t-norm of `and` (`None`: `conjunction none`, which no rule then uses).
-    pub conjunction: Option<TNorm>,
+    pub(crate) conjunction: Option<TNorm>,
     /// For a large block, the rules indexed by their factors, so that rules a zero
     /// membership rules out are never evaluated.
-    pub index: Option<RuleIndex>,
-    pub location: u32,
+    pub(crate) index: Option<RuleIndex>,
+    pub(crate) location: u32,
 }
 
 /// A trie over the factors of a block's conjunctive rules.
@@ -413,13 +413,20 @@ pub struct PlanBlock {
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct RuleIndex {
-    pub nodes: Vec<IndexNode>,
+    pub(crate) nodes: Vec<IndexNode>,
     /// The nodes of the first factor.
-    pub roots: Range<u32>,
+    pub(crate) roots: Range<u32>,
     /// The rules each node ends, as ranges of `rules`.
-    pub rules: Vec<Id<PlanRule>>,
+    pub(crate) rules: Vec<Id<PlanRule>>,
     /// The block's rules the trie cannot hold, evaluated always.
-    pub others: Vec<Id<PlanRule>>,
+    pub(crate) others: Vec<Id<PlanRule>>,
+}
+
+impl PlanBlock {
+    /// Whether its rules are indexed by their factors (a [`RuleIndex`]).
+    pub fn is_indexed(&self) -> bool {
+        self.index.is_some()
+    }
 }
 
 impl RuleIndex {
@@ -433,9 +440,9 @@ impl RuleIndex {
 #[derive(Debug, Clone)]
 #[cfg_attr(feature = "serde-internals", derive(serde::Serialize))]
 pub struct IndexNode {
-    pub slot: Slot,
-    pub children: Range<u32>,
-    pub rules: Range<u32>,
+    pub(crate) slot: Slot,
+    pub(crate) children: Range<u32>,
+    pub(crate) rules: Range<u32>,
 }
 
 /// What a plan shows outside the crate: its name, kind and profile, its variables, its

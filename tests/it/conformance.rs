@@ -558,7 +558,7 @@ fn the_rule_index_changes_nothing() {
             let c = fzc::check::check_text("t.fz", &text, &mut MemoryLoader::new());
             let indexed = fzc::plan::Plan::lower(c.model.as_ref().unwrap(), &c.sources);
             assert!(
-                indexed.blocks()[0].index.is_some(),
+                indexed.blocks()[0].is_indexed(),
                 "a {k}x{n} table is indexed"
             );
             assert_eq!(indexed.validate(), Ok(()));
