@@ -546,7 +546,7 @@ impl Engine<'_> {
         let n = rules.len();
         if block.index.is_some() {
             let _ = writeln!(c, "    {{\n    unsigned char cand{b}[{n}] = {{0}};");
-            c.push_str(&self.shared().candidates(b, first, 1, ind));
+            c.push_str(&self.shared().candidates(b, 1, ind));
         } else {
             c.push_str("    {\n");
         }

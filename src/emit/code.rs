@@ -206,7 +206,7 @@ impl Code<'_> {
         let (plan, a, l) = (self.plan, self.a, self.lang);
         let rule = &plan.rules[r];
         let exact = plan.profile != Profile::Fuzzylite6;
-        let imp = plan.blocks[rule.block.index()]
+        let imp = plan.blocks[rule.block]
             .implication
             .map_or(-1, |t| tnorm_code(t) as i64);
         let mut s = l.if_positive(ind);
@@ -331,17 +331,15 @@ impl Code<'_> {
         c
     }
 
-    /// The marks of the candidates of indexed block `b` (its rules from `first`): its
-    /// other rules at `ind`, then those its trie reaches, from scopes `depth` deep.
-    pub fn candidates(&self, b: usize, first: usize, depth: usize, ind: &str) -> String {
+    /// The marks of the candidates of indexed block `b`: its other rules at `ind`, then
+    /// those its trie reaches, from scopes `depth` deep.
+    pub fn candidates(&self, b: usize, depth: usize, ind: &str) -> String {
         let l = self.lang;
-        let index = self.plan.blocks[b]
-            .index
-            .as_ref()
-            .expect("an indexed block");
+        let block = &self.plan.blocks[b];
+        let index = block.index.as_ref().expect("an indexed block");
         let mut c = String::new();
         for &r in &index.others {
-            c.push_str(&l.candidate(ind, b, r.index() - first));
+            c.push_str(&l.candidate(ind, b, block.rules.offset(r)));
         }
         let depth = std::cell::Cell::new(depth);
         let out = std::cell::RefCell::new(c);
@@ -357,7 +355,7 @@ impl Code<'_> {
                 let i = "    ".repeat(depth.get());
                 for &r in rs {
                     out.borrow_mut()
-                        .push_str(&l.candidate(&i, b, r.index() - first));
+                        .push_str(&l.candidate(&i, b, block.rules.offset(r)));
                 }
             },
             &mut || {

@@ -110,7 +110,7 @@ impl<'p> Analysis<'p> {
                     matches!(plan.terms[t].shape, ShapeKind::Linear | ShapeKind::Function)
                 });
             if let Some(t) = formula {
-                let term = &plan.terms[t.index()];
+                let term = &plan.terms[t];
                 return Err(Unemitted {
                     location: plan.locations[term.location as usize].clone(),
                     message: format!(
@@ -146,7 +146,7 @@ impl<'p> Analysis<'p> {
             .outputs
             .iter()
             .flat_map(|o| o.var.terms)
-            .map(|t| plan.terms[t.index()].params.len())
+            .map(|t| plan.terms[t].params.len())
             .max()
             .unwrap_or(0);
         let max_poly = plan

@@ -534,7 +534,7 @@ impl {ty} {{
         c.push_str("        {\n");
         if block.index.is_some() {
             let _ = writeln!(c, "        let mut cand = [false; {n}];");
-            c.push_str(&self.shared().candidates(b, first, 2, ind));
+            c.push_str(&self.shared().candidates(b, 2, ind));
         }
         let indexed = block.index.is_some();
         if block.activation == Activation::General {

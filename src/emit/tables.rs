@@ -119,14 +119,8 @@ pub(super) fn c(c: &mut String, plan: &Plan) {
         c,
         "fz_overlap FZ_OVERLAPS",
         plan.sample_overlaps.iter().map(|o| {
-            format!(
-                "{{{}, {}, {:#x}ULL, {}, {}}}",
-                o.first,
-                o.last,
-                o.mask,
-                o.pairs.bounds().0,
-                o.pairs.bounds().1
-            )
+            let (p0, p1) = o.pairs.bounds();
+            format!("{{{}, {}, {:#x}ULL, {p0}, {p1}}}", o.first, o.last, o.mask)
         }),
         "{0, 0, 0ULL, 0, 0}",
     );
@@ -279,13 +273,10 @@ pub(super) fn rust(r: &mut String, plan: &Plan) {
         "OVERLAPS",
         "Overlap",
         plan.sample_overlaps.iter().map(|o| {
+            let (p0, p1) = o.pairs.bounds();
             format!(
-                "Overlap {{ first: {}, last: {}, mask: {:#x}, p0: {}, p1: {} }}",
-                o.first,
-                o.last,
-                o.mask,
-                o.pairs.bounds().0,
-                o.pairs.bounds().1
+                "Overlap {{ first: {}, last: {}, mask: {:#x}, p0: {p0}, p1: {p1} }}",
+                o.first, o.last, o.mask
             )
         }),
     );

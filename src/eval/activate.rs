@@ -31,7 +31,7 @@ impl Evaluator<'_> {
             let hedges = &self.plan.hedges[c.hedges.start as usize..c.hedges.end as usize];
             match c.target {
                 Target::Output(o) => {
-                    if !self.plan.outputs[o.index()].var.enabled {
+                    if !self.plan.outputs[o].var.enabled {
                         continue;
                     }
                     // fuzzylite 6.0 lets a conclusion's hedges change the degree the
@@ -294,14 +294,13 @@ impl Evaluator<'_> {
                     let r = self.candidates[k];
                     let d = self.rule_degree(r);
                     if t.gt(d, 0.0) {
-                        heap_push(&mut self.heap, r.raw(), &self.degrees, highest);
+                        heap_push(&mut self.heap, r, &self.degrees, highest);
                     }
                 }
                 for _ in 0..n {
                     let Some(r) = heap_pop(&mut self.heap, &self.degrees, highest) else {
                         break;
                     };
-                    let r = Id::new(r as usize);
                     let d = self.degrees[r.index()];
                     self.trigger(r, d);
                 }
@@ -411,24 +410,29 @@ pub(super) fn trie_walk(
 
 /// libstdc++'s `priority_queue` push, so that ties pop in fuzzylite's order.
 /// The heap's order: for `highest`, a rule of lower degree is "less".
-fn heap_less(deg: &[f64], highest: bool) -> impl Fn(u32, u32) -> bool + '_ {
+fn heap_less(deg: &[f64], highest: bool) -> impl Fn(Id<PlanRule>, Id<PlanRule>) -> bool + '_ {
     move |a, b| {
         if highest {
-            deg[a as usize] < deg[b as usize]
+            deg[a.index()] < deg[b.index()]
         } else {
-            deg[a as usize] > deg[b as usize]
+            deg[a.index()] > deg[b.index()]
         }
     }
 }
 
-fn heap_push(h: &mut Vec<u32>, v: u32, deg: &[f64], highest: bool) {
+fn heap_push(h: &mut Vec<Id<PlanRule>>, v: Id<PlanRule>, deg: &[f64], highest: bool) {
     h.push(v);
     let hole = h.len() - 1;
     sift_up(h, hole, v, &heap_less(deg, highest));
 }
 
 /// Moves `v` up from `hole` while its parent is less, then writes it there.
-fn sift_up(h: &mut [u32], mut hole: usize, v: u32, less: &impl Fn(u32, u32) -> bool) {
+fn sift_up(
+    h: &mut [Id<PlanRule>],
+    mut hole: usize,
+    v: Id<PlanRule>,
+    less: &impl Fn(Id<PlanRule>, Id<PlanRule>) -> bool,
+) {
     while hole > 0 {
         let parent = (hole - 1) / 2;
         if less(h[parent], v) {
@@ -442,7 +446,7 @@ fn sift_up(h: &mut [u32], mut hole: usize, v: u32, less: &impl Fn(u32, u32) -> b
 }
 
 /// libstdc++'s `priority_queue` pop.
-fn heap_pop(h: &mut Vec<u32>, deg: &[f64], highest: bool) -> Option<u32> {
+fn heap_pop(h: &mut Vec<Id<PlanRule>>, deg: &[f64], highest: bool) -> Option<Id<PlanRule>> {
     let less = heap_less(deg, highest);
     let n = h.len();
     if n == 0 {

@@ -75,7 +75,7 @@ const QUADRATURE_CELLS: f64 = 256.0;
 impl FuzzySet<'_> {
     /// The entry's implied membership at `x`: implication(μ_term(x), degree).
     fn implied(&self, a: &Activated, x: f64) -> f64 {
-        let t = &self.plan.terms[a.term.index()];
+        let t = &self.plan.terms[a.term];
         let p = self.plan.term_params(a.term);
         // As fuzzylite: a `linear` term is its value at the inputs, a `function` term
         // its formula at x, over the whole range.
@@ -427,7 +427,7 @@ impl FuzzySet<'_> {
         };
         linear_agg
             && self.entries.iter().all(|a| {
-                self.plan.terms[a.term.index()].polyline.is_some()
+                self.plan.terms[a.term].polyline.is_some()
                     && matches!(
                         a.implication,
                         Some(TNorm::Minimum) | Some(TNorm::AlgebraicProduct) | None
@@ -437,7 +437,7 @@ impl FuzzySet<'_> {
 
     /// Whether an entry's implied polyline stays within [0, 1].
     fn within_unit(&self, e: &Activated) -> bool {
-        let Some(r) = self.plan.terms[e.term.index()].polyline.clone() else {
+        let Some(r) = self.plan.terms[e.term].polyline.clone() else {
             return false;
         };
         let src = &self.plan.polylines[r.start as usize..r.end as usize];
@@ -468,7 +468,7 @@ impl FuzzySet<'_> {
         points.push(self.lo);
         points.push(self.hi);
         for e in self.entries {
-            let r = self.plan.terms[e.term.index()]
+            let r = self.plan.terms[e.term]
                 .polyline
                 .clone()
                 .expect("a polyline entry");
@@ -509,7 +509,7 @@ impl FuzzySet<'_> {
         pts.push(self.lo);
         pts.push(self.hi);
         for a in self.entries {
-            let t = &self.plan.terms[a.term.index()];
+            let t = &self.plan.terms[a.term];
             let p = self.plan.term_params(a.term);
             let xs: &mut dyn FnMut(f64) = &mut |x: f64| {
                 if x > self.lo && x < self.hi {
@@ -642,7 +642,7 @@ impl FuzzySet<'_> {
     /// piecewise-linear term not below 0) over the universe, piece by piece: there is
     /// no envelope to find. None for any other entry. The set must be piecewise linear.
     fn single_moments(&self, e: &Activated) -> Option<(f64, f64)> {
-        let r = self.plan.terms[e.term.index()].polyline.clone()?;
+        let r = self.plan.terms[e.term].polyline.clone()?;
         let src = &self.plan.polylines[r.start as usize..r.end as usize];
         let d = e.degree;
         let product = match e.implication {

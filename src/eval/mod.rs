@@ -72,7 +72,7 @@ pub struct Evaluator<'p> {
     term_degree: Vec<f64>,
     /// Each behaviour's strength: the maximum degree of the contexts naming it.
     strengths: Vec<f64>,
-    heap: Vec<u32>,
+    heap: Vec<Id<PlanRule>>,
     /// The stack `function` formulas are evaluated on (shared with the fuzzy sets of
     /// integral outputs, whose `function` terms read it).
     stack: RefCell<Vec<f64>>,

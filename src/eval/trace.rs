@@ -23,12 +23,12 @@ pub fn trace(eval: &Evaluator<'_>, row: &[f64], number: usize) -> String {
     for (bi, b) in plan.blocks.iter().enumerate() {
         let _ = writeln!(s, "block {bi}  # {}", plan.locations[b.location as usize]);
         for r in b.rules {
-            let rule = &plan.rules[r.index()];
+            let rule = &plan.rules[r];
             let concl: Vec<String> = plan
                 .conclusions_of(rule)
                 .iter()
                 .map(|c| match c.target {
-                    Target::Output(_) => plan.terms[c.term.index()].name.clone(),
+                    Target::Output(_) => plan.terms[c.term].name.clone(),
                     Target::Behaviour(b) => plan.behaviours[b as usize].clone(),
                 })
                 .collect();
@@ -54,7 +54,7 @@ pub fn trace(eval: &Evaluator<'_>, row: &[f64], number: usize) -> String {
         let mut entries = eval.activated(o).to_vec();
         entries.sort_by_key(|a| a.term);
         for a in &entries {
-            let t = &plan.terms[a.term.index()];
+            let t = &plan.terms[a.term];
             let not = if a.complement { "not " } else { "" };
             let _ = writeln!(
                 s,

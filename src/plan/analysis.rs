@@ -2,7 +2,7 @@
 //! entries, keep them dense or have a closed-form centroid, which rules and blocks take
 //! the evaluator's shorter paths, and how much scratch an evaluation needs. It depends
 //! on the plan alone, so lowering computes it once ([`Analysis::of`], the last pass),
-//! the listing shows it, and `Plan::validate` computes it again and compares.
+//! the listing shows it, and [`Plan::validate`] computes it again and compares.
 
 use super::*;
 
@@ -128,22 +128,14 @@ impl Plan {
     /// what one saves.
     pub fn without(&self, shortcut: Shortcut) -> Plan {
         let mut plan = self.clone();
-        for o in &mut plan.outputs {
-            match shortcut {
-                Shortcut::SampleMoments => {
-                    if let Some(t) = &mut o.samples {
-                        t.moments = None;
-                    }
-                }
-                Shortcut::SampleTables => o.samples = None,
-                Shortcut::TermPairs => o.pairs = None,
-                Shortcut::RuleIndex => {}
-            }
-        }
-        if shortcut == Shortcut::RuleIndex {
-            for b in &mut plan.blocks {
-                b.index = None;
-            }
+        let outputs = plan.outputs.iter_mut();
+        match shortcut {
+            Shortcut::SampleMoments => outputs
+                .filter_map(|o| o.samples.as_mut())
+                .for_each(|t| t.moments = None),
+            Shortcut::SampleTables => outputs.for_each(|o| o.samples = None),
+            Shortcut::TermPairs => outputs.for_each(|o| o.pairs = None),
+            Shortcut::RuleIndex => plan.blocks.iter_mut().for_each(|b| b.index = None),
         }
         plan.analysis = Analysis::of(&plan);
         plan

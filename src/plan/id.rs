@@ -169,12 +169,6 @@ impl<T> Ids<T> {
         Id::in_run(self.start as usize)
     }
 
-    /// The id past the last.
-    #[inline(always)]
-    pub fn end(self) -> Id<T> {
-        Id::in_run(self.end as usize)
-    }
-
     /// The first id's number and the end's, as back ends write a run.
     pub(crate) fn bounds(self) -> (u32, u32) {
         (self.start, self.end)

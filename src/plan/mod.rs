@@ -2,7 +2,7 @@
 //! array, names and source lines in side tables.
 //!
 //! Architecture Invariant: an op reads only slots written by ops before it, and no op
-//! holds a pointer, a string or a trait object. `Plan::validate` checks the first;
+//! holds a pointer, a string or a trait object. [`Plan::validate`] checks the first;
 //! lowering runs it in debug builds and the tests run it on every plan.
 
 mod analysis;
@@ -447,7 +447,7 @@ pub struct IndexNode {
 
 /// What a plan shows outside the crate: its name, kind and profile, its variables, its
 /// behaviours, rules and analysis, read-only. Everything else is lowering's, and
-/// `Plan::validate` holds it together.
+/// [`Plan::validate`] holds it together.
 impl Plan {
     pub fn name(&self) -> &str {
         &self.name

@@ -231,7 +231,7 @@ impl Plan {
                     })
                 }) && triples.is_some_and(|v| v.iter().all(|&m| within(m, 3)))
                     && p.unclipped.len() == o.var.terms.len()
-                    && p.unclipped.end().index() <= self.term_unclipped.len()
+                    && p.unclipped.range().end <= self.term_unclipped.len()
                     && o.var.terms.iter().all(|t| self.terms[t].polyline.is_some());
                 if !ok {
                     return Err(format!(

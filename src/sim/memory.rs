@@ -672,7 +672,8 @@ mod tests {
     fn a_reset_memory_is_a_new_one() {
         let robot = Robot::default();
         let fresh = Memory::new(6.0, 5.0, &robot);
-        let mut m = walled_in(6.0, 5.0);
+        let mut m = Memory::new(6.0, 5.0, &robot);
+        m.join(&Point2::new(0.5, 0.5), &Point2::new(0.5, 4.5));
         for p in [
             (0.0, 0.0),
             (5.99, 4.99),
@@ -689,14 +690,8 @@ mod tests {
         // And again, from a box of other bounds.
         m.mark(&Point2::new(1.0, 1.0));
         m.reset();
+        assert_eq!(m.occupied, fresh.occupied);
         assert_eq!(m.near2, fresh.near2);
-    }
-
-    fn walled_in(width: f64, height: f64) -> Memory {
-        let robot = Robot::default();
-        let mut m = Memory::new(width, height, &robot);
-        m.join(&Point2::new(0.5, 0.5), &Point2::new(0.5, height - 0.5));
-        m
     }
 
     #[test]

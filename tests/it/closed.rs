@@ -44,7 +44,17 @@ fn tabulated_centroids_agree_with_the_sampling_loop() {
             .count();
         let looped = plan.without(Shortcut::SampleMoments);
         let direct = plan.without(Shortcut::SampleTables);
+        // Each variant has lost what it is without, and nothing else.
+        for o in looped.outputs() {
+            assert!(o.samples.is_none_or(|t| t.moments.is_none()), "{what}");
+        }
+        assert!(
+            direct.outputs().iter().all(|o| o.samples.is_none()),
+            "{what}"
+        );
+        assert_eq!(looped.outputs().len(), plan.outputs().len());
         assert_eq!(looped.validate(), Ok(()));
+        assert_eq!(direct.validate(), Ok(()));
         let rows = grid_rows(&plan, 200, 11);
         let (mut a, mut b, mut d) = (
             Evaluator::new(&plan),
@@ -160,6 +170,11 @@ fn pair_centroids_agree_with_the_envelope() {
         let plan = fzc::plan::Plan::lower(model, sources);
         paired += plan.outputs().iter().filter(|o| o.pairs.is_some()).count();
         let envelope = plan.without(Shortcut::TermPairs);
+        assert!(
+            envelope.outputs().iter().all(|o| o.pairs.is_none()),
+            "{what}"
+        );
+        assert_eq!(envelope.validate(), Ok(()));
         let rows = grid_rows(&plan, 200, 13);
         let (mut a, mut b) = (Evaluator::new(&plan), Evaluator::new(&envelope));
         for r in &rows {

@@ -563,6 +563,8 @@ fn the_rule_index_changes_nothing() {
             );
             assert_eq!(indexed.validate(), Ok(()));
             let plain = indexed.without(fzc::plan::Shortcut::RuleIndex);
+            assert!(plain.blocks().iter().all(|b| !b.is_indexed()));
+            assert_eq!(plain.validate(), Ok(()));
             let mut rows = grid_rows(&indexed, 300, k as u64);
             // NaN and infinities, which the trie's pruning and the folded t-norm must
             // treat as the rule's own ops do.

@@ -25,7 +25,7 @@ impl Lowering<'_> {
                 if !self.plan.term_in_unit(term) {
                     return false;
                 }
-                match self.fuzzified.get(&(Id::new(i.0 as usize), term)) {
+                match self.fuzzified.get(&((*i).into(), term)) {
                     Some(s) => {
                         out.push(*s);
                         true

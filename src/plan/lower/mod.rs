@@ -188,12 +188,26 @@ impl Lowering<'_> {
     }
 }
 
+/// The plan's inputs are the Model's, in its order: an input's id is its Model id.
+impl From<InputId> for Id<PlanVar> {
+    fn from(i: InputId) -> Self {
+        Id::new(i.0 as usize)
+    }
+}
+
+/// The plan's outputs are the Model's, in its order.
+impl From<OutputId> for Id<PlanOutput> {
+    fn from(o: OutputId) -> Self {
+        Id::new(o.0 as usize)
+    }
+}
+
 fn postfix(f: &Formula, code: &mut Vec<FormulaOp>) {
     match f {
         Formula::Number(v) => code.push(FormulaOp::Number(*v)),
         Formula::X => code.push(FormulaOp::X),
-        Formula::Var(VarRef::Input(i)) => code.push(FormulaOp::Input(Id::new(i.0 as usize))),
-        Formula::Var(VarRef::Output(o)) => code.push(FormulaOp::Output(Id::new(o.0 as usize))),
+        Formula::Var(VarRef::Input(i)) => code.push(FormulaOp::Input((*i).into())),
+        Formula::Var(VarRef::Output(o)) => code.push(FormulaOp::Output((*o).into())),
         Formula::Neg(a) => {
             postfix(a, code);
             code.push(FormulaOp::Neg);

@@ -13,13 +13,13 @@ impl Lowering<'_> {
     /// ramps come first, grouped by shape four at a time into [`Lanes`] of four
     /// consecutive slots; the rest follow, in `prelude_rest`.
     pub(super) fn prelude(&mut self, model: &Model) {
-        fn props(c: &Condition, out: &mut Vec<(u32, TermId)>) {
+        fn props(c: &Condition, out: &mut Vec<(InputId, TermId)>) {
             match c {
                 Condition::Prop {
                     var: VarRef::Input(i),
                     term: Some(t),
                     ..
-                } => out.push((i.0, *t)),
+                } => out.push((*i, *t)),
                 Condition::Not(a) => props(a, out),
                 Condition::And(a, b) | Condition::Or(a, b) => {
                     props(a, out);
@@ -36,8 +36,8 @@ impl Lowering<'_> {
         }
         let mut used: Vec<(Id<PlanVar>, Id<PlanTerm>)> = Vec::new();
         for (i, t) in read {
-            let term = self.global_term(VarRef::Input(InputId(i)), t);
-            let input = Id::new(i as usize);
+            let term = self.global_term(VarRef::Input(i), t);
+            let input: Id<PlanVar> = i.into();
             if self.plan.inputs[input].enabled && !used.contains(&(input, term)) {
                 used.push((input, term));
             }

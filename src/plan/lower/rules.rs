@@ -32,7 +32,7 @@ impl Lowering<'_> {
                     } => {
                         self.plan.hedges.extend_from_slice(hedges);
                         (
-                            Target::Output(Id::new(output.0 as usize)),
+                            Target::Output((*output).into()),
                             self.global_term(VarRef::Output(*output), *term),
                         )
                     }
@@ -93,14 +93,14 @@ impl Lowering<'_> {
                         // The prelude holds every membership a condition reads.
                         *self
                             .fuzzified
-                            .get(&(Id::new(i.0 as usize), term))
+                            .get(&((*i).into(), term))
                             .expect("a membership of the prelude")
                     }
                     (VarRef::Output(o), Some(t)) => {
                         let term = self.global_term(*var, *t);
                         let out = self.slot();
                         self.plan.ops.push(Op::OutputDegree {
-                            output: Id::new(o.0 as usize),
+                            output: (*o).into(),
                             term,
                             out,
                         });
