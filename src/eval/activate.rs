@@ -240,6 +240,24 @@ impl Evaluator<'_> {
         });
     }
 
+    /// A straight block: each rule's degree, and its terms raised where it fires. Its
+    /// rules are all evaluated, so each sets its own degree.
+    pub(super) fn activate_straight(&mut self, b: usize) {
+        let plan = self.plan;
+        for r in plan.blocks[b].rules {
+            let d = self.rule_degree(r);
+            let (fire, rule) = (&plan.analysis.fire, &plan.rules[r]);
+            fire_lean(
+                fire,
+                &mut self.term_degree,
+                &mut self.live,
+                self.tol,
+                rule,
+                d,
+            );
+        }
+    }
+
     /// A block that is not a kernel: its rules one by one, as its activation method
     /// says. Kept out of line, so that the kernel's code stays together.
     #[inline(never)]
@@ -476,4 +494,61 @@ fn heap_pop(h: &mut Vec<Id<PlanRule>>, deg: &[f64], highest: bool) -> Option<Id<
     }
     h.pop();
     Some(top)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// A straight block gives the general path's numbers and degrees bit for bit: the
+    /// plans of the shipped rules and fixtures with straight blocks, evaluated as
+    /// they are and with every block sent down the general path, on random rows (a
+    /// NaN input now and then, and values past the ranges).
+    #[test]
+    fn straight_blocks_are_the_general_path() {
+        let mut loader = crate::fs::FsLoader::default();
+        let rules = ["goal", "emergency", "supervisor", "avoid"].map(|f| format!("rules/{f}.fz"));
+        let fixtures = ["activation", "differential", "expressions", "units"]
+            .map(|f| format!("tests/data/check/ok/{f}.fz"));
+        let paths = rules.iter().chain(&fixtures);
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
+        let mut straight = 0;
+        for path in paths {
+            let Ok(compiled) = crate::compile(path, &mut loader) else {
+                panic!("{path} compiles");
+            };
+            let plan = compiled.plan;
+            straight += plan.analysis.blocks.iter().filter(|c| c.straight).count();
+            let mut general = plan.clone();
+            general
+                .analysis
+                .blocks
+                .iter_mut()
+                .for_each(|c| c.straight = false);
+            let (mut a, mut b) = (Evaluator::new(&plan), Evaluator::new(&general));
+            for _ in 0..2000 {
+                let row: Vec<f64> = plan
+                    .inputs
+                    .iter()
+                    .map(|v| match rng.random_range(0..40) {
+                        0 => f64::NAN,
+                        _ => {
+                            let w = v.hi - v.lo;
+                            rng.random_range(v.lo - 0.1 * w..=v.hi + 0.1 * w)
+                        }
+                    })
+                    .collect();
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(a.eval(&row)), bits(b.eval(&row)), "{path} at {row:?}");
+                assert_eq!(bits(&a.degrees()), bits(&b.degrees()), "{path} at {row:?}");
+                assert_eq!(
+                    bits(a.strengths()),
+                    bits(b.strengths()),
+                    "{path} at {row:?}"
+                );
+            }
+        }
+        assert!(straight >= 4, "only {straight} straight blocks were tried");
+    }
 }

@@ -218,10 +218,13 @@ impl<'p> Evaluator<'p> {
             if !self.plan.blocks[b].enabled {
                 continue;
             }
-            if self.plan.analysis.blocks[b].minimal {
+            let class = self.plan.analysis.blocks[b];
+            if class.minimal {
                 self.activate_minimal(b);
-            } else if self.plan.analysis.blocks[b].kernel {
+            } else if class.kernel {
                 self.activate_kernel(b);
+            } else if class.straight {
+                self.activate_straight(b);
             } else {
                 self.activate_rules(b);
             }

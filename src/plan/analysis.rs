@@ -78,6 +78,9 @@ pub struct BlockClass {
     pub kernel: bool,
     /// A kernel block under the minimum whose rules are all lean and all in its trie.
     pub minimal: bool,
+    /// A block under general activation without a trie whose rules are all lean: each
+    /// rule runs its ops and raises its terms in turn, with no candidates gathered.
+    pub straight: bool,
 }
 
 /// Where a lean rule's conclusion goes: its output, the global term, and the term's
@@ -271,7 +274,14 @@ impl Analysis {
                     && b.conjunction == Some(TNorm::Minimum)
                     && b.index.as_ref().is_some_and(|i| i.others.is_empty())
                     && b.rules.iter().all(|r| rules[r.index()].lean);
-                BlockClass { kernel, minimal }
+                let straight = b.index.is_none()
+                    && b.activation == Activation::General
+                    && b.rules.iter().all(|r| rules[r.index()].lean);
+                BlockClass {
+                    kernel,
+                    minimal,
+                    straight,
+                }
             })
             .collect();
         let listed = (0..n_out)

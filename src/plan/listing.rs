@@ -230,9 +230,10 @@ impl Plan {
         }
         for (bi, (b, c)) in self.blocks.iter().zip(&a.blocks).enumerate() {
             let rules = &a.rules[b.rules.range()];
-            let path = match (c.kernel, c.minimal) {
-                (_, true) => "kernel, minimal",
-                (true, false) => "kernel",
+            let path = match (c.kernel, c.minimal, c.straight) {
+                (_, true, _) => "kernel, minimal",
+                (true, false, _) => "kernel",
+                (false, false, true) => "general, straight",
                 _ => "general",
             };
             writeln!(
