@@ -307,9 +307,11 @@ impl<'p> Evaluator<'p> {
     /// hold that many values per row; for a plan without inputs, the rows are as many
     /// as `out` holds). Where the plan's evaluations are independent of
     /// one another ([`crate::plan::Analysis::stateful`] is false) and the rows are many,
-    /// they are split over up to `threads` threads, each on a copy of this evaluator,
-    /// and the last part on this one: the numbers are those of one thread, and this
-    /// evaluator is left as after the last row.
+    /// they are shared among up to `threads` threads, each on a copy of this evaluator
+    /// but one on this one, in parts each thread takes when it has done the last (so
+    /// that a thread on a busier core takes fewer); the last row is this evaluator's.
+    /// The numbers are those of one thread, and this evaluator is left as after the
+    /// last row.
     ///
     /// # Panics
     ///
@@ -317,6 +319,8 @@ impl<'p> Evaluator<'p> {
     pub fn eval_rows(&mut self, rows: &[f64], out: &mut [f64], strengths: bool, threads: usize) {
         /// Below this many rows a thread costs more than it saves.
         const ROWS_PER_THREAD: usize = 4096;
+        /// The rows a thread takes at a time.
+        const PART: usize = 1024;
         let n_in = self.plan.inputs.len();
         let behaviours = if strengths {
             self.plan.behaviours.len()
@@ -340,22 +344,31 @@ impl<'p> Evaluator<'p> {
         } else {
             threads.min(n / ROWS_PER_THREAD).max(1)
         };
-        let per = n.div_ceil(threads).max(1);
-        // As many parts as `per` rows fill, the last one shorter.
-        let threads = n.div_ceil(per).max(1);
         let rows_of = |first: usize| &rows[(first * n_in).min(rows.len())..];
-        let (head, last) = out.split_at_mut((per * (threads - 1) * width).min(out.len()));
+        if threads == 1 {
+            return self.rows_into(rows_of(0), out, width, n);
+        }
+        // Every row but the last in parts, taken in turn by whichever thread is free.
+        let (head, last) = out[..n * width].split_at_mut((n - 1) * width);
+        let parts = std::sync::Mutex::new(head.chunks_mut(PART * width).enumerate());
+        let work = |e: &mut Evaluator<'_>| loop {
+            // A panicking thread ends the scope with its panic: the lock's poison adds
+            // nothing.
+            let next = parts.lock().unwrap_or_else(|p| p.into_inner()).next();
+            let Some((k, dst)) = next else {
+                break;
+            };
+            let count = dst.len() / width;
+            e.rows_into(rows_of(k * PART), dst, width, count);
+        };
         std::thread::scope(|scope| {
-            if threads > 1 {
-                for (t, dst) in head.chunks_mut(per * width).enumerate() {
-                    let mut e = self.clone();
-                    let src = rows_of(t * per);
-                    scope.spawn(move || e.rows_into(src, dst, width, dst.len() / width));
-                }
+            for _ in 1..threads {
+                let mut e = self.clone();
+                scope.spawn(move || work(&mut e));
             }
-            let first = per * (threads - 1);
-            self.rows_into(rows_of(first), last, width, n - first);
+            work(self);
         });
+        self.rows_into(rows_of(n - 1), last, width, 1);
     }
 
     /// `count` rows of `rows` into `out`, `width` values each: the outputs, then as
