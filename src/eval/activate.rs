@@ -7,9 +7,11 @@ use super::*;
 impl Evaluator<'_> {
     /// A rule's activation degree: its weight times its condition.
     fn rule_degree(&mut self, r: Id<PlanRule>) -> f64 {
-        let rule = &self.plan.rules[r];
-        for i in rule.ops.clone() {
-            let op = &self.plan.ops[i as usize];
+        // The plan's tables read once: a slot written may, for all the compiler knows,
+        // be the evaluator's own fields.
+        let plan = self.plan;
+        let rule = &plan.rules[r];
+        for op in &plan.ops[rule.ops.start as usize..rule.ops.end as usize] {
             let v = self.op(op);
             self.slots[op.out().index()] = v;
         }
