@@ -509,10 +509,44 @@ mod tests {
     /// NaN input now and then, and values past the ranges).
     #[test]
     fn straight_blocks_are_the_general_path() {
-        let mut loader = crate::fs::FsLoader::default();
+        let dir = "tests/data/check/ok";
+        let mut loader = crate::embedded::rules_loader()
+            .with(
+                &format!("{dir}/activation.fz"),
+                include_str!("../../tests/data/check/ok/activation.fz"),
+            )
+            .with(
+                &format!("{dir}/support/sensors.fz"),
+                include_str!("../../tests/data/check/ok/support/sensors.fz"),
+            )
+            .with(
+                &format!("{dir}/support/motion.fz"),
+                include_str!("../../tests/data/check/ok/support/motion.fz"),
+            )
+            .with(
+                &format!("{dir}/differential.fz"),
+                include_str!("../../tests/data/check/ok/differential.fz"),
+            )
+            .with(
+                &format!("{dir}/module.fz"),
+                include_str!("../../tests/data/check/ok/module.fz"),
+            )
+            .with(
+                &format!("{dir}/units.fz"),
+                include_str!("../../tests/data/check/ok/units.fz"),
+            )
+            .with(
+                &format!("{dir}/jfuzzy_tipper.fcl"),
+                include_str!("../../tests/data/check/ok/jfuzzy_tipper.fcl"),
+            );
         let rules = ["goal", "emergency", "supervisor", "avoid"].map(|f| format!("rules/{f}.fz"));
-        let fixtures = ["activation", "differential", "expressions", "units"]
-            .map(|f| format!("tests/data/check/ok/{f}.fz"));
+        let fixtures = [
+            "activation.fz",
+            "differential.fz",
+            "units.fz",
+            "jfuzzy_tipper.fcl",
+        ]
+        .map(|f| format!("{dir}/{f}"));
         let paths = rules.iter().chain(&fixtures);
         let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
         let mut straight = 0;
