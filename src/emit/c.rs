@@ -4,7 +4,7 @@ use std::fmt::Write;
 
 use super::code::{Code, Entries, Lang, SetCall};
 use super::{Analysis, Closed, Files, Syntax};
-use crate::model::{Activation, Comparison, Func, ShapeKind};
+use crate::model::{Activation, Func, ShapeKind};
 use crate::plan::{Id, Ids, Plan, PlanOutput, PlanTerm, PlanVar, Slot};
 
 /// The runtime: scalar functions, then fuzzy sets, defuzzifiers and helpers.
@@ -159,6 +159,42 @@ impl Lang for CSyntax {
     }
     fn if_candidate(&self, ind: &str, b: usize, k: usize) -> String {
         format!("{ind}if (cand{b}[{k}]) {{\n")
+    }
+
+    fn block_comment(&self, b: usize, location: &str) -> String {
+        format!("    /* block {b}: {location} */\n")
+    }
+    fn block_open(&self, b: usize, n: usize, indexed: bool) -> String {
+        match indexed {
+            true => format!("    {{\n    unsigned char cand{b}[{n}] = {{0}};\n"),
+            false => "    {\n".into(),
+        }
+    }
+    fn block_close(&self) -> String {
+        "    }\n".into()
+    }
+    fn candidate_list(&self, b: usize, n: usize, first: usize, indexed: bool) -> String {
+        let add = match indexed {
+            true => format!("\n        if (cand{b}[k]) cl[nc++] = {first} + k;"),
+            false => format!(" cl[nc++] = {first} + k;"),
+        };
+        format!("    int cl[{n}], nc = 0, k;\n    (void)k;\n    for (k = 0; k < {n}; k++){add}\n")
+    }
+    fn tol_test(&self, f: &str, args: &str) -> String {
+        format!("fz_{f}(FZ_TOL, {args})")
+    }
+    fn fire_first(&self, pick: &str, limit: u64, test: &str) -> String {
+        format!("    {{\n        unsigned long fired = 0;\n        for (k = 0; k < nc; k++) {{\n            int r = {pick};\n            d = fz_rule_degree(s, w, r);\n            if (fired < {limit}UL && {test}) {{\n                fz_trigger(s, w, r, d);\n                fired++;\n            }}\n        }}\n    }}\n")
+    }
+    fn fire_highest(&self, n: usize, limit: u64, highest: bool) -> String {
+        let hi = i32::from(highest);
+        format!("    {{\n        int heap[{n}], hl = 0;\n        unsigned long i;\n        for (k = 0; k < nc; k++) {{\n            d = fz_rule_degree(s, w, cl[k]);\n            if (fz_gt(FZ_TOL, d, 0.0)) fz_heap_push(heap, &hl, cl[k], w->deg, {hi});\n        }}\n        for (i = 0; i < {limit}UL; i++) {{\n            int r;\n            if (hl == 0) break;\n            r = fz_heap_pop(heap, &hl, w->deg, {hi});\n            fz_trigger(s, w, r, w->deg[r]);\n        }}\n    }}\n")
+    }
+    fn fire_proportional(&self) -> String {
+        "    {\n        double sum = 0.0;\n        for (k = 0; k < nc; k++) sum += fz_rule_degree(s, w, cl[k]);\n        for (k = 0; k < nc; k++) {\n            int r = cl[k];\n            d = w->deg[r] / sum;\n            w->deg[r] = d;\n            fz_trigger(s, w, r, d);\n        }\n    }\n".into()
+    }
+    fn fire_passing(&self, test: &str) -> String {
+        format!("    for (k = 0; k < nc; k++) {{\n        d = fz_rule_degree(s, w, cl[k]);\n        if ({test}) fz_trigger(s, w, cl[k], d);\n    }}\n")
     }
 
     fn output_open(&self, name: &str, location: &str) -> String {
@@ -437,7 +473,7 @@ impl Engine<'_> {
             c.push_str(&self.shared().op(op, "    "));
         }
         for b in 0..plan.blocks.len() {
-            self.block(c, b);
+            c.push_str(&self.shared().block(b, 1, "    "));
         }
         for o in 0..plan.outputs.len() {
             c.push_str(&self.shared().output(o));
@@ -522,105 +558,5 @@ impl Engine<'_> {
             );
         }
         c.push_str("    default: break;\n    }\n}\n\n");
-    }
-
-    fn block(&self, c: &mut String, b: usize) {
-        let (plan, a) = (self.plan, self.a);
-        let block = &plan.blocks[b];
-        if !block.enabled {
-            return;
-        }
-        let _ = writeln!(
-            c,
-            "    /* block {b}: {} */",
-            plan.locations[block.location as usize]
-        );
-        let ind = "    ";
-        if a.blocks[b].kernel {
-            c.push_str(&self.shared().kernel(b, 1, ind));
-            return;
-        }
-        // Which rules may fire: all, or those the trie reaches and the others.
-        let rules = block.rules;
-        let first = rules.first().index();
-        let n = rules.len();
-        if block.index.is_some() {
-            let _ = writeln!(c, "    {{\n    unsigned char cand{b}[{n}] = {{0}};");
-            c.push_str(&self.shared().candidates(b, 1, ind));
-        } else {
-            c.push_str("    {\n");
-        }
-        if block.activation == Activation::General {
-            c.push_str(&self.shared().general_rules(b, ind));
-            c.push_str("    }\n");
-            return;
-        }
-        // The candidates in rule order, then the activation method over them.
-        let _ = writeln!(c, "    int cl[{n}], nc = 0, k;\n    (void)k;");
-        match &block.index {
-            Some(_) => {
-                let _ = writeln!(
-                    c,
-                    "    for (k = 0; k < {n}; k++)\n        if (cand{b}[k]) cl[nc++] = {first} + k;"
-                );
-            }
-            None => {
-                let _ = writeln!(c, "    for (k = 0; k < {n}; k++) cl[nc++] = {first} + k;");
-            }
-        }
-        match block.activation {
-            Activation::General => unreachable!("general activation is straight-line code"),
-            Activation::First {
-                n: limit,
-                threshold,
-            }
-            | Activation::Last {
-                n: limit,
-                threshold,
-            } => {
-                let pick = if matches!(block.activation, Activation::First { .. }) {
-                    "cl[k]"
-                } else {
-                    "cl[nc - 1 - k]"
-                };
-                let _ = writeln!(
-                    c,
-                    "    {{\n        unsigned long fired = 0;\n        for (k = 0; k < nc; k++) {{\n            int r = {pick};\n            d = fz_rule_degree(s, w, r);\n            if (fired < {limit}UL && fz_gt(FZ_TOL, d, 0.0) && fz_ge(FZ_TOL, d, {})) {{\n                fz_trigger(s, w, r, d);\n                fired++;\n            }}\n        }}\n    }}",
-                    num(threshold)
-                );
-            }
-            Activation::Highest { n: limit } | Activation::Lowest { n: limit } => {
-                let hi = i32::from(matches!(block.activation, Activation::Highest { .. }));
-                let _ = writeln!(
-                    c,
-                    "    {{\n        int heap[{n}], hl = 0;\n        unsigned long i;\n        for (k = 0; k < nc; k++) {{\n            d = fz_rule_degree(s, w, cl[k]);\n            if (fz_gt(FZ_TOL, d, 0.0)) fz_heap_push(heap, &hl, cl[k], w->deg, {hi});\n        }}\n        for (i = 0; i < {limit}UL; i++) {{\n            int r;\n            if (hl == 0) break;\n            r = fz_heap_pop(heap, &hl, w->deg, {hi});\n            fz_trigger(s, w, r, w->deg[r]);\n        }}\n    }}"
-                );
-            }
-            Activation::Proportional => {
-                let _ = writeln!(
-                    c,
-                    "    {{\n        double sum = 0.0;\n        for (k = 0; k < nc; k++) sum += fz_rule_degree(s, w, cl[k]);\n        for (k = 0; k < nc; k++) {{\n            int r = cl[k];\n            d = w->deg[r] / sum;\n            w->deg[r] = d;\n            fz_trigger(s, w, r, d);\n        }}\n    }}"
-                );
-            }
-            Activation::Threshold {
-                comparison,
-                threshold,
-            } => {
-                let t = num(threshold);
-                let test = match comparison {
-                    Comparison::Lt => format!("fz_lt(FZ_TOL, d, {t})"),
-                    Comparison::Le => format!("fz_le(FZ_TOL, d, {t})"),
-                    Comparison::Eq => format!("fz_eq(FZ_TOL, d, {t})"),
-                    Comparison::Ne => format!("!fz_eq(FZ_TOL, d, {t})"),
-                    Comparison::Ge => format!("fz_ge(FZ_TOL, d, {t})"),
-                    Comparison::Gt => format!("fz_gt(FZ_TOL, d, {t})"),
-                };
-                let _ = writeln!(
-                    c,
-                    "    for (k = 0; k < nc; k++) {{\n        d = fz_rule_degree(s, w, cl[k]);\n        if ({test}) fz_trigger(s, w, cl[k], d);\n    }}"
-                );
-            }
-        }
-        c.push_str("    }\n");
     }
 }

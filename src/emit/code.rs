@@ -9,7 +9,7 @@ use super::{
     defuzz_code, hedge_code, shape_code, snorm_code, tnorm_code, Analysis, Closed, Syntax,
 };
 use crate::fuzzy;
-use crate::model::{Defuzzifier, Profile, ShapeKind, TNorm, WeightedKind};
+use crate::model::{Activation, Comparison, Defuzzifier, Profile, ShapeKind, TNorm, WeightedKind};
 use crate::plan::{Id, Ids, Op, Plan, PlanTerm, Slot, Target};
 
 /// Where output `o`'s entries lie in the work area's array of them: from `at`, at most
@@ -78,6 +78,29 @@ pub(super) trait Lang: Syntax {
     fn candidate(&self, ind: &str, b: usize, k: usize) -> String;
     /// The opening of the scope of candidate `k` of block `b`, where it is marked.
     fn if_candidate(&self, ind: &str, b: usize, k: usize) -> String;
+
+    /// The comment heading block `b`, declared at `location`.
+    fn block_comment(&self, b: usize, location: &str) -> String;
+    /// The opening of a block's scope, declaring the marks of its `n` candidates where
+    /// it is `indexed` (block `b`'s).
+    fn block_open(&self, b: usize, n: usize, indexed: bool) -> String;
+    /// The closing of a block's scope.
+    fn block_close(&self) -> String;
+    /// The list `cl` of a block's `nc` candidates, in rule order from rule `first`: its
+    /// `n` rules, or the marked ones where `indexed` (block `b`'s).
+    fn candidate_list(&self, b: usize, n: usize, first: usize, indexed: bool) -> String;
+    /// A test of the tolerance on `args` by the runtime's `f` (`gt`, `eq`, …).
+    fn tol_test(&self, f: &str, args: &str) -> String;
+    /// The first (or last: `pick` is the candidate's index) `limit` candidates whose
+    /// degree passes `test` triggered.
+    fn fire_first(&self, pick: &str, limit: u64, test: &str) -> String;
+    /// The `limit` candidates of highest degree (of lowest where not `highest`) among
+    /// those above 0 triggered, in the heap's order; `n` the block's rules.
+    fn fire_highest(&self, n: usize, limit: u64, highest: bool) -> String;
+    /// Every candidate triggered at its degree over the sum of theirs.
+    fn fire_proportional(&self) -> String;
+    /// Every candidate whose degree passes `test` triggered.
+    fn fire_passing(&self, test: &str) -> String;
 
     /// The opening of the scope of output `name` (declared at `location`), declaring
     /// its value `v`, whether it has one (`has`) and whether a closed form gave it
@@ -328,6 +351,74 @@ impl Code<'_> {
             c.push_str(&self.trigger(r.index(), &inner));
             let _ = writeln!(c, "{ind}}}");
         }
+        c
+    }
+
+    /// Block `b`, from scopes `depth` deep at `ind`: a kernel's walk, or the marks of
+    /// the candidates where it is indexed, then general activation's rules in line, or
+    /// the list of its candidates and its activation method over them.
+    pub fn block(&self, b: usize, depth: usize, ind: &str) -> String {
+        let (plan, l) = (self.plan, self.lang);
+        let block = &plan.blocks[b];
+        if !block.enabled {
+            return String::new();
+        }
+        let mut c = l.block_comment(b, &plan.locations[block.location as usize]);
+        if self.a.blocks[b].kernel {
+            c.push_str(&self.kernel(b, depth, ind));
+            return c;
+        }
+        // Which rules may fire: all, or those the trie reaches and the others.
+        let (n, indexed) = (block.rules.len(), block.index.is_some());
+        c.push_str(&l.block_open(b, n, indexed));
+        if indexed {
+            c.push_str(&self.candidates(b, depth, ind));
+        }
+        if block.activation == Activation::General {
+            c.push_str(&self.general_rules(b, ind));
+            c.push_str(&l.block_close());
+            return c;
+        }
+        // The candidates in rule order, then the activation method over them.
+        let first = block.rules.first().index();
+        c.push_str(&l.candidate_list(b, n, first, indexed));
+        let test = |f: &str, t: f64| l.tol_test(f, &format!("d, {}", l.number(t)));
+        c.push_str(&match block.activation {
+            Activation::General => unreachable!("general activation is straight-line code"),
+            Activation::First {
+                n: limit,
+                threshold,
+            }
+            | Activation::Last {
+                n: limit,
+                threshold,
+            } => {
+                let pick = match block.activation {
+                    Activation::First { .. } => "cl[k]",
+                    _ => "cl[nc - 1 - k]",
+                };
+                let above = l.tol_test("gt", "d, 0.0");
+                let test = format!("{above} && {}", test("ge", threshold));
+                l.fire_first(pick, limit.into(), &test)
+            }
+            Activation::Highest { n: limit } | Activation::Lowest { n: limit } => {
+                let highest = matches!(block.activation, Activation::Highest { .. });
+                l.fire_highest(n, limit.into(), highest)
+            }
+            Activation::Proportional => l.fire_proportional(),
+            Activation::Threshold {
+                comparison,
+                threshold: t,
+            } => l.fire_passing(&match comparison {
+                Comparison::Lt => test("lt", t),
+                Comparison::Le => test("le", t),
+                Comparison::Eq => test("eq", t),
+                Comparison::Ne => format!("!{}", test("eq", t)),
+                Comparison::Ge => test("ge", t),
+                Comparison::Gt => test("gt", t),
+            }),
+        });
+        c.push_str(&l.block_close());
         c
     }
 

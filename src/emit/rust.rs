@@ -6,7 +6,7 @@ use std::fmt::Write;
 
 use super::code::{Code, Entries, Lang, SetCall};
 use super::{Analysis, Closed, Files, Syntax};
-use crate::model::{Activation, Comparison, Func, ShapeKind};
+use crate::model::{Activation, Func, ShapeKind};
 use crate::plan::{Id, Ids, Plan, PlanOutput, PlanTerm, PlanVar, Slot};
 
 /// The runtime: the float functions, scalar functions, then fuzzy sets, defuzzifiers and
@@ -152,6 +152,42 @@ impl Lang for RSyntax {
     }
     fn if_candidate(&self, ind: &str, _b: usize, k: usize) -> String {
         format!("{ind}if cand[{k}] {{\n")
+    }
+
+    fn block_comment(&self, b: usize, location: &str) -> String {
+        format!("        // block {b}: {location}\n")
+    }
+    fn block_open(&self, _b: usize, n: usize, indexed: bool) -> String {
+        match indexed {
+            true => format!("        {{\n        let mut cand = [false; {n}];\n"),
+            false => "        {\n".into(),
+        }
+    }
+    fn block_close(&self) -> String {
+        "        }\n".into()
+    }
+    fn candidate_list(&self, _b: usize, n: usize, first: usize, indexed: bool) -> String {
+        let add = format!("cl[nc] = {first} + k; nc += 1;");
+        let add = match indexed {
+            true => format!("if cand[k] {{ {add} }}"),
+            false => add,
+        };
+        format!("        let mut cl = [0usize; {n}];\n        let mut nc = 0;\n        for k in 0..{n} {{ {add} }}\n")
+    }
+    fn tol_test(&self, f: &str, args: &str) -> String {
+        format!("{f}(TOL, {args})")
+    }
+    fn fire_first(&self, pick: &str, limit: u64, test: &str) -> String {
+        format!("        let mut fired = 0u64;\n        for k in 0..nc {{\n            let r = {pick};\n            d = rule_degree(s, w, r);\n            if fired < {limit} && {test} {{\n                trigger(s, w, r, d);\n                fired += 1;\n            }}\n        }}\n")
+    }
+    fn fire_highest(&self, n: usize, limit: u64, highest: bool) -> String {
+        format!("        let mut heap = [0usize; {n}];\n        let mut hl = 0;\n        for k in 0..nc {{\n            d = rule_degree(s, w, cl[k]);\n            if gt(TOL, d, 0.0) {{ heap_push(&mut heap, &mut hl, cl[k], &w.deg, {highest}); }}\n        }}\n        for _ in 0..{limit}u64 {{\n            if hl == 0 {{ break; }}\n            let r = heap_pop(&mut heap, &mut hl, &w.deg, {highest});\n            let dr = w.deg[r];\n            trigger(s, w, r, dr);\n        }}\n")
+    }
+    fn fire_proportional(&self) -> String {
+        "        let mut sum = 0.0;\n        for k in 0..nc { sum += rule_degree(s, w, cl[k]); }\n        for k in 0..nc {\n            let r = cl[k];\n            d = w.deg[r] / sum;\n            w.deg[r] = d;\n            trigger(s, w, r, d);\n        }\n".into()
+    }
+    fn fire_passing(&self, test: &str) -> String {
+        format!("        for k in 0..nc {{\n            d = rule_degree(s, w, cl[k]);\n            if {test} {{ trigger(s, w, cl[k], d); }}\n        }}\n")
     }
 
     fn output_open(&self, name: &str, location: &str) -> String {
@@ -438,7 +474,7 @@ impl {ty} {{
             r.push_str(&self.shared().op(op, ind));
         }
         for b in 0..plan.blocks.len() {
-            self.block(r, b);
+            r.push_str(&self.shared().block(b, 2, ind));
         }
         for o in 0..plan.outputs.len() {
             r.push_str(&self.shared().output(o));
@@ -510,106 +546,5 @@ impl {ty} {{
             );
         }
         c.push_str("        _ => {}\n    }\n}\n\n");
-    }
-
-    fn block(&self, c: &mut String, b: usize) {
-        let (plan, a) = (self.plan, self.a);
-        let block = &plan.blocks[b];
-        if !block.enabled {
-            return;
-        }
-        let _ = writeln!(
-            c,
-            "        // block {b}: {}",
-            plan.locations[block.location as usize]
-        );
-        let ind = "        ";
-        if a.blocks[b].kernel {
-            c.push_str(&self.shared().kernel(b, 2, ind));
-            return;
-        }
-        let rules = block.rules;
-        let first = rules.first().index();
-        let n = rules.len();
-        c.push_str("        {\n");
-        if block.index.is_some() {
-            let _ = writeln!(c, "        let mut cand = [false; {n}];");
-            c.push_str(&self.shared().candidates(b, 2, ind));
-        }
-        let indexed = block.index.is_some();
-        if block.activation == Activation::General {
-            c.push_str(&self.shared().general_rules(b, ind));
-            c.push_str("        }\n");
-            return;
-        }
-        let _ = writeln!(
-            c,
-            "        let mut cl = [0usize; {n}];\n        let mut nc = 0;"
-        );
-        if indexed {
-            let _ = writeln!(
-                c,
-                "        for k in 0..{n} {{ if cand[k] {{ cl[nc] = {first} + k; nc += 1; }} }}"
-            );
-        } else {
-            let _ = writeln!(
-                c,
-                "        for k in 0..{n} {{ cl[nc] = {first} + k; nc += 1; }}"
-            );
-        }
-        match block.activation {
-            Activation::General => unreachable!("general activation is straight-line code"),
-            Activation::First {
-                n: limit,
-                threshold,
-            }
-            | Activation::Last {
-                n: limit,
-                threshold,
-            } => {
-                let pick = if matches!(block.activation, Activation::First { .. }) {
-                    "cl[k]"
-                } else {
-                    "cl[nc - 1 - k]"
-                };
-                let _ = writeln!(
-                    c,
-                    "        let mut fired = 0u64;\n        for k in 0..nc {{\n            let r = {pick};\n            d = rule_degree(s, w, r);\n            if fired < {limit} && gt(TOL, d, 0.0) && ge(TOL, d, {}) {{\n                trigger(s, w, r, d);\n                fired += 1;\n            }}\n        }}",
-                    num(threshold)
-                );
-            }
-            Activation::Highest { n: limit } | Activation::Lowest { n: limit } => {
-                let hi = matches!(block.activation, Activation::Highest { .. });
-                let _ = writeln!(
-                    c,
-                    "        let mut heap = [0usize; {n}];\n        let mut hl = 0;\n        for k in 0..nc {{\n            d = rule_degree(s, w, cl[k]);\n            if gt(TOL, d, 0.0) {{ heap_push(&mut heap, &mut hl, cl[k], &w.deg, {hi}); }}\n        }}\n        for _ in 0..{limit}u64 {{\n            if hl == 0 {{ break; }}\n            let r = heap_pop(&mut heap, &mut hl, &w.deg, {hi});\n            let dr = w.deg[r];\n            trigger(s, w, r, dr);\n        }}"
-                );
-            }
-            Activation::Proportional => {
-                let _ = writeln!(
-                    c,
-                    "        let mut sum = 0.0;\n        for k in 0..nc {{ sum += rule_degree(s, w, cl[k]); }}\n        for k in 0..nc {{\n            let r = cl[k];\n            d = w.deg[r] / sum;\n            w.deg[r] = d;\n            trigger(s, w, r, d);\n        }}"
-                );
-            }
-            Activation::Threshold {
-                comparison,
-                threshold,
-            } => {
-                let t = num(threshold);
-                let test = match comparison {
-                    Comparison::Lt => format!("lt(TOL, d, {t})"),
-                    Comparison::Le => format!("le(TOL, d, {t})"),
-                    Comparison::Eq => format!("eq(TOL, d, {t})"),
-                    Comparison::Ne => format!("!eq(TOL, d, {t})"),
-                    Comparison::Ge => format!("ge(TOL, d, {t})"),
-                    Comparison::Gt => format!("gt(TOL, d, {t})"),
-                };
-                let _ = writeln!(
-                    c,
-                    "        for k in 0..nc {{\n            d = rule_degree(s, w, cl[k]);\n            if {test} {{ trigger(s, w, cl[k], d); }}\n        }}"
-                );
-            }
-        }
-        c.push_str("        }\n");
     }
 }
