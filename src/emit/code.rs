@@ -1,5 +1,6 @@
 //! The code both languages write alike: each op, a rule's degree and its conclusions,
-//! the trie walks of indexed blocks, and each output's defuzzification. What differs
+//! each block (the trie walks of indexed ones, the choice of an activation method's
+//! loop), and each output's defuzzification. What differs
 //! between C and Rust is only how each writes a statement, an access or a call, which
 //! [`Lang`] says.
 
