@@ -510,35 +510,41 @@ mod tests {
     #[test]
     fn straight_blocks_are_the_general_path() {
         let dir = "tests/data/check/ok";
-        let mut loader = crate::embedded::rules_loader()
-            .with(
-                &format!("{dir}/activation.fz"),
+        let files = [
+            (
+                "activation.fz",
                 include_str!("../../tests/data/check/ok/activation.fz"),
-            )
-            .with(
-                &format!("{dir}/support/sensors.fz"),
+            ),
+            (
+                "support/sensors.fz",
                 include_str!("../../tests/data/check/ok/support/sensors.fz"),
-            )
-            .with(
-                &format!("{dir}/support/motion.fz"),
+            ),
+            (
+                "support/motion.fz",
                 include_str!("../../tests/data/check/ok/support/motion.fz"),
-            )
-            .with(
-                &format!("{dir}/differential.fz"),
+            ),
+            (
+                "differential.fz",
                 include_str!("../../tests/data/check/ok/differential.fz"),
-            )
-            .with(
-                &format!("{dir}/module.fz"),
+            ),
+            (
+                "module.fz",
                 include_str!("../../tests/data/check/ok/module.fz"),
-            )
-            .with(
-                &format!("{dir}/units.fz"),
+            ),
+            (
+                "units.fz",
                 include_str!("../../tests/data/check/ok/units.fz"),
-            )
-            .with(
-                &format!("{dir}/jfuzzy_tipper.fcl"),
+            ),
+            (
+                "jfuzzy_tipper.fcl",
                 include_str!("../../tests/data/check/ok/jfuzzy_tipper.fcl"),
-            );
+            ),
+        ];
+        let mut loader = files
+            .iter()
+            .fold(crate::embedded::rules_loader(), |l, (name, text)| {
+                l.with(&format!("{dir}/{name}"), text)
+            });
         let rules = ["goal", "emergency", "supervisor", "avoid"].map(|f| format!("rules/{f}.fz"));
         let fixtures = [
             "activation.fz",
