@@ -242,12 +242,22 @@ impl Evaluator<'_> {
         });
     }
 
-    /// A straight block: each rule's degree, and its terms raised where it fires. Its
-    /// rules are all evaluated, so each sets its own degree.
+    /// A straight block: each rule's degree and conclusions in turn. Its rules are all
+    /// evaluated, so each sets its own degree: no candidates, nothing to clear first.
     pub(super) fn activate_straight(&mut self, b: usize) {
-        let plan = self.plan;
-        for r in plan.blocks[b].rules {
+        for r in self.plan.blocks[b].rules {
             let d = self.rule_degree(r);
+            self.fire_general(r, d);
+        }
+    }
+
+    /// A rule under general activation fired at degree `d`: a lean rule's conclusions
+    /// are dense terms' degrees raised, what [`Self::trigger`] comes to for them without
+    /// its cases.
+    #[inline(always)]
+    fn fire_general(&mut self, r: Id<PlanRule>, d: f64) {
+        let plan = self.plan;
+        if plan.analysis.rules[r.index()].lean {
             let (fire, rule) = (&plan.analysis.fire, &plan.rules[r]);
             fire_lean(
                 fire,
@@ -257,6 +267,8 @@ impl Evaluator<'_> {
                 rule,
                 d,
             );
+        } else {
+            self.trigger(r, d);
         }
     }
 
@@ -281,18 +293,10 @@ impl Evaluator<'_> {
         let t = self.tol;
         match block.activation {
             Activation::General => {
-                let plan = self.plan;
                 for k in 0..n_candidates {
                     let r = self.candidates[k];
                     let d = self.rule_degree(r);
-                    // A lean rule's conclusions are dense terms' degrees raised, what
-                    // `trigger` comes to for them without its cases.
-                    if plan.analysis.rules[r.index()].lean {
-                        let (fire, rule) = (&plan.analysis.fire, &plan.rules[r]);
-                        fire_lean(fire, &mut self.term_degree, &mut self.live, t, rule, d);
-                    } else {
-                        self.trigger(r, d);
-                    }
+                    self.fire_general(r, d);
                 }
             }
             Activation::First { n, threshold } | Activation::Last { n, threshold } => {
@@ -503,8 +507,10 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
 
-    /// A straight block gives the general path's numbers and degrees bit for bit: the
-    /// plans of the shipped rules and fixtures with straight blocks, evaluated as
+    /// A straight block gives the general path's numbers, degrees and strengths bit for
+    /// bit: the plans of the shipped rules and fixtures with straight blocks (of lean
+    /// rules, of TSK rules, of a supervisor's contexts, of rules to memory outputs),
+    /// evaluated as
     /// they are and with every block sent down the general path, on random rows (a
     /// NaN input now and then, and values past the ranges).
     #[test]
@@ -539,6 +545,11 @@ mod tests {
                 "jfuzzy_tipper.fcl",
                 include_str!("../../tests/data/check/ok/jfuzzy_tipper.fcl"),
             ),
+            ("tsk.fz", include_str!("../../tests/data/check/ok/tsk.fz")),
+            (
+                "memory.fz",
+                include_str!("../../tests/data/check/ok/memory.fz"),
+            ),
         ];
         let mut loader = files
             .iter()
@@ -551,17 +562,25 @@ mod tests {
             "differential.fz",
             "units.fz",
             "jfuzzy_tipper.fcl",
+            "tsk.fz",
+            "memory.fz",
         ]
         .map(|f| format!("{dir}/{f}"));
         let paths = rules.iter().chain(&fixtures);
         let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
-        let mut straight = 0;
+        let (mut straight, mut not_lean) = (0, 0);
         for path in paths {
             let Ok(compiled) = crate::compile(path, &mut loader) else {
                 panic!("{path} compiles");
             };
             let plan = compiled.plan;
             straight += plan.analysis.blocks.iter().filter(|c| c.straight).count();
+            // Straight blocks' rules that go through the general trigger.
+            not_lean += plan.rules[..]
+                .iter()
+                .zip(&plan.analysis.rules)
+                .filter(|(r, c)| plan.analysis.blocks[r.block.index()].straight && !c.lean)
+                .count();
             let mut general = plan.clone();
             general
                 .analysis
@@ -592,5 +611,9 @@ mod tests {
             }
         }
         assert!(straight >= 4, "only {straight} straight blocks were tried");
+        assert!(
+            not_lean >= 4,
+            "only {not_lean} rules of straight blocks are not lean"
+        );
     }
 }

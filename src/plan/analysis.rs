@@ -78,8 +78,8 @@ pub struct BlockClass {
     pub kernel: bool,
     /// A kernel block under the minimum whose rules are all lean and all in its trie.
     pub minimal: bool,
-    /// A block under general activation without a trie whose rules are all lean: each
-    /// rule runs its ops and raises its terms in turn, with no candidates gathered.
+    /// A block under general activation without a trie: each rule runs its ops and
+    /// its conclusions in turn, with no candidates gathered.
     pub straight: bool,
 }
 
@@ -274,9 +274,7 @@ impl Analysis {
                     && b.conjunction == Some(TNorm::Minimum)
                     && b.index.as_ref().is_some_and(|i| i.others.is_empty())
                     && b.rules.iter().all(|r| rules[r.index()].lean);
-                let straight = b.index.is_none()
-                    && b.activation == Activation::General
-                    && b.rules.iter().all(|r| rules[r.index()].lean);
+                let straight = b.index.is_none() && b.activation == Activation::General;
                 BlockClass {
                     kernel,
                     minimal,
