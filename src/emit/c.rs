@@ -164,14 +164,8 @@ impl Lang for CSyntax {
     fn block_comment(&self, b: usize, location: &str) -> String {
         format!("    /* block {b}: {location} */\n")
     }
-    fn block_open(&self, b: usize, n: usize, indexed: bool) -> String {
-        match indexed {
-            true => format!("    {{\n    unsigned char cand{b}[{n}] = {{0}};\n"),
-            false => "    {\n".into(),
-        }
-    }
-    fn block_close(&self) -> String {
-        "    }\n".into()
+    fn candidate_marks(&self, ind: &str, b: usize, n: usize) -> String {
+        format!("{ind}unsigned char cand{b}[{n}] = {{0}};\n")
     }
     fn candidate_list(&self, b: usize, n: usize, first: usize, indexed: bool) -> String {
         let add = match indexed {

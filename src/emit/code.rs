@@ -82,11 +82,8 @@ pub(super) trait Lang: Syntax {
 
     /// The comment heading block `b`, declared at `location`.
     fn block_comment(&self, b: usize, location: &str) -> String;
-    /// The opening of a block's scope, declaring the marks of its `n` candidates where
-    /// it is `indexed` (block `b`'s).
-    fn block_open(&self, b: usize, n: usize, indexed: bool) -> String;
-    /// The closing of a block's scope.
-    fn block_close(&self) -> String;
+    /// The marks of block `b`'s `n` candidates declared, none set.
+    fn candidate_marks(&self, ind: &str, b: usize, n: usize) -> String;
     /// The list `cl` of a block's `nc` candidates, in rule order from rule `first`: its
     /// `n` rules, or the marked ones where `indexed` (block `b`'s).
     fn candidate_list(&self, b: usize, n: usize, first: usize, indexed: bool) -> String;
@@ -371,13 +368,15 @@ impl Code<'_> {
         }
         // Which rules may fire: all, or those the trie reaches and the others.
         let (n, indexed) = (block.rules.len(), block.index.is_some());
-        c.push_str(&l.block_open(b, n, indexed));
+        let close = format!("{ind}}}\n");
+        let _ = writeln!(c, "{ind}{{");
         if indexed {
+            c.push_str(&l.candidate_marks(ind, b, n));
             c.push_str(&self.candidates(b, depth, ind));
         }
         if block.activation == Activation::General {
             c.push_str(&self.general_rules(b, ind));
-            c.push_str(&l.block_close());
+            c.push_str(&close);
             return c;
         }
         // The candidates in rule order, then the activation method over them.
@@ -419,7 +418,7 @@ impl Code<'_> {
                 Comparison::Gt => test("gt", t),
             }),
         });
-        c.push_str(&l.block_close());
+        c.push_str(&close);
         c
     }
 

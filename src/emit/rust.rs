@@ -157,14 +157,8 @@ impl Lang for RSyntax {
     fn block_comment(&self, b: usize, location: &str) -> String {
         format!("        // block {b}: {location}\n")
     }
-    fn block_open(&self, _b: usize, n: usize, indexed: bool) -> String {
-        match indexed {
-            true => format!("        {{\n        let mut cand = [false; {n}];\n"),
-            false => "        {\n".into(),
-        }
-    }
-    fn block_close(&self) -> String {
-        "        }\n".into()
+    fn candidate_marks(&self, ind: &str, _b: usize, n: usize) -> String {
+        format!("{ind}let mut cand = [false; {n}];\n")
     }
     fn candidate_list(&self, _b: usize, n: usize, first: usize, indexed: bool) -> String {
         let add = format!("cl[nc] = {first} + k; nc += 1;");

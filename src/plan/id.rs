@@ -209,7 +209,7 @@ impl<T> Ids<T> {
     }
 
     pub fn iter(self) -> impl DoubleEndedIterator<Item = Id<T>> + ExactSizeIterator {
-        self.range().map(Id::in_run)
+        self.into_iter()
     }
 }
 
